@@ -1,0 +1,231 @@
+"""Conversions between protocol messages and numpy arrays, with validation.
+
+Every decoder raises :class:`anypart.errors.InvalidArgument` naming the offending field;
+nothing here trusts a caller's sizes. Arrays follow the conventions of ``common.proto``:
+images H x W x 3 uint8 RGB, depth H x W float32 metres (0 = no measurement), masks H x W bool.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import cv2
+import numpy as np
+
+from anypart.errors import InvalidArgument
+from anypart.v1 import common_pb2 as pb
+
+MAX_SIDE = 8192  # pixels; larger images are rejected before any allocation
+
+
+@dataclass(frozen=True)
+class Intrinsics:
+    """Pinhole intrinsics in pixels."""
+
+    fx: float
+    fy: float
+    cx: float
+    cy: float
+
+    def matrix(self) -> np.ndarray:
+        return np.array([[self.fx, 0, self.cx], [0, self.fy, self.cy], [0, 0, 1]], dtype=np.float64)
+
+
+# ---------------------------------------------------------------- images
+def _check_size(width: int, height: int, field: str) -> None:
+    if width <= 0 or height <= 0:
+        raise InvalidArgument(f"width and height must be positive (got {width}x{height})", field=field)
+    if width > MAX_SIDE or height > MAX_SIDE:
+        raise InvalidArgument(f"image side exceeds {MAX_SIDE} px (got {width}x{height})", field=field)
+
+
+def decode_image(msg: pb.Image, field: str = "rgb") -> np.ndarray:
+    """An RGB uint8 H x W x 3 array from an Image message."""
+    fmt = msg.format
+    if not msg.data:
+        raise InvalidArgument("image data is empty", field=f"{field}.data")
+    if fmt in (pb.PIXEL_FORMAT_PNG, pb.PIXEL_FORMAT_JPEG):
+        arr = cv2.imdecode(np.frombuffer(msg.data, np.uint8), cv2.IMREAD_UNCHANGED)
+        if arr is None:
+            raise InvalidArgument("could not decode the encoded image", field=f"{field}.data")
+        if arr.dtype != np.uint8:
+            arr = (arr / 257).astype(np.uint8) if arr.dtype == np.uint16 else arr.astype(np.uint8)
+        if arr.ndim == 2:
+            return cv2.cvtColor(arr, cv2.COLOR_GRAY2RGB)
+        if arr.shape[2] == 4:
+            return cv2.cvtColor(arr, cv2.COLOR_BGRA2RGB)
+        return cv2.cvtColor(arr, cv2.COLOR_BGR2RGB)
+    if fmt in (pb.PIXEL_FORMAT_RGB8, pb.PIXEL_FORMAT_GRAY8):
+        channels = msg.channels or (3 if fmt == pb.PIXEL_FORMAT_RGB8 else 1)
+        want = 3 if fmt == pb.PIXEL_FORMAT_RGB8 else 1
+        if channels != want:
+            raise InvalidArgument(f"channels must be {want} for this format (got {channels})", field=f"{field}.channels")
+        _check_size(msg.width, msg.height, field)
+        expected = msg.width * msg.height * channels
+        if len(msg.data) != expected:
+            raise InvalidArgument(
+                f"byte length {len(msg.data)} does not match width x height x channels = "
+                f"{msg.width}x{msg.height}x{channels} = {expected}",
+                field=f"{field}.data",
+            )
+        arr = np.frombuffer(msg.data, np.uint8).reshape(msg.height, msg.width, channels)
+        return np.repeat(arr, 3, axis=2) if channels == 1 else arr
+    raise InvalidArgument("format must be set (RGB8, GRAY8, PNG or JPEG)", field=f"{field}.format")
+
+
+def encode_image(rgb: np.ndarray, fmt: int = pb.PIXEL_FORMAT_RGB8) -> pb.Image:
+    rgb = np.ascontiguousarray(rgb, dtype=np.uint8)
+    if rgb.ndim != 3 or rgb.shape[2] != 3:
+        raise ValueError(f"expected H x W x 3 uint8 RGB, got {rgb.shape}")
+    h, w = rgb.shape[:2]
+    if fmt == pb.PIXEL_FORMAT_RGB8:
+        return pb.Image(format=fmt, data=rgb.tobytes(), width=w, height=h, channels=3)
+    ext = ".png" if fmt == pb.PIXEL_FORMAT_PNG else ".jpg"
+    ok, buf = cv2.imencode(ext, cv2.cvtColor(rgb, cv2.COLOR_RGB2BGR))
+    if not ok:
+        raise ValueError("encoding failed")
+    return pb.Image(format=fmt, data=buf.tobytes(), width=w, height=h, channels=3)
+
+
+def image_size(msg: pb.Image) -> tuple[int, int]:
+    """(height, width) of an image message without decoding raw pixels."""
+    if msg.format in (pb.PIXEL_FORMAT_RGB8, pb.PIXEL_FORMAT_GRAY8):
+        return msg.height, msg.width
+    return decode_image(msg).shape[:2]
+
+
+# ---------------------------------------------------------------- depth
+def decode_depth(msg: pb.DepthImage, field: str = "depth") -> np.ndarray:
+    """Float32 H x W depth in metres; 0 marks pixels without a measurement."""
+    _check_size(msg.width, msg.height, field)
+    n = msg.width * msg.height
+    if msg.encoding == pb.DEPTH_ENCODING_UINT16:
+        itemsize, dtype, default_scale = 2, "<u2", 0.001
+    elif msg.encoding == pb.DEPTH_ENCODING_FLOAT32:
+        itemsize, dtype, default_scale = 4, "<f4", 1.0
+    else:
+        raise InvalidArgument("encoding must be UINT16 (millimetres) or FLOAT32 (metres)", field=f"{field}.encoding")
+    if len(msg.data) != n * itemsize:
+        raise InvalidArgument(
+            f"byte length {len(msg.data)} does not match width x height x {itemsize} = {n * itemsize}",
+            field=f"{field}.data",
+        )
+    scale = msg.scale or default_scale
+    if not np.isfinite(scale) or scale <= 0:
+        raise InvalidArgument(f"scale must be a positive finite number (got {msg.scale})", field=f"{field}.scale")
+    raw = np.frombuffer(msg.data, dtype).reshape(msg.height, msg.width)
+    depth = raw.astype(np.float32) * np.float32(scale)
+    if msg.encoding == pb.DEPTH_ENCODING_FLOAT32:
+        if not np.isfinite(depth).all():
+            raise InvalidArgument("depth contains NaN or infinite values (use 0 for no measurement)", field=f"{field}.data")
+        if (depth < 0).any():
+            raise InvalidArgument("depth contains negative values", field=f"{field}.data")
+    return depth
+
+
+def encode_depth(depth_m: np.ndarray, encoding: int = pb.DEPTH_ENCODING_FLOAT32) -> pb.DepthImage:
+    depth_m = np.asarray(depth_m)
+    h, w = depth_m.shape
+    if encoding == pb.DEPTH_ENCODING_UINT16:
+        mm = np.clip(np.round(np.nan_to_num(depth_m) * 1000.0), 0, 65535).astype("<u2")
+        return pb.DepthImage(encoding=encoding, data=mm.tobytes(), width=w, height=h, scale=0.001)
+    return pb.DepthImage(encoding=encoding, data=depth_m.astype("<f4").tobytes(), width=w, height=h, scale=1.0)
+
+
+# ---------------------------------------------------------------- intrinsics / transforms
+def decode_intrinsics(msg: pb.CameraIntrinsics, field: str = "intrinsics") -> Intrinsics:
+    vals = {"fx": msg.fx, "fy": msg.fy, "cx": msg.cx, "cy": msg.cy}
+    bad = [(f"{field}.{k}", "must be finite") for k, v in vals.items() if not np.isfinite(v)]
+    bad += [(f"{field}.{k}", "must be positive") for k in ("fx", "fy") if np.isfinite(vals[k]) and vals[k] <= 0]
+    if bad:
+        raise InvalidArgument(bad)
+    return Intrinsics(**vals)
+
+
+def encode_intrinsics(k: Intrinsics) -> pb.CameraIntrinsics:
+    return pb.CameraIntrinsics(fx=k.fx, fy=k.fy, cx=k.cx, cy=k.cy)
+
+
+def decode_transform(msg: pb.Transform, field: str = "t_base_cam") -> np.ndarray | None:
+    """A 4x4 rigid transform, or None when the message is empty."""
+    if not msg.matrix:
+        return None
+    if len(msg.matrix) != 16:
+        raise InvalidArgument(f"matrix must have 16 values (got {len(msg.matrix)})", field=f"{field}.matrix")
+    T = np.array(msg.matrix, dtype=np.float64).reshape(4, 4)
+    if not np.isfinite(T).all():
+        raise InvalidArgument("matrix contains NaN or infinite values", field=f"{field}.matrix")
+    R = T[:3, :3]
+    if not np.allclose(T[3], [0, 0, 0, 1], atol=1e-6) or not np.allclose(R @ R.T, np.eye(3), atol=1e-4) \
+            or np.linalg.det(R) < 0:
+        raise InvalidArgument("matrix must be a rigid transform (orthonormal rotation, last row 0 0 0 1)",
+                              field=f"{field}.matrix")
+    return T
+
+
+def encode_transform(T: np.ndarray) -> pb.Transform:
+    return pb.Transform(matrix=[float(v) for v in np.asarray(T, dtype=np.float64).reshape(16)])
+
+
+# ---------------------------------------------------------------- masks
+def rle_encode(mask: np.ndarray) -> list[int]:
+    """Row-major run lengths alternating off/on, starting with off."""
+    flat = np.asarray(mask, dtype=bool).ravel()
+    if flat.size == 0:
+        return []
+    change = np.flatnonzero(flat[1:] != flat[:-1]) + 1
+    bounds = np.concatenate([[0], change, [flat.size]])
+    runs = np.diff(bounds).tolist()
+    if flat[0]:
+        runs = [0] + runs
+    return [int(r) for r in runs]
+
+
+def rle_decode(counts: list[int], height: int, width: int) -> np.ndarray:
+    total = int(np.sum(counts)) if counts else 0
+    if total != height * width:
+        raise ValueError(f"run lengths sum to {total}, expected {height * width}")
+    values = np.zeros(len(counts), dtype=bool)
+    values[1::2] = True
+    return np.repeat(values, counts).reshape(height, width)
+
+
+def encode_mask(mask: np.ndarray, encoding: int = pb.MASK_ENCODING_RLE) -> pb.Mask:
+    mask = np.asarray(mask, dtype=bool)
+    h, w = mask.shape
+    if encoding in (pb.MASK_ENCODING_UNSPECIFIED, pb.MASK_ENCODING_RLE):
+        return pb.Mask(encoding=pb.MASK_ENCODING_RLE, counts=rle_encode(mask), width=w, height=h)
+    if encoding == pb.MASK_ENCODING_PNG:
+        ok, buf = cv2.imencode(".png", mask.astype(np.uint8) * 255)
+        return pb.Mask(encoding=encoding, data=buf.tobytes(), width=w, height=h)
+    return pb.Mask(encoding=pb.MASK_ENCODING_RAW, data=mask.astype(np.uint8).tobytes(), width=w, height=h)
+
+
+def decode_mask(msg: pb.Mask, field: str = "mask", shape: tuple[int, int] | None = None) -> np.ndarray:
+    """A boolean H x W mask; ``shape`` (H, W) when it must match an image."""
+    if msg.encoding == pb.MASK_ENCODING_PNG:
+        arr = cv2.imdecode(np.frombuffer(msg.data, np.uint8), cv2.IMREAD_GRAYSCALE)
+        if arr is None:
+            raise InvalidArgument("could not decode the PNG mask", field=f"{field}.data")
+        mask = arr > 0
+    else:
+        _check_size(msg.width, msg.height, field)
+        if msg.encoding == pb.MASK_ENCODING_RAW:
+            if len(msg.data) != msg.width * msg.height:
+                raise InvalidArgument(f"byte length {len(msg.data)} does not match width x height = "
+                                      f"{msg.width * msg.height}", field=f"{field}.data")
+            mask = np.frombuffer(msg.data, np.uint8).reshape(msg.height, msg.width) > 0
+        elif msg.encoding == pb.MASK_ENCODING_RLE:
+            try:
+                mask = rle_decode(list(msg.counts), msg.height, msg.width)
+            except ValueError as e:
+                raise InvalidArgument(str(e), field=f"{field}.counts") from None
+        else:
+            raise InvalidArgument("encoding must be RAW, PNG or RLE", field=f"{field}.encoding")
+    if shape is not None and mask.shape != tuple(shape):
+        raise InvalidArgument(f"mask is {mask.shape[1]}x{mask.shape[0]} but the image is {shape[1]}x{shape[0]}",
+                              field=field)
+    return mask
+
+
+def has_mask(msg: pb.Mask) -> bool:
+    return bool(msg.data) or bool(msg.counts) or msg.encoding != pb.MASK_ENCODING_UNSPECIFIED

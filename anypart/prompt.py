@@ -1,0 +1,44 @@
+"""Parse "red mug, handle" style prompts into (object, part)."""
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass
+
+from anypart.errors import InvalidArgument
+
+
+@dataclass(frozen=True)
+class PartPrompt:
+    object: str
+    part: str
+
+
+_OF = re.compile(r"^(?:the\s+)?(?P<part>.+?)\s+of\s+(?:the\s+|a\s+|an\s+)?(?P<object>.+)$", re.I)
+_POSS = re.compile(r"^(?:the\s+)?(?P<object>.+?)'s\s+(?P<part>.+)$", re.I)
+
+
+def parse_prompt(object_: str = "", part: str = "", text: str = "", field: str = "prompt") -> PartPrompt:
+    """Object and part from explicit fields, or from free text.
+
+    Accepted free text: "red mug, handle", "red mug: handle", "handle of the red mug",
+    "red mug's handle". Raises InvalidArgument naming the field otherwise.
+    """
+    object_, part, text = object_.strip(), part.strip(), " ".join(text.split())
+    if object_ or part:
+        bad = [(f"{field}.{n}", "must not be empty") for n, v in (("object", object_), ("part", part)) if not v]
+        if bad:
+            raise InvalidArgument(bad)
+        return PartPrompt(object_, part)
+    if not text:
+        raise InvalidArgument("give object and part, or text such as 'red mug, handle'", field=f"{field}.text")
+    for sep in (",", ":", ";", "|"):
+        if sep in text:
+            obj, _, prt = text.partition(sep)
+            if obj.strip() and prt.strip():
+                return PartPrompt(obj.strip(), prt.strip())
+    for rx in (_OF, _POSS):
+        m = rx.match(text)
+        if m:
+            return PartPrompt(m.group("object").strip(), m.group("part").strip())
+    raise InvalidArgument(f"cannot split {text!r} into object and part; write it as 'object, part'",
+                          field=f"{field}.text")

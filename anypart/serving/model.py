@@ -1,0 +1,69 @@
+"""A servicer base that owns one backend through its lifecycle.
+
+Loading and warm-up run in a worker thread after the port is open; health turns SERVING only
+when both succeed. A backend that cannot load (missing weights, a missing library) keeps health
+NOT_SERVING and answers every call with the error it raised (FAILED_PRECONDITION with how to fix).
+Model calls run one at a time on a dedicated thread: models are not assumed thread-safe.
+"""
+from __future__ import annotations
+
+import asyncio
+import logging
+from concurrent.futures import ThreadPoolExecutor
+from typing import Any, Callable, TypeVar
+
+from anypart.backend import Backend
+from anypart.errors import AnyPartError, FailedPrecondition, Unavailable
+from anypart.serving.host import ServiceHost
+from anypart.v1 import common_pb2
+
+log = logging.getLogger(__name__)
+T = TypeVar("T")
+
+
+class ModelServicer:
+    def __init__(self, backend: Backend):
+        self.backend = backend
+        self.ready = False
+        self.load_error: AnyPartError | None = None
+        self._pool = ThreadPoolExecutor(max_workers=1, thread_name_prefix=f"{backend.stage}-model")
+
+    async def load(self, host: ServiceHost | None = None) -> None:
+        """Load and warm up the backend, then mark the host SERVING. Never raises."""
+        try:
+            await self.run(self.backend.load)
+            await self.run(self.backend.warmup)
+            self.ready = True
+            self.backend.message = ""
+            log.info("backend %s (%s) ready on %s", self.backend.name, self.backend.model_id, self.backend.device)
+            if host is not None:
+                await host.set_serving(True)
+        except AnyPartError as e:
+            self.load_error = e
+            self.backend.message = e.message
+            log.error("backend %s not serving: %s", self.backend.name, e.message)
+        except Exception as e:  # a library missing, a corrupt file: say so, keep answering
+            self.load_error = FailedPrecondition(f"backend {self.backend.name!r} failed to load: "
+                                                 f"{type(e).__name__}: {e}")
+            self.backend.message = self.load_error.message
+            log.exception("backend %s failed to load", self.backend.name)
+
+    def require_ready(self) -> None:
+        if self.ready:
+            return
+        if self.load_error is not None:
+            raise self.load_error
+        raise Unavailable(f"backend {self.backend.name!r} is still loading; retry shortly")
+
+    async def run(self, fn: Callable[..., T], *args: Any, **kwargs: Any) -> T:
+        loop = asyncio.get_running_loop()
+        return await loop.run_in_executor(self._pool, lambda: fn(*args, **kwargs))
+
+    def backend_info(self) -> common_pb2.BackendInfo:
+        return common_pb2.BackendInfo(**self.backend.describe())
+
+    def close(self) -> None:
+        try:
+            self.backend.unload()
+        finally:
+            self._pool.shutdown(wait=False)

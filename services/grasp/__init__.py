@@ -1,0 +1,1 @@
+"""The grasp service (``services/grasp``): scene preparation and grasp backends behind ``GraspService``."""

@@ -1,0 +1,170 @@
+"""An analytic antipodal grasp planner: no weights, numpy + scipy, CPU.
+
+For seed points on the part it builds Panda TCP frames that approach against the surface normal,
+top-down onto the support plane and along the camera ray; turns the closing axis through
+0..180 degrees and tries several depths. For each candidate the part points between the fingers
+give the contact pair and the width (<= 0.08 m); a candidate is kept when its observed contact
+normals lie within the friction cone and when neither finger nor the palm contains a point of the
+whole scene cloud (table included). All candidates of all seeds are evaluated in one batch.
+"""
+from __future__ import annotations
+
+import numpy as np
+
+from anypart.grasp import gripper
+from anypart.grasp.base import GraspBackend
+from anypart.grasp.scene import Scene, backproject, estimate_normals, voxel_downsample
+from anypart.grasps import GraspSet
+
+BIN_M = 0.004  # closing-axis histogram bin, metres
+HALF_SPAN_M = 0.06  # how far along the closing axis to look for the part's extent
+CLEARANCE_M = 0.006  # extra opening on each side, metres
+FRICTION_COEF = 0.6  # friction cone half-angle atan(0.6) = 31 degrees
+PART_VOXEL_M = 0.004  # part cloud resolution for candidate evaluation
+MAX_PART_POINTS = 600
+
+
+def _unit(v: np.ndarray) -> np.ndarray:
+    return v / np.linalg.norm(v, axis=-1, keepdims=True)
+
+
+def _perpendicular(a: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Two unit vectors completing each row of ``a`` (N, 3) to an orthonormal basis."""
+    helper = np.where((np.abs(a[:, 0]) < 0.9)[:, None], [[1.0, 0, 0]], [[0, 1.0, 0]])
+    u = _unit(np.cross(a, helper))
+    return u, np.cross(a, u)
+
+
+class AntipodalBackend(GraspBackend):
+    default_model_id = "analytic"
+
+    def __init__(self, name: str = "antipodal", model_id: str | None = None, device: str | None = None,
+                 num_seeds: int = 24, num_angles: int = 8, depths: tuple[float, ...] = (0.012, 0.022, 0.032),
+                 **options):
+        super().__init__(name, model_id, device or "cpu", **options)
+        self.num_seeds = int(num_seeds)
+        self.num_angles = int(num_angles)
+        self.depths = np.array(depths, dtype=np.float64)
+
+    def frames(self, p: np.ndarray, n: np.ndarray, up: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Candidate rotations (A, 3, 3) (columns x, y, z) and the seed index of each."""
+        ray = _unit(p)
+        cands = [-n, np.broadcast_to(-up, n.shape), ray]  # against the normal, top-down, along the ray
+        Rs, owners = [], []
+        th = np.arange(self.num_angles) * np.pi / self.num_angles
+        for k, a in enumerate(cands):
+            a = np.ascontiguousarray(a)
+            ok = np.einsum("ij,ij->i", a, ray) >= 0.0  # never approach from behind the observed surface
+            for prev in cands[:k]:  # skip approaches that duplicate an earlier one
+                ok &= np.einsum("ij,ij->i", a, prev) < 0.97
+            idx = np.nonzero(ok)[0]
+            if len(idx) == 0:
+                continue
+            z = a[idx]
+            u, v = _perpendicular(z)
+            y = np.cos(th)[None, :, None] * u[:, None] + np.sin(th)[None, :, None] * v[:, None]  # (s, n, 3)
+            zz = np.broadcast_to(z[:, None], y.shape)
+            x = np.cross(y, zz)
+            Rs.append(np.stack([x, y, zz], axis=-1).reshape(-1, 3, 3))
+            owners.append(np.repeat(idx, len(th)))
+        if not Rs:
+            return np.zeros((0, 3, 3)), np.zeros(0, dtype=np.int64)
+        return np.concatenate(Rs), np.concatenate(owners)
+
+    def predict(self, scene: Scene, region: np.ndarray, rng: np.random.Generator, max_grasps: int) -> GraspSet:
+        pts, _ = backproject(scene.depth, scene.K, region)
+        pts = voxel_downsample(pts, PART_VOXEL_M)
+        if len(pts) < 5:
+            return GraspSet()
+        if len(pts) > MAX_PART_POINTS:
+            pts = pts[rng.choice(len(pts), MAX_PART_POINTS, replace=False)]
+        normals = estimate_normals(scene.points, scene.tree, query=pts)
+        seeds = rng.choice(len(pts), size=min(self.num_seeds, len(pts)), replace=False)
+        R, owner = self.frames(pts[seeds], normals[seeds], scene.up)
+        if len(R) == 0:
+            return GraspSet()
+        nd = len(self.depths)
+        R = np.repeat(R, nd, axis=0)
+        owner = np.repeat(owner, nd)
+        seed_pts = pts[seeds][owner]
+        depth = np.tile(self.depths, len(R) // nd)
+        centers = seed_pts + R[:, :, 2] * depth[:, None]  # the TCP lies `depth` beyond the surface point
+        return self._evaluate(scene, pts, normals, R, centers, seed_pts)
+
+    def _evaluate(self, scene: Scene, P: np.ndarray, Np: np.ndarray, R: np.ndarray, centers: np.ndarray,
+                  seed_pts: np.ndarray) -> GraspSet:
+        A = len(R)
+        local = P[None] @ R - np.einsum("ai,aij->aj", centers, R)[:, None]  # (A, K, 3): R^T (P - c)
+        x, y, z = local[..., 0], local[..., 1], local[..., 2]
+        slab = (np.abs(x) <= gripper.FINGER_HALF_X) & (z >= gripper.FINGER_Z[0]) & (z <= gripper.FINGER_Z[1]) & \
+               (np.abs(y) <= HALF_SPAN_M)
+        nb = int(round(2 * HALF_SPAN_M / BIN_M))
+        bins = np.clip(((y + HALF_SPAN_M) / BIN_M).astype(np.int64), 0, nb - 1)
+        occ = np.zeros((A, nb), dtype=bool)
+        ai, ki = np.nonzero(slab)
+        occ[ai, bins[ai, ki]] = True
+        c = nb // 2
+        # the contiguous run of occupied bins around the centre (one-bin gaps bridged)
+        filled = occ | (np.roll(occ, 1, axis=1) & np.roll(occ, -1, axis=1))
+        has_center = filled[:, c - 1:c + 1].any(axis=1)
+        right_empty, left_empty = ~filled[:, c:], ~filled[:, :c][:, ::-1]
+        r_stop = np.where(right_empty.any(1), right_empty.argmax(1), nb - c)
+        l_stop = np.where(left_empty.any(1), left_empty.argmax(1), c)
+        y_hi_b = (c + r_stop) * BIN_M - HALF_SPAN_M
+        y_lo_b = (c - l_stop) * BIN_M - HALF_SPAN_M
+        inrun = slab & (y >= y_lo_b[:, None]) & (y <= y_hi_b[:, None])
+        count = inrun.sum(1)
+        y_min = np.where(inrun, y, np.inf).min(1)
+        y_max = np.where(inrun, y, -np.inf).max(1)
+        width = (y_max - y_min) + 2 * CLEARANCE_M
+        ok = has_center & (count >= 4) & (r_stop < nb - c) & (l_stop < c) & (width <= gripper.MAX_WIDTH_M)
+        # friction cone on the observed contact normals at both extremes
+        Ny = np.einsum("kj,aj->ak", Np, R[:, :, 1])
+        Na = np.einsum("kj,aj->ak", Np, R[:, :, 2])
+        cos_cone = 1.0 / np.sqrt(1.0 + FRICTION_COEF ** 2)
+        quality, cone_ok = np.zeros(A), np.ones(A, dtype=bool)
+        for sel, sign in ((inrun & (y <= y_min[:, None] + 0.003), -1.0), (inrun & (y >= y_max[:, None] - 0.003), 1.0)):
+            cnt = np.maximum(sel.sum(1), 1)
+            along = np.where(sel, sign * Ny, 0).sum(1) / cnt  # outward normal: away from the centre
+            facing = np.where(sel, -Na, 0).sum(1) / cnt  # normal faces the hand: the side itself is unseen
+            observed = facing < 0.7
+            cone_ok &= ~observed | (along >= cos_cone)
+            quality += np.where(observed, along, 0.5) / 2
+        keep = np.nonzero(ok & cone_ok)[0]
+        if len(keep) == 0:
+            return GraspSet()
+        R, centers, seed_pts = R[keep], centers[keep], seed_pts[keep]
+        width, y_min, y_max, count, quality = width[keep], y_min[keep], y_max[keep], count[keep], quality[keep]
+        shift = (y_min + y_max) / 2
+        centers = centers + R[:, :, 1] * shift[:, None]  # centre the fingers on the part
+        free = self._collision_free(scene, R, centers, width)
+        if not free.any():
+            return GraspSet()
+        g = np.nonzero(free)[0]
+        R, centers, seed_pts, width = R[g], centers[g], seed_pts[g], width[g]
+        ray = _unit(centers)
+        view = np.einsum("aj,aj->a", R[:, :, 2], ray)
+        depth_in = np.einsum("aj,aj->a", centers - seed_pts, R[:, :, 2]) / self.depths.max()
+        support = np.minimum(count[g] / 30.0, 1.0)
+        score = 0.35 * quality[g] + 0.25 * support + 0.2 * view + 0.2 * np.clip(depth_in, 0, 1)
+        poses = np.tile(np.eye(4), (len(g), 1, 1))
+        poses[:, :3, :3] = R
+        poses[:, :3, 3] = centers
+        # contacts: at the seed's surface level, at the part's extremes along the closing axis
+        surf = centers + R[:, :, 2] * np.einsum("aj,aj->a", seed_pts - centers, R[:, :, 2])[:, None]
+        ca = surf + R[:, :, 1] * (y_min[g] - shift[g])[:, None]
+        cb = surf + R[:, :, 1] * (y_max[g] - shift[g])[:, None]
+        return GraspSet(poses, width, score, np.stack([ca, cb], axis=1))
+
+    @staticmethod
+    def _collision_free(scene: Scene, R: np.ndarray, centers: np.ndarray, width: np.ndarray) -> np.ndarray:
+        """Coarse check against the 8 mm scene cloud (the stage re-checks the winners at 4 mm)."""
+        mid = centers.mean(axis=0)
+        spread = float(np.linalg.norm(centers - mid, axis=1).max())
+        S = scene.coarse_points[scene.coarse_tree.query_ball_point(mid, r=spread + gripper.REACH_M + 0.01)]
+        hits = np.zeros(len(R), dtype=np.int64)
+        for start in range(0, len(R), 256):  # bounded memory
+            sl = slice(start, start + 256)
+            local = S[None] @ R[sl] - np.einsum("ai,aij->aj", centers[sl], R[sl])[:, None]
+            hits[sl] = gripper.collision_counts(local, width[sl], margin=0.002)
+        return hits == 0

@@ -1,0 +1,55 @@
+"""The Panda hand as boxes in the TCP frame (``panda_grasptarget``), from pybullet_data's meshes.
+
+TCP frame (the one grasp convention): origin between the fingertips, z approach, y closing,
+x = y cross z. Measured from ``franka_panda/meshes/collision``: the hand body spans
+x +-0.0316, y +-0.104 and z -0.131 .. -0.0466 m; each finger x +-0.0105, 0.0264 thick along y
+from its inner face at +-width/2, and z -0.0466 .. +0.0072 m.
+"""
+from __future__ import annotations
+
+import numpy as np
+
+MAX_WIDTH_M = 0.08
+FINGER_HALF_X = 0.0105
+FINGER_THICK_Y = 0.0264
+FINGER_Z = (-0.0466, 0.0072)
+PALM_HALF_X = 0.0316
+PALM_HALF_Y = 0.104
+PALM_Z = (-0.131, -0.0466)
+# distance from the TCP to the farthest point of the hand, for neighbourhood queries
+REACH_M = float(np.linalg.norm([PALM_HALF_X, PALM_HALF_Y, PALM_Z[0]]))
+
+
+def boxes(width: float, margin: float = 0.0) -> dict[str, tuple[np.ndarray, np.ndarray]]:
+    """Axis-aligned boxes (lo, hi) in the TCP frame: palm, the two fingers, the closing region."""
+    h = width / 2.0
+    m = margin
+    return {
+        "palm": (np.array([-PALM_HALF_X - m, -PALM_HALF_Y - m, PALM_Z[0] - m]),
+                 np.array([PALM_HALF_X + m, PALM_HALF_Y + m, PALM_Z[1]])),
+        "finger_pos": (np.array([-FINGER_HALF_X - m, h, FINGER_Z[0]]),
+                       np.array([FINGER_HALF_X + m, h + FINGER_THICK_Y + m, FINGER_Z[1] + m])),
+        "finger_neg": (np.array([-FINGER_HALF_X - m, -h - FINGER_THICK_Y - m, FINGER_Z[0]]),
+                       np.array([FINGER_HALF_X + m, -h, FINGER_Z[1] + m])),
+        "closing": (np.array([-FINGER_HALF_X, -h, FINGER_Z[0]]), np.array([FINGER_HALF_X, h, FINGER_Z[1]])),
+    }
+
+
+def in_box(local: np.ndarray, lo: np.ndarray, hi: np.ndarray) -> np.ndarray:
+    """Which of the points (..., 3) lie inside the box."""
+    return np.all((local >= lo) & (local <= hi), axis=-1)
+
+
+def collision_counts(local: np.ndarray, widths: np.ndarray, margin: float = 0.0) -> np.ndarray:
+    """Scene points inside the palm or either finger, for grasp candidates.
+
+    ``local``: (A, K, 3) scene points in each candidate's TCP frame; ``widths``: (A,) m.
+    """
+    x, y, z = local[..., 0], local[..., 1], local[..., 2]
+    h = (widths / 2.0)[:, None]
+    palm = (np.abs(x) <= PALM_HALF_X + margin) & (np.abs(y) <= PALM_HALF_Y + margin) & \
+           (z >= PALM_Z[0] - margin) & (z <= PALM_Z[1])
+    fz = (z >= FINGER_Z[0]) & (z <= FINGER_Z[1] + margin) & (np.abs(x) <= FINGER_HALF_X + margin)
+    ay = np.abs(y)
+    fingers = fz & (ay >= h) & (ay <= h + FINGER_THICK_Y + margin)
+    return (palm | fingers).sum(axis=-1)

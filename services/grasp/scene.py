@@ -1,0 +1,157 @@
+"""Scene preparation: back-projection, voxel downsampling, normals and a KD-tree.
+
+All in the camera frame (OpenCV), metres. This is the work ``PrepareScene`` starts at t=0.
+"""
+from __future__ import annotations
+
+import threading
+import time
+from collections import OrderedDict
+from dataclasses import dataclass, field
+
+import numpy as np
+from scipy.spatial import cKDTree
+
+from anypart.codec import Intrinsics
+from anypart.errors import InvalidArgument
+
+VOXEL_M = 0.004  # scene voxel size, metres
+COARSE_VOXEL_M = 0.008  # voxel size of the coarse collision cloud, metres
+MAX_RANGE_M = 5.0  # depth beyond this is ignored
+
+
+def backproject(depth: np.ndarray, K: Intrinsics, mask: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:
+    """Points (N, 3) of valid pixels (inside ``mask`` when given) and their (row, col) indices (N, 2)."""
+    valid = (depth > 0) & (depth < MAX_RANGE_M)
+    if mask is not None:
+        valid &= mask
+    rows, cols = np.nonzero(valid)
+    z = depth[rows, cols].astype(np.float64)
+    x = (cols - K.cx) * z / K.fx
+    y = (rows - K.cy) * z / K.fy
+    return np.stack([x, y, z], axis=1), np.stack([rows, cols], axis=1)
+
+
+def project(points: np.ndarray, K: Intrinsics) -> np.ndarray:
+    """Pixel (col, row) coordinates of camera-frame points (N, 3)."""
+    z = np.maximum(points[:, 2], 1e-9)
+    return np.stack([points[:, 0] * K.fx / z + K.cx, points[:, 1] * K.fy / z + K.cy], axis=1)
+
+
+def voxel_downsample(points: np.ndarray, voxel: float) -> np.ndarray:
+    """One point per occupied voxel: the mean of the points in it."""
+    if len(points) == 0:
+        return points
+    keys = np.floor(points / voxel).astype(np.int64)
+    keys -= keys.min(axis=0)
+    span = keys.max(axis=0) + 1
+    flat = (keys[:, 0] * span[1] + keys[:, 1]) * span[2] + keys[:, 2]  # one int64 key per voxel
+    _, inv, counts = np.unique(flat, return_inverse=True, return_counts=True)
+    out = np.zeros((counts.size, 3))
+    np.add.at(out, inv, points)
+    return out / counts[:, None]
+
+
+def estimate_normals(points: np.ndarray, tree: cKDTree, k: int = 12, viewpoint: np.ndarray | None = None,
+                     query: np.ndarray | None = None) -> np.ndarray:
+    """Unit normals by PCA over the k nearest neighbours, oriented toward the viewpoint (the camera)."""
+    q = points if query is None else query
+    if len(q) == 0:
+        return np.zeros((0, 3))
+    k = int(min(k, len(points)))
+    _, idx = tree.query(q, k=k)
+    idx = np.asarray(idx).reshape(len(q), k)
+    nb = points[idx]
+    nb = nb - nb.mean(axis=1, keepdims=True)
+    cov = np.einsum("nki,nkj->nij", nb, nb)
+    _, vecs = np.linalg.eigh(cov)
+    n = vecs[:, :, 0]
+    vp = np.zeros(3) if viewpoint is None else viewpoint
+    flip = np.einsum("ni,ni->n", n, vp - q) < 0
+    n[flip] *= -1
+    return n
+
+
+def support_plane(points: np.ndarray, rng: np.random.Generator, iters: int = 64, tol: float = 0.006,
+                  sample: int = 3000) -> tuple[np.ndarray, float, float]:
+    """The dominant plane (the table), by RANSAC: unit normal toward the camera, offset d (n.p + d = 0),
+    and the fraction of points on it."""
+    sub = points[rng.choice(len(points), size=min(sample, len(points)), replace=False)]
+    best = (np.array([0.0, 0.0, -1.0]), 0.0, -1)
+    for _ in range(iters):
+        a, b, c = sub[rng.choice(len(sub), 3, replace=False)]
+        n = np.cross(b - a, c - a)
+        norm = np.linalg.norm(n)
+        if norm < 1e-9:
+            continue
+        n /= norm
+        d = -float(n @ a)
+        count = int((np.abs(sub @ n + d) < tol).sum())
+        if count > best[2]:
+            best = (n, d, count)
+    n, d, count = best
+    if d < 0:  # the camera (origin) lies on the positive side: n points toward it
+        n, d = -n, -d
+    return n, d, max(count, 0) / len(sub)
+
+
+@dataclass
+class Scene:
+    depth: np.ndarray  # H x W, metres
+    K: Intrinsics
+    points: np.ndarray  # (N, 3) voxel-downsampled scene cloud, camera frame
+    normals: np.ndarray  # (N, 3) unit, toward the camera
+    tree: cKDTree
+    coarse_points: np.ndarray  # (M, 3) the cloud at COARSE_VOXEL_M, for fast candidate rejection
+    coarse_tree: cKDTree
+    up: np.ndarray  # unit normal of the support plane (the table), toward the camera
+    plane_d: float  # up . p + plane_d = 0 on the support plane
+    prepare_ms: float = 0.0
+    created: float = field(default_factory=time.monotonic)
+
+    @property
+    def shape(self) -> tuple[int, int]:
+        return self.depth.shape  # type: ignore[return-value]
+
+
+def prepare_scene(depth: np.ndarray, K: Intrinsics, voxel: float = VOXEL_M) -> Scene:
+    t0 = time.perf_counter()
+    pts, _ = backproject(depth, K)
+    if len(pts) < 10:
+        raise InvalidArgument("depth has fewer than 10 valid pixels", field="depth.data")
+    pts = voxel_downsample(pts, voxel)
+    tree = cKDTree(pts)
+    normals = estimate_normals(pts, tree)
+    coarse = voxel_downsample(pts, COARSE_VOXEL_M)
+    up, d, _ = support_plane(pts, np.random.default_rng(0))
+    return Scene(depth, K, pts, normals, tree, coarse, cKDTree(coarse), up, d, (time.perf_counter() - t0) * 1000.0)
+
+
+class SceneCache:
+    """Prepared scenes by request id: bounded (LRU) and expiring."""
+
+    def __init__(self, capacity: int = 16, ttl_s: float = 60.0):
+        self.capacity = capacity
+        self.ttl_s = ttl_s
+        self._items: OrderedDict[str, Scene] = OrderedDict()
+        self._lock = threading.Lock()
+
+    def put(self, key: str, scene: Scene) -> None:
+        with self._lock:
+            self._items[key] = scene
+            self._items.move_to_end(key)
+            while len(self._items) > self.capacity:
+                self._items.popitem(last=False)
+
+    def get(self, key: str) -> Scene | None:
+        now = time.monotonic()
+        with self._lock:
+            for k in [k for k, s in self._items.items() if now - s.created > self.ttl_s]:
+                del self._items[k]
+            s = self._items.get(key)
+            if s is not None:
+                self._items.move_to_end(key)
+            return s
+
+    def __len__(self) -> int:
+        return len(self._items)

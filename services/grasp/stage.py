@@ -1,0 +1,116 @@
+"""The grasp stage as a function: scene + part mask -> ranked, collision-free grasps on the part.
+
+The same post-processing serves every backend: the on-part filter (contacts reprojected onto the
+mask, the paper's post-filter), width clipping, a final collision check of the Panda hand against
+the whole scene cloud, near-duplicate suppression and top-k.
+"""
+from __future__ import annotations
+
+import enum
+
+import cv2
+import numpy as np
+
+from anypart.errors import InvalidArgument
+from anypart.grasp import gripper
+from anypart.grasp.base import GraspBackend
+from anypart.grasp.scene import Scene, project
+from anypart.grasps import GraspSet
+
+
+class Mode(str, enum.Enum):
+    MASK = "mask"  # predict only on the part's points
+    POST_FILTER = "post_filter"  # predict on the scene around the part, keep grasps on the mask
+
+
+def check_part_mask(scene: Scene, mask: np.ndarray, field: str = "part_mask") -> None:
+    if mask.shape != scene.shape:
+        raise InvalidArgument(f"mask is {mask.shape[1]}x{mask.shape[0]} but the depth image is "
+                              f"{scene.shape[1]}x{scene.shape[0]}", field=field)
+    if not mask.any():
+        raise InvalidArgument("part mask is empty: nothing to grasp", field=field)
+    if int((mask & (scene.depth > 0)).sum()) < 5:
+        raise InvalidArgument("part mask covers fewer than 5 pixels with valid depth", field=field)
+
+
+def _around(mask: np.ndarray, grow: float = 0.5) -> np.ndarray:
+    rows, cols = np.nonzero(mask)
+    r0, r1, c0, c1 = rows.min(), rows.max() + 1, cols.min(), cols.max() + 1
+    dr, dc = int((r1 - r0) * grow) + 8, int((c1 - c0) * grow) + 8
+    out = np.zeros_like(mask)
+    out[max(0, r0 - dr):r1 + dr, max(0, c0 - dc):c1 + dc] = True
+    return out
+
+
+def on_mask(scene: Scene, grasps: GraspSet, mask: np.ndarray, dilate_px: int = 3) -> np.ndarray:
+    """Which grasps' contact midpoints reproject onto the (slightly dilated) mask."""
+    if len(grasps) == 0:
+        return np.zeros(0, dtype=bool)
+    m = cv2.dilate(mask.astype(np.uint8), np.ones((2 * dilate_px + 1,) * 2, np.uint8)) > 0
+    mid = grasps.contacts.mean(axis=1)
+    uv = np.round(project(mid, scene.K)).astype(int)
+    h, w = mask.shape
+    inside = (uv[:, 0] >= 0) & (uv[:, 0] < w) & (uv[:, 1] >= 0) & (uv[:, 1] < h)
+    ok = np.zeros(len(grasps), dtype=bool)
+    ok[inside] = m[uv[inside, 1], uv[inside, 0]]
+    return ok
+
+
+def collision_free(scene: Scene, grasps: GraspSet, margin: float = 0.0) -> np.ndarray:
+    """Which grasps' hand (palm and fingers at their width) contains no scene point."""
+    ok = np.zeros(len(grasps), dtype=bool)
+    for i in range(len(grasps)):
+        T = grasps.poses[i]
+        idx = scene.tree.query_ball_point(T[:3, 3], r=gripper.REACH_M + 0.01)
+        if not idx:
+            ok[i] = True
+            continue
+        local = (scene.points[idx] - T[:3, 3]) @ T[:3, :3]
+        ok[i] = gripper.collision_counts(local[None], grasps.widths[i:i + 1], margin)[0] == 0
+    return ok
+
+
+def suppress_duplicates(grasps: GraspSet, dist_m: float = 0.01, angle_rad: float = np.deg2rad(20)) -> GraspSet:
+    """Greedy NMS on (position, orientation), treating the 180-degree finger swap as the same grasp."""
+    order = np.argsort(-grasps.scores, kind="stable")
+    kept: list[int] = []
+    cos_lim = np.cos(angle_rad)
+    for i in order:
+        Ti = grasps.poses[i]
+        dup = False
+        for j in kept:
+            Tj = grasps.poses[j]
+            if np.linalg.norm(Ti[:3, 3] - Tj[:3, 3]) > dist_m:
+                continue
+            same_z = np.dot(Ti[:3, 2], Tj[:3, 2]) > cos_lim
+            same_y = abs(np.dot(Ti[:3, 1], Tj[:3, 1])) > cos_lim
+            if same_z and same_y:
+                dup = True
+                break
+        if not dup:
+            kept.append(int(i))
+    return grasps.take(kept)
+
+
+def predict_grasps(backend: GraspBackend, scene: Scene, part_mask: np.ndarray, mode: Mode = Mode.MASK,
+                   top_k: int = 10, seed: int = 0) -> GraspSet:
+    """Ranked grasps on the part, best first, in the camera frame (TCP convention)."""
+    check_part_mask(scene, part_mask)
+    rng = np.random.default_rng(seed)
+    region = part_mask if mode == Mode.MASK else _around(part_mask) & (scene.depth > 0)
+    cands = backend.predict(scene, region, rng, max_grasps=max(top_k * 20, 200))
+    if len(cands) == 0:
+        return cands
+    cands = cands.take(np.nonzero(on_mask(scene, cands, part_mask))[0])
+    cands.widths = np.clip(cands.widths, 0.0, gripper.MAX_WIDTH_M)
+    cands = cands.sorted()
+    cands = suppress_duplicates(cands)
+    # the final collision check runs on the best first, until top_k survive
+    keep: list[int] = []
+    for start in range(0, len(cands), max(top_k, 1) * 2):
+        chunk = np.arange(start, min(start + max(top_k, 1) * 2, len(cands)))
+        ok = collision_free(scene, cands.take(chunk))
+        keep.extend(chunk[ok].tolist())
+        if len(keep) >= top_k:
+            break
+    return cands.take(keep[:top_k])
