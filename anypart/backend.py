@@ -76,6 +76,8 @@ class Registry:
     def entry(self, name: str) -> Entry:
         if name in self._entries:
             return self._entries[name]
+        if ":" in name and not name.startswith(("/", ".")):  # a plugin: "package.module:Class"
+            return Entry(name, name)
         if self._fallback is not None:
             e = self._fallback(name)
             if e is not None:

@@ -139,7 +139,13 @@ def pose_matrix(p: pb.Pose) -> np.ndarray:
 def from_proto(grasps: list[pb.Grasp], frame: str = "cam") -> GraspSet:
     if not grasps:
         return GraspSet()
-    poses = np.stack([pose_matrix(g.pose_base if frame == "base" else g.pose_cam) for g in grasps])
+    """Grasps from messages, in the camera frame or (``frame="base"``) the base frame, contacts included."""
+    poses_cam = np.stack([pose_matrix(g.pose_cam) for g in grasps])
     contacts = np.array([[[g.contact_a_cam.x, g.contact_a_cam.y, g.contact_a_cam.z],
                           [g.contact_b_cam.x, g.contact_b_cam.y, g.contact_b_cam.z]] for g in grasps])
+    poses = poses_cam
+    if frame == "base":
+        poses = np.stack([pose_matrix(g.pose_base) for g in grasps])
+        T_base_cam = poses @ np.linalg.inv(poses_cam)  # the same transform for every grasp
+        contacts = np.einsum("nij,nkj->nki", T_base_cam[:, :3, :3], contacts) + T_base_cam[:, None, :3, 3]
     return GraspSet(poses, np.array([g.width for g in grasps]), np.array([g.score for g in grasps]), contacts)

@@ -1,0 +1,1 @@
+"""Commands whose modules are larger (benchmarks, demo, simulation); imported lazily per command."""

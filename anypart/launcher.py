@@ -1,0 +1,145 @@
+"""Run the whole cluster on loopback as four local processes (the embedded default, no Docker)."""
+from __future__ import annotations
+
+import os
+import signal
+import socket
+import subprocess
+import sys
+import tempfile
+import time
+from dataclasses import dataclass, field
+
+import grpc
+from grpc_health.v1 import health_pb2, health_pb2_grpc
+
+from anypart.v1 import detector_pb2, detector_pb2_grpc, grasp_pb2, grasp_pb2_grpc, segmenter_pb2, segmenter_pb2_grpc
+
+DEFAULT_PORTS = {"orchestrator": 50051, "detector": 50052, "segmenter": 50053, "grasp": 50054}
+
+
+def free_port(host: str = "127.0.0.1") -> int:
+    with socket.socket() as s:
+        s.bind((host, 0))
+        return s.getsockname()[1]
+
+
+def health_status(address: str, timeout: float = 1.0) -> str:
+    with grpc.insecure_channel(address) as ch:
+        try:
+            r = health_pb2_grpc.HealthStub(ch).Check(health_pb2.HealthCheckRequest(), timeout=timeout)
+            return health_pb2.HealthCheckResponse.ServingStatus.Name(r.status)
+        except grpc.RpcError as e:
+            return e.code().name
+
+
+def describe(service: str, address: str, timeout: float = 2.0):
+    calls = {
+        "detector": (detector_pb2_grpc.DetectorServiceStub, detector_pb2.DetectorServiceDescribeRequest),
+        "segmenter": (segmenter_pb2_grpc.PartSegmenterServiceStub, segmenter_pb2.PartSegmenterServiceDescribeRequest),
+        "grasp": (grasp_pb2_grpc.GraspServiceStub, grasp_pb2.GraspServiceDescribeRequest),
+    }
+    stub_cls, req_cls = calls[service]
+    with grpc.insecure_channel(address) as ch:
+        return stub_cls(ch).Describe(req_cls(), timeout=timeout).backend
+
+
+@dataclass
+class Proc:
+    service: str
+    address: str
+    popen: subprocess.Popen
+    log_path: str
+    status: str = "STARTING"
+    message: str = ""
+
+
+@dataclass
+class LocalCluster:
+    """Four ``anypart serve`` processes; ``start()`` waits until each is SERVING or says why not."""
+
+    detector: str | None = None
+    segmenter: str | None = None
+    grasp: str | None = None
+    port: int = DEFAULT_PORTS["orchestrator"]
+    host: str = "127.0.0.1"
+    ephemeral: bool = False  # pick free ports for the internal services (tests, demo)
+    env: dict[str, str] = field(default_factory=dict)
+    extra_args: dict[str, list[str]] = field(default_factory=dict)
+    procs: dict[str, Proc] = field(default_factory=dict)
+    log_dir: str = field(default_factory=lambda: tempfile.mkdtemp(prefix="anypart-logs-"))
+
+    @property
+    def address(self) -> str:
+        return self.procs["orchestrator"].address
+
+    def _spawn(self, service: str, port: int, args: list[str]) -> Proc:
+        log_path = os.path.join(self.log_dir, f"{service}.log")
+        cmd = [sys.executable, "-m", "anypart.cli", "serve", service, "--port", str(port), "--host", self.host, *args,
+               *self.extra_args.get(service, [])]
+        env = {**os.environ, **self.env}
+        log = open(log_path, "w")
+        popen = subprocess.Popen(cmd, stdout=log, stderr=subprocess.STDOUT, env=env, start_new_session=True)
+        return Proc(service, f"{self.host}:{port}", popen, log_path)
+
+    def start(self, timeout_s: float = 180.0) -> "LocalCluster":
+        ports = {s: (free_port(self.host) if self.ephemeral else p) for s, p in DEFAULT_PORTS.items()}
+        if self.port:
+            ports["orchestrator"] = self.port
+        elif self.ephemeral:
+            ports["orchestrator"] = free_port(self.host)
+        for service, backend in (("detector", self.detector), ("segmenter", self.segmenter), ("grasp", self.grasp)):
+            args = ["--backend", backend] if backend else []
+            self.procs[service] = self._spawn(service, ports[service], args)
+        self.procs["orchestrator"] = self._spawn("orchestrator", ports["orchestrator"], [
+            "--detector-addr", self.procs["detector"].address, "--segmenter-addr", self.procs["segmenter"].address,
+            "--grasp-addr", self.procs["grasp"].address])
+        try:
+            self._wait(timeout_s)
+        except BaseException:
+            self.stop()
+            raise
+        return self
+
+    def _wait(self, timeout_s: float) -> None:
+        t_end = time.monotonic() + timeout_s
+        pending = set(self.procs)
+        while pending:
+            for name in list(pending):
+                p = self.procs[name]
+                if p.popen.poll() is not None:
+                    raise RuntimeError(f"{name} exited with {p.popen.returncode}; log {p.log_path}:\n"
+                                       + open(p.log_path).read()[-3000:])
+                p.status = health_status(p.address, 0.5)
+                if p.status == "SERVING":
+                    pending.discard(name)
+                elif p.status == "NOT_SERVING" and name != "orchestrator":
+                    try:
+                        info = describe(name, p.address)
+                    except grpc.RpcError:
+                        continue
+                    if info.message:  # it tried to load and cannot: serving stays off, say why
+                        p.message = info.message
+                        pending.discard(name)
+            if pending and time.monotonic() > t_end:
+                raise TimeoutError(f"not healthy after {timeout_s:.0f} s: {sorted(pending)}; logs in {self.log_dir}")
+            if pending:
+                time.sleep(0.2)
+
+    def stop(self, grace_s: float = 5.0) -> None:
+        for p in self.procs.values():
+            if p.popen.poll() is None:
+                p.popen.send_signal(signal.SIGTERM)
+        t_end = time.monotonic() + grace_s
+        for p in self.procs.values():
+            try:
+                p.popen.wait(max(0.1, t_end - time.monotonic()))
+            except subprocess.TimeoutExpired:
+                p.popen.kill()
+                p.popen.wait()
+
+    def __enter__(self) -> "LocalCluster":
+        return self.start()
+
+    def __exit__(self, *exc) -> None:
+        self.stop()

@@ -1,0 +1,54 @@
+"""Start one server of the cluster in this process (what ``anypart serve`` runs)."""
+from __future__ import annotations
+
+import asyncio
+import logging
+from typing import Any
+
+from anypart.serving.config import ServerConfig
+from anypart.serving.host import run_forever
+from anypart.serving.logs import setup_logging
+
+SERVICES = ("detector", "segmenter", "grasp", "orchestrator")
+
+
+def build(service: str, config: ServerConfig, backend: str | None = None, backend_options: dict[str, Any] | None = None,
+          endpoints=None):
+    """(host, servicer) for a service name; model servers create their backend (heavy imports happen here)."""
+    opts = {k: v for k, v in (backend_options or {}).items() if v is not None}
+    if service == "orchestrator":
+        from anypart.orchestrator.server import create
+
+        return create(config, endpoints=endpoints)
+    if service == "detector":
+        from anypart.detector.server import create
+    elif service == "segmenter":
+        from anypart.segmenter.server import create
+    elif service == "grasp":
+        from anypart.grasp.server import create
+    else:
+        raise ValueError(f"unknown service {service!r}; one of {', '.join(SERVICES)}")
+    return create(backend, config, **opts)
+
+
+async def serve(service: str, config: ServerConfig, backend: str | None = None,
+                backend_options: dict[str, Any] | None = None, endpoints=None, port_file: str | None = None) -> None:
+    host, servicer = build(service, config, backend, backend_options, endpoints)
+
+    async def on_started():
+        if service == "orchestrator":
+            await host.set_serving(True)
+        else:
+            await servicer.load(host)
+
+    try:
+        await run_forever(host, on_started, port_file)
+    finally:
+        if hasattr(servicer, "close"):
+            servicer.close()
+
+
+def main(service: str, config: ServerConfig, log_level: str = "INFO", **kw) -> None:
+    setup_logging(service, log_level)
+    logging.getLogger("anypart").setLevel(log_level)
+    asyncio.run(serve(service, config, **kw))

@@ -1,0 +1,58 @@
+"""``DetectorService``: a thin gRPC adapter over a detector backend."""
+from __future__ import annotations
+
+import time
+
+from anypart.codec import decode_image
+from anypart.errors import InvalidArgument
+from anypart.serving.config import ServerConfig
+from anypart.serving.host import ServiceHost, ServiceSpec
+from anypart.serving.metrics import stage_timer
+from anypart.serving.model import ModelServicer
+from anypart.v1 import common_pb2, detector_pb2, detector_pb2_grpc
+
+SERVICE = "anypart.v1.DetectorService"
+
+
+def detect(backend, image, prompts: list[str], score_threshold: float = 0.0, max_boxes: int = 0):
+    """The detection stage: boxes clipped to the image, best first, thresholded."""
+    h, w = image.shape[:2]
+    dets = []
+    for d in backend.detect(image, prompts):
+        x0, y0, x1, y1 = (float(v) for v in d.box)
+        x0, x1 = max(0.0, min(x0, x1)), min(float(w), max(x0, x1))
+        y0, y1 = max(0.0, min(y0, y1)), min(float(h), max(y0, y1))
+        if x1 - x0 < 1 or y1 - y0 < 1 or d.score < score_threshold:
+            continue
+        dets.append(common_pb2.Box(x0=x0, y0=y0, x1=x1, y1=y1, score=float(d.score), label=d.label))
+    dets.sort(key=lambda b: -b.score)
+    return dets[:max_boxes] if max_boxes else dets
+
+
+class DetectorServicer(detector_pb2_grpc.DetectorServiceServicer, ModelServicer):
+    async def Detect(self, request, context):
+        self.require_ready()
+        prompts = [p.strip() for p in request.prompts if p.strip()]
+        if not prompts:
+            raise InvalidArgument("at least one non-empty object prompt is required", field="prompts")
+        image = decode_image(request.image, "image")
+        t0 = time.perf_counter()
+        with stage_timer("detect"):
+            boxes = await self.run(detect, self.backend, image, prompts, request.score_threshold,
+                                   request.max_boxes)
+        return detector_pb2.DetectResponse(boxes=boxes, inference_ms=(time.perf_counter() - t0) * 1000.0)
+
+    async def Describe(self, request, context):
+        return detector_pb2.DetectorServiceDescribeResponse(backend=self.backend_info())
+
+
+def create(backend_name: str | None = None, config: ServerConfig | None = None, backend=None,
+           **backend_options) -> tuple[ServiceHost, DetectorServicer]:
+    from anypart.detector.registry import DEFAULT_DETECTOR, DETECTOR_BACKENDS
+
+    if backend is None:
+        backend = DETECTOR_BACKENDS.create(backend_name or DEFAULT_DETECTOR, **backend_options)
+    servicer = DetectorServicer(backend)
+    host = ServiceHost("detector", config or ServerConfig(), [
+        ServiceSpec(SERVICE, detector_pb2_grpc.add_DetectorServiceServicer_to_server, servicer)])
+    return host, servicer

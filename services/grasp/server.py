@@ -1,0 +1,80 @@
+"""``GraspService``: a thin gRPC adapter over :mod:`anypart.grasp.stage` and the scene cache."""
+from __future__ import annotations
+
+import asyncio
+import time
+
+from anypart.codec import decode_depth, decode_intrinsics, decode_mask
+from anypart.errors import InvalidArgument, NotFound
+from anypart.grasp.registry import GRASP_BACKENDS
+from anypart.grasp.scene import SceneCache, prepare_scene
+from anypart.grasp.stage import Mode, predict_grasps
+from anypart.grasps import to_proto
+from anypart.serving.config import ServerConfig
+from anypart.serving.host import ServiceHost, ServiceSpec
+from anypart.serving.metrics import stage_timer
+from anypart.serving.model import ModelServicer
+from anypart.v1 import common_pb2, grasp_pb2, grasp_pb2_grpc
+
+SERVICE = "anypart.v1.GraspService"
+
+
+def mode_from_proto(mode: int) -> Mode:
+    return Mode.POST_FILTER if mode == common_pb2.CONDITIONING_MODE_POST_FILTER else Mode.MASK
+
+
+class GraspServicer(grasp_pb2_grpc.GraspServiceServicer, ModelServicer):
+    def __init__(self, backend, cache: SceneCache | None = None):
+        ModelServicer.__init__(self, backend)
+        self.cache = cache or SceneCache()
+
+    async def _scene(self, depth_msg, k_msg):
+        depth = decode_depth(depth_msg, "depth")
+        K = decode_intrinsics(k_msg, "intrinsics")
+        return await asyncio.to_thread(prepare_scene, depth, K)
+
+    async def PrepareScene(self, request, context):
+        self.require_ready()
+        if not request.request_id:
+            raise InvalidArgument("request_id is required to key the prepared scene", field="request_id")
+        with stage_timer("prepare_scene"):
+            scene = await self._scene(request.depth, request.intrinsics)
+        self.cache.put(request.request_id, scene)
+        return grasp_pb2.PrepareSceneResponse(num_points=len(scene.points), prepare_ms=scene.prepare_ms)
+
+    async def PredictGrasps(self, request, context):
+        self.require_ready()
+        t0 = time.perf_counter()
+        cached = False
+        if request.HasField("depth") and request.depth.data:
+            scene = await self._scene(request.depth, request.intrinsics)
+        else:
+            scene = self.cache.get(request.request_id) if request.request_id else None
+            if scene is None:
+                raise NotFound(f"no prepared scene for request id {request.request_id!r} on this replica; "
+                               "call PrepareScene first or send depth and intrinsics inline",
+                               reason="SCENE_NOT_FOUND")
+            cached = True
+        mask = decode_mask(request.part_mask, "part_mask", shape=scene.shape)
+        opts = request.options
+        with stage_timer("predict_grasps"):
+            grasps = await self.run(predict_grasps, self.backend, scene, mask, mode_from_proto(opts.mode),
+                                    int(opts.top_k or 10), int(opts.seed))
+        return grasp_pb2.PredictGraspsResponse(grasps=to_proto(grasps), scene_cached=cached,
+                                               predict_ms=(time.perf_counter() - t0) * 1000.0)
+
+    async def Describe(self, request, context):
+        return grasp_pb2.GraspServiceDescribeResponse(backend=self.backend_info())
+
+
+def create(backend_name: str | None = None, config: ServerConfig | None = None, backend=None,
+           **backend_options) -> tuple[ServiceHost, GraspServicer]:
+    """A grasp server (not started) over the named backend, or over a backend instance."""
+    from anypart.grasp.registry import default_backend
+
+    if backend is None:
+        backend = GRASP_BACKENDS.create(backend_name or default_backend(), **backend_options)
+    servicer = GraspServicer(backend)
+    host = ServiceHost("grasp", config or ServerConfig(), [
+        ServiceSpec(SERVICE, grasp_pb2_grpc.add_GraspServiceServicer_to_server, servicer)])
+    return host, servicer

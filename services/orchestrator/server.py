@@ -1,0 +1,54 @@
+"""``AnyPartService``: the public API, a thin adapter over :func:`anypart.orchestrator.pipeline.grasp_part`."""
+from __future__ import annotations
+
+import os
+
+from anypart.orchestrator.pipeline import grasp_part
+from anypart.orchestrator.stages import Deadline, Endpoints, GrpcStages, Stages
+from anypart.serving.config import ServerConfig
+from anypart.serving.host import ServiceHost, ServiceSpec
+from anypart.v1 import anypart_pb2, anypart_pb2_grpc
+
+SERVICE = "anypart.v1.AnyPartService"
+DEFAULT_TIMEOUT_S = 30.0  # when the caller sets no deadline
+
+
+def endpoints_from_env(detector: str | None = None, segmenter: str | None = None,
+                       grasp: str | None = None) -> Endpoints:
+    return Endpoints(
+        detector=detector or os.environ.get("ANYPART_DETECTOR_ADDR", "127.0.0.1:50052"),
+        segmenter=segmenter or os.environ.get("ANYPART_SEGMENTER_ADDR", "127.0.0.1:50053"),
+        grasp=grasp or os.environ.get("ANYPART_GRASP_ADDR", "127.0.0.1:50054"),
+    )
+
+
+class AnyPartServicer(anypart_pb2_grpc.AnyPartServiceServicer):
+    def __init__(self, stages: Stages):
+        self.stages = stages
+        self._grasp_backend: str | None = None
+
+    async def _grasp_backend_name(self) -> str | None:
+        if self._grasp_backend is None:
+            for info in await self.stages.describe(2.0):
+                if info.stage == "grasp" and info.name:
+                    self._grasp_backend = info.name
+        return self._grasp_backend
+
+    async def GraspPart(self, request, context):
+        deadline = Deadline(context.time_remaining(), DEFAULT_TIMEOUT_S)
+        backend = await self._grasp_backend_name() if request.options.grasp_backend else None
+        return await grasp_part(request, self.stages, deadline, backend)
+
+    async def ListBackends(self, request, context):
+        remaining = context.time_remaining()
+        return anypart_pb2.ListBackendsResponse(backends=await self.stages.describe(min(remaining or 5.0, 5.0)))
+
+
+def create(config: ServerConfig | None = None, stages: Stages | None = None,
+           endpoints: Endpoints | None = None) -> tuple[ServiceHost, AnyPartServicer]:
+    if stages is None:
+        stages = GrpcStages(endpoints or endpoints_from_env(), (config or ServerConfig()).max_message_bytes)
+    servicer = AnyPartServicer(stages)
+    host = ServiceHost("orchestrator", config or ServerConfig(), [
+        ServiceSpec(SERVICE, anypart_pb2_grpc.add_AnyPartServiceServicer_to_server, servicer)])
+    return host, servicer

@@ -1,0 +1,156 @@
+"""The orchestrator's view of the model services: detect, segment, prepare, predict.
+
+:class:`GrpcStages` calls the model servers over gRPC (round-robin over replicas, UNAVAILABLE
+retried on another one, each call given at most the time the caller has left). Tests and the
+latency benchmark can pass any other object with the same coroutines.
+"""
+from __future__ import annotations
+
+import asyncio
+import time
+from dataclasses import dataclass
+from typing import Protocol
+
+import grpc
+import numpy as np
+
+from anypart.codec import decode_mask, encode_mask
+from anypart.errors import AnyPartError, DeadlineExceeded, NotFound, from_rpc_error
+from anypart.serving.config import DEFAULT_MAX_MESSAGE_BYTES, channel_options
+from anypart.v1 import (common_pb2, detector_pb2, detector_pb2_grpc, grasp_pb2, grasp_pb2_grpc, segmenter_pb2,
+                        segmenter_pb2_grpc)
+
+
+class Deadline:
+    """The time a request has left; each downstream call gets at most that (seconds)."""
+
+    def __init__(self, remaining_s: float | None, default_s: float = 30.0):
+        self.t_end = time.monotonic() + (remaining_s if remaining_s is not None else default_s)
+
+    def left(self, stage: str, cap_s: float | None = None) -> float:
+        left = self.t_end - time.monotonic()
+        if left <= 0.005:
+            raise DeadlineExceeded(f"deadline exceeded before {stage}")
+        return min(left, cap_s) if cap_s else left
+
+
+class Stages(Protocol):
+    async def prepare_scene(self, request_id: str, depth: common_pb2.DepthImage,
+                            intrinsics: common_pb2.CameraIntrinsics, timeout: float) -> None: ...
+
+    async def detect(self, request_id: str, image: common_pb2.Image, prompts: list[str],
+                     timeout: float) -> list[common_pb2.Box]: ...
+
+    async def segment(self, request_id: str, crop: common_pb2.Image, part: str, object_: str,
+                      timeout: float) -> tuple[np.ndarray, float]: ...
+
+    async def predict(self, request_id: str, mask: np.ndarray, options: grasp_pb2.GraspOptions, timeout: float,
+                      depth: common_pb2.DepthImage | None = None,
+                      intrinsics: common_pb2.CameraIntrinsics | None = None) -> list[common_pb2.Grasp]: ...
+
+    async def describe(self, timeout: float) -> list[common_pb2.BackendInfo]: ...
+
+
+@dataclass
+class Endpoints:
+    detector: str
+    segmenter: str
+    grasp: str
+
+
+def _target(addr: str) -> str:
+    """``host:port`` -> ``dns:///host:port`` so every resolved replica is balanced over."""
+    return addr if "://" in addr or addr.startswith(("dns:", "unix:", "ipv4:", "ipv6:")) else f"dns:///{addr}"
+
+
+class GrpcStages:
+    """Channels are opened on first use, inside the serving event loop (aio channels belong to one loop)."""
+
+    def __init__(self, endpoints: Endpoints, max_message_bytes: int = DEFAULT_MAX_MESSAGE_BYTES):
+        self.endpoints = endpoints
+        self.max_message_bytes = max_message_bytes
+        self._channels: list = []
+
+    def _open(self) -> None:
+        if self._channels:
+            return
+
+        def chan(addr: str, service: str):
+            return grpc.aio.insecure_channel(_target(addr), options=channel_options(self.max_message_bytes,
+                                                                                  service=service))
+
+        e = self.endpoints
+        self._channels = [chan(e.detector, "anypart.v1.DetectorService"),
+                          chan(e.segmenter, "anypart.v1.PartSegmenterService"),
+                          chan(e.grasp, "anypart.v1.GraspService")]
+        self._detector = detector_pb2_grpc.DetectorServiceStub(self._channels[0])
+        self._segmenter = segmenter_pb2_grpc.PartSegmenterServiceStub(self._channels[1])
+        self._grasp = grasp_pb2_grpc.GraspServiceStub(self._channels[2])
+
+    @property
+    def detector(self):
+        self._open()
+        return self._detector
+
+    @property
+    def segmenter(self):
+        self._open()
+        return self._segmenter
+
+    @property
+    def grasp(self):
+        self._open()
+        return self._grasp
+
+    @staticmethod
+    async def _call(stage: str, method, request, timeout: float, request_id: str):
+        try:
+            return await method(request, timeout=timeout, metadata=(("x-request-id", request_id),))
+        except grpc.aio.AioRpcError as e:
+            err = from_rpc_error(e)
+            if e.code() in (grpc.StatusCode.UNAVAILABLE, grpc.StatusCode.DEADLINE_EXCEEDED):
+                err.message = f"{stage}: {err.message}"
+            raise err from None
+
+    async def prepare_scene(self, request_id, depth, intrinsics, timeout):
+        await self._call("grasp", self.grasp.PrepareScene, grasp_pb2.PrepareSceneRequest(
+            request_id=request_id, depth=depth, intrinsics=intrinsics), timeout, request_id)
+
+    async def detect(self, request_id, image, prompts, timeout):
+        r = await self._call("detector", self.detector.Detect, detector_pb2.DetectRequest(
+            request_id=request_id, image=image, prompts=prompts), timeout, request_id)
+        return list(r.boxes)
+
+    async def segment(self, request_id, crop, part, object_, timeout):
+        r = await self._call("segmenter", self.segmenter.Segment, segmenter_pb2.SegmentRequest(
+            request_id=request_id, image=crop, part_prompt=part, object_prompt=object_), timeout, request_id)
+        h, w = crop.height, crop.width
+        return decode_mask(r.mask, "segmenter.mask", shape=(h, w)), float(r.score)
+
+    async def predict(self, request_id, mask, options, timeout, depth=None, intrinsics=None):
+        req = grasp_pb2.PredictGraspsRequest(request_id=request_id, part_mask=encode_mask(mask), options=options)
+        if depth is not None:
+            req.depth.CopyFrom(depth)
+            req.intrinsics.CopyFrom(intrinsics)
+        r = await self._call("grasp", self.grasp.PredictGrasps, req, timeout, request_id)
+        return list(r.grasps)
+
+    async def describe(self, timeout):
+        out = []
+        for stage, call, req in (
+                ("detector", self.detector.Describe, detector_pb2.DetectorServiceDescribeRequest()),
+                ("segmenter", self.segmenter.Describe, segmenter_pb2.PartSegmenterServiceDescribeRequest()),
+                ("grasp", self.grasp.Describe, grasp_pb2.GraspServiceDescribeRequest())):
+            try:
+                r = await call(req, timeout=timeout)
+                out.append(r.backend)
+            except grpc.aio.AioRpcError as e:
+                out.append(common_pb2.BackendInfo(stage=stage, message=f"unreachable: {e.code().name}"))
+        return out
+
+    async def close(self):
+        await asyncio.gather(*(c.close() for c in self._channels))
+
+
+def is_scene_miss(err: AnyPartError) -> bool:
+    return isinstance(err, NotFound) and err.reason == "SCENE_NOT_FOUND"

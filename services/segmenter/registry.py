@@ -1,0 +1,16 @@
+"""Part-segmenter backends by name."""
+from __future__ import annotations
+
+from anypart.backend import Registry
+
+DEFAULT_SEGMENTER = "clipseg"
+
+SEGMENTER_BACKENDS = Registry("segmenter")
+SEGMENTER_BACKENDS.register("clipseg", "anypart.segmenter.backends.clipseg:CLIPSegBackend",
+                            "CIDAS/clipseg-rd64-refined", "CLIPSeg rd64 refined, thresholded")
+SEGMENTER_BACKENDS.register("vlpart-r50", "anypart.segmenter.backends.vlpart:VLPartBackend",
+                            "vlpart/r50_pascalpart", "VLPart R50 (needs detectron2)")
+SEGMENTER_BACKENDS.register("vlpart-swinb", "anypart.segmenter.backends.vlpart:VLPartBackend",
+                            "vlpart/swinbase_cascade_pascalpart", "VLPart Swin-B (needs detectron2)")
+SEGMENTER_BACKENDS.register("grounded-sam", "anypart.segmenter.backends.grounded_sam:GroundedSamBackend",
+                            "facebook/sam-vit-base", "detector box on the crop prompting SAM")

@@ -1,0 +1,55 @@
+"""``PartSegmenterService``: a thin gRPC adapter over a part-segmenter backend."""
+from __future__ import annotations
+
+import time
+
+import cv2
+import numpy as np
+
+from anypart.codec import decode_image, encode_mask
+from anypart.errors import InvalidArgument
+from anypart.serving.config import ServerConfig
+from anypart.serving.host import ServiceHost, ServiceSpec
+from anypart.serving.metrics import stage_timer
+from anypart.serving.model import ModelServicer
+from anypart.v1 import segmenter_pb2, segmenter_pb2_grpc
+
+SERVICE = "anypart.v1.PartSegmenterService"
+
+
+def segment(backend, crop: np.ndarray, part: str, object_: str = "") -> tuple[np.ndarray, float]:
+    """The segmentation stage: a boolean mask at the crop's resolution (resized when a backend differs)."""
+    mask, score = backend.segment(crop, part, object_)
+    mask = np.asarray(mask)
+    if mask.shape != crop.shape[:2]:
+        mask = cv2.resize(mask.astype(np.uint8), (crop.shape[1], crop.shape[0]), interpolation=cv2.INTER_NEAREST)
+    return mask.astype(bool), float(score)
+
+
+class SegmenterServicer(segmenter_pb2_grpc.PartSegmenterServiceServicer, ModelServicer):
+    async def Segment(self, request, context):
+        self.require_ready()
+        part = request.part_prompt.strip()
+        if not part:
+            raise InvalidArgument("the part prompt must not be empty", field="part_prompt")
+        crop = decode_image(request.image, "image")
+        t0 = time.perf_counter()
+        with stage_timer("segment"):
+            mask, score = await self.run(segment, self.backend, crop, part, request.object_prompt.strip())
+        return segmenter_pb2.SegmentResponse(mask=encode_mask(mask), score=score,
+                                             inference_ms=(time.perf_counter() - t0) * 1000.0)
+
+    async def Describe(self, request, context):
+        return segmenter_pb2.PartSegmenterServiceDescribeResponse(backend=self.backend_info())
+
+
+def create(backend_name: str | None = None, config: ServerConfig | None = None, backend=None,
+           **backend_options) -> tuple[ServiceHost, SegmenterServicer]:
+    from anypart.segmenter.registry import DEFAULT_SEGMENTER, SEGMENTER_BACKENDS
+
+    if backend is None:
+        backend = SEGMENTER_BACKENDS.create(backend_name or DEFAULT_SEGMENTER, **backend_options)
+    servicer = SegmenterServicer(backend)
+    host = ServiceHost("segmenter", config or ServerConfig(), [
+        ServiceSpec(SERVICE, segmenter_pb2_grpc.add_PartSegmenterServiceServicer_to_server, servicer)])
+    return host, servicer
