@@ -53,3 +53,17 @@ def collision_counts(local: np.ndarray, widths: np.ndarray, margin: float = 0.0)
     ay = np.abs(y)
     fingers = fz & (ay >= h) & (ay <= h + FINGER_THICK_Y + margin)
     return (palm | fingers).sum(axis=-1)
+
+
+def finger_samples(widths: np.ndarray, n_x: int = 2, n_y: int = 2, n_z: int = 4) -> np.ndarray:
+    """Points sampled in both finger boxes, (A, 2 * n_x * n_y * n_z, 3), TCP frame, for free-space checks."""
+    xs = np.linspace(-FINGER_HALF_X, FINGER_HALF_X, n_x)
+    ys = np.linspace(0.0, FINGER_THICK_Y, n_y)
+    zs = np.linspace(FINGER_Z[0], FINGER_Z[1], n_z)
+    g = np.array(np.meshgrid(xs, ys, zs, indexing="ij")).reshape(3, -1).T  # (m, 3), inner face at y = 0
+    h = (np.asarray(widths) / 2.0)[:, None]
+    pos = np.broadcast_to(g, (len(h),) + g.shape).copy()
+    pos[..., 1] += h
+    neg = pos.copy()
+    neg[..., 1] *= -1
+    return np.concatenate([pos, neg], axis=1)

@@ -127,7 +127,7 @@ def render(primitives: list, T_world_cam: np.ndarray, K: Intrinsics = D435_640, 
     return SyntheticScene(depth, rgb, labels, [p.label for p in primitives], K, T_world_cam, list(primitives))
 
 
-def mug(x: float = 0.0, y: float = 0.0, yaw: float = 0.0, radius: float = 0.04, height: float = 0.10,
+def mug(x: float = 0.0, y: float = 0.0, yaw: float = 0.0, radius: float = 0.034, height: float = 0.10,
         handle_reach: float = 0.045, color=(40, 90, 200)) -> list:
     """A mug: a cylinder body and a C-shaped handle of three boxes (1.2 cm thick, 8 cm tall) on its +x side."""
     c, s = np.cos(yaw), np.sin(yaw)

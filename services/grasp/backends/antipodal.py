@@ -14,11 +14,12 @@ import numpy as np
 from anypart.grasp import gripper
 from anypart.grasp.base import GraspBackend
 from anypart.grasp.scene import Scene, backproject, estimate_normals, voxel_downsample
+from anypart.grasp.stage import in_free_space
 from anypart.grasps import GraspSet
 
 BIN_M = 0.004  # closing-axis histogram bin, metres
 HALF_SPAN_M = 0.06  # how far along the closing axis to look for the part's extent
-CLEARANCE_M = 0.006  # extra opening on each side, metres
+CLEARANCE_M = 0.004  # extra opening on each side, metres
 FRICTION_COEF = 0.6  # friction cone half-angle atan(0.6) = 31 degrees
 PART_VOXEL_M = 0.004  # part cloud resolution for candidate evaluation
 MAX_PART_POINTS = 600
@@ -39,7 +40,7 @@ class AntipodalBackend(GraspBackend):
     default_model_id = "analytic"
 
     def __init__(self, name: str = "antipodal", model_id: str | None = None, device: str | None = None,
-                 num_seeds: int = 24, num_angles: int = 8, depths: tuple[float, ...] = (0.012, 0.022, 0.032),
+                 num_seeds: int = 32, num_angles: int = 8, depths: tuple[float, ...] = (0.012, 0.022, 0.032),
                  **options):
         super().__init__(name, model_id, device or "cpu", **options)
         self.num_seeds = int(num_seeds)
@@ -74,12 +75,17 @@ class AntipodalBackend(GraspBackend):
     def predict(self, scene: Scene, region: np.ndarray, rng: np.random.Generator, max_grasps: int) -> GraspSet:
         pts, _ = backproject(scene.depth, scene.K, region)
         pts = voxel_downsample(pts, PART_VOXEL_M)
+        off_plane = np.abs(pts @ scene.up + scene.plane_d) > 0.006  # the table itself is not a grasp target
+        if off_plane.sum() >= 5:
+            pts = pts[off_plane]
         if len(pts) < 5:
             return GraspSet()
         if len(pts) > MAX_PART_POINTS:
             pts = pts[rng.choice(len(pts), MAX_PART_POINTS, replace=False)]
         normals = estimate_normals(scene.points, scene.tree, query=pts)
-        seeds = rng.choice(len(pts), size=min(self.num_seeds, len(pts)), replace=False)
+        # more seeds for larger regions (the post-filter mode sees the scene around the part)
+        n_seeds = int(min(len(pts), self.num_seeds * np.clip(len(pts) / 300.0, 1.0, 3.0)))
+        seeds = rng.choice(len(pts), size=n_seeds, replace=False)
         R, owner = self.frames(pts[seeds], normals[seeds], scene.up)
         if len(R) == 0:
             return GraspSet()
@@ -167,4 +173,6 @@ class AntipodalBackend(GraspBackend):
             sl = slice(start, start + 256)
             local = S[None] @ R[sl] - np.einsum("ai,aij->aj", centers[sl], R[sl])[:, None]
             hits[sl] = gripper.collision_counts(local, width[sl], margin=0.002)
-        return hits == 0
+        poses = np.tile(np.eye(4), (len(R), 1, 1))
+        poses[:, :3, :3], poses[:, :3, 3] = R, centers
+        return (hits == 0) & in_free_space(scene, poses, width)
