@@ -1,0 +1,103 @@
+"""From ranked grasps to a safe motion: IK, Ruckig segments, limit and collision checks, execution.
+
+The paper's protocol: pre-grasp 10 cm back along the approach, approach, close, lift 10 cm, hold.
+The best-ranked grasp whose IK and trajectories are all feasible is executed (both finger symmetries
+are tried); the others are reported with the reason they were skipped. Nothing moves before a whole
+plan has passed every check.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from anypart.grasps import GraspSet
+from anypart.robot.errors import CollisionDetected, RobotError
+from anypart.robot.motion import Trajectory, plan
+from anypart.robot.panda import PandaKinematics
+
+PREGRASP_M = 0.10
+LIFT_M = 0.10
+R_FLIP = np.diag([-1.0, -1.0, 1.0, 1.0])  # 180 degrees about the approach axis: the fingers swap
+
+
+@dataclass
+class GraspPlan:
+    index: int  # rank of the grasp in the response
+    flipped: bool
+    T_base_tcp: np.ndarray
+    width: float
+    segments: dict[str, Trajectory]  # pregrasp, approach, lift
+
+
+@dataclass
+class Skipped:
+    index: int
+    flipped: bool
+    reason: str
+
+
+@dataclass
+class PlanResult:
+    plan: GraspPlan | None
+    skipped: list[Skipped] = field(default_factory=list)
+
+
+class GraspExecutor:
+    def __init__(self, kinematics: PandaKinematics, collision_checker=None, dynamics_factor: float = 0.2,
+                 pregrasp_m: float = PREGRASP_M, lift_m: float = LIFT_M, max_candidates: int = 10):
+        self.kin = kinematics
+        self.check = collision_checker  # callable(segment_name, Trajectory) -> None or raises CollisionDetected
+        self.dynamics_factor = dynamics_factor
+        self.pregrasp_m = pregrasp_m
+        self.lift_m = lift_m
+        self.max_candidates = max_candidates
+
+    def plan_one(self, T_grasp: np.ndarray, q_now: np.ndarray) -> dict[str, Trajectory]:
+        T_pre = T_grasp.copy()
+        T_pre[:3, 3] -= T_grasp[:3, 2] * self.pregrasp_m  # back along the approach
+        T_lift = T_grasp.copy()
+        T_lift[2, 3] += self.lift_m  # straight up in the base frame
+        q_pre = self.kin.ik(T_pre, q_now)
+        q_grasp = self.kin.ik(T_grasp, q_pre)
+        q_lift = self.kin.ik(T_lift, q_grasp)
+        segs = {"pregrasp": plan(q_now, q_pre, self.dynamics_factor),
+                "approach": plan(q_pre, q_grasp, self.dynamics_factor * 0.5),
+                "lift": plan(q_grasp, q_lift, self.dynamics_factor * 0.5)}
+        # the straight-line segments must stay near the Cartesian line (IK may jump between branches)
+        for name, a, b in (("approach", T_pre, T_grasp), ("lift", T_grasp, T_lift)):
+            dev = self._line_deviation(segs[name], a[:3, 3], b[:3, 3])
+            if dev > 0.02:
+                raise CollisionDetected(f"{name} leaves its straight line by {dev * 100:.1f} cm")
+        if self.check is not None:
+            for name, traj in segs.items():
+                self.check(name, traj)
+        return segs
+
+    def _line_deviation(self, traj: Trajectory, a: np.ndarray, b: np.ndarray) -> float:
+        ab = b - a
+        L = float(np.linalg.norm(ab)) or 1.0
+        worst = 0.0
+        for q in traj.q[:: max(1, len(traj.q) // 12)]:
+            p = self.kin.fk(q)[:3, 3]
+            t = np.clip(np.dot(p - a, ab) / L ** 2, 0, 1)
+            worst = max(worst, float(np.linalg.norm(p - (a + t * ab))))
+        return worst
+
+    def choose(self, grasps_base: GraspSet, q_now: np.ndarray) -> PlanResult:
+        out = PlanResult(None)
+        for i in range(min(len(grasps_base), self.max_candidates)):
+            T = grasps_base.poses[i]
+            # prefer the symmetry whose closing axis keeps the wrist least rotated from now
+            options = [(False, T), (True, T @ R_FLIP)]
+            T_now = self.kin.fk(q_now)
+            options.sort(key=lambda o: -float(np.dot(o[1][:3, 0], T_now[:3, 0])))
+            for flipped, Tg in options:
+                try:
+                    segs = self.plan_one(Tg, q_now)
+                except RobotError as e:
+                    out.skipped.append(Skipped(i, flipped, f"{type(e).__name__}: {e}"))
+                    continue
+                out.plan = GraspPlan(i, flipped, Tg, float(grasps_base.widths[i]), segs)
+                return out
+        return out

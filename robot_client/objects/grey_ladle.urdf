@@ -1,0 +1,14 @@
+<?xml version="1.0"?>
+<robot name="grey ladle">
+  <link name="handle">
+    <inertial><origin xyz="-0.0900 0.0000 0.0090"/><mass value="0.0389"/><inertia ixx="0.000221" ixy="0" ixz="0" iyy="0.000352" iyz="0" izz="0.000341"/></inertial>
+    <visual><origin xyz="-0.0900 0.0000 0.0090" rpy="0.0000 0.0000 0.0000"/><geometry><box size="0.1800 0.0200 0.0180"/></geometry><material name="handle_mat"><color rgba="0.500 0.500 0.520 1"/></material></visual>
+    <collision><origin xyz="-0.0900 0.0000 0.0090" rpy="0.0000 0.0000 0.0000"/><geometry><box size="0.1800 0.0200 0.0180"/></geometry></collision>
+  </link>
+  <link name="bowl">
+    <inertial><origin xyz="0.0350 0.0000 0.0200"/><mass value="0.0924"/><inertia ixx="0.000040" ixy="0" ixz="0" iyy="0.000071" iyz="0" izz="0.000056"/></inertial>
+    <visual><origin xyz="0.0350 0.0000 0.0200" rpy="0.0000 0.0000 0.0000"/><geometry><cylinder radius="0.0350" length="0.0400"/></geometry><material name="bowl_mat"><color rgba="0.500 0.500 0.520 1"/></material></visual>
+    <collision><origin xyz="0.0350 0.0000 0.0200" rpy="0.0000 0.0000 0.0000"/><geometry><cylinder radius="0.0350" length="0.0400"/></geometry></collision>
+  </link>
+  <joint name="handle_to_bowl" type="fixed"><parent link="handle"/><child link="bowl"/><origin xyz="0 0 0"/></joint>
+</robot>

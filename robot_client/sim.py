@@ -1,0 +1,246 @@
+"""The simulated world: pybullet (DIRECT, seeded), a table, the Panda with its gripper, the wrist camera.
+
+World frame = robot base frame (panda_link0), table top at z = 0, metres. The fingers are coupled
+by a gear constraint (the URDF's mimic tag is ignored by pybullet) and squeeze with a set force.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from anypart.robot.camera import CameraSpec
+from anypart.robot.objects import ObjectSpec
+from anypart.robot.panda import Q_READY, urdf_path
+
+ARM_JOINTS = list(range(7))
+FINGER_JOINTS = (9, 10)
+HAND_LINK, TCP_LINK = 8, 11
+FINGER_FORCE_N = 20.0
+FRICTION = 1.0
+TABLE_SIZE = (1.2, 1.4, 0.05)  # m
+TABLE_CENTER_X = 0.45  # m
+
+
+@dataclass
+class PlacedObject:
+    spec: ObjectSpec
+    body: int
+    links: dict[int, str] = field(default_factory=dict)  # link index (-1 base) -> part name
+
+
+class SimWorld:
+    def __init__(self, camera: CameraSpec | None = None, seed: int = 0, gravity: float = -9.81):
+        import pybullet as p
+        import pybullet_data
+
+        self.p = p
+        self.cid = p.connect(p.DIRECT)
+        self.camera = camera or CameraSpec()
+        self.rng = np.random.default_rng(seed)
+        p.resetSimulation(physicsClientId=self.cid)
+        p.setAdditionalSearchPath(pybullet_data.getDataPath(), physicsClientId=self.cid)
+        p.setGravity(0, 0, gravity, physicsClientId=self.cid)
+        p.setTimeStep(1.0 / 240.0, physicsClientId=self.cid)
+        half = [s / 2 for s in TABLE_SIZE]
+        col = p.createCollisionShape(p.GEOM_BOX, halfExtents=half, physicsClientId=self.cid)
+        vis = p.createVisualShape(p.GEOM_BOX, halfExtents=half, rgbaColor=[0.67, 0.59, 0.47, 1],
+                                  physicsClientId=self.cid)
+        self.table = p.createMultiBody(0, col, vis, [TABLE_CENTER_X, 0, -half[2]], physicsClientId=self.cid)
+        p.changeDynamics(self.table, -1, lateralFriction=FRICTION, physicsClientId=self.cid)
+        self.robot = p.loadURDF(urdf_path(), [0, 0, 0], useFixedBase=True,
+                                flags=p.URDF_USE_SELF_COLLISION_EXCLUDE_PARENT, physicsClientId=self.cid)
+        c = p.createConstraint(self.robot, FINGER_JOINTS[0], self.robot, FINGER_JOINTS[1], p.JOINT_GEAR, [1, 0, 0],
+                               [0, 0, 0], [0, 0, 0], physicsClientId=self.cid)
+        p.changeConstraint(c, gearRatio=-1, erp=0.1, maxForce=50, physicsClientId=self.cid)
+        for j in FINGER_JOINTS:
+            p.changeDynamics(self.robot, j, lateralFriction=FRICTION, spinningFriction=0.001,
+                             physicsClientId=self.cid)
+        # the hand's visual mesh right at the camera makes TinyRenderer frames take ~20 s: hide it
+        for link in (HAND_LINK, *FINGER_JOINTS):
+            p.changeVisualShape(self.robot, link, rgbaColor=[0, 0, 0, 0], physicsClientId=self.cid)
+        self.objects: list[PlacedObject] = []
+        self.reset_arm(Q_READY)
+
+    # ------------------------------------------------------------------ state
+    def close(self) -> None:
+        if self.cid is not None:
+            self.p.disconnect(self.cid)
+            self.cid = None
+
+    def reset_arm(self, q: np.ndarray, opening_m: float = 0.08) -> None:
+        p = self.p
+        for j, v in zip(ARM_JOINTS, q):
+            p.resetJointState(self.robot, j, float(v), physicsClientId=self.cid)
+            p.setJointMotorControl2(self.robot, j, p.POSITION_CONTROL, targetPosition=float(v), force=300,
+                                    physicsClientId=self.cid)
+        for j in FINGER_JOINTS:
+            p.resetJointState(self.robot, j, opening_m / 2, physicsClientId=self.cid)
+        self.set_gripper(opening_m)
+
+    def q(self) -> np.ndarray:
+        return np.array([self.p.getJointState(self.robot, j, physicsClientId=self.cid)[0] for j in ARM_JOINTS])
+
+    def finger_opening(self) -> float:
+        return float(sum(self.p.getJointState(self.robot, j, physicsClientId=self.cid)[0] for j in FINGER_JOINTS))
+
+    def link_pose(self, link: int) -> np.ndarray:
+        ls = self.p.getLinkState(self.robot, link, computeForwardKinematics=True, physicsClientId=self.cid)
+        T = np.eye(4)
+        T[:3, :3] = np.array(self.p.getMatrixFromQuaternion(ls[5])).reshape(3, 3)
+        T[:3, 3] = ls[4]
+        return T
+
+    def T_base_cam(self) -> np.ndarray:
+        return self.link_pose(HAND_LINK) @ self.camera.T_hand_cam
+
+    # ------------------------------------------------------------------ objects
+    def add_object(self, spec: ObjectSpec, xy: tuple[float, float], yaw: float) -> PlacedObject:
+        p = self.p
+        quat = p.getQuaternionFromEuler([0, 0, yaw])
+        body = p.loadURDF(spec.path, [xy[0], xy[1], 0.001], quat, physicsClientId=self.cid)
+        links = {-1: p.getBodyInfo(body, physicsClientId=self.cid)[0].decode()}
+        for j in range(p.getNumJoints(body, physicsClientId=self.cid)):
+            links[j] = p.getJointInfo(body, j, physicsClientId=self.cid)[12].decode()
+        for link in links:
+            p.changeDynamics(body, link, lateralFriction=FRICTION, spinningFriction=0.001, rollingFriction=0.0001,
+                             physicsClientId=self.cid)
+        obj = PlacedObject(spec, body, links)
+        self.objects.append(obj)
+        return obj
+
+    def settle(self, steps: int = 120) -> None:
+        for _ in range(steps):
+            self.p.stepSimulation(physicsClientId=self.cid)
+
+    def object_height(self, obj: PlacedObject) -> float:
+        """Height of the object's URDF base frame above the table, m (not its centre of mass)."""
+        return float(self.base_frame(obj)[2, 3])
+
+    def base_frame(self, obj: PlacedObject) -> np.ndarray:
+        p = self.p
+        pos, orn = p.getBasePositionAndOrientation(obj.body, physicsClientId=self.cid)  # the centre of mass
+        local = p.getDynamicsInfo(obj.body, -1, physicsClientId=self.cid)[3]  # inertial frame in the link frame
+        T_w_com = np.eye(4)
+        T_w_com[:3, :3] = np.array(p.getMatrixFromQuaternion(orn)).reshape(3, 3)
+        T_w_com[:3, 3] = pos
+        T_link_com = np.eye(4)
+        T_link_com[:3, 3] = local
+        return T_w_com @ np.linalg.inv(T_link_com)
+
+    # ------------------------------------------------------------------ camera
+    def capture(self) -> dict:
+        """RGB (H x W x 3 uint8), metric depth (H x W float32, m), part labels, K, T_base_cam."""
+        p = self.p
+        cam = self.camera
+        K = cam.K
+        T = self.T_base_cam()
+        eye = T[:3, 3]
+        fwd = T[:3, 2]
+        up = -T[:3, 1]  # OpenCV y points down
+        view = p.computeViewMatrix(eye.tolist(), (eye + fwd).tolist(), up.tolist())
+        w, h, n, f = cam.width, cam.height, cam.near_m, cam.far_m
+        fov_y = 2 * np.degrees(np.arctan(h / (2 * K.fy)))
+        proj = p.computeProjectionMatrixFOV(fov_y, w / h, n, f)
+        _, _, rgba, zbuf, seg = p.getCameraImage(
+            w, h, view, proj, renderer=p.ER_TINY_RENDERER,
+            flags=p.ER_SEGMENTATION_MASK_OBJECT_AND_LINKINDEX, physicsClientId=self.cid)
+        rgb = np.asarray(rgba, np.uint8).reshape(h, w, 4)[:, :, :3].copy()
+        zbuf = np.asarray(zbuf, np.float32).reshape(h, w)
+        depth = (f * n / (f - (f - n) * zbuf)).astype(np.float32)  # exact metric z
+        depth[zbuf >= 1.0] = 0.0
+        seg = np.asarray(seg, np.int64).reshape(h, w)
+        body = np.where(seg >= 0, seg & ((1 << 24) - 1), -1)
+        link = np.where(seg >= 0, (seg >> 24) - 1, -2)
+        return {"rgb": rgb, "depth": depth, "body": body, "link": link, "K": K, "T_base_cam": T}
+
+    def part_mask(self, frame: dict, obj: PlacedObject, part: str) -> np.ndarray:
+        links = [l for l, n in obj.links.items() if n == part]
+        return (frame["body"] == obj.body) & np.isin(frame["link"], links)
+
+    # ------------------------------------------------------------------ actuation
+    def set_gripper(self, opening_m: float, force_n: float = FINGER_FORCE_N) -> None:
+        for j in FINGER_JOINTS:
+            self.p.setJointMotorControl2(self.robot, j, self.p.POSITION_CONTROL, targetPosition=opening_m / 2,
+                                         force=force_n, physicsClientId=self.cid)
+
+    def follow(self, q_traj: np.ndarray, settle_steps: int = 30) -> None:
+        """Stream joint targets at 240 Hz (position control), one per simulation step."""
+        p = self.p
+        for q in q_traj:
+            p.setJointMotorControlArray(self.robot, ARM_JOINTS, p.POSITION_CONTROL, targetPositions=q.tolist(),
+                                        forces=[87] * 4 + [12] * 3, physicsClientId=self.cid)
+            p.stepSimulation(physicsClientId=self.cid)
+        self.settle(settle_steps)
+
+    def close_gripper(self, steps: int = 150, force_n: float = FINGER_FORCE_N) -> None:
+        self.set_gripper(0.0, force_n)
+        self.settle(steps)
+
+    def finger_contacts(self) -> set[tuple[int, int]]:
+        """(body, link) pairs touched by both fingers."""
+        p = self.p
+        sets = []
+        for j in FINGER_JOINTS:
+            pts = p.getContactPoints(bodyA=self.robot, linkIndexA=j, physicsClientId=self.cid)
+            sets.append({(c[2], c[4]) for c in pts if c[2] != self.robot})
+        return sets[0] & sets[1]
+
+    def robot_collisions(self, exclude_fingers: bool = False) -> list[tuple[int, int, int]]:
+        """(robot link, other body, other link) in contact now (after collision detection)."""
+        p = self.p
+        p.performCollisionDetection(physicsClientId=self.cid)
+        out = []
+        for c in p.getContactPoints(bodyA=self.robot, physicsClientId=self.cid):
+            if c[2] == self.robot or c[8] > 0.0005:
+                continue
+            if exclude_fingers and c[3] in FINGER_JOINTS:
+                continue
+            out.append((c[3], c[2], c[4]))
+        return out
+
+
+class TrajectoryChecker:
+    """Collision checks along a sampled trajectory, kinematically (the state is restored afterwards).
+
+    Any robot link penetrating the table or an object fails, except the open fingers touching the
+    target object during the last part of the approach (that is the grasp) and anything the
+    fingers hold during the lift.
+    """
+
+    def __init__(self, world: SimWorld, target_body: int | None = None, tolerance_m: float = 0.001, stride: int = 4):
+        self.world = world
+        self.target_body = target_body
+        self.tolerance_m = tolerance_m
+        self.stride = stride
+
+    def __call__(self, name: str, traj) -> None:
+        from anypart.robot.errors import CollisionDetected
+
+        w, p = self.world, self.world.p
+        state = p.saveState(physicsClientId=w.cid)
+        opening = w.finger_opening()
+        try:
+            others = [w.table] + [o.body for o in w.objects]
+            n = len(traj.q)
+            for k in list(range(0, n, self.stride)) + [n - 1]:
+                for j, v in zip(ARM_JOINTS, traj.q[k]):
+                    p.resetJointState(w.robot, j, float(v), physicsClientId=w.cid)
+                for j in FINGER_JOINTS:
+                    p.resetJointState(w.robot, j, 0.04 if name != "lift" else opening / 2, physicsClientId=w.cid)
+                for body in others:
+                    for c in p.getClosestPoints(w.robot, body, 0.0, physicsClientId=w.cid):
+                        if c[8] > -self.tolerance_m:
+                            continue
+                        link = c[3]
+                        if body == w.table and link in (-1, 0):
+                            continue  # the base stands on the table
+                        finger = link in FINGER_JOINTS or link == TCP_LINK
+                        if body == self.target_body and finger and (name == "lift" or (name == "approach" and k > n // 2)):
+                            continue
+                        raise CollisionDetected(
+                            f"{name}: robot link {link} penetrates body {body} by {-c[8] * 1000:.1f} mm at "
+                            f"t={traj.t[k]:.2f} s")
+        finally:
+            p.restoreState(state, physicsClientId=w.cid)
+            p.removeState(state, physicsClientId=w.cid)
