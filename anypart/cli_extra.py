@@ -1,1 +1,121 @@
-"""Commands whose modules are larger (benchmarks, demo, simulation); imported lazily per command."""
+"""Commands whose modules are larger (benchmarks, demo, simulation); their imports happen per command."""
+from __future__ import annotations
+
+import json
+import os
+from typing import Optional
+
+import typer
+from rich.console import Console
+from rich.table import Table
+
+from anypart.cli import app, bench_app, console, sim_app
+
+
+@app.command()
+def demo(out_dir: str = typer.Option("out/demo"), grasp: Optional[str] = typer.Option(None),
+         detector: Optional[str] = typer.Option(None), segmenter: Optional[str] = typer.Option(None),
+         yaw: float = typer.Option(30.0, help="mug orientation, degrees")):
+    """Start the local cluster, ask for "mug, handle" in simulation, execute, report."""
+    from anypart.robot.demo import run_demo
+
+    res = run_demo(out_dir, grasp, detector, segmenter, yaw, console=console)
+    if res["outcome"] != "success":
+        raise typer.Exit(1)
+
+
+@sim_app.command("trials")
+def sim_trials(
+    objects: Optional[str] = typer.Option(None, help="a folder of object URDFs (default: the shipped library)"),
+    scenes: str = typer.Option("both", help="single, multi or both"),
+    perception: str = typer.Option("gt", help="gt (provided part masks) or models"),
+    grasp: Optional[str] = typer.Option(None, help="grasp backend"),
+    seed: int = typer.Option(0),
+    limit: int = typer.Option(0, help="run at most this many trials (0: all)"),
+    multi_scenes: int = typer.Option(10, help="number of cluttered scenes"),
+    out_dir: str = typer.Option("out/trials"),
+    server: Optional[str] = typer.Option(None, help="use a running cluster instead of starting one"),
+    as_json: bool = typer.Option(False, "--json", help="last line: one JSON summary"),
+):
+    """The paper's trial protocol in simulation; resumes an interrupted run from its JSONL."""
+    from rich.progress import Progress
+
+    from anypart.client import AnyPartClient
+    from anypart.launcher import LocalCluster
+    from anypart.robot.objects import load_library
+    from anypart.robot.trials import (TrialRunner, append_record, load_done, multi_object_trials, sankey_png,
+                                      single_object_trials, summarise)
+
+    lib = load_library(objects)
+    specs = []
+    if scenes in ("single", "both"):
+        specs += single_object_trials(lib, seed)
+    if scenes in ("multi", "both"):
+        specs += multi_object_trials(lib, multi_scenes, seed=seed)
+    if limit:
+        specs = specs[:limit]
+    os.makedirs(out_dir, exist_ok=True)
+    cluster = None
+    if server is None:
+        cluster = LocalCluster(grasp=grasp, port=0, ephemeral=True, env={"HF_HUB_OFFLINE": "1"}).start()
+        server = cluster.address
+    try:
+        with AnyPartClient(server, timeout_s=120) as client:
+            backend = next((b.name for b in client.list_backends() if b.stage == "grasp"), grasp or "")
+            path = os.path.join(out_dir, f"trials_{backend}_{perception}.jsonl")
+            done = load_done(path)
+            runner = TrialRunner(client, lib, perception, backend, out_dir)
+            records = [done[s.trial_id] for s in specs if s.trial_id in done]
+            todo = [s for s in specs if s.trial_id not in done]
+            with Progress(console=console, transient=True) as prog:
+                task = prog.add_task(f"{backend} trials", total=len(specs), completed=len(records))
+                for s in todo:
+                    records.append(append_record(path, runner.run(s)))
+                    prog.advance(task)
+    finally:
+        if cluster is not None:
+            cluster.stop()
+    out = Console()
+    for scene in ("single", "multi"):
+        recs = [r for r in records if r["scene"] == scene]
+        if not recs:
+            continue
+        s = summarise(recs)
+        t = Table(title=f"{scene}-object scenes ({backend}, perception {perception}): {s['trials']} trials")
+        t.add_column("outcome")
+        t.add_column("count", justify="right")
+        t.add_column("share", justify="right")
+        for k, v in s["outcomes"].items():
+            t.add_row(k, str(v), f"{100 * v / max(1, s['trials']):.1f}%")
+        out.print(t)
+    sankey = os.path.join(out_dir, f"sankey_{perception}.png")
+    sankey_png({backend: records}, sankey)
+    console.print(f"records: {path}  sankey: {sankey}")
+    if as_json:
+        print(json.dumps(summarise(records)))
+
+
+@bench_app.command("latency")
+def bench_latency(n: int = typer.Option(10, help="requests per configuration"),
+                  as_json: bool = typer.Option(False, "--json")):
+    """In-process vs loopback cluster, with and without the PrepareScene overlap; the bare round trip."""
+    from anypart.bench.latency import run
+
+    res = run(n)
+    if as_json:
+        print(json.dumps(res))
+        return
+    t = Table(title=f"latency at 640x480 (median of {n}, ms)")
+    for c in ("configuration", "median", "p95"):
+        t.add_column(c)
+    for k, v in res["configs"].items():
+        t.add_row(k, f"{v['median_ms']:.1f}", f"{v['p95_ms']:.1f}")
+    Console().print(t)
+    st = Table(title="per-stage medians, cluster with overlap (ms)")
+    st.add_column("stage")
+    st.add_column("median")
+    for k, v in res["stages_ms"].items():
+        st.add_row(k, f"{v:.1f}")
+    Console().print(st)
+    Console().print(f"bare round trip {res['bare_roundtrip_ms']:.1f} ms; cluster overhead {res['overhead_ms']:.1f} ms "
+                    f"({res['overhead_ratio_to_bare']:.2f}x a bare round trip); overlap ratio {res['overlap_ratio']:.2f}")

@@ -1,0 +1,106 @@
+"""The main job (``anypart demo``): the local cluster, a scene, "mug, handle", a simulated grasp."""
+from __future__ import annotations
+
+import os
+import time
+
+import numpy as np
+
+from anypart.robot.trials import TrialRunner, TrialSpec
+
+
+def _external_view(world, width=480, height=360) -> np.ndarray:
+    """A fixed third-person view of the scene with the hand visible."""
+    p = world.p
+    from anypart.robot.sim import FINGER_JOINTS, HAND_LINK
+
+    for link in (HAND_LINK, *FINGER_JOINTS):
+        p.changeVisualShape(world.robot, link, rgbaColor=[0.9, 0.9, 0.9, 1], physicsClientId=world.cid)
+    view = p.computeViewMatrix([1.05, -0.65, 0.55], [0.45, 0.0, 0.08], [0, 0, 1])
+    proj = p.computeProjectionMatrixFOV(50, width / height, 0.05, 5.0)
+    img = p.getCameraImage(width, height, view, proj, renderer=p.ER_TINY_RENDERER, physicsClientId=world.cid)[2]
+    for link in (HAND_LINK, *FINGER_JOINTS):
+        p.changeVisualShape(world.robot, link, rgbaColor=[0, 0, 0, 0], physicsClientId=world.cid)
+    return np.asarray(img, np.uint8).reshape(height, width, 4)[:, :, :3].copy()
+
+
+class FilmingRunner(TrialRunner):
+    """A trial runner that also photographs the motion at each phase."""
+
+    def __init__(self, *a, **kw):
+        super().__init__(*a, **kw)
+        self.frames: list[tuple[str, np.ndarray]] = []
+
+    def _run(self, world, spec, rec):
+        orig_follow, orig_close = world.follow, world.close_gripper
+        names = iter(["pre-grasp", "approach", "lift + hold"])
+
+        def follow(q, settle_steps=30):
+            orig_follow(q, settle_steps)
+            self.frames.append((next(names, "move"), _external_view(world)))
+
+        def close(*a, **k):
+            orig_close(*a, **k)
+            self.frames.append(("close", _external_view(world)))
+
+        world.follow, world.close_gripper = follow, close
+        return super()._run(world, spec, rec)
+
+
+def motion_strip(frames, path: str) -> None:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, axes = plt.subplots(1, len(frames), figsize=(4 * len(frames), 3.4))
+    for ax, (name, img) in zip(np.atleast_1d(axes), frames):
+        ax.imshow(img)
+        ax.set_title(name)
+        ax.axis("off")
+    fig.tight_layout()
+    fig.savefig(path, dpi=100)
+    plt.close(fig)
+
+
+def run_demo(out_dir: str = "out/demo", grasp: str | None = None, detector: str | None = None,
+             segmenter: str | None = None, yaw_deg: float = 30.0, console=None) -> dict:
+    from anypart.client import AnyPartClient
+    from anypart.launcher import LocalCluster
+    from anypart.robot.objects import load_library
+
+    say = console.print if console else print
+    os.makedirs(out_dir, exist_ok=True)
+    t0 = time.perf_counter()
+    cluster = LocalCluster(detector, segmenter, grasp, port=0, ephemeral=True,
+                           env={"HF_HUB_OFFLINE": "1", "OMP_NUM_THREADS": "1"})
+    cluster.start()
+    say(f"cluster up at {cluster.address} in {time.perf_counter() - t0:.1f} s")
+    for p in cluster.procs.values():
+        say(f"  {p.service:12s} {p.address:22s} {p.status}{'  (' + p.message[:100] + ')' if p.message else ''}")
+    models_ready = all(cluster.procs[s].status == "SERVING" for s in ("detector", "segmenter"))
+    perception = "models" if models_ready else "gt"
+    say(f"perception: {'the model backends' if models_ready else 'ground-truth part masks (detector/segmenter weights are not present; see `anypart models list`)'}")
+    try:
+        lib = load_library()
+        mug = next(o for o in lib if o.name == "blue mug")
+        distractor = next(o for o in lib if o.name == "green bottle")
+        spec = TrialSpec("demo", "multi", [(mug.name, 0.5, 0.0, float(np.radians(yaw_deg))),
+                                           (distractor.name, 0.52, -0.2, 0.0)], mug.name, "handle", 0)
+        with AnyPartClient(cluster.address, timeout_s=120) as client:
+            backend = next((b.name for b in client.list_backends() if b.stage == "grasp"), "")
+            runner = FilmingRunner(client, lib, perception=perception, grasp_backend=backend, out_dir=out_dir)
+            rec = runner.run(spec)
+        if runner.frames:
+            motion_strip(runner.frames, os.path.join(out_dir, "motion.png"))
+    finally:
+        cluster.stop()
+    say(f"prompt: 'blue mug, handle'   grasp backend: {backend}   outcome: {rec.outcome}"
+        + (f"   (lifted {rec.lift_m * 100:.1f} cm)" if rec.lift_m else "") + (f"   error: {rec.error}" if rec.error else ""))
+    say("timings (ms): " + ", ".join(f"{k} {v:.0f}" for k, v in rec.timings_ms.items()))
+    if rec.images:
+        say(f"overlay: {rec.images['overlay']}")
+    if runner.frames:
+        say(f"motion: {os.path.join(out_dir, 'motion.png')}")
+    return {"outcome": rec.outcome, "perception": perception, "grasp_backend": backend, "timings_ms": rec.timings_ms,
+            "images": rec.images, "lift_m": rec.lift_m}
