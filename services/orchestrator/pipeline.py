@@ -50,7 +50,8 @@ class _Timings:
 
 
 async def grasp_part(req: anypart_pb2.GraspPartRequest, stages: Stages, deadline: Deadline,
-                     grasp_backend: str | None = None) -> anypart_pb2.GraspPartResponse:
+                     grasp_backend: str | None = None, overlap: bool = True) -> anypart_pb2.GraspPartResponse:
+    """``overlap=False`` prepares the scene before perception (the paper's serial order, for benchmarks)."""
     t_start = time.perf_counter()
     tm = _Timings()
     rid = req.request_id or uuid.uuid4().hex[:12]
@@ -81,6 +82,8 @@ async def grasp_part(req: anypart_pb2.GraspPartRequest, stages: Stages, deadline
         tm.add("prepare_scene", t)
 
     prep = asyncio.create_task(prepare())
+    if not overlap:
+        await asyncio.wait([prep])
     try:
         box_used = None
         mask_score = 1.0

@@ -23,8 +23,9 @@ def endpoints_from_env(detector: str | None = None, segmenter: str | None = None
 
 
 class AnyPartServicer(anypart_pb2_grpc.AnyPartServiceServicer):
-    def __init__(self, stages: Stages):
+    def __init__(self, stages: Stages, overlap: bool = True):
         self.stages = stages
+        self.overlap = overlap  # PrepareScene overlaps perception (off only for benchmarks)
         self._grasp_backend: str | None = None
 
     async def _grasp_backend_name(self) -> str | None:
@@ -37,7 +38,7 @@ class AnyPartServicer(anypart_pb2_grpc.AnyPartServiceServicer):
     async def GraspPart(self, request, context):
         deadline = Deadline(context.time_remaining(), DEFAULT_TIMEOUT_S)
         backend = await self._grasp_backend_name() if request.options.grasp_backend else None
-        return await grasp_part(request, self.stages, deadline, backend)
+        return await grasp_part(request, self.stages, deadline, backend, self.overlap)
 
     async def ListBackends(self, request, context):
         remaining = context.time_remaining()
@@ -48,7 +49,7 @@ def create(config: ServerConfig | None = None, stages: Stages | None = None,
            endpoints: Endpoints | None = None) -> tuple[ServiceHost, AnyPartServicer]:
     if stages is None:
         stages = GrpcStages(endpoints or endpoints_from_env(), (config or ServerConfig()).max_message_bytes)
-    servicer = AnyPartServicer(stages)
+    servicer = AnyPartServicer(stages, overlap=os.environ.get("ANYPART_OVERLAP", "1") != "0")
     host = ServiceHost("orchestrator", config or ServerConfig(), [
         ServiceSpec(SERVICE, anypart_pb2_grpc.add_AnyPartServiceServicer_to_server, servicer)])
     return host, servicer

@@ -1,0 +1,178 @@
+"""Latency benchmark: in-process vs the loopback cluster, PrepareScene overlap on and off.
+
+Grasping runs the real antipodal backend on a synthetic 640x480 mug scene. Perception uses the
+synthetic-delay backends below (they return the scene's true box and part mask after a fixed
+delay) so that the orchestration, not a model, is what is measured; their delays are printed.
+"""
+from __future__ import annotations
+
+import asyncio
+import os
+import time
+
+import numpy as np
+
+from anypart.detector.base import Detection, DetectorBackend
+from anypart.segmenter.base import SegmenterBackend
+
+DETECT_DELAY_S = float(os.environ.get("ANYPART_BENCH_DETECT_S", "0.15"))
+SEGMENT_DELAY_S = float(os.environ.get("ANYPART_BENCH_SEGMENT_S", "0.15"))
+HANDLE_RGB = (220, 180, 40)
+
+
+class DelayDetector(DetectorBackend):
+    """Synthetic-delay detector: the box of every non-table pixel of the synthetic scene."""
+
+    default_model_id = "bench/synthetic-delay"
+
+    def detect(self, image, prompts):
+        time.sleep(DETECT_DELAY_S)
+        fg = np.any(image != (170, 150, 120), axis=2)
+        r, c = np.nonzero(fg)
+        return [Detection((c.min(), r.min(), c.max() + 1, r.max() + 1), 0.99, prompts[0])] if len(r) else []
+
+
+class DelaySegmenter(SegmenterBackend):
+    """Synthetic-delay segmenter: the handle-coloured pixels of the synthetic scene."""
+
+    default_model_id = "bench/synthetic-delay"
+
+    def segment(self, crop, part, object_=""):
+        time.sleep(SEGMENT_DELAY_S)
+        return np.all(crop == HANDLE_RGB, axis=2), 0.9
+
+
+def _stats(ts):
+    a = np.asarray(ts)
+    return {"median_ms": float(np.median(a)), "p95_ms": float(np.percentile(a, 95))}
+
+
+class LocalStages:
+    """The stages called in-process (no gRPC): what the cluster's overhead is measured against."""
+
+    def __init__(self):
+        from anypart.grasp.backends.antipodal import AntipodalBackend
+        from anypart.grasp.scene import SceneCache
+
+        self.grasp = AntipodalBackend()
+        self.cache = SceneCache()
+        self.det, self.seg = DelayDetector("delay"), DelaySegmenter("delay")
+
+    async def prepare_scene(self, rid, depth, intrinsics, timeout):
+        from anypart.codec import decode_depth, decode_intrinsics
+        from anypart.grasp.scene import prepare_scene
+
+        self.cache.put(rid, await asyncio.to_thread(prepare_scene, decode_depth(depth), decode_intrinsics(intrinsics)))
+
+    async def detect(self, rid, image, prompts, timeout):
+        from anypart.codec import decode_image
+        from anypart.detector.server import detect
+
+        return await asyncio.to_thread(detect, self.det, decode_image(image), prompts)
+
+    async def segment(self, rid, crop, part, obj, timeout):
+        from anypart.codec import decode_image
+        from anypart.segmenter.server import segment
+
+        return await asyncio.to_thread(segment, self.seg, decode_image(crop), part, obj)
+
+    async def predict(self, rid, mask, options, timeout, depth=None, intrinsics=None):
+        from anypart.grasp.stage import predict_grasps
+        from anypart.grasps import to_proto
+
+        g = await asyncio.to_thread(predict_grasps, self.grasp, self.cache.get(rid), mask, top_k=int(options.top_k))
+        return to_proto(g)
+
+    async def describe(self, timeout):
+        return []
+
+
+def _bare_roundtrip_ms(payload: bytes, n: int) -> float:
+    """One unary gRPC round trip of ``payload`` bytes to an echo server on loopback (median ms)."""
+    from concurrent import futures
+
+    import grpc
+
+    from anypart.serving.config import DEFAULT_MAX_MESSAGE_BYTES, channel_options
+
+    server = grpc.server(futures.ThreadPoolExecutor(2), options=[
+        ("grpc.max_receive_message_length", DEFAULT_MAX_MESSAGE_BYTES),
+        ("grpc.max_send_message_length", DEFAULT_MAX_MESSAGE_BYTES)])
+    handler = grpc.method_handlers_generic_handler("bench.Echo", {
+        "Echo": grpc.unary_unary_rpc_method_handler(lambda req, ctx: req)})
+    server.add_generic_rpc_handlers((handler,))
+    port = server.add_insecure_port("127.0.0.1:0")
+    server.start()
+    try:
+        with grpc.insecure_channel(f"127.0.0.1:{port}", options=channel_options(round_robin=False,
+                                                                                retry_unavailable=False)) as ch:
+            echo = ch.unary_unary("/bench.Echo/Echo")
+            echo(payload)
+            ts = []
+            for _ in range(n):
+                t = time.perf_counter()
+                echo(payload)
+                ts.append((time.perf_counter() - t) * 1000)
+        return float(np.median(ts))
+    finally:
+        server.stop(0)
+
+
+def run(n: int = 10) -> dict:
+    from anypart.client import AnyPartClient
+    from anypart.grasp.synthetic import default_scene
+    from anypart.launcher import LocalCluster
+    from anypart.orchestrator.pipeline import grasp_part
+    from anypart.orchestrator.stages import Deadline
+
+    s = default_scene("mug", yaw=0.3)
+    mask = s.mask("handle")
+    req_mask = AnyPartClient.build_request(s.rgb, s.depth, s.K, "mug, handle", mask=mask, top_k=5)
+    req_perc = AnyPartClient.build_request(s.rgb, s.depth, s.K, "mug, handle", top_k=5)
+    out: dict = {"configs": {}, "synthetic_perception_ms": {"detect": DETECT_DELAY_S * 1000,
+                                                            "segment": SEGMENT_DELAY_S * 1000}}
+    local = LocalStages()
+
+    def inproc(req, overlap=True):
+        ts, tim = [], []
+        for _ in range(n + 1):
+            t = time.perf_counter()
+            r = asyncio.run(grasp_part(req, local, Deadline(60), overlap=overlap))
+            ts.append((time.perf_counter() - t) * 1000)
+            tim.append({x.stage: x.ms for x in r.timings})
+        return ts[1:], tim[1:]
+
+    ts, _ = inproc(req_mask)
+    out["configs"]["in-process, provided mask"] = _stats(ts)
+    ts, _ = inproc(req_perc)
+    out["configs"]["in-process, perception, overlap"] = _stats(ts)
+    for overlap in (True, False):
+        env = {"HF_HUB_OFFLINE": "1", "ANYPART_OVERLAP": "1" if overlap else "0"}
+        with LocalCluster("anypart.bench.latency:DelayDetector", "anypart.bench.latency:DelaySegmenter",
+                          "antipodal", port=0, ephemeral=True, env=env) as cluster:
+            with AnyPartClient(cluster.address) as c:
+                for label, req in (("provided mask", req_mask), ("perception", req_perc)):
+                    if label == "provided mask" and not overlap:
+                        continue
+                    c.grasp_part_raw(req)
+                    ts, tim = [], []
+                    for _ in range(n):
+                        t = time.perf_counter()
+                        r = c.grasp_part_raw(req)
+                        ts.append((time.perf_counter() - t) * 1000)
+                        tim.append({x.stage: x.ms for x in r.timings})
+                    key = f"cluster, {label}" + (", overlap" if label == "perception" and overlap else
+                                                  ", serial" if label == "perception" else "")
+                    out["configs"][key] = _stats(ts)
+                    if label == "perception" and overlap:
+                        stages = {k: float(np.median([t.get(k, 0.0) for t in tim])) for k in tim[0]}
+                        out["stages_ms"] = stages
+                        perception = stages.get("detect", 0) + stages.get("segment", 0)
+                        slowest = max(perception, stages.get("prepare_scene", 0)) + stages.get("predict_grasps", 0)
+                        out["overlap_ratio"] = out["configs"][key]["median_ms"] / slowest
+    out["bare_roundtrip_ms"] = _bare_roundtrip_ms(req_mask.SerializeToString(), n * 2)
+    out["payload_bytes"] = req_mask.ByteSize()
+    out["overhead_ms"] = out["configs"]["cluster, provided mask"]["median_ms"] - \
+        out["configs"]["in-process, provided mask"]["median_ms"]
+    out["overhead_ratio_to_bare"] = out["overhead_ms"] / out["bare_roundtrip_ms"]
+    return out
