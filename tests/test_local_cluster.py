@@ -1,0 +1,80 @@
+"""`anypart up`'s launcher: four real server processes on loopback, then `anypart grasp --json` on a real depth image."""
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+
+import cv2
+import numpy as np
+import pytest
+
+from anypart.launcher import LocalCluster
+
+
+@pytest.fixture(scope="module")
+def local_cluster():
+    c = LocalCluster("tests.doubles:ColourDetector", "tests.doubles:ColourSegmenter", None, port=0,
+                     ephemeral=True, env={"HF_HUB_OFFLINE": "1"})
+    c.start(timeout_s=120)
+    yield c
+    c.stop()
+
+
+def test_all_four_processes_serve(local_cluster):
+    assert {p.status for p in local_cluster.procs.values()} == {"SERVING"}
+
+
+def test_cli_grasp_json_on_a_real_depth_png(local_cluster, mug_scene, tmp_path):
+    s = mug_scene
+    rgb, depth, mask = tmp_path / "rgb.png", tmp_path / "depth.png", tmp_path / "mask.png"
+    cv2.imwrite(str(rgb), cv2.cvtColor(s.rgb, cv2.COLOR_RGB2BGR))
+    cv2.imwrite(str(depth), np.round(s.depth * 1000).astype(np.uint16))  # 16-bit millimetres
+    cv2.imwrite(str(mask), s.mask("handle").astype(np.uint8) * 255)
+    out = tmp_path / "overlay.png"
+    cmd = [sys.executable, "-m", "anypart.cli", "grasp", "--server", local_cluster.address, "--rgb", str(rgb),
+           "--depth", str(depth), "--intrinsics", f"{s.K.fx},{s.K.fy},{s.K.cx},{s.K.cy}", "--prompt", "mug, handle",
+           "--mask", str(mask), "--json", "--out", str(out)]
+    r = subprocess.run(cmd, capture_output=True, text=True, timeout=120)
+    assert r.returncode == 0, r.stderr
+    res = json.loads(r.stdout.strip().splitlines()[-1])
+    assert res["grasps"] and res["box"] is None and "predict_grasps" in res["timings_ms"]
+    from anypart.grasp.scene import project
+
+    dil = cv2.dilate(s.mask("handle").astype(np.uint8), np.ones((9, 9), np.uint8)) > 0
+    for g in res["grasps"]:
+        assert 0 < g["width"] <= 0.08
+        u, v = np.round(project(np.array([g["position"]]), s.K)[0]).astype(int)
+        # the TCP lies between the fingertips, on the handle's image region
+        assert dil[v, u], (u, v)
+        assert abs(np.linalg.norm(g["quaternion"]) - 1) < 1e-6
+    assert out.exists() and cv2.imread(str(out)).shape == s.rgb.shape
+
+
+def test_cli_grasp_with_perception_and_not_found(local_cluster, mug_scene, tmp_path):
+    s = mug_scene
+    rgb, depth = tmp_path / "rgb.png", tmp_path / "depth.npy"
+    cv2.imwrite(str(rgb), cv2.cvtColor(s.rgb, cv2.COLOR_RGB2BGR))
+    np.save(depth, s.depth)
+    base = [sys.executable, "-m", "anypart.cli", "grasp", "--server", local_cluster.address, "--rgb", str(rgb),
+            "--depth", str(depth), "--intrinsics", f"{s.K.fx},{s.K.fy},{s.K.cx},{s.K.cy}", "--json"]
+    r = subprocess.run(base + ["--prompt", "mug, handle"], capture_output=True, text=True, timeout=120)
+    assert r.returncode == 0, r.stderr
+    assert json.loads(r.stdout.strip().splitlines()[-1])["box"] is not None
+    r = subprocess.run(base + ["--prompt", "banana, peel"], capture_output=True, text=True, timeout=120)
+    assert r.returncode == 2 and "NOT_FOUND" in r.stderr
+
+
+def test_models_list_runs_without_weights():
+    r = subprocess.run([sys.executable, "-m", "anypart.cli", "models", "list", "--json"], capture_output=True,
+                       text=True, timeout=120)
+    assert r.returncode == 0, r.stderr
+    rows = {x["name"]: x for x in json.loads(r.stdout)}
+    assert rows["antipodal"]["weights_present"] and not rows["owlv2-b16-ensemble"]["weights_present"]
+
+
+def test_orchestrator_never_imports_torch():
+    code = ("import sys; import anypart.orchestrator.server, anypart.client, anypart.launcher, anypart.cli; "
+            "assert 'torch' not in sys.modules, 'torch imported'; print('ok')")
+    r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=60)
+    assert r.returncode == 0 and "ok" in r.stdout, r.stderr

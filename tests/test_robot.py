@@ -1,0 +1,138 @@
+"""Kinematics, motion limits, outcome classification and a real simulated grasp."""
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from anypart.robot import outcomes
+from anypart.robot.errors import InvalidTarget, LimitViolation, NoSolution
+from anypart.robot.motion import plan
+from anypart.robot.panda import A_MAX, Q_MAX, Q_MIN, Q_READY, V_MAX, PandaKinematics
+
+
+@pytest.fixture(scope="module")
+def kin():
+    return PandaKinematics()
+
+
+@pytest.fixture(scope="module")
+def world():
+    from anypart.robot.sim import SimWorld
+
+    w = SimWorld()
+    yield w
+    w.close()
+
+
+@pytest.mark.parametrize("seed", range(6))
+def test_pinocchio_fk_matches_pybullet(kin, world, seed):
+    from anypart.robot.sim import TCP_LINK
+
+    q = np.random.default_rng(seed).uniform(Q_MIN * 0.8, Q_MAX * 0.8)
+    world.reset_arm(q)
+    np.testing.assert_allclose(kin.fk(q), world.link_pose(TCP_LINK), atol=1e-4)
+
+
+@pytest.mark.parametrize("seed", range(8))
+def test_ik_reaches_reachable_poses_within_limits(kin, seed):
+    rng = np.random.default_rng(100 + seed)
+    q_true = np.clip(Q_READY + rng.normal(0, 0.35, 7), Q_MIN + 0.05, Q_MAX - 0.05)
+    T = kin.fk(q_true)
+    q = kin.ik(T, Q_READY)
+    assert np.all(q >= Q_MIN - 1e-9) and np.all(q <= Q_MAX + 1e-9)
+    np.testing.assert_allclose(kin.fk(q)[:3, 3], T[:3, 3], atol=2e-4)
+
+
+def test_ik_failures_are_typed(kin):
+    T = np.eye(4)
+    T[:3, 3] = [2.0, 0, 0.5]  # 2 m away: out of reach
+    with pytest.raises(NoSolution):
+        kin.ik(T, Q_READY, n_seeds=3)
+    T[0, 3] = np.nan
+    with pytest.raises(InvalidTarget):
+        kin.ik(T, Q_READY)
+
+
+@pytest.mark.parametrize("factor", [0.1, 0.5, 1.0])
+def test_trajectories_stay_within_limits(factor):
+    rng = np.random.default_rng(7)
+    for _ in range(5):
+        a, b = rng.uniform(Q_MIN + 0.1, Q_MAX - 0.1), rng.uniform(Q_MIN + 0.1, Q_MAX - 0.1)
+        tr = plan(a, b, factor)
+        np.testing.assert_allclose(tr.q[0], a, atol=1e-9)
+        np.testing.assert_allclose(tr.q[-1], b, atol=1e-6)
+        assert np.all(np.abs(tr.qd) <= V_MAX * factor * 1.001)
+        assert np.all(np.abs(tr.qdd) <= A_MAX * factor * 1.001)
+
+
+def test_trajectory_rejects_out_of_limit_and_nan_goals():
+    bad = Q_READY.copy()
+    bad[3] = 0.5  # joint 4 must stay below -0.0698
+    with pytest.raises(LimitViolation):
+        plan(Q_READY, bad)
+    bad[3] = np.nan
+    with pytest.raises(InvalidTarget):
+        plan(Q_READY, bad)
+
+
+@pytest.mark.parametrize("obs,expected", [
+    (outcomes.Observation(produced=False), outcomes.NO_GRASP),
+    (outcomes.Observation(produced=True, feasible=False), outcomes.KINEMATICS),
+    (outcomes.Observation(True, True, 5, frozenset({1}), {(5, 1)}, {(5, 1)}, {5: 0.1}), outcomes.SUCCESS),
+    (outcomes.Observation(True, True, 5, frozenset({1}), {(5, -1)}, {(5, -1)}, {5: 0.1}), outcomes.WRONG_PART),
+    (outcomes.Observation(True, True, 5, frozenset({1}), {(7, -1)}, {(7, -1)}, {5: 0.0, 7: 0.1}),
+     outcomes.WRONG_OBJECT),
+    (outcomes.Observation(True, True, 5, frozenset({1}), {(5, 1)}, set(), {5: 0.01}), outcomes.SLIPPED),
+    (outcomes.Observation(True, True, 5, frozenset({1}), set(), set(), {5: 0.0}, 0.03, 0.005), outcomes.DEPTH),
+    (outcomes.Observation(True, True, 5, frozenset({1}), set(), set(), {5: 0.0}, 0.0, 0.05), outcomes.MISALIGNED),
+])
+def test_outcome_classification(obs, expected):
+    assert outcomes.classify(obs) == expected
+
+
+def test_object_library_has_part_links():
+    from anypart.robot.objects import load_library
+
+    lib = load_library()
+    assert len({o.category for o in lib}) >= 15
+    mug = next(o for o in lib if o.name == "blue mug")
+    assert set(mug.parts) == {"body", "handle", "rim"}
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("yaw_deg", [-45, 30])
+def test_simulated_panda_lifts_the_mug_by_its_handle(cluster, yaw_deg):
+    """Through the real servers: capture, GraspPart (ground-truth mask), IK, Ruckig, execute, lift 10 cm."""
+    from anypart.client import AnyPartClient
+    from anypart.robot.objects import load_library
+    from anypart.robot.trials import TrialRunner, TrialSpec
+
+    lib = load_library()
+    spec = TrialSpec("t", "single", [("blue mug", 0.5, 0.0, float(np.radians(yaw_deg)))], "blue mug", "handle", 0)
+    with AnyPartClient(cluster["orchestrator"].address) as c:
+        rec = TrialRunner(c, lib, "gt", "antipodal").run(spec)
+    assert rec.outcome == outcomes.SUCCESS, (rec.outcome, rec.error, rec.skipped[:3])
+    assert rec.lift_m > 0.08
+
+
+@pytest.mark.slow
+def test_short_trials_run_end_to_end(cluster, tmp_path):
+    import json
+
+    from typer.testing import CliRunner
+
+    from anypart import cli_extra  # noqa: F401
+    from anypart.cli import app
+
+    r = CliRunner().invoke(app, ["sim", "trials", "--server", cluster["orchestrator"].address, "--scenes", "both",
+                                 "--limit", "3", "--multi-scenes", "1", "--out-dir", str(tmp_path), "--json"])
+    assert r.exit_code == 0, r.output
+    summary = json.loads(r.output.strip().splitlines()[-1])
+    assert summary["trials"] == 3 and sum(summary["outcomes"].values()) == 3
+    assert (tmp_path / "sankey_gt.png").exists()
+    lines = (tmp_path / "trials_antipodal_gt.jsonl").read_text().splitlines()
+    assert len(lines) == 3
+    # an interrupted run resumes: a second invocation runs nothing new
+    r2 = CliRunner().invoke(app, ["sim", "trials", "--server", cluster["orchestrator"].address, "--limit", "3",
+                                  "--multi-scenes", "1", "--out-dir", str(tmp_path), "--json"])
+    assert r2.exit_code == 0 and len((tmp_path / "trials_antipodal_gt.jsonl").read_text().splitlines()) == 3
