@@ -29,7 +29,7 @@ proto: $(STAMP)
 	$(BIN)/python scripts/gen_protos.py
 
 $(BUF):
-	mkdir -p .tools && cd .tools && test -f package.json || echo '{"name":"anypart-tools","private":true}' > .tools/package.json
+	mkdir -p .tools && test -f .tools/package.json || echo '{"name":"anypart-tools","private":true}' > .tools/package.json
 	cd .tools && npm install --no-audit --no-fund --silent @bufbuild/buf@1
 
 lint-proto: $(BUF)

@@ -1,0 +1,154 @@
+"""Our Contact-GraspNet against cgn-pytorch's own network code on its bundled scenes.
+
+The reference (cgn_pytorch 0.4.3, a test-only dependency with torch-geometric 2.4) needs torch-cluster's
+fps / radius / knn, which do not install here: this test supplies them as plain brute-force functions
+with torch-cluster's semantics (greedy FPS from index 0; the first ``max_num_neighbors`` points by
+index within r; exact k nearest). Both implementations get the same 20k points and the same
+first-level sample.
+
+Tolerance. In float64 both are run and must agree to 1e-9 relative on the logits (measured 3e-12): the
+same function. In float32, as served, the unnormalised logits reach 1e5 in magnitude and large terms
+cancel in the heads, so summation order (we compute the first layer per source point, not per edge)
+moves a few logits by up to 1e-3 relative: the float32 check is on what a grasp depends on:
+confidence within 1e-3, contact points exactly equal, positions within 0.5 mm, rotation entries
+within 1e-2 (measured worst: 1e-4, 0.3 mm, 3.4e-3), widths within 0.1 mm.
+"""
+from __future__ import annotations
+
+import importlib
+import pathlib
+import sys
+import types
+
+import numpy as np
+import pytest
+
+torch = pytest.importorskip("torch")
+pytest.importorskip("torch_geometric")
+_spec = importlib.util.find_spec("cgn_pytorch")
+if _spec is None:
+    pytest.skip("cgn-pytorch is not installed (make setup installs it)", allow_module_level=True)
+PKG = pathlib.Path(_spec.origin).parent
+SCENES = sorted((PKG / "scenes").glob("*.npz"))
+
+
+def _stub_visualisation_imports():
+    """cgn_pytorch imports meshcat and trimesh for visualisation only; they are not needed to run the net."""
+    for name in ("meshcat", "meshcat.geometry", "trimesh", "trimesh.transformations"):
+        top = name.split(".")[0]
+        if top in sys.modules or importlib.util.find_spec(top) is None:
+            sys.modules.setdefault(name, types.ModuleType(name))
+    sys.modules["trimesh"].transformations = sys.modules["trimesh.transformations"]
+    if importlib.util.find_spec("importlib_resources") is None:
+        import importlib.resources as ir
+
+        sys.modules.setdefault("importlib_resources", ir)
+
+
+def ref_fps(pos, batch=None, ratio=0.5, random_start=False):
+    n = int(np.ceil(ratio * pos.shape[0] - 1e-9))
+    idx = [0]
+    dist = ((pos - pos[0]) ** 2).sum(1)
+    for _ in range(n - 1):
+        j = int(torch.argmax(dist))
+        idx.append(j)
+        dist = torch.minimum(dist, ((pos - pos[j]) ** 2).sum(1))
+    return torch.tensor(idx)
+
+
+def ref_radius(x, y, r, batch_x=None, batch_y=None, max_num_neighbors=32, num_workers=1):
+    rows, cols = [], []
+    d2 = torch.cdist(y.double(), x.double()) ** 2
+    for i in range(y.shape[0]):
+        j = torch.nonzero(d2[i] <= r * r).flatten()[:max_num_neighbors]
+        rows.append(torch.full_like(j, i))
+        cols.append(j)
+    return torch.cat(rows), torch.cat(cols)
+
+
+def ref_knn(x, y, k, batch_x=None, batch_y=None, num_workers=1, **kw):
+    d2 = torch.cdist(y.double(), x.double())
+    j = torch.topk(d2, k, dim=1, largest=False).indices
+    return torch.stack([torch.arange(y.shape[0]).repeat_interleave(k), j.flatten()])
+
+
+def _knn_module():
+    """The module whose ``knn`` (torch-cluster) PyG's knn_interpolate calls (its name is shadowed by the function)."""
+    import torch_geometric.nn  # noqa: F401
+
+    return sys.modules["torch_geometric.nn.unpool.knn_interpolate"]
+
+
+@pytest.fixture(scope="module")
+def reference():
+    _stub_visualisation_imports()
+    import cgn_pytorch.pointnet2 as pn2
+
+    interp = _knn_module()
+    from cgn_pytorch.contact_graspnet import CGN
+    from cgn_pytorch.util.config_utils import load_config
+
+    pn2.fps, pn2.radius, interp.knn = ref_fps, ref_radius, ref_knn
+    model = CGN(load_config(), torch.device("cpu"))
+    ck = torch.load(PKG / "checkpoints" / "current.pth", map_location="cpu", weights_only=True)
+    model.load_state_dict(ck["state_dict"])
+    return model.eval()
+
+
+@pytest.fixture(scope="module")
+def ours():
+    from anypart.grasp.cgn_model import ContactGraspNet
+
+    m = ContactGraspNet()
+    ck = torch.load(PKG / "checkpoints" / "current.pth", map_location="cpu", weights_only=True)
+    m.load_state_dict(ck["state_dict"], strict=True)  # same keys and shapes, nothing missing or left over
+    return m.eval()
+
+
+def test_graph_ops_match_brute_force():
+    from anypart.grasp.cgn_model import ball_query_multi, farthest_point_sample, knn_interpolate
+
+    g = torch.Generator().manual_seed(0)
+    pos = torch.rand(3000, 3, generator=g) * 0.3
+    idx = farthest_point_sample(pos, 256)
+    assert torch.equal(idx, ref_fps(pos, ratio=256 / 3000))
+    centers = pos[idx]
+    for (nb, valid), r in zip(ball_query_multi(pos, centers, (0.02, 0.04)), (0.02, 0.04)):
+        rows, cols = ref_radius(pos, centers, r, max_num_neighbors=64)
+        for i in range(0, 256, 17):
+            assert nb[i][valid[i]].tolist() == cols[rows == i].tolist()
+    x = torch.rand(3000, 5, generator=g)
+    tgt = torch.rand(100, 3, generator=g) * 0.3
+    from torch_geometric.nn import knn_interpolate as pyg_knn_interpolate
+
+    _knn_module().knn = ref_knn
+    torch.testing.assert_close(knn_interpolate(x, pos, tgt), pyg_knn_interpolate(x, pos, tgt, k=3), atol=1e-5,
+                               rtol=1e-4)
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("scene", SCENES, ids=[s.stem for s in SCENES])
+def test_same_contacts_scores_and_grasps_as_the_reference(reference, ours, scene):
+    pts = torch.from_numpy(np.load(scene, allow_pickle=True)["arr_0"][0]).float()
+    idx0 = ref_fps(pts, ratio=2048 / pts.shape[0])
+    zeros = torch.zeros(len(pts), dtype=torch.long)
+    # float64: the two networks are the same function (measured: 3e-12 relative on the logits)
+    with torch.inference_mode():
+        r_pts, r_grasps, r_s, r_w, _, _ = reference.double()(pts[:, 3:].double(), pcd_poses=pts.double(), batch=zeros,
+                                                             idxs=idx0, gripper_depth=0.1034, gripper_width=0.08)
+        out = ours.double()(pts.double(), idx0, gripper_depth=0.1034, gripper_width=0.08)
+    torch.testing.assert_close(out["points"], r_pts[0], atol=0, rtol=0)
+    torch.testing.assert_close(out["logits"], r_s[0], atol=1e-7, rtol=1e-9)
+    torch.testing.assert_close(out["widths"], r_w[0], atol=1e-9, rtol=0)
+    # the reference builds its poses in float32 (torch.eye(4)): compare at float32 precision
+    torch.testing.assert_close(out["grasps"].float(), r_grasps[0].float(), atol=2e-6, rtol=0)
+    # float32, as served: decisions and poses agree within rounding
+    with torch.inference_mode():
+        r_pts, r_grasps, r_s, r_w, _, _ = reference.float()(pts[:, 3:], pcd_poses=pts, batch=zeros, idxs=idx0,
+                                                            gripper_depth=0.1034, gripper_width=0.08)
+        out = ours.float()(pts, idx0, gripper_depth=0.1034, gripper_width=0.08)
+    torch.testing.assert_close(out["points"], r_pts[0], atol=0, rtol=0)
+    torch.testing.assert_close(torch.sigmoid(out["logits"]), torch.sigmoid(r_s[0]), atol=1e-3, rtol=0)
+    torch.testing.assert_close(out["grasps"][:, :3, 3], r_grasps[0][:, :3, 3], atol=5e-4, rtol=0)
+    torch.testing.assert_close(out["grasps"][:, :3, :3], r_grasps[0][:, :3, :3], atol=1e-2, rtol=0)
+    torch.testing.assert_close(out["widths"], r_w[0], atol=1e-4, rtol=0)
