@@ -85,17 +85,32 @@ def ball_query_multi(src: torch.Tensor, centers: torch.Tensor, radii, k: int = M
     from scipy.spatial import cKDTree
 
     S, C = src.detach().numpy(), centers.detach().numpy()
-    tree = cKDTree(S)
-    M = len(C)
+    N, M = len(S), len(C)
+    # The first k by index lie in the lowest index ranges: search growing index prefixes and stop for a
+    # centre once it has k, so dense clouds cost no more than sparse ones. Exact, not an approximation.
+    bounds = [0] + [b for b in (1024, 4096, 16384) if b < N] + [N]
+    trees = {}
     out = []
     for r in radii:
-        lists = tree.query_ball_point(C, r=r, return_sorted=True, workers=-1)  # ascending indices
-        firsts = [l[:k] for l in lists]
-        lens = np.fromiter((len(l) for l in firsts), dtype=np.int64, count=M)
-        valid = np.arange(k)[None] < lens[:, None]
+        found: list[list[np.ndarray]] = [[] for _ in range(M)]
+        count = np.zeros(M, dtype=np.int64)
+        todo = np.arange(M)
+        for lo, hi in zip(bounds[:-1], bounds[1:]):
+            if len(todo) == 0:
+                break
+            if lo not in trees:
+                trees[lo] = cKDTree(S[lo:hi])
+            lists = trees[lo].query_ball_point(C[todo], r=r, return_sorted=True, workers=-1)
+            for m, l in zip(todo, lists):
+                if l:
+                    need = k - count[m]
+                    found[m].append(np.asarray(l[:need], dtype=np.int64) + lo)
+                    count[m] += min(len(l), need)
+            todo = todo[count[todo] < k]
+        valid = np.arange(k)[None] < count[:, None]
         idx = np.zeros((M, k), dtype=np.int64)
-        if lens.sum():
-            idx[valid] = np.concatenate([np.asarray(l, dtype=np.int64) for l in firsts])
+        if count.sum():
+            idx[valid] = np.concatenate([np.concatenate(f) for f in found if f])
         out.append((torch.from_numpy(idx), torch.from_numpy(valid)))
     return out
 
