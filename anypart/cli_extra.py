@@ -119,3 +119,37 @@ def bench_latency(n: int = typer.Option(10, help="requests per configuration"),
     Console().print(st)
     Console().print(f"bare round trip {res['bare_roundtrip_ms']:.1f} ms; cluster overhead {res['overhead_ms']:.1f} ms "
                     f"({res['overhead_ratio_to_bare']:.2f}x a bare round trip); overlap ratio {res['overlap_ratio']:.2f}")
+
+
+@bench_app.command("grasp")
+def bench_grasp(repeats: int = typer.Option(5), as_json: bool = typer.Option(False, "--json"),
+                no_reference: bool = typer.Option(False, help="skip timing cgn-pytorch's own code")):
+    """Per grasp backend: median / p95 time and grasps per call; the reference package in the same run."""
+    from anypart.bench.grasp import run
+
+    res = run(repeats, reference=not no_reference)
+    if as_json:
+        print(json.dumps(res))
+        return
+    t = Table(title=f"grasp backends ({res['device']}, {res['threads']} threads)")
+    for c in ("backend", "median ms", "p95 ms", "grasps/call"):
+        t.add_column(c)
+    for k, v in res["backends"].items():
+        if "error" in v:
+            t.add_row(k, v["error"], "", "")
+        else:
+            t.add_row(k, f"{v['median_ms']:.1f}", f"{v['p95_ms']:.1f}", f"{v['grasps_per_call']:.1f}")
+    if res.get("reference") and "median_ms" in res["reference"]:
+        r = res["reference"]
+        t.add_row("reference: " + r["what"], f"{r['median_ms']:.1f}", f"{r['p95_ms']:.1f}", "2048")
+    Console().print(t)
+    if "ratio_reference_over_ours" in res:
+        Console().print(f"reference / ours (network on the bundled scenes): {res['ratio_reference_over_ours']:.2f}x")
+    st = Table(title="per scene (median ms, grasps returned)")
+    st.add_column("scene")
+    names = sorted({b for v in res["scenes"].values() for b in v})
+    for n in names:
+        st.add_column(n)
+    for scene, v in res["scenes"].items():
+        st.add_row(scene, *[f"{v[n]['median_ms']:.0f} ({v[n]['grasps']})" if n in v else "" for n in names])
+    Console().print(st)

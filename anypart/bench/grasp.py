@@ -1,0 +1,116 @@
+"""Grasp benchmark: each backend on cgn-pytorch's bundled scenes and on rendered scenes, against the reference.
+
+- bundled scenes (20k-point clouds): the network call itself, ours vs cgn-pytorch's own code (same
+  points, same first-level sample), measured in the same run;
+- rendered scenes (synthetic 640x480 depth, mug handle / mug body / box, and a pybullet frame): the
+  whole stage, ``predict_grasps`` (candidates, on-part filter, collision check, NMS), per backend.
+"""
+from __future__ import annotations
+
+import time
+
+import numpy as np
+
+
+def _stats(ts):
+    a = np.asarray(ts) * 1000.0
+    return float(np.median(a)), float(np.percentile(a, 95))
+
+
+def _rendered_scenes():
+    from anypart.grasp.synthetic import default_scene
+
+    scenes = []
+    for kind, part, yaw in (("mug", "handle", 0.3), ("mug", "body", -0.6), ("box", "box", 0.4)):
+        s = default_scene(kind, yaw=yaw)
+        scenes.append((f"synthetic {kind}/{part}", s.depth, s.K, s.mask(part)))
+    try:
+        from anypart.robot.objects import load_library
+        from anypart.robot.sim import SimWorld
+        from anypart.robot.trials import observation_q
+        from anypart.robot.panda import PandaKinematics
+
+        lib = {o.name: o for o in load_library()}
+        w = SimWorld()
+        obj = w.add_object(lib["blue mug"], (0.5, 0.0), 0.5)
+        w.settle(240)
+        w.reset_arm(observation_q(PandaKinematics(), w, (0.5, 0.0)))
+        f = w.capture()
+        scenes.append(("pybullet mug/handle", f["depth"], f["K"], w.part_mask(f, obj, "handle")))
+        w.close()
+    except ImportError:
+        pass
+    return scenes
+
+
+def run(repeats: int = 5, backends: tuple[str, ...] = ("antipodal", "contact-graspnet"), reference: bool = True) -> dict:
+    import torch
+
+    from anypart.grasp.registry import GRASP_BACKENDS
+    from anypart.grasp.scene import prepare_scene
+    from anypart.grasp.stage import Mode, predict_grasps
+
+    torch.set_flush_denormal(True)
+    out: dict = {"backends": {}, "reference": None, "device": "cuda" if torch.cuda.is_available() else "cpu",
+                 "threads": torch.get_num_threads(), "scenes": {}}
+    scenes = [(n, prepare_scene(d, K), m) for n, d, K, m in _rendered_scenes()]
+    for name in backends:
+        b = GRASP_BACKENDS.create(name)
+        if not b.weights_present():
+            out["backends"][name] = {"error": "weights not present"}
+            continue
+        b.load()
+        b.warmup()
+        ts, counts = [], []
+        for label, scene, mask in scenes:
+            per = []
+            for r in range(repeats):
+                t = time.perf_counter()
+                g = predict_grasps(b, scene, mask, Mode.MASK, top_k=10, seed=r)
+                per.append(time.perf_counter() - t)
+                counts.append(len(g))
+            ts += per
+            out["scenes"].setdefault(label, {})[name] = {"median_ms": _stats(per)[0], "grasps": len(g)}
+        med, p95 = _stats(ts)
+        out["backends"][name] = {"median_ms": med, "p95_ms": p95, "grasps_per_call": float(np.mean(counts))}
+    # the network alone on the bundled scenes, ours vs the reference, same points
+    from anypart.bench.reference_cgn import package_dir
+
+    pkg = package_dir()
+    if pkg is not None and "contact-graspnet" in backends:
+        from anypart.grasp.cgn_model import ContactGraspNet, farthest_point_sample
+
+        ck = torch.load(pkg / "checkpoints" / "current.pth", map_location="cpu", weights_only=True)
+        ours = ContactGraspNet()
+        ours.load_state_dict(ck["state_dict"])
+        ours.eval()
+        clouds = [torch.from_numpy(np.load(p, allow_pickle=True)["arr_0"][0]).float()
+                  for p in sorted((pkg / "scenes").glob("*.npz"))]
+        t_ours = []
+        for pts in clouds:
+            for _ in range(repeats):
+                t = time.perf_counter()
+                idx0 = farthest_point_sample(pts, 2048)
+                with torch.inference_mode():
+                    ours(pts, idx0)
+                t_ours.append(time.perf_counter() - t)
+        med, p95 = _stats(t_ours)
+        out["backends"]["contact-graspnet (network, bundled scenes)"] = {"median_ms": med, "p95_ms": p95,
+                                                                         "grasps_per_call": 2048.0}
+        if reference:
+            try:
+                from anypart.bench.reference_cgn import load_reference, ref_fps, run_reference
+
+                ref = load_reference()
+                t_ref = []
+                for pts in clouds:
+                    for _ in range(max(1, repeats // 2)):
+                        t = time.perf_counter()
+                        run_reference(ref, pts, ref_fps(pts, ratio=2048 / len(pts)))
+                        t_ref.append(time.perf_counter() - t)
+                rmed, rp95 = _stats(t_ref)
+                out["reference"] = {"median_ms": rmed, "p95_ms": rp95, "what": "cgn_pytorch 0.4.3 CGN.forward + FPS"}
+                out["ratio_reference_over_ours"] = rmed / med
+            except ImportError as e:
+                out["reference"] = {"error": f"reference not runnable: {e} (pip install torch-geometric==2.4.0)"}
+    return out
