@@ -1,6 +1,8 @@
 """CLIPSeg (CIDAS/clipseg-rd64-refined) through HF transformers: a part prompt -> a thresholded mask.
 
-Preprocessing is our own (resize to the model's 352 px, CLIP mean/std) so no torchvision is needed.
+Preprocessing is our own, matching CLIPSeg's ViT image processor (PIL bicubic resize to the model's
+352 px square, scale to [0, 1], CLIP mean/std; tests compare it with ViTImageProcessorPil), so no
+torchvision is needed.
 """
 from __future__ import annotations
 
@@ -14,10 +16,10 @@ CLIP_STD = np.array([0.26862954, 0.26130258, 0.27577711], np.float32)
 
 
 def preprocess(crop: np.ndarray, size: int) -> np.ndarray:
-    """(1, 3, size, size) float32: bicubic resize to a square, scale to [0, 1], CLIP normalisation."""
-    import cv2
+    """(1, 3, size, size) float32: PIL bicubic resize to a square, scale to [0, 1], CLIP normalisation."""
+    from PIL import Image
 
-    x = cv2.resize(crop, (size, size), interpolation=cv2.INTER_CUBIC).astype(np.float32) / 255.0
+    x = np.asarray(Image.fromarray(crop).resize((size, size), Image.BICUBIC), dtype=np.float32) / 255.0
     x = (x - CLIP_MEAN) / CLIP_STD
     return x.transpose(2, 0, 1)[None]
 

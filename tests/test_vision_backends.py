@@ -1,0 +1,158 @@
+"""Detector and part-segmenter backends on tiny random HF models, offline, through the real loading path."""
+from __future__ import annotations
+
+import grpc
+import numpy as np
+import pytest
+
+pytest.importorskip("transformers")
+from tests import hf_tiny  # noqa: E402
+
+IMG = (np.random.default_rng(0).random((120, 160, 3)) * 255).astype(np.uint8)
+
+
+@pytest.fixture(scope="module")
+def model_dirs(tmp_path_factory):
+    root = tmp_path_factory.mktemp("hf")
+    return {
+        "owlv2": hf_tiny.owl(str(root / "owlv2"), "owlv2"),
+        "owlvit": hf_tiny.owl(str(root / "owlvit"), "owlvit"),
+        "grounding-dino": hf_tiny.grounding_dino(str(root / "gdino")),
+        "clipseg": hf_tiny.clipseg(str(root / "clipseg")),
+    }
+
+
+def test_real_clip_tokenisation_offline():
+    tok = hf_tiny.clip_tokenizer()
+    assert len(hf_tiny.clip_vocab()[0]) == 49408
+    assert tok("a photo of a cat")["input_ids"] == [49406, 320, 1125, 539, 320, 2368, 49407]
+
+
+@pytest.mark.parametrize("family", ["owlv2", "owlvit", "grounding-dino"])
+def test_detector_families_load_and_detect(model_dirs, family):
+    from anypart.detector.backends.hf import HFZeroShotDetector
+    from anypart.detector.server import detect
+
+    b = HFZeroShotDetector(f"tiny-{family}", local_dir=model_dirs[family])
+    assert b.weights_present()
+    b.load()
+    b.warmup()
+    assert b.family == family
+    boxes = detect(b, IMG, ["red mug", "cup"], max_boxes=5)
+    assert 1 <= len(boxes) <= 5
+    for bx in boxes:
+        assert 0 <= bx.x0 < bx.x1 <= 160 and 0 <= bx.y0 < bx.y1 <= 120 and bx.label in ("red mug", "cup")
+    assert [bx.score for bx in boxes] == sorted((bx.score for bx in boxes), reverse=True)
+    assert ("red mug", "cup") in b._text_cache  # the prompts' tokens are cached ...
+    n = len(b._text_cache)
+    detect(b, IMG, ["red mug", "cup"])
+    assert len(b._text_cache) == n  # ... and reused
+
+
+@pytest.mark.parametrize("family,expected", [
+    ("owlv2", (256.0, 128.0, 384.0, 192.0)),  # OWLv2 pads 640x480 to a 640 square: y scales by 640
+    ("owlvit", (256.0, 96.0, 384.0, 144.0)),  # OWL-ViT stretches: y scales by 480
+])
+def test_boxes_come_back_in_original_pixels(model_dirs, family, expected, monkeypatch):
+    """A head output whose answer is known: one patch wins with box (cx, cy, w, h) = (.5, .25, .2, .1)."""
+    import torch
+    from types import SimpleNamespace
+
+    from anypart.detector.backends.hf import HFZeroShotDetector
+
+    b = HFZeroShotDetector("t", local_dir=model_dirs[family])
+    b.load()
+    b._text_inputs(["mug", "cup"])  # tokenise with the real model before its forward is replaced
+    n = 16
+    logits = torch.full((1, n, 2), -10.0)
+    logits[0, 3, 0] = 5.0
+    boxes = torch.tensor([[0.5, 0.25, 0.2, 0.1]]).repeat(1, n, 1)
+    monkeypatch.setattr(b, "model", lambda **kw: SimpleNamespace(logits=logits, pred_boxes=boxes,
+                                                                  **{"objectness_logits": None}))
+    dets = b.detect(np.zeros((480, 640, 3), np.uint8), ["mug", "cup"])
+    best = max(dets, key=lambda d: d.score)
+    assert best.label == "mug" and best.score == pytest.approx(torch.sigmoid(torch.tensor(5.0)).item(), rel=1e-5)
+    np.testing.assert_allclose(best.box, expected, atol=1e-3)
+
+
+def test_clipseg_preprocessing_matches_the_reference_processor():
+    from PIL import Image
+    from transformers import ViTImageProcessorPil
+
+    from anypart.segmenter.backends.clipseg import CLIP_MEAN, CLIP_STD, preprocess
+
+    ref = ViTImageProcessorPil(size={"height": 352, "width": 352}, image_mean=CLIP_MEAN.tolist(),
+                               image_std=CLIP_STD.tolist(), resample=3)
+    expected = ref(images=Image.fromarray(IMG), return_tensors="np")["pixel_values"]
+    np.testing.assert_allclose(preprocess(IMG, 352), expected, atol=1e-6)
+
+
+def test_clipseg_masks_at_crop_resolution(model_dirs):
+    from anypart.segmenter.backends.clipseg import CLIPSegBackend
+    from anypart.segmenter.server import segment
+
+    b = CLIPSegBackend(local_dir=model_dirs["clipseg"], threshold=0.5)
+    b.load()
+    b.warmup()
+    prob = b.probabilities(IMG, "handle")
+    mask, score = segment(b, IMG, "handle")
+    assert mask.shape == IMG.shape[:2] and mask.dtype == bool
+    np.testing.assert_array_equal(mask, prob >= 0.5)
+    assert 0.0 <= score <= 1.0
+
+
+def test_missing_weights_name_the_model_and_the_command(monkeypatch, tmp_path):
+    from anypart.detector.registry import DETECTOR_BACKENDS
+    from anypart.errors import MissingWeights
+
+    monkeypatch.setenv("HF_HOME", str(tmp_path))  # an empty cache
+    monkeypatch.delenv("ANYPART_MODELS_DIR", raising=False)
+    b = DETECTOR_BACKENDS.create("owlv2-b16-ensemble")
+    assert not b.weights_present()
+    with pytest.raises(MissingWeights) as e:
+        b.load()
+    assert "google/owlv2-base-patch16-ensemble" in e.value.message
+    assert "anypart models download owlv2-b16-ensemble" in e.value.message
+
+
+def test_any_hub_id_or_directory_is_a_backend(model_dirs):
+    from anypart.detector.registry import DETECTOR_BACKENDS
+
+    b = DETECTOR_BACKENDS.create(model_dirs["owlv2"])
+    assert b.weights_present()
+    assert DETECTOR_BACKENDS.entry("someorg/some-detector").model_id == "someorg/some-detector"
+
+
+def test_vlpart_without_detectron2_is_not_serving_with_a_clear_message():
+    from anypart.detector.server import detect  # noqa: F401  (module import must not need detectron2)
+    from anypart.errors import FailedPrecondition
+    from anypart.segmenter.registry import SEGMENTER_BACKENDS
+
+    b = SEGMENTER_BACKENDS.create("vlpart-r50")
+    with pytest.raises(FailedPrecondition, match="detectron2"):
+        b.load()
+
+
+def test_detector_and_segmenter_serve_tiny_models_over_grpc(model_dirs):
+    from anypart.codec import decode_mask, encode_image
+    from anypart.detector.backends.hf import HFZeroShotDetector
+    from anypart.detector.server import create as det
+    from anypart.segmenter.backends.clipseg import CLIPSegBackend
+    from anypart.segmenter.server import create as seg
+    from anypart.v1 import detector_pb2, detector_pb2_grpc, segmenter_pb2, segmenter_pb2_grpc
+    from tests.helpers import ServerThread, config
+
+    d = ServerThread(*det(config=config(), backend=HFZeroShotDetector("tiny", local_dir=model_dirs["owlv2"])))
+    s = ServerThread(*seg(config=config(), backend=CLIPSegBackend(local_dir=model_dirs["clipseg"])))
+    try:
+        with grpc.insecure_channel(d.address) as ch:
+            r = detector_pb2_grpc.DetectorServiceStub(ch).Detect(detector_pb2.DetectRequest(
+                image=encode_image(IMG), prompts=["red mug"], max_boxes=3), timeout=30)
+            assert 1 <= len(r.boxes) <= 3
+        with grpc.insecure_channel(s.address) as ch:
+            r = segmenter_pb2_grpc.PartSegmenterServiceStub(ch).Segment(segmenter_pb2.SegmentRequest(
+                image=encode_image(IMG[:50, :70]), part_prompt="handle"), timeout=30)
+            assert decode_mask(r.mask).shape == (50, 70)
+    finally:
+        d.stop()
+        s.stop()
