@@ -153,3 +153,58 @@ def bench_grasp(repeats: int = typer.Option(5), as_json: bool = typer.Option(Fal
     for scene, v in res["scenes"].items():
         st.add_row(scene, *[f"{v[n]['median_ms']:.0f} ({v[n]['grasps']})" if n in v else "" for n in names])
     Console().print(st)
+
+
+@bench_app.command("vision")
+def bench_vision(arch_only: bool = typer.Option(False, "--arch-only", help="full-size random weights: timings and memory only"),
+                 dataset: Optional[str] = typer.Option(None, help="an AnyPart-Vision layout folder"),
+                 generate: Optional[str] = typer.Option(None, help="write a dataset from the simulator here, then stop"),
+                 detector: list[str] = typer.Option([], help="detector backends to evaluate (with --dataset)"),
+                 segmenter: list[str] = typer.Option([], help="segmenter backends to evaluate (with --dataset)"),
+                 repeats: int = typer.Option(3), threads: int = typer.Option(2),
+                 out_dir: str = typer.Option("out/bench"), as_json: bool = typer.Option(False, "--json")):
+    """The paper's Table II for every detector x segmenter: mIoU single / multi, boxes with IoU < 0.8, times, memory."""
+    from anypart.bench import vision
+
+    os.makedirs(out_dir, exist_ok=True)
+    if generate:
+        n = vision.generate(generate)
+        console.print(f"wrote {n} images to {generate}")
+        return
+    if arch_only:
+        results = vision.arch_only(repeats, threads)
+        rows = vision.table_rows(results)
+    elif dataset:
+        from anypart.detector.registry import DETECTOR_BACKENDS
+        from anypart.segmenter.registry import SEGMENTER_BACKENDS
+
+        rows = []
+        for dn in detector or ["owlv2-b16-ensemble"]:
+            for sn in segmenter or ["clipseg"]:
+                d, s = DETECTOR_BACKENDS.create(dn), SEGMENTER_BACKENDS.create(sn)
+                d.load()
+                s.load()
+                rows.append({"detector": dn, "segmenter": sn, "peak_mb": None, "note": "",
+                             **vision.evaluate(dataset, d, s)})
+        results = {}
+    else:
+        raise typer.BadParameter("give --arch-only, --dataset DIR or --generate DIR")
+    plots = vision.plot(rows, os.path.join(out_dir, "vision"))
+    if as_json:
+        print(json.dumps({"rows": rows, "architectures": results, "plots": plots}))
+        return
+    title = "vision backends" + (" (--arch-only: random weights, accuracy columns meaningless)" if arch_only else "")
+    t = Table(title=title)
+    for c in ("detector", "segmenter", "mIoU single", "mIoU multi", "IoU<0.8", "det ms", "seg ms", "peak MB", "note"):
+        t.add_column(c)
+
+    def f(v, fmt):
+        return "n/a (random weights)" if (v is None and arch_only) else ("" if v is None else fmt.format(v))
+
+    for r in rows:
+        t.add_row(r["detector"], r["segmenter"], f(r["miou_single"], "{:.3f}"), f(r["miou_multi"], "{:.3f}"),
+                  f(r["box_iou_lt_0.8"], "{:.3f}"), "" if r["detector_ms"] is None else f"{r['detector_ms']:.0f}",
+                  "" if r["segmenter_ms"] is None else f"{r['segmenter_ms']:.0f}",
+                  "" if not r["peak_mb"] else f"{r['peak_mb']:.0f}", r["note"][:60])
+    Console().print(t)
+    console.print("plots: " + ", ".join(plots))

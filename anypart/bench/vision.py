@@ -1,0 +1,319 @@
+"""Vision benchmark: every detector x part segmenter, the paper's Table II columns.
+
+Two modes:
+- ``--arch-only``: each architecture built at full size with random weights (no hub is needed),
+  timed on inputs of the real sizes, one subprocess per model so that its peak memory is its own.
+  The accuracy columns are meaningless there and are printed as "n/a (random weights)".
+- with a dataset in the AnyPart-Vision layout (below) and real weights: mIoU single / multi, the
+  fraction of boxes with IoU < 0.8, detector and segmenter time, peak memory.
+
+Dataset layout (``DATASET/``)::
+
+    single/<id>/rgb.png         the image (RGB)
+    single/<id>/part_mask.png   the part's mask (non-zero = part), full resolution
+    single/<id>/meta.json       {"object": "blue mug", "part": "handle", "object_box": [x0, y0, x1, y1]}
+    multi/<id>/...              the same for cluttered scenes
+
+``generate`` writes one from the simulator's part-annotated scenes with the paper's augmentations
+(horizontal flip; rotations -90 to +90 degrees in 30 degree steps).
+"""
+from __future__ import annotations
+
+import json
+import os
+import resource
+import subprocess
+import sys
+import time
+
+import numpy as np
+
+# full-size architectures: (stage, backend names sharing it, builder key)
+ARCHS = {
+    "owlv2-b16": ("detector", ["owlv2-b16", "owlv2-b16-ensemble", "owlv2-b16-finetuned"]),
+    "owlvit-b32": ("detector", ["owlvit-b32"]),
+    "owlvit-l14": ("detector", ["owlvit-l14"]),
+    "grounding-dino-tiny": ("detector", ["grounding-dino-tiny"]),
+    "grounding-dino-base": ("detector", ["grounding-dino-base"]),
+    "clipseg": ("segmenter", ["clipseg"]),
+}
+NOT_BUILDABLE = {
+    "omdet-turbo": "not served yet: its processor needs torchvision (see services/detector/backends/hf.py)",
+    "vlpart-r50": "needs detectron2 (not on PyPI)",
+    "vlpart-swinb": "needs detectron2 (not on PyPI)",
+}
+
+
+def _build(arch: str):
+    """(model, inputs) at full size with random weights."""
+    import torch
+    from transformers import (CLIPSegConfig, CLIPSegForImageSegmentation, GroundingDinoConfig,
+                              GroundingDinoForObjectDetection, Owlv2Config, Owlv2ForObjectDetection, OwlViTConfig,
+                              OwlViTForObjectDetection)
+
+    torch.manual_seed(0)
+    ids = torch.randint(1, 1000, (2, 16))
+    mask = torch.ones_like(ids)
+    if arch == "owlv2-b16":
+        m = Owlv2ForObjectDetection(Owlv2Config(vision_config={"image_size": 960, "patch_size": 16}))
+        return m, {"pixel_values": torch.rand(1, 3, 960, 960), "input_ids": ids, "attention_mask": mask}
+    if arch == "owlvit-b32":
+        m = OwlViTForObjectDetection(OwlViTConfig())
+        return m, {"pixel_values": torch.rand(1, 3, 768, 768), "input_ids": ids, "attention_mask": mask}
+    if arch == "owlvit-l14":
+        cfg = OwlViTConfig(text_config={"hidden_size": 768, "num_attention_heads": 12, "intermediate_size": 3072},
+                           vision_config={"hidden_size": 1024, "num_hidden_layers": 24, "num_attention_heads": 16,
+                                          "intermediate_size": 4096, "patch_size": 14, "image_size": 840},
+                           projection_dim=768)
+        return OwlViTForObjectDetection(cfg), {"pixel_values": torch.rand(1, 3, 840, 840), "input_ids": ids,
+                                               "attention_mask": mask}
+    if arch.startswith("grounding-dino"):
+        kw = {}
+        if arch.endswith("base"):
+            kw["backbone_config"] = {"model_type": "swin", "embed_dim": 128, "depths": [2, 2, 18, 2],
+                                     "num_heads": [4, 8, 16, 32], "window_size": 12, "image_size": 384,
+                                     "out_indices": [2, 3, 4]}
+        m = GroundingDinoForObjectDetection(GroundingDinoConfig(**kw))
+        gids = torch.randint(1000, 2000, (1, 8))
+        return m, {"pixel_values": torch.rand(1, 3, 800, 1066), "pixel_mask": torch.ones(1, 800, 1066, dtype=torch.long),
+                   "input_ids": gids, "attention_mask": torch.ones_like(gids)}
+    if arch == "clipseg":
+        cfg = CLIPSegConfig(vision_config={"patch_size": 16, "image_size": 352}, reduce_dim=64,
+                            use_complex_transposed_convolution=True)
+        ids77 = torch.randint(1, 1000, (1, 77))
+        return CLIPSegForImageSegmentation(cfg), {"pixel_values": torch.rand(1, 3, 352, 352), "input_ids": ids77,
+                                                  "attention_mask": torch.ones_like(ids77)}
+    raise KeyError(arch)
+
+
+def measure(arch: str, repeats: int = 3, threads: int = 2) -> dict:
+    """In this process: build, warm up, time ``repeats`` forwards; peak RSS of the process."""
+    import torch
+
+    torch.set_flush_denormal(True)  # random weights make denormals that slow CPU maths 2-8x
+    torch.set_num_threads(threads)
+    device = "cuda" if torch.cuda.is_available() else "cpu"
+    model, inputs = _build(arch)
+    model = model.eval().to(device)
+    inputs = {k: v.to(device) for k, v in inputs.items()}
+    params = sum(p.numel() for p in model.parameters()) / 1e6
+    if device == "cuda":
+        torch.cuda.reset_peak_memory_stats()
+    ts = []
+    with torch.inference_mode():
+        model(**inputs)
+        for _ in range(repeats):
+            if device == "cuda":
+                torch.cuda.synchronize()
+            t = time.perf_counter()
+            model(**inputs)
+            if device == "cuda":
+                torch.cuda.synchronize()
+            ts.append((time.perf_counter() - t) * 1000)
+    peak = (torch.cuda.max_memory_allocated() / 2 ** 20) if device == "cuda" else \
+        resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
+    return {"arch": arch, "median_ms": float(np.median(ts)), "params_m": params, "peak_mb": peak,
+            "memory_kind": "GPU allocated" if device == "cuda" else "process peak RSS", "device": device,
+            "input": {k: list(v.shape) for k, v in inputs.items() if k == "pixel_values"}}
+
+
+def arch_only(repeats: int = 3, threads: int = 2, archs: list[str] | None = None) -> dict:
+    out = {}
+    for arch in archs or list(ARCHS):
+        r = subprocess.run([sys.executable, "-m", "anypart.bench.vision", arch, str(repeats), str(threads)],
+                           capture_output=True, text=True, timeout=1800)
+        if r.returncode != 0:
+            out[arch] = {"error": r.stderr.strip().splitlines()[-1] if r.stderr.strip() else f"rc {r.returncode}"}
+        else:
+            out[arch] = json.loads(r.stdout.strip().splitlines()[-1])
+    return out
+
+
+def table_rows(results: dict) -> list[dict]:
+    """One row per detector x segmenter combination, from per-architecture measurements."""
+    dets = [(name, arch) for arch, (stage, names) in ARCHS.items() if stage == "detector" for name in names]
+    segs = [(name, arch) for arch, (stage, names) in ARCHS.items() if stage == "segmenter" for name in names]
+    rows = []
+    for dn, da in dets + [(n, None) for n in NOT_BUILDABLE if not n.startswith("vlpart")]:
+        for sn, sa in segs + [(n, None) for n in NOT_BUILDABLE if n.startswith("vlpart")]:
+            d, s = results.get(da, {}) if da else {}, results.get(sa, {}) if sa else {}
+            rows.append({"detector": dn, "segmenter": sn,
+                         "miou_single": None, "miou_multi": None, "box_iou_lt_0.8": None,
+                         "detector_ms": d.get("median_ms"), "segmenter_ms": s.get("median_ms"),
+                         "peak_mb": max(d.get("peak_mb", 0) or 0, s.get("peak_mb", 0) or 0) or None,
+                         "note": NOT_BUILDABLE.get(dn) or NOT_BUILDABLE.get(sn) or d.get("error") or s.get("error") or ""})
+    return rows
+
+
+def plot(rows: list[dict], path_prefix: str) -> list[str]:
+    """IoU-vs-time and IoU-vs-memory scatter plots (with --arch-only the IoU axis is empty, so time vs memory)."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    ok = [r for r in rows if r["detector_ms"] and r["segmenter_ms"]]
+    paths = []
+    have_iou = any(r["miou_single"] is not None for r in ok)
+    fig, ax = plt.subplots(figsize=(7, 5))
+    for r in ok:
+        x = r["detector_ms"] + r["segmenter_ms"]
+        y = r["miou_single"] if have_iou else r["peak_mb"]
+        ax.scatter(x, y)
+        ax.annotate(f"{r['detector']} + {r['segmenter']}", (x, y), fontsize=7)
+    ax.set_xlabel("detector + segmenter time per image (ms)")
+    ax.set_ylabel("mIoU (single)" if have_iou else "peak memory (MB)")
+    ax.set_title("IoU vs time" if have_iou else "time vs memory (random weights: no IoU)")
+    fig.tight_layout()
+    p = f"{path_prefix}_{'iou_time' if have_iou else 'time_memory'}.png"
+    fig.savefig(p, dpi=110)
+    plt.close(fig)
+    paths.append(p)
+    if have_iou:
+        fig, ax = plt.subplots(figsize=(7, 5))
+        for r in ok:
+            ax.scatter(r["peak_mb"], r["miou_single"])
+            ax.annotate(f"{r['detector']} + {r['segmenter']}", (r["peak_mb"], r["miou_single"]), fontsize=7)
+        ax.set_xlabel("peak memory (MB)")
+        ax.set_ylabel("mIoU (single)")
+        fig.tight_layout()
+        p = f"{path_prefix}_iou_memory.png"
+        fig.savefig(p, dpi=110)
+        plt.close(fig)
+        paths.append(p)
+    return paths
+
+
+# ------------------------------------------------------------------------------------------ datasets
+def iou(a: np.ndarray, b: np.ndarray) -> float:
+    union = np.logical_or(a, b).sum()
+    return float(np.logical_and(a, b).sum() / union) if union else 1.0
+
+
+def box_iou(a, b) -> float:
+    ix = max(0.0, min(a[2], b[2]) - max(a[0], b[0]))
+    iy = max(0.0, min(a[3], b[3]) - max(a[1], b[1]))
+    inter = ix * iy
+    ua = (a[2] - a[0]) * (a[3] - a[1]) + (b[2] - b[0]) * (b[3] - b[1]) - inter
+    return inter / ua if ua > 0 else 0.0
+
+
+def read_dataset(root: str):
+    """Yield (split, id, rgb, part_mask, meta) from an AnyPart-Vision layout folder."""
+    import cv2
+
+    for split in ("single", "multi"):
+        d = os.path.join(root, split)
+        if not os.path.isdir(d):
+            continue
+        for sid in sorted(os.listdir(d)):
+            p = os.path.join(d, sid)
+            rgb = cv2.cvtColor(cv2.imread(os.path.join(p, "rgb.png")), cv2.COLOR_BGR2RGB)
+            mask = cv2.imread(os.path.join(p, "part_mask.png"), cv2.IMREAD_GRAYSCALE) > 0
+            with open(os.path.join(p, "meta.json")) as f:
+                meta = json.load(f)
+            yield split, sid, rgb, mask, meta
+
+
+def evaluate(root: str, detector, segmenter) -> dict:
+    """The pipeline's perception (top box, +5 %, crop, segment, paste) against the dataset's masks."""
+    from anypart.detector.server import detect
+    from anypart.orchestrator.pipeline import BOX_EXPAND, expand_box
+    from anypart.segmenter.server import segment
+
+    res = {"single": [], "multi": []}
+    box_ious, t_det, t_seg = [], [], []
+    for split, _, rgb, gt, meta in read_dataset(root):
+        h, w = gt.shape
+        t = time.perf_counter()
+        boxes = detect(detector, rgb, [meta["object"]])
+        t_det.append((time.perf_counter() - t) * 1000)
+        pred = np.zeros_like(gt)
+        if boxes:
+            b = boxes[0]
+            if meta.get("object_box"):
+                box_ious.append(box_iou((b.x0, b.y0, b.x1, b.y1), meta["object_box"]))
+            x0, y0, x1, y1 = expand_box((b.x0, b.y0, b.x1, b.y1), BOX_EXPAND, w, h)
+            t = time.perf_counter()
+            m, _ = segment(segmenter, rgb[y0:y1, x0:x1], meta["part"], meta["object"])
+            t_seg.append((time.perf_counter() - t) * 1000)
+            pred[y0:y1, x0:x1] = m
+        elif meta.get("object_box"):
+            box_ious.append(0.0)
+        res[split].append(iou(pred, gt))
+    return {"miou_single": float(np.mean(res["single"])) if res["single"] else None,
+            "miou_multi": float(np.mean(res["multi"])) if res["multi"] else None,
+            "box_iou_lt_0.8": float(np.mean(np.array(box_ious) < 0.8)) if box_ious else None,
+            "detector_ms": float(np.median(t_det)) if t_det else None,
+            "segmenter_ms": float(np.median(t_seg)) if t_seg else None,
+            "n": {k: len(v) for k, v in res.items()}}
+
+
+def _augment(rgb, mask, box, flip: bool, deg: float):
+    import cv2
+
+    h, w = mask.shape
+    if flip:
+        rgb, mask = rgb[:, ::-1].copy(), mask[:, ::-1].copy()
+        box = [w - box[2], box[1], w - box[0], box[3]]
+    if deg:
+        M = cv2.getRotationMatrix2D(((w - 1) / 2, (h - 1) / 2), deg, 1.0)
+        rgb = cv2.warpAffine(rgb, M, (w, h), flags=cv2.INTER_LINEAR, borderValue=(0, 0, 0))
+        mask = cv2.warpAffine(mask.astype(np.uint8), M, (w, h), flags=cv2.INTER_NEAREST) > 0
+        corners = np.array([[box[0], box[1], 1], [box[2], box[1], 1], [box[0], box[3], 1], [box[2], box[3], 1]])
+        c = corners @ M.T
+        box = [max(0, c[:, 0].min()), max(0, c[:, 1].min()), min(w, c[:, 0].max()), min(h, c[:, 1].max())]
+    return rgb, mask, [float(v) for v in box]
+
+
+def generate(root: str, n_single: int = 6, n_multi: int = 3, seed: int = 0,
+             rotations=(-90, -60, -30, 0, 30, 60, 90), flips=(False, True)) -> int:
+    """Write an AnyPart-Vision dataset from simulated part-annotated scenes, with the paper's augmentations."""
+    import cv2
+
+    from anypart.robot.objects import load_library
+    from anypart.robot.panda import PandaKinematics
+    from anypart.robot.sim import SimWorld
+    from anypart.robot.trials import multi_object_trials, observation_q, single_object_trials
+
+    lib = load_library()
+    kin = PandaKinematics()
+    rng = np.random.default_rng(seed)
+    singles = single_object_trials(lib, seed)
+    specs = [singles[i] for i in rng.choice(len(singles), min(n_single, len(singles)), replace=False)]
+    specs += multi_object_trials(lib, n_scenes=n_multi, per_scene=1, seed=seed)
+    count = 0
+    for k, spec in enumerate(specs):
+        w = SimWorld(seed=spec.seed)
+        try:
+            placed = {n: w.add_object(next(o for o in lib if o.name == n), (x, y), yaw) for n, x, y, yaw in spec.objects}
+            w.settle(240)
+            tx, ty = next((x, y) for n, x, y, _ in spec.objects if n == spec.target)
+            w.reset_arm(observation_q(kin, w, (tx, ty)))
+            f = w.capture()
+            obj = placed[spec.target]
+            mask = w.part_mask(f, obj, spec.part)
+            whole = f["body"] == obj.body
+            if not mask.any():
+                continue
+            r, c = np.nonzero(whole)
+            box = [float(c.min()), float(r.min()), float(c.max() + 1), float(r.max() + 1)]
+            for flip in flips:
+                for deg in rotations:
+                    rgb, m, b = _augment(f["rgb"], mask, box, flip, deg)
+                    d = os.path.join(root, spec.scene, f"{k:03d}_{'f' if flip else 'n'}{deg:+d}")
+                    os.makedirs(d, exist_ok=True)
+                    cv2.imwrite(os.path.join(d, "rgb.png"), cv2.cvtColor(rgb, cv2.COLOR_RGB2BGR))
+                    cv2.imwrite(os.path.join(d, "part_mask.png"), m.astype(np.uint8) * 255)
+                    with open(os.path.join(d, "meta.json"), "w") as fh:
+                        json.dump({"object": spec.target, "part": spec.part, "object_box": b}, fh)
+                    count += 1
+        finally:
+            w.close()
+    return count
+
+
+if __name__ == "__main__":  # worker: python -m anypart.bench.vision ARCH [REPEATS] [THREADS]
+    arch = sys.argv[1]
+    print(json.dumps(measure(arch, int(sys.argv[2]) if len(sys.argv) > 2 else 3,
+                             int(sys.argv[3]) if len(sys.argv) > 3 else 2)))
