@@ -5,7 +5,7 @@ BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 BUF := .tools/node_modules/.bin/buf
 
-.PHONY: setup proto lint-proto test test-fast demo up bench clean wheelhouse compose-config
+.PHONY: setup proto lint-proto test test-fast demo up bench clean wheelhouse compose-config models-dir images docker-deps
 
 setup: $(STAMP) anypart/v1/__init__.py
 
@@ -57,6 +57,28 @@ bench: setup
 
 compose-config:
 	docker-compose -f deploy/compose.yaml config -q
+
+# Offline images: our wheel (with the generated protocol code) and every dependency, for robots
+# without internet; the Dockerfiles install from here with --no-index.
+wheelhouse: setup
+	rm -rf dist && $(BIN)/pip wheel -q --no-deps --no-build-isolation -w dist .
+	$(BIN)/pip download -q -d wheelhouse --find-links dist 'anypart[detector,segmenter,grasp]'
+
+# The folder compose mounts at /models: the Contact-GraspNet checkpoint (HF models go under models/hf).
+models-dir: setup
+	mkdir -p models/contact-graspnet models/hf
+	cp "$$($(BIN)/python -c 'from anypart.grasp.backends.contact_graspnet import checkpoint_path; print(checkpoint_path())')" models/contact-graspnet/current.pth
+
+images: wheelhouse
+	docker build -t anypart/base:latest -f deploy/docker/base.Dockerfile .
+	docker build -t anypart/base-torch:latest -f deploy/docker/base-torch.Dockerfile .
+	for s in orchestrator detector segmenter grasp; do docker build -t anypart/$$s:latest -f deploy/docker/$$s.Dockerfile . || exit 1; done
+
+# The engine for the deployment test (Debian, as root); without it that test skips with the reason.
+docker-deps:
+	@if [ "$$(id -u)" = 0 ] && ! command -v dockerd >/dev/null; then \
+		DEBIAN_FRONTEND=noninteractive apt-get install -y -q docker.io docker-compose debootstrap >/dev/null || \
+		echo "docker-deps: apt-get failed; the deployment test will skip"; fi
 
 clean:
 	rm -rf $(VENV) anypart/v1 .tools build *.egg-info

@@ -1,0 +1,13 @@
+# AnyPart detector: installs only the detector extra. Weights are mounted at /models (and the HF cache), never baked in.
+ARG BASE=anypart/base-torch:latest
+FROM ${BASE}
+COPY dist/ /dist/
+RUN /opt/venv/bin/pip install --no-index --find-links /wheelhouse --find-links /dist "anypart[detector]"
+
+USER anypart
+ENV ANYPART_MODELS_DIR=/models HF_HOME=/models/hf
+EXPOSE 50052
+HEALTHCHECK --interval=5s --timeout=4s --start-period=120s --retries=5 \
+    CMD ["python", "-m", "anypart.healthcheck", "127.0.0.1:50052"]
+ENTRYPOINT ["anypart", "serve", "detector"]
+CMD ["--host", "0.0.0.0", "--port", "50052"]

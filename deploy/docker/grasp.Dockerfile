@@ -1,0 +1,13 @@
+# AnyPart grasp: installs only the grasp extra. Weights are mounted at /models (and the HF cache), never baked in.
+ARG BASE=anypart/base-torch:latest
+FROM ${BASE}
+COPY dist/ /dist/
+RUN /opt/venv/bin/pip install --no-index --find-links /wheelhouse --find-links /dist "anypart[grasp]"
+# the Contact-GraspNet checkpoint is mounted: /models/contact-graspnet/current.pth (`make models-dir`)
+USER anypart
+ENV ANYPART_MODELS_DIR=/models HF_HOME=/models/hf
+EXPOSE 50054
+HEALTHCHECK --interval=5s --timeout=4s --start-period=120s --retries=5 \
+    CMD ["python", "-m", "anypart.healthcheck", "127.0.0.1:50054"]
+ENTRYPOINT ["anypart", "serve", "grasp"]
+CMD ["--host", "0.0.0.0", "--port", "50054"]

@@ -1,0 +1,13 @@
+# AnyPart orchestrator: the base install only: no torch. Weights are mounted at /models (and the HF cache), never baked in.
+ARG BASE=anypart/base:latest
+FROM ${BASE}
+COPY dist/ /dist/
+RUN /opt/venv/bin/pip install --no-index --find-links /wheelhouse --find-links /dist anypart
+
+USER anypart
+ENV ANYPART_MODELS_DIR=/models HF_HOME=/models/hf
+EXPOSE 50051
+HEALTHCHECK --interval=5s --timeout=4s --start-period=120s --retries=5 \
+    CMD ["python", "-m", "anypart.healthcheck", "127.0.0.1:50051"]
+ENTRYPOINT ["anypart", "serve", "orchestrator"]
+CMD ["--host", "0.0.0.0", "--port", "50051"]

@@ -1,0 +1,65 @@
+# AnyPart detector: one model backend per pod; a headless Service so gRPC clients (dns:/// +
+# round_robin) see every pod; native gRPC probes; scaled by the HPA below.
+apiVersion: apps/v1
+kind: Deployment
+metadata:
+  name: anypart-detector
+  labels: {app.kubernetes.io/name: anypart, app.kubernetes.io/component: detector}
+spec:
+  replicas: 1
+  selector:
+    matchLabels: {app.kubernetes.io/name: anypart, app.kubernetes.io/component: detector}
+  template:
+    metadata:
+      labels: {app.kubernetes.io/name: anypart, app.kubernetes.io/component: detector}
+    spec:
+      securityContext: {runAsNonRoot: true, runAsUser: 10001, fsGroup: 10001}
+      containers:
+        - name: detector
+          image: anypart/detector:latest
+          args: ["--host", "0.0.0.0", "--port", "50052", "--backend", "owlv2-b16-ensemble"]
+          ports: [{name: grpc, containerPort: 50052}]
+          env:
+            - {name: ANYPART_MODELS_DIR, value: /models}
+            - {name: HF_HOME, value: /models/hf}
+            - {name: HF_HUB_OFFLINE, value: "1"}
+          resources:
+            requests: {cpu: "1", memory: 4Gi}
+            limits: {memory: 8Gi}
+          readinessProbe:
+            grpc: {port: 50052}
+            periodSeconds: 5
+          livenessProbe:
+            grpc: {port: 50052}
+            initialDelaySeconds: 180
+            periodSeconds: 20
+          startupProbe:
+            grpc: {port: 50052}
+            failureThreshold: 60
+            periodSeconds: 5
+          volumeMounts: [{name: models, mountPath: /models, readOnly: true}]
+      volumes:
+        - name: models
+          persistentVolumeClaim: {claimName: anypart-models}
+---
+apiVersion: v1
+kind: Service
+metadata:
+  name: anypart-detector
+  labels: {app.kubernetes.io/name: anypart, app.kubernetes.io/component: detector}
+spec:
+  clusterIP: None
+  selector: {app.kubernetes.io/name: anypart, app.kubernetes.io/component: detector}
+  ports: [{name: grpc, port: 50052, targetPort: grpc}]
+---
+apiVersion: autoscaling/v2
+kind: HorizontalPodAutoscaler
+metadata:
+  name: anypart-detector
+spec:
+  scaleTargetRef: {apiVersion: apps/v1, kind: Deployment, name: anypart-detector}
+  minReplicas: 1
+  maxReplicas: 4
+  metrics:
+    - type: Resource
+      resource: {name: cpu, target: {type: Utilization, averageUtilization: 70}}

@@ -1,0 +1,65 @@
+# AnyPart grasp: one model backend per pod; a headless Service so gRPC clients (dns:/// +
+# round_robin) see every pod; native gRPC probes; scaled by the HPA below.
+apiVersion: apps/v1
+kind: Deployment
+metadata:
+  name: anypart-grasp
+  labels: {app.kubernetes.io/name: anypart, app.kubernetes.io/component: grasp}
+spec:
+  replicas: 1
+  selector:
+    matchLabels: {app.kubernetes.io/name: anypart, app.kubernetes.io/component: grasp}
+  template:
+    metadata:
+      labels: {app.kubernetes.io/name: anypart, app.kubernetes.io/component: grasp}
+    spec:
+      securityContext: {runAsNonRoot: true, runAsUser: 10001, fsGroup: 10001}
+      containers:
+        - name: grasp
+          image: anypart/grasp:latest
+          args: ["--host", "0.0.0.0", "--port", "50054", "--backend", "contact-graspnet"]
+          ports: [{name: grpc, containerPort: 50054}]
+          env:
+            - {name: ANYPART_MODELS_DIR, value: /models}
+            - {name: HF_HOME, value: /models/hf}
+            - {name: HF_HUB_OFFLINE, value: "1"}
+          resources:
+            requests: {cpu: "1", memory: 4Gi}
+            limits: {memory: 8Gi}
+          readinessProbe:
+            grpc: {port: 50054}
+            periodSeconds: 5
+          livenessProbe:
+            grpc: {port: 50054}
+            initialDelaySeconds: 180
+            periodSeconds: 20
+          startupProbe:
+            grpc: {port: 50054}
+            failureThreshold: 60
+            periodSeconds: 5
+          volumeMounts: [{name: models, mountPath: /models, readOnly: true}]
+      volumes:
+        - name: models
+          persistentVolumeClaim: {claimName: anypart-models}
+---
+apiVersion: v1
+kind: Service
+metadata:
+  name: anypart-grasp
+  labels: {app.kubernetes.io/name: anypart, app.kubernetes.io/component: grasp}
+spec:
+  clusterIP: None
+  selector: {app.kubernetes.io/name: anypart, app.kubernetes.io/component: grasp}
+  ports: [{name: grpc, port: 50054, targetPort: grpc}]
+---
+apiVersion: autoscaling/v2
+kind: HorizontalPodAutoscaler
+metadata:
+  name: anypart-grasp
+spec:
+  scaleTargetRef: {apiVersion: apps/v1, kind: Deployment, name: anypart-grasp}
+  minReplicas: 1
+  maxReplicas: 4
+  metrics:
+    - type: Resource
+      resource: {name: cpu, target: {type: Utilization, averageUtilization: 70}}

@@ -1,0 +1,161 @@
+"""Deployment: compose and Kubernetes manifests validate; a real engine builds, runs, scales and fails over."""
+from __future__ import annotations
+
+import json
+import os
+import pathlib
+import shutil
+import subprocess
+import time
+
+import numpy as np
+import pytest
+import yaml
+
+ROOT = pathlib.Path(__file__).resolve().parent.parent
+DEPLOY = ROOT / "deploy"
+MODEL_SERVICES = ("detector", "segmenter", "grasp")
+
+
+def _compose(*files):
+    return ["docker-compose", *sum((["-f", str(DEPLOY / f)] for f in files), [])]
+
+
+@pytest.mark.skipif(shutil.which("docker-compose") is None, reason="docker-compose is not installed")
+@pytest.mark.parametrize("files", [("compose.yaml",), ("compose.yaml", "compose.gpu.yaml"),
+                                   ("compose.yaml", "compose.hostnet.yaml")])
+def test_compose_config_validates(files):
+    r = subprocess.run(_compose(*files) + ["config", "-q"], capture_output=True, text=True, timeout=60)
+    assert r.returncode == 0, r.stderr
+
+
+def test_compose_is_scalable_and_healthy_by_construction():
+    spec = yaml.safe_load((DEPLOY / "compose.yaml").read_text())
+    services = spec["services"]
+    assert set(services) == {"orchestrator", *MODEL_SERVICES}
+    for name in MODEL_SERVICES:
+        s = services[name]
+        assert "ports" not in s and "container_name" not in s, f"{name} must scale: no fixed host ports or names"
+        assert "anypart.healthcheck" in " ".join(s["healthcheck"]["test"])
+        assert any(v.endswith(":/models:ro") for v in s["volumes"]), "weights are mounted, read-only"
+    orch = services["orchestrator"]
+    assert len(orch["ports"]) == 1
+    assert {k: v["condition"] for k, v in orch["depends_on"].items()} == {s: "service_healthy" for s in MODEL_SERVICES}
+    assert all(orch["environment"][f"ANYPART_{s.upper()}_ADDR"].startswith("dns:///") for s in MODEL_SERVICES)
+    gpu = yaml.safe_load((DEPLOY / "compose.gpu.yaml").read_text())["services"]
+    for name in MODEL_SERVICES:
+        assert gpu[name]["deploy"]["resources"]["reservations"]["devices"][0]["capabilities"] == ["gpu"]
+
+
+def test_each_image_installs_only_its_extra():
+    for svc in ("orchestrator", *MODEL_SERVICES):
+        text = (DEPLOY / "docker" / f"{svc}.Dockerfile").read_text()
+        assert "USER anypart" in text and "HEALTHCHECK" in text and "--no-index" in text
+        if svc == "orchestrator":
+            assert "ARG BASE=anypart/base:latest" in text and "anypart[" not in text  # no torch
+        else:
+            assert f'"anypart[{svc}]"' in text and "base-torch" in text
+    assert "torch" not in (DEPLOY / "docker" / "base.Dockerfile").read_text().split("pip install", 1)[1]
+
+
+@pytest.mark.skipif(shutil.which("kubectl") is None, reason="kubectl is not installed")
+@pytest.mark.parametrize("overlay", ["cpu", "gpu"])
+def test_kubernetes_overlays_render_and_are_consistent(overlay):
+    r = subprocess.run(["kubectl", "kustomize", str(DEPLOY / "k8s" / "overlays" / overlay)], capture_output=True,
+                       text=True, timeout=60)
+    assert r.returncode == 0, r.stderr
+    docs = [d for d in yaml.safe_load_all(r.stdout) if d]
+    by = {(d["kind"], d["metadata"]["name"]) for d in docs}
+    for svc in MODEL_SERVICES:
+        assert {("Deployment", f"anypart-{svc}"), ("Service", f"anypart-{svc}"),
+                ("HorizontalPodAutoscaler", f"anypart-{svc}")} <= by
+    assert ("Service", "anypart") in by and ("Deployment", "anypart-orchestrator") in by
+    for d in docs:
+        if d["kind"] == "Deployment":
+            c = d["spec"]["template"]["spec"]["containers"][0]
+            port = c["ports"][0]["containerPort"]
+            assert c["readinessProbe"]["grpc"]["port"] == port and c["livenessProbe"]["grpc"]["port"] == port
+            gpu = c["resources"].get("limits", {}).get("nvidia.com/gpu")
+            model = d["metadata"]["name"] != "anypart-orchestrator"
+            assert (gpu == 1) == (overlay == "gpu" and model)
+        if d["kind"] == "Service" and d["metadata"]["name"] != "anypart":
+            assert d["spec"]["clusterIP"] == "None"  # headless: clients balance across pods
+        if d["kind"] == "HorizontalPodAutoscaler":
+            assert (("Deployment", d["spec"]["scaleTargetRef"]["name"]) in by)
+
+
+# ------------------------------------------------------------------------------------------ real engine
+def _wait(pred, timeout_s, what):
+    t_end = time.monotonic() + timeout_s
+    while time.monotonic() < t_end:
+        try:
+            if pred():
+                return
+        except Exception:
+            pass
+        time.sleep(1)
+    raise TimeoutError(what)
+
+
+@pytest.mark.docker
+@pytest.mark.slow
+@pytest.mark.timeout(3000)
+def test_compose_up_scale_and_failover_on_a_real_engine(tmp_path, mug_scene):
+    from tests import docker_engine, hf_tiny
+
+    reason = docker_engine.why_not()
+    if reason:
+        pytest.skip(reason)
+    from anypart.client import AnyPartClient
+    from anypart.grasp.backends.contact_graspnet import checkpoint_path
+    from anypart.launcher import free_port
+
+    eng = docker_engine.Engine().start()
+    t0 = time.monotonic()
+    project = ["-p", "anypartit"]
+    files = _compose("compose.yaml", "compose.hostnet.yaml")
+    models = tmp_path / "models"
+    try:
+        eng.build_all()
+        built_s = time.monotonic() - t0
+        hf_tiny.owl(str(models / "owlv2-b16-ensemble"), "owlv2")  # tiny random weights, the real loading path
+        hf_tiny.clipseg(str(models / "clipseg"))
+        (models / "contact-graspnet").mkdir(parents=True)
+        shutil.copy(checkpoint_path(), models / "contact-graspnet" / "current.pth")
+        subprocess.run(["chmod", "-R", "a+rX", str(tmp_path)], check=True)
+        port = free_port()
+        env = {**eng.env, "ANYPART_MODELS": str(models), "ANYPART_PORT": str(port)}
+        compose = files[:1] + project + files[1:]
+
+        def dc(*args, timeout=600):
+            return docker_engine.run(compose + list(args), env=env, timeout=timeout, cwd=str(ROOT))
+
+        dc("up", "-d", "--no-build")
+        addr = f"127.0.0.1:{port}"
+        _wait(lambda: AnyPartClient(addr).health() == "SERVING", 600, "orchestrator healthy")
+        s = mug_scene
+        mask = s.mask("handle")
+        with AnyPartClient(addr, timeout_s=120) as c:
+            infos = {b.stage: b for b in c.list_backends()}
+            assert all(infos[st].loaded for st in MODEL_SERVICES), infos
+            assert infos["grasp"].name == "contact-graspnet"
+            assert len(c.grasp_part(s.rgb, s.depth, s.K, "mug, handle", mask=mask).grasps) >= 1
+        dc("up", "-d", "--no-build", "--no-recreate", "--scale", "grasp=2")
+
+        def grasp_containers():
+            out = eng.docker("ps", "--filter", "label=com.docker.compose.project=anypartit", "--filter",
+                             "label=com.docker.compose.service=grasp", "--format", "{{.ID}} {{.Status}}").stdout
+            return [l.split()[0] for l in out.splitlines() if "(healthy)" in l]
+
+        _wait(lambda: len(grasp_containers()) == 2, 600, "two healthy grasp replicas")
+        with AnyPartClient(addr, timeout_s=120) as c:
+            for _ in range(3):
+                assert len(c.grasp_part(s.rgb, s.depth, s.K, "mug, handle", mask=mask).grasps) >= 1
+            eng.docker("stop", "-t", "5", grasp_containers()[0])
+            res = c.grasp_part(s.rgb, s.depth, s.K, "mug, handle", mask=mask)  # the other replica answers
+            assert len(res.grasps) >= 1
+        print(json.dumps({"build_s": round(built_s, 1), "total_s": round(time.monotonic() - t0, 1)}))
+    finally:
+        docker_engine.run(compose_down := (files[:1] + project + files[1:] + ["down", "-v", "--remove-orphans"]),
+                          env={**eng.env, "ANYPART_MODELS": str(models)}, check=False, timeout=300, cwd=str(ROOT))
+        eng.stop()
