@@ -10,7 +10,8 @@ Convention at the edge: cgn closes along its x axis and puts its origin at the g
 (0.1034 m behind the contact). Ours is the Panda TCP: z approach, y closing, origin between the
 fingertips. So y_ours = x_cgn, z_ours = z_cgn, x_ours = y x z = -y_cgn, and the origin moves
 0.1034 m along z (see tests/test_contact_graspnet.py). The checkpoint's widths are clamped to 4 cm
-by its own code; the opening the hand model uses is the predicted width plus 2 cm (at most 8 cm).
+by its own code, so they are not used as openings: the hand approaches fully open (8 cm, what the
+robot client commands), and the collision check uses that opening.
 """
 from __future__ import annotations
 
@@ -26,7 +27,6 @@ from anypart.grasp.scene import Scene, backproject
 from anypart.grasps import GraspSet
 
 GRIPPER_DEPTH_M = 0.1034  # contact to gripper base, as the checkpoint was trained
-OPENING_MARGIN_M = 0.02
 FPS_POOL = 6000  # contact candidates are sampled by FPS from this many of the 20k points (speed)
 
 
@@ -152,5 +152,5 @@ class ContactGraspNetBackend(GraspBackend):
         poses, cts = to_tcp(T_cgn[keep], widths[keep])
         poses = T[None] @ poses  # back to the camera frame
         cts = cts @ R.T + o
-        opening = np.minimum(widths[keep] + OPENING_MARGIN_M, 0.08)
+        opening = np.full(len(keep), 0.08)  # the hand approaches fully open (the executor opens to 8 cm)
         return GraspSet(poses, opening, conf[keep].astype(np.float64), cts)
