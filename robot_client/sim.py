@@ -16,7 +16,7 @@ from anypart.robot.panda import Q_READY, urdf_path
 ARM_JOINTS = list(range(7))
 FINGER_JOINTS = (9, 10)
 HAND_LINK, TCP_LINK = 8, 11
-FINGER_FORCE_N = 20.0
+FINGER_FORCE_N = 35.0  # N per finger: 70 N together, the Panda gripper's continuous force
 FRICTION = 1.0
 TABLE_SIZE = (1.2, 1.4, 0.05)  # m
 TABLE_CENTER_X = 0.45  # m

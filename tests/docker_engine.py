@@ -107,8 +107,9 @@ class Engine:
         wh = self.cache / "wheelhouse"
         dist = self.cache / "dist"
         shutil.rmtree(dist, ignore_errors=True)
+        # a reproducible wheel (fixed timestamps): unchanged sources keep the image layers cached
         run([sys.executable, "-m", "pip", "wheel", "--no-deps", "--no-build-isolation", "-q", "-w", str(dist),
-             str(ROOT)], timeout=600)
+             str(ROOT)], env={**os.environ, "SOURCE_DATE_EPOCH": "315532800"}, timeout=600)
         stamp = wh / ".complete"
         if not stamp.exists():
             wh.mkdir(exist_ok=True)

@@ -22,8 +22,7 @@ def _compose(*files):
 
 
 @pytest.mark.skipif(shutil.which("docker-compose") is None, reason="docker-compose is not installed")
-@pytest.mark.parametrize("files", [("compose.yaml",), ("compose.yaml", "compose.gpu.yaml"),
-                                   ("compose.yaml", "compose.hostnet.yaml")])
+@pytest.mark.parametrize("files", [("compose.yaml",), ("compose.yaml", "compose.gpu.yaml"), ("compose.hostnet.yaml",)])
 def test_compose_config_validates(files):
     r = subprocess.run(_compose(*files) + ["config", "-q"], capture_output=True, text=True, timeout=60)
     assert r.returncode == 0, r.stderr
@@ -110,10 +109,15 @@ def test_compose_up_scale_and_failover_on_a_real_engine(tmp_path, mug_scene):
     from anypart.grasp.backends.contact_graspnet import checkpoint_path
     from anypart.launcher import free_port
 
-    eng = docker_engine.Engine().start()
+    eng = docker_engine.Engine()
+    try:
+        eng.start()
+    except Exception as e:  # no privileges, no kernel support: the engine cannot run here
+        eng.stop()
+        pytest.skip(f"dockerd could not start: {e}")
     t0 = time.monotonic()
     project = ["-p", "anypartit"]
-    files = _compose("compose.yaml", "compose.hostnet.yaml")
+    files = _compose("compose.hostnet.yaml")
     models = tmp_path / "models"
     try:
         eng.build_all()
@@ -125,7 +129,7 @@ def test_compose_up_scale_and_failover_on_a_real_engine(tmp_path, mug_scene):
         subprocess.run(["chmod", "-R", "a+rX", str(tmp_path)], check=True)
         port = free_port()
         env = {**eng.env, "ANYPART_MODELS": str(models), "ANYPART_PORT": str(port)}
-        compose = files[:1] + project + files[1:]
+        compose = files + project
 
         def dc(*args, timeout=600):
             return docker_engine.run(compose + list(args), env=env, timeout=timeout, cwd=str(ROOT))
@@ -156,6 +160,6 @@ def test_compose_up_scale_and_failover_on_a_real_engine(tmp_path, mug_scene):
             assert len(res.grasps) >= 1
         print(json.dumps({"build_s": round(built_s, 1), "total_s": round(time.monotonic() - t0, 1)}))
     finally:
-        docker_engine.run(compose_down := (files[:1] + project + files[1:] + ["down", "-v", "--remove-orphans"]),
+        docker_engine.run(files + project + ["down", "-v", "--remove-orphans"],
                           env={**eng.env, "ANYPART_MODELS": str(models)}, check=False, timeout=300, cwd=str(ROOT))
         eng.stop()

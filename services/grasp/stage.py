@@ -14,7 +14,7 @@ import numpy as np
 from anypart.errors import InvalidArgument
 from anypart.grasp import gripper
 from anypart.grasp.base import GraspBackend
-from anypart.grasp.scene import Scene, project
+from anypart.grasp.scene import Scene, backproject, project
 from anypart.grasps import GraspSet
 
 
@@ -96,6 +96,38 @@ def collision_free(scene: Scene, grasps: GraspSet, margin: float = 0.0) -> np.nd
     return ok & in_free_space(scene, grasps.poses, grasps.widths)
 
 
+BACKOFF_M = (0.004, 0.008, 0.012)  # how far a colliding grasp may retreat along its approach
+
+
+def part_between_fingers(part_points: np.ndarray, T: np.ndarray, width: float, min_points: int = 3) -> bool:
+    """Whether at least ``min_points`` part points lie in the closing region of the open hand."""
+    if len(part_points) == 0:
+        return False
+    local = (part_points - T[:3, 3]) @ T[:3, :3]
+    lo, hi = gripper.boxes(width)["closing"]
+    return int(gripper.in_box(local, lo, hi).sum()) >= min_points
+
+
+def back_off(scene: Scene, grasps: GraspSet, part_points: np.ndarray) -> GraspSet:
+    """Colliding grasps retreat along their approach (4, 8, 12 mm) while the part stays between the fingers;
+    those that are still in collision are dropped. Fingertips on the table are the usual cause on flat parts."""
+    keep, poses, contacts = [], grasps.poses.copy(), grasps.contacts.copy()
+    ok = collision_free(scene, grasps)
+    for i in range(len(grasps)):
+        if ok[i]:
+            keep.append(i)
+            continue
+        for d in BACKOFF_M:
+            T = grasps.poses[i].copy()
+            T[:3, 3] -= T[:3, 2] * d
+            trial = GraspSet(T[None], grasps.widths[i:i + 1], grasps.scores[i:i + 1], grasps.contacts[i:i + 1])
+            if part_between_fingers(part_points, T, grasps.widths[i]) and collision_free(scene, trial)[0]:
+                poses[i] = T
+                keep.append(i)
+                break
+    return GraspSet(poses, grasps.widths, grasps.scores, contacts).take(keep)
+
+
 def suppress_duplicates(grasps: GraspSet, dist_m: float = 0.01, angle_rad: float = np.deg2rad(20)) -> GraspSet:
     """Greedy NMS on (position, orientation), treating the 180-degree finger swap as the same grasp."""
     order = np.argsort(-grasps.scores, kind="stable")
@@ -131,12 +163,16 @@ def predict_grasps(backend: GraspBackend, scene: Scene, part_mask: np.ndarray, m
     cands.widths = np.clip(cands.widths, 0.0, gripper.MAX_WIDTH_M)
     cands = cands.sorted()
     cands = suppress_duplicates(cands)
-    # the final collision check runs on the best first, until top_k survive
-    keep: list[int] = []
-    for start in range(0, len(cands), max(top_k, 1) * 2):
-        chunk = np.arange(start, min(start + max(top_k, 1) * 2, len(cands)))
-        ok = collision_free(scene, cands.take(chunk))
-        keep.extend(chunk[ok].tolist())
-        if len(keep) >= top_k:
+    cands = cands.take(np.arange(min(len(cands), max(top_k * 6, 60))))  # bounded final-check work
+    # the final collision check (with back-off) runs on the best first, until top_k survive
+    part_points, _ = backproject(scene.depth, scene.K, part_mask)
+    out: list[GraspSet] = []
+    n = 0
+    step = max(top_k, 1) * 2
+    for start in range(0, len(cands), step):
+        chunk = back_off(scene, cands.take(np.arange(start, min(start + step, len(cands)))), part_points)
+        out.append(chunk)
+        n += len(chunk)
+        if n >= top_k:
             break
-    return cands.take(keep[:top_k])
+    return GraspSet.concat(out).take(np.arange(min(n, top_k)))
