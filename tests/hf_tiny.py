@@ -103,3 +103,19 @@ def grounding_dino(dirpath: str) -> str:
     tok.save_pretrained(dirpath)
     GroundingDinoImageProcessorPil(size={"shortest_edge": 64, "longest_edge": 96}).save_pretrained(dirpath)
     return dirpath
+
+
+def sam(dirpath: str) -> str:
+    import torch
+    from transformers import SamConfig, SamImageProcessorPil, SamModel
+
+    torch.manual_seed(0)
+    cfg = SamConfig(
+        vision_config=dict(hidden_size=32, num_hidden_layers=2, num_attention_heads=2, image_size=64, patch_size=16,
+                           output_channels=16, mlp_dim=37, global_attn_indexes=[1], window_size=2, num_pos_feats=8),
+        prompt_encoder_config=dict(hidden_size=16, image_size=64, patch_size=16, mask_input_channels=4),
+        mask_decoder_config=dict(hidden_size=16, num_hidden_layers=1, num_attention_heads=2, mlp_dim=32,
+                                 iou_head_hidden_dim=16))
+    SamModel(cfg).eval().save_pretrained(dirpath)
+    SamImageProcessorPil(size={"longest_edge": 64}, pad_size={"height": 64, "width": 64}).save_pretrained(dirpath)
+    return dirpath

@@ -19,6 +19,7 @@ def model_dirs(tmp_path_factory):
         "owlvit": hf_tiny.owl(str(root / "owlvit"), "owlvit"),
         "grounding-dino": hf_tiny.grounding_dino(str(root / "gdino")),
         "clipseg": hf_tiny.clipseg(str(root / "clipseg")),
+        "sam": hf_tiny.sam(str(root / "sam")),
     }
 
 
@@ -156,3 +157,27 @@ def test_detector_and_segmenter_serve_tiny_models_over_grpc(model_dirs):
     finally:
         d.stop()
         s.stop()
+
+
+def test_grounded_sam_detects_the_part_then_masks_it(model_dirs, monkeypatch):
+    from anypart.detector.base import Detection
+    from anypart.segmenter.backends.grounded_sam import GroundedSamBackend
+    from anypart.segmenter.server import segment
+
+    b = GroundedSamBackend(local_dir=model_dirs["sam"], detector_dir=model_dirs["owlv2"])
+    assert b.weights_present()
+    b.load()
+    b.warmup()
+    mask, score = segment(b, IMG, "handle", "mug")
+    assert mask.shape == IMG.shape[:2] and mask.dtype == bool and 0.0 <= score
+    seen = []
+    monkeypatch.setattr(b.detector, "detect", lambda img, prompts: seen.append(prompts) or [
+        Detection((10, 20, 60, 80), 0.9, prompts[0])])
+    calls = []
+    real = b.mask_for_box
+    monkeypatch.setattr(b, "mask_for_box", lambda crop, box: calls.append(box) or real(crop, box))
+    segment(b, IMG, "handle", "mug")
+    assert seen[-1] == ["mug handle"] and calls[-1] == (10.0, 20.0, 60.0, 80.0)
+    monkeypatch.setattr(b.detector, "detect", lambda img, prompts: [])
+    mask, score = segment(b, IMG, "handle", "mug")
+    assert not mask.any() and score == 0.0  # no box: the part is not found

@@ -12,3 +12,5 @@ SEGMENTER_BACKENDS.register("vlpart-r50", "anypart.segmenter.backends.vlpart:VLP
                             "vlpart/r50_pascalpart", "VLPart R50 (needs detectron2)")
 SEGMENTER_BACKENDS.register("vlpart-swinb", "anypart.segmenter.backends.vlpart:VLPartBackend",
                             "vlpart/swinbase_cascade_pascalpart", "VLPart Swin-B (needs detectron2)")
+SEGMENTER_BACKENDS.register("grounded-sam", "anypart.segmenter.backends.grounded_sam:GroundedSamBackend",
+                            "facebook/sam-vit-base", "open-vocabulary detector box on the crop prompting SAM")
