@@ -37,8 +37,9 @@ $(BUF):
 lint-proto: $(BUF)
 	$(BUF) lint
 
-# The whole test suite, slow checks included (well inside CI's budget on 2 cores).
-test: setup lint-proto
+# The whole test suite, slow checks included (well inside CI's budget on 2 cores); docker-deps lets
+# the real-engine deployment test run (it skips with the reason when the engine cannot start).
+test: setup lint-proto docker-deps
 	$(BIN)/python -m pytest -q -ra
 
 # Without the slow marker, for quick iterations.
