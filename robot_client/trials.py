@@ -249,9 +249,10 @@ def sankey_png(records_by_backend: dict[str, list[dict]], path: str) -> None:
         flows = [1.0] + [-v / total for _, v in cats]
         labels = [f"{s['trials']} trials"] + [f"{c} ({v})" for c, v in cats]
         orient = [0] + [(-1 if i % 2 else 1) if c != outcomes.SUCCESS else 0 for i, (c, _) in enumerate(cats)]
-        Sankey(ax=ax, scale=1.0, offset=0.25, head_angle=120, format="", unit="").add(
-            flows=flows, labels=labels, orientations=orient, pathlengths=[0.4] + [0.6] * len(cats),
-            facecolor="#4C72B0").finish()
+        # stagger the branch lengths so that the labels of small neighbouring flows do not overlap
+        lengths = [0.4] + [0.25 + 0.3 * (i // 2) for i in range(len(cats))]
+        Sankey(ax=ax, scale=1.0, offset=0.3, head_angle=120, format="", unit="").add(
+            flows=flows, labels=labels, orientations=orient, pathlengths=lengths, facecolor="#4C72B0").finish()
         ax.set_title(f"{backend}: {100 * s['success_rate']:.1f}% success")
         ax.axis("off")
     fig.tight_layout()

@@ -208,3 +208,29 @@ def test_metrics_count_rpcs(cluster, mug_scene):
                                                              "code": "OK"})
     assert after == before + 1
     assert REGISTRY.get_sample_value("anypart_stage_seconds_count", {"stage": "predict_grasps"}) >= 1
+
+
+@pytest.mark.skipif(__import__("shutil").which("openssl") is None, reason="openssl is not installed")
+def test_tls_and_token_on_the_public_port(cluster, mug_scene, tmp_path):
+    import subprocess
+
+    from anypart.orchestrator.server import create as orch
+
+    key, cert = tmp_path / "key.pem", tmp_path / "cert.pem"
+    subprocess.run(["openssl", "req", "-x509", "-newkey", "rsa:2048", "-nodes", "-keyout", str(key), "-out", str(cert),
+                    "-days", "1", "-subj", "/CN=localhost", "-addext", "subjectAltName=DNS:localhost,IP:127.0.0.1"],
+                   check=True, capture_output=True, timeout=60)
+    d, s, g = cluster["detector"], cluster["segmenter"], cluster["grasp"]
+    o = ServerThread(*orch(config(token="t0ken", tls_cert=str(cert), tls_key=str(key)),
+                           endpoints=Endpoints(d.address, s.address, g.address)))
+    try:
+        req = _request(mug_scene, mask=mug_scene.mask("handle"))
+        with AnyPartClient(o.address, token="t0ken", tls_root_cert=cert.read_bytes()) as c:
+            assert len(c.grasp_part_raw(req, timeout=30).grasps) >= 1
+        with AnyPartClient(o.address, token="wrong", tls_root_cert=cert.read_bytes()) as c, \
+                pytest.raises(Unauthenticated):
+            c.grasp_part_raw(req, timeout=30)
+        with AnyPartClient(o.address, token="t0ken") as c, pytest.raises(Exception):  # plaintext to a TLS port
+            c.grasp_part_raw(req, timeout=5)
+    finally:
+        o.stop()
