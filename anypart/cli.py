@@ -211,5 +211,7 @@ def main() -> None:
     app()
 
 
-if __name__ == "__main__":
-    main()
+if __name__ == "__main__":  # python -m anypart.cli: run the importable module so cli_extra registers on it
+    from anypart.cli import main as _main
+
+    _main()
