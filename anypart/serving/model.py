@@ -14,7 +14,8 @@ from typing import Any, Callable, TypeVar
 
 from anypart.backend import Backend
 from anypart.errors import AnyPartError, FailedPrecondition, Unavailable
-from anypart.serving.host import ServiceHost
+from anypart.serving.config import ServerConfig
+from anypart.serving.host import ServiceHost, ServiceSpec
 from anypart.v1 import common_pb2
 
 log = logging.getLogger(__name__)
@@ -67,3 +68,15 @@ class ModelServicer:
             self.backend.unload()
         finally:
             self._pool.shutdown(wait=False)
+
+
+def model_host(name: str, service: str, add_to_server, servicer_cls, registry, default_backend: str | Callable[[], str],
+               backend_name: str | None = None, config: ServerConfig | None = None, backend: Backend | None = None,
+               **backend_options: Any) -> tuple[ServiceHost, "ModelServicer"]:
+    """A model server (not started): the named backend (or an instance) behind its servicer on one host."""
+    if backend is None:
+        chosen = backend_name or (default_backend() if callable(default_backend) else default_backend)
+        backend = registry.create(chosen, **backend_options)
+    servicer = servicer_cls(backend)
+    host = ServiceHost(name, config or ServerConfig(), [ServiceSpec(service, add_to_server, servicer)])
+    return host, servicer

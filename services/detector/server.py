@@ -6,9 +6,9 @@ import time
 from anypart.codec import decode_image
 from anypart.errors import InvalidArgument
 from anypart.serving.config import ServerConfig
-from anypart.serving.host import ServiceHost, ServiceSpec
+from anypart.serving.host import ServiceHost
 from anypart.serving.metrics import stage_timer
-from anypart.serving.model import ModelServicer
+from anypart.serving.model import ModelServicer, model_host
 from anypart.v1 import common_pb2, detector_pb2, detector_pb2_grpc
 
 SERVICE = "anypart.v1.DetectorService"
@@ -50,9 +50,5 @@ def create(backend_name: str | None = None, config: ServerConfig | None = None, 
            **backend_options) -> tuple[ServiceHost, DetectorServicer]:
     from anypart.detector.registry import DEFAULT_DETECTOR, DETECTOR_BACKENDS
 
-    if backend is None:
-        backend = DETECTOR_BACKENDS.create(backend_name or DEFAULT_DETECTOR, **backend_options)
-    servicer = DetectorServicer(backend)
-    host = ServiceHost("detector", config or ServerConfig(), [
-        ServiceSpec(SERVICE, detector_pb2_grpc.add_DetectorServiceServicer_to_server, servicer)])
-    return host, servicer
+    return model_host("detector", SERVICE, detector_pb2_grpc.add_DetectorServiceServicer_to_server, DetectorServicer,
+                      DETECTOR_BACKENDS, DEFAULT_DETECTOR, backend_name, config, backend, **backend_options)

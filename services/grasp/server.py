@@ -11,9 +11,9 @@ from anypart.grasp.scene import SceneCache, prepare_scene
 from anypart.grasp.stage import Mode, predict_grasps
 from anypart.grasps import to_proto
 from anypart.serving.config import ServerConfig
-from anypart.serving.host import ServiceHost, ServiceSpec
+from anypart.serving.host import ServiceHost
 from anypart.serving.metrics import stage_timer
-from anypart.serving.model import ModelServicer
+from anypart.serving.model import ModelServicer, model_host
 from anypart.v1 import common_pb2, grasp_pb2, grasp_pb2_grpc
 
 SERVICE = "anypart.v1.GraspService"
@@ -72,9 +72,5 @@ def create(backend_name: str | None = None, config: ServerConfig | None = None, 
     """A grasp server (not started) over the named backend, or over a backend instance."""
     from anypart.grasp.registry import default_backend
 
-    if backend is None:
-        backend = GRASP_BACKENDS.create(backend_name or default_backend(), **backend_options)
-    servicer = GraspServicer(backend)
-    host = ServiceHost("grasp", config or ServerConfig(), [
-        ServiceSpec(SERVICE, grasp_pb2_grpc.add_GraspServiceServicer_to_server, servicer)])
-    return host, servicer
+    return model_host("grasp", SERVICE, grasp_pb2_grpc.add_GraspServiceServicer_to_server, GraspServicer,
+                      GRASP_BACKENDS, default_backend, backend_name, config, backend, **backend_options)

@@ -9,9 +9,9 @@ import numpy as np
 from anypart.codec import decode_image, encode_mask
 from anypart.errors import InvalidArgument
 from anypart.serving.config import ServerConfig
-from anypart.serving.host import ServiceHost, ServiceSpec
+from anypart.serving.host import ServiceHost
 from anypart.serving.metrics import stage_timer
-from anypart.serving.model import ModelServicer
+from anypart.serving.model import ModelServicer, model_host
 from anypart.v1 import segmenter_pb2, segmenter_pb2_grpc
 
 SERVICE = "anypart.v1.PartSegmenterService"
@@ -47,9 +47,6 @@ def create(backend_name: str | None = None, config: ServerConfig | None = None, 
            **backend_options) -> tuple[ServiceHost, SegmenterServicer]:
     from anypart.segmenter.registry import DEFAULT_SEGMENTER, SEGMENTER_BACKENDS
 
-    if backend is None:
-        backend = SEGMENTER_BACKENDS.create(backend_name or DEFAULT_SEGMENTER, **backend_options)
-    servicer = SegmenterServicer(backend)
-    host = ServiceHost("segmenter", config or ServerConfig(), [
-        ServiceSpec(SERVICE, segmenter_pb2_grpc.add_PartSegmenterServiceServicer_to_server, servicer)])
-    return host, servicer
+    return model_host("segmenter", SERVICE, segmenter_pb2_grpc.add_PartSegmenterServiceServicer_to_server,
+                      SegmenterServicer, SEGMENTER_BACKENDS, DEFAULT_SEGMENTER, backend_name, config, backend,
+                      **backend_options)
