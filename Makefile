@@ -78,7 +78,8 @@ images: wheelhouse
 # The engine for the deployment test (Debian, as root); without it that test skips with the reason.
 docker-deps:
 	@if [ "$$(id -u)" = 0 ] && ! command -v dockerd >/dev/null; then \
-		DEBIAN_FRONTEND=noninteractive apt-get install -y -q docker.io docker-compose debootstrap >/dev/null || \
+		(apt-get update -q >/dev/null; DEBIAN_FRONTEND=noninteractive apt-get install -y -q docker.io \
+			docker-compose debootstrap >/dev/null) || \
 		echo "docker-deps: apt-get failed; the deployment test will skip"; fi
 
 clean:
