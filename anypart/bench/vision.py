@@ -38,7 +38,7 @@ ARCHS = {
     "clipseg": ("segmenter", ["clipseg"]),
 }
 NOT_BUILDABLE = {
-    "omdet-turbo": "not served yet: its processor needs torchvision (see services/detector/backends/hf.py)",
+    "omdet-turbo": "needs timm (backbone) and torchvision (processor), which do not import here",
     "vlpart-r50": "needs detectron2 (not on PyPI)",
     "vlpart-swinb": "needs detectron2 (not on PyPI)",
 }

@@ -14,6 +14,11 @@ from anypart.detector.base import Detection, DetectorBackend
 from anypart.errors import FailedPrecondition
 
 SUPPORTED = ("owlv2", "owlvit", "grounding-dino")
+# OmDet-Turbo's checkpoint uses a timm Swin backbone (config backbone "timm_backbone") and its processor
+# uses torchvision's NMS; timm and torchvision do not import beside torch 2.13 on these machines.
+UNSUPPORTED = {"omdet-turbo": "OmDet-Turbo needs timm (its Swin backbone) and torchvision (its processor), which do "
+                              "not import beside torch 2.13.0 here; serve it where torchvision works, or pick "
+                              "another detector"}
 
 
 class HFZeroShotDetector(DetectorBackend):
@@ -38,6 +43,8 @@ class HFZeroShotDetector(DetectorBackend):
         self.device = setup_torch(self.threads, self.device)
         cfg = AutoConfig.from_pretrained(path, local_files_only=True)
         self.family = cfg.model_type
+        if self.family in UNSUPPORTED:
+            raise FailedPrecondition(f"{self.model_id}: {UNSUPPORTED[self.family]}", reason="MISSING_LIBRARY")
         if self.family not in SUPPORTED:
             raise FailedPrecondition(f"{self.model_id}: model type {self.family!r} is not one of {SUPPORTED}")
         self.dtype = torch.float16 if self.device == "cuda" else torch.float32
