@@ -181,3 +181,15 @@ def test_grounded_sam_detects_the_part_then_masks_it(model_dirs, monkeypatch):
     monkeypatch.setattr(b.detector, "detect", lambda img, prompts: [])
     mask, score = segment(b, IMG, "handle", "mug")
     assert not mask.any() and score == 0.0  # no box: the part is not found
+
+
+def test_omdet_turbo_says_why_it_cannot_load_here(tmp_path):
+    from transformers import OmDetTurboConfig
+
+    from anypart.detector.registry import DETECTOR_BACKENDS
+    from anypart.errors import FailedPrecondition
+
+    OmDetTurboConfig().save_pretrained(tmp_path)
+    b = DETECTOR_BACKENDS.create("omdet-turbo", local_dir=str(tmp_path))
+    with pytest.raises(FailedPrecondition, match="timm"):
+        b.load()
