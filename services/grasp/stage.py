@@ -123,6 +123,7 @@ def back_off(scene: Scene, grasps: GraspSet, part_points: np.ndarray) -> GraspSe
             trial = GraspSet(T[None], grasps.widths[i:i + 1], grasps.scores[i:i + 1], grasps.contacts[i:i + 1])
             if part_between_fingers(part_points, T, grasps.widths[i]) and collision_free(scene, trial)[0]:
                 poses[i] = T
+                contacts[i] -= T[:3, 2] * d  # the fingers meet the part that much nearer the hand
                 keep.append(i)
                 break
     return GraspSet(poses, grasps.widths, grasps.scores, contacts).take(keep)
