@@ -78,6 +78,10 @@ class Engine:
             except subprocess.TimeoutExpired:
                 self.proc.kill()
                 self.proc.wait()
+        # dockerd leaves its network namespace bind-mounted under the exec root: unmount, then remove
+        netns = self.exec_root / "netns"
+        for ns in netns.glob("*") if netns.is_dir() else []:
+            subprocess.run(["umount", str(ns)], capture_output=True, timeout=30)
         shutil.rmtree(self.exec_root, ignore_errors=True)
 
     def docker(self, *args, timeout=1800, check=True):
