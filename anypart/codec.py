@@ -30,6 +30,12 @@ class Intrinsics:
         return np.array([[self.fx, 0, self.cx], [0, self.fy, self.cy], [0, 0, 1]], dtype=np.float64)
 
 
+def project(points: np.ndarray, K: Intrinsics) -> np.ndarray:
+    """Pixel (col, row) coordinates of camera-frame points (N, 3)."""
+    z = np.maximum(points[:, 2], 1e-9)
+    return np.stack([points[:, 0] * K.fx / z + K.cx, points[:, 1] * K.fy / z + K.cy], axis=1)
+
+
 # ---------------------------------------------------------------- images
 def _check_size(width: int, height: int, field: str) -> None:
     if width <= 0 or height <= 0:

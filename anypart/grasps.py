@@ -37,6 +37,13 @@ def grasp_frame(approach: np.ndarray, closing: np.ndarray, center: np.ndarray) -
     return T
 
 
+def stack_poses(R: np.ndarray, t: np.ndarray) -> np.ndarray:
+    """(N, 4, 4) poses from rotations (N, 3, 3) and translations (N, 3)."""
+    poses = np.tile(np.eye(4), (len(R), 1, 1))
+    poses[:, :3, :3], poses[:, :3, 3] = R, t
+    return poses
+
+
 def quat_from_matrix(R: np.ndarray) -> np.ndarray:
     """Unit quaternion (x, y, z, w) of a 3x3 rotation, w >= 0."""
     R = np.asarray(R, dtype=np.float64)

@@ -4,16 +4,12 @@ from __future__ import annotations
 import cv2
 import numpy as np
 
-from anypart.codec import Intrinsics
+from anypart.codec import Intrinsics, project
+from anypart.grasp.gripper import FINGER_Z
 from anypart.grasps import GraspSet
 
-FINGER_BASE_Z = -0.0466  # TCP frame, metres (see anypart.grasp.gripper)
-HAND_Z = -0.105
-
-
-def _project(p: np.ndarray, K: Intrinsics) -> np.ndarray:
-    z = np.maximum(p[:, 2], 1e-6)
-    return np.stack([p[:, 0] * K.fx / z + K.cx, p[:, 1] * K.fy / z + K.cy], axis=1)
+FINGER_BASE_Z = FINGER_Z[0]  # TCP frame, metres
+HAND_Z = -0.105  # the hand frame's origin, behind the TCP
 
 
 def gripper_polyline(T: np.ndarray, width: float) -> np.ndarray:
@@ -42,7 +38,7 @@ def draw_overlay(rgb: np.ndarray, K: Intrinsics, mask: np.ndarray | None = None,
         n = min(top, len(grasps))
         for i in reversed(range(n)):  # best drawn last, on top
             color = (255, 60, 0) if i == 0 else (255, 200, 0)
-            uv = _project(gripper_polyline(grasps.poses[i], grasps.widths[i]), K).round().astype(np.int32)
+            uv = project(gripper_polyline(grasps.poses[i], grasps.widths[i]), K).round().astype(np.int32)
             cv2.polylines(img, [uv[:4]], False, color, 2 if i == 0 else 1, cv2.LINE_AA)
             cv2.line(img, tuple(uv[4]), tuple(uv[5]), color, 2 if i == 0 else 1, cv2.LINE_AA)
     return img

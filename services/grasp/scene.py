@@ -12,7 +12,7 @@ from dataclasses import dataclass, field
 import numpy as np
 from scipy.spatial import cKDTree
 
-from anypart.codec import Intrinsics
+from anypart.codec import Intrinsics, project  # noqa: F401  (project: re-exported for the stage)
 from anypart.errors import InvalidArgument
 
 VOXEL_M = 0.004  # scene voxel size, metres
@@ -30,12 +30,6 @@ def backproject(depth: np.ndarray, K: Intrinsics, mask: np.ndarray | None = None
     x = (cols - K.cx) * z / K.fx
     y = (rows - K.cy) * z / K.fy
     return np.stack([x, y, z], axis=1), np.stack([rows, cols], axis=1)
-
-
-def project(points: np.ndarray, K: Intrinsics) -> np.ndarray:
-    """Pixel (col, row) coordinates of camera-frame points (N, 3)."""
-    z = np.maximum(points[:, 2], 1e-9)
-    return np.stack([points[:, 0] * K.fx / z + K.cx, points[:, 1] * K.fy / z + K.cy], axis=1)
 
 
 def voxel_downsample(points: np.ndarray, voxel: float) -> np.ndarray:

@@ -15,7 +15,7 @@ from anypart.grasp import gripper
 from anypart.grasp.base import GraspBackend
 from anypart.grasp.scene import Scene, backproject, estimate_normals, voxel_downsample
 from anypart.grasp.stage import in_free_space
-from anypart.grasps import GraspSet
+from anypart.grasps import GraspSet, stack_poses
 
 BIN_M = 0.004  # closing-axis histogram bin, metres
 HALF_SPAN_M = 0.06  # how far along the closing axis to look for the part's extent
@@ -153,9 +153,7 @@ class AntipodalBackend(GraspBackend):
         depth_in = np.einsum("aj,aj->a", centers - seed_pts, R[:, :, 2]) / self.depths.max()
         support = np.minimum(count[g] / 30.0, 1.0)
         score = 0.35 * quality[g] + 0.25 * support + 0.2 * view + 0.2 * np.clip(depth_in, 0, 1)
-        poses = np.tile(np.eye(4), (len(g), 1, 1))
-        poses[:, :3, :3] = R
-        poses[:, :3, 3] = centers
+        poses = stack_poses(R, centers)
         # contacts: at the seed's surface level, at the part's extremes along the closing axis
         surf = centers + R[:, :, 2] * np.einsum("aj,aj->a", seed_pts - centers, R[:, :, 2])[:, None]
         ca = surf + R[:, :, 1] * (y_min[g] - shift[g])[:, None]
@@ -173,6 +171,4 @@ class AntipodalBackend(GraspBackend):
             sl = slice(start, start + 256)
             local = S[None] @ R[sl] - np.einsum("ai,aij->aj", centers[sl], R[sl])[:, None]
             hits[sl] = gripper.collision_counts(local, width[sl], margin=0.002)
-        poses = np.tile(np.eye(4), (len(R), 1, 1))
-        poses[:, :3, :3], poses[:, :3, 3] = R, centers
-        return (hits == 0) & in_free_space(scene, poses, width)
+        return (hits == 0) & in_free_space(scene, stack_poses(R, centers), width)

@@ -13,7 +13,7 @@ import numpy as np
 from anypart.errors import FailedPrecondition
 from anypart.grasp.base import GraspBackend
 from anypart.grasp.scene import Scene, backproject
-from anypart.grasps import GraspSet
+from anypart.grasps import GraspSet, stack_poses
 
 # AnyGrasp's gripper frame: x approach, y closing (the graspnet convention); ours: z approach, y closing.
 R_OURS_FROM_ANYGRASP = np.array([[0.0, 0.0, 1.0], [0.0, 1.0, 0.0], [-1.0, 0.0, 0.0]])
@@ -63,9 +63,7 @@ class AnyGraspBackend(GraspBackend):
         R = np.asarray(gg.rotation_matrices) @ R_OURS_FROM_ANYGRASP.T
         t = np.asarray(gg.translations)
         depth = np.asarray(gg.depths)
-        poses = np.tile(np.eye(4), (len(t), 1, 1))
-        poses[:, :3, :3] = R
-        poses[:, :3, 3] = t + R[:, :, 2] * depth[:, None]  # graspnet's origin sits at the finger base
+        poses = stack_poses(R, t + R[:, :, 2] * depth[:, None])  # graspnet's origin sits at the finger base
         widths = np.asarray(gg.widths)
         c = poses[:, :3, 3]
         contacts = np.stack([c - R[:, :, 1] * widths[:, None] / 2, c + R[:, :, 1] * widths[:, None] / 2], 1)

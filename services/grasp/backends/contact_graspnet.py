@@ -24,7 +24,7 @@ import numpy as np
 from anypart.errors import MissingWeights
 from anypart.grasp.base import GraspBackend
 from anypart.grasp.scene import Scene, backproject
-from anypart.grasps import GraspSet
+from anypart.grasps import GraspSet, stack_poses
 
 GRIPPER_DEPTH_M = 0.1034  # contact to gripper base, as the checkpoint was trained
 FPS_POOL = 6000  # contact candidates are sampled by FPS from this many of the 20k points (speed)
@@ -50,8 +50,7 @@ def to_tcp(T_cgn: np.ndarray, widths: np.ndarray) -> tuple[np.ndarray, np.ndarra
     """cgn grasp frames (N, 4, 4) -> our TCP poses (N, 4, 4) and the two contacts (N, 2, 3)."""
     x, y, z = T_cgn[:, :3, 0], T_cgn[:, :3, 1], T_cgn[:, :3, 2]
     tcp = T_cgn[:, :3, 3] + GRIPPER_DEPTH_M * z  # = first contact + (w / 2) x
-    out = np.tile(np.eye(4), (len(T_cgn), 1, 1))
-    out[:, :3, 0], out[:, :3, 1], out[:, :3, 2], out[:, :3, 3] = -y, x, z, tcp
+    out = stack_poses(np.stack([-y, x, z], axis=2), tcp)
     half = (widths / 2)[:, None]
     contacts = np.stack([tcp - half * x, tcp + half * x], axis=1)
     return out, contacts
