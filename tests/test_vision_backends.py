@@ -63,17 +63,41 @@ def test_boxes_come_back_in_original_pixels(model_dirs, family, expected, monkey
 
     b = HFZeroShotDetector("t", local_dir=model_dirs[family])
     b.load()
-    b._text_inputs(["mug", "cup"])  # tokenise with the real model before its forward is replaced
     n = 16
     logits = torch.full((1, n, 2), -10.0)
     logits[0, 3, 0] = 5.0
     boxes = torch.tensor([[0.5, 0.25, 0.2, 0.1]]).repeat(1, n, 1)
-    monkeypatch.setattr(b, "model", lambda **kw: SimpleNamespace(logits=logits, pred_boxes=boxes,
-                                                                  **{"objectness_logits": None}))
+    monkeypatch.setattr(b, "_owl_forward", lambda pixels, prompts: SimpleNamespace(logits=logits, pred_boxes=boxes))
     dets = b.detect(np.zeros((480, 640, 3), np.uint8), ["mug", "cup"])
     best = max(dets, key=lambda d: d.score)
     assert best.label == "mug" and best.score == pytest.approx(torch.sigmoid(torch.tensor(5.0)).item(), rel=1e-5)
     np.testing.assert_allclose(best.box, expected, atol=1e-3)
+
+
+@pytest.mark.parametrize("family", ["owlv2", "owlvit"])
+def test_cached_text_embeddings_give_the_models_own_forward(model_dirs, family):
+    """The cached path (text tower once per prompt list, image tower + heads per request) equals forward()."""
+    import torch
+    from PIL import Image
+
+    from anypart.detector.backends.hf import HFZeroShotDetector
+
+    b = HFZeroShotDetector("t", local_dir=model_dirs[family])
+    b.load()
+    prompts = ["red mug", "cup", "knife"]
+    pixels = b.image_processor(images=Image.fromarray(IMG), return_tensors="pt")["pixel_values"]
+    with torch.inference_mode():
+        ref = b.model(pixel_values=pixels, **b._text_inputs(prompts))
+    calls = b.text_tower_calls
+    ours = b._owl_forward(pixels, prompts)
+    torch.testing.assert_close(ours.logits, ref.logits, atol=1e-5, rtol=1e-5)
+    torch.testing.assert_close(ours.pred_boxes, ref.pred_boxes, atol=1e-6, rtol=1e-6)
+    assert b.text_tower_calls == calls + 1
+    b.detect(IMG, prompts)
+    b.detect(IMG, prompts)
+    assert b.text_tower_calls == calls + 1  # the same prompts again: the text tower does not run
+    b.detect(IMG, ["spoon"])
+    assert b.text_tower_calls == calls + 2
 
 
 def test_clipseg_preprocessing_matches_the_reference_processor():

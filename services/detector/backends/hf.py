@@ -4,6 +4,11 @@ Loading is offline first (a local directory, $ANYPART_MODELS_DIR, or the HF cach
 raise MissingWeights naming the model id and the download command. Preprocessing uses the PIL image
 processors (the torchvision-backed "fast" ones do not import beside torch 2.13 here).
 OWLv2 pads images to a square at the bottom/right, so its boxes are mapped back with the padded size.
+
+Text embeddings are cached per prompt list: for OWLv2 / OWL-ViT the text tower runs once per new prompt
+and each request runs only the image tower and the heads (the model's own ``image_embedder``,
+``class_predictor`` and ``box_predictor``: the same computation as its ``forward``, tested). Grounding
+DINO fuses text and image inside its encoder, so only its tokens are cached.
 """
 from __future__ import annotations
 
@@ -29,6 +34,8 @@ class HFZeroShotDetector(DetectorBackend):
         self.threads = threads
         self.box_threshold = float(box_threshold)
         self._text_cache: dict[tuple[str, ...], dict] = {}
+        self._query_cache: dict[tuple[str, ...], tuple] = {}
+        self.text_tower_calls = 0  # how often the text tower ran (the cache's hit rate, in tests and metrics)
 
     def weights_present(self) -> bool:
         return weights.resolve(self.name, self.model_id, self.local_dir) is not None
@@ -66,6 +73,7 @@ class HFZeroShotDetector(DetectorBackend):
     def unload(self) -> None:
         self.model = None
         self._text_cache.clear()
+        self._query_cache.clear()
         self.loaded = False
 
     def _text_inputs(self, prompts: list[str]) -> dict:
@@ -84,6 +92,38 @@ class HFZeroShotDetector(DetectorBackend):
             self._text_cache[key] = {k: v.to(self.device) for k, v in tok.items()}
         return self._text_cache[key]
 
+    def _query_embeds(self, prompts: list[str]):
+        """OWL query embeddings (1, Q, D), L2-normalised as in the model's forward, and the query mask (1, Q)."""
+        import torch
+
+        key = tuple(prompts)
+        if key not in self._query_cache:
+            text = self._text_inputs(prompts)
+            tower = getattr(self.model, self.family)  # Owlv2Model / OwlViTModel
+            with torch.inference_mode():
+                out = tower.get_text_features(input_ids=text["input_ids"], attention_mask=text["attention_mask"])
+            emb = out.pooler_output if hasattr(out, "pooler_output") else out
+            emb = emb / torch.linalg.norm(emb, ord=2, dim=-1, keepdim=True)
+            self.text_tower_calls += 1
+            if len(self._query_cache) > 64:
+                self._query_cache.clear()
+            self._query_cache[key] = (emb[None], (text["input_ids"][:, 0] > 0)[None])
+        return self._query_cache[key]
+
+    def _owl_forward(self, pixels, prompts: list[str]):
+        """What ``Owl*ForObjectDetection.forward`` computes, with the text side taken from the cache."""
+        import torch
+        from transformers.modeling_outputs import ModelOutput
+
+        query_embeds, query_mask = self._query_embeds(prompts)
+        with torch.inference_mode():
+            feature_map = self.model.image_embedder(pixel_values=pixels)[0]
+            b, h, w, d = feature_map.shape
+            feats = feature_map.reshape(b, h * w, d)
+            logits = self.model.class_predictor(feats, query_embeds, query_mask)[0]
+            boxes = self.model.box_predictor(feats, feature_map)
+        return ModelOutput(logits=logits, pred_boxes=boxes)
+
     def detect(self, image: np.ndarray, prompts: list[str]) -> list[Detection]:
         import torch
         from PIL import Image
@@ -91,9 +131,12 @@ class HFZeroShotDetector(DetectorBackend):
         h, w = image.shape[:2]
         pil = Image.fromarray(image)
         pixels = self.image_processor(images=pil, return_tensors="pt")["pixel_values"].to(self.device, self.dtype)
-        text = self._text_inputs(prompts)
-        with torch.inference_mode():
-            out = self.model(pixel_values=pixels, **text)
+        if self.family in ("owlv2", "owlvit"):
+            out = self._owl_forward(pixels, prompts)
+        else:
+            text = self._text_inputs(prompts)
+            with torch.inference_mode():
+                out = self.model(pixel_values=pixels, **text)
         if self.family == "grounding-dino":
             from transformers import GroundingDinoProcessor
 
