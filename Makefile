@@ -70,6 +70,7 @@ models-dir: setup
 	mkdir -p models/contact-graspnet models/hf
 	cp "$$($(BIN)/python -c 'from anypart.grasp.backends.contact_graspnet import checkpoint_path; print(checkpoint_path())')" models/contact-graspnet/current.pth
 
+# Build context: the repository root, trimmed by .dockerignore to deploy/, wheelhouse/ and dist/.
 images: wheelhouse
 	docker build -t anypart/base:latest -f deploy/docker/base.Dockerfile .
 	docker build -t anypart/base-torch:latest -f deploy/docker/base-torch.Dockerfile .

@@ -4,6 +4,11 @@ No Docker Hub here: the base image is a Debian bookworm rootfs from debootstrap,
 ``docker import``; images are built offline (``--network none``) from a wheelhouse prepared on the host.
 The rootfs, the wheelhouse and the engine's data root are cached under $ANYPART_DOCKER_CACHE (default
 /tmp/anypart-docker-cache/<hash of pyproject.toml>), so a second run only rebuilds what changed.
+
+Disk: the engine uses overlay2 where the kernel allows it (layers shared, ~4 GB for the whole test) and
+falls back to vfs (every layer and every container a full copy of its image: tens of GB). Caches of other
+lock-file hashes are removed, a data root over ``CACHE_LIMIT_BYTES`` is dropped after the run, and the
+test skips, saying how much it needs, when the disk cannot hold it.
 """
 from __future__ import annotations
 
@@ -18,6 +23,9 @@ import time
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
 BASE_TAG = "anypart/debian-python:bookworm"
+CACHE_ROOT = pathlib.Path(os.environ.get("ANYPART_DOCKER_CACHE_ROOT", "/tmp/anypart-docker-cache"))
+NEED_BYTES = {"overlay2": 10 << 30, "vfs": 40 << 30}  # free space one run needs (overlay2: 5.6 GiB measured)
+CACHE_LIMIT_BYTES = 12 << 30  # a cached data root larger than this is dropped after the run
 
 
 def why_not() -> str | None:
@@ -32,9 +40,23 @@ def why_not() -> str | None:
 
 def cache_dir() -> pathlib.Path:
     key = hashlib.sha256((ROOT / "pyproject.toml").read_bytes()).hexdigest()[:12]
-    d = pathlib.Path(os.environ.get("ANYPART_DOCKER_CACHE", f"/tmp/anypart-docker-cache/{key}"))
+    d = pathlib.Path(os.environ.get("ANYPART_DOCKER_CACHE", str(CACHE_ROOT / key)))
+    if "ANYPART_DOCKER_CACHE" not in os.environ and CACHE_ROOT.is_dir():
+        for old in CACHE_ROOT.iterdir():  # caches of an older lock file: never used again
+            if old.name != key:
+                shutil.rmtree(old, ignore_errors=True)
     d.mkdir(parents=True, exist_ok=True)
     return d
+
+
+def du_bytes(path: pathlib.Path) -> int:
+    """Bytes a tree occupies on disk (``du``: hard links and overlay layers counted once)."""
+    r = subprocess.run(["du", "-sxb", str(path)], capture_output=True, text=True, timeout=600)
+    return int(r.stdout.split()[0]) if r.returncode == 0 and r.stdout else 0
+
+
+def gib(n: int) -> str:
+    return f"{n / (1 << 30):.1f} GiB"
 
 
 def run(cmd, env=None, timeout=1800, check=True, **kw):
@@ -52,25 +74,77 @@ class Engine:
         self.env = {**os.environ, "DOCKER_HOST": f"unix://{self.sock}", "DOCKER_BUILDKIT": "0",
                     "COMPOSE_DOCKER_CLI_BUILD": "0"}
         self.proc: subprocess.Popen | None = None
+        self.driver: str | None = None
+
+    def data_root(self, driver: str) -> pathlib.Path:
+        return self.cache / f"data-{driver}"
 
     def start(self, timeout_s: float = 60) -> "Engine":
-        data = self.cache / "data"
+        """Start dockerd: overlay2 when the kernel allows it, else vfs; raise when neither starts."""
+        errors = []
+        for driver in ("overlay2", "vfs"):
+            try:
+                self._start(driver, timeout_s)
+            except Exception as e:  # this driver cannot run here: try the next
+                errors.append(f"{driver}: {e}")
+                self._terminate()
+                continue
+            info = self.docker("info", "--format", "{{.Driver}}", timeout=30).stdout.strip()
+            if info == driver:
+                self.driver = driver
+                return self
+            errors.append(f"{driver}: the engine reports {info!r}")
+            self._terminate()
+        raise RuntimeError("; ".join(errors))
+
+    def _start(self, driver: str, timeout_s: float) -> None:
+        data = self.data_root(driver)
         data.mkdir(exist_ok=True)
         log = open(self.exec_root / "dockerd.log", "w")
         self.proc = subprocess.Popen(
-            ["dockerd", "--storage-driver=vfs", "--bridge=none", "--iptables=false", f"--data-root={data}",
+            ["dockerd", f"--storage-driver={driver}", "--bridge=none", "--iptables=false", f"--data-root={data}",
              f"--exec-root={self.exec_root}", f"--pidfile={self.exec_root / 'docker.pid'}", "-H", f"unix://{self.sock}"],
             stdout=log, stderr=subprocess.STDOUT)
         t_end = time.monotonic() + timeout_s
         while time.monotonic() < t_end:
             if run(["docker", "info"], env=self.env, check=False, timeout=20).returncode == 0:
-                return self
+                return
             if self.proc.poll() is not None:
                 raise RuntimeError("dockerd exited:\n" + (self.exec_root / "dockerd.log").read_text()[-3000:])
             time.sleep(0.5)
         raise TimeoutError("dockerd did not answer")
 
-    def stop(self) -> None:
+    def disk_shortfall(self) -> str | None:
+        """None when the disk can hold one run with this driver, else why not (after dropping our own cache)."""
+        need = NEED_BYTES[self.driver]
+        free = shutil.disk_usage(self.cache).free
+        if free >= need:
+            return None
+        data = self.data_root(self.driver)
+        cached = du_bytes(data)
+        if free + cached >= need and cached:
+            self._terminate()  # the cache cannot stay: drop it, then start afresh on an empty data root
+            self._unmount_and_remove(data)
+            self._start(self.driver, 60)
+            return None
+        return (f"the {self.driver} engine needs about {gib(need)} free under {self.cache}; "
+                f"{gib(free)} is free (our cache holds {gib(cached)})")
+
+    def trim_cache(self) -> None:
+        """Keep the cached data root only while it stays small (call after stop())."""
+        data = self.data_root(self.driver) if self.driver else None
+        if data is not None and data.exists() and du_bytes(data) > CACHE_LIMIT_BYTES:
+            self._unmount_and_remove(data)
+
+    @staticmethod
+    def _unmount_and_remove(path: pathlib.Path) -> None:
+        mounts = [l.split()[1] for l in pathlib.Path("/proc/mounts").read_text().splitlines()
+                  if len(l.split()) > 1 and l.split()[1].startswith(str(path))]
+        for m in sorted(mounts, key=len, reverse=True):
+            subprocess.run(["umount", m], capture_output=True, timeout=30)
+        shutil.rmtree(path, ignore_errors=True)
+
+    def _terminate(self) -> None:
         if self.proc is not None and self.proc.poll() is None:
             self.proc.terminate()
             try:
@@ -78,6 +152,10 @@ class Engine:
             except subprocess.TimeoutExpired:
                 self.proc.kill()
                 self.proc.wait()
+        self.proc = None
+
+    def stop(self) -> None:
+        self._terminate()
         # dockerd leaves its network namespace bind-mounted under the exec root: unmount, then remove
         netns = self.exec_root / "netns"
         for ns in netns.glob("*") if netns.is_dir() else []:
@@ -123,23 +201,26 @@ class Engine:
         return wh
 
     def build_all(self) -> None:
+        """Build the six images; the base images get the wheelhouse as context, the services only our wheel."""
         self.base_image()
         wh = self.wheelhouse()
         ctx = pathlib.Path(tempfile.mkdtemp(prefix="anypart-ctx-"))
         try:
-            shutil.copytree(ROOT / "deploy", ctx / "deploy")
-            for name, src in (("wheelhouse", wh), ("dist", self.cache / "dist")):
-                (ctx / name).mkdir()
-                for f in src.glob("*.whl"):
-                    os.link(f, ctx / name / f.name)
-            builds = [("anypart/base:latest", "base.Dockerfile", {"PYTHON_IMAGE": BASE_TAG}),
-                      ("anypart/base-torch:latest", "base-torch.Dockerfile", {})]
-            builds += [(f"anypart/{s}:latest", f"{s}.Dockerfile", {}) for s in
+            for name, dirs in (("full", {"wheelhouse": wh, "dist": self.cache / "dist"}),
+                               ("slim", {"dist": self.cache / "dist"})):
+                shutil.copytree(ROOT / "deploy", ctx / name / "deploy")
+                for sub, src in dirs.items():
+                    (ctx / name / sub).mkdir()
+                    for f in src.glob("*.whl"):
+                        os.link(f, ctx / name / sub / f.name)
+            builds = [("anypart/base:latest", "base.Dockerfile", {"PYTHON_IMAGE": BASE_TAG}, "full"),
+                      ("anypart/base-torch:latest", "base-torch.Dockerfile", {}, "full")]
+            builds += [(f"anypart/{s}:latest", f"{s}.Dockerfile", {}, "slim") for s in
                        ("orchestrator", "detector", "segmenter", "grasp")]
-            for tag, dockerfile, args in builds:
-                cmd = ["build", "--network", "none", "-q", "-t", tag, "-f", str(ctx / "deploy" / "docker" / dockerfile)]
+            for tag, dockerfile, args, context in builds:
+                cmd = ["build", "--network", "none", "-q", "-t", tag, "-f", str(ctx / context / "deploy" / "docker" / dockerfile)]
                 for k, v in args.items():
                     cmd += ["--build-arg", f"{k}={v}"]
-                self.docker(*cmd, str(ctx), timeout=1800)
+                self.docker(*cmd, str(ctx / context), timeout=1800)
         finally:
             shutil.rmtree(ctx, ignore_errors=True)

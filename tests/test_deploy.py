@@ -55,6 +55,9 @@ def test_each_image_installs_only_its_extra():
         else:
             assert f'"anypart[{svc}]"' in text and "base-torch" in text
     assert "torch" not in (DEPLOY / "docker" / "base.Dockerfile").read_text().split("pip install", 1)[1]
+    for f in (DEPLOY / "docker").glob("*.Dockerfile"):  # the wheelhouse stays in build stages, out of images
+        final_stage = f.read_text().rsplit("\nFROM ", 1)[-1]
+        assert "wheelhouse" not in final_stage, f.name
 
 
 @pytest.mark.skipif(shutil.which("kubectl") is None, reason="kubectl is not installed")
@@ -115,6 +118,10 @@ def test_compose_up_scale_and_failover_on_a_real_engine(tmp_path, mug_scene):
     except Exception as e:  # no privileges, no kernel support: the engine cannot run here
         eng.stop()
         pytest.skip(f"dockerd could not start: {e}")
+    short = eng.disk_shortfall()
+    if short:
+        eng.stop()
+        pytest.skip(short)
     t0 = time.monotonic()
     project = ["-p", "anypartit"]
     files = _compose("compose.hostnet.yaml")
@@ -158,8 +165,12 @@ def test_compose_up_scale_and_failover_on_a_real_engine(tmp_path, mug_scene):
             eng.docker("stop", "-t", "5", grasp_containers()[0])
             res = c.grasp_part(s.rgb, s.depth, s.K, "mug, handle", mask=mask)  # the other replica answers
             assert len(res.grasps) >= 1
-        print(json.dumps({"build_s": round(built_s, 1), "total_s": round(time.monotonic() - t0, 1)}))
+        print(json.dumps({"driver": eng.driver, "build_s": round(built_s, 1),
+                          "total_s": round(time.monotonic() - t0, 1),
+                          "data_root_gib": round(docker_engine.du_bytes(eng.data_root(eng.driver)) / (1 << 30), 2)}))
     finally:
         docker_engine.run(files + project + ["down", "-v", "--remove-orphans"],
                           env={**eng.env, "ANYPART_MODELS": str(models)}, check=False, timeout=300, cwd=str(ROOT))
+        eng.docker("container", "prune", "-f", check=False, timeout=120)
         eng.stop()
+        eng.trim_cache()

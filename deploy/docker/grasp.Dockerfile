@@ -2,7 +2,8 @@
 ARG BASE=anypart/base-torch:latest
 FROM ${BASE}
 COPY dist/ /dist/
-RUN /opt/venv/bin/pip install --no-index --find-links /wheelhouse --find-links /dist "anypart[grasp]"
+# every dependency is already in the base image: only our wheel is added (pip fails if one is missing)
+RUN /opt/venv/bin/pip install --no-index --find-links /dist "anypart[grasp]" && rm -rf /dist
 # the Contact-GraspNet checkpoint is mounted: /models/contact-graspnet/current.pth (`make models-dir`)
 USER anypart
 ENV ANYPART_MODELS_DIR=/models HF_HOME=/models/hf

@@ -2,7 +2,8 @@
 ARG BASE=anypart/base-torch:latest
 FROM ${BASE}
 COPY dist/ /dist/
-RUN /opt/venv/bin/pip install --no-index --find-links /wheelhouse --find-links /dist "anypart[segmenter]"
+# every dependency is already in the base image: only our wheel is added (pip fails if one is missing)
+RUN /opt/venv/bin/pip install --no-index --find-links /dist "anypart[segmenter]" && rm -rf /dist
 
 USER anypart
 ENV ANYPART_MODELS_DIR=/models HF_HOME=/models/hf
