@@ -119,3 +119,34 @@ def sam(dirpath: str) -> str:
     SamModel(cfg).eval().save_pretrained(dirpath)
     SamImageProcessorPil(size={"longest_edge": 64}, pad_size={"height": 64, "width": 64}).save_pretrained(dirpath)
     return dirpath
+
+
+def sam2(dirpath: str) -> str:
+    """A tiny SAM 2 (Hiera backbone), with the preprocessor_config.json keys of facebook/sam2.1-hiera-*."""
+    import json
+    import os
+
+    import torch
+    from transformers import Sam2Config, Sam2Model
+
+    torch.manual_seed(0)
+    cfg = Sam2Config(
+        vision_config=dict(
+            backbone_config=dict(model_type="sam2_hiera_det_model", hidden_size=8, num_attention_heads=1,
+                                 image_size=[128, 128], blocks_per_stage=[1, 1, 2, 1],
+                                 embed_dim_per_stage=[8, 16, 32, 64], num_attention_heads_per_stage=[1, 1, 2, 2],
+                                 window_size_per_stage=[4, 4, 4, 4], global_attention_blocks=[3],
+                                 window_positional_embedding_background_size=[4, 4]),
+            backbone_channel_list=[64, 32, 16, 8], backbone_feature_sizes=[[32, 32], [16, 16], [8, 8]],
+            fpn_hidden_size=32),
+        prompt_encoder_config=dict(hidden_size=32, image_size=128, patch_size=16, mask_input_channels=4),
+        mask_decoder_config=dict(hidden_size=32, mlp_dim=32, num_hidden_layers=1, num_attention_heads=2,
+                                 iou_head_hidden_dim=16))
+    Sam2Model(cfg).eval().save_pretrained(dirpath)
+    with open(os.path.join(dirpath, "preprocessor_config.json"), "w") as f:
+        json.dump({"do_convert_rgb": True, "do_normalize": True, "do_rescale": True, "do_resize": True,
+                   "image_mean": [0.485, 0.456, 0.406], "image_std": [0.229, 0.224, 0.225],
+                   "image_processor_type": "Sam2ImageProcessorFast", "mask_size": {"height": 32, "width": 32},
+                   "processor_class": "Sam2Processor", "resample": 2, "rescale_factor": 0.00392156862745098,
+                   "size": {"height": 128, "width": 128}}, f)
+    return dirpath

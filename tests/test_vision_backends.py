@@ -20,6 +20,7 @@ def model_dirs(tmp_path_factory):
         "grounding-dino": hf_tiny.grounding_dino(str(root / "gdino")),
         "clipseg": hf_tiny.clipseg(str(root / "clipseg")),
         "sam": hf_tiny.sam(str(root / "sam")),
+        "sam2": hf_tiny.sam2(str(root / "sam2")),
     }
 
 
@@ -205,6 +206,54 @@ def test_grounded_sam_detects_the_part_then_masks_it(model_dirs, monkeypatch):
     monkeypatch.setattr(b.detector, "detect", lambda img, prompts: [])
     mask, score = segment(b, IMG, "handle", "mug")
     assert not mask.any() and score == 0.0  # no box: the part is not found
+
+
+def test_grounded_sam2_masks_the_detected_box_at_crop_resolution(model_dirs, monkeypatch):
+    from anypart.detector.base import Detection
+    from anypart.segmenter.registry import SEGMENTER_BACKENDS
+    from anypart.segmenter.server import segment
+
+    assert SEGMENTER_BACKENDS.entry("grounded-sam2").model_id == "facebook/sam2.1-hiera-tiny"
+    b = SEGMENTER_BACKENDS.create("grounded-sam2", local_dir=model_dirs["sam2"], detector_dir=model_dirs["owlv2"])
+    b.load()
+    b.warmup()
+    assert b.family == "sam2" and b.processor.size == (128, 128)
+    monkeypatch.setattr(b.detector, "detect", lambda img, prompts: [Detection((10, 20, 60, 80), 0.9, prompts[0])])
+    seen = []
+    real = b.sam.forward
+    monkeypatch.setattr(b.sam, "forward", lambda **kw: seen.append(kw["input_boxes"]) or real(**kw))
+    mask, score = segment(b, IMG, "handle", "mug")
+    assert mask.shape == IMG.shape[:2] and mask.dtype == bool and 0.0 <= score
+    # the box reaches the model in its 128 x 128 input frame: x * 128 / 160, y * 128 / 120
+    np.testing.assert_allclose(seen[-1][0, 0].tolist(), [8.0, 20 * 128 / 120, 48.0, 80 * 128 / 120], rtol=1e-6)
+
+
+def test_sam2_preprocessing_matches_the_reference_computation():
+    """Sam2ImageProcessor (torchvision) = antialiased bilinear resize of uint8, /255, ImageNet mean/std.
+
+    That resize is torch's antialiased bilinear kernel, which follows PIL's bilinear filter: checked against
+    PIL (upsampling, the usual case for crops: equal; downsampling random noise: within 2 grey levels, mean
+    under 0.1), then the normalisation exactly, then the mask upsampling on a known block.
+    """
+    import torch
+    from PIL import Image
+
+    from anypart.segmenter.backends.grounded_sam import Sam2Preprocess
+
+    for (h, w), worst, mean in (((200, 300), 0.0, 0.0), ((96, 128), 2.0, 0.1)):
+        pre = Sam2Preprocess((h, w))
+        ref = np.asarray(Image.fromarray(IMG).resize((w, h), Image.BILINEAR), np.float32)
+        ours = pre.pixels(IMG)[0].permute(1, 2, 0).numpy() * np.array(pre.std) + np.array(pre.mean)
+        d = np.abs(np.round(ours * 255) - ref)
+        assert d.max() <= worst and d.mean() <= mean, (h, w, d.max(), d.mean())
+    flat = Sam2Preprocess((120, 160)).pixels(IMG)  # no resize: only rescale and normalise
+    want = (IMG / 255.0 - np.array(pre.mean)) / np.array(pre.std)
+    np.testing.assert_allclose(flat[0].permute(1, 2, 0).numpy(), want, atol=1e-5)
+    low = torch.full((32, 32), -5.0)
+    low[8:16, 4:12] = 5.0  # a block in the model's 32 x 32 frame
+    m = Sam2Preprocess.mask(low, (120, 160))
+    ys, xs = np.nonzero(m)
+    assert abs(ys.min() - 30) <= 2 and abs(ys.max() - 59) <= 2 and abs(xs.min() - 20) <= 2 and abs(xs.max() - 59) <= 2
 
 
 def test_omdet_turbo_says_why_it_cannot_load_here(tmp_path):

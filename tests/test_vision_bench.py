@@ -66,4 +66,10 @@ def test_arch_only_rows_cover_every_detector_and_segmenter():
     segs = {r["segmenter"] for r in rows}
     assert {"owlv2-b16-ensemble", "grounding-dino-base", "omdet-turbo"} <= dets
     assert {"clipseg", "vlpart-r50", "vlpart-swinb"} <= segs
+    from anypart.detector.registry import DETECTOR_BACKENDS
+    from anypart.segmenter.registry import SEGMENTER_BACKENDS
+
+    assert set(SEGMENTER_BACKENDS.names()) <= segs and set(DETECTOR_BACKENDS.names()) <= dets
+    gs = next(r for r in rows if r["segmenter"] == "grounded-sam2")
+    assert gs["segmenter_ms"] == 20.0 and "owlv2-b16 on the crop" in gs["note"]  # SAM 2 + its detector
     assert all(r["miou_single"] is None for r in rows)

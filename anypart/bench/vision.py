@@ -36,7 +36,11 @@ ARCHS = {
     "grounding-dino-tiny": ("detector", ["grounding-dino-tiny"]),
     "grounding-dino-base": ("detector", ["grounding-dino-base"]),
     "clipseg": ("segmenter", ["clipseg"]),
+    "sam-vit-b": ("segmenter", ["grounded-sam"]),
+    "sam2.1-hiera-t": ("segmenter", ["grounded-sam2"]),
 }
+# grounded-sam* run a detector on the crop before SAM: its time is added to theirs (its default detector)
+SEGMENTER_DETECTOR = {"grounded-sam": "owlv2-b16", "grounded-sam2": "owlv2-b16"}
 NOT_BUILDABLE = {
     "omdet-turbo": "needs timm (backbone) and torchvision (processor), which do not import here",
     "vlpart-r50": "needs detectron2 (not on PyPI)",
@@ -83,6 +87,12 @@ def _build(arch: str):
         ids77 = torch.randint(1, 1000, (1, 77))
         return CLIPSegForImageSegmentation(cfg), {"pixel_values": torch.rand(1, 3, 352, 352), "input_ids": ids77,
                                                   "attention_mask": torch.ones_like(ids77)}
+    if arch in ("sam-vit-b", "sam2.1-hiera-t"):  # the library defaults are these sizes; one box prompt
+        from transformers import Sam2Config, Sam2Model, SamConfig, SamModel
+
+        m = SamModel(SamConfig()) if arch == "sam-vit-b" else Sam2Model(Sam2Config())
+        return m, {"pixel_values": torch.rand(1, 3, 1024, 1024),
+                   "input_boxes": torch.tensor([[[200.0, 300.0, 600.0, 700.0]]]), "multimask_output": False}
     raise KeyError(arch)
 
 
@@ -95,7 +105,7 @@ def measure(arch: str, repeats: int = 3, threads: int = 2) -> dict:
     device = "cuda" if torch.cuda.is_available() else "cpu"
     model, inputs = _build(arch)
     model = model.eval().to(device)
-    inputs = {k: v.to(device) for k, v in inputs.items()}
+    inputs = {k: v.to(device) if hasattr(v, "to") else v for k, v in inputs.items()}
     params = sum(p.numel() for p in model.parameters()) / 1e6
     if device == "cuda":
         torch.cuda.reset_peak_memory_stats()
@@ -137,11 +147,18 @@ def table_rows(results: dict) -> list[dict]:
     for dn, da in dets + [(n, None) for n in NOT_BUILDABLE if not n.startswith("vlpart")]:
         for sn, sa in segs + [(n, None) for n in NOT_BUILDABLE if n.startswith("vlpart")]:
             d, s = results.get(da, {}) if da else {}, results.get(sa, {}) if sa else {}
+            seg_ms, note = s.get("median_ms"), ""
+            inner = results.get(SEGMENTER_DETECTOR.get(sn, ""), {})
+            if sn in SEGMENTER_DETECTOR and seg_ms is not None:
+                seg_ms = seg_ms + inner["median_ms"] if inner.get("median_ms") is not None else None
+                note = f"segmenter time includes its {SEGMENTER_DETECTOR[sn]} on the crop"
             rows.append({"detector": dn, "segmenter": sn,
                          "miou_single": None, "miou_multi": None, "box_iou_lt_0.8": None,
-                         "detector_ms": d.get("median_ms"), "segmenter_ms": s.get("median_ms"),
-                         "peak_mb": max(d.get("peak_mb", 0) or 0, s.get("peak_mb", 0) or 0) or None,
-                         "note": NOT_BUILDABLE.get(dn) or NOT_BUILDABLE.get(sn) or d.get("error") or s.get("error") or ""})
+                         "detector_ms": d.get("median_ms"), "segmenter_ms": seg_ms,
+                         "peak_mb": max(d.get("peak_mb", 0) or 0, s.get("peak_mb", 0) or 0,
+                                        inner.get("peak_mb", 0) or 0 if sn in SEGMENTER_DETECTOR else 0) or None,
+                         "note": NOT_BUILDABLE.get(dn) or NOT_BUILDABLE.get(sn) or d.get("error") or s.get("error")
+                         or note})
     return rows
 
 

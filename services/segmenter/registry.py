@@ -14,3 +14,5 @@ SEGMENTER_BACKENDS.register("vlpart-swinb", "anypart.segmenter.backends.vlpart:V
                             "vlpart/swinbase_cascade_pascalpart", "VLPart Swin-B (needs detectron2)")
 SEGMENTER_BACKENDS.register("grounded-sam", "anypart.segmenter.backends.grounded_sam:GroundedSamBackend",
                             "facebook/sam-vit-base", "open-vocabulary detector box on the crop prompting SAM")
+SEGMENTER_BACKENDS.register("grounded-sam2", "anypart.segmenter.backends.grounded_sam:GroundedSamBackend",
+                            "facebook/sam2.1-hiera-tiny", "open-vocabulary detector box on the crop prompting SAM 2.1")

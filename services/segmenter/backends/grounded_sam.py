@@ -1,8 +1,14 @@
 """Grounded SAM: an open-vocabulary detector run on the crop with the part prompt; its best box prompts
-SAM (transformers ``SamModel``) for the part's mask.
+SAM or SAM 2 (transformers ``SamModel`` / ``Sam2Model``, chosen by the checkpoint's model type) for the
+part's mask.
 
-Preprocessing uses ``SamImageProcessorPil`` (no torchvision); the box is mapped to SAM's resized
+SAM: preprocessing uses ``SamImageProcessorPil`` (no torchvision); the box is mapped to SAM's resized
 frame here (the processor that would do it, SamProcessor, needs torchvision on these machines).
+SAM 2: its image processor imports torchvision, so ``Sam2Preprocess`` does the same computation in
+torch: a resize to the processor's square size (1024 x 1024, aspect not kept) with antialiased bilinear
+interpolation on uint8 (the kernel torchvision's resize calls on the CPU), rescale by 1/255, ImageNet
+normalisation; boxes scale by (1024 / w, 1024 / h) as ``Sam2Processor`` does, and the 256 x 256
+low-resolution mask is upsampled bilinearly to the crop and thresholded at 0, as its ``post_process_masks``.
 """
 from __future__ import annotations
 
@@ -11,6 +17,50 @@ import numpy as np
 from anypart import weights
 from anypart.detector.backends.hf import HFZeroShotDetector
 from anypart.segmenter.base import SegmenterBackend
+
+
+class Sam2Preprocess:
+    """``Sam2ImageProcessor`` + ``Sam2Processor``'s box and mask handling, without torchvision."""
+
+    def __init__(self, size=(1024, 1024), image_mean=(0.485, 0.456, 0.406), image_std=(0.229, 0.224, 0.225),
+                 rescale_factor: float = 1 / 255):
+        self.size = (int(size[0]), int(size[1]))  # (height, width)
+        self.mean, self.std, self.rescale = tuple(image_mean), tuple(image_std), float(rescale_factor)
+
+    @classmethod
+    def from_pretrained(cls, path: str) -> "Sam2Preprocess":
+        import json
+        import os
+
+        f = os.path.join(path, "preprocessor_config.json")
+        cfg = json.load(open(f)) if os.path.exists(f) else {}
+        size = cfg.get("size") or {"height": 1024, "width": 1024}
+        kw = {k: cfg[k] for k in ("image_mean", "image_std", "rescale_factor") if k in cfg}
+        return cls((size["height"], size["width"]), **kw)
+
+    def pixels(self, image: np.ndarray):
+        """(H, W, 3) uint8 RGB -> (1, 3, h, w) float32 normalised pixel values."""
+        import torch
+        import torch.nn.functional as F
+
+        t = torch.from_numpy(np.ascontiguousarray(image)).permute(2, 0, 1)[None]
+        t = F.interpolate(t, size=self.size, mode="bilinear", align_corners=False, antialias=True).float()
+        mean = torch.tensor(self.mean).view(1, 3, 1, 1)
+        std = torch.tensor(self.std).view(1, 3, 1, 1)
+        return (t * self.rescale - mean) / std
+
+    def box(self, box, image_hw: tuple[int, int]) -> list[float]:
+        """A box (x0, y0, x1, y1) in image pixels -> the model's input frame."""
+        sx, sy = self.size[1] / image_hw[1], self.size[0] / image_hw[0]
+        return [box[0] * sx, box[1] * sy, box[2] * sx, box[3] * sy]
+
+    @staticmethod
+    def mask(low_res, image_hw: tuple[int, int], threshold: float = 0.0) -> np.ndarray:
+        """(h', w') mask logits -> (H, W) bool at the image's resolution."""
+        import torch.nn.functional as F
+
+        up = F.interpolate(low_res[None, None].float(), size=image_hw, mode="bilinear", align_corners=False)
+        return (up[0, 0] > threshold).cpu().numpy()
 
 
 class GroundedSamBackend(SegmenterBackend):
@@ -34,14 +84,28 @@ class GroundedSamBackend(SegmenterBackend):
         path = weights.require(self.name, self.model_id, self.local_dir)
         self.detector.load()
         import torch
-        from transformers import SamImageProcessorPil, SamModel
+        from transformers import AutoConfig
 
         from anypart.torch_utils import setup_torch
 
         self.device = setup_torch(self.threads, self.device)
         self.dtype = torch.float16 if self.device == "cuda" else torch.float32
-        self.sam = SamModel.from_pretrained(path, local_files_only=True, dtype=self.dtype).to(self.device).eval()
-        self.processor = SamImageProcessorPil.from_pretrained(path, local_files_only=True)
+        self.family = AutoConfig.from_pretrained(path, local_files_only=True).model_type
+        if self.family == "sam2":
+            from transformers import Sam2Model
+
+            self.sam = Sam2Model.from_pretrained(path, local_files_only=True, dtype=self.dtype).to(self.device).eval()
+            self.processor = Sam2Preprocess.from_pretrained(path)
+        elif self.family == "sam":
+            from transformers import SamImageProcessorPil, SamModel
+
+            self.sam = SamModel.from_pretrained(path, local_files_only=True, dtype=self.dtype).to(self.device).eval()
+            self.processor = SamImageProcessorPil.from_pretrained(path, local_files_only=True)
+        else:
+            from anypart.errors import FailedPrecondition
+
+            raise FailedPrecondition(f"{self.model_id}: model type {self.family!r} is neither SAM ('sam') nor "
+                                     "SAM 2 ('sam2')")
         self.loaded = True
 
     def warmup(self) -> None:
@@ -51,6 +115,13 @@ class GroundedSamBackend(SegmenterBackend):
         """SAM's mask (crop resolution) for a box (x0, y0, x1, y1) in crop pixels, and its IoU score."""
         import torch
 
+        if self.family == "sam2":
+            hw = crop.shape[:2]
+            boxes = torch.tensor([[self.processor.box(box, hw)]], dtype=self.dtype, device=self.device)
+            with torch.inference_mode():
+                out = self.sam(pixel_values=self.processor.pixels(crop).to(self.device, self.dtype),
+                               input_boxes=boxes, multimask_output=False)
+            return self.processor.mask(out.pred_masks[0, 0, 0], hw), float(out.iou_scores.float().reshape(-1)[0])
         inp = self.processor(images=crop, return_tensors="pt")
         (oh, ow), (rh, rw) = inp["original_sizes"][0].tolist(), inp["reshaped_input_sizes"][0].tolist()
         sx, sy = rw / ow, rh / oh
