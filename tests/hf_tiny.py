@@ -150,3 +150,39 @@ def sam2(dirpath: str) -> str:
                    "processor_class": "Sam2Processor", "resample": 2, "rescale_factor": 0.00392156862745098,
                    "size": {"height": 128, "width": 128}}, f)
     return dirpath
+
+
+def omdet_turbo(dirpath: str) -> str:
+    """A tiny OmDet-Turbo saved as the hub checkpoint is: a timm Swin backbone config ("timm_backbone",
+    swin_tiny_patch4_window7_224 with smaller sizes), timm-named backbone weights, the real CLIP tokenizer,
+    the DetrImageProcessor settings of omlab/omdet-turbo-swin-tiny-hf (64 x 64 here instead of 640)."""
+    import json
+    import os
+
+    import torch
+    from transformers import OmDetTurboConfig
+
+    from anypart.detector.backends.omdet import build_model
+
+    torch.manual_seed(0)
+    cfg = OmDetTurboConfig(
+        backbone_config={"model_type": "timm_backbone", "backbone": "swin_tiny_patch4_window7_224",
+                         "out_indices": [1, 2, 3], "img_size": 64, "always_partition": True,
+                         "embed_dim": 8, "depths": [1, 1, 1, 1], "num_heads": [1, 1, 2, 2], "window_size": 2},
+        text_config={"model_type": "clip_text_model", "hidden_size": 48, "intermediate_size": 37,
+                     "num_hidden_layers": 1, "num_attention_heads": 2, "projection_dim": 32,
+                     "max_position_embeddings": 77},
+        image_size=64, text_projection_in_dim=48, text_projection_out_dim=48, task_encoder_hidden_dim=32,
+        class_embed_dim=48, num_queries=20, encoder_hidden_dim=32, vision_features_channels=[32, 32, 32],
+        encoder_in_channels=[16, 32, 64], encoder_attention_heads=2, encoder_dim_feedforward=32,
+        decoder_hidden_dim=32, decoder_num_heads=2, decoder_num_layers=1, decoder_dim_feedforward=32,
+        decoder_num_points=2, disable_custom_kernels=True)
+    build_model(cfg).eval().save_pretrained(dirpath)
+    clip_tokenizer().save_pretrained(dirpath)
+    with open(os.path.join(dirpath, "preprocessor_config.json"), "w") as f:
+        json.dump({"do_convert_annotations": True, "do_normalize": True, "do_pad": False, "do_rescale": False,
+                   "do_resize": True, "format": "coco_detection", "image_mean": [123.675, 116.28, 103.53],
+                   "image_processor_type": "DetrImageProcessor", "image_std": [58.395, 57.12, 57.375],
+                   "processor_class": "OmDetTurboProcessor", "resample": 2, "rescale_factor": 0.00392156862745098,
+                   "size": {"height": 64, "width": 64}}, f)
+    return dirpath

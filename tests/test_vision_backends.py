@@ -256,13 +256,123 @@ def test_sam2_preprocessing_matches_the_reference_computation():
     assert abs(ys.min() - 30) <= 2 and abs(ys.max() - 59) <= 2 and abs(xs.min() - 20) <= 2 and abs(xs.max() - 59) <= 2
 
 
-def test_omdet_turbo_says_why_it_cannot_load_here(tmp_path):
-    from transformers import OmDetTurboConfig
+def _hf_swin_to_timm(sd: dict, depths) -> dict:
+    """transformers SwinModel weights -> timm names (q, k, v stacked into qkv; merging moved to the next stage)."""
+    import torch
+
+    new = {"patch_embed.proj.weight": sd["embeddings.patch_embeddings.projection.weight"],
+           "patch_embed.proj.bias": sd["embeddings.patch_embeddings.projection.bias"],
+           "patch_embed.norm.weight": sd["embeddings.norm.weight"], "patch_embed.norm.bias": sd["embeddings.norm.bias"]}
+    for i, depth in enumerate(depths):
+        for j in range(depth):
+            a, b = f"encoder.layers.{i}.blocks.{j}.", f"layers_{i}.blocks.{j}."
+            for x, y in (("layernorm_before", "norm1"), ("layernorm_after", "norm2"), ("attention.o_proj", "attn.proj"),
+                         ("mlp.fc1", "mlp.fc1"), ("mlp.fc2", "mlp.fc2")):
+                for t in ("weight", "bias"):
+                    new[f"{b}{y}.{t}"] = sd[f"{a}{x}.{t}"]
+            new[b + "attn.relative_position_bias_table"] = sd[a + "attention.relative_position_bias.relative_position_bias_table"]
+            for t in ("weight", "bias"):
+                new[f"{b}attn.qkv.{t}"] = torch.cat([sd[f"{a}attention.{n}.{t}"] for n in ("q_proj", "k_proj", "v_proj")])
+        if i + 1 < len(depths):
+            new[f"layers_{i + 1}.downsample.reduction.weight"] = sd[f"encoder.layers.{i}.downsample.reduction.weight"]
+            for t in ("weight", "bias"):
+                new[f"layers_{i + 1}.downsample.norm.{t}"] = sd[f"encoder.layers.{i}.downsample.norm.{t}"]
+    return new
+
+
+def test_timm_named_swin_computes_what_transformers_swin_computes():
+    """Same weights, same features (stage outputs before the next merge), shifted windows and masks included.
+
+    On window-divisible grids the two implementations agree by construction; timm's order for other grids
+    (shift, then pad) is followed literally in timm_swin.py.
+    """
+    import torch
+    from transformers import SwinConfig, SwinModel
+
+    from anypart.detector.backends.timm_swin import TimmSwinFeatures, parse_timm_name
+
+    assert parse_timm_name("swin_tiny_patch4_window7_224") == dict(
+        embed_dim=96, depths=(2, 2, 6, 2), num_heads=(3, 6, 12, 24), patch_size=4, window_size=7)
+    torch.manual_seed(0)
+    depths = (2, 2, 2, 2)
+    hf = SwinModel(SwinConfig(image_size=64, patch_size=4, embed_dim=16, depths=list(depths), num_heads=[1, 2, 2, 4],
+                              window_size=2)).eval()
+    for prm in hf.parameters():
+        prm.data.normal_(0, 0.2)
+    ours = TimmSwinFeatures(16, depths, (1, 2, 2, 4), 4, 2, 64, (1, 2, 3)).eval()
+    ours.load_state_dict(_hf_swin_to_timm(hf.state_dict(), depths), strict=True)
+    x = torch.randn(2, 3, 64, 64)
+    with torch.no_grad():
+        ref = hf(pixel_values=x, output_hidden_states=True, output_hidden_states_before_downsampling=True)
+        mine = ours(x)
+    for k, stage in enumerate((1, 2, 3)):
+        torch.testing.assert_close(mine[k], ref.reshaped_hidden_states[stage + 1].permute(0, 2, 3, 1),
+                                   atol=2e-5, rtol=1e-5)
+
+
+@pytest.fixture(scope="module")
+def omdet_dir(tmp_path_factory):
+    return hf_tiny.omdet_turbo(str(tmp_path_factory.mktemp("omdet")))
+
+
+def test_omdet_turbo_loads_a_timm_backbone_checkpoint_and_detects(omdet_dir):
+    import json
 
     from anypart.detector.registry import DETECTOR_BACKENDS
+    from anypart.detector.server import detect
+
+    assert json.load(open(f"{omdet_dir}/config.json"))["backbone_config"]["model_type"] == "timm_backbone"
+    b = DETECTOR_BACKENDS.create("omdet-turbo", local_dir=omdet_dir)
+    assert b.model_id == "omlab/omdet-turbo-swin-tiny-hf" and b.weights_present()
+    b.load()
+    b.warmup()
+    boxes = detect(b, IMG, ["red mug", "cup"], max_boxes=5)
+    assert 1 <= len(boxes) <= 5
+    for bx in boxes:
+        assert 0 <= bx.x0 <= bx.x1 <= 160 and 0 <= bx.y0 <= bx.y1 <= 120 and bx.label in ("red mug", "cup")
+    t = b._text_inputs(["red mug", "cup"])
+    assert t["classes_input_ids"].shape == (2, 77) and t["classes_structure"].tolist() == [2]
+    # the checkpoint's DetrImageProcessor settings: resize, then (pixel - mean) / std on 0-255 values
+    from PIL import Image
+
+    px = b.image_processor(images=Image.fromarray(IMG), return_tensors="pt")["pixel_values"][0].permute(1, 2, 0)
+    ref = np.asarray(Image.fromarray(IMG).resize((64, 64), Image.BILINEAR), np.float32)
+    np.testing.assert_allclose(px.numpy(), (ref - [123.675, 116.28, 103.53]) / [58.395, 57.12, 57.375], atol=1e-4)
+    want = b.tokenizer("Detect red mug, cup.", padding="max_length", max_length=77)["input_ids"]
+    assert t["tasks_input_ids"][0].tolist() == want  # OmDetTurboProcessor's default task
+
+
+def test_omdet_turbo_refuses_a_checkpoint_that_does_not_match(omdet_dir, tmp_path):
+    import shutil
+
+    from safetensors.torch import load_file, save_file
+
+    from anypart.detector.backends.omdet import OmDetTurboDetector
     from anypart.errors import FailedPrecondition
 
-    OmDetTurboConfig().save_pretrained(tmp_path)
-    b = DETECTOR_BACKENDS.create("omdet-turbo", local_dir=str(tmp_path))
-    with pytest.raises(FailedPrecondition, match="timm"):
-        b.load()
+    bad = tmp_path / "bad"
+    shutil.copytree(omdet_dir, bad)
+    sd = load_file(str(bad / "model.safetensors"))
+    sd.pop("vision_backbone.vision_backbone._backbone.layers_1.downsample.reduction.weight")
+    save_file(sd, str(bad / "model.safetensors"), metadata={"format": "pt"})
+    with pytest.raises(FailedPrecondition, match="1 missing"):
+        OmDetTurboDetector(local_dir=str(bad)).load()
+
+
+def test_omdet_post_processing_known_answer():
+    """Sigmoid scores, top-k, threshold, NMS within a class only, pixels, clipping."""
+    import torch
+
+    from anypart.detector.backends.omdet import post_process
+
+    boxes = torch.tensor([[0.5, 0.5, 0.2, 0.2], [0.51, 0.5, 0.2, 0.2], [0.5, 0.5, 0.2, 0.2], [0.95, 0.1, 0.2, 0.4]])
+    logits = torch.full((4, 2), -10.0)
+    logits[0, 0], logits[1, 0], logits[2, 1], logits[3, 0] = 3.0, 2.0, 1.0, 0.5
+    b, s, l = post_process(boxes, logits, 2, (100, 200), threshold=0.3, nms_threshold=0.5)
+    got = sorted(zip(s.tolist(), l.tolist(), [tuple(round(v, 3) for v in x) for x in b.tolist()]), reverse=True)
+    sig = torch.sigmoid(torch.tensor([3.0, 1.0, 0.5])).tolist()
+    assert [g[1] for g in got] == [0, 1, 0]  # query 1 (same class, IoU 0.9 with query 0) is suppressed
+    assert got[0][0] == pytest.approx(sig[0]) and got[1][0] == pytest.approx(sig[1]) and got[2][0] == pytest.approx(sig[2])
+    assert got[0][2] == (80.0, 40.0, 120.0, 60.0)
+    assert got[2][2] == (170.0, 0.0, 200.0, 30.0)  # clipped to the 200 x 100 image
+    assert post_process(boxes, logits, 1, (100, 200), threshold=0.3)[2].tolist() == [0, 0]  # class 1 not asked

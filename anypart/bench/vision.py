@@ -35,6 +35,7 @@ ARCHS = {
     "owlvit-l14": ("detector", ["owlvit-l14"]),
     "grounding-dino-tiny": ("detector", ["grounding-dino-tiny"]),
     "grounding-dino-base": ("detector", ["grounding-dino-base"]),
+    "omdet-turbo": ("detector", ["omdet-turbo"]),
     "clipseg": ("segmenter", ["clipseg"]),
     "sam-vit-b": ("segmenter", ["grounded-sam"]),
     "sam2.1-hiera-t": ("segmenter", ["grounded-sam2"]),
@@ -42,7 +43,6 @@ ARCHS = {
 # grounded-sam* run a detector on the crop before SAM: its time is added to theirs (its default detector)
 SEGMENTER_DETECTOR = {"grounded-sam": "owlv2-b16", "grounded-sam2": "owlv2-b16"}
 NOT_BUILDABLE = {
-    "omdet-turbo": "needs timm (backbone) and torchvision (processor), which do not import here",
     "vlpart-r50": "needs detectron2 (not on PyPI)",
     "vlpart-swinb": "needs detectron2 (not on PyPI)",
 }
@@ -87,6 +87,17 @@ def _build(arch: str):
         ids77 = torch.randint(1, 1000, (1, 77))
         return CLIPSegForImageSegmentation(cfg), {"pixel_values": torch.rand(1, 3, 352, 352), "input_ids": ids77,
                                                   "attention_mask": torch.ones_like(ids77)}
+    if arch == "omdet-turbo":  # the checkpoint's config: Swin-T (timm layout) at 640, CLIP B/16 text, 900 queries
+        from transformers import OmDetTurboConfig
+
+        from anypart.detector.backends.omdet import build_model
+
+        cids = torch.randint(1, 1000, (2, 77))
+        tids = torch.randint(1, 1000, (1, 77))
+        return build_model(OmDetTurboConfig()), {
+            "pixel_values": torch.rand(1, 3, 640, 640), "classes_input_ids": cids,
+            "classes_attention_mask": torch.ones_like(cids), "tasks_input_ids": tids,
+            "tasks_attention_mask": torch.ones_like(tids), "classes_structure": torch.tensor([2])}
     if arch in ("sam-vit-b", "sam2.1-hiera-t"):  # the library defaults are these sizes; one box prompt
         from transformers import Sam2Config, Sam2Model, SamConfig, SamModel
 

@@ -27,6 +27,8 @@ for _name, _mid, _note in (
     ("owlvit-l14", "google/owlvit-large-patch14", "OWL-ViT L/14"),
     ("grounding-dino-tiny", "IDEA-Research/grounding-dino-tiny", "Grounding DINO tiny"),
     ("grounding-dino-base", "IDEA-Research/grounding-dino-base", "Grounding DINO base"),
-    ("omdet-turbo", "omlab/omdet-turbo-swin-tiny-hf", "OmDet-Turbo Swin-T"),
 ):
     DETECTOR_BACKENDS.register(_name, HF, _mid, _note)
+# OmDet-Turbo has its own adapter: its timm Swin backbone and its processor need code of ours here
+DETECTOR_BACKENDS.register("omdet-turbo", "anypart.detector.backends.omdet:OmDetTurboDetector",
+                           "omlab/omdet-turbo-swin-tiny-hf", "OmDet-Turbo Swin-T")

@@ -19,11 +19,9 @@ from anypart.detector.base import Detection, DetectorBackend
 from anypart.errors import FailedPrecondition
 
 SUPPORTED = ("owlv2", "owlvit", "grounding-dino")
-# OmDet-Turbo's checkpoint uses a timm Swin backbone (config backbone "timm_backbone") and its processor
-# uses torchvision's NMS; timm and torchvision do not import beside torch 2.13 on these machines.
-UNSUPPORTED = {"omdet-turbo": "OmDet-Turbo needs timm (its Swin backbone) and torchvision (its processor), which do "
-                              "not import beside torch 2.13.0 here; serve it where torchvision works, or pick "
-                              "another detector"}
+# OmDet-Turbo has its own adapter (backends/omdet.py: a timm-free Swin backbone and its own processing)
+UNSUPPORTED = {"omdet-turbo": "OmDet-Turbo checkpoints are served by the omdet-turbo backend: "
+                              "`anypart serve detector --backend omdet-turbo --model-dir DIR`"}
 
 
 class HFZeroShotDetector(DetectorBackend):
