@@ -376,3 +376,29 @@ def test_omdet_post_processing_known_answer():
     assert got[0][2] == (80.0, 40.0, 120.0, 60.0)
     assert got[2][2] == (170.0, 0.0, 200.0, 30.0)  # clipped to the 200 x 100 image
     assert post_process(boxes, logits, 1, (100, 200), threshold=0.3)[2].tolist() == [0, 0]  # class 1 not asked
+
+
+def test_omdet_turbo_and_grounded_sam2_serve_over_grpc(omdet_dir, model_dirs):
+    from anypart.codec import decode_mask, encode_image
+    from anypart.detector.registry import DETECTOR_BACKENDS
+    from anypart.detector.server import create as det
+    from anypart.segmenter.registry import SEGMENTER_BACKENDS
+    from anypart.segmenter.server import create as seg
+    from anypart.v1 import detector_pb2, detector_pb2_grpc, segmenter_pb2, segmenter_pb2_grpc
+    from tests.helpers import ServerThread, config
+
+    d = ServerThread(*det(config=config(), backend=DETECTOR_BACKENDS.create("omdet-turbo", local_dir=omdet_dir)))
+    s = ServerThread(*seg(config=config(), backend=SEGMENTER_BACKENDS.create(
+        "grounded-sam2", local_dir=model_dirs["sam2"], detector_dir=model_dirs["owlv2"], box_threshold=0.0)))
+    try:
+        with grpc.insecure_channel(d.address) as ch:
+            r = detector_pb2_grpc.DetectorServiceStub(ch).Detect(detector_pb2.DetectRequest(
+                image=encode_image(IMG), prompts=["red mug"], max_boxes=3), timeout=30)
+            assert 1 <= len(r.boxes) <= 3 and all(b.label == "red mug" for b in r.boxes)
+        with grpc.insecure_channel(s.address) as ch:
+            r = segmenter_pb2_grpc.PartSegmenterServiceStub(ch).Segment(segmenter_pb2.SegmentRequest(
+                image=encode_image(IMG[:50, :70]), part_prompt="handle", object_prompt="mug"), timeout=30)
+            assert decode_mask(r.mask).shape == (50, 70)
+    finally:
+        d.stop()
+        s.stop()
