@@ -43,7 +43,7 @@ class Sam2Preprocess:
         import torch
         import torch.nn.functional as F
 
-        t = torch.from_numpy(np.ascontiguousarray(image)).permute(2, 0, 1)[None]
+        t = torch.from_numpy(np.array(image, dtype=np.uint8)).permute(2, 0, 1)[None]  # a writable copy
         t = F.interpolate(t, size=self.size, mode="bilinear", align_corners=False, antialias=True).float()
         mean = torch.tensor(self.mean).view(1, 3, 1, 1)
         std = torch.tensor(self.std).view(1, 3, 1, 1)
