@@ -97,3 +97,30 @@ def test_cluttered_scene_grasps_avoid_neighbours():
     m = np.isin(s.labels, handles)
     g = predict_grasps(AntipodalBackend(), scene, m, top_k=6, seed=0)
     assert len(g) >= 1 and collision_free(scene, g).all()
+
+
+def test_hand_height_above_the_table_is_exact_for_the_box_model():
+    """The analytic lowest point of palm and fingers equals the lowest box corner, over random poses."""
+    from itertools import product
+
+    from scipy.spatial.transform import Rotation
+
+    from anypart.grasp import gripper
+
+    rng = np.random.default_rng(3)
+    up = np.array([0.1, -0.2, 1.0]) / np.linalg.norm([0.1, -0.2, 1.0])
+    d = -0.05
+    R = Rotation.random(64, random_state=3).as_matrix()
+    centers = rng.normal(0, 0.1, (64, 3))
+    widths = rng.uniform(0, gripper.MAX_WIDTH_M, 64)
+    got = gripper.lowest_above_plane(R, centers, widths, up, d)
+    for a in range(64):
+        lows = []
+        for lo, hi in (v for k, v in gripper.boxes(widths[a]).items() if k != "closing"):
+            for corner in product(*zip(lo, hi)):
+                lows.append(up @ (centers[a] + R[a] @ np.array(corner)) + d)
+        assert got[a] == pytest.approx(min(lows), abs=1e-12)
+    # approach straight down onto the table 0.2 m below: the fingertips are the lowest point
+    down = np.diag([1.0, -1.0, -1.0])[None]
+    assert gripper.lowest_above_plane(down, np.array([[0, 0, 0.2]]), np.array([0.04]), np.array([0, 0, 1.0]), 0.0)[0] \
+        == pytest.approx(0.2 - gripper.FINGER_Z[1])

@@ -35,6 +35,28 @@ def boxes(width: float, margin: float = 0.0) -> dict[str, tuple[np.ndarray, np.n
     }
 
 
+def lowest_above_plane(R: np.ndarray, centers: np.ndarray, widths: np.ndarray, up: np.ndarray,
+                       plane_d: float) -> np.ndarray:
+    """Signed height (m) of each candidate hand's lowest point above the plane ``up . p + plane_d = 0``.
+
+    Exact for the box model: the lowest corner of a box (lo, hi) along ``u = R^T up`` is
+    ``sum_j min(u_j lo_j, u_j hi_j)``; palm and both fingers, (A,) metres.
+    """
+    u = np.einsum("aij,i->aj", R, up)  # the plane normal in each TCP frame
+    base = centers @ up + plane_d
+    h = np.asarray(widths) / 2.0
+
+    def box_min(lo, hi):
+        return np.minimum(u * lo, u * hi).sum(axis=1)
+
+    fx = np.full(len(R), FINGER_HALF_X)
+    z0, z1 = np.full(len(R), FINGER_Z[0]), np.full(len(R), FINGER_Z[1])
+    palm = box_min(np.array([-PALM_HALF_X, -PALM_HALF_Y, PALM_Z[0]]), np.array([PALM_HALF_X, PALM_HALF_Y, PALM_Z[1]]))
+    pos = box_min(np.stack([-fx, h, z0], 1), np.stack([fx, h + FINGER_THICK_Y, z1], 1))
+    neg = box_min(np.stack([-fx, -h - FINGER_THICK_Y, z0], 1), np.stack([fx, -h, z1], 1))
+    return base + np.minimum(palm, np.minimum(pos, neg))
+
+
 def in_box(local: np.ndarray, lo: np.ndarray, hi: np.ndarray) -> np.ndarray:
     """Which of the points (..., 3) lie inside the box."""
     return np.all((local >= lo) & (local <= hi), axis=-1)
@@ -45,8 +67,13 @@ def collision_counts(local: np.ndarray, widths: np.ndarray, margin: float = 0.0)
 
     ``local``: (A, K, 3) scene points in each candidate's TCP frame; ``widths``: (A,) m.
     """
-    x, y, z = local[..., 0], local[..., 1], local[..., 2]
-    h = (widths / 2.0)[:, None]
+    return collision_counts_xyz(local[..., 0], local[..., 1], local[..., 2], widths, margin)
+
+
+def collision_counts_xyz(x: np.ndarray, y: np.ndarray, z: np.ndarray, widths: np.ndarray,
+                         margin: float = 0.0) -> np.ndarray:
+    """``collision_counts`` with the TCP-frame coordinates given as three (A, K) arrays."""
+    h = (np.asarray(widths) / 2.0)[:, None]
     palm = (np.abs(x) <= PALM_HALF_X + margin) & (np.abs(y) <= PALM_HALF_Y + margin) & \
            (z >= PALM_Z[0] - margin) & (z <= PALM_Z[1])
     fz = (z >= FINGER_Z[0]) & (z <= FINGER_Z[1] + margin) & (np.abs(x) <= FINGER_HALF_X + margin)

@@ -95,69 +95,107 @@ class AntipodalBackend(GraspBackend):
         seed_pts = pts[seeds][owner]
         depth = np.tile(self.depths, len(R) // nd)
         centers = seed_pts + R[:, :, 2] * depth[:, None]  # the TCP lies `depth` beyond the surface point
-        return self._evaluate(scene, pts, normals, R, centers, seed_pts)
+        return self._evaluate(scene, pts, normals, R, centers, seed_pts, max_grasps)
 
     def _evaluate(self, scene: Scene, P: np.ndarray, Np: np.ndarray, R: np.ndarray, centers: np.ndarray,
-                  seed_pts: np.ndarray) -> GraspSet:
-        A = len(R)
-        local = P[None] @ R - np.einsum("ai,aij->aj", centers, R)[:, None]  # (A, K, 3): R^T (P - c)
-        x, y, z = local[..., 0], local[..., 1], local[..., 2]
-        slab = (np.abs(x) <= gripper.FINGER_HALF_X) & (z >= gripper.FINGER_Z[0]) & (z <= gripper.FINGER_Z[1]) & \
-               (np.abs(y) <= HALF_SPAN_M)
+                  seed_pts: np.ndarray, max_grasps: int = 200) -> GraspSet:
+        """Geometry of every candidate, then the friction cone on the survivors, then the collision check
+        on the best-scored first until ``max_grasps`` are collision-free.
+
+        Float32 throughout the (candidates x part points) work: the 4 mm bins and the 3 mm contact bands
+        are far above its precision. Each coordinate is one GEMM: (A, 3) @ (3, K).
+        """
+        f32 = np.float32
+        P32, R32, c32 = P.astype(f32), R.astype(f32), centers.astype(f32)
+        off = np.einsum("ai,aij->aj", c32, R32)  # R^T c
+
+        def coord(j, idx=slice(None)):  # (a, K): the part points' j-th coordinate in each TCP frame
+            return R32[idx, :, j] @ P32.T - off[idx, j:j + 1]
+
+        y = coord(1)
+        slab = (np.abs(y) <= HALF_SPAN_M) & (np.abs(coord(0)) <= gripper.FINGER_HALF_X)
+        z = coord(2)
+        slab &= (z >= gripper.FINGER_Z[0]) & (z <= gripper.FINGER_Z[1])
+        del z
         nb = int(round(2 * HALF_SPAN_M / BIN_M))
-        bins = np.clip(((y + HALF_SPAN_M) / BIN_M).astype(np.int64), 0, nb - 1)
-        occ = np.zeros((A, nb), dtype=bool)
-        ai, ki = np.nonzero(slab)
-        occ[ai, bins[ai, ki]] = True
         c = nb // 2
+        ai, ki = np.nonzero(slab)
+        occ = np.zeros((len(R), nb), dtype=bool)
+        occ[ai, np.clip(((y[ai, ki] + HALF_SPAN_M) / BIN_M).astype(np.int64), 0, nb - 1)] = True
         # the contiguous run of occupied bins around the centre (one-bin gaps bridged)
         filled = occ | (np.roll(occ, 1, axis=1) & np.roll(occ, -1, axis=1))
         has_center = filled[:, c - 1:c + 1].any(axis=1)
         right_empty, left_empty = ~filled[:, c:], ~filled[:, :c][:, ::-1]
         r_stop = np.where(right_empty.any(1), right_empty.argmax(1), nb - c)
         l_stop = np.where(left_empty.any(1), left_empty.argmax(1), c)
-        y_hi_b = (c + r_stop) * BIN_M - HALF_SPAN_M
-        y_lo_b = (c - l_stop) * BIN_M - HALF_SPAN_M
+        g = np.nonzero(has_center & (r_stop < nb - c) & (l_stop < c))[0]  # the run ends on both sides
+        if len(g) == 0:
+            return GraspSet()
+        y, slab = y[g], slab[g]
+        y_hi_b = ((c + r_stop[g]) * BIN_M - HALF_SPAN_M).astype(f32)
+        y_lo_b = ((c - l_stop[g]) * BIN_M - HALF_SPAN_M).astype(f32)
         inrun = slab & (y >= y_lo_b[:, None]) & (y <= y_hi_b[:, None])
         count = inrun.sum(1)
         y_min = np.where(inrun, y, np.inf).min(1)
         y_max = np.where(inrun, y, -np.inf).max(1)
-        width = (y_max - y_min) + 2 * CLEARANCE_M
-        ok = has_center & (count >= 4) & (r_stop < nb - c) & (l_stop < c) & (width <= gripper.MAX_WIDTH_M)
+        width = (y_max - y_min).astype(np.float64) + 2 * CLEARANCE_M
+        ok = (count >= 4) & (width <= gripper.MAX_WIDTH_M)
+        h = np.nonzero(ok)[0]
+        if len(h) == 0:
+            return GraspSet()
+        g, y, inrun, count, y_min, y_max, width = g[h], y[h], inrun[h], count[h], y_min[h], y_max[h], width[h]
         # friction cone on the observed contact normals at both extremes
-        Ny = np.einsum("kj,aj->ak", Np, R[:, :, 1])
-        Na = np.einsum("kj,aj->ak", Np, R[:, :, 2])
+        N32 = Np.astype(f32)
+        Ny = R32[g, :, 1] @ N32.T
+        Na = R32[g, :, 2] @ N32.T
         cos_cone = 1.0 / np.sqrt(1.0 + FRICTION_COEF ** 2)
-        quality, cone_ok = np.zeros(A), np.ones(A, dtype=bool)
+        quality, cone_ok = np.zeros(len(g)), np.ones(len(g), dtype=bool)
         for sel, sign in ((inrun & (y <= y_min[:, None] + 0.003), -1.0), (inrun & (y >= y_max[:, None] - 0.003), 1.0)):
-            cnt = np.maximum(sel.sum(1), 1)
-            along = np.where(sel, sign * Ny, 0).sum(1) / cnt  # outward normal: away from the centre
-            facing = np.where(sel, -Na, 0).sum(1) / cnt  # normal faces the hand: the side itself is unseen
+            w = sel.astype(f32)
+            cnt = np.maximum(w.sum(1), 1)
+            along = sign * np.einsum("ak,ak->a", w, Ny) / cnt  # outward normal: away from the centre
+            facing = -np.einsum("ak,ak->a", w, Na) / cnt  # normal faces the hand: the side itself is unseen
             observed = facing < 0.7
             cone_ok &= ~observed | (along >= cos_cone)
             quality += np.where(observed, along, 0.5) / 2
-        keep = np.nonzero(ok & cone_ok)[0]
+        keep = np.nonzero(cone_ok)[0]
         if len(keep) == 0:
             return GraspSet()
-        R, centers, seed_pts = R[keep], centers[keep], seed_pts[keep]
-        width, y_min, y_max, count, quality = width[keep], y_min[keep], y_max[keep], count[keep], quality[keep]
+        g = g[keep]
+        R, centers, seed_pts = R[g], centers[g], seed_pts[g]
+        width, count, quality = width[keep], count[keep], quality[keep]
+        y_min, y_max = y_min[keep].astype(np.float64), y_max[keep].astype(np.float64)
         shift = (y_min + y_max) / 2
         centers = centers + R[:, :, 1] * shift[:, None]  # centre the fingers on the part
-        free = self._collision_free(scene, R, centers, width)
-        if not free.any():
-            return GraspSet()
-        g = np.nonzero(free)[0]
-        R, centers, seed_pts, width = R[g], centers[g], seed_pts[g], width[g]
         ray = _unit(centers)
         view = np.einsum("aj,aj->a", R[:, :, 2], ray)
         depth_in = np.einsum("aj,aj->a", centers - seed_pts, R[:, :, 2]) / self.depths.max()
-        support = np.minimum(count[g] / 30.0, 1.0)
-        score = 0.35 * quality[g] + 0.25 * support + 0.2 * view + 0.2 * np.clip(depth_in, 0, 1)
+        support = np.minimum(count / 30.0, 1.0)
+        score = 0.35 * quality + 0.25 * support + 0.2 * view + 0.2 * np.clip(depth_in, 0, 1)
+        # the support plane analytically first (exact for the box model, and right where the table is
+        # occluded), then the point check on the best-scored first (stable: ties keep candidate order)
+        above = gripper.lowest_above_plane(R, centers, width, scene.up, scene.plane_d) > 0.001
+        order = np.argsort(-np.where(above, score, -np.inf), kind="stable")[:int(above.sum())]
+        free_idx: list[np.ndarray] = []
+        n_free = 0
+        chunk = 256
+        for start in range(0, len(order), chunk):
+            sl = order[start:start + chunk]
+            f = sl[self._collision_free(scene, R[sl], centers[sl], width[sl])]
+            free_idx.append(f)
+            n_free += len(f)
+            if n_free >= max_grasps:
+                break
+        g = np.concatenate(free_idx)[:max_grasps]
+        if len(g) == 0:
+            return GraspSet()
+        R, centers, seed_pts, width, score = R[g], centers[g], seed_pts[g], width[g], score[g]
+        shift, y_min, y_max = shift[g], y_min[g], y_max[g]
         poses = stack_poses(R, centers)
         # contacts: at the seed's surface level, at the part's extremes along the closing axis
         surf = centers + R[:, :, 2] * np.einsum("aj,aj->a", seed_pts - centers, R[:, :, 2])[:, None]
-        ca = surf + R[:, :, 1] * (y_min[g] - shift[g])[:, None]
-        cb = surf + R[:, :, 1] * (y_max[g] - shift[g])[:, None]
+        ca = surf + R[:, :, 1] * (y_min - shift)[:, None]
+        cb = surf + R[:, :, 1] * (y_max - shift)[:, None]
         return GraspSet(poses, width, score, np.stack([ca, cb], axis=1))
 
     @staticmethod
@@ -166,9 +204,8 @@ class AntipodalBackend(GraspBackend):
         mid = centers.mean(axis=0)
         spread = float(np.linalg.norm(centers - mid, axis=1).max())
         S = scene.coarse_points[scene.coarse_tree.query_ball_point(mid, r=spread + gripper.REACH_M + 0.01)]
-        hits = np.zeros(len(R), dtype=np.int64)
-        for start in range(0, len(R), 256):  # bounded memory
-            sl = slice(start, start + 256)
-            local = S[None] @ R[sl] - np.einsum("ai,aij->aj", centers[sl], R[sl])[:, None]
-            hits[sl] = gripper.collision_counts(local, width[sl], margin=0.002)
+        S32, R32 = S.astype(np.float32).T, R.astype(np.float32)
+        off = np.einsum("ai,aij->aj", centers.astype(np.float32), R32)
+        x, y, z = (R32[:, :, j] @ S32 - off[:, j:j + 1] for j in range(3))  # (A, |S|) each, one GEMM
+        hits = gripper.collision_counts_xyz(x, y, z, width.astype(np.float32), margin=0.002)
         return (hits == 0) & in_free_space(scene, stack_poses(R, centers), width)
