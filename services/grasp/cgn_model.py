@@ -79,7 +79,7 @@ def _fps_numpy(pos, n: int, start: int = 0):
 def ball_query_multi(src: torch.Tensor, centers: torch.Tensor, radii, k: int = MAX_NEIGHBOURS):
     """ball_query for several radii at once; on the CPU through a KD-tree (scipy), on a GPU by brute force."""
     if src.device.type != "cpu":
-        d2 = torch.cdist(centers, src).pow_(2)
+        d2 = torch.cdist(centers, src, compute_mode="donot_use_mm_for_euclid_dist").pow_(2)
         return [ball_query(src, centers, r, k, d2=d2) for r in radii]
     import numpy as np
     from scipy.spatial import cKDTree
@@ -92,7 +92,7 @@ def ball_query_multi(src: torch.Tensor, centers: torch.Tensor, radii, k: int = M
     trees = {}
     out = []
     for r in radii:
-        found: list[list[np.ndarray]] = [[] for _ in range(M)]
+        idx = np.zeros((M, k), dtype=np.int64)
         count = np.zeros(M, dtype=np.int64)
         todo = np.arange(M)
         for lo, hi in zip(bounds[:-1], bounds[1:]):
@@ -101,16 +101,16 @@ def ball_query_multi(src: torch.Tensor, centers: torch.Tensor, radii, k: int = M
             if lo not in trees:
                 trees[lo] = cKDTree(S[lo:hi])
             lists = trees[lo].query_ball_point(C[todo], r=r, return_sorted=True, workers=-1)
-            for m, l in zip(todo, lists):
-                if l:
-                    need = k - count[m]
-                    found[m].append(np.asarray(l[:need], dtype=np.int64) + lo)
-                    count[m] += min(len(l), need)
+            lens = np.fromiter((len(l) for l in lists), dtype=np.int64, count=len(lists))
+            if lens.sum():
+                flat = np.concatenate([np.asarray(l, dtype=np.int64) for l in lists if l]) + lo
+                rows = np.repeat(todo, lens)
+                pos = np.arange(len(flat)) - np.repeat(np.cumsum(lens) - lens, lens)  # rank within its list
+                take = pos < np.repeat(k - count[todo], lens)  # the first `need` of each (lowest indices)
+                idx[rows[take], (count[rows] + pos)[take]] = flat[take]
+                count[todo] += np.minimum(lens, k - count[todo])
             todo = todo[count[todo] < k]
         valid = np.arange(k)[None] < count[:, None]
-        idx = np.zeros((M, k), dtype=np.int64)
-        if count.sum():
-            idx[valid] = np.concatenate([np.concatenate(f) for f in found if f])
         out.append((torch.from_numpy(idx), torch.from_numpy(valid)))
     return out
 
@@ -118,8 +118,8 @@ def ball_query_multi(src: torch.Tensor, centers: torch.Tensor, radii, k: int = M
 def ball_query(src: torch.Tensor, centers: torch.Tensor, radius: float, k: int = MAX_NEIGHBOURS,
                d2: torch.Tensor | None = None) -> tuple[torch.Tensor, torch.Tensor]:
     """For each centre, the first k source indices (by index) within ``radius``: (M, k) idx and validity."""
-    if d2 is None:
-        d2 = torch.cdist(centers, src).pow_(2)
+    if d2 is None:  # direct differences: the matmul expansion loses the boundary cases at r ~ 2 cm
+        d2 = torch.cdist(centers, src, compute_mode="donot_use_mm_for_euclid_dist").pow_(2)
     N = src.shape[0]
     within = d2 <= radius * radius
     k = min(k, N)
