@@ -123,7 +123,6 @@ def sam(dirpath: str) -> str:
 
 def sam2(dirpath: str) -> str:
     """A tiny SAM 2 (Hiera backbone), with the preprocessor_config.json keys of facebook/sam2.1-hiera-*."""
-    import json
     import os
 
     import torch
@@ -156,7 +155,6 @@ def omdet_turbo(dirpath: str) -> str:
     """A tiny OmDet-Turbo saved as the hub checkpoint is: a timm Swin backbone config ("timm_backbone",
     swin_tiny_patch4_window7_224 with smaller sizes), timm-named backbone weights, the real CLIP tokenizer,
     the DetrImageProcessor settings of omlab/omdet-turbo-swin-tiny-hf (64 x 64 here instead of 640)."""
-    import json
     import os
 
     import torch

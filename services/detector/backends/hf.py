@@ -38,16 +38,23 @@ class HFZeroShotDetector(DetectorBackend):
     def weights_present(self) -> bool:
         return weights.resolve(self.name, self.model_id, self.local_dir) is not None
 
-    def load(self) -> None:
+    def _open(self):
+        """The weights' directory and config (offline), with torch set up for this server's device."""
         path = weights.require(self.name, self.model_id, self.local_dir)
-        import torch
-        from transformers import AutoConfig, AutoModelForZeroShotObjectDetection, AutoTokenizer
+        from transformers import AutoConfig
 
         from anypart.torch_utils import setup_torch
 
         self.device = setup_torch(self.threads, self.device)
         cfg = AutoConfig.from_pretrained(path, local_files_only=True)
         self.family = cfg.model_type
+        return path, cfg
+
+    def load(self) -> None:
+        import torch
+        from transformers import AutoModelForZeroShotObjectDetection, AutoTokenizer
+
+        path, cfg = self._open()
         if self.family in UNSUPPORTED:
             raise FailedPrecondition(f"{self.model_id}: {UNSUPPORTED[self.family]}", reason="MISSING_LIBRARY")
         if self.family not in SUPPORTED:

@@ -18,13 +18,12 @@ need torchvision, which does not import beside torch 2.13 on these machines. So:
 from __future__ import annotations
 
 import glob
-import json
 import os
 
 import numpy as np
 
-from anypart import weights
-from anypart.detector.base import Detection, DetectorBackend
+from anypart.detector.backends.hf import HFZeroShotDetector
+from anypart.detector.base import Detection
 from anypart.errors import FailedPrecondition
 
 
@@ -151,28 +150,22 @@ def load_state_dict(path: str) -> dict:
     return sd
 
 
-class OmDetTurboDetector(DetectorBackend):
+class OmDetTurboDetector(HFZeroShotDetector):
+    """Weights lookup, device set-up, warm-up and the prompt cache are the HF detectors'; loading,
+    text encoding and post-processing are OmDet-Turbo's own."""
+
     def __init__(self, name: str = "omdet-turbo", model_id: str | None = None, device: str | None = None,
                  local_dir: str | None = None, threads: int | None = None, box_threshold: float = 0.0,
                  nms_threshold: float = 0.5, max_num_det: int = 100, **options):
-        super().__init__(name, model_id or "omlab/omdet-turbo-swin-tiny-hf", device, **options)
-        self.local_dir, self.threads = local_dir, threads
-        self.box_threshold, self.nms_threshold, self.max_num_det = float(box_threshold), float(nms_threshold), int(max_num_det)
-        self._text_cache: dict[tuple[str, ...], dict] = {}
-
-    def weights_present(self) -> bool:
-        return weights.resolve(self.name, self.model_id, self.local_dir) is not None
+        super().__init__(name, model_id or "omlab/omdet-turbo-swin-tiny-hf", device, local_dir=local_dir,
+                         threads=threads, box_threshold=box_threshold, **options)
+        self.nms_threshold, self.max_num_det = float(nms_threshold), int(max_num_det)
 
     def load(self) -> None:
-        path = weights.require(self.name, self.model_id, self.local_dir)
         import torch
-        from transformers import AutoConfig, AutoTokenizer, DetrImageProcessorPil, OmDetTurboForObjectDetection
+        from transformers import AutoTokenizer, DetrImageProcessorPil, OmDetTurboForObjectDetection
 
-        from anypart.torch_utils import setup_torch
-
-        self.device = setup_torch(self.threads, self.device)
-        cfg = AutoConfig.from_pretrained(path, local_files_only=True)
-        self.family = cfg.model_type
+        path, cfg = self._open()
         if self.family != "omdet-turbo":
             raise FailedPrecondition(f"{self.model_id}: model type {self.family!r} is not 'omdet-turbo'")
         timm = getattr(cfg.backbone_config, "model_type", None) == "timm_backbone"
@@ -192,14 +185,6 @@ class OmDetTurboDetector(DetectorBackend):
         self.tokenizer = AutoTokenizer.from_pretrained(path, local_files_only=True)
         self.image_processor = DetrImageProcessorPil.from_pretrained(path, local_files_only=True)
         self.loaded = True
-
-    def warmup(self) -> None:
-        self.detect(np.zeros((64, 64, 3), np.uint8), ["object"])
-
-    def unload(self) -> None:
-        self.model = None
-        self._text_cache.clear()
-        self.loaded = False
 
     def _text_inputs(self, prompts: list[str]) -> dict:
         """OmDetTurboProcessor's text encoding: the classes and the task "Detect a, b.", padded to 77."""
