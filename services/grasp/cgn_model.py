@@ -57,20 +57,30 @@ def farthest_point_sample(pos: torch.Tensor, n: int, start: int = 0) -> torch.Te
 
 
 def _fps_numpy(pos, n: int, start: int = 0):
+    """FPS on the CPU with the coordinates as three contiguous float32 arrays: each step is a few
+    vector ops over N floats that stay in cache (about 10x faster than row-wise (N, 3) arithmetic, and
+    the same numbers: (dx^2 + dy^2) + dz^2 in float32)."""
     import numpy as np
 
     pos = np.ascontiguousarray(pos, dtype=np.float32)
+    x, y, z = (np.ascontiguousarray(pos[:, j]) for j in range(3))
     N = len(pos)
     n = min(n, N)
     idx = np.empty(n, dtype=np.int64)
     dist = np.full(N, np.inf, dtype=np.float32)
-    tmp = np.empty_like(pos)
     d = np.empty(N, dtype=np.float32)
+    t = np.empty(N, dtype=np.float32)
     far = start
     for i in range(n):
         idx[i] = far
-        np.subtract(pos, pos[far], out=tmp)
-        np.einsum("ij,ij->i", tmp, tmp, out=d)
+        np.subtract(x, x[far], out=d)
+        np.multiply(d, d, out=d)
+        np.subtract(y, y[far], out=t)
+        np.multiply(t, t, out=t)
+        d += t
+        np.subtract(z, z[far], out=t)
+        np.multiply(t, t, out=t)
+        d += t
         np.minimum(dist, d, out=dist)
         far = int(dist.argmax())
     return idx
@@ -81,6 +91,8 @@ def ball_query_multi(src: torch.Tensor, centers: torch.Tensor, radii, k: int = M
     if src.device.type != "cpu":
         d2 = torch.cdist(centers, src, compute_mode="donot_use_mm_for_euclid_dist").pow_(2)
         return [ball_query(src, centers, r, k, d2=d2) for r in radii]
+    from itertools import chain
+
     import numpy as np
     from scipy.spatial import cKDTree
 
@@ -101,9 +113,10 @@ def ball_query_multi(src: torch.Tensor, centers: torch.Tensor, radii, k: int = M
             if lo not in trees:
                 trees[lo] = cKDTree(S[lo:hi])
             lists = trees[lo].query_ball_point(C[todo], r=r, return_sorted=True, workers=-1)
-            lens = np.fromiter((len(l) for l in lists), dtype=np.int64, count=len(lists))
-            if lens.sum():
-                flat = np.concatenate([np.asarray(l, dtype=np.int64) for l in lists if l]) + lo
+            lens = np.fromiter(map(len, lists), dtype=np.int64, count=len(lists))
+            total = int(lens.sum())
+            if total:
+                flat = np.fromiter(chain.from_iterable(lists), dtype=np.int64, count=total) + lo
                 rows = np.repeat(todo, lens)
                 pos = np.arange(len(flat)) - np.repeat(np.cumsum(lens) - lens, lens)  # rank within its list
                 take = pos < np.repeat(k - count[todo], lens)  # the first `need` of each (lowest indices)
@@ -144,7 +157,7 @@ class _PointConv(nn.Module):
         self.local_nn = mlp(channels)
 
     def forward(self, x: torch.Tensor | None, src: torch.Tensor, centers: torch.Tensor, idx: torch.Tensor,
-                valid: torch.Tensor) -> torch.Tensor:
+                valid: torch.Tensor | None) -> torch.Tensor:
         """max over neighbours j of local_nn([x_j, pos_j - centre]).
 
         The first linear layer is split: W [x_j; rel] = (W_x x)_j + W_rel rel, so W_x x is computed once
@@ -160,9 +173,11 @@ class _PointConv(nn.Module):
             hx = x @ first.weight[:, :c].T  # (N_src, C1)
             h = torch.addmm(first.bias, rel, first.weight[:, c:].T) + hx[idx.reshape(-1)]
         h = self.local_nn[0][2](torch.relu_(h))
-        for layer in self.local_nn[1:]:
-            h = layer(h)
-        out = h.reshape(M, K, -1).masked_fill_(~valid[..., None], float("-inf"))
+        for lin, _, bn in self.local_nn[1:]:  # (Linear, ReLU, BatchNorm) with the ReLU in place: same numbers
+            h = bn(torch.relu_(lin(h)))
+        out = h.reshape(M, K, -1)
+        if valid is not None:
+            out = out.masked_fill_(~valid[..., None], float("-inf"))
         return out.max(dim=1).values
 
 
@@ -219,9 +234,9 @@ class ContactGraspNet(nn.Module):
             self_idx = torch.arange(centers.shape[0], device=src.device)  # PyG's bipartite self loop
             feats = []
             for (nb, valid), module in zip(ball_query_multi(src, centers, SA_RADII[level]), modules):
-                nb = torch.cat([nb, self_idx[:, None]], dim=1)
-                valid = torch.cat([valid, torch.ones_like(valid[:, :1])], dim=1)
-                feats.append(module.conv(x, src, centers, nb, valid))
+                # empty slots repeat the self-loop edge (always present): the max is the same, unmasked
+                nb = torch.cat([torch.where(valid, nb, self_idx[:, None]), self_idx[:, None]], dim=1)
+                feats.append(module.conv(x, src, centers, nb, None))
             x = torch.cat(feats, dim=1)
             src = centers
             skips.insert(0, (x, src))
