@@ -174,3 +174,22 @@ def test_compose_up_scale_and_failover_on_a_real_engine(tmp_path, mug_scene):
         eng.docker("container", "prune", "-f", check=False, timeout=120)
         eng.stop()
         eng.trim_cache()
+
+
+def test_engine_says_how_much_disk_it_needs(monkeypatch, tmp_path):
+    """Short of disk (and nothing of ours to drop), the real-engine test is skipped with the figures."""
+    from collections import namedtuple
+
+    from tests import docker_engine
+
+    monkeypatch.setenv("ANYPART_DOCKER_CACHE", str(tmp_path / "cache"))
+    eng = docker_engine.Engine()
+    eng.driver = "vfs"
+    usage = namedtuple("usage", "total used free")
+    monkeypatch.setattr(docker_engine.shutil, "disk_usage", lambda p: usage(100 << 30, 95 << 30, 5 << 30))
+    why = eng.disk_shortfall()
+    assert why and "40.0 GiB" in why and "5.0 GiB is free" in why
+    eng.driver = "overlay2"
+    monkeypatch.setattr(docker_engine.shutil, "disk_usage", lambda p: usage(100 << 30, 80 << 30, 20 << 30))
+    assert eng.disk_shortfall() is None
+    eng.stop()
