@@ -156,9 +156,9 @@ class _PointConv(nn.Module):
         super().__init__()
         self.local_nn = mlp(channels)
 
-    def forward(self, x: torch.Tensor | None, src: torch.Tensor, centers: torch.Tensor, idx: torch.Tensor,
-                valid: torch.Tensor | None) -> torch.Tensor:
-        """max over neighbours j of local_nn([x_j, pos_j - centre]).
+    def forward(self, x: torch.Tensor | None, src: torch.Tensor, centers: torch.Tensor, idx: torch.Tensor) -> torch.Tensor:
+        """max over neighbours j of local_nn([x_j, pos_j - centre]); every slot of ``idx`` is a real edge
+        (the caller fills empty slots with an edge that is present anyway, which leaves the max unchanged).
 
         The first linear layer is split: W [x_j; rel] = (W_x x)_j + W_rel rel, so W_x x is computed once
         per source point rather than once per edge (the same numbers, far fewer multiplications).
@@ -175,10 +175,7 @@ class _PointConv(nn.Module):
         h = self.local_nn[0][2](torch.relu_(h))
         for lin, _, bn in self.local_nn[1:]:  # (Linear, ReLU, BatchNorm) with the ReLU in place: same numbers
             h = bn(torch.relu_(lin(h)))
-        out = h.reshape(M, K, -1)
-        if valid is not None:
-            out = out.masked_fill_(~valid[..., None], float("-inf"))
-        return out.max(dim=1).values
+        return h.reshape(M, K, -1).max(dim=1).values
 
 
 class _SA(nn.Module):
@@ -236,7 +233,7 @@ class ContactGraspNet(nn.Module):
             for (nb, valid), module in zip(ball_query_multi(src, centers, SA_RADII[level]), modules):
                 # empty slots repeat the self-loop edge (always present): the max is the same, unmasked
                 nb = torch.cat([torch.where(valid, nb, self_idx[:, None]), self_idx[:, None]], dim=1)
-                feats.append(module.conv(x, src, centers, nb, None))
+                feats.append(module.conv(x, src, centers, nb))
             x = torch.cat(feats, dim=1)
             src = centers
             skips.insert(0, (x, src))

@@ -124,8 +124,8 @@ class AntipodalBackend(GraspBackend):
         P32, R32, c32 = P.astype(f32), R.astype(f32), centers.astype(f32)
         off = np.einsum("ai,aij->aj", c32, R32)  # R^T c
 
-        def coord(j, idx=slice(None)):  # (a, K): the part points' j-th coordinate in each TCP frame
-            return R32[idx, :, j] @ P32.T - off[idx, j:j + 1]
+        def coord(j):  # (A, K): the part points' j-th coordinate in each candidate's TCP frame
+            return R32[:, :, j] @ P32.T - off[:, j:j + 1]
 
         y = coord(1)
         slab = (np.abs(y) <= HALF_SPAN_M) & (np.abs(coord(0)) <= gripper.FINGER_HALF_X)
