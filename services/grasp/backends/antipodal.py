@@ -2,10 +2,12 @@
 
 For seed points on the part it builds Panda TCP frames that approach against the surface normal,
 top-down onto the support plane and along the camera ray; turns the closing axis through
-0..180 degrees and tries several depths. For each candidate the part points between the fingers
+0..180 degrees and tries several depths (downward approaches retreat until the open hand clears the
+support plane, so parts lying flat stay graspable). For each candidate the part points between the fingers
 give the contact pair and the width (<= 0.08 m); a candidate is kept when its observed contact
 normals lie within the friction cone and when neither finger nor the palm contains a point of the
-whole scene cloud (table included). All candidates of all seeds are evaluated in one batch.
+whole scene cloud (table included: analytically against the support plane, then point by point,
+best-scored first). All candidates of all seeds are evaluated in one batch.
 """
 from __future__ import annotations
 
