@@ -157,10 +157,7 @@ class Engine:
     def stop(self) -> None:
         self._terminate()
         # dockerd leaves its network namespace bind-mounted under the exec root: unmount, then remove
-        netns = self.exec_root / "netns"
-        for ns in netns.glob("*") if netns.is_dir() else []:
-            subprocess.run(["umount", str(ns)], capture_output=True, timeout=30)
-        shutil.rmtree(self.exec_root, ignore_errors=True)
+        self._unmount_and_remove(self.exec_root)
 
     def docker(self, *args, timeout=1800, check=True):
         return run(["docker", *args], env=self.env, timeout=timeout, check=check)

@@ -35,12 +35,9 @@ def reference():
 
 @pytest.fixture(scope="module")
 def ours():
-    from anypart.grasp.cgn_model import ContactGraspNet
+    from anypart.grasp.cgn_model import load_checkpoint
 
-    m = ContactGraspNet()
-    ck = torch.load(PKG / "checkpoints" / "current.pth", map_location="cpu", weights_only=True)
-    m.load_state_dict(ck["state_dict"], strict=True)  # same keys and shapes, nothing missing or left over
-    return m.eval()
+    return load_checkpoint(PKG / "checkpoints" / "current.pth")  # strict: same keys and shapes
 
 
 def test_graph_ops_match_brute_force():

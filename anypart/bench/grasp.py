@@ -78,12 +78,9 @@ def run(repeats: int = 5, backends: tuple[str, ...] = ("antipodal", "contact-gra
 
     pkg = package_dir()
     if pkg is not None and "contact-graspnet" in backends:
-        from anypart.grasp.cgn_model import ContactGraspNet, farthest_point_sample
+        from anypart.grasp.cgn_model import farthest_point_sample, load_checkpoint
 
-        ck = torch.load(pkg / "checkpoints" / "current.pth", map_location="cpu", weights_only=True)
-        ours = ContactGraspNet()
-        ours.load_state_dict(ck["state_dict"])
-        ours.eval()
+        ours = load_checkpoint(pkg / "checkpoints" / "current.pth")
         clouds = [torch.from_numpy(np.load(p, allow_pickle=True)["arr_0"][0]).float()
                   for p in sorted((pkg / "scenes").glob("*.npz"))]
         t_ours = []
