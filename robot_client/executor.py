@@ -1,9 +1,14 @@
 """From ranked grasps to a safe motion: IK, Ruckig segments, limit and collision checks, execution.
 
-The paper's protocol: pre-grasp 10 cm back along the approach, approach, close, lift 10 cm, hold.
-The best-ranked grasp whose IK and trajectories are all feasible is executed (both finger symmetries
-are tried); the others are reported with the reason they were skipped. Nothing moves before a whole
-plan has passed every check.
+Pre-grasp 10 cm back along the approach, approach, close, lift 10 cm, hold. Two protocols:
+
+- ``paper``: the top-ranked grasp only (both finger symmetries, which are the same grasp); if it fails
+  IK, the joint limits or the collision check, nothing moves and the trial is a kinematics issue.
+- ``robust``: ranked candidates are tried in order until one passes IK, the limits and the collision
+  check against the robot's own world model; the others are reported with the reason they were skipped.
+
+Nothing moves before a whole plan has passed every check. The collision checker is a callable
+``check(segment_name, trajectory, opening_m)`` that raises :class:`CollisionDetected`.
 """
 from __future__ import annotations
 
@@ -14,10 +19,11 @@ import numpy as np
 from anypart.grasps import GraspSet
 from anypart.robot.errors import CollisionDetected, RobotError
 from anypart.robot.motion import Trajectory, plan
-from anypart.robot.panda import PandaKinematics
+from anypart.robot.panda import MAX_OPENING_M, PandaKinematics
 
 PREGRASP_M = 0.10
 LIFT_M = 0.10
+PROTOCOLS = ("paper", "robust")
 R_FLIP = np.diag([-1.0, -1.0, 1.0, 1.0])  # 180 degrees about the approach axis: the fingers swap
 
 
@@ -45,15 +51,19 @@ class PlanResult:
 
 class GraspExecutor:
     def __init__(self, kinematics: PandaKinematics, collision_checker=None, dynamics_factor: float = 0.2,
-                 pregrasp_m: float = PREGRASP_M, lift_m: float = LIFT_M, max_candidates: int = 10):
+                 pregrasp_m: float = PREGRASP_M, lift_m: float = LIFT_M, max_candidates: int = 10,
+                 protocol: str = "robust"):
+        if protocol not in PROTOCOLS:
+            raise ValueError(f"protocol must be one of {PROTOCOLS}, got {protocol!r}")
         self.kin = kinematics
-        self.check = collision_checker  # callable(segment_name, Trajectory) -> None or raises CollisionDetected
+        self.check = collision_checker  # callable(segment_name, Trajectory, opening_m); raises CollisionDetected
+        self.protocol = protocol
         self.dynamics_factor = dynamics_factor
         self.pregrasp_m = pregrasp_m
         self.lift_m = lift_m
         self.max_candidates = max_candidates
 
-    def plan_one(self, T_grasp: np.ndarray, q_now: np.ndarray) -> dict[str, Trajectory]:
+    def plan_one(self, T_grasp: np.ndarray, q_now: np.ndarray, width_m: float = MAX_OPENING_M) -> dict[str, Trajectory]:
         T_pre = T_grasp.copy()
         T_pre[:3, 3] -= T_grasp[:3, 2] * self.pregrasp_m  # back along the approach
         T_lift = T_grasp.copy()
@@ -71,7 +81,7 @@ class GraspExecutor:
                 raise CollisionDetected(f"{name} leaves its straight line by {dev * 100:.1f} cm")
         if self.check is not None:
             for name, traj in segs.items():
-                self.check(name, traj)
+                self.check(name, traj, width_m if name == "lift" else MAX_OPENING_M)
         return segs
 
     def _line_deviation(self, traj: Trajectory, a: np.ndarray, b: np.ndarray) -> float:
@@ -86,7 +96,8 @@ class GraspExecutor:
 
     def choose(self, grasps_base: GraspSet, q_now: np.ndarray) -> PlanResult:
         out = PlanResult(None)
-        for i in range(min(len(grasps_base), self.max_candidates)):
+        n = 1 if self.protocol == "paper" else self.max_candidates
+        for i in range(min(len(grasps_base), n)):
             T = grasps_base.poses[i]
             # prefer the symmetry whose closing axis keeps the wrist least rotated from now
             options = [(False, T), (True, T @ R_FLIP)]
@@ -94,7 +105,7 @@ class GraspExecutor:
             options.sort(key=lambda o: -float(np.dot(o[1][:3, 0], T_now[:3, 0])))
             for flipped, Tg in options:
                 try:
-                    segs = self.plan_one(Tg, q_now)
+                    segs = self.plan_one(Tg, q_now, float(grasps_base.widths[i]))
                 except RobotError as e:
                     out.skipped.append(Skipped(i, flipped, f"{type(e).__name__}: {e}"))
                     continue

@@ -17,7 +17,7 @@ ARM_JOINTS = list(range(7))
 FINGER_JOINTS = (9, 10)
 HAND_LINK, TCP_LINK = 8, 11
 FINGER_FORCE_N = 35.0  # N per finger: 70 N together, the Panda gripper's continuous force
-FRICTION = 1.0
+FRICTION = 1.0  # the table and the finger pads (objects carry their own in their URDF <contact>)
 TABLE_SIZE = (1.2, 1.4, 0.05)  # m
 TABLE_CENTER_X = 0.45  # m
 
@@ -96,15 +96,13 @@ class SimWorld:
 
     # ------------------------------------------------------------------ objects
     def add_object(self, spec: ObjectSpec, xy: tuple[float, float], yaw: float) -> PlacedObject:
+        """Load an object URDF at (x, y) on the table, turned by yaw (rad); its friction comes from the file."""
         p = self.p
         quat = p.getQuaternionFromEuler([0, 0, yaw])
         body = p.loadURDF(spec.path, [xy[0], xy[1], 0.001], quat, physicsClientId=self.cid)
         links = {-1: p.getBodyInfo(body, physicsClientId=self.cid)[0].decode()}
         for j in range(p.getNumJoints(body, physicsClientId=self.cid)):
             links[j] = p.getJointInfo(body, j, physicsClientId=self.cid)[12].decode()
-        for link in links:
-            p.changeDynamics(body, link, lateralFriction=FRICTION, spinningFriction=0.001, rollingFriction=0.0001,
-                             physicsClientId=self.cid)
         obj = PlacedObject(spec, body, links)
         self.objects.append(obj)
         return obj
@@ -198,49 +196,3 @@ class SimWorld:
                 continue
             out.append((c[3], c[2], c[4]))
         return out
-
-
-class TrajectoryChecker:
-    """Collision checks along a sampled trajectory, kinematically (the state is restored afterwards).
-
-    Any robot link penetrating the table or an object fails, except the open fingers touching the
-    target object during the last part of the approach (that is the grasp) and anything the
-    fingers hold during the lift.
-    """
-
-    def __init__(self, world: SimWorld, target_body: int | None = None, tolerance_m: float = 0.001, stride: int = 4):
-        self.world = world
-        self.target_body = target_body
-        self.tolerance_m = tolerance_m
-        self.stride = stride
-
-    def __call__(self, name: str, traj) -> None:
-        from anypart.robot.errors import CollisionDetected
-
-        w, p = self.world, self.world.p
-        state = p.saveState(physicsClientId=w.cid)
-        opening = w.finger_opening()
-        try:
-            others = [w.table] + [o.body for o in w.objects]
-            n = len(traj.q)
-            for k in list(range(0, n, self.stride)) + [n - 1]:
-                for j, v in zip(ARM_JOINTS, traj.q[k]):
-                    p.resetJointState(w.robot, j, float(v), physicsClientId=w.cid)
-                for j in FINGER_JOINTS:
-                    p.resetJointState(w.robot, j, 0.04 if name != "lift" else opening / 2, physicsClientId=w.cid)
-                for body in others:
-                    for c in p.getClosestPoints(w.robot, body, 0.0, physicsClientId=w.cid):
-                        if c[8] > -self.tolerance_m:
-                            continue
-                        link = c[3]
-                        if body == w.table and link in (-1, 0):
-                            continue  # the base stands on the table
-                        finger = link in FINGER_JOINTS or link == TCP_LINK
-                        if body == self.target_body and finger and (name == "lift" or (name == "approach" and k > n // 2)):
-                            continue
-                        raise CollisionDetected(
-                            f"{name}: robot link {link} penetrates body {body} by {-c[8] * 1000:.1f} mm at "
-                            f"t={traj.t[k]:.2f} s")
-        finally:
-            p.restoreState(state, physicsClientId=w.cid)
-            p.removeState(state, physicsClientId=w.cid)

@@ -1,27 +1,51 @@
 """The trial protocol of the paper, in simulation: prompt, capture, GraspPart, execute, lift, hold, outcome.
 
 Every trial talks to the cluster over gRPC with :class:`anypart.client.AnyPartClient`, exactly as a
-remote robot would, sending its ``T_base_cam`` so grasps come back in the base frame.
+remote robot would, sending its ``T_base_cam`` so grasps come back in the base frame. The robot
+decides from what a real robot has: fixed observation views (``DEFAULT_VIEWS``, chosen without the
+target's position), a D435-like depth sensor model (``anypart.robot.depth_sensor``), its own world
+model (``anypart.robot.world_model``: its URDF, the support plane, an occupancy grid from its depth)
+and the cluster's answers. Success: the object rises at least 9 cm of the 10 cm lift and both
+fingers still hold it after a 2 s hold.
 """
 from __future__ import annotations
 
 import json
 import os
 import time
+import zlib
 from dataclasses import asdict, dataclass, field
 
 import numpy as np
 
 from anypart.errors import AnyPartError
-from anypart.grasp.synthetic import look_at
+from anypart.geometry import backproject, look_at, transform_points
 from anypart.robot import outcomes
-from anypart.robot.executor import GraspExecutor
+from anypart.robot.camera import CameraSpec
+from anypart.robot.depth_sensor import DepthNoise
+from anypart.robot.errors import RobotError
+from anypart.robot.executor import PROTOCOLS, GraspExecutor
 from anypart.robot.objects import ObjectSpec
 from anypart.robot.panda import Q_READY, PandaKinematics
-from anypart.robot.sim import FINGER_JOINTS, TCP_LINK, SimWorld, TrajectoryChecker
+from anypart.robot.sim import SimWorld
+from anypart.robot.world_model import Capture, PandaBody, WorldModel, WorldModelChecker, WorldModelConfig
 
 ORIENTATIONS_DEG = (-90, -45, 0, 45, 90)  # the paper's single-object protocol
 OBJECT_XY = (0.5, 0.0)  # m, base frame
+WORKSPACE_X_M = (0.30, 0.72)  # where objects may be placed, base frame, m
+WORKSPACE_Y_M = (-0.30, 0.30)
+# Fixed observation views over the workspace: (camera position, look-at point), base frame, m.
+# They cover x 0.3-0.75 m, y -0.3-0.3 m of the table; none depends on where the target is.
+DEFAULT_VIEWS = (
+    ((0.28, 0.00, 0.50), (0.53, 0.00, 0.0)),
+    ((0.42, 0.30, 0.46), (0.53, -0.02, 0.0)),
+    ((0.42, -0.30, 0.46), (0.53, 0.02, 0.0)),
+)
+STAGES = ("none", "perception", "grasp", "planning", "execution")
+
+
+class TrialConfigError(ValueError):
+    """A trial set that cannot run as asked (an unknown object or part, an unreachable placement, a bad option)."""
 
 
 @dataclass
@@ -43,13 +67,61 @@ class TrialRecord:
     outcome: str
     perception: str
     grasp_backend: str
+    protocol: str = "robust"
+    depth_noise: str = "d435"
+    stage: str = ""  # which stage failed: none | perception | grasp | planning | execution
+    view: int | None = None  # index of the observation view sent to the cluster
     n_grasps: int = 0
     chosen_rank: int | None = None
     skipped: list[str] = field(default_factory=list)
     timings_ms: dict = field(default_factory=dict)
     error: str = ""
     lift_m: float = 0.0
+    box_iou: float | None = None  # model perception: predicted object box vs ground truth
+    mask_iou: float | None = None  # model perception: predicted part mask vs ground truth
+    world_model: dict = field(default_factory=dict)
     images: dict = field(default_factory=dict)
+
+
+def failure_stage(rec: TrialRecord) -> str:
+    """Which stage a trial failed at (``none`` for a success)."""
+    if rec.outcome == outcomes.SUCCESS:
+        return "none"
+    if rec.n_grasps == 0 and (rec.error or rec.view is None):
+        return "perception"  # no mask, or the object / part was not found
+    if rec.mask_iou is not None and rec.mask_iou < 0.5:
+        return "perception"  # grasps on a wrong mask
+    if rec.outcome == outcomes.NO_GRASP:
+        return "grasp"
+    if rec.outcome == outcomes.KINEMATICS:
+        return "planning"
+    return "execution"
+
+
+def validate_trials(specs: list["TrialSpec"], library: list[ObjectSpec], kin: PandaKinematics | None = None) -> None:
+    """Every target and part exists and every placement is on the reachable table; TrialConfigError otherwise."""
+    lib = {o.name: o for o in library}
+    kin = kin or PandaKinematics()
+    checked: set[tuple[float, float]] = set()
+    for s in specs:
+        for name, x, y, _ in s.objects:
+            if name not in lib:
+                raise TrialConfigError(f"{s.trial_id}: object {name!r} is not in the library ({len(lib)} objects)")
+            if not (WORKSPACE_X_M[0] <= x <= WORKSPACE_X_M[1] and WORKSPACE_Y_M[0] <= y <= WORKSPACE_Y_M[1]):
+                raise TrialConfigError(f"{s.trial_id}: {name!r} at ({x:.3f}, {y:.3f}) m is outside the workspace "
+                                       f"x {WORKSPACE_X_M}, y {WORKSPACE_Y_M} m")
+            key = (round(x, 2), round(y, 2))
+            if key not in checked:
+                T = np.diag([1.0, -1.0, -1.0, 1.0])  # TCP pointing down, 10 cm above the placement
+                T[:3, 3] = [x, y, 0.10]
+                try:
+                    kin.ik(T, Q_READY)
+                except RobotError as e:
+                    raise TrialConfigError(f"{s.trial_id}: placement ({x:.3f}, {y:.3f}) m is unreachable: {e}") from e
+                checked.add(key)
+        if s.part not in lib[s.target].parts:
+            raise TrialConfigError(f"{s.trial_id}: {s.target!r} has no part {s.part!r} "
+                                   f"(its parts: {', '.join(lib[s.target].parts)})")
 
 
 def single_object_trials(library: list[ObjectSpec], seed: int = 0, repeats: int = 1) -> list[TrialSpec]:
@@ -86,72 +158,151 @@ def multi_object_trials(library: list[ObjectSpec], n_scenes: int = 10, per_scene
     return out
 
 
-def observation_q(kin: PandaKinematics, world: SimWorld, target_xy) -> np.ndarray:
-    """An arm configuration whose wrist camera looks at the target from above and behind."""
-    tx, ty = target_xy
-    T_base_cam = look_at((tx - 0.2, ty * 0.6, 0.42), (tx, ty, 0.02))
+def view_q(kin: PandaKinematics, T_hand_cam: np.ndarray, eye, target, q_seed=Q_READY) -> np.ndarray:
+    """The arm configuration whose wrist camera sits at ``eye`` looking at ``target`` (base frame, m)."""
+    T_base_cam = look_at(eye, target)
     T_hand_tcp = np.linalg.inv(kin.frame_pose(Q_READY, "panda_hand")) @ kin.fk(Q_READY)
-    T_base_tcp = T_base_cam @ np.linalg.inv(world.camera.T_hand_cam) @ T_hand_tcp
-    return kin.ik(T_base_tcp, Q_READY)
+    return kin.ik(T_base_cam @ np.linalg.inv(T_hand_cam) @ T_hand_tcp, q_seed)
+
+
+@dataclass
+class TrialConfig:
+    """How a trial is run; nothing here depends on where the target is."""
+
+    protocol: str = "robust"  # paper: the top-ranked grasp only; robust: ranked candidates until one is feasible
+    depth_noise: DepthNoise = field(default_factory=DepthNoise)  # the sensor model (DepthNoise.none(): exact)
+    views: tuple = DEFAULT_VIEWS  # fixed observation poses: (camera eye, look-at point), base frame, m
+    world: WorldModelConfig = field(default_factory=WorldModelConfig)  # the robot's own world model
+    max_candidates: int = 10  # robust protocol: grasps tried at most (each with both finger symmetries)
+    hold_s: float = 2.0  # hold after the 10 cm lift before judging, s
+    top_k: int = 10  # grasps asked of the cluster
+    timeout_s: float = 60.0  # GraspPart deadline, s
+
+    def validate(self) -> "TrialConfig":
+        if self.protocol not in PROTOCOLS:
+            raise TrialConfigError(f"protocol must be one of {PROTOCOLS}, got {self.protocol!r}")
+        if not self.views:
+            raise TrialConfigError("at least one observation view is needed")
+        self.world.validate()
+        return self
 
 
 class TrialRunner:
+    """Runs trials as a real robot would: only its own model, its sensors and the cluster's answers decide.
+
+    The simulator's state is used to step physics, to render what the sensor sees, to provide
+    ground-truth masks when ``perception="gt"`` (perception isolated, labelled as such) and to judge
+    the outcome: never to choose a view, a grasp or whether a motion is safe.
+    """
+
     def __init__(self, client, library: list[ObjectSpec], perception: str = "gt", grasp_backend: str = "",
-                 out_dir: str | None = None, save_images: bool = True, top_k: int = 10, timeout_s: float = 60.0):
+                 out_dir: str | None = None, save_images: bool = True, config: TrialConfig | None = None):
+        if perception not in ("gt", "models"):
+            raise TrialConfigError(f"perception must be gt or models, got {perception!r}")
         self.client = client
         self.library = {o.name: o for o in library}
         self.perception = perception
         self.grasp_backend = grasp_backend
         self.out_dir = out_dir
         self.save_images = save_images and out_dir is not None
-        self.top_k = top_k
-        self.timeout_s = timeout_s
+        self.config = (config or TrialConfig()).validate()
         self.kin = PandaKinematics()
+        self.body = PandaBody(self.config.world)
+        T_hand_cam = CameraSpec().T_hand_cam
+        self.view_qs = []
+        for eye, tgt in self.config.views:
+            try:
+                self.view_qs.append(view_q(self.kin, T_hand_cam, eye, tgt))
+            except RobotError as e:
+                raise TrialConfigError(f"observation view {eye} -> {tgt} is not reachable: {e}") from e
+
+    def on_phase(self, name: str, world: SimWorld) -> None:
+        """Called after each executed phase (pre-grasp, approach, close, lift + hold); a hook for filming."""
 
     def run(self, spec: TrialSpec) -> TrialRecord:
         rec = TrialRecord(spec.trial_id, spec.scene, spec.target, spec.part, outcomes.NO_GRASP, self.perception,
-                          self.grasp_backend)
+                          self.grasp_backend, protocol=self.config.protocol,
+                          depth_noise=self.config.depth_noise.name)
         world = SimWorld(seed=spec.seed)
         try:
-            return self._run(world, spec, rec)
+            rec = self._run(world, spec, rec)
         finally:
             world.close()
+        rec.stage = failure_stage(rec)
+        return rec
+
+    def capture_views(self, world: SimWorld, rng: np.random.Generator) -> list[dict]:
+        """Move to each fixed view and capture; the depth passes through the sensor model."""
+        noise = self.config.depth_noise
+        frames = []
+        for q in self.view_qs:
+            world.reset_arm(q)
+            world.settle(30)
+            f = world.capture()
+            f["depth"] = noise.apply(f["depth"], f["K"].fx, f["K"].fy, rng)
+            frames.append(f)
+        return frames
+
+    def _perceive(self, frames: list[dict], world: SimWorld, target, spec: TrialSpec, rec: TrialRecord):
+        """GraspPart on the view that shows the target best: with gt masks, the most part pixels; with models,
+        the first view the cluster finds the part in."""
+        if self.perception == "gt":
+            masks = [world.part_mask(f, target, spec.part) & (f["depth"] > 0) for f in frames]
+            order = [int(np.argmax([m.sum() for m in masks]))]
+            if masks[order[0]].sum() == 0:
+                rec.error = "the target part is not visible from any observation view"
+                return None, None, None
+        else:
+            order = list(range(len(frames)))
+        last_error = ""
+        for v in order:
+            f = frames[v]
+            kw = {"mask": masks[v]} if self.perception == "gt" else {}
+            t0 = time.perf_counter()
+            try:
+                res = self.client.grasp_part(f["rgb"], f["depth"], f["K"], (spec.target, spec.part),
+                                             T_base_cam=f["T_base_cam"], top_k=self.config.top_k,
+                                             timeout=self.config.timeout_s, seed=spec.seed, **kw)
+            except AnyPartError as e:
+                last_error = f"{e.code.name}: {e.message}"
+                continue
+            rec.timings_ms = {**res.timings_ms, "client_roundtrip": (time.perf_counter() - t0) * 1000.0}
+            rec.view = v
+            mask = res.mask if res.mask.shape == f["depth"].shape else kw.get("mask")
+            return f, res, mask
+        rec.error = last_error
+        return None, None, None
 
     def _run(self, world: SimWorld, spec: TrialSpec, rec: TrialRecord) -> TrialRecord:
         placed = {name: world.add_object(self.library[name], (x, y), yaw) for name, x, y, yaw in spec.objects}
         target = placed[spec.target]
         world.settle(240)
-        tx, ty, _ = spec.objects[[o[0] for o in spec.objects].index(spec.target)][1:]
-        q_obs = observation_q(self.kin, world, (tx, ty))
-        world.reset_arm(q_obs)
-        world.settle(30)
-        frame = world.capture()
-        mask = world.part_mask(frame, target, spec.part)
-        kw = {"mask": mask} if self.perception == "gt" else {}
-        if self.perception == "gt" and not mask.any():
-            rec.error = "the target part is not visible from the observation pose"
+        rng = np.random.default_rng([spec.seed, zlib.crc32(spec.trial_id.encode())])
+        frames = self.capture_views(world, rng)
+        wm = WorldModel.from_captures([Capture(f["depth"], f["K"], f["T_base_cam"]) for f in frames],
+                                      self.config.world)
+        frame, res, mask = self._perceive(frames, world, target, spec, rec)
+        if res is None:
             return rec
-        t0 = time.perf_counter()
-        try:
-            res = self.client.grasp_part(frame["rgb"], frame["depth"], frame["K"], (spec.target, spec.part),
-                                         T_base_cam=frame["T_base_cam"], top_k=self.top_k, timeout=self.timeout_s,
-                                         seed=spec.seed, **kw)
-        except AnyPartError as e:
-            rec.error = f"{e.code.name}: {e.message}"
-            return rec
-        rec.timings_ms = {**res.timings_ms, "client_roundtrip": (time.perf_counter() - t0) * 1000.0}
         rec.n_grasps = len(res.grasps)
+        if self.perception == "models":
+            rec.box_iou, rec.mask_iou = _perception_iou(frame, world, target, spec.part, res)
         if self.save_images:
             rec.images = self._save_images(spec, frame, res)
         if rec.n_grasps == 0:
             return rec
-        target_links = frozenset(l for l, n in target.links.items() if n == spec.part)
-        checker = TrajectoryChecker(world, target.body)
-        executor = GraspExecutor(self.kin, checker)
+        pts, _ = backproject(frame["depth"], frame["K"], mask)
+        n_target = wm.set_target(transform_points(frame["T_base_cam"], pts))
+        rec.world_model = {"points": wm.n_points, "occupied_voxels": int(wm.occupied.sum()),
+                           "target_voxels": n_target, "plane_height_m": round(-wm.plane.offset_m, 4),
+                           "unobserved": wm.config.unobserved}
+        executor = GraspExecutor(self.kin, WorldModelChecker(wm, self.body), protocol=self.config.protocol,
+                                 max_candidates=self.config.max_candidates)
         t1 = time.perf_counter()
-        choice = executor.choose(res.grasps_base, world.q())
+        choice = executor.choose(res.grasps_base, world.q())  # the arm's own joint state
         rec.timings_ms["motion_planning"] = (time.perf_counter() - t1) * 1000.0
         rec.skipped = [f"#{s.index}{' flipped' if s.flipped else ''}: {s.reason}" for s in choice.skipped]
+        target_links = frozenset(l for l, n in target.links.items() if n == spec.part)
         obs = outcomes.Observation(produced=True, feasible=choice.plan is not None, target_body=target.body,
                                    target_links=target_links)
         if choice.plan is None:
@@ -162,14 +313,20 @@ class TrialRunner:
         z0 = {o.body: world.object_height(o) for o in placed.values()}
         world.set_gripper(0.08)
         world.follow(plan.segments["pregrasp"].q)
+        self.on_phase("pre-grasp", world)
         world.follow(plan.segments["approach"].q)
+        self.on_phase("approach", world)
         world.close_gripper()
+        self.on_phase("close", world)
         obs.contacts_closed = world.finger_contacts()
-        world.follow(plan.segments["lift"].q, settle_steps=120)  # lift, then hold 0.5 s
+        world.follow(plan.segments["lift"].q, settle_steps=int(round(self.config.hold_s * 240)))
+        self.on_phase("lift + hold", world)
+        # judged from the simulator: what happened, not what the robot decided
         obs.contacts_held = world.finger_contacts()
         obs.lift_m = {o.body: world.object_height(o) - z0[o.body] for o in placed.values()}
         rec.lift_m = float(obs.lift_m[target.body])
-        obs.tcp_offset_along_m, obs.tcp_offset_lateral_m = _tcp_offsets(plan.T_base_tcp, frame, mask)
+        gt_mask = world.part_mask(frame, target, spec.part)
+        obs.tcp_offset_along_m, obs.tcp_offset_lateral_m = _tcp_offsets(plan.T_base_tcp, frame, gt_mask)
         rec.outcome = outcomes.classify(obs)
         return rec
 
@@ -189,14 +346,31 @@ class TrialRunner:
         return {"rgb": rgb_p, "overlay": ov_p}
 
 
-def _tcp_offsets(T_base_tcp, frame, mask) -> tuple[float, float]:
-    from anypart.grasp.scene import backproject
+def _perception_iou(frame, world: SimWorld, target, part: str, res) -> tuple[float | None, float]:
+    """Judging only: the predicted box against the target's true box, the predicted mask against the true part."""
+    gt_part = world.part_mask(frame, target, part)
+    m = res.mask if res.mask.shape == gt_part.shape else np.zeros_like(gt_part)
+    union = (m | gt_part).sum()
+    mask_iou = float((m & gt_part).sum() / union) if union else 0.0
+    obj = frame["body"] == target.body
+    if res.box is None or not obj.any():
+        return None, mask_iou
+    rows, cols = np.nonzero(obj)
+    g = (cols.min(), rows.min(), cols.max() + 1, rows.max() + 1)
+    b = res.box
+    iw = max(0.0, min(b[2], g[2]) - max(b[0], g[0]))
+    ih = max(0.0, min(b[3], g[3]) - max(b[1], g[1]))
+    inter = iw * ih
+    area = (b[2] - b[0]) * (b[3] - b[1]) + (g[2] - g[0]) * (g[3] - g[1]) - inter
+    return (float(inter / area) if area > 0 else 0.0), mask_iou
 
+
+def _tcp_offsets(T_base_tcp, frame, mask) -> tuple[float, float]:
+    """Judging only: the executed TCP against the target part's true visible points (along / across the approach)."""
     pts, _ = backproject(frame["depth"], frame["K"], mask)
     if len(pts) == 0:
         return 0.0, 1.0
-    T = frame["T_base_cam"]
-    pts = pts @ T[:3, :3].T + T[:3, 3]
+    pts = transform_points(frame["T_base_cam"], pts)
     d = pts - T_base_tcp[:3, 3]
     near = d[np.argmin(np.linalg.norm(d, axis=1))]
     along = float(near @ T_base_tcp[:3, 2])
@@ -204,13 +378,46 @@ def _tcp_offsets(T_base_tcp, frame, mask) -> tuple[float, float]:
     return along, lateral
 
 
-def summarise(records: list[dict]) -> dict:
+def object_type(name: str) -> str:
+    """"red mug" -> "mug": an object's name without its colour word (palette colours only)."""
+    from anypart.robot.objects.families import PALETTE
+
+    first, _, rest = name.partition(" ")
+    return rest if first in PALETTE and rest else name
+
+
+def _rates(records: list[dict]) -> dict:
     n = len(records)
     counts = {c: 0 for c in outcomes.CATEGORIES}
     for r in records:
         counts[r["outcome"]] = counts.get(r["outcome"], 0) + 1
-    return {"trials": n, "success_rate": (counts[outcomes.SUCCESS] / n) if n else 0.0,
-            "outcomes": {k: v for k, v in counts.items()}}
+    return {"trials": n, "success_rate": (counts[outcomes.SUCCESS] / n) if n else 0.0, "outcomes": counts}
+
+
+def _stat(values: list[float], q: float) -> float | None:
+    return float(np.percentile(values, q)) if values else None
+
+
+def summarise(records: list[dict]) -> dict:
+    """One summary object for a set of trial records (the ``--json`` output of ``anypart sim trials``)."""
+    first = records[0] if records else {}
+    out = {k: first.get(k, "") for k in ("protocol", "perception", "grasp_backend", "depth_noise")}
+    out.update(_rates(records))
+    out["by_stage"] = {st: sum(1 for r in records if r.get("stage") == st) for st in STAGES}
+    out["by_scene"] = {sc: _rates([r for r in records if r["scene"] == sc])
+                       for sc in sorted({r["scene"] for r in records})}
+    parts = sorted({f"{object_type(r['target'])}/{r['part']}" for r in records})
+    out["by_part"] = {k: {kk: v for kk, v in _rates([r for r in records if f"{object_type(r['target'])}/{r['part']}" == k]).items()
+                          if kk != "outcomes"} for k in parts}
+    rt = [r["timings_ms"]["client_roundtrip"] for r in records if "client_roundtrip" in r.get("timings_ms", {})]
+    pl = [r["timings_ms"]["motion_planning"] for r in records if "motion_planning" in r.get("timings_ms", {})]
+    out["roundtrip_ms"] = {"median": _stat(rt, 50), "p95": _stat(rt, 95)}
+    out["planning_ms"] = {"median": _stat(pl, 50)}
+    if any(r.get("mask_iou") is not None for r in records):
+        out["perception_iou"] = {
+            "mask_median": _stat([r["mask_iou"] for r in records if r.get("mask_iou") is not None], 50),
+            "box_median": _stat([r["box_iou"] for r in records if r.get("box_iou") is not None], 50)}
+    return out
 
 
 def load_done(path: str) -> dict[str, dict]:

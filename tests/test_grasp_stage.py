@@ -9,7 +9,8 @@ from anypart.grasp import gripper
 from anypart.grasp.backends.antipodal import AntipodalBackend
 from anypart.grasp.scene import prepare_scene
 from anypart.grasp.stage import Mode, collision_free, on_mask, predict_grasps
-from anypart.grasp.synthetic import Box, default_scene, look_at, mug, render
+from anypart.geometry import look_at
+from anypart.grasp.synthetic import Box, default_scene, mug, render
 
 
 def _hand_points_world(T_world_grasp, width):

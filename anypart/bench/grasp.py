@@ -27,14 +27,14 @@ def _rendered_scenes():
     try:
         from anypart.robot.objects import load_library
         from anypart.robot.sim import SimWorld
-        from anypart.robot.trials import observation_q
+        from anypart.robot.trials import DEFAULT_VIEWS, view_q
         from anypart.robot.panda import PandaKinematics
 
         lib = {o.name: o for o in load_library()}
         w = SimWorld()
         obj = w.add_object(lib["blue mug"], (0.5, 0.0), 0.5)
         w.settle(240)
-        w.reset_arm(observation_q(PandaKinematics(), w, (0.5, 0.0)))
+        w.reset_arm(view_q(PandaKinematics(), w.camera.T_hand_cam, *DEFAULT_VIEWS[0]))  # the trials' first fixed view
         f = w.capture()
         scenes.append(("pybullet mug/handle", f["depth"], f["K"], w.part_mask(f, obj, "handle")))
         w.close()

@@ -1,23 +1,88 @@
 <?xml version="1.0"?>
 <robot name="red mug">
   <link name="body">
-    <inertial><origin xyz="0.0000 0.0000 0.0400"/><mass value="0.1357"/><inertia ixx="0.000235" ixy="0" ixz="0" iyy="0.000235" iyz="0" izz="0.000145"/></inertial>
-    <visual><origin xyz="0.0000 0.0000 0.0400" rpy="0.0000 0.0000 0.0000"/><geometry><cylinder radius="0.0300" length="0.0800"/></geometry><material name="body_mat"><color rgba="0.800 0.150 0.150 1"/></material></visual>
-    <collision><origin xyz="0.0000 0.0000 0.0400" rpy="0.0000 0.0000 0.0000"/><geometry><cylinder radius="0.0300" length="0.0800"/></geometry></collision>
+    <contact><lateral_friction value="1.000"/><spinning_friction value="0.001"/><rolling_friction value="0.0001"/></contact>
+    <inertial><origin xyz="-0.0000 0.0000 0.0326"/><mass value="0.0477"/><inertia ixx="0.000104" ixy="0" ixz="0" iyy="0.000104" iyz="0" izz="0.000093"/></inertial>
+    <visual><origin xyz="0.0280 0.0000 0.0400" rpy="0.0000 0.0000 0.0000"/><geometry><box size="0.0040 0.0124 0.0800"/></geometry><material name="body_mat"><color rgba="0.800 0.150 0.150 1"/></material></visual>
+    <collision><origin xyz="0.0280 0.0000 0.0400" rpy="0.0000 0.0000 0.0000"/><geometry><box size="0.0040 0.0124 0.0800"/></geometry></collision>
+    <visual><origin xyz="0.0259 0.0107 0.0400" rpy="0.0000 0.0000 0.3927"/><geometry><box size="0.0040 0.0124 0.0800"/></geometry><material name="body_mat"><color rgba="0.800 0.150 0.150 1"/></material></visual>
+    <collision><origin xyz="0.0259 0.0107 0.0400" rpy="0.0000 0.0000 0.3927"/><geometry><box size="0.0040 0.0124 0.0800"/></geometry></collision>
+    <visual><origin xyz="0.0198 0.0198 0.0400" rpy="0.0000 0.0000 0.7854"/><geometry><box size="0.0040 0.0124 0.0800"/></geometry><material name="body_mat"><color rgba="0.800 0.150 0.150 1"/></material></visual>
+    <collision><origin xyz="0.0198 0.0198 0.0400" rpy="0.0000 0.0000 0.7854"/><geometry><box size="0.0040 0.0124 0.0800"/></geometry></collision>
+    <visual><origin xyz="0.0107 0.0259 0.0400" rpy="0.0000 0.0000 1.1781"/><geometry><box size="0.0040 0.0124 0.0800"/></geometry><material name="body_mat"><color rgba="0.800 0.150 0.150 1"/></material></visual>
+    <collision><origin xyz="0.0107 0.0259 0.0400" rpy="0.0000 0.0000 1.1781"/><geometry><box size="0.0040 0.0124 0.0800"/></geometry></collision>
+    <visual><origin xyz="0.0000 0.0280 0.0400" rpy="0.0000 0.0000 1.5708"/><geometry><box size="0.0040 0.0124 0.0800"/></geometry><material name="body_mat"><color rgba="0.800 0.150 0.150 1"/></material></visual>
+    <collision><origin xyz="0.0000 0.0280 0.0400" rpy="0.0000 0.0000 1.5708"/><geometry><box size="0.0040 0.0124 0.0800"/></geometry></collision>
+    <visual><origin xyz="-0.0107 0.0259 0.0400" rpy="0.0000 0.0000 1.9635"/><geometry><box size="0.0040 0.0124 0.0800"/></geometry><material name="body_mat"><color rgba="0.800 0.150 0.150 1"/></material></visual>
+    <collision><origin xyz="-0.0107 0.0259 0.0400" rpy="0.0000 0.0000 1.9635"/><geometry><box size="0.0040 0.0124 0.0800"/></geometry></collision>
+    <visual><origin xyz="-0.0198 0.0198 0.0400" rpy="0.0000 0.0000 2.3562"/><geometry><box size="0.0040 0.0124 0.0800"/></geometry><material name="body_mat"><color rgba="0.800 0.150 0.150 1"/></material></visual>
+    <collision><origin xyz="-0.0198 0.0198 0.0400" rpy="0.0000 0.0000 2.3562"/><geometry><box size="0.0040 0.0124 0.0800"/></geometry></collision>
+    <visual><origin xyz="-0.0259 0.0107 0.0400" rpy="0.0000 0.0000 2.7489"/><geometry><box size="0.0040 0.0124 0.0800"/></geometry><material name="body_mat"><color rgba="0.800 0.150 0.150 1"/></material></visual>
+    <collision><origin xyz="-0.0259 0.0107 0.0400" rpy="0.0000 0.0000 2.7489"/><geometry><box size="0.0040 0.0124 0.0800"/></geometry></collision>
+    <visual><origin xyz="-0.0280 0.0000 0.0400" rpy="0.0000 0.0000 3.1416"/><geometry><box size="0.0040 0.0124 0.0800"/></geometry><material name="body_mat"><color rgba="0.800 0.150 0.150 1"/></material></visual>
+    <collision><origin xyz="-0.0280 0.0000 0.0400" rpy="0.0000 0.0000 3.1416"/><geometry><box size="0.0040 0.0124 0.0800"/></geometry></collision>
+    <visual><origin xyz="-0.0259 -0.0107 0.0400" rpy="0.0000 0.0000 3.5343"/><geometry><box size="0.0040 0.0124 0.0800"/></geometry><material name="body_mat"><color rgba="0.800 0.150 0.150 1"/></material></visual>
+    <collision><origin xyz="-0.0259 -0.0107 0.0400" rpy="0.0000 0.0000 3.5343"/><geometry><box size="0.0040 0.0124 0.0800"/></geometry></collision>
+    <visual><origin xyz="-0.0198 -0.0198 0.0400" rpy="0.0000 0.0000 3.9270"/><geometry><box size="0.0040 0.0124 0.0800"/></geometry><material name="body_mat"><color rgba="0.800 0.150 0.150 1"/></material></visual>
+    <collision><origin xyz="-0.0198 -0.0198 0.0400" rpy="0.0000 0.0000 3.9270"/><geometry><box size="0.0040 0.0124 0.0800"/></geometry></collision>
+    <visual><origin xyz="-0.0107 -0.0259 0.0400" rpy="0.0000 0.0000 4.3197"/><geometry><box size="0.0040 0.0124 0.0800"/></geometry><material name="body_mat"><color rgba="0.800 0.150 0.150 1"/></material></visual>
+    <collision><origin xyz="-0.0107 -0.0259 0.0400" rpy="0.0000 0.0000 4.3197"/><geometry><box size="0.0040 0.0124 0.0800"/></geometry></collision>
+    <visual><origin xyz="-0.0000 -0.0280 0.0400" rpy="0.0000 0.0000 4.7124"/><geometry><box size="0.0040 0.0124 0.0800"/></geometry><material name="body_mat"><color rgba="0.800 0.150 0.150 1"/></material></visual>
+    <collision><origin xyz="-0.0000 -0.0280 0.0400" rpy="0.0000 0.0000 4.7124"/><geometry><box size="0.0040 0.0124 0.0800"/></geometry></collision>
+    <visual><origin xyz="0.0107 -0.0259 0.0400" rpy="0.0000 0.0000 5.1051"/><geometry><box size="0.0040 0.0124 0.0800"/></geometry><material name="body_mat"><color rgba="0.800 0.150 0.150 1"/></material></visual>
+    <collision><origin xyz="0.0107 -0.0259 0.0400" rpy="0.0000 0.0000 5.1051"/><geometry><box size="0.0040 0.0124 0.0800"/></geometry></collision>
+    <visual><origin xyz="0.0198 -0.0198 0.0400" rpy="0.0000 0.0000 5.4978"/><geometry><box size="0.0040 0.0124 0.0800"/></geometry><material name="body_mat"><color rgba="0.800 0.150 0.150 1"/></material></visual>
+    <collision><origin xyz="0.0198 -0.0198 0.0400" rpy="0.0000 0.0000 5.4978"/><geometry><box size="0.0040 0.0124 0.0800"/></geometry></collision>
+    <visual><origin xyz="0.0259 -0.0107 0.0400" rpy="0.0000 0.0000 5.8905"/><geometry><box size="0.0040 0.0124 0.0800"/></geometry><material name="body_mat"><color rgba="0.800 0.150 0.150 1"/></material></visual>
+    <collision><origin xyz="0.0259 -0.0107 0.0400" rpy="0.0000 0.0000 5.8905"/><geometry><box size="0.0040 0.0124 0.0800"/></geometry></collision>
+    <visual><origin xyz="0.0000 0.0000 0.0030" rpy="0.0000 0.0000 0.0000"/><geometry><cylinder radius="0.0290" length="0.0060"/></geometry><material name="body_mat"><color rgba="0.800 0.150 0.150 1"/></material></visual>
+    <collision><origin xyz="0.0000 0.0000 0.0030" rpy="0.0000 0.0000 0.0000"/><geometry><cylinder radius="0.0290" length="0.0060"/></geometry></collision>
   </link>
   <link name="handle">
-    <inertial><origin xyz="0.0616 0.0000 0.0450"/><mass value="0.0158"/><inertia ixx="0.000030" ixy="0" ixz="0" iyy="0.000052" iyz="0" izz="0.000037"/></inertial>
-    <visual><origin xyz="0.0740 0.0000 0.0450" rpy="0.0000 0.0000 0.0000"/><geometry><box size="0.0120 0.0120 0.0750"/></geometry><material name="handle_mat"><color rgba="0.920 0.920 0.900 1"/></material></visual>
-    <collision><origin xyz="0.0740 0.0000 0.0450" rpy="0.0000 0.0000 0.0000"/><geometry><box size="0.0120 0.0120 0.0750"/></geometry></collision>
-    <visual><origin xyz="0.0530 0.0000 0.0765" rpy="0.0000 0.0000 0.0000"/><geometry><box size="0.0540 0.0120 0.0120"/></geometry><material name="handle_mat"><color rgba="0.920 0.920 0.900 1"/></material></visual>
-    <collision><origin xyz="0.0530 0.0000 0.0765" rpy="0.0000 0.0000 0.0000"/><geometry><box size="0.0540 0.0120 0.0120"/></geometry></collision>
-    <visual><origin xyz="0.0530 0.0000 0.0135" rpy="0.0000 0.0000 0.0000"/><geometry><box size="0.0540 0.0120 0.0120"/></geometry><material name="handle_mat"><color rgba="0.920 0.920 0.900 1"/></material></visual>
-    <collision><origin xyz="0.0530 0.0000 0.0135" rpy="0.0000 0.0000 0.0000"/><geometry><box size="0.0540 0.0120 0.0120"/></geometry></collision>
+    <contact><lateral_friction value="1.000"/><spinning_friction value="0.001"/><rolling_friction value="0.0001"/></contact>
+    <inertial><origin xyz="0.0614 0.0000 0.0450"/><mass value="0.0156"/><inertia ixx="0.000028" ixy="0" ixz="0" iyy="0.000049" iyz="0" izz="0.000034"/></inertial>
+    <visual><origin xyz="0.0740 0.0000 0.0450" rpy="0.0000 0.0000 0.0000"/><geometry><box size="0.0120 0.0120 0.0720"/></geometry><material name="handle_mat"><color rgba="0.920 0.920 0.900 1"/></material></visual>
+    <collision><origin xyz="0.0740 0.0000 0.0450" rpy="0.0000 0.0000 0.0000"/><geometry><box size="0.0120 0.0120 0.0720"/></geometry></collision>
+    <visual><origin xyz="0.0530 0.0000 0.0750" rpy="0.0000 0.0000 0.0000"/><geometry><box size="0.0540 0.0120 0.0120"/></geometry><material name="handle_mat"><color rgba="0.920 0.920 0.900 1"/></material></visual>
+    <collision><origin xyz="0.0530 0.0000 0.0750" rpy="0.0000 0.0000 0.0000"/><geometry><box size="0.0540 0.0120 0.0120"/></geometry></collision>
+    <visual><origin xyz="0.0530 0.0000 0.0150" rpy="0.0000 0.0000 0.0000"/><geometry><box size="0.0540 0.0120 0.0120"/></geometry><material name="handle_mat"><color rgba="0.920 0.920 0.900 1"/></material></visual>
+    <collision><origin xyz="0.0530 0.0000 0.0150" rpy="0.0000 0.0000 0.0000"/><geometry><box size="0.0540 0.0120 0.0120"/></geometry></collision>
   </link>
   <link name="rim">
-    <inertial><origin xyz="0.0000 0.0000 0.0850"/><mass value="0.0170"/><inertia ixx="0.000013" ixy="0" ixz="0" iyy="0.000013" iyz="0" izz="0.000000"/></inertial>
-    <visual><origin xyz="0.0000 0.0000 0.0850" rpy="0.0000 0.0000 0.0000"/><geometry><cylinder radius="0.0300" length="0.0100"/></geometry><material name="rim_mat"><color rgba="0.800 0.150 0.150 1"/></material></visual>
-    <collision><origin xyz="0.0000 0.0000 0.0850" rpy="0.0000 0.0000 0.0000"/><geometry><cylinder radius="0.0300" length="0.0100"/></geometry></collision>
+    <contact><lateral_friction value="1.000"/><spinning_friction value="0.001"/><rolling_friction value="0.0001"/></contact>
+    <inertial><origin xyz="-0.0000 0.0000 0.0850"/><mass value="0.0050"/><inertia ixx="0.000005" ixy="0" ixz="0" iyy="0.000005" iyz="0" izz="0.000001"/></inertial>
+    <visual><origin xyz="0.0280 0.0000 0.0850" rpy="0.0000 0.0000 0.0000"/><geometry><box size="0.0040 0.0124 0.0100"/></geometry><material name="rim_mat"><color rgba="0.800 0.150 0.150 1"/></material></visual>
+    <collision><origin xyz="0.0280 0.0000 0.0850" rpy="0.0000 0.0000 0.0000"/><geometry><box size="0.0040 0.0124 0.0100"/></geometry></collision>
+    <visual><origin xyz="0.0259 0.0107 0.0850" rpy="0.0000 0.0000 0.3927"/><geometry><box size="0.0040 0.0124 0.0100"/></geometry><material name="rim_mat"><color rgba="0.800 0.150 0.150 1"/></material></visual>
+    <collision><origin xyz="0.0259 0.0107 0.0850" rpy="0.0000 0.0000 0.3927"/><geometry><box size="0.0040 0.0124 0.0100"/></geometry></collision>
+    <visual><origin xyz="0.0198 0.0198 0.0850" rpy="0.0000 0.0000 0.7854"/><geometry><box size="0.0040 0.0124 0.0100"/></geometry><material name="rim_mat"><color rgba="0.800 0.150 0.150 1"/></material></visual>
+    <collision><origin xyz="0.0198 0.0198 0.0850" rpy="0.0000 0.0000 0.7854"/><geometry><box size="0.0040 0.0124 0.0100"/></geometry></collision>
+    <visual><origin xyz="0.0107 0.0259 0.0850" rpy="0.0000 0.0000 1.1781"/><geometry><box size="0.0040 0.0124 0.0100"/></geometry><material name="rim_mat"><color rgba="0.800 0.150 0.150 1"/></material></visual>
+    <collision><origin xyz="0.0107 0.0259 0.0850" rpy="0.0000 0.0000 1.1781"/><geometry><box size="0.0040 0.0124 0.0100"/></geometry></collision>
+    <visual><origin xyz="0.0000 0.0280 0.0850" rpy="0.0000 0.0000 1.5708"/><geometry><box size="0.0040 0.0124 0.0100"/></geometry><material name="rim_mat"><color rgba="0.800 0.150 0.150 1"/></material></visual>
+    <collision><origin xyz="0.0000 0.0280 0.0850" rpy="0.0000 0.0000 1.5708"/><geometry><box size="0.0040 0.0124 0.0100"/></geometry></collision>
+    <visual><origin xyz="-0.0107 0.0259 0.0850" rpy="0.0000 0.0000 1.9635"/><geometry><box size="0.0040 0.0124 0.0100"/></geometry><material name="rim_mat"><color rgba="0.800 0.150 0.150 1"/></material></visual>
+    <collision><origin xyz="-0.0107 0.0259 0.0850" rpy="0.0000 0.0000 1.9635"/><geometry><box size="0.0040 0.0124 0.0100"/></geometry></collision>
+    <visual><origin xyz="-0.0198 0.0198 0.0850" rpy="0.0000 0.0000 2.3562"/><geometry><box size="0.0040 0.0124 0.0100"/></geometry><material name="rim_mat"><color rgba="0.800 0.150 0.150 1"/></material></visual>
+    <collision><origin xyz="-0.0198 0.0198 0.0850" rpy="0.0000 0.0000 2.3562"/><geometry><box size="0.0040 0.0124 0.0100"/></geometry></collision>
+    <visual><origin xyz="-0.0259 0.0107 0.0850" rpy="0.0000 0.0000 2.7489"/><geometry><box size="0.0040 0.0124 0.0100"/></geometry><material name="rim_mat"><color rgba="0.800 0.150 0.150 1"/></material></visual>
+    <collision><origin xyz="-0.0259 0.0107 0.0850" rpy="0.0000 0.0000 2.7489"/><geometry><box size="0.0040 0.0124 0.0100"/></geometry></collision>
+    <visual><origin xyz="-0.0280 0.0000 0.0850" rpy="0.0000 0.0000 3.1416"/><geometry><box size="0.0040 0.0124 0.0100"/></geometry><material name="rim_mat"><color rgba="0.800 0.150 0.150 1"/></material></visual>
+    <collision><origin xyz="-0.0280 0.0000 0.0850" rpy="0.0000 0.0000 3.1416"/><geometry><box size="0.0040 0.0124 0.0100"/></geometry></collision>
+    <visual><origin xyz="-0.0259 -0.0107 0.0850" rpy="0.0000 0.0000 3.5343"/><geometry><box size="0.0040 0.0124 0.0100"/></geometry><material name="rim_mat"><color rgba="0.800 0.150 0.150 1"/></material></visual>
+    <collision><origin xyz="-0.0259 -0.0107 0.0850" rpy="0.0000 0.0000 3.5343"/><geometry><box size="0.0040 0.0124 0.0100"/></geometry></collision>
+    <visual><origin xyz="-0.0198 -0.0198 0.0850" rpy="0.0000 0.0000 3.9270"/><geometry><box size="0.0040 0.0124 0.0100"/></geometry><material name="rim_mat"><color rgba="0.800 0.150 0.150 1"/></material></visual>
+    <collision><origin xyz="-0.0198 -0.0198 0.0850" rpy="0.0000 0.0000 3.9270"/><geometry><box size="0.0040 0.0124 0.0100"/></geometry></collision>
+    <visual><origin xyz="-0.0107 -0.0259 0.0850" rpy="0.0000 0.0000 4.3197"/><geometry><box size="0.0040 0.0124 0.0100"/></geometry><material name="rim_mat"><color rgba="0.800 0.150 0.150 1"/></material></visual>
+    <collision><origin xyz="-0.0107 -0.0259 0.0850" rpy="0.0000 0.0000 4.3197"/><geometry><box size="0.0040 0.0124 0.0100"/></geometry></collision>
+    <visual><origin xyz="-0.0000 -0.0280 0.0850" rpy="0.0000 0.0000 4.7124"/><geometry><box size="0.0040 0.0124 0.0100"/></geometry><material name="rim_mat"><color rgba="0.800 0.150 0.150 1"/></material></visual>
+    <collision><origin xyz="-0.0000 -0.0280 0.0850" rpy="0.0000 0.0000 4.7124"/><geometry><box size="0.0040 0.0124 0.0100"/></geometry></collision>
+    <visual><origin xyz="0.0107 -0.0259 0.0850" rpy="0.0000 0.0000 5.1051"/><geometry><box size="0.0040 0.0124 0.0100"/></geometry><material name="rim_mat"><color rgba="0.800 0.150 0.150 1"/></material></visual>
+    <collision><origin xyz="0.0107 -0.0259 0.0850" rpy="0.0000 0.0000 5.1051"/><geometry><box size="0.0040 0.0124 0.0100"/></geometry></collision>
+    <visual><origin xyz="0.0198 -0.0198 0.0850" rpy="0.0000 0.0000 5.4978"/><geometry><box size="0.0040 0.0124 0.0100"/></geometry><material name="rim_mat"><color rgba="0.800 0.150 0.150 1"/></material></visual>
+    <collision><origin xyz="0.0198 -0.0198 0.0850" rpy="0.0000 0.0000 5.4978"/><geometry><box size="0.0040 0.0124 0.0100"/></geometry></collision>
+    <visual><origin xyz="0.0259 -0.0107 0.0850" rpy="0.0000 0.0000 5.8905"/><geometry><box size="0.0040 0.0124 0.0100"/></geometry><material name="rim_mat"><color rgba="0.800 0.150 0.150 1"/></material></visual>
+    <collision><origin xyz="0.0259 -0.0107 0.0850" rpy="0.0000 0.0000 5.8905"/><geometry><box size="0.0040 0.0124 0.0100"/></geometry></collision>
   </link>
   <joint name="body_to_handle" type="fixed"><parent link="body"/><child link="handle"/><origin xyz="0 0 0"/></joint>
   <joint name="body_to_rim" type="fixed"><parent link="body"/><child link="rim"/><origin xyz="0 0 0"/></joint>

@@ -14,22 +14,10 @@ from scipy.spatial import cKDTree
 
 from anypart.codec import Intrinsics, project  # noqa: F401  (project: re-exported for the stage)
 from anypart.errors import InvalidArgument
+from anypart.geometry import MAX_RANGE_M, backproject  # noqa: F401  (re-exported for the backends)
 
 VOXEL_M = 0.004  # scene voxel size, metres
 COARSE_VOXEL_M = 0.008  # voxel size of the coarse collision cloud, metres
-MAX_RANGE_M = 5.0  # depth beyond this is ignored
-
-
-def backproject(depth: np.ndarray, K: Intrinsics, mask: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:
-    """Points (N, 3) of valid pixels (inside ``mask`` when given) and their (row, col) indices (N, 2)."""
-    valid = (depth > 0) & (depth < MAX_RANGE_M)
-    if mask is not None:
-        valid &= mask
-    rows, cols = np.nonzero(valid)
-    z = depth[rows, cols].astype(np.float64)
-    x = (cols - K.cx) * z / K.fx
-    y = (rows - K.cy) * z / K.fy
-    return np.stack([x, y, z], axis=1), np.stack([rows, cols], axis=1)
 
 
 def voxel_downsample(points: np.ndarray, voxel: float) -> np.ndarray:

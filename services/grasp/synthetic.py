@@ -10,6 +10,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from anypart.codec import Intrinsics
+from anypart.geometry import look_at  # noqa: F401  (the scenes and tests use it)
 
 D435_640 = Intrinsics(fx=615.0, fy=615.0, cx=319.5, cy=239.5)
 
@@ -45,21 +46,6 @@ class SyntheticScene:
     def mask(self, label: str) -> np.ndarray:
         ids = [i + 1 for i, n in enumerate(self.names) if n == label]
         return np.isin(self.labels, ids)
-
-
-def look_at(eye, target, up=(0, 0, 1)) -> np.ndarray:
-    """T_world_cam for an OpenCV camera at ``eye`` looking at ``target``."""
-    eye, target, up = (np.asarray(v, dtype=np.float64) for v in (eye, target, up))
-    z = target - eye
-    z /= np.linalg.norm(z)
-    x = np.cross(z, up)
-    if np.linalg.norm(x) < 1e-6:
-        x = np.cross(z, [0, 1, 0])
-    x /= np.linalg.norm(x)
-    y = np.cross(z, x)
-    T = np.eye(4)
-    T[:3, 0], T[:3, 1], T[:3, 2], T[:3, 3] = x, y, z, eye
-    return T
 
 
 def _ray_box(o, d, box: Box):

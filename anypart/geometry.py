@@ -1,0 +1,44 @@
+"""Camera geometry on the floor every service and application stands on: back-projection, look-at, rigid transforms.
+
+Frames and units: metres; the camera frame is OpenCV's (x right, y down, z forward); ``T_a_b`` maps
+frame-b coordinates to frame a. Depth is distance along the camera's z; 0 means no return.
+"""
+from __future__ import annotations
+
+import numpy as np
+
+from anypart.codec import Intrinsics
+
+MAX_RANGE_M = 5.0  # depth beyond this is ignored, m
+
+
+def backproject(depth: np.ndarray, K: Intrinsics, mask: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:
+    """Camera-frame points (N, 3) of valid pixels (inside ``mask`` when given) and their (row, col) indices (N, 2)."""
+    valid = (depth > 0) & (depth < MAX_RANGE_M)
+    if mask is not None:
+        valid &= mask
+    rows, cols = np.nonzero(valid)
+    z = depth[rows, cols].astype(np.float64)
+    x = (cols - K.cx) * z / K.fx
+    y = (rows - K.cy) * z / K.fy
+    return np.stack([x, y, z], axis=1), np.stack([rows, cols], axis=1)
+
+
+def transform_points(T_a_b: np.ndarray, points_b: np.ndarray) -> np.ndarray:
+    """Points (N, 3) in frame b -> frame a."""
+    return np.asarray(points_b) @ T_a_b[:3, :3].T + T_a_b[:3, 3]
+
+
+def look_at(eye, target, up=(0, 0, 1)) -> np.ndarray:
+    """T_world_cam for an OpenCV camera at ``eye`` looking at ``target``."""
+    eye, target, up = (np.asarray(v, dtype=np.float64) for v in (eye, target, up))
+    z = target - eye
+    z /= np.linalg.norm(z)
+    x = np.cross(z, up)
+    if np.linalg.norm(x) < 1e-6:
+        x = np.cross(z, [0, 1, 0])
+    x /= np.linalg.norm(x)
+    y = np.cross(z, x)
+    T = np.eye(4)
+    T[:3, 0], T[:3, 1], T[:3, 2], T[:3, 3] = x, y, z, eye
+    return T
