@@ -25,26 +25,14 @@ def _external_view(world, width=480, height=360) -> np.ndarray:
 
 
 class FilmingRunner(TrialRunner):
-    """A trial runner that also photographs the motion at each phase."""
+    """A trial runner that also photographs the motion after each executed phase (the ``on_phase`` hook)."""
 
     def __init__(self, *a, **kw):
         super().__init__(*a, **kw)
         self.frames: list[tuple[str, np.ndarray]] = []
 
-    def _run(self, world, spec, rec):
-        orig_follow, orig_close = world.follow, world.close_gripper
-        names = iter(["pre-grasp", "approach", "lift + hold"])
-
-        def follow(q, settle_steps=30):
-            orig_follow(q, settle_steps)
-            self.frames.append((next(names, "move"), _external_view(world)))
-
-        def close(*a, **k):
-            orig_close(*a, **k)
-            self.frames.append(("close", _external_view(world)))
-
-        world.follow, world.close_gripper = follow, close
-        return super()._run(world, spec, rec)
+    def on_phase(self, name, world):
+        self.frames.append((name, _external_view(world)))
 
 
 def motion_strip(frames, path: str) -> None:
@@ -80,6 +68,9 @@ def run_demo(out_dir: str = "out/demo", grasp: str | None = None, detector: str 
         say(f"  {p.service:12s} {p.address:22s} {p.status}{'  (' + p.message[:100] + ')' if p.message else ''}")
     models_ready = all(cluster.procs[s].status == "SERVING" for s in ("detector", "segmenter"))
     perception = "models" if models_ready else "gt"
+    runner_note = ("robust protocol, D435-like depth noise, a world model from 3 fixed views "
+                   "(its URDF, the estimated table plane, an occupancy grid of its own depth)")
+    say(f"robot: {runner_note}")
     say(f"perception: {'the model backends' if models_ready else 'ground-truth part masks (detector/segmenter weights are not present; see `anypart models list`)'}")
     try:
         lib = load_library()

@@ -129,10 +129,12 @@ def test_short_trials_run_end_to_end(cluster, tmp_path):
     assert r.exit_code == 0, r.output
     summary = json.loads(r.output.strip().splitlines()[-1])
     assert summary["trials"] == 3 and sum(summary["outcomes"].values()) == 3
-    assert (tmp_path / "sankey_gt.png").exists()
-    lines = (tmp_path / "trials_antipodal_gt.jsonl").read_text().splitlines()
+    assert (tmp_path / "sankey_gt_robust.png").exists()
+    assert summary["protocol"] == "robust" and summary["depth_noise"] == "d435" and "by_part" in summary
+    jsonl = tmp_path / "trials_antipodal_gt_robust_d435_shipped.jsonl"
+    lines = jsonl.read_text().splitlines()
     assert len(lines) == 3
     # an interrupted run resumes: a second invocation runs nothing new
     r2 = CliRunner().invoke(app, ["sim", "trials", "--server", cluster["orchestrator"].address, "--limit", "3",
                                   "--multi-scenes", "1", "--out-dir", str(tmp_path), "--json"])
-    assert r2.exit_code == 0 and len((tmp_path / "trials_antipodal_gt.jsonl").read_text().splitlines()) == 3
+    assert r2.exit_code == 0 and len(jsonl.read_text().splitlines()) == 3
