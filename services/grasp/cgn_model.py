@@ -91,12 +91,18 @@ def ball_query_multi(src: torch.Tensor, centers: torch.Tensor, radii, k: int = M
     if src.device.type != "cpu":
         d2 = torch.cdist(centers, src, compute_mode="donot_use_mm_for_euclid_dist").pow_(2)
         return [ball_query(src, centers, r, k, d2=d2) for r in radii]
+    from anypart.torch_utils import ieee_denormals
+
+    with ieee_denormals():  # cKDTree crashes in flush-to-zero mode (see ieee_denormals)
+        return _ball_query_kdtree(src.detach().numpy(), centers.detach().numpy(), radii, k)
+
+
+def _ball_query_kdtree(S, C, radii, k: int):
     from itertools import chain
 
     import numpy as np
     from scipy.spatial import cKDTree
 
-    S, C = src.detach().numpy(), centers.detach().numpy()
     N, M = len(S), len(C)
     # The first k by index lie in the lowest index ranges: search growing index prefixes and stop for a
     # centre once it has k, so dense clouds cost no more than sparse ones. Exact, not an approximation.
