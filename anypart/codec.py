@@ -15,6 +15,9 @@ from anypart.errors import InvalidArgument
 from anypart.v1 import common_pb2 as pb
 
 MAX_SIDE = 8192  # pixels; larger images are rejected before any allocation
+MAX_PIXELS = 4096 * 3072  # width x height of any decoded image or mask (12.6 MP: 38 MB as RGB), read from its header
+MAX_FOCAL_PX = 1e5  # focal lengths beyond this (or below MIN_FOCAL_PX) are not a camera
+MIN_FOCAL_PX = 1.0
 
 
 @dataclass(frozen=True)
@@ -42,6 +45,55 @@ def _check_size(width: int, height: int, field: str) -> None:
         raise InvalidArgument(f"width and height must be positive (got {width}x{height})", field=field)
     if width > MAX_SIDE or height > MAX_SIDE:
         raise InvalidArgument(f"image side exceeds {MAX_SIDE} px (got {width}x{height})", field=field)
+    if width * height > MAX_PIXELS:
+        raise InvalidArgument(f"image has {width * height} pixels, more than {MAX_PIXELS} ({width}x{height})",
+                              field=field)
+
+
+_JPEG_SOF = {0xC0, 0xC1, 0xC2, 0xC3, 0xC5, 0xC6, 0xC7, 0xC9, 0xCA, 0xCB, 0xCD, 0xCE, 0xCF}
+
+
+def encoded_size(data: bytes) -> tuple[int, int]:
+    """(width, height) declared by a PNG or JPEG header, read without decoding; ValueError if there is none."""
+    if data[:8] == b"\x89PNG\r\n\x1a\n":
+        if len(data) < 24 or data[12:16] != b"IHDR":
+            raise ValueError("PNG without an IHDR header")
+        return int.from_bytes(data[16:20], "big"), int.from_bytes(data[20:24], "big")
+    if data[:2] == b"\xff\xd8":
+        i, n = 2, len(data)
+        while i + 4 <= n:
+            if data[i] != 0xFF:
+                raise ValueError("JPEG marker expected")
+            marker = data[i + 1]
+            if marker == 0xFF:  # fill byte
+                i += 1
+                continue
+            if marker in (0xD8, 0x01) or 0xD0 <= marker <= 0xD7:  # markers without a length
+                i += 2
+                continue
+            length = int.from_bytes(data[i + 2:i + 4], "big")
+            if marker in _JPEG_SOF:
+                if i + 9 > n:
+                    break
+                return int.from_bytes(data[i + 7:i + 9], "big"), int.from_bytes(data[i + 5:i + 7], "big")
+            if length < 2:
+                raise ValueError("JPEG segment length below 2")
+            i += 2 + length
+        raise ValueError("JPEG without a frame header")
+    raise ValueError("neither a PNG nor a JPEG")
+
+
+def _imdecode(data: bytes, flags: int, field: str) -> np.ndarray:
+    """cv2.imdecode after the header's size has passed the bounds (no allocation before that)."""
+    try:
+        w, h = encoded_size(data)
+    except ValueError as e:
+        raise InvalidArgument(f"could not read the encoded image's header: {e}", field=f"{field}.data") from None
+    _check_size(w, h, field)
+    arr = cv2.imdecode(np.frombuffer(data, np.uint8), flags)
+    if arr is None:
+        raise InvalidArgument("could not decode the encoded image", field=f"{field}.data")
+    return arr
 
 
 def decode_image(msg: pb.Image, field: str = "rgb") -> np.ndarray:
@@ -50,9 +102,7 @@ def decode_image(msg: pb.Image, field: str = "rgb") -> np.ndarray:
     if not msg.data:
         raise InvalidArgument("image data is empty", field=f"{field}.data")
     if fmt in (pb.PIXEL_FORMAT_PNG, pb.PIXEL_FORMAT_JPEG):
-        arr = cv2.imdecode(np.frombuffer(msg.data, np.uint8), cv2.IMREAD_UNCHANGED)
-        if arr is None:
-            raise InvalidArgument("could not decode the encoded image", field=f"{field}.data")
+        arr = _imdecode(msg.data, cv2.IMREAD_UNCHANGED, field)
         if arr.dtype != np.uint8:
             arr = (arr / 257).astype(np.uint8) if arr.dtype == np.uint16 else arr.astype(np.uint8)
         if arr.ndim == 2:
@@ -96,7 +146,11 @@ def image_size(msg: pb.Image) -> tuple[int, int]:
     """(height, width) of an image message without decoding raw pixels."""
     if msg.format in (pb.PIXEL_FORMAT_RGB8, pb.PIXEL_FORMAT_GRAY8):
         return msg.height, msg.width
-    return decode_image(msg).shape[:2]
+    try:
+        w, h = encoded_size(msg.data)
+    except ValueError as e:
+        raise InvalidArgument(f"could not read the encoded image's header: {e}", field="rgb.data") from None
+    return h, w
 
 
 # ---------------------------------------------------------------- depth
@@ -138,10 +192,18 @@ def encode_depth(depth_m: np.ndarray, encoding: int = pb.DEPTH_ENCODING_FLOAT32)
 
 
 # ---------------------------------------------------------------- intrinsics / transforms
-def decode_intrinsics(msg: pb.CameraIntrinsics, field: str = "intrinsics") -> Intrinsics:
+def decode_intrinsics(msg: pb.CameraIntrinsics, field: str = "intrinsics",
+                      size: tuple[int, int] | None = None) -> Intrinsics:
+    """Pinhole intrinsics; focal lengths within [MIN_FOCAL_PX, MAX_FOCAL_PX], the principal point within one
+    image size of the image (``size`` = (H, W)) or within MAX_FOCAL_PX of the origin when no size is known."""
     vals = {"fx": msg.fx, "fy": msg.fy, "cx": msg.cx, "cy": msg.cy}
     bad = [(f"{field}.{k}", "must be finite") for k, v in vals.items() if not np.isfinite(v)]
-    bad += [(f"{field}.{k}", "must be positive") for k in ("fx", "fy") if np.isfinite(vals[k]) and vals[k] <= 0]
+    bad += [(f"{field}.{k}", f"must lie in [{MIN_FOCAL_PX:g}, {MAX_FOCAL_PX:g}] px")
+            for k in ("fx", "fy") if np.isfinite(vals[k]) and not MIN_FOCAL_PX <= vals[k] <= MAX_FOCAL_PX]
+    for k, extent in (("cx", size[1] if size else None), ("cy", size[0] if size else None)):
+        lo, hi = (-extent, 2 * extent) if extent else (-MAX_FOCAL_PX, MAX_FOCAL_PX)
+        if np.isfinite(vals[k]) and not lo <= vals[k] <= hi:
+            bad.append((f"{field}.{k}", f"must lie in [{lo:g}, {hi:g}] px"))
     if bad:
         raise InvalidArgument(bad)
     return Intrinsics(**vals)
@@ -209,10 +271,9 @@ def encode_mask(mask: np.ndarray, encoding: int = pb.MASK_ENCODING_RLE) -> pb.Ma
 def decode_mask(msg: pb.Mask, field: str = "mask", shape: tuple[int, int] | None = None) -> np.ndarray:
     """A boolean H x W mask; ``shape`` (H, W) when it must match an image."""
     if msg.encoding == pb.MASK_ENCODING_PNG:
-        arr = cv2.imdecode(np.frombuffer(msg.data, np.uint8), cv2.IMREAD_GRAYSCALE)
-        if arr is None:
-            raise InvalidArgument("could not decode the PNG mask", field=f"{field}.data")
-        mask = arr > 0
+        if not msg.data:
+            raise InvalidArgument("PNG mask data is empty", field=f"{field}.data")
+        mask = _imdecode(msg.data, cv2.IMREAD_GRAYSCALE, field) > 0
     else:
         _check_size(msg.width, msg.height, field)
         if msg.encoding == pb.MASK_ENCODING_RAW:

@@ -14,6 +14,13 @@ from google.rpc import code_pb2, error_details_pb2, status_pb2
 from grpc_status import rpc_status
 
 DOMAIN = "anypart.v1"
+MAX_MESSAGE_CHARS = 600  # an error message (and each violation's description) is cut here: they may quote input
+
+
+def bounded(text: str, limit: int = MAX_MESSAGE_CHARS) -> str:
+    """``text`` cut to ``limit`` characters, printable ASCII only (messages travel in trailing metadata)."""
+    text = "".join(c if 32 <= ord(c) < 127 else "?" for c in str(text))
+    return text if len(text) <= limit else text[: limit - 3] + "..."
 
 
 class AnyPartError(Exception):
@@ -23,6 +30,7 @@ class AnyPartError(Exception):
     reason: str = "ERROR"
 
     def __init__(self, message: str, *, reason: str | None = None, metadata: dict[str, str] | None = None):
+        message = bounded(message)
         super().__init__(message)
         self.message = message
         if reason:
@@ -49,7 +57,7 @@ class InvalidArgument(AnyPartError):
     def __init__(self, violations: Sequence[tuple[str, str]] | str, field: str | None = None):
         if isinstance(violations, str):
             violations = [(field or "", violations)]
-        self.violations = list(violations)
+        self.violations = [(bounded(f, 100), bounded(d, 300)) for f, d in list(violations)[:20]]
         msg = "; ".join(f"{f}: {d}" if f else d for f, d in self.violations)
         super().__init__(msg)
 
@@ -107,6 +115,11 @@ class DeadlineExceeded(AnyPartError):
     reason = "DEADLINE_EXCEEDED"
 
 
+class Cancelled(AnyPartError):
+    code = grpc.StatusCode.CANCELLED
+    reason = "CANCELLED"
+
+
 class Unauthenticated(AnyPartError):
     code = grpc.StatusCode.UNAUTHENTICATED
     reason = "UNAUTHENTICATED"
@@ -120,7 +133,7 @@ class Internal(AnyPartError):
 _BY_CODE = {
     c.code: c
     for c in (InvalidArgument, NotFound, FailedPrecondition, ResourceExhausted, Unavailable, DeadlineExceeded,
-              Unauthenticated, Internal)
+              Cancelled, Unauthenticated, Internal)
 }
 
 

@@ -4,16 +4,21 @@ Loading and warm-up run in a worker thread after the port is open; health turns 
 when both succeed. A backend that cannot load (missing weights, a missing library) keeps health
 NOT_SERVING and answers every call with the error it raised (FAILED_PRECONDITION with how to fix).
 Model calls run one at a time on a dedicated thread: models are not assumed thread-safe.
+
+Work is counted while it exists, not while its RPC does: a call whose deadline expires or that is
+cancelled while its work waits in the queue is dropped before it starts, and work already running
+keeps counting against ``max_pending`` until it ends (a storm of expired calls cannot pile up work).
 """
 from __future__ import annotations
 
 import asyncio
 import logging
+import threading
 from concurrent.futures import ThreadPoolExecutor
 from typing import Any, Callable, TypeVar
 
 from anypart.backend import Backend
-from anypart.errors import AnyPartError, FailedPrecondition, Unavailable
+from anypart.errors import AnyPartError, Cancelled, FailedPrecondition, ResourceExhausted, Unavailable
 from anypart.serving.config import ServerConfig
 from anypart.serving.host import ServiceHost, ServiceSpec
 from anypart.v1 import common_pb2
@@ -22,11 +27,17 @@ log = logging.getLogger(__name__)
 T = TypeVar("T")
 
 
+MAX_PENDING_WORK = 4  # model calls queued or running at once (each server has one model thread)
+
+
 class ModelServicer:
-    def __init__(self, backend: Backend):
+    def __init__(self, backend: Backend, max_pending: int = MAX_PENDING_WORK):
         self.backend = backend
         self.ready = False
         self.load_error: AnyPartError | None = None
+        self.max_pending = max_pending
+        self.pending = 0  # model calls queued or running (decremented by the model thread when one ends)
+        self._pending_lock = threading.Lock()
         self._pool = ThreadPoolExecutor(max_workers=1, thread_name_prefix=f"{backend.stage}-model")
 
     async def load(self, host: ServiceHost | None = None) -> None:
@@ -57,8 +68,30 @@ class ModelServicer:
         raise Unavailable(f"backend {self.backend.name!r} is still loading; retry shortly")
 
     async def run(self, fn: Callable[..., T], *args: Any, **kwargs: Any) -> T:
+        """Run fn on the model thread; RESOURCE_EXHAUSTED when max_pending calls already exist."""
+        with self._pending_lock:
+            if self.pending >= self.max_pending:
+                raise ResourceExhausted(f"{self.backend.stage} has {self.pending} model calls queued or running "
+                                        f"(limit {self.max_pending}); retry later")
+            self.pending += 1
+        abandoned = threading.Event()
+
+        def job():
+            try:
+                if abandoned.is_set():
+                    raise Cancelled("the call ended before its model work started")
+                return fn(*args, **kwargs)
+            finally:
+                with self._pending_lock:
+                    self.pending -= 1
+
         loop = asyncio.get_running_loop()
-        return await loop.run_in_executor(self._pool, lambda: fn(*args, **kwargs))
+        fut = loop.run_in_executor(self._pool, job)
+        try:
+            return await asyncio.shield(fut)
+        except asyncio.CancelledError:
+            abandoned.set()  # not started yet: it will not start; running: it counts until it ends
+            raise
 
     def backend_info(self) -> common_pb2.BackendInfo:
         return common_pb2.BackendInfo(**self.backend.describe())

@@ -1,10 +1,13 @@
 """``DetectorService``: a thin gRPC adapter over a detector backend."""
 from __future__ import annotations
 
+import asyncio
+
 import time
 
 from anypart.codec import decode_image
 from anypart.errors import InvalidArgument
+from anypart.prompt import MAX_PROMPTS, check_text
 from anypart.serving.config import ServerConfig
 from anypart.serving.host import ServiceHost
 from anypart.serving.metrics import stage_timer
@@ -32,10 +35,13 @@ def detect(backend, image, prompts: list[str], score_threshold: float = 0.0, max
 class DetectorServicer(detector_pb2_grpc.DetectorServiceServicer, ModelServicer):
     async def Detect(self, request, context):
         self.require_ready()
-        prompts = [p.strip() for p in request.prompts if p.strip()]
+        if len(request.prompts) > MAX_PROMPTS:
+            raise InvalidArgument(f"at most {MAX_PROMPTS} prompts per call ({len(request.prompts)})", field="prompts")
+        prompts = [check_text(p, f"prompts[{i}]").strip() for i, p in enumerate(request.prompts)]
+        prompts = [p for p in prompts if p]
         if not prompts:
             raise InvalidArgument("at least one non-empty object prompt is required", field="prompts")
-        image = decode_image(request.image, "image")
+        image = await asyncio.to_thread(decode_image, request.image, "image")
         t0 = time.perf_counter()
         with stage_timer("detect"):
             boxes = await self.run(detect, self.backend, image, prompts, request.score_threshold,

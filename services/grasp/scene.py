@@ -18,6 +18,7 @@ from anypart.geometry import MAX_RANGE_M, backproject  # noqa: F401  (re-exporte
 
 VOXEL_M = 0.004  # scene voxel size, metres
 COARSE_VOXEL_M = 0.008  # voxel size of the coarse collision cloud, metres
+MAX_SCENE_POINTS = 400_000  # valid pixels back-projected per scene at most (1280x720 with a stride of 2)
 
 
 def voxel_downsample(points: np.ndarray, voxel: float) -> np.ndarray:
@@ -97,10 +98,19 @@ class Scene:
 
 
 def prepare_scene(depth: np.ndarray, K: Intrinsics, voxel: float = VOXEL_M) -> Scene:
+    """Back-project (at most MAX_SCENE_POINTS points: a pixel stride beyond that), voxelise, normals, KD-tree."""
     t0 = time.perf_counter()
-    pts, _ = backproject(depth, K)
-    if len(pts) < 10:
-        raise InvalidArgument("depth has fewer than 10 valid pixels", field="depth.data")
+    n_valid = int(np.count_nonzero((depth > 0) & (depth < MAX_RANGE_M)))
+    if n_valid < 10:
+        raise InvalidArgument(f"depth has fewer than 10 valid pixels ({n_valid})", field="depth.data")
+    stride = int(np.ceil(np.sqrt(n_valid / MAX_SCENE_POINTS)))
+    if stride > 1:  # bounded memory and time for any image size the codec admits
+        sub = np.zeros_like(depth)
+        sub[::stride, ::stride] = depth[::stride, ::stride]
+        depth_for_points = sub
+    else:
+        depth_for_points = depth
+    pts, _ = backproject(depth_for_points, K)
     pts = voxel_downsample(pts, voxel)
     tree = cKDTree(pts)
     normals = estimate_normals(pts, tree)

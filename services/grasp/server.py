@@ -29,9 +29,11 @@ class GraspServicer(grasp_pb2_grpc.GraspServiceServicer, ModelServicer):
         self.cache = cache or SceneCache()
 
     async def _scene(self, depth_msg, k_msg):
-        depth = decode_depth(depth_msg, "depth")
-        K = decode_intrinsics(k_msg, "intrinsics")
-        return await asyncio.to_thread(prepare_scene, depth, K)
+        def decode_and_prepare():
+            depth = decode_depth(depth_msg, "depth")
+            return prepare_scene(depth, decode_intrinsics(k_msg, "intrinsics", size=depth.shape))
+
+        return await asyncio.to_thread(decode_and_prepare)
 
     async def PrepareScene(self, request, context):
         self.require_ready()

@@ -19,7 +19,7 @@ from anypart.codec import (decode_depth, decode_image, decode_intrinsics, decode
 from anypart.errors import AnyPartError, FailedPrecondition, InvalidArgument, NotFound
 from anypart.grasps import from_proto, to_proto
 from anypart.orchestrator.stages import Deadline, Stages, is_scene_miss
-from anypart.prompt import parse_prompt
+from anypart.prompt import check_request_id, parse_prompt
 from anypart.serving.metrics import STAGE_SECONDS
 from anypart.v1 import anypart_pb2, common_pb2, grasp_pb2
 
@@ -49,16 +49,8 @@ class _Timings:
         STAGE_SECONDS.labels(stage).observe(dt)
 
 
-async def grasp_part(req: anypart_pb2.GraspPartRequest, stages: Stages, deadline: Deadline,
-                     grasp_backend: str | None = None, overlap: bool = True) -> anypart_pb2.GraspPartResponse:
-    """``overlap=False`` prepares the scene before perception (the paper's serial order, for benchmarks)."""
-    t_start = time.perf_counter()
-    tm = _Timings()
-    rid = req.request_id or uuid.uuid4().hex[:12]
-    opts = req.options
-
-    # ---- validation (INVALID_ARGUMENT names the field); nothing is sent downstream before it passes
-    t0 = time.perf_counter()
+def _decode_request(req: anypart_pb2.GraspPartRequest):
+    """The typed job of a request: prompt, RGB, T_base_cam, provided mask; InvalidArgument names the field."""
     prompt = parse_prompt(req.prompt.object, req.prompt.part, req.prompt.text)
     rgb = decode_image(req.rgb, "rgb")
     h, w = rgb.shape[:2]
@@ -66,19 +58,41 @@ async def grasp_part(req: anypart_pb2.GraspPartRequest, stages: Stages, deadline
     if depth.shape != (h, w):
         raise InvalidArgument(f"depth is {depth.shape[1]}x{depth.shape[0]} but rgb is {w}x{h}; align them first",
                               field="depth")
-    decode_intrinsics(req.intrinsics, "intrinsics")
+    decode_intrinsics(req.intrinsics, "intrinsics", size=(h, w))
     T_base_cam = decode_transform(req.t_base_cam, "t_base_cam")
     provided_mask = decode_mask(req.provided_mask, "provided_mask", shape=(h, w)) if has_mask(req.provided_mask) else None
     if provided_mask is not None and not provided_mask.any():
         raise InvalidArgument("provided mask is empty", field="provided_mask")
+    if provided_mask is not None and int((provided_mask & (depth > 0)).sum()) < 3:
+        raise InvalidArgument("provided mask covers fewer than 3 pixels with valid depth", field="provided_mask")
+    return prompt, rgb, T_base_cam, provided_mask
+
+
+async def grasp_part(req: anypart_pb2.GraspPartRequest, stages: Stages, deadline: Deadline,
+                     grasp_backend: str | None = None, overlap: bool = True) -> anypart_pb2.GraspPartResponse:
+    """``overlap=False`` prepares the scene before perception (the paper's serial order, for benchmarks)."""
+    t_start = time.perf_counter()
+    tm = _Timings()
+    rid = check_request_id(req.request_id) or uuid.uuid4().hex[:12]  # the caller's id: echoed and logged
+    # The scene's key is ours, never the caller's string: two callers that send one request id cannot
+    # read or replace each other's prepared scene.
+    scene_key = uuid.uuid4().hex
+    opts = req.options
+
+    # ---- validation (INVALID_ARGUMENT names the field); nothing is sent downstream before it passes.
+    # Decoding runs in a worker thread: the event loop (health checks, other calls) never waits on it.
+    t0 = time.perf_counter()
     if opts.grasp_backend and grasp_backend and opts.grasp_backend != grasp_backend:
-        raise FailedPrecondition(f"this cluster's grasp service runs {grasp_backend!r}, not {opts.grasp_backend!r}")
+        raise FailedPrecondition(f"this cluster's grasp service runs {grasp_backend!r}, not "
+                                 f"{opts.grasp_backend[:64]!r}")
+    prompt, rgb, T_base_cam, provided_mask = await asyncio.to_thread(_decode_request, req)
+    h, w = rgb.shape[:2]
     tm.add("validate", t0)
 
     # ---- scene work starts now and overlaps perception
     async def prepare():
         t = time.perf_counter()
-        await stages.prepare_scene(rid, req.depth, req.intrinsics, deadline.left("prepare_scene"))
+        await stages.prepare_scene(scene_key, req.depth, req.intrinsics, deadline.left("prepare_scene"))
         tm.add("prepare_scene", t)
 
     prep = asyncio.create_task(prepare())
@@ -103,12 +117,12 @@ async def grasp_part(req: anypart_pb2.GraspPartRequest, stages: Stages, deadline
         try:
             if not prepared:
                 raise NotFound("scene not prepared", reason="SCENE_NOT_FOUND")
-            grasps = await stages.predict(rid, mask, g_opts, deadline.left("predict_grasps"))
+            grasps = await stages.predict(scene_key, mask, g_opts, deadline.left("predict_grasps"))
         except AnyPartError as e:
             if not is_scene_miss(e):
                 raise
             # the prepared scene lives on another replica (or expired): send depth inline
-            grasps = await stages.predict(rid, mask, g_opts, deadline.left("predict_grasps"), req.depth,
+            grasps = await stages.predict(scene_key, mask, g_opts, deadline.left("predict_grasps"), req.depth,
                                           req.intrinsics)
         tm.add("predict_grasps", t)
     finally:

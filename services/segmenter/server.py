@@ -1,6 +1,8 @@
 """``PartSegmenterService``: a thin gRPC adapter over a part-segmenter backend."""
 from __future__ import annotations
 
+import asyncio
+
 import time
 
 import cv2
@@ -8,6 +10,7 @@ import numpy as np
 
 from anypart.codec import decode_image, encode_mask
 from anypart.errors import InvalidArgument
+from anypart.prompt import check_text
 from anypart.serving.config import ServerConfig
 from anypart.serving.host import ServiceHost
 from anypart.serving.metrics import stage_timer
@@ -29,13 +32,14 @@ def segment(backend, crop: np.ndarray, part: str, object_: str = "") -> tuple[np
 class SegmenterServicer(segmenter_pb2_grpc.PartSegmenterServiceServicer, ModelServicer):
     async def Segment(self, request, context):
         self.require_ready()
-        part = request.part_prompt.strip()
+        part = check_text(request.part_prompt, "part_prompt").strip()
+        obj = check_text(request.object_prompt, "object_prompt").strip()
         if not part:
             raise InvalidArgument("the part prompt must not be empty", field="part_prompt")
-        crop = decode_image(request.image, "image")
+        crop = await asyncio.to_thread(decode_image, request.image, "image")
         t0 = time.perf_counter()
         with stage_timer("segment"):
-            mask, score = await self.run(segment, self.backend, crop, part, request.object_prompt.strip())
+            mask, score = await self.run(segment, self.backend, crop, part, obj)
         return segmenter_pb2.SegmentResponse(mask=encode_mask(mask), score=score,
                                              inference_ms=(time.perf_counter() - t0) * 1000.0)
 
