@@ -42,15 +42,16 @@ def serve(
     detector_addr: Optional[str] = typer.Option(None, envvar="ANYPART_DETECTOR_ADDR"),
     segmenter_addr: Optional[str] = typer.Option(None, envvar="ANYPART_SEGMENTER_ADDR"),
     grasp_addr: Optional[str] = typer.Option(None, envvar="ANYPART_GRASP_ADDR"),
+    reflection: bool = typer.Option(True, "--reflection/--no-reflection", help="gRPC server reflection"),
     log_level: str = typer.Option("INFO"),
 ):
-    """Run one server of the cluster in the foreground."""
+    """Run one server of the cluster in the foreground (ANYPART_REUSE_PORT=1 lets replicas share a port)."""
     from anypart.serve import main
     from anypart.serving.config import ServerConfig
 
-    cfg = ServerConfig(host=host, port=port, max_message_bytes=int(max_message_mb * 1024 * 1024),
-                       max_concurrency=max_concurrency, token=token, tls_cert=tls_cert, tls_key=tls_key,
-                       metrics_port=metrics_port)
+    cfg = ServerConfig.from_env(host=host, port=port, max_message_bytes=int(max_message_mb * 1024 * 1024),
+                                max_concurrency=max_concurrency, token=token, tls_cert=tls_cert, tls_key=tls_key,
+                                metrics_port=metrics_port, reflection=reflection)
     endpoints = None
     if service == "orchestrator":
         from anypart.orchestrator.server import endpoints_from_env
@@ -80,16 +81,24 @@ def up(
     """Start the four servers on loopback, wait until healthy, stay in the foreground; Ctrl-C stops them."""
     from anypart.launcher import LocalCluster
 
-    cluster = LocalCluster(detector, segmenter, grasp, port=port)
-    with console.status("starting detector, segmenter, grasp and orchestrator ..."):
-        cluster.start()
-    console.print(_cluster_table(cluster))
-    console.print(f"[bold green]AnyPart is up at {cluster.address}[/]  (logs: {cluster.log_dir}; Ctrl-C stops)")
-    print(cluster.address, flush=True)
+    import signal
+
+    cluster = LocalCluster(detector, segmenter, grasp, port=port, ephemeral=True)
+
+    def _terminate(signum, frame):
+        raise KeyboardInterrupt  # SIGTERM stops the servers as Ctrl-C does
+
+    signal.signal(signal.SIGTERM, _terminate)
     try:
-        while all(p.popen.poll() is None for p in cluster.procs.values()):
+        with console.status("starting detector, segmenter, grasp and orchestrator ..."):
+            cluster.start()
+        console.print(_cluster_table(cluster))
+        console.print(f"[bold green]AnyPart is up at {cluster.address}[/]  (logs: {cluster.log_dir}; Ctrl-C stops)")
+        print(cluster.address, flush=True)
+        while True:  # a server that dies is restarted on its port; callers see UNAVAILABLE meanwhile
+            for name, code in cluster.supervise():
+                console.print(f"[red]{name} exited with {code}; restarted[/] (log {cluster.procs[name].log_path})")
             time.sleep(0.5)
-        console.print("[red]a server exited; stopping the cluster[/]")
     except KeyboardInterrupt:
         pass
     finally:

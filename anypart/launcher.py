@@ -18,6 +18,17 @@ from anypart.v1 import detector_pb2, detector_pb2_grpc, grasp_pb2, grasp_pb2_grp
 DEFAULT_PORTS = {"orchestrator": 50051, "detector": 50052, "segmenter": 50053, "grasp": 50054}
 
 
+def _child_setup() -> None:
+    """In each server process: a session of its own (signals to the terminal's group do not reach it twice),
+    and SIGTERM when the launcher dies, however it dies (Linux PR_SET_PDEATHSIG)."""
+    os.setsid()
+    if sys.platform.startswith("linux"):
+        import ctypes
+
+        PR_SET_PDEATHSIG = 1
+        ctypes.CDLL("libc.so.6", use_errno=True).prctl(PR_SET_PDEATHSIG, signal.SIGTERM)
+
+
 def free_port(host: str = "127.0.0.1") -> int:
     with socket.socket() as s:
         s.bind((host, 0))
@@ -52,6 +63,8 @@ class Proc:
     log_path: str
     status: str = "STARTING"
     message: str = ""
+    args: list[str] = field(default_factory=list)  # the service's own arguments (for a restart)
+    restarts: int = 0
 
 
 @dataclass
@@ -78,9 +91,24 @@ class LocalCluster:
         cmd = [sys.executable, "-m", "anypart.cli", "serve", service, "--port", str(port), "--host", self.host, *args,
                *self.extra_args.get(service, [])]
         env = {**os.environ, **self.env}
-        log = open(log_path, "w")
-        popen = subprocess.Popen(cmd, stdout=log, stderr=subprocess.STDOUT, env=env, start_new_session=True)
-        return Proc(service, f"{self.host}:{port}", popen, log_path)
+        env.pop("ANYPART_REUSE_PORT", None)  # never share a port with another cluster
+        log = open(log_path, "a")
+        popen = subprocess.Popen(cmd, stdout=log, stderr=subprocess.STDOUT, env=env, preexec_fn=_child_setup)
+        log.close()
+        return Proc(service, f"{self.host}:{port}", popen, log_path, args=args)
+
+    def supervise(self) -> list[tuple[str, int]]:
+        """Restart every server that exited, on its port; returns (service, exit code) of each restarted."""
+        out = []
+        for name, p in list(self.procs.items()):
+            code = p.popen.poll()
+            if code is None:
+                continue
+            port = int(p.address.rsplit(":", 1)[1])
+            self.procs[name] = self._spawn(name, port, p.args)
+            self.procs[name].restarts = p.restarts + 1
+            out.append((name, code))
+        return out
 
     def start(self, timeout_s: float = 180.0) -> "LocalCluster":
         ports = {s: (free_port(self.host) if self.ephemeral else p) for s, p in DEFAULT_PORTS.items()}

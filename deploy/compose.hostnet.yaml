@@ -1,20 +1,24 @@
 # Loopback-only variant (used by the integration test on machines without a bridge network), a file of
 # its own: `docker-compose -f deploy/compose.hostnet.yaml up`. Every service on the host network, bound
-# to 127.0.0.1; replicas of one service share its port through SO_REUSEPORT (gRPC's default), so
-# `--scale grasp=2` still works and the kernel spreads connections over them.
+# to 127.0.0.1; replicas of one service share its port through SO_REUSEPORT (ANYPART_REUSE_PORT=1:
+# off everywhere else, so no second cluster can bind our ports), so `--scale grasp=2` still works
+# and the kernel spreads connections over them.
 version: "3.8"
 services:
   detector:
     extends: {file: compose.yaml, service: detector}
     network_mode: host
+    environment: {ANYPART_REUSE_PORT: "1"}
     command: ["--host", "127.0.0.1", "--port", "50052", "--backend", "${ANYPART_DETECTOR:-owlv2-b16-ensemble}"]
   segmenter:
     extends: {file: compose.yaml, service: segmenter}
     network_mode: host
+    environment: {ANYPART_REUSE_PORT: "1"}
     command: ["--host", "127.0.0.1", "--port", "50053", "--backend", "${ANYPART_SEGMENTER:-clipseg}"]
   grasp:
     extends: {file: compose.yaml, service: grasp}
     network_mode: host
+    environment: {ANYPART_REUSE_PORT: "1"}
     command: ["--host", "127.0.0.1", "--port", "50054", "--backend", "${ANYPART_GRASP:-contact-graspnet}"]
   orchestrator:
     image: anypart/orchestrator:${ANYPART_TAG:-latest}

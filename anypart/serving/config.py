@@ -23,7 +23,9 @@ class ServerConfig:
     tls_key: str | None = None
     metrics_port: int | None = None  # Prometheus /metrics on 127.0.0.1 when set
     grace_s: float = 5.0  # graceful-shutdown grace period, seconds
-    reflection: bool = True
+    reflection: bool = True  # gRPC server reflection (ANYPART_REFLECTION=0 turns it off)
+    reuse_port: bool = False  # SO_REUSEPORT: only for replicas that share a port on purpose (ANYPART_REUSE_PORT=1)
+    allow_insecure_token: bool = False  # accept a token over plaintext on a non-loopback address (ANYPART_ALLOW_INSECURE_TOKEN=1)
     extra_options: list[tuple[str, int]] = field(default_factory=list)
 
     @classmethod
@@ -35,6 +37,9 @@ class ServerConfig:
             token=_env("TOKEN") or None,
             tls_cert=_env("TLS_CERT") or None,
             tls_key=_env("TLS_KEY") or None,
+            reflection=_env("REFLECTION", "1") != "0",
+            reuse_port=_env("REUSE_PORT", "0") == "1",
+            allow_insecure_token=_env("ALLOW_INSECURE_TOKEN", "0") == "1",
         )
         mp = _env("METRICS_PORT")
         if mp:
@@ -48,8 +53,18 @@ class ServerConfig:
         return [
             ("grpc.max_receive_message_length", self.max_message_bytes),
             ("grpc.max_send_message_length", self.max_message_bytes),
+            # gRPC sets SO_REUSEPORT by default: a second cluster could then bind our port silently
+            ("grpc.so_reuseport", 1 if self.reuse_port else 0),
             *self.extra_options,
         ]
+
+    def validate(self) -> "ServerConfig":
+        """Refuse a bearer token sent in plaintext beyond loopback (it would travel readable) unless allowed."""
+        loopback = self.host in ("127.0.0.1", "localhost", "::1", "[::1]")
+        if self.token and not loopback and not (self.tls_cert and self.tls_key) and not self.allow_insecure_token:
+            raise ValueError(f"a token on {self.host} needs TLS (--tls-cert/--tls-key); set "
+                             "ANYPART_ALLOW_INSECURE_TOKEN=1 to accept plaintext on a trusted network")
+        return self
 
 
 def channel_options(max_message_bytes: int = DEFAULT_MAX_MESSAGE_BYTES, *, round_robin: bool = True,

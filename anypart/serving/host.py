@@ -48,6 +48,7 @@ class ServiceHost:
         return f"{self.config.host}:{self.port}"
 
     async def start(self) -> int:
+        self.config.validate()
         server = grpc.aio.server(interceptors=[self.guard], options=self.config.grpc_options())
         for s in self.services:
             s.add_to_server(s.servicer, server)
@@ -56,16 +57,19 @@ class ServiceHost:
             names = [s.full_name for s in self.services] + [health.SERVICE_NAME, reflection.SERVICE_NAME]
             reflection.enable_server_reflection(names, server)
         addr = f"{self.config.host}:{self.config.port}"
-        if self.config.tls_cert and self.config.tls_key:
-            with open(self.config.tls_key, "rb") as f:
-                key = f.read()
-            with open(self.config.tls_cert, "rb") as f:
-                cert = f.read()
-            port = server.add_secure_port(addr, grpc.ssl_server_credentials([(key, cert)]))
-        else:
-            port = server.add_insecure_port(addr)
+        try:
+            if self.config.tls_cert and self.config.tls_key:
+                with open(self.config.tls_key, "rb") as f:
+                    key = f.read()
+                with open(self.config.tls_cert, "rb") as f:
+                    cert = f.read()
+                port = server.add_secure_port(addr, grpc.ssl_server_credentials([(key, cert)]))
+            else:
+                port = server.add_insecure_port(addr)
+        except RuntimeError:
+            port = 0
         if port == 0:
-            raise RuntimeError(f"could not bind {addr}")
+            raise RuntimeError(f"could not bind {addr} (in use by another server?)")
         self.port = port
         await self.set_serving(False)
         await server.start()

@@ -27,7 +27,7 @@ log = logging.getLogger(__name__)
 T = TypeVar("T")
 
 
-MAX_PENDING_WORK = 4  # model calls queued or running at once (each server has one model thread)
+MAX_PENDING_WORK = 8  # model calls queued or running at once by default (the server's max_concurrency)
 
 
 class ModelServicer:
@@ -110,6 +110,8 @@ def model_host(name: str, service: str, add_to_server, servicer_cls, registry, d
     if backend is None:
         chosen = backend_name or (default_backend() if callable(default_backend) else default_backend)
         backend = registry.create(chosen, **backend_options)
+    config = config or ServerConfig()
     servicer = servicer_cls(backend)
-    host = ServiceHost(name, config or ServerConfig(), [ServiceSpec(service, add_to_server, servicer)])
+    servicer.max_pending = config.max_concurrency  # model work queued or running, even after its call ended
+    host = ServiceHost(name, config, [ServiceSpec(service, add_to_server, servicer)])
     return host, servicer
