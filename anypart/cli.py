@@ -19,6 +19,8 @@ sim_app = typer.Typer(no_args_is_help=True, help="The simulated Panda.")
 app.add_typer(models_app, name="models")
 app.add_typer(bench_app, name="bench")
 app.add_typer(sim_app, name="sim")
+train_app = typer.Typer(no_args_is_help=True, help="Train the models that run here.")
+app.add_typer(train_app, name="train")
 console = Console(stderr=True)
 
 

@@ -182,6 +182,18 @@ def decode_depth(msg: pb.DepthImage, field: str = "depth") -> np.ndarray:
     return depth
 
 
+def decode_image_and_depth(request, wants_depth: bool) -> tuple[np.ndarray, np.ndarray | None]:
+    """A Detect / Segment request's image, and its depth when the backend uses depth and one came (same size)."""
+    image = decode_image(request.image, "image")
+    if not (wants_depth and request.HasField("depth") and request.depth.data):
+        return image, None
+    depth = decode_depth(request.depth, "depth")
+    if depth.shape != image.shape[:2]:
+        raise InvalidArgument(f"depth is {depth.shape[1]}x{depth.shape[0]} but the image is "
+                              f"{image.shape[1]}x{image.shape[0]}", field="depth")
+    return image, depth
+
+
 def encode_depth(depth_m: np.ndarray, encoding: int = pb.DEPTH_ENCODING_FLOAT32) -> pb.DepthImage:
     depth_m = np.asarray(depth_m)
     h, w = depth_m.shape

@@ -30,7 +30,7 @@ class PlacedObject:
 
 
 class SimWorld:
-    def __init__(self, camera: CameraSpec | None = None, seed: int = 0, gravity: float = -9.81):
+    def __init__(self, camera: CameraSpec | None = None, seed: int = 0, gravity: float = -9.81, robot: bool = True):
         import pybullet as p
         import pybullet_data
 
@@ -48,6 +48,10 @@ class SimWorld:
                                   physicsClientId=self.cid)
         self.table = p.createMultiBody(0, col, vis, [TABLE_CENTER_X, 0, -half[2]], physicsClientId=self.cid)
         p.changeDynamics(self.table, -1, lateralFriction=FRICTION, physicsClientId=self.cid)
+        self.objects: list[PlacedObject] = []
+        if not robot:  # a scene without the Panda (training renders)
+            self.robot = None
+            return
         self.robot = p.loadURDF(urdf_path(), [0, 0, 0], useFixedBase=True,
                                 flags=p.URDF_USE_SELF_COLLISION_EXCLUDE_PARENT, physicsClientId=self.cid)
         c = p.createConstraint(self.robot, FINGER_JOINTS[0], self.robot, FINGER_JOINTS[1], p.JOINT_GEAR, [1, 0, 0],
@@ -59,7 +63,6 @@ class SimWorld:
         # the hand's visual mesh right at the camera makes TinyRenderer frames take ~20 s: hide it
         for link in (HAND_LINK, *FINGER_JOINTS):
             p.changeVisualShape(self.robot, link, rgbaColor=[0, 0, 0, 0], physicsClientId=self.cid)
-        self.objects: list[PlacedObject] = []
         self.reset_arm(Q_READY)
 
     # ------------------------------------------------------------------ state
@@ -128,21 +131,25 @@ class SimWorld:
 
     # ------------------------------------------------------------------ camera
     def capture(self) -> dict:
-        """RGB (H x W x 3 uint8), metric depth (H x W float32, m), part labels, K, T_base_cam."""
+        """The wrist camera's frame: RGB (H x W x 3 uint8), metric depth (H x W float32, m), part labels, K, T_base_cam."""
+        cam = self.camera
+        return self.render(self.T_base_cam(), cam.K, cam.width, cam.height)
+
+    def render(self, T: np.ndarray, K, w: int, h: int, light: dict | None = None) -> dict:
+        """A frame from any camera pose T (base frame, OpenCV axes) with intrinsics K; ``light``: pybullet's
+        lightDirection / lightColor / lightAmbientCoeff / lightDiffuseCoeff / lightSpecularCoeff / shadow."""
         p = self.p
         cam = self.camera
-        K = cam.K
-        T = self.T_base_cam()
         eye = T[:3, 3]
         fwd = T[:3, 2]
         up = -T[:3, 1]  # OpenCV y points down
         view = p.computeViewMatrix(eye.tolist(), (eye + fwd).tolist(), up.tolist())
-        w, h, n, f = cam.width, cam.height, cam.near_m, cam.far_m
+        n, f = cam.near_m, cam.far_m
         fov_y = 2 * np.degrees(np.arctan(h / (2 * K.fy)))
         proj = p.computeProjectionMatrixFOV(fov_y, w / h, n, f)
         _, _, rgba, zbuf, seg = p.getCameraImage(
             w, h, view, proj, renderer=p.ER_TINY_RENDERER,
-            flags=p.ER_SEGMENTATION_MASK_OBJECT_AND_LINKINDEX, physicsClientId=self.cid)
+            flags=p.ER_SEGMENTATION_MASK_OBJECT_AND_LINKINDEX, physicsClientId=self.cid, **(light or {}))
         rgb = np.asarray(rgba, np.uint8).reshape(h, w, 4)[:, :, :3].copy()
         zbuf = np.asarray(zbuf, np.float32).reshape(h, w)
         depth = (f * n / (f - (f - n) * zbuf)).astype(np.float32)  # exact metric z

@@ -143,12 +143,12 @@ def test_each_downstream_call_gets_at_most_the_time_left(mug_scene):
         async def prepare_scene(self, rid, depth, K, timeout):
             seen.append(("prepare", timeout, dl.t_end - time.monotonic()))
 
-        async def detect(self, rid, image, prompts, timeout):
+        async def detect(self, rid, image, prompts, timeout, depth=None):
             seen.append(("detect", timeout, dl.t_end - time.monotonic()))
             await asyncio.sleep(0.2)
             return [common_pb2.Box(x0=100, y0=100, x1=400, y1=400, score=0.9)]
 
-        async def segment(self, rid, crop, part, obj, timeout):
+        async def segment(self, rid, crop, part, obj, timeout, depth=None):
             seen.append(("segment", timeout, dl.t_end - time.monotonic()))
             return np.ones((crop.height, crop.width), bool), 1.0
 

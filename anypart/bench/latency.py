@@ -64,13 +64,13 @@ class LocalStages:
 
         self.cache.put(rid, await asyncio.to_thread(prepare_scene, decode_depth(depth), decode_intrinsics(intrinsics)))
 
-    async def detect(self, rid, image, prompts, timeout):
+    async def detect(self, rid, image, prompts, timeout, depth=None):
         from anypart.codec import decode_image
         from anypart.detector.server import detect
 
         return await asyncio.to_thread(detect, self.det, decode_image(image), prompts)
 
-    async def segment(self, rid, crop, part, obj, timeout):
+    async def segment(self, rid, crop, part, obj, timeout, depth=None):
         from anypart.codec import decode_image
         from anypart.segmenter.server import segment
 

@@ -9,7 +9,7 @@ import os
 from anypart.backend import Entry, Registry
 
 HF = "anypart.detector.backends.hf:HFZeroShotDetector"
-DEFAULT_DETECTOR = "owlv2-b16-ensemble"  # the paper's best
+DEFAULT_DETECTOR = "owlv2-b16-ensemble"  # the paper's best, when its weights are on this machine
 
 
 def _any_model(name: str) -> Entry | None:
@@ -32,3 +32,12 @@ for _name, _mid, _note in (
 # OmDet-Turbo has its own adapter: its timm Swin backbone and its processor need code of ours here
 DETECTOR_BACKENDS.register("omdet-turbo", "anypart.detector.backends.omdet:OmDetTurboDetector",
                            "omlab/omdet-turbo-swin-tiny-hf", "OmDet-Turbo Swin-T")
+DETECTOR_BACKENDS.register("lite", "anypart.detector.backends.lite:LiteDetector", "anypart/lite",
+                           "our RGB-D model trained on this project's simulator (weights in the package)")
+
+
+def default_detector() -> str:
+    """owlv2-b16-ensemble when its weights are found offline, else lite (whose weights ship in the package)."""
+    from anypart.weights import resolve
+
+    return DEFAULT_DETECTOR if resolve(DEFAULT_DETECTOR, "google/owlv2-base-patch16-ensemble") is not None else "lite"

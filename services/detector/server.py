@@ -5,7 +5,7 @@ import asyncio
 
 import time
 
-from anypart.codec import decode_image
+from anypart.codec import decode_image_and_depth
 from anypart.errors import InvalidArgument
 from anypart.prompt import MAX_PROMPTS, check_text
 from anypart.serving.config import ServerConfig
@@ -17,11 +17,12 @@ from anypart.v1 import common_pb2, detector_pb2, detector_pb2_grpc
 SERVICE = "anypart.v1.DetectorService"
 
 
-def detect(backend, image, prompts: list[str], score_threshold: float = 0.0, max_boxes: int = 0):
-    """The detection stage: boxes clipped to the image, best first, thresholded."""
+def detect(backend, image, prompts: list[str], score_threshold: float = 0.0, max_boxes: int = 0, depth=None):
+    """The detection stage: boxes clipped to the image, best first, thresholded (depth for backends that use it)."""
     h, w = image.shape[:2]
     dets = []
-    for d in backend.detect(image, prompts):
+    found = backend.detect(image, prompts, depth=depth) if depth is not None else backend.detect(image, prompts)
+    for d in found:
         x0, y0, x1, y1 = (float(v) for v in d.box)
         x0, x1 = max(0.0, min(x0, x1)), min(float(w), max(x0, x1))
         y0, y1 = max(0.0, min(y0, y1)), min(float(h), max(y0, y1))
@@ -41,11 +42,11 @@ class DetectorServicer(detector_pb2_grpc.DetectorServiceServicer, ModelServicer)
         prompts = [p for p in prompts if p]
         if not prompts:
             raise InvalidArgument("at least one non-empty object prompt is required", field="prompts")
-        image = await asyncio.to_thread(decode_image, request.image, "image")
+        image, depth = await asyncio.to_thread(decode_image_and_depth, request, getattr(self.backend, "uses_depth", False))
         t0 = time.perf_counter()
         with stage_timer("detect"):
             boxes = await self.run(detect, self.backend, image, prompts, request.score_threshold,
-                                   request.max_boxes)
+                                   request.max_boxes, depth)
         return detector_pb2.DetectResponse(boxes=boxes, inference_ms=(time.perf_counter() - t0) * 1000.0)
 
     async def Describe(self, request, context):
@@ -54,7 +55,7 @@ class DetectorServicer(detector_pb2_grpc.DetectorServiceServicer, ModelServicer)
 
 def create(backend_name: str | None = None, config: ServerConfig | None = None, backend=None,
            **backend_options) -> tuple[ServiceHost, DetectorServicer]:
-    from anypart.detector.registry import DEFAULT_DETECTOR, DETECTOR_BACKENDS
+    from anypart.detector.registry import DETECTOR_BACKENDS, default_detector
 
     return model_host("detector", SERVICE, detector_pb2_grpc.add_DetectorServiceServicer_to_server, DetectorServicer,
-                      DETECTOR_BACKENDS, DEFAULT_DETECTOR, backend_name, config, backend, **backend_options)
+                      DETECTOR_BACKENDS, default_detector, backend_name, config, backend, **backend_options)

@@ -15,7 +15,7 @@ import uuid
 import numpy as np
 
 from anypart.codec import (decode_depth, decode_image, decode_intrinsics, decode_mask, decode_transform,
-                           encode_image, encode_mask, has_mask)
+                           encode_depth, encode_image, encode_mask, has_mask)
 from anypart.errors import AnyPartError, FailedPrecondition, InvalidArgument, NotFound
 from anypart.grasps import from_proto, to_proto
 from anypart.orchestrator.stages import Deadline, Stages, is_scene_miss
@@ -65,7 +65,7 @@ def _decode_request(req: anypart_pb2.GraspPartRequest):
         raise InvalidArgument("provided mask is empty", field="provided_mask")
     if provided_mask is not None and int((provided_mask & (depth > 0)).sum()) < 3:
         raise InvalidArgument("provided mask covers fewer than 3 pixels with valid depth", field="provided_mask")
-    return prompt, rgb, T_base_cam, provided_mask
+    return prompt, rgb, depth, T_base_cam, provided_mask
 
 
 async def grasp_part(req: anypart_pb2.GraspPartRequest, stages: Stages, deadline: Deadline,
@@ -85,7 +85,7 @@ async def grasp_part(req: anypart_pb2.GraspPartRequest, stages: Stages, deadline
     if opts.grasp_backend and grasp_backend and opts.grasp_backend != grasp_backend:
         raise FailedPrecondition(f"this cluster's grasp service runs {grasp_backend!r}, not "
                                  f"{opts.grasp_backend[:64]!r}")
-    prompt, rgb, T_base_cam, provided_mask = await asyncio.to_thread(_decode_request, req)
+    prompt, rgb, depth, T_base_cam, provided_mask = await asyncio.to_thread(_decode_request, req)
     h, w = rgb.shape[:2]
     tm.add("validate", t0)
 
@@ -104,7 +104,7 @@ async def grasp_part(req: anypart_pb2.GraspPartRequest, stages: Stages, deadline
         if provided_mask is not None:
             mask = provided_mask
         else:
-            mask, box_used, mask_score = await _perceive(req, stages, deadline, tm, rid, prompt, rgb, opts)
+            mask, box_used, mask_score = await _perceive(req, stages, deadline, tm, rid, prompt, rgb, depth, opts)
         t_wait = time.perf_counter()
         prepared = True
         try:
@@ -142,7 +142,9 @@ async def grasp_part(req: anypart_pb2.GraspPartRequest, stages: Stages, deadline
     return resp
 
 
-async def _perceive(req, stages: Stages, deadline: Deadline, tm: _Timings, rid: str, prompt, rgb: np.ndarray, opts):
+async def _perceive(req, stages: Stages, deadline: Deadline, tm: _Timings, rid: str, prompt, rgb: np.ndarray,
+                    depth: np.ndarray, opts):
+    """Detect (on RGB and depth), crop the top box expanded by 5 %, segment the part on the crop (RGB and depth)."""
     h, w = rgb.shape[:2]
     if req.HasField("provided_box") and (req.provided_box.x1 > req.provided_box.x0):
         b = req.provided_box
@@ -152,7 +154,7 @@ async def _perceive(req, stages: Stages, deadline: Deadline, tm: _Timings, rid: 
         boxes = [b]
     else:
         t = time.perf_counter()
-        boxes = await stages.detect(rid, req.rgb, [prompt.object], deadline.left("detect"))
+        boxes = await stages.detect(rid, req.rgb, [prompt.object], deadline.left("detect"), depth=req.depth)
         tm.add("detect", t)
         threshold = opts.detection_threshold or DEFAULT_DETECTION_THRESHOLD
         best = max((b.score for b in boxes), default=None)
@@ -165,8 +167,10 @@ async def _perceive(req, stages: Stages, deadline: Deadline, tm: _Timings, rid: 
     for box in boxes[:tries]:
         x0, y0, x1, y1 = expand_box((box.x0, box.y0, box.x1, box.y1), BOX_EXPAND, w, h)
         crop = encode_image(rgb[y0:y1, x0:x1])
+        crop_depth = encode_depth(depth[y0:y1, x0:x1])
         t = time.perf_counter()
-        crop_mask, score = await stages.segment(rid, crop, prompt.part, prompt.object, deadline.left("segment"))
+        crop_mask, score = await stages.segment(rid, crop, prompt.part, prompt.object, deadline.left("segment"),
+                                                depth=crop_depth)
         tm.add("segment", t)
         if crop_mask.any():
             mask = np.zeros((h, w), dtype=bool)

@@ -39,10 +39,10 @@ class Stages(Protocol):
                             intrinsics: common_pb2.CameraIntrinsics, timeout: float) -> None: ...
 
     async def detect(self, request_id: str, image: common_pb2.Image, prompts: list[str],
-                     timeout: float) -> list[common_pb2.Box]: ...
+                     timeout: float, depth: common_pb2.DepthImage | None = None) -> list[common_pb2.Box]: ...
 
     async def segment(self, request_id: str, crop: common_pb2.Image, part: str, object_: str,
-                      timeout: float) -> tuple[np.ndarray, float]: ...
+                      timeout: float, depth: common_pb2.DepthImage | None = None) -> tuple[np.ndarray, float]: ...
 
     async def predict(self, request_id: str, mask: np.ndarray, options: grasp_pb2.GraspOptions, timeout: float,
                       depth: common_pb2.DepthImage | None = None,
@@ -116,14 +116,18 @@ class GrpcStages:
         await self._call("grasp", self.grasp.PrepareScene, grasp_pb2.PrepareSceneRequest(
             request_id=request_id, depth=depth, intrinsics=intrinsics), timeout, request_id)
 
-    async def detect(self, request_id, image, prompts, timeout):
-        r = await self._call("detector", self.detector.Detect, detector_pb2.DetectRequest(
-            request_id=request_id, image=image, prompts=prompts), timeout, request_id)
+    async def detect(self, request_id, image, prompts, timeout, depth=None):
+        req = detector_pb2.DetectRequest(request_id=request_id, image=image, prompts=prompts)
+        if depth is not None:
+            req.depth.CopyFrom(depth)
+        r = await self._call("detector", self.detector.Detect, req, timeout, request_id)
         return list(r.boxes)
 
-    async def segment(self, request_id, crop, part, object_, timeout):
-        r = await self._call("segmenter", self.segmenter.Segment, segmenter_pb2.SegmentRequest(
-            request_id=request_id, image=crop, part_prompt=part, object_prompt=object_), timeout, request_id)
+    async def segment(self, request_id, crop, part, object_, timeout, depth=None):
+        req = segmenter_pb2.SegmentRequest(request_id=request_id, image=crop, part_prompt=part, object_prompt=object_)
+        if depth is not None:
+            req.depth.CopyFrom(depth)
+        r = await self._call("segmenter", self.segmenter.Segment, req, timeout, request_id)
         h, w = crop.height, crop.width
         return decode_mask(r.mask, "segmenter.mask", shape=(h, w)), float(r.score)
 

@@ -16,3 +16,12 @@ SEGMENTER_BACKENDS.register("grounded-sam", "anypart.segmenter.backends.grounded
                             "facebook/sam-vit-base", "open-vocabulary detector box on the crop prompting SAM")
 SEGMENTER_BACKENDS.register("grounded-sam2", "anypart.segmenter.backends.grounded_sam:GroundedSamBackend",
                             "facebook/sam2.1-hiera-tiny", "open-vocabulary detector box on the crop prompting SAM 2.1")
+SEGMENTER_BACKENDS.register("lite", "anypart.segmenter.backends.lite:LiteSegmenter", "anypart/lite",
+                            "our RGB-D model trained on this project's simulator (weights in the package)")
+
+
+def default_segmenter() -> str:
+    """clipseg when its weights are found offline, else lite (whose weights ship in the package)."""
+    from anypart.weights import resolve
+
+    return DEFAULT_SEGMENTER if resolve(DEFAULT_SEGMENTER, "CIDAS/clipseg-rd64-refined") is not None else "lite"

@@ -8,7 +8,7 @@ import time
 import cv2
 import numpy as np
 
-from anypart.codec import decode_image, encode_mask
+from anypart.codec import decode_image_and_depth, encode_mask
 from anypart.errors import InvalidArgument
 from anypart.prompt import check_text
 from anypart.serving.config import ServerConfig
@@ -20,9 +20,10 @@ from anypart.v1 import segmenter_pb2, segmenter_pb2_grpc
 SERVICE = "anypart.v1.PartSegmenterService"
 
 
-def segment(backend, crop: np.ndarray, part: str, object_: str = "") -> tuple[np.ndarray, float]:
+def segment(backend, crop: np.ndarray, part: str, object_: str = "", depth=None) -> tuple[np.ndarray, float]:
     """The segmentation stage: a boolean mask at the crop's resolution (resized when a backend differs)."""
-    mask, score = backend.segment(crop, part, object_)
+    mask, score = backend.segment(crop, part, object_, depth=depth) if depth is not None else \
+        backend.segment(crop, part, object_)
     mask = np.asarray(mask)
     if mask.shape != crop.shape[:2]:
         mask = cv2.resize(mask.astype(np.uint8), (crop.shape[1], crop.shape[0]), interpolation=cv2.INTER_NEAREST)
@@ -36,10 +37,10 @@ class SegmenterServicer(segmenter_pb2_grpc.PartSegmenterServiceServicer, ModelSe
         obj = check_text(request.object_prompt, "object_prompt").strip()
         if not part:
             raise InvalidArgument("the part prompt must not be empty", field="part_prompt")
-        crop = await asyncio.to_thread(decode_image, request.image, "image")
+        crop, depth = await asyncio.to_thread(decode_image_and_depth, request, getattr(self.backend, "uses_depth", False))
         t0 = time.perf_counter()
         with stage_timer("segment"):
-            mask, score = await self.run(segment, self.backend, crop, part, obj)
+            mask, score = await self.run(segment, self.backend, crop, part, obj, depth)
         return segmenter_pb2.SegmentResponse(mask=encode_mask(mask), score=score,
                                              inference_ms=(time.perf_counter() - t0) * 1000.0)
 
@@ -49,8 +50,8 @@ class SegmenterServicer(segmenter_pb2_grpc.PartSegmenterServiceServicer, ModelSe
 
 def create(backend_name: str | None = None, config: ServerConfig | None = None, backend=None,
            **backend_options) -> tuple[ServiceHost, SegmenterServicer]:
-    from anypart.segmenter.registry import DEFAULT_SEGMENTER, SEGMENTER_BACKENDS
+    from anypart.segmenter.registry import SEGMENTER_BACKENDS, default_segmenter
 
     return model_host("segmenter", SERVICE, segmenter_pb2_grpc.add_PartSegmenterServiceServicer_to_server,
-                      SegmenterServicer, SEGMENTER_BACKENDS, DEFAULT_SEGMENTER, backend_name, config, backend,
+                      SegmenterServicer, SEGMENTER_BACKENDS, default_segmenter, backend_name, config, backend,
                       **backend_options)

@@ -1,0 +1,79 @@
+"""Loading and running the lite network: strict safetensors load, one shared model per process, both roles."""
+from __future__ import annotations
+
+import json
+import os
+import threading
+
+import numpy as np
+
+from anypart.errors import FailedPrecondition, MissingWeights
+
+WEIGHTS_DIR = os.path.join(os.path.dirname(os.path.abspath(__file__)), "weights")
+MODEL_ID = "anypart/lite"
+
+
+def weights_dir(override: str | None = None) -> str:
+    return override or os.environ.get("ANYPART_LITE_DIR") or WEIGHTS_DIR
+
+
+def weights_present(override: str | None = None) -> bool:
+    d = weights_dir(override)
+    return os.path.isfile(os.path.join(d, "lite.safetensors")) and os.path.isfile(os.path.join(d, "config.json"))
+
+
+class LiteModel:
+    """The network and its text encoder; ``predict(role, inputs, prompts)`` -> mask probabilities."""
+
+    def __init__(self, directory: str | None = None, threads: int | None = None):
+        import torch
+        from safetensors.torch import load_file
+
+        from anypart.lite.net import LiteConfig, LiteNet
+        from anypart.lite.text import TextEncoder
+        from anypart.torch_utils import setup_torch
+
+        d = weights_dir(directory)
+        if not weights_present(d):
+            raise MissingWeights("lite", MODEL_ID, f"the weights ship in the package ({WEIGHTS_DIR}); "
+                                 "retrain with `anypart train lite` or set ANYPART_LITE_DIR")
+        setup_torch(threads)
+        with open(os.path.join(d, "config.json")) as f:
+            self.card = json.load(f)
+        self.config = LiteConfig.from_dict(self.card["config"])
+        self.net = LiteNet(self.config)
+        state = {k: v.float() if v.dtype.is_floating_point else v for k, v in load_file(os.path.join(d, "lite.safetensors")).items()}
+        own = self.net.state_dict()
+        missing, unexpected = sorted(set(own) - set(state)), sorted(set(state) - set(own))
+        bad = [k for k in set(own) & set(state) if own[k].shape != state[k].shape]
+        if missing or unexpected or bad:
+            raise FailedPrecondition(f"lite weights in {d} do not match the network: missing {missing[:3]}, "
+                                     f"unexpected {unexpected[:3]}, wrong shape {sorted(bad)[:3]}",
+                                     reason="WEIGHTS_MISMATCH")
+        self.net.load_state_dict(state, strict=True)
+        self.net.eval()
+        self.text = TextEncoder()
+        self.torch = torch
+        self.lock = threading.Lock()
+
+    def predict(self, role: int, inputs: np.ndarray, prompts: list[str]) -> np.ndarray:
+        """inputs (N, 5, H, W) float32 for N prompts -> (N, H, W) probabilities."""
+        torch = self.torch
+        t = torch.from_numpy(self.text.encode(prompts))
+        with self.lock, torch.inference_mode():
+            logits = self.net(torch.from_numpy(np.ascontiguousarray(inputs, np.float32)), t,
+                              torch.full((len(prompts),), role, dtype=torch.long))
+        return torch.sigmoid(logits[:, 0]).numpy()
+
+
+_SHARED: dict[str, LiteModel] = {}
+_SHARED_LOCK = threading.Lock()
+
+
+def shared_model(directory: str | None = None, threads: int | None = None) -> LiteModel:
+    """One LiteModel per weights folder and process (a detector and a segmenter in one process share it)."""
+    d = weights_dir(directory)
+    with _SHARED_LOCK:
+        if d not in _SHARED:
+            _SHARED[d] = LiteModel(d, threads)
+        return _SHARED[d]

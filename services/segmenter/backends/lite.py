@@ -1,0 +1,37 @@
+"""``lite`` as the part segmenter: the prompted part's mask on the object crop (RGB-D), "object part" as the prompt."""
+from __future__ import annotations
+
+import numpy as np
+
+from anypart.lite import model as lite
+from anypart.segmenter.base import SegmenterBackend
+
+MASK_THRESHOLD = 0.5  # probability above which a pixel belongs to the part
+
+
+class LiteSegmenter(SegmenterBackend):
+    default_model_id = lite.MODEL_ID
+    uses_depth = True  # the server passes the crop's depth (SegmentRequest.depth) when present
+
+    def weights_present(self) -> bool:
+        return lite.weights_present(self.options.get("local_dir"))
+
+    def load(self) -> None:
+        self.model = lite.shared_model(self.options.get("local_dir"), self.options.get("threads"))
+        self.loaded = True
+
+    def warmup(self) -> None:
+        self.segment(np.zeros((64, 64, 3), np.uint8), "handle", "mug")
+
+    def segment(self, crop: np.ndarray, part: str, object_: str = "", depth: np.ndarray | None = None):
+        import cv2
+
+        from anypart.lite.net import SEGMENTER, prepare_input
+
+        cfg = self.model.config
+        x = prepare_input(crop, depth, cfg.seg_size, cfg.depth_clip_m)
+        prompt = f"{object_} {part}".strip()
+        p = self.model.predict(SEGMENTER, x[None], [prompt])[0]
+        p = cv2.resize(p, (crop.shape[1], crop.shape[0]), interpolation=cv2.INTER_LINEAR)
+        mask = p > MASK_THRESHOLD
+        return mask, float(p[mask].mean()) if mask.any() else float(p.max())
