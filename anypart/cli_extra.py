@@ -198,6 +198,11 @@ def bench_grasp(repeats: int = typer.Option(5), as_json: bool = typer.Option(Fal
 def bench_vision(arch_only: bool = typer.Option(False, "--arch-only", help="full-size random weights: timings and memory only"),
                  dataset: Optional[str] = typer.Option(None, help="an AnyPart-Vision layout folder"),
                  generate: Optional[str] = typer.Option(None, help="write a dataset from the simulator here, then stop"),
+                 objects: Optional[str] = typer.Option(None, help="with --generate: a folder of object URDFs"),
+                 variants: int = typer.Option(0, help="with --generate: N generated instances per type instead"),
+                 variant_seed: int = typer.Option(7, help="with --generate: their seed"),
+                 n_single: int = typer.Option(6, help="with --generate: single-object scenes"),
+                 n_multi: int = typer.Option(3, help="with --generate: cluttered scenes"),
                  detector: list[str] = typer.Option([], help="detector backends to evaluate (with --dataset)"),
                  segmenter: list[str] = typer.Option([], help="segmenter backends to evaluate (with --dataset)"),
                  repeats: int = typer.Option(3), threads: int = typer.Option(2),
@@ -207,24 +212,30 @@ def bench_vision(arch_only: bool = typer.Option(False, "--arch-only", help="full
 
     os.makedirs(out_dir, exist_ok=True)
     if generate:
-        n = vision.generate(generate)
+        if variants:
+            from anypart.robot.objects.families import generate_variants
+
+            objects = os.path.join(generate, "objects")
+            generate_variants(variants, variant_seed, objects)
+        n = vision.generate(generate, n_single, n_multi, objects=objects)
         console.print(f"wrote {n} images to {generate}")
         return
     if arch_only:
         results = vision.arch_only(repeats, threads)
         rows = vision.table_rows(results)
     elif dataset:
-        from anypart.detector.registry import DETECTOR_BACKENDS
-        from anypart.segmenter.registry import SEGMENTER_BACKENDS
+        from anypart.detector.registry import DETECTOR_BACKENDS, default_detector
+        from anypart.segmenter.registry import SEGMENTER_BACKENDS, default_segmenter
+        from anypart.train.lite import HELD_OUT_TYPES
 
         rows = []
-        for dn in detector or ["owlv2-b16-ensemble"]:
-            for sn in segmenter or ["clipseg"]:
-                d, s = DETECTOR_BACKENDS.create(dn), SEGMENTER_BACKENDS.create(sn)
+        for dn in detector or [default_detector()]:
+            for sn in segmenter or [default_segmenter()]:
+                d, s = DETECTOR_BACKENDS.create(dn, threads=threads), SEGMENTER_BACKENDS.create(sn, threads=threads)
                 d.load()
                 s.load()
-                rows.append({"detector": dn, "segmenter": sn, "peak_mb": None, "note": "",
-                             **vision.evaluate(dataset, d, s)})
+                r = vision.evaluate(dataset, d, s, held_out_types=HELD_OUT_TYPES if "lite" in (dn, sn) else ())
+                rows.append({"detector": dn, "segmenter": sn, "peak_mb": r["peak_rss_mb"], "note": "", **r})
         results = {}
     else:
         raise typer.BadParameter("give --arch-only, --dataset DIR or --generate DIR")

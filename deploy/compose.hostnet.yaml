@@ -30,6 +30,7 @@ services:
       ANYPART_SEGMENTER_ADDR: 127.0.0.1:50053
       ANYPART_GRASP_ADDR: 127.0.0.1:50054
       ANYPART_TOKEN: ${ANYPART_TOKEN:-}
+      ANYPART_INTERNAL_TOKEN: ${ANYPART_INTERNAL_TOKEN:-}
     healthcheck:
       test: ["CMD", "python", "-m", "anypart.healthcheck", "127.0.0.1:${ANYPART_PORT:-50051}"]
       interval: 5s

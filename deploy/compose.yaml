@@ -13,6 +13,10 @@ x-model-service: &model-service
     HF_HOME: /models/hf
     HF_HUB_OFFLINE: "1"
     ANYPART_MAX_CONCURRENCY: "4"
+    # only the orchestrator holds this token; set ANYPART_INTERNAL_TOKEN (e.g. `openssl rand -hex 16`).
+    # Plaintext is accepted on the compose network, which only these containers share.
+    ANYPART_TOKEN: ${ANYPART_INTERNAL_TOKEN:-}
+    ANYPART_ALLOW_INSECURE_TOKEN: "1"
   volumes:
     - ${ANYPART_MODELS:-./models}:/models:ro
 
@@ -63,6 +67,8 @@ services:
       ANYPART_SEGMENTER_ADDR: dns:///segmenter:50053
       ANYPART_GRASP_ADDR: dns:///grasp:50054
       ANYPART_TOKEN: ${ANYPART_TOKEN:-}
+      ANYPART_INTERNAL_TOKEN: ${ANYPART_INTERNAL_TOKEN:-}
+      ANYPART_ALLOW_INSECURE_TOKEN: ${ANYPART_ALLOW_INSECURE_TOKEN:-0}
     ports:
       - "${ANYPART_BIND:-127.0.0.1}:${ANYPART_PORT:-50051}:50051"
     healthcheck:

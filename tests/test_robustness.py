@@ -339,3 +339,50 @@ def test_anypart_up_restarts_a_dead_server_and_stops_everything_on_sigterm(tmp_p
     finally:
         if up.poll() is None:
             up.kill()
+
+
+def test_internal_services_accept_only_the_orchestrators_token():
+    """Model servers with a token: the orchestrator (holding the internal token) gets answers, other callers
+    are UNAUTHENTICATED, so no one but the orchestrator can prepare or read scenes."""
+    from anypart.grasp.server import create as gr
+    from anypart.orchestrator.server import create as orch
+    from anypart.orchestrator.stages import Endpoints, GrpcStages
+    from anypart.v1 import grasp_pb2, grasp_pb2_grpc
+    from tests.helpers import ServerThread, config
+
+    g = ServerThread(*gr("antipodal", config(token="internal-s3cret")))
+    stages = GrpcStages(Endpoints("127.0.0.1:1", "127.0.0.1:1", g.address), internal_token="internal-s3cret")
+    o = ServerThread(*orch(config(), stages=stages))
+    try:
+        rgb, depth, K, top = _frame()
+        with AnyPartClient(o.address) as c:
+            assert len(c.grasp_part(rgb, depth, K, "box, top", mask=top, timeout=30).grasps)
+        with grpc.insecure_channel(g.address) as ch:
+            with pytest.raises(grpc.RpcError) as e:
+                grasp_pb2_grpc.GraspServiceStub(ch).PredictGrasps(grasp_pb2.PredictGraspsRequest(request_id="x"),
+                                                                  timeout=10)
+        assert e.value.code() == grpc.StatusCode.UNAUTHENTICATED
+    finally:
+        o.stop()
+        g.stop()
+
+
+def test_manifests_admit_only_the_orchestrator_to_the_model_services():
+    import pathlib
+
+    import yaml
+
+    base = pathlib.Path(__file__).resolve().parent.parent / "deploy" / "k8s" / "base"
+    pol = yaml.safe_load((base / "network-policy.yaml").read_text())
+    sel = pol["spec"]["podSelector"]["matchExpressions"][0]
+    assert set(sel["values"]) == {"detector", "segmenter", "grasp"}
+    (rule,) = pol["spec"]["ingress"]
+    assert rule["from"][0]["podSelector"]["matchLabels"]["app.kubernetes.io/component"] == "orchestrator"
+    assert "network-policy.yaml" in (base / "kustomization.yaml").read_text()
+    for svc in ("detector", "segmenter", "grasp"):
+        docs = list(yaml.safe_load_all((base / f"{svc}.yaml").read_text()))
+        env = docs[0]["spec"]["template"]["spec"]["containers"][0]["env"]
+        tok = next(e for e in env if e["name"] == "ANYPART_TOKEN")
+        assert tok["valueFrom"]["secretKeyRef"]["name"] == "anypart-internal"
+    orch_env = list(yaml.safe_load_all((base / "orchestrator.yaml").read_text()))[0]["spec"]["template"]["spec"]["containers"][0]["env"]
+    assert any(e["name"] == "ANYPART_INTERNAL_TOKEN" for e in orch_env)

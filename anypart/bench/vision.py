@@ -240,21 +240,31 @@ def read_dataset(root: str):
             mask = cv2.imread(os.path.join(p, "part_mask.png"), cv2.IMREAD_GRAYSCALE) > 0
             with open(os.path.join(p, "meta.json")) as f:
                 meta = json.load(f)
+            dpath = os.path.join(p, "depth_mm.png")
+            meta["depth_m"] = (cv2.imread(dpath, cv2.IMREAD_UNCHANGED).astype(np.float32) / 1000.0
+                               if os.path.exists(dpath) else None)
             yield split, sid, rgb, mask, meta
 
 
-def evaluate(root: str, detector, segmenter) -> dict:
-    """The pipeline's perception (top box, +5 %, crop, segment, paste) against the dataset's masks."""
+def evaluate(root: str, detector, segmenter, held_out_types=()) -> dict:
+    """The pipeline's perception (top box, +5 %, crop, segment, paste) against the dataset's masks; depth goes to
+    backends that use it when the dataset has it. ``held_out_types``: object types reported apart (``by_group``)."""
+    import resource
+
     from anypart.detector.server import detect
     from anypart.orchestrator.pipeline import BOX_EXPAND, expand_box
+    from anypart.robot.trials import object_type
     from anypart.segmenter.server import segment
 
     res = {"single": [], "multi": []}
+    groups: dict[str, list[float]] = {"trained types": [], "held-out types": []}
     box_ious, t_det, t_seg = [], [], []
     for split, _, rgb, gt, meta in read_dataset(root):
         h, w = gt.shape
+        depth = meta.get("depth_m")
+        dd = depth if getattr(detector, "uses_depth", False) else None
         t = time.perf_counter()
-        boxes = detect(detector, rgb, [meta["object"]])
+        boxes = detect(detector, rgb, [meta["object"]], depth=dd)
         t_det.append((time.perf_counter() - t) * 1000)
         pred = np.zeros_like(gt)
         if boxes:
@@ -263,13 +273,17 @@ def evaluate(root: str, detector, segmenter) -> dict:
                 box_ious.append(box_iou((b.x0, b.y0, b.x1, b.y1), meta["object_box"]))
             x0, y0, x1, y1 = expand_box((b.x0, b.y0, b.x1, b.y1), BOX_EXPAND, w, h)
             t = time.perf_counter()
-            m, _ = segment(segmenter, rgb[y0:y1, x0:x1], meta["part"], meta["object"])
+            sd = depth[y0:y1, x0:x1] if depth is not None and getattr(segmenter, "uses_depth", False) else None
+            m, _ = segment(segmenter, rgb[y0:y1, x0:x1], meta["part"], meta["object"], sd)
             t_seg.append((time.perf_counter() - t) * 1000)
             pred[y0:y1, x0:x1] = m
         elif meta.get("object_box"):
             box_ious.append(0.0)
         res[split].append(iou(pred, gt))
+        groups["held-out types" if object_type(meta["object"]) in held_out_types else "trained types"].append(res[split][-1])
     return {"miou_single": float(np.mean(res["single"])) if res["single"] else None,
+            "by_group": {k: {"miou": float(np.mean(v)), "n": len(v)} for k, v in groups.items() if v},
+            "peak_rss_mb": resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0,
             "miou_multi": float(np.mean(res["multi"])) if res["multi"] else None,
             "box_iou_lt_0.8": float(np.mean(np.array(box_ious) < 0.8)) if box_ious else None,
             "detector_ms": float(np.median(t_det)) if t_det else None,
@@ -277,36 +291,46 @@ def evaluate(root: str, detector, segmenter) -> dict:
             "n": {k: len(v) for k, v in res.items()}}
 
 
-def _augment(rgb, mask, box, flip: bool, deg: float):
+def _augment(rgb, mask, box, flip: bool, deg: float, depth=None):
     import cv2
 
     h, w = mask.shape
     if flip:
         rgb, mask = rgb[:, ::-1].copy(), mask[:, ::-1].copy()
+        depth = None if depth is None else depth[:, ::-1].copy()
         box = [w - box[2], box[1], w - box[0], box[3]]
     if deg:
         M = cv2.getRotationMatrix2D(((w - 1) / 2, (h - 1) / 2), deg, 1.0)
         rgb = cv2.warpAffine(rgb, M, (w, h), flags=cv2.INTER_LINEAR, borderValue=(0, 0, 0))
         mask = cv2.warpAffine(mask.astype(np.uint8), M, (w, h), flags=cv2.INTER_NEAREST) > 0
+        if depth is not None:
+            depth = cv2.warpAffine(depth, M, (w, h), flags=cv2.INTER_NEAREST, borderValue=0)
         corners = np.array([[box[0], box[1], 1], [box[2], box[1], 1], [box[0], box[3], 1], [box[2], box[3], 1]])
         c = corners @ M.T
         box = [max(0, c[:, 0].min()), max(0, c[:, 1].min()), min(w, c[:, 0].max()), min(h, c[:, 1].max())]
-    return rgb, mask, [float(v) for v in box]
+    return rgb, mask, [float(v) for v in box], depth
 
 
 def generate(root: str, n_single: int = 6, n_multi: int = 3, seed: int = 0,
-             rotations=(-90, -60, -30, 0, 30, 60, 90), flips=(False, True)) -> int:
-    """Write an AnyPart-Vision dataset from simulated part-annotated scenes, with the paper's augmentations."""
+             rotations=(-90, -60, -30, 0, 30, 60, 90), flips=(False, True), objects: str | None = None,
+             depth_noise: bool = True) -> int:
+    """Write an AnyPart-Vision dataset from simulated part-annotated scenes, with the paper's augmentations.
+
+    Beside the layout's rgb.png, part_mask.png and meta.json, each sample has depth_mm.png (16-bit,
+    millimetres, through the D435-like sensor model unless ``depth_noise`` is off) for RGB-D backends.
+    ``objects``: a folder of object URDFs (e.g. generated variants) instead of the shipped library."""
     import cv2
 
+    from anypart.robot.depth_sensor import DepthNoise
     from anypart.robot.objects import load_library
     from anypart.robot.panda import PandaKinematics
     from anypart.robot.sim import SimWorld
     from anypart.robot.trials import multi_object_trials, single_object_trials, view_q
 
-    lib = load_library()
+    lib = load_library(objects)
     kin = PandaKinematics()
     rng = np.random.default_rng(seed)
+    noise = DepthNoise() if depth_noise else DepthNoise.none()
     singles = single_object_trials(lib, seed)
     specs = [singles[i] for i in rng.choice(len(singles), min(n_single, len(singles)), replace=False)]
     specs += multi_object_trials(lib, n_scenes=n_multi, per_scene=1, seed=seed)
@@ -320,6 +344,7 @@ def generate(root: str, n_single: int = 6, n_multi: int = 3, seed: int = 0,
             # a dataset render framed on the object (data generation, not a robot decision)
             w.reset_arm(view_q(kin, w.camera.T_hand_cam, (tx - 0.2, ty * 0.6, 0.42), (tx, ty, 0.02)))
             f = w.capture()
+            depth = noise.apply(f["depth"], f["K"].fx, f["K"].fy, rng)
             obj = placed[spec.target]
             mask = w.part_mask(f, obj, spec.part)
             whole = f["body"] == obj.body
@@ -329,11 +354,12 @@ def generate(root: str, n_single: int = 6, n_multi: int = 3, seed: int = 0,
             box = [float(c.min()), float(r.min()), float(c.max() + 1), float(r.max() + 1)]
             for flip in flips:
                 for deg in rotations:
-                    rgb, m, b = _augment(f["rgb"], mask, box, flip, deg)
+                    rgb, m, b, dep = _augment(f["rgb"], mask, box, flip, deg, depth)
                     d = os.path.join(root, spec.scene, f"{k:03d}_{'f' if flip else 'n'}{deg:+d}")
                     os.makedirs(d, exist_ok=True)
                     cv2.imwrite(os.path.join(d, "rgb.png"), cv2.cvtColor(rgb, cv2.COLOR_RGB2BGR))
                     cv2.imwrite(os.path.join(d, "part_mask.png"), m.astype(np.uint8) * 255)
+                    cv2.imwrite(os.path.join(d, "depth_mm.png"), np.clip(np.round(dep * 1000), 0, 65535).astype(np.uint16))
                     with open(os.path.join(d, "meta.json"), "w") as fh:
                         json.dump({"object": spec.target, "part": spec.part, "object_box": b}, fh)
                     count += 1

@@ -48,7 +48,8 @@ class AnyPartServicer(anypart_pb2_grpc.AnyPartServiceServicer):
 def create(config: ServerConfig | None = None, stages: Stages | None = None,
            endpoints: Endpoints | None = None) -> tuple[ServiceHost, AnyPartServicer]:
     if stages is None:
-        stages = GrpcStages(endpoints or endpoints_from_env(), (config or ServerConfig()).max_message_bytes)
+        stages = GrpcStages(endpoints or endpoints_from_env(), (config or ServerConfig()).max_message_bytes,
+                            os.environ.get("ANYPART_INTERNAL_TOKEN") or None)
     servicer = AnyPartServicer(stages, overlap=os.environ.get("ANYPART_OVERLAP", "1") != "0")
     host = ServiceHost("orchestrator", config or ServerConfig(), [
         ServiceSpec(SERVICE, anypart_pb2_grpc.add_AnyPartServiceServicer_to_server, servicer)])

@@ -66,9 +66,12 @@ def _target(addr: str) -> str:
 class GrpcStages:
     """Channels are opened on first use, inside the serving event loop (aio channels belong to one loop)."""
 
-    def __init__(self, endpoints: Endpoints, max_message_bytes: int = DEFAULT_MAX_MESSAGE_BYTES):
+    def __init__(self, endpoints: Endpoints, max_message_bytes: int = DEFAULT_MAX_MESSAGE_BYTES,
+                 internal_token: str | None = None):
         self.endpoints = endpoints
         self.max_message_bytes = max_message_bytes
+        # the internal services' bearer token (ANYPART_INTERNAL_TOKEN): only the orchestrator holds it
+        self._auth = (("authorization", f"Bearer {internal_token}"),) if internal_token else ()
         self._channels: list = []
 
     def _open(self) -> None:
@@ -102,10 +105,9 @@ class GrpcStages:
         self._open()
         return self._grasp
 
-    @staticmethod
-    async def _call(stage: str, method, request, timeout: float, request_id: str):
+    async def _call(self, stage: str, method, request, timeout: float, request_id: str):
         try:
-            return await method(request, timeout=timeout, metadata=(("x-request-id", request_id),))
+            return await method(request, timeout=timeout, metadata=(("x-request-id", request_id), *self._auth))
         except grpc.aio.AioRpcError as e:
             err = from_rpc_error(e)
             if e.code() in (grpc.StatusCode.UNAVAILABLE, grpc.StatusCode.DEADLINE_EXCEEDED):
@@ -146,7 +148,7 @@ class GrpcStages:
                 ("segmenter", self.segmenter.Describe, segmenter_pb2.PartSegmenterServiceDescribeRequest()),
                 ("grasp", self.grasp.Describe, grasp_pb2.GraspServiceDescribeRequest())):
             try:
-                r = await call(req, timeout=timeout)
+                r = await call(req, timeout=timeout, metadata=self._auth or None)
                 out.append(r.backend)
             except grpc.aio.AioRpcError as e:
                 out.append(common_pb2.BackendInfo(stage=stage, message=f"unreachable: {e.code().name}"))

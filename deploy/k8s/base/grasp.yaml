@@ -23,6 +23,10 @@ spec:
             - {name: ANYPART_MODELS_DIR, value: /models}
             - {name: HF_HOME, value: /models/hf}
             - {name: HF_HUB_OFFLINE, value: "1"}
+            # only callers with the internal token (the orchestrator); plaintext inside the cluster network
+            - name: ANYPART_TOKEN
+              valueFrom: {secretKeyRef: {name: anypart-internal, key: token}}
+            - {name: ANYPART_ALLOW_INSECURE_TOKEN, value: "1"}
           resources:
             requests: {cpu: "1", memory: 4Gi}
             limits: {memory: 8Gi}

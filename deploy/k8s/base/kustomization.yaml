@@ -6,3 +6,9 @@ resources:
   - segmenter.yaml
   - grasp.yaml
   - orchestrator.yaml
+  - network-policy.yaml
+# The internal token the orchestrator sends and the model services require. Replace the literal
+# before deploying (kustomize edit add secret ..., or an overlay's secretGenerator with behavior: replace).
+secretGenerator:
+  - name: anypart-internal
+    literals: [token=change-me-internal-token]

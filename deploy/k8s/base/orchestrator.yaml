@@ -24,6 +24,8 @@ spec:
             - {name: ANYPART_GRASP_ADDR, value: "dns:///anypart-grasp:50054"}
             - name: ANYPART_TOKEN
               valueFrom: {secretKeyRef: {name: anypart-token, key: token, optional: true}}
+            - name: ANYPART_INTERNAL_TOKEN
+              valueFrom: {secretKeyRef: {name: anypart-internal, key: token}}
           resources:
             requests: {cpu: 250m, memory: 256Mi}
             limits: {memory: 1Gi}

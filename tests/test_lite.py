@@ -1,0 +1,158 @@
+"""The lite perception: committed weights load strictly, beat random weights on fresh renders, served over gRPC."""
+from __future__ import annotations
+
+import json
+import os
+import shutil
+
+import numpy as np
+import pytest
+
+from anypart.lite import model as lite
+
+pytestmark = pytest.mark.skipif(not lite.weights_present(), reason="lite weights are not in the package")
+
+
+@pytest.fixture(scope="module")
+def random_weights_dir(tmp_path_factory):
+    """The committed config with freshly initialised (random) weights, saved as the real ones are."""
+    import torch
+    from safetensors.torch import save_file
+
+    from anypart.lite.net import LiteConfig, LiteNet
+
+    d = tmp_path_factory.mktemp("lite-random")
+    shutil.copy(os.path.join(lite.WEIGHTS_DIR, "config.json"), d / "config.json")
+    with open(d / "config.json") as f:
+        cfg = LiteConfig.from_dict(json.load(f)["config"])
+    torch.manual_seed(0)
+    save_file({k: v.contiguous() for k, v in LiteNet(cfg).state_dict().items()}, str(d / "lite.safetensors"))
+    return str(d)
+
+
+def test_committed_weights_are_small_and_load_strictly(tmp_path):
+    from anypart.errors import FailedPrecondition
+
+    size = os.path.getsize(os.path.join(lite.WEIGHTS_DIR, "lite.safetensors"))
+    assert size <= 20 * 1024 * 1024
+    card = json.load(open(os.path.join(lite.WEIGHTS_DIR, "config.json")))
+    assert card["command"].startswith("anypart train lite") and "seed" in card and len(card["held_out_types"]) >= 3
+    m = lite.LiteModel()
+    assert m.net.training is False
+    # a key missing from the file: FAILED_PRECONDITION naming it
+    from safetensors.torch import load_file, save_file
+
+    state = load_file(os.path.join(lite.WEIGHTS_DIR, "lite.safetensors"))
+    dropped = sorted(state)[0]
+    del state[dropped]
+    save_file(state, str(tmp_path / "lite.safetensors"))
+    shutil.copy(os.path.join(lite.WEIGHTS_DIR, "config.json"), tmp_path / "config.json")
+    with pytest.raises(FailedPrecondition, match="missing"):
+        lite.LiteModel(str(tmp_path))
+
+
+@pytest.fixture(scope="module")
+def renders(tmp_path_factory):
+    """A few simulator scenes rendered now (fixed seed, variants nobody trained on), in the dataset layout."""
+    from anypart.bench import vision
+    from anypart.robot.objects.families import generate_variants
+
+    root = tmp_path_factory.mktemp("lite-renders")
+    generate_variants(1, 11, root / "objects", types=["mug", "hammer", "knife", "bottle", "frying pan"])
+    vision.generate(str(root / "data"), n_single=5, n_multi=1, seed=3, rotations=(0,), flips=(False,),
+                    objects=str(root / "objects"))
+    return str(root / "data")
+
+
+def _score(root, local_dir=None):
+    from anypart.bench import vision
+    from anypart.detector.registry import DETECTOR_BACKENDS
+    from anypart.segmenter.registry import SEGMENTER_BACKENDS
+
+    d = DETECTOR_BACKENDS.create("lite", local_dir=local_dir)
+    s = SEGMENTER_BACKENDS.create("lite", local_dir=local_dir)
+    d.load()
+    s.load()
+    r = vision.evaluate(root, d, s)
+    ious = [v for v in (r["miou_single"], r["miou_multi"]) if v is not None]
+    return float(np.mean(ious)), r["box_iou_lt_0.8"]
+
+
+@pytest.mark.slow
+def test_trained_weights_segment_parts_that_random_weights_cannot(renders, random_weights_dir):
+    miou, bad_boxes = _score(renders)
+    miou_random, bad_random = _score(renders, random_weights_dir)
+    assert miou > 0.45, miou
+    assert miou_random < 0.1, miou_random  # the threshold is out of reach of an untrained network
+    assert bad_boxes < 0.7 and bad_random > 0.9
+
+
+@pytest.fixture(scope="module")
+def lite_cluster():
+    from anypart.detector.server import create as det
+    from anypart.grasp.server import create as gr
+    from anypart.orchestrator.server import create as orch
+    from anypart.orchestrator.stages import Endpoints
+    from anypart.segmenter.server import create as seg
+    from tests.helpers import ServerThread, config
+
+    d = ServerThread(*det("lite", config()))
+    s = ServerThread(*seg("lite", config()))
+    g = ServerThread(*gr("antipodal", config()))
+    o = ServerThread(*orch(config(), endpoints=Endpoints(d.address, s.address, g.address)))
+    yield {"detector": d, "segmenter": s, "grasp": g, "orchestrator": o}
+    for t in (o, d, s, g):
+        t.stop()
+
+
+@pytest.fixture(scope="module")
+def mug_frame():
+    from anypart.robot.objects import load_library
+    from anypart.robot.panda import PandaKinematics
+    from anypart.robot.sim import SimWorld
+    from anypart.robot.trials import DEFAULT_VIEWS, view_q
+
+    lib = {o.name: o for o in load_library()}
+    w = SimWorld()
+    try:
+        obj = w.add_object(lib["blue mug"], (0.5, 0.0), 0.6)
+        w.settle(240)
+        w.reset_arm(view_q(PandaKinematics(), w.camera.T_hand_cam, *DEFAULT_VIEWS[0]))
+        f = w.capture()
+        f["gt_handle"] = w.part_mask(f, obj, "handle")
+        return f
+    finally:
+        w.close()
+
+
+@pytest.mark.slow
+def test_both_roles_over_grpc_and_not_found_with_the_best_score(lite_cluster, mug_frame):
+    import grpc
+
+    from anypart.client import AnyPartClient
+    from anypart.codec import encode_depth, encode_image
+    from anypart.errors import InvalidArgument, NotFound
+    from anypart.v1 import detector_pb2, detector_pb2_grpc, segmenter_pb2, segmenter_pb2_grpc
+
+    f = mug_frame
+    with grpc.insecure_channel(lite_cluster["detector"].address) as ch:
+        r = detector_pb2_grpc.DetectorServiceStub(ch).Detect(detector_pb2.DetectRequest(
+            image=encode_image(f["rgb"]), depth=encode_depth(f["depth"]), prompts=["blue mug"]), timeout=30)
+    assert r.boxes and r.boxes[0].score >= 0.5
+    b = r.boxes[0]
+    x0, y0, x1, y1 = int(b.x0), int(b.y0), int(b.x1), int(b.y1)
+    with grpc.insecure_channel(lite_cluster["segmenter"].address) as ch:
+        s = segmenter_pb2_grpc.PartSegmenterServiceStub(ch).Segment(segmenter_pb2.SegmentRequest(
+            image=encode_image(f["rgb"][y0:y1, x0:x1]), depth=encode_depth(f["depth"][y0:y1, x0:x1]),
+            part_prompt="handle", object_prompt="blue mug"), timeout=30)
+    assert s.mask.height == y1 - y0 and s.mask.width == x1 - x0
+    with AnyPartClient(lite_cluster["orchestrator"].address) as c:
+        res = c.grasp_part(f["rgb"], f["depth"], f["K"], "blue mug, handle", timeout=60)
+        gt = f["gt_handle"]
+        assert (res.mask & gt).sum() / max(1, (res.mask | gt).sum()) > 0.3
+        with pytest.raises(NotFound) as e:
+            c.grasp_part(f["rgb"], f["depth"], f["K"], "yellow screwdriver, shaft", timeout=60)
+        assert "best score" in e.value.message or "nothing" in e.value.message
+        for bad in ("mug\x00, handle", "mug, " + "h" * 300):
+            with pytest.raises(InvalidArgument):
+                c.grasp_part(f["rgb"], f["depth"], f["K"], bad, timeout=60)
