@@ -88,3 +88,25 @@ def test_kd_tree_ball_query_equals_brute_force():
         assert torch.equal(a, b)
     counts = torch.cat(counts)
     assert (counts == 64).any() and (counts < 64).any()  # both full and partial balls were compared
+
+
+def test_anygrasp_frame_conversion_known_answer():
+    """A graspnetAPI grasp approaching straight down (its x = -z of the camera-free world here) onto a box top:
+    ours must approach along z pointing down, close along the same y, with the origin between the fingertips."""
+    from anypart.grasp.backends.anygrasp import from_graspnet_array
+
+    # graspnet frame: x (approach) = down (0, 0, -1), y (closing) = (0, 1, 0), z = x cross y = (1, 0, 0)
+    R_ag = np.column_stack([[0, 0, -1], [0, 1, 0], [1, 0, 0]]).astype(float)
+    assert np.allclose(np.cross(R_ag[:, 0], R_ag[:, 1]), R_ag[:, 2])
+    t = np.array([0.5, 0.0, 0.10])  # the grasp point on the box top, 10 cm up
+    depth, width = 0.02, 0.05
+    row = np.concatenate([[0.9, width, 0.02, depth], R_ag.reshape(9), t, [-1]])
+    g = from_graspnet_array(row[None])
+    T = g.poses[0]
+    np.testing.assert_allclose(T[:3, 2], [0, 0, -1], atol=1e-12)  # approach: down, into the box
+    np.testing.assert_allclose(T[:3, 1], [0, 1, 0], atol=1e-12)  # closing direction kept
+    np.testing.assert_allclose(np.cross(T[:3, 1], T[:3, 2]), T[:3, 0], atol=1e-12)  # x = y cross z
+    np.testing.assert_allclose(T[:3, :3] @ T[:3, :3].T, np.eye(3), atol=1e-12)
+    np.testing.assert_allclose(T[:3, 3], [0.5, 0.0, 0.08], atol=1e-12)  # fingertips 2 cm below the grasp point
+    np.testing.assert_allclose(g.contacts[0], [[0.5, -0.025, 0.08], [0.5, 0.025, 0.08]], atol=1e-12)
+    assert g.widths[0] == width and g.scores[0] == 0.9

@@ -15,8 +15,27 @@ from anypart.grasp.base import GraspBackend
 from anypart.grasp.scene import Scene, backproject
 from anypart.grasps import GraspSet, stack_poses
 
-# AnyGrasp's gripper frame: x approach, y closing (the graspnet convention); ours: z approach, y closing.
-R_OURS_FROM_ANYGRASP = np.array([[0.0, 0.0, 1.0], [0.0, 1.0, 0.0], [-1.0, 0.0, 0.0]])
+# AnyGrasp's gripper frame (graspnetAPI): x the approach (fingers run along +x from the palm to the fingertips
+# at x = depth), y the closing direction, z = x cross y; its translation is the grasp point on the object.
+# Ours: z the approach, y the closing direction, x = y cross z, origin between the fingertips. So
+# R_ours = R_ag @ M with M's columns (0, 0, -1), (0, 1, 0), (1, 0, 0): z_ours = x_ag, y_ours = y_ag,
+# x_ours = -z_ag; and origin = t + depth * x_ag.
+M_AG_TO_OURS = np.array([[0.0, 0.0, 1.0], [0.0, 1.0, 0.0], [-1.0, 0.0, 0.0]])
+
+
+def from_graspnet_array(rows: np.ndarray) -> GraspSet:
+    """Grasps from graspnetAPI GraspGroup rows [score, width, height, depth, R (9, row-major), t (3), object id]."""
+    rows = np.asarray(rows, np.float64).reshape(-1, 17)
+    if len(rows) == 0:
+        return GraspSet()
+    score, width, depth = rows[:, 0], rows[:, 1], rows[:, 3]
+    R_ag = rows[:, 4:13].reshape(-1, 3, 3)
+    t = rows[:, 13:16]
+    R = R_ag @ M_AG_TO_OURS
+    origin = t + R_ag[:, :, 0] * depth[:, None]  # between the fingertips
+    poses = stack_poses(R, origin)
+    contacts = np.stack([origin - R[:, :, 1] * width[:, None] / 2, origin + R[:, :, 1] * width[:, None] / 2], 1)
+    return GraspSet(poses, width, score, contacts)
 
 
 class AnyGraspBackend(GraspBackend):
@@ -60,11 +79,4 @@ class AnyGraspBackend(GraspBackend):
                                    lims=lims, apply_object_mask=True, dense_grasp=False, collision_detection=True)
         if gg is None or len(gg) == 0:
             return GraspSet()
-        R = np.asarray(gg.rotation_matrices) @ R_OURS_FROM_ANYGRASP.T
-        t = np.asarray(gg.translations)
-        depth = np.asarray(gg.depths)
-        poses = stack_poses(R, t + R[:, :, 2] * depth[:, None])  # graspnet's origin sits at the finger base
-        widths = np.asarray(gg.widths)
-        c = poses[:, :3, 3]
-        contacts = np.stack([c - R[:, :, 1] * widths[:, None] / 2, c + R[:, :, 1] * widths[:, None] / 2], 1)
-        return GraspSet(poses, widths, np.asarray(gg.scores), contacts)
+        return from_graspnet_array(np.asarray(gg.grasp_group_array))
