@@ -151,8 +151,33 @@ def suppress_duplicates(grasps: GraspSet, dist_m: float = 0.01, angle_rad: float
     return grasps.take(kept)
 
 
+WIDTH_MARGIN_M = 0.002  # a candidate's width leaves at least this much of the opening on each side
+QUALITY_CANDIDATES = 300  # candidates (best by the backend's own score) that the quality model ranks
+
+
+def rank_by_quality(scene: Scene, cands: GraspSet, part_points: np.ndarray,
+                    model: "GripModel | None" = None) -> GraspSet:
+    """Every backend's candidates ranked by one quality model (``anypart.grasp.quality``): score =
+    quality x (0.5 + 0.5 x the backend's own score clipped to [0, 1]); those with no force closure, or whose part
+    spans more than the opening minus WIDTH_MARGIN_M on each side between the open fingers, drop out."""
+    from anypart.grasp.quality import GripModel, grasp_quality
+    from anypart.torch_utils import ieee_denormals
+
+    if len(cands) == 0:
+        return cands
+    cands = cands.sorted()
+    cands = cands.take(np.arange(min(len(cands), QUALITY_CANDIDATES)))
+    with ieee_denormals():  # scipy KD-trees (see ieee_denormals)
+        q, terms = grasp_quality(scene, cands, part_points, model or GripModel())
+    # force closure possible, and the part between the open fingers no wider than the opening minus a margin
+    keep = np.nonzero((q > 0) & (terms["extent_m"] <= gripper.MAX_WIDTH_M - 2 * WIDTH_MARGIN_M))[0]
+    out = cands.take(keep)
+    out.scores = q[keep] * (0.5 + 0.5 * np.clip(out.scores, 0.0, 1.0))
+    return out.sorted()
+
+
 def predict_grasps(backend: GraspBackend, scene: Scene, part_mask: np.ndarray, mode: Mode = Mode.MASK,
-                   top_k: int = 10, seed: int = 0) -> GraspSet:
+                   top_k: int = 10, seed: int = 0, quality_model: "GripModel | None" = None) -> GraspSet:
     """Ranked grasps on the part, best first, in the camera frame (TCP convention)."""
     check_part_mask(scene, part_mask)
     rng = np.random.default_rng(seed)
@@ -162,11 +187,11 @@ def predict_grasps(backend: GraspBackend, scene: Scene, part_mask: np.ndarray, m
         return cands
     cands = cands.take(np.nonzero(on_mask(scene, cands, part_mask))[0])
     cands.widths = np.clip(cands.widths, 0.0, gripper.MAX_WIDTH_M)
-    cands = cands.sorted()
+    part_points, _ = backproject(scene.depth, scene.K, part_mask)
+    cands = rank_by_quality(scene, cands, part_points, quality_model)
     cands = suppress_duplicates(cands)
     cands = cands.take(np.arange(min(len(cands), max(top_k * 6, 60))))  # bounded final-check work
     # the final collision check (with back-off) runs on the best first, until top_k survive
-    part_points, _ = backproject(scene.depth, scene.K, part_mask)
     out: list[GraspSet] = []
     n = 0
     step = max(top_k, 1) * 2

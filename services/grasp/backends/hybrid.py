@@ -1,0 +1,45 @@
+"""``hybrid``: Contact-GraspNet's candidates and the analytic antipodal planner's, ranked together by the
+stage's one quality model (``anypart.grasp.quality``). Without the Contact-GraspNet checkpoint it is the
+antipodal planner alone, and says so in its message."""
+from __future__ import annotations
+
+import numpy as np
+
+from anypart.grasp.base import GraspBackend
+from anypart.grasp.scene import Scene
+from anypart.grasps import GraspSet
+
+
+class HybridBackend(GraspBackend):
+    default_model_id = "contact-graspnet + antipodal"
+
+    def __init__(self, name="hybrid", model_id=None, device=None, **options):
+        super().__init__(name, model_id, device, **options)
+        from anypart.grasp.backends.antipodal import AntipodalBackend
+        from anypart.grasp.backends.contact_graspnet import ContactGraspNetBackend, checkpoint_path
+
+        self.parts: list[GraspBackend] = [AntipodalBackend("antipodal")]
+        if checkpoint_path() is not None:
+            self.parts.append(ContactGraspNetBackend("contact-graspnet", device=device, **options))
+
+    def weights_present(self) -> bool:
+        return all(p.weights_present() for p in self.parts)
+
+    def load(self) -> None:
+        for p in self.parts:
+            p.load()
+        if len(self.parts) == 1:
+            self.message = "Contact-GraspNet checkpoint not found: antipodal candidates only"
+        self.loaded = True
+
+    def warmup(self) -> None:
+        for p in self.parts:
+            p.warmup()
+
+    def unload(self) -> None:
+        for p in self.parts:
+            p.unload()
+        self.loaded = False
+
+    def predict(self, scene: Scene, region: np.ndarray, rng: np.random.Generator, max_grasps: int) -> GraspSet:
+        return GraspSet.concat([p.predict(scene, region, rng, max_grasps) for p in self.parts])

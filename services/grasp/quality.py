@@ -1,0 +1,148 @@
+"""One grasp-quality model for every backend's candidates, computed on the observed points only.
+
+For a grasp (TCP pose, width, contact pair) on a prepared scene and the part's points:
+
+- **force closure** (``fc``, 0, 0.5 or 1): at each contact, the observed points that face a finger; 1 when
+  a normal there lies within the friction cone about the closing axis (half-angle atan(``friction``)),
+  0 when the face is seen and every normal leaves the cone, 0.5 when the face was not seen; the
+  grasp takes its worse contact;
+- **pad contact** (``area``, 0-1): part points between the pads (the closing region), saturating at
+  ``full_contact_points``;
+- **clearance** (``clear``, 0-1): scene points in the closing region that are neither part points nor
+  within 4 mm of one (another part or object the fingers would close on, such as a brush's bristles
+  beside its handle) lower it;
+- **gravity wrench** (``hold``, 0-1): the object's weight, acting at its centre of mass estimated from
+  the object's observed points (the support-plane-free cloud component that holds the part), makes a
+  torque about the closing axis that only the pads' torsional friction resists; ``hold`` =
+  1 / (1 + (tau / tau_max)^2) with tau = |((c - p) x g) . y| m g (c the centre of mass, p the TCP,
+  g the gravity direction, y the closing axis; m from the observed extent and ``density_kg_m3``) and
+  tau_max = 2 mu F r_t. A grasp on a
+  heavy part is thus preferred near the object's centre of mass.
+
+score = fc x (0.25 + 0.75 area) x clear x hold. ``GripModel`` holds the parameters (the Panda's 70 N
+continuous grip force; the finger pad friction the simulator models).
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from anypart.grasp import gripper
+from anypart.grasp.scene import Scene
+from anypart.grasps import GraspSet
+
+G_M_S2 = 9.81
+CONTACT_RADIUS_M = 0.006  # observed points this near a contact belong to its face
+FACE_MIN_COS = 0.3  # ... if their normal is within 72.5 degrees of the closing axis (they face a finger)
+UNSEEN_FACE = 0.5  # force-closure term of a contact whose face the camera did not see
+
+
+@dataclass(frozen=True)
+class GripModel:
+    grip_force_n: float = 70.0  # Panda gripper, continuous grip force, N (both fingers together)
+    friction: float = 0.6  # pad-object Coulomb friction used for the cone (the simulator: 1.0 x object 0.6-1.0)
+    torsion_radius_m: float = 0.004  # effective radius of each pad's torsional friction patch, m
+    density_kg_m3: float = 600.0  # assumed bulk density for the weight estimate, kg/m^3
+    fill: float = 0.35  # share of the object's observed bounding box that is material
+    full_contact_points: int = 25  # part points between the pads that count as full pad contact
+    object_radius_m: float = 0.006  # neighbour distance that joins observed points into one object, m
+
+    @property
+    def torque_capacity_nm(self) -> float:
+        """The largest torque about the closing axis the two pads hold, N m."""
+        return 2.0 * self.friction * self.grip_force_n * self.torsion_radius_m
+
+
+@dataclass
+class ObjectEstimate:
+    com_m: np.ndarray  # (3,) centre of mass estimate, camera frame
+    mass_kg: float
+    n_points: int
+
+
+def estimate_object(scene: Scene, part_points: np.ndarray, model: GripModel = GripModel(),
+                    plane_band_m: float = 0.006) -> ObjectEstimate:
+    """The object that holds the part: the connected component (through ``object_radius_m``) of the coarse scene
+    cloud above the support plane that touches the part's points; its centroid and a mass from its extent."""
+    from scipy.sparse import coo_matrix
+    from scipy.sparse.csgraph import connected_components
+
+    pts = scene.coarse_points
+    above = (pts @ scene.up + scene.plane_d) > plane_band_m
+    idx = np.flatnonzero(above)
+    if len(idx) == 0 or len(part_points) == 0:
+        c = part_points.mean(0) if len(part_points) else np.zeros(3)
+        return ObjectEstimate(c, 0.0, 0)
+    sub = pts[idx]
+    from scipy.spatial import cKDTree
+
+    tree = cKDTree(sub)
+    pairs = tree.query_pairs(model.object_radius_m + 0.008, output_type="ndarray")  # 8 mm voxels
+    n = len(sub)
+    graph = coo_matrix((np.ones(len(pairs)), (pairs[:, 0], pairs[:, 1])), shape=(n, n)) if len(pairs) else \
+        coo_matrix((n, n))
+    _, labels = connected_components(graph, directed=False)
+    _, near = tree.query(part_points[:: max(1, len(part_points) // 200)], k=1)
+    obj = sub[np.isin(labels, np.unique(labels[near]))]
+    ext = obj.max(0) - obj.min(0)
+    # the observed extent along the plane is seen; the height above the plane bounds the rest
+    heights = obj @ scene.up + scene.plane_d
+    volume = float(np.prod(np.maximum(ext, 0.01))) * model.fill
+    com = obj.mean(0) - scene.up * 0.25 * float(np.median(heights))  # a visible cloud's centroid sits high
+    return ObjectEstimate(com, model.density_kg_m3 * volume, len(obj))
+
+
+def grasp_quality(scene: Scene, grasps: GraspSet, part_points: np.ndarray, model: GripModel = GripModel(),
+                  obj: ObjectEstimate | None = None) -> tuple[np.ndarray, dict[str, np.ndarray]]:
+    """Scores (N,) in [0, 1] and the terms (fc, area, clear, hold) of each grasp (see the module docstring)."""
+    n = len(grasps)
+    if n == 0:
+        z = np.zeros(0)
+        return z, {"fc": z, "area": z, "clear": z, "hold": z, "d_axis_m": z, "extent_m": z}
+    from scipy.spatial import cKDTree
+
+    y = grasps.poses[:, :3, 1]
+    # force closure from the observed normals at the contacts: the contact face is the observed points within
+    # CONTACT_RADIUS_M of a contact that face sideways (|n . y| >= FACE_MIN_COS); seen with every normal outside the
+    # cone -> 0, a normal inside -> 1, not seen (a single view rarely sees both faces) -> UNSEEN_FACE
+    cos_cone = np.cos(np.arctan(model.friction))
+    per_contact = np.empty((n, 2))
+    near = scene.tree.query_ball_point(grasps.contacts.reshape(-1, 3), r=CONTACT_RADIUS_M)
+    for k, idx in enumerate(near):
+        i = k // 2
+        c = np.abs(scene.normals[idx] @ y[i]) if idx else np.zeros(0)
+        face = c[c >= FACE_MIN_COS]
+        per_contact[i, k % 2] = UNSEEN_FACE if len(face) == 0 else float((face >= cos_cone).any())
+    fc = per_contact.min(axis=1)
+    # pad contact and clearance in the closing region
+    part_tree = cKDTree(part_points) if len(part_points) else None
+    area = np.zeros(n)
+    clear = np.ones(n)
+    extent = np.zeros(n)  # the part's span along the closing axis between the fully open fingers, m
+    lo_open, hi_open = gripper.boxes(gripper.MAX_WIDTH_M)["closing"]
+    for i in range(n):
+        T, w = grasps.poses[i], grasps.widths[i]
+        lo, hi = gripper.boxes(w)["closing"]
+        if len(part_points):
+            local = (part_points - T[:3, 3]) @ T[:3, :3]
+            area[i] = min(1.0, gripper.in_box(local, lo, hi).sum() / model.full_contact_points)
+            between = local[gripper.in_box(local, lo_open, hi_open), 1]
+            extent[i] = float(between.max() - between.min()) if len(between) else 0.0
+        idx = scene.tree.query_ball_point(T[:3, 3], r=float(np.linalg.norm(np.maximum(np.abs(lo), np.abs(hi)))))
+        if idx:
+            cand = scene.points[idx]
+            inside = gripper.in_box((cand - T[:3, 3]) @ T[:3, :3], lo, hi)
+            if inside.any() and part_tree is not None:
+                d, _ = part_tree.query(cand[inside], k=1)
+                foreign = int((d > 0.004).sum())
+                clear[i] = float(np.exp(-foreign / 8.0))
+    # the gravity wrench about the closing axis
+    obj = obj if obj is not None else estimate_object(scene, part_points, model)
+    rel = obj.com_m[None] - grasps.poses[:, :3, 3]
+    down = -scene.up  # gravity, in the camera frame (the support plane's normal points up)
+    d_axis = np.abs(np.einsum("nj,nj->n", np.cross(rel, down[None]), y))  # lever arm of the weight about y
+    tau = obj.mass_kg * G_M_S2 * d_axis
+    hold = 1.0 / (1.0 + (tau / model.torque_capacity_nm) ** 2)
+    score = fc * (0.25 + 0.75 * area) * clear * hold
+    return score, {"fc": fc, "area": area, "clear": clear, "hold": hold, "d_axis_m": d_axis, "extent_m": extent}
