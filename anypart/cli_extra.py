@@ -37,6 +37,7 @@ def sim_trials(
     table_height: Optional[float] = typer.Option(None, help="known table height in the base frame, m (default: estimated)"),
     views: Optional[str] = typer.Option(None, help="a JSON file of observation views [[[eye x,y,z],[look-at x,y,z]], ...]"),
     grasp: Optional[str] = typer.Option(None, help="grasp backend"),
+    grasp_ranking: str = typer.Option("quality", help="quality (the quality model) or backend (its own score: ablation)"),
     seed: int = typer.Option(0),
     limit: int = typer.Option(0, help="run at most this many trials (0: all)"),
     multi_scenes: int = typer.Option(10, help="number of cluttered scenes"),
@@ -93,12 +94,14 @@ def sim_trials(
     cluster = None
     if server is None:
         console.print("starting the local cluster ...")
-        cluster = LocalCluster(grasp=grasp, port=0, ephemeral=True, env={"HF_HUB_OFFLINE": "1"}).start()
+        cluster = LocalCluster(grasp=grasp, port=0, ephemeral=True,
+                               env={"HF_HUB_OFFLINE": "1", "ANYPART_GRASP_RANKING": grasp_ranking}).start()
         server = cluster.address
     try:
         with AnyPartClient(server, timeout_s=120) as client:
             backend = next((b.name for b in client.list_backends() if b.stage == "grasp"), grasp or "")
-            path = os.path.join(out_dir, f"trials_{backend}_{perception}_{protocol}_{noise.name}_{objects_tag}.jsonl")
+            tag = "" if grasp_ranking == "quality" else f"_rank-{grasp_ranking}"
+            path = os.path.join(out_dir, f"trials_{backend}{tag}_{perception}_{protocol}_{noise.name}_{objects_tag}.jsonl")
             done = load_done(path)
             runner = TrialRunner(client, lib, perception, backend, out_dir, config=cfg)
             records = [done[s.trial_id] for s in specs if s.trial_id in done]
@@ -118,6 +121,7 @@ def sim_trials(
     out = Console()
     summary = summarise(records)
     summary["objects"] = objects_tag
+    summary["grasp_ranking"] = grasp_ranking
     for scene, s in summary["by_scene"].items():
         t = Table(title=f"{scene}-object scenes ({backend}, perception {perception}, protocol {protocol}): "
                         f"{s['trials']} trials")

@@ -2,6 +2,7 @@
 from __future__ import annotations
 
 import asyncio
+import os
 import time
 
 from anypart.codec import decode_depth, decode_intrinsics, decode_mask
@@ -24,9 +25,11 @@ def mode_from_proto(mode: int) -> Mode:
 
 
 class GraspServicer(grasp_pb2_grpc.GraspServiceServicer, ModelServicer):
-    def __init__(self, backend, cache: SceneCache | None = None):
+    def __init__(self, backend, cache: SceneCache | None = None, ranking: str | None = None):
         ModelServicer.__init__(self, backend)
         self.cache = cache or SceneCache()
+        # quality (default): the one quality model ranks every backend; backend: its own score (an ablation)
+        self.ranking = ranking or os.environ.get("ANYPART_GRASP_RANKING", "quality")
 
     async def _scene(self, depth_msg, k_msg):
         def decode_and_prepare():
@@ -61,7 +64,7 @@ class GraspServicer(grasp_pb2_grpc.GraspServiceServicer, ModelServicer):
         opts = request.options
         with stage_timer("predict_grasps"):
             grasps = await self.run(predict_grasps, self.backend, scene, mask, mode_from_proto(opts.mode),
-                                    int(opts.top_k or 10), int(opts.seed))
+                                    int(opts.top_k or 10), int(opts.seed), None, self.ranking)
         return grasp_pb2.PredictGraspsResponse(grasps=to_proto(grasps), scene_cached=cached,
                                                predict_ms=(time.perf_counter() - t0) * 1000.0)
 

@@ -176,9 +176,15 @@ def rank_by_quality(scene: Scene, cands: GraspSet, part_points: np.ndarray,
     return out.sorted()
 
 
+RANKINGS = ("quality", "backend")  # quality: the one quality model; backend: each backend's own score (ablation)
+
+
 def predict_grasps(backend: GraspBackend, scene: Scene, part_mask: np.ndarray, mode: Mode = Mode.MASK,
-                   top_k: int = 10, seed: int = 0, quality_model: "GripModel | None" = None) -> GraspSet:
+                   top_k: int = 10, seed: int = 0, quality_model: "GripModel | None" = None,
+                   ranking: str = "quality") -> GraspSet:
     """Ranked grasps on the part, best first, in the camera frame (TCP convention)."""
+    if ranking not in RANKINGS:
+        raise ValueError(f"ranking must be one of {RANKINGS}, got {ranking!r}")
     check_part_mask(scene, part_mask)
     rng = np.random.default_rng(seed)
     region = part_mask if mode == Mode.MASK else _around(part_mask) & (scene.depth > 0)
@@ -188,7 +194,7 @@ def predict_grasps(backend: GraspBackend, scene: Scene, part_mask: np.ndarray, m
     cands = cands.take(np.nonzero(on_mask(scene, cands, part_mask))[0])
     cands.widths = np.clip(cands.widths, 0.0, gripper.MAX_WIDTH_M)
     part_points, _ = backproject(scene.depth, scene.K, part_mask)
-    cands = rank_by_quality(scene, cands, part_points, quality_model)
+    cands = rank_by_quality(scene, cands, part_points, quality_model) if ranking == "quality" else cands.sorted()
     cands = suppress_duplicates(cands)
     cands = cands.take(np.arange(min(len(cands), max(top_k * 6, 60))))  # bounded final-check work
     # the final collision check (with back-off) runs on the best first, until top_k survive
