@@ -71,8 +71,15 @@ def run_demo(out_dir: str = "out/demo", grasp: str | None = None, detector: str 
     runner_note = ("robust protocol, D435-like depth noise, a world model from 3 fixed views "
                    "(its URDF, the estimated table plane, an occupancy grid of its own depth)")
     say(f"robot: {runner_note}")
-    say(f"perception: {'the model backends' if models_ready else 'ground-truth part masks (detector/segmenter weights are not present; see `anypart models list`)'}")
     try:
+        with AnyPartClient(cluster.address, timeout_s=30) as client:
+            names = {b.stage: b.name for b in client.list_backends()}
+        if models_ready:
+            lite_note = ("  (lite: our small RGB-D model trained on this simulator; use the foundation models on "
+                         "real robots)" if "lite" in (names.get("detector"), names.get("segmenter")) else "")
+            say(f"perception: detector {names.get('detector')} -> segmenter {names.get('segmenter')}{lite_note}")
+        else:
+            say("perception: ground-truth part masks (no detector / segmenter is serving; see `anypart models list`)")
         lib = load_library()
         mug = next(o for o in lib if o.name == "blue mug")
         distractor = next(o for o in lib if o.name == "green bottle")
@@ -88,10 +95,13 @@ def run_demo(out_dir: str = "out/demo", grasp: str | None = None, detector: str 
         cluster.stop()
     say(f"prompt: 'blue mug, handle'   grasp backend: {backend}   outcome: {rec.outcome}"
         + (f"   (lifted {rec.lift_m * 100:.1f} cm)" if rec.lift_m else "") + (f"   error: {rec.error}" if rec.error else ""))
+    if rec.mask_iou is not None:
+        say(f"perception vs ground truth: part mask IoU {rec.mask_iou:.2f}, object box IoU "
+            f"{rec.box_iou if rec.box_iou is None else round(rec.box_iou, 2)}")
     say("timings (ms): " + ", ".join(f"{k} {v:.0f}" for k, v in rec.timings_ms.items()))
     if rec.images:
         say(f"overlay: {rec.images['overlay']}")
     if runner.frames:
         say(f"motion: {os.path.join(out_dir, 'motion.png')}")
-    return {"outcome": rec.outcome, "perception": perception, "grasp_backend": backend, "timings_ms": rec.timings_ms,
+    return {"outcome": rec.outcome, "perception": perception, "backends": names, "grasp_backend": backend, "timings_ms": rec.timings_ms,
             "images": rec.images, "lift_m": rec.lift_m}
