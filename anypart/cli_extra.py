@@ -37,7 +37,7 @@ def sim_trials(
     table_height: Optional[float] = typer.Option(None, help="known table height in the base frame, m (default: estimated)"),
     views: Optional[str] = typer.Option(None, help="a JSON file of observation views [[[eye x,y,z],[look-at x,y,z]], ...]"),
     grasp: Optional[str] = typer.Option(None, help="grasp backend"),
-    grasp_ranking: str = typer.Option("quality", help="quality (the quality model) or backend (its own score: ablation)"),
+    grasp_ranking: str = typer.Option("auto", help="auto (quality for hybrid, else the backend's own score), quality or backend"),
     seed: int = typer.Option(0),
     limit: int = typer.Option(0, help="run at most this many trials (0: all)"),
     multi_scenes: int = typer.Option(10, help="number of cluttered scenes"),
@@ -100,7 +100,7 @@ def sim_trials(
     try:
         with AnyPartClient(server, timeout_s=120) as client:
             backend = next((b.name for b in client.list_backends() if b.stage == "grasp"), grasp or "")
-            tag = "" if grasp_ranking == "quality" else f"_rank-{grasp_ranking}"
+            tag = "" if grasp_ranking == "auto" else f"_rank-{grasp_ranking}"
             path = os.path.join(out_dir, f"trials_{backend}{tag}_{perception}_{protocol}_{noise.name}_{objects_tag}.jsonl")
             done = load_done(path)
             runner = TrialRunner(client, lib, perception, backend, out_dir, config=cfg)

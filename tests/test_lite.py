@@ -107,6 +107,7 @@ def lite_cluster():
 
 @pytest.fixture(scope="module")
 def mug_frame():
+    from anypart.robot.depth_sensor import DepthNoise
     from anypart.robot.objects import load_library
     from anypart.robot.panda import PandaKinematics
     from anypart.robot.sim import SimWorld
@@ -119,6 +120,7 @@ def mug_frame():
         w.settle(240)
         w.reset_arm(view_q(PandaKinematics(), w.camera.T_hand_cam, *DEFAULT_VIEWS[0]))
         f = w.capture()
+        f["depth"] = DepthNoise().apply(f["depth"], f["K"].fx, f["K"].fy, np.random.default_rng(0))  # the sensor
         f["gt_handle"] = w.part_mask(f, obj, "handle")
         return f
     finally:

@@ -41,24 +41,50 @@ class LiteConfig:
         return cls(**d)
 
 
+class RoleBatchNorm(nn.Module):
+    """Batch normalisation with one set of running statistics per role (the affine weights are shared).
+
+    The detector sees whole frames, the segmenter object crops: their feature statistics differ, so a
+    single set of running statistics fits neither at inference. Every batch holds one role.
+    """
+
+    def __init__(self, c: int, roles: int = 2, momentum: float | None = 0.1, eps: float = 1e-5):
+        super().__init__()
+        self.weight = nn.Parameter(torch.ones(c))
+        self.bias = nn.Parameter(torch.zeros(c))
+        self.register_buffer("running_mean", torch.zeros(roles, c))
+        self.register_buffer("running_var", torch.ones(roles, c))
+        self.register_buffer("num_batches_tracked", torch.zeros(roles, dtype=torch.long))
+        self.momentum, self.eps = momentum, eps
+
+    def forward(self, x, role: int):
+        if self.training:
+            self.num_batches_tracked[role] += 1
+            m = self.momentum if self.momentum is not None else 1.0 / float(self.num_batches_tracked[role])
+            mean, var = self.running_mean[role], self.running_var[role]  # views: updated in place
+            return F.batch_norm(x, mean, var, self.weight, self.bias, True, m, self.eps)
+        return F.batch_norm(x, self.running_mean[role], self.running_var[role], self.weight, self.bias, False, 0.0,
+                            self.eps)
+
+
 class _Block(nn.Module):
-    """conv-BN-ReLU, FiLM (gamma, beta from the condition), conv-BN-ReLU."""
+    """conv-BN-ReLU, FiLM (gamma, beta from the condition), conv-BN-ReLU; BN statistics per role."""
 
     def __init__(self, cin: int, cout: int, cond: int):
         super().__init__()
         self.c1 = nn.Conv2d(cin, cout, 3, padding=1, bias=False)
-        self.b1 = nn.BatchNorm2d(cout)
+        self.b1 = RoleBatchNorm(cout)
         self.c2 = nn.Conv2d(cout, cout, 3, padding=1, bias=False)
-        self.b2 = nn.BatchNorm2d(cout)
+        self.b2 = RoleBatchNorm(cout)
         self.film = nn.Linear(cond, 2 * cout)
         nn.init.zeros_(self.film.weight)
         nn.init.zeros_(self.film.bias)
 
-    def forward(self, x, c):
-        x = F.relu(self.b1(self.c1(x)))
+    def forward(self, x, c, role: int):
+        x = F.relu(self.b1(self.c1(x), role))
         g, b = self.film(c).chunk(2, dim=1)
         x = x * (1 + g[:, :, None, None]) + b[:, :, None, None]
-        return F.relu(self.b2(self.c2(x)))
+        return F.relu(self.b2(self.c2(x), role))
 
 
 class LiteNet(nn.Module):
@@ -74,16 +100,20 @@ class LiteNet(nn.Module):
         self.head = nn.Conv2d(ch[0], 1, 1)
 
     def forward(self, x: torch.Tensor, text: torch.Tensor, role: torch.Tensor) -> torch.Tensor:
+        """role: (B,) long, all equal (a batch holds one role)."""
+        r = int(role[0])
+        if bool((role != r).any()):
+            raise ValueError("a batch holds one role")
         c = self.cond(torch.cat([text, self.role(role)], dim=1))
         skips = []
         for i, blk in enumerate(self.enc):
             if i:
                 x = F.max_pool2d(x, 2)
-            x = blk(x, c)
+            x = blk(x, c, r)
             skips.append(x)
         for blk, skip in zip(self.dec, reversed(skips[:-1])):
             x = F.interpolate(x, size=skip.shape[-2:], mode="bilinear", align_corners=False)
-            x = blk(torch.cat([x, skip], dim=1), c)
+            x = blk(torch.cat([x, skip], dim=1), c, r)
         return self.head(x)
 
 

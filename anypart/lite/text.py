@@ -8,6 +8,17 @@ from collections import OrderedDict
 import numpy as np
 
 DIM = 384
+# Colour words: the detector's prompts carry them ("red mug"); the segmenter, which sees only the object's crop,
+# is trained on "object part" without them and drops them from its prompt (the palette of the simulator's
+# objects plus common others).
+COLOUR_WORDS = frozenset("red blue green yellow black white orange purple grey gray brown pink silver gold "
+                         "beige cyan magenta teal navy maroon olive".split())
+
+
+def without_colours(text: str) -> str:
+    """The prompt without its colour words ("red mug" -> "mug")."""
+    kept = [w for w in text.split() if w.lower() not in COLOUR_WORDS]
+    return " ".join(kept) if kept else text
 MAX_CACHE = 4096  # prompts kept (about 6 MB)
 
 

@@ -28,8 +28,9 @@ class GraspServicer(grasp_pb2_grpc.GraspServiceServicer, ModelServicer):
     def __init__(self, backend, cache: SceneCache | None = None, ranking: str | None = None):
         ModelServicer.__init__(self, backend)
         self.cache = cache or SceneCache()
-        # quality (default): the one quality model ranks every backend; backend: its own score (an ablation)
-        self.ranking = ranking or os.environ.get("ANYPART_GRASP_RANKING", "quality")
+        # auto (default): the quality model for backends whose candidates have no common score (hybrid),
+        # each backend's own score otherwise (it measured better for antipodal: see the README); or force one
+        self.ranking = ranking or os.environ.get("ANYPART_GRASP_RANKING", "auto")
 
     async def _scene(self, depth_msg, k_msg):
         def decode_and_prepare():
@@ -37,6 +38,11 @@ class GraspServicer(grasp_pb2_grpc.GraspServiceServicer, ModelServicer):
             return prepare_scene(depth, decode_intrinsics(k_msg, "intrinsics", size=depth.shape))
 
         return await asyncio.to_thread(decode_and_prepare)
+
+    def _ranking(self) -> str:
+        if self.ranking != "auto":
+            return self.ranking
+        return "quality" if getattr(self.backend, "needs_quality_ranking", False) else "backend"
 
     async def PrepareScene(self, request, context):
         self.require_ready()
@@ -64,7 +70,7 @@ class GraspServicer(grasp_pb2_grpc.GraspServiceServicer, ModelServicer):
         opts = request.options
         with stage_timer("predict_grasps"):
             grasps = await self.run(predict_grasps, self.backend, scene, mask, mode_from_proto(opts.mode),
-                                    int(opts.top_k or 10), int(opts.seed), None, self.ranking)
+                                    int(opts.top_k or 10), int(opts.seed), None, self._ranking())
         return grasp_pb2.PredictGraspsResponse(grasps=to_proto(grasps), scene_cached=cached,
                                                predict_ms=(time.perf_counter() - t0) * 1000.0)
 

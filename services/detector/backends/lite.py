@@ -1,4 +1,10 @@
-"""``lite`` as the detector: the prompted object's mask on the whole RGB-D frame -> boxes (connected components)."""
+"""``lite`` as the detector: the prompted object's mask on the whole RGB-D frame -> boxes (connected components).
+
+With depth, each detected component grows to the whole object it lies on: the pixels that stand above the
+support plane (fitted by RANSAC to 1/depth, which is linear in the pixel coordinates for any plane) form
+objects; a detection takes the union of the above-plane components it overlaps. The network finds *which*
+object the prompt names (a colour word may cover only one part of it); depth says where the object ends.
+"""
 from __future__ import annotations
 
 import numpy as np
@@ -7,7 +13,41 @@ from anypart.detector.base import Detection, DetectorBackend
 from anypart.lite import model as lite
 
 MASK_THRESHOLD = 0.5  # probability above which a pixel belongs to the object
-MIN_AREA_PX = 6  # components smaller than this (at the network's resolution) are noise
+MIN_AREA_PX = 30  # components smaller than this (at the resized probability map's resolution) are noise
+
+
+PLANE_TOL_M = 0.008  # pixels nearer than the fitted plane by more than this stand above it
+FG_SIZE = (120, 160)  # (H, W) resolution of the above-plane analysis
+
+
+def above_plane(depth: np.ndarray, rng: np.random.Generator | None = None, iters: int = 60) -> np.ndarray | None:
+    """FG_SIZE boolean map of pixels standing above the dominant plane of the depth image (None: no plane)."""
+    import cv2
+
+    d = cv2.resize(np.asarray(depth, np.float32), FG_SIZE[::-1], interpolation=cv2.INTER_NEAREST)
+    valid = d > 0
+    if valid.sum() < 50:
+        return None
+    rng = rng or np.random.default_rng(0)
+    rows, cols = np.nonzero(valid)
+    inv = 1.0 / d[rows, cols]
+    A = np.stack([cols, rows, np.ones_like(cols)], 1).astype(np.float64)
+    best, best_n = None, -1
+    for _ in range(iters):
+        pick = rng.choice(len(inv), 3, replace=False)
+        try:
+            coef = np.linalg.solve(A[pick], inv[pick])
+        except np.linalg.LinAlgError:
+            continue
+        z_pred = 1.0 / np.maximum(A @ coef, 1e-6)
+        n = int((np.abs(z_pred - d[rows, cols]) < PLANE_TOL_M / 2).sum())
+        if n > best_n:
+            best, best_n = coef, n
+    if best is None or best_n < 0.2 * len(inv):
+        return None
+    cc, rr = np.meshgrid(np.arange(FG_SIZE[1]), np.arange(FG_SIZE[0]))
+    z_plane = 1.0 / np.maximum(best[0] * cc + best[1] * rr + best[2], 1e-6)
+    return valid & (d < z_plane - PLANE_TOL_M)
 
 
 class LiteDetector(DetectorBackend):
@@ -35,7 +75,15 @@ class LiteDetector(DetectorBackend):
         h, w = image.shape[:2]
         x = prepare_input(image, depth, cfg.det_size, cfg.depth_clip_m)
         probs = self.model.predict(DETECTOR, np.repeat(x[None], len(prompts), 0), prompts)
-        sy, sx = h / cfg.det_size[0], w / cfg.det_size[1]
+        # boxes from the probabilities resized to the image (bilinear): sub-cell box edges instead of whole cells
+        scale = min(1.0, 320.0 / max(h, w))  # at most 320 px on the long side: enough for the edges, cheap
+        th, tw = max(1, int(round(h * scale))), max(1, int(round(w * scale)))
+        probs = np.stack([cv2.resize(p, (tw, th), interpolation=cv2.INTER_LINEAR) for p in probs])
+        sy, sx = h / th, w / tw
+        fg = above_plane(depth) if depth is not None else None
+        if fg is not None:
+            fg = cv2.resize(fg.astype(np.uint8), (tw, th), interpolation=cv2.INTER_NEAREST)
+            n_fg, fg_labels = cv2.connectedComponents(fg, connectivity=8)
         out = []
         for prompt, p in zip(prompts, probs):
             n, labels, stats, _ = cv2.connectedComponentsWithStats((p > MASK_THRESHOLD).astype(np.uint8), 8)
@@ -43,7 +91,14 @@ class LiteDetector(DetectorBackend):
                 x0, y0, bw, bh, area = stats[k]
                 if area < MIN_AREA_PX:
                     continue
-                score = float(p[labels == k].mean())
+                comp = labels == k
+                score = float(p[comp].mean())
+                if fg is not None:  # grow to the above-plane objects this detection lies on
+                    ids, counts = np.unique(fg_labels[comp], return_counts=True)
+                    objs = ids[(ids > 0) & (counts >= 0.2 * area)]
+                    if len(objs):
+                        rows, cols = np.nonzero(comp | np.isin(fg_labels, objs))
+                        x0, y0, bw, bh = cols.min(), rows.min(), cols.max() + 1 - cols.min(), rows.max() + 1 - rows.min()
                 out.append(Detection((x0 * sx, y0 * sy, (x0 + bw) * sx, (y0 + bh) * sy), score, prompt))
             if all(d.label != prompt for d in out) and p.max() > 0.05:
                 # no component: the best guess (the pixels above half the peak), scored at a tenth of its peak

@@ -12,6 +12,7 @@ from anypart.grasps import GraspSet
 
 class HybridBackend(GraspBackend):
     default_model_id = "contact-graspnet + antipodal"
+    needs_quality_ranking = True  # two planners' scores are not comparable: the quality model ranks them
 
     def __init__(self, name="hybrid", model_id=None, device=None, **options):
         super().__init__(name, model_id, device, **options)

@@ -4,6 +4,7 @@ from __future__ import annotations
 import numpy as np
 
 from anypart.lite import model as lite
+from anypart.lite.text import without_colours
 from anypart.segmenter.base import SegmenterBackend
 
 MASK_THRESHOLD = 0.5  # probability above which a pixel belongs to the part
@@ -30,7 +31,7 @@ class LiteSegmenter(SegmenterBackend):
 
         cfg = self.model.config
         x = prepare_input(crop, depth, cfg.seg_size, cfg.depth_clip_m)
-        prompt = f"{object_} {part}".strip()
+        prompt = f"{without_colours(object_)} {part}".strip()  # trained on "object part", without colour words
         p = self.model.predict(SEGMENTER, x[None], [prompt])[0]
         p = cv2.resize(p, (crop.shape[1], crop.shape[0]), interpolation=cv2.INTER_LINEAR)
         mask = p > MASK_THRESHOLD
