@@ -386,3 +386,39 @@ def test_manifests_admit_only_the_orchestrator_to_the_model_services():
         assert tok["valueFrom"]["secretKeyRef"]["name"] == "anypart-internal"
     orch_env = list(yaml.safe_load_all((base / "orchestrator.yaml").read_text()))[0]["spec"]["template"]["spec"]["containers"][0]["env"]
     assert any(e["name"] == "ANYPART_INTERNAL_TOKEN" for e in orch_env)
+
+
+def test_a_grasp_replica_stopped_under_load_fails_no_request():
+    """Two grasp replicas behind one orchestrator (round robin, retry on UNAVAILABLE); one stops mid-load."""
+    from anypart.grasp.server import create as gr
+    from anypart.orchestrator.server import create as orch
+    from anypart.orchestrator.stages import Endpoints
+    from tests.helpers import ServerThread, config
+
+    a, b = ServerThread(*gr("antipodal", config())), ServerThread(*gr("antipodal", config()))
+    both = f"ipv4:{a.address},{b.address}"
+    o = ServerThread(*orch(config(), endpoints=Endpoints("127.0.0.1:1", "127.0.0.1:1", both)))
+    rgb, depth, K, top = _frame()
+    failures, done = [], []
+
+    def client(i):
+        with AnyPartClient(o.address) as c:
+            for _ in range(6):
+                try:
+                    assert len(c.grasp_part(rgb, depth, K, "box, top", mask=top, timeout=30).grasps)
+                    done.append(i)
+                except Exception as e:  # noqa: BLE001 - every failure counts
+                    failures.append(repr(e)[:200])
+
+    try:
+        with cf.ThreadPoolExecutor(6) as pool:
+            futs = [pool.submit(client, i) for i in range(6)]
+            time.sleep(0.8)
+            a.stop()  # one replica goes away while requests are in flight
+            for f in futs:
+                f.result()
+        assert not failures, failures[:3]
+        assert len(done) == 36
+    finally:
+        o.stop()
+        b.stop()

@@ -1,0 +1,27 @@
+"""Markdown rows from `anypart sim trials --json` summaries: python scripts/trial_table.py SUMMARY.json ..."""
+from __future__ import annotations
+
+import json
+import sys
+
+
+def row(s: dict) -> str:
+    o = s["outcomes"]
+    sc = s["by_scene"]
+    pct = lambda v: f"{100 * v:.1f} %"  # noqa: E731
+    return (f"| {s['grasp_backend']} | {s.get('grasp_ranking', 'auto')} | {s['perception']} | {s['protocol']} | "
+            f"{s['objects']} | {s['trials']} | **{pct(s['success_rate'])}** | "
+            f"{pct(sc['single']['success_rate']) if 'single' in sc else ''} | "
+            f"{pct(sc['multi']['success_rate']) if 'multi' in sc else ''} | {o['could not produce a grasp']} | "
+            f"{o['grippers slipped']} | {o['grasped wrong part'] + o['grasped wrong object']} | "
+            f"{o['grasp misaligned'] + o['grasp depth issue']} | {o['kinematics issue']} | "
+            f"{s['roundtrip_ms']['median'] / 1000:.2f} s |")
+
+
+if __name__ == "__main__":
+    print("| backend | ranking | perception | protocol | objects | trials | success | single | clutter | no grasp "
+          "| slipped | wrong part/object | misaligned/depth | kinematics | round trip (median) |")
+    print("|" + "---|" * 15)
+    for path in sys.argv[1:]:
+        with open(path) as f:
+            print(row(json.loads(f.read().strip().splitlines()[-1])))
