@@ -164,6 +164,21 @@ def bench_latency(n: int = typer.Option(10, help="requests per configuration"),
                     f"({res['overhead_ratio_to_bare']:.2f}x a bare round trip); overlap ratio {res['overlap_ratio']:.2f}")
 
 
+@bench_app.command("robustness")
+def bench_robustness(n_fuzz: int = typer.Option(10000, help="fuzzed GraspPart requests"),
+                     clients: int = typer.Option(8), seconds: float = typer.Option(60.0, help="load duration"),
+                     grasp: str = typer.Option("antipodal"), as_json: bool = typer.Option(False, "--json")):
+    """Fuzz, load with shared request ids (answers checked), peak memory per server, against a local cluster."""
+    from rich.progress import Progress
+
+    from anypart.bench.robustness import run
+
+    with Progress(console=console, transient=True) as prog:
+        task = prog.add_task("fuzzing", total=n_fuzz)
+        res = run(n_fuzz, clients, seconds, grasp, progress=lambda i: prog.update(task, completed=i))
+    print(json.dumps(res) if as_json else json.dumps(res, indent=1))
+
+
 @bench_app.command("grasp")
 def bench_grasp(repeats: int = typer.Option(5), as_json: bool = typer.Option(False, "--json"),
                 no_reference: bool = typer.Option(False, help="skip timing cgn-pytorch's own code")):

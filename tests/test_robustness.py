@@ -44,10 +44,10 @@ from anypart.errors import AnyPartError, InvalidArgument  # noqa: E402
 from anypart.v1 import anypart_pb2, common_pb2  # noqa: E402
 
 
-def _frame(cx: float = 320.0):
-    depth, K, top = plane_and_box()
-    rgb = np.full(depth.shape + (3,), 128, np.uint8)
-    return rgb, depth, Intrinsics(K.fx, K.fy, cx, K.cy), top
+def _frame(offset_x_m: float = 0.0):
+    from anypart.bench.robustness import plane_and_box as frame
+
+    return frame(offset_x_m)
 
 
 def _code(fn):
@@ -137,7 +137,7 @@ def test_malformed_wire_bytes_are_invalid_argument(cluster):
 # ------------------------------------------------------------------------------------ isolation, load
 def test_clients_sharing_a_request_id_get_their_own_answers(cluster):
     """8 clients, one request id, two different scenes: every answer is the one computed for its own scene."""
-    frames = {k: _frame(cx) for k, cx in (("a", 320.0), ("b", 290.0))}
+    frames = {k: _frame(ox) for k, ox in (("a", 0.0), ("b", 0.03))}
     addr = cluster["orchestrator"].address
 
     def ask(key, rid):
