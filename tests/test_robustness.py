@@ -1,6 +1,7 @@
 """A service a remote robot cannot crash, stall or mislead (issue 12): bounded inputs, canonical errors, faults."""
 from __future__ import annotations
 
+import os
 import subprocess
 import sys
 import textwrap
@@ -422,3 +423,42 @@ def test_a_grasp_replica_stopped_under_load_fails_no_request():
     finally:
         o.stop()
         b.stop()
+
+
+GRPCURL = os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), ".tools", "grpcurl")
+
+
+@pytest.mark.skipif(not os.path.exists(GRPCURL), reason="grpcurl not fetched (make .tools/grpcurl)")
+def test_a_client_nobody_here_wrote_grpcurl(cluster, tmp_path):
+    """grpcurl lists the services by reflection and calls GraspPart from JSON: refused without the token, answered
+    with it."""
+    import json as _json
+
+    from google.protobuf.json_format import MessageToJson
+
+    from anypart.orchestrator.server import create as orch
+    from anypart.orchestrator.stages import Endpoints
+    from tests.helpers import ServerThread, config
+
+    ep = Endpoints(cluster["detector"].address, cluster["segmenter"].address, cluster["grasp"].address)
+    o = ServerThread(*orch(config(token="s3cret"), endpoints=ep))
+    try:
+        listed = subprocess.run([GRPCURL, "-plaintext", o.address, "list"], capture_output=True, text=True, timeout=30)
+        assert listed.returncode == 0, listed.stderr
+        assert {"anypart.v1.AnyPartService", "grpc.health.v1.Health"} <= set(listed.stdout.split())
+        rgb, depth, K, top = _frame()
+        body = tmp_path / "req.json"
+        body.write_text(MessageToJson(AnyPartClient.build_request(rgb, depth, K, "box, top", mask=top)))
+        call = [GRPCURL, "-plaintext", "-max-msg-sz", str(32 << 20), "-d", "@", o.address,
+                "anypart.v1.AnyPartService/GraspPart"]
+        denied = subprocess.run(call, stdin=body.open(), capture_output=True, text=True, timeout=60)
+        assert denied.returncode != 0 and "Unauthenticated" in denied.stdout + denied.stderr
+        ok = subprocess.run(call[:1] + ["-H", "authorization: Bearer s3cret"] + call[1:], stdin=body.open(),
+                            capture_output=True, text=True, timeout=60)
+        assert ok.returncode == 0, ok.stderr[-500:]
+        assert _json.loads(ok.stdout)["grasps"]
+        bad = subprocess.run(call[:1] + ["-H", "authorization: Bearer s3cret"] + call[1:],
+                             input='{"prompt": {"text": "box, top"}}', capture_output=True, text=True, timeout=60)
+        assert "InvalidArgument" in bad.stdout + bad.stderr
+    finally:
+        o.stop()
