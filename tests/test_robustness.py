@@ -415,7 +415,7 @@ def test_a_grasp_replica_stopped_under_load_fails_no_request():
         with cf.ThreadPoolExecutor(6) as pool:
             futs = [pool.submit(client, i) for i in range(6)]
             time.sleep(0.8)
-            a.stop()  # one replica goes away while requests are in flight
+            a.run(a.host.stop(5.0))  # one replica goes away (graceful, as in a rolling update) under load
             for f in futs:
                 f.result()
         assert not failures, failures[:3]

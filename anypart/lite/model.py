@@ -77,3 +77,17 @@ def shared_model(directory: str | None = None, threads: int | None = None) -> Li
         if d not in _SHARED:
             _SHARED[d] = LiteModel(d, threads)
         return _SHARED[d]
+
+
+class LiteBackendMixin:
+    """What both lite backends share: the weights lookup, the shared model, and depth from the request."""
+
+    default_model_id = MODEL_ID
+    uses_depth = True  # the server passes the request's depth (DetectRequest / SegmentRequest .depth) when present
+
+    def weights_present(self) -> bool:
+        return weights_present(self.options.get("local_dir"))
+
+    def load(self) -> None:
+        self.model = shared_model(self.options.get("local_dir"), self.options.get("threads"))
+        self.loaded = True

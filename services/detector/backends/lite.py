@@ -50,18 +50,8 @@ def above_plane(depth: np.ndarray, rng: np.random.Generator | None = None, iters
     return valid & (d < z_plane - PLANE_TOL_M)
 
 
-class LiteDetector(DetectorBackend):
+class LiteDetector(lite.LiteBackendMixin, DetectorBackend):
     """Scores: a component's mean probability (0.5-1); a sub-threshold best guess: a tenth of its peak (< 0.05)."""
-
-    default_model_id = lite.MODEL_ID
-    uses_depth = True  # the server passes the request's depth (DetectRequest.depth) when present
-
-    def weights_present(self) -> bool:
-        return lite.weights_present(self.options.get("local_dir"))
-
-    def load(self) -> None:
-        self.model = lite.shared_model(self.options.get("local_dir"), self.options.get("threads"))
-        self.loaded = True
 
     def warmup(self) -> None:
         self.detect(np.zeros((96, 128, 3), np.uint8), ["mug"])

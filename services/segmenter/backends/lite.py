@@ -10,17 +10,7 @@ from anypart.segmenter.base import SegmenterBackend
 MASK_THRESHOLD = 0.5  # probability above which a pixel belongs to the part
 
 
-class LiteSegmenter(SegmenterBackend):
-    default_model_id = lite.MODEL_ID
-    uses_depth = True  # the server passes the crop's depth (SegmentRequest.depth) when present
-
-    def weights_present(self) -> bool:
-        return lite.weights_present(self.options.get("local_dir"))
-
-    def load(self) -> None:
-        self.model = lite.shared_model(self.options.get("local_dir"), self.options.get("threads"))
-        self.loaded = True
-
+class LiteSegmenter(lite.LiteBackendMixin, SegmenterBackend):
     def warmup(self) -> None:
         self.segment(np.zeros((64, 64, 3), np.uint8), "handle", "mug")
 
