@@ -75,9 +75,9 @@ def _cluster_table(cluster) -> Table:
 
 @app.command()
 def up(
-    detector: Optional[str] = typer.Option(None, help="detector backend (default owlv2-b16-ensemble)"),
-    segmenter: Optional[str] = typer.Option(None, help="part segmenter backend (default clipseg)"),
-    grasp: Optional[str] = typer.Option(None, help="grasp backend (default contact-graspnet, else antipodal)"),
+    detector: Optional[str] = typer.Option(None, help="detector backend (default owlv2-b16-ensemble when its weights are here, else lite)"),
+    segmenter: Optional[str] = typer.Option(None, help="part segmenter backend (default clipseg when its weights are here, else lite)"),
+    grasp: Optional[str] = typer.Option(None, help="grasp backend (default antipodal, the measured best)"),
     port: int = typer.Option(50051, help="public orchestrator port"),
 ):
     """Start the four servers on loopback, wait until healthy, stay in the foreground; Ctrl-C stops them."""

@@ -52,10 +52,10 @@ def test_grasps_on_the_part_collision_free(backend, kind, part):
     np.testing.assert_array_equal(g.poses, again.poses)  # deterministic with a seed
 
 
-def test_default_grasp_backend_is_contact_graspnet_when_weights_are_here():
+def test_default_grasp_backend_is_the_measured_best_and_contact_graspnet_has_weights():
     from anypart.grasp.registry import GRASP_BACKENDS, default_backend
 
-    assert default_backend() == "contact-graspnet"
+    assert default_backend() == "antipodal"  # measured on held-out variants (README)
     assert GRASP_BACKENDS.create("contact-graspnet").weights_present()
 
 

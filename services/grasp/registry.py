@@ -15,8 +15,12 @@ GRASP_BACKENDS.register("anygrasp", "anypart.grasp.backends.anygrasp:AnyGraspBac
                         "AnyGrasp SDK (licensed) with the paper's mask post-filter")
 
 
-def default_backend() -> str:
-    """contact-graspnet when its checkpoint is on this machine, else antipodal (found without importing torch)."""
-    from anypart.grasp.backends.contact_graspnet import checkpoint_path
+# The backend that measured best on held-out variants (README, "Grasping in simulation"): antipodal and
+# hybrid within one standard error of each other (82.6 % vs 83.6 % robust, seed 3), contact-graspnet well
+# below (62.1 % vs antipodal's 75.4 %, paper protocol, seed 2); antipodal is about 8x faster than hybrid.
+DEFAULT_GRASP = "antipodal"
 
-    return "contact-graspnet" if checkpoint_path() is not None else "antipodal"
+
+def default_backend() -> str:
+    """The measured default (``DEFAULT_GRASP``); needs no weights and no torch."""
+    return DEFAULT_GRASP
