@@ -41,10 +41,10 @@ def test_augmentation_keeps_mask_and_box_together(mug_scene):
     m = s.mask("handle")
     r, c = np.nonzero(m)
     box = [float(c.min()), float(r.min()), float(c.max() + 1), float(r.max() + 1)]
-    rgb, m2, b2 = vision._augment(s.rgb, m, box, True, 0.0)
+    rgb, m2, b2, _ = vision._augment(s.rgb, m, box, True, 0.0)
     np.testing.assert_array_equal(m2, m[:, ::-1])
     assert b2[0] == pytest.approx(640 - box[2]) and b2[2] == pytest.approx(640 - box[0])
-    _, m3, b3 = vision._augment(s.rgb, m, box, False, 30.0)
+    _, m3, b3, _ = vision._augment(s.rgb, m, box, False, 30.0)
     r, c = np.nonzero(m3)
     assert b3[0] <= c.min() + 1 and b3[2] >= c.max() and b3[1] <= r.min() + 1 and b3[3] >= r.max()
 

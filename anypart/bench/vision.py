@@ -39,6 +39,8 @@ ARCHS = {
     "clipseg": ("segmenter", ["clipseg"]),
     "sam-vit-b": ("segmenter", ["grounded-sam"]),
     "sam2.1-hiera-t": ("segmenter", ["grounded-sam2"]),
+    "lite-detector": ("detector", ["lite"]),  # ours: the network with its committed config, both roles
+    "lite-segmenter": ("segmenter", ["lite"]),
 }
 # grounded-sam* run a detector on the crop before SAM: its time is added to theirs (its default detector)
 SEGMENTER_DETECTOR = {"grounded-sam": "owlv2-b16", "grounded-sam2": "owlv2-b16"}
@@ -104,6 +106,18 @@ def _build(arch: str):
         m = SamModel(SamConfig()) if arch == "sam-vit-b" else Sam2Model(Sam2Config())
         return m, {"pixel_values": torch.rand(1, 3, 1024, 1024),
                    "input_boxes": torch.tensor([[[200.0, 300.0, 600.0, 700.0]]]), "multimask_output": False}
+    if arch.startswith("lite-"):  # the text embedding is computed once per prompt and cached: not timed
+        import json as _json
+
+        from anypart.lite.model import WEIGHTS_DIR
+        from anypart.lite.net import DETECTOR, SEGMENTER, LiteConfig, LiteNet
+
+        with open(os.path.join(WEIGHTS_DIR, "config.json")) as f:
+            cfg = LiteConfig.from_dict(_json.load(f)["config"])
+        det = arch == "lite-detector"
+        h, w = cfg.det_size if det else cfg.seg_size
+        return LiteNet(cfg).eval(), {"x": torch.rand(1, 5, h, w), "text": torch.rand(1, cfg.text_dim),
+                                     "role": torch.tensor([DETECTOR if det else SEGMENTER])}
     raise KeyError(arch)
 
 
