@@ -47,6 +47,8 @@ SEGMENTER_DETECTOR = {"grounded-sam": "owlv2-b16", "grounded-sam2": "owlv2-b16"}
 NOT_BUILDABLE = {
     "vlpart-r50": "needs detectron2 (not on PyPI)",
     "vlpart-swinb": "needs detectron2 (not on PyPI)",
+    "vlpart-r50-joint": "needs detectron2 (not on PyPI)",
+    "vlpart-swinb-joint": "needs detectron2 (not on PyPI)",
 }
 
 

@@ -12,6 +12,12 @@ SEGMENTER_BACKENDS.register("vlpart-r50", "anypart.segmenter.backends.vlpart:VLP
                             "vlpart/r50_pascalpart", "VLPart R50 (needs detectron2)")
 SEGMENTER_BACKENDS.register("vlpart-swinb", "anypart.segmenter.backends.vlpart:VLPartBackend",
                             "vlpart/swinbase_cascade_pascalpart", "VLPart Swin-B (needs detectron2)")
+SEGMENTER_BACKENDS.register("vlpart-r50-joint", "anypart.segmenter.backends.vlpart:VLPartBackend",
+                            "vlpart/r50_lvis_paco_pascalpart_partimagenet",
+                            "VLPart R50, LVIS+PACO+PascalPart+PartImageNet (needs detectron2)")
+SEGMENTER_BACKENDS.register("vlpart-swinb-joint", "anypart.segmenter.backends.vlpart:VLPartBackend",
+                            "vlpart/swinbase_cascade_lvis_paco_pascalpart_partimagenet",
+                            "VLPart Swin-B, LVIS+PACO+PascalPart+PartImageNet (needs detectron2)")
 SEGMENTER_BACKENDS.register("grounded-sam", "anypart.segmenter.backends.grounded_sam:GroundedSamBackend",
                             "facebook/sam-vit-base", "open-vocabulary detector box on the crop prompting SAM")
 SEGMENTER_BACKENDS.register("grounded-sam2", "anypart.segmenter.backends.grounded_sam:GroundedSamBackend",
