@@ -307,12 +307,8 @@ class WorldModel:
 
     def hits(self, points: np.ndarray, ignore_target: bool = False) -> np.ndarray:
         """Which points (..., 3) lie in an occupied voxel (not counting the target's when asked)."""
-        idx = self._index(points)
-        ok = self._inside(idx)
-        out = np.zeros(points.shape[:-1], bool)
-        grid = self.others if ignore_target else self.occupied
-        out[ok] = grid[tuple(idx[ok].T)]
-        return out
+        any_voxel, other_voxel = self.lookup(points)
+        return other_voxel if ignore_target else any_voxel
 
 
 class WorldModelChecker:

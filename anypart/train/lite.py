@@ -142,7 +142,7 @@ def render_scene(rng: np.random.Generator, types: list[str], cfg: LiteConfig, tm
                                 object_prompt(rng, list(PALETTE)[int(rng.integers(len(PALETTE)))],
                                               absent[int(rng.integers(len(absent)))], with_colour=0.4)))
                 if rng.random() < NEG_COLOUR:
-                    others = [c for c in PALETTE if c not in {u.colours[0] for _, o2, u in placed if u.type == v.type}]
+                    others = [c for c in PALETTE if c not in {u.colours[0] for _, _, u in placed if u.type == v.type}]
                     c = others[int(rng.integers(len(others)))]
                     det.append((x_full, np.zeros_like(small), f"{c} {TYPE_SYNONYMS[v.type][0]}"))
                 # the segmenter on a jittered 5 %-expanded box of the object
@@ -252,13 +252,8 @@ def train(out_dir: str, n_scenes: int = 1500, steps: int = 1800, seed: int = 0, 
     say(f"rendered {n_scenes} scenes in {render_s:.0f} s: {len(det.prompts)} detector and "
         f"{len(seg.prompts)} segmenter samples; held-out types: {', '.join(HELD_OUT_TYPES)}")
     enc = _ENCODER.setdefault("enc", TextEncoder())
-    emb = {}
-    for s in (det, seg):
-        for p_ in sorted(set(s.prompts)):
-            emb[p_] = None
-    keys = sorted(emb)
-    vecs = enc.encode(keys)
-    E = {k: v for k, v in zip(keys, vecs)}
+    keys = sorted(set(det.prompts) | set(seg.prompts))
+    E = dict(zip(keys, enc.encode(keys)))  # every prompt embedded once
     net = LiteNet(cfg)
     opt = torch.optim.AdamW(net.parameters(), lr=3e-3, weight_decay=1e-4)
     rng = np.random.default_rng(seed + 1)
