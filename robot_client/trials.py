@@ -19,7 +19,7 @@ from dataclasses import asdict, dataclass, field
 import numpy as np
 
 from anypart.errors import AnyPartError
-from anypart.geometry import backproject, look_at, transform_points
+from anypart.geometry import backproject, box_iou, iou, look_at, transform_points
 from anypart.robot import outcomes
 from anypart.robot.camera import CameraSpec
 from anypart.robot.depth_sensor import DepthNoise
@@ -350,19 +350,12 @@ def _perception_iou(frame, world: SimWorld, target, part: str, res) -> tuple[flo
     """Judging only: the predicted box against the target's true box, the predicted mask against the true part."""
     gt_part = world.part_mask(frame, target, part)
     m = res.mask if res.mask.shape == gt_part.shape else np.zeros_like(gt_part)
-    union = (m | gt_part).sum()
-    mask_iou = float((m & gt_part).sum() / union) if union else 0.0
+    mask_iou = iou(m, gt_part) if (m | gt_part).any() else 0.0
     obj = frame["body"] == target.body
     if res.box is None or not obj.any():
         return None, mask_iou
     rows, cols = np.nonzero(obj)
-    g = (cols.min(), rows.min(), cols.max() + 1, rows.max() + 1)
-    b = res.box
-    iw = max(0.0, min(b[2], g[2]) - max(b[0], g[0]))
-    ih = max(0.0, min(b[3], g[3]) - max(b[1], g[1]))
-    inter = iw * ih
-    area = (b[2] - b[0]) * (b[3] - b[1]) + (g[2] - g[0]) * (g[3] - g[1]) - inter
-    return (float(inter / area) if area > 0 else 0.0), mask_iou
+    return float(box_iou(res.box, (cols.min(), rows.min(), cols.max() + 1, rows.max() + 1))), mask_iou
 
 
 def _tcp_offsets(T_base_tcp, frame, mask) -> tuple[float, float]:

@@ -28,6 +28,8 @@ import time
 
 import numpy as np
 
+from anypart.geometry import box_iou, iou  # noqa: F401  (re-exported: the benchmark's metrics)
+
 # full-size architectures: (stage, backend names sharing it, builder key)
 ARCHS = {
     "owlv2-b16": ("detector", ["owlv2-b16", "owlv2-b16-ensemble", "owlv2-b16-finetuned"]),
@@ -229,19 +231,6 @@ def plot(rows: list[dict], path_prefix: str) -> list[str]:
 
 
 # ------------------------------------------------------------------------------------------ datasets
-def iou(a: np.ndarray, b: np.ndarray) -> float:
-    union = np.logical_or(a, b).sum()
-    return float(np.logical_and(a, b).sum() / union) if union else 1.0
-
-
-def box_iou(a, b) -> float:
-    ix = max(0.0, min(a[2], b[2]) - max(a[0], b[0]))
-    iy = max(0.0, min(a[3], b[3]) - max(a[1], b[1]))
-    inter = ix * iy
-    ua = (a[2] - a[0]) * (a[3] - a[1]) + (b[2] - b[0]) * (b[3] - b[1]) - inter
-    return inter / ua if ua > 0 else 0.0
-
-
 def read_dataset(root: str):
     """Yield (split, id, rgb, part_mask, meta) from an AnyPart-Vision layout folder."""
     import cv2

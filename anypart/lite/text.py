@@ -61,15 +61,14 @@ class TextEncoder:
     def encode(self, texts: list[str]) -> np.ndarray:
         keys = [" ".join(t.lower().split()) for t in texts]
         with self._lock:
-            missing = sorted({k for k in keys if k not in self._cache})
+            found = {k: self._cache[k] for k in keys if k in self._cache}
+        missing = sorted(set(keys) - set(found))
         if missing:
-            new = self._embed(missing)
-            with self._lock:
-                for k, v in zip(missing, new):
-                    self._cache[k] = v
-                while len(self._cache) > MAX_CACHE:
-                    self._cache.popitem(last=False)
-        with self._lock:
-            for k in keys:
-                self._cache.move_to_end(k, last=True) if k in self._cache else None
-            return np.stack([self._cache[k] if k in self._cache else self._embed([k])[0] for k in keys])
+            found.update(zip(missing, self._embed(missing)))
+        with self._lock:  # most recently used last; the oldest leave beyond MAX_CACHE
+            for k in dict.fromkeys(keys):
+                self._cache[k] = found[k]
+                self._cache.move_to_end(k)
+            while len(self._cache) > MAX_CACHE:
+                self._cache.popitem(last=False)
+        return np.stack([found[k] for k in keys])
