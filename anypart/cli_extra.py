@@ -1,6 +1,7 @@
 """Commands whose modules are larger (benchmarks, demo, simulation); their imports happen per command."""
 from __future__ import annotations
 
+import fnmatch
 import json
 import os
 from typing import Optional
@@ -40,6 +41,8 @@ def sim_trials(
     grasp_ranking: str = typer.Option("auto", help="auto (quality for hybrid, else the backend's own score), quality or backend"),
     seed: int = typer.Option(0),
     limit: int = typer.Option(0, help="run at most this many trials (0: all)"),
+    only: Optional[str] = typer.Option(None, help="comma-separated shell patterns of trial ids to run, "
+                                                  "e.g. 'single/cup*/rim/*,multi/*'"),
     multi_scenes: int = typer.Option(10, help="number of cluttered scenes"),
     out_dir: str = typer.Option("out/trials"),
     server: Optional[str] = typer.Option(None, help="use a running cluster instead of starting one"),
@@ -84,6 +87,11 @@ def sim_trials(
         specs += single_object_trials(lib, seed)
     if scenes in ("multi", "both"):
         specs += multi_object_trials(lib, multi_scenes, seed=seed)
+    if only:
+        patterns = [p.strip() for p in only.split(",") if p.strip()]
+        specs = [s for s in specs if any(fnmatch.fnmatchcase(s.trial_id, p) for p in patterns)]
+        if not specs:
+            raise typer.BadParameter(f"no trial id matches {only!r}", param_hint="--only")
     if limit:
         specs = specs[:limit]
     try:

@@ -73,6 +73,17 @@ def support_plane(points: np.ndarray, rng: np.random.Generator, iters: int = 64,
         if count > best[2]:
             best = (n, d, count)
     n, d, count = best
+    # a 3-point hypothesis is off by up to ``tol``: refit the inliers by least squares (twice, tightening), so
+    # planners that put fingertips millimetres above the table (a flat blade) trust the plane to ~1 mm
+    for band in (tol, tol / 2):
+        inl = sub[np.abs(sub @ n + d) < band]
+        if len(inl) < 3:
+            break
+        c = inl.mean(axis=0)
+        n_fit = np.linalg.svd(inl - c, full_matrices=False)[2][2]
+        n = n_fit if n_fit @ n > 0 else -n_fit
+        d = -float(n @ c)
+    count = int((np.abs(sub @ n + d) < tol).sum())
     if d < 0:  # the camera (origin) lies on the positive side: n points toward it
         n, d = -n, -d
     return n, d, max(count, 0) / len(sub)

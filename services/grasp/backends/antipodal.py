@@ -1,13 +1,22 @@
 """An analytic antipodal grasp planner: no weights, numpy + scipy, CPU.
 
-For seed points on the part it builds Panda TCP frames that approach against the surface normal,
-top-down onto the support plane and along the camera ray; turns the closing axis through
-0..180 degrees and tries several depths (downward approaches retreat until the open hand clears the
-support plane, so parts lying flat stay graspable). For each candidate the part points between the fingers
-give the contact pair and the width (<= 0.08 m); a candidate is kept when its observed contact
-normals lie within the friction cone and when neither finger nor the palm contains a point of the
-whole scene cloud (table included: analytically against the support plane, then point by point,
-best-scored first). All candidates of all seeds are evaluated in one batch.
+For seed points on the part it builds Panda TCP frames that approach top-down onto the support plane,
+against the surface normal and along the camera ray; turns the closing axis through 0..180 degrees and
+tries several depths (downward approaches retreat until the open hand clears the support plane, so parts
+lying flat stay graspable with the fingertips just above the table). For each candidate the part points
+between the fingers give the contact pair and the width (<= 0.08 m). A candidate is kept when
+
+- each contact's observed face (band points whose normal points at that finger; the other face of a thin
+  wall and the top are not it) lies within the friction cone, and, where the face is unseen (a flat part
+  seen from above), the part's outline across the pad is square to the closing axis within 37 degrees (a
+  bar is not closed on along its diagonal); the fingers open by the outline's lean so no corner cuts in;
+- neither finger nor the palm contains a point of the whole scene cloud (the support plane analytically,
+  then point by point, best-scored first).
+
+The score weighs contact quality, support (points between the pads), the view (approach along the camera
+ray), how far the pads reach past the contact surface, and observed points between the pads that are not
+the part (the body under a mug's rim, bristles beside a brush's handle). All candidates of all seeds are
+evaluated in one batch.
 """
 from __future__ import annotations
 
@@ -26,6 +35,14 @@ FRICTION_COEF = 0.6  # friction cone half-angle atan(0.6) = 31 degrees
 PART_VOXEL_M = 0.004  # part cloud resolution for candidate evaluation
 MAX_PART_POINTS = 600
 TABLE_CLEARANCE_M = 0.004  # the open hand's lowest point stays this far above the support plane
+PAD_FULL_OVERLAP_M = 0.02  # pads reaching this far past the contact surface score full marks, metres
+# a contact's face: points whose normal is within 45 degrees of pointing at its finger (an edge between a top and
+# a side, whose estimated normals lie between the two, is neither)
+FACE_MIN_COS = 0.7
+FOREIGN_GAP_M = 0.005  # a scene point this far from every part point is not the part, metres
+FOREIGN_SCALE = 4.0  # each foreign point between the pads costs exp(-1/FOREIGN_SCALE) of the score
+EDGE_BAND_M = 0.004  # the outline's two sample bands lie beyond +-this across the finger width, metres
+EDGE_MIN_COS = 0.8  # outline normal within 37 degrees of the closing axis (the 0.6 friction cone + 6 deg for voxels)
 
 
 def _unit(v: np.ndarray) -> np.ndarray:
@@ -43,7 +60,7 @@ class AntipodalBackend(GraspBackend):
     default_model_id = "analytic"
 
     def __init__(self, name: str = "antipodal", model_id: str | None = None, device: str | None = None,
-                 num_seeds: int = 32, num_angles: int = 8, depths: tuple[float, ...] = (0.012, 0.022, 0.032),
+                 num_seeds: int = 32, num_angles: int = 8, depths: tuple[float, ...] = (0.002, 0.012, 0.022, 0.032),
                  **options):
         super().__init__(name, model_id, device or "cpu", **options)
         self.num_seeds = int(num_seeds)
@@ -53,7 +70,9 @@ class AntipodalBackend(GraspBackend):
     def frames(self, p: np.ndarray, n: np.ndarray, up: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Candidate rotations (A, 3, 3) (columns x, y, z) and the seed index of each."""
         ray = _unit(p)
-        cands = [-n, np.broadcast_to(-up, n.shape), ray]  # against the normal, top-down, along the ray
+        # top-down first: on a surface facing up it stands in for the (noisy) normal's approach, whose few
+        # degrees of tilt would lift the lower finger off a flat part; then against the normal, along the ray
+        cands = [np.broadcast_to(-up, n.shape), -n, ray]
         Rs, owners = [], []
         th = np.arange(self.num_angles) * np.pi / self.num_angles
         for k, a in enumerate(cands):
@@ -164,31 +183,63 @@ class AntipodalBackend(GraspBackend):
         # friction cone on the observed contact normals at both extremes
         N32 = Np.astype(f32)
         Ny = R32[g, :, 1] @ N32.T
-        Na = R32[g, :, 2] @ N32.T
         cos_cone = 1.0 / np.sqrt(1.0 + FRICTION_COEF ** 2)
         quality, cone_ok = np.zeros(len(g)), np.ones(len(g), dtype=bool)
+        zc = R32[g, :, 2] @ P32.T - off[g, 2:3]
+        overlap = np.full(len(g), np.inf)
+        seen: list[np.ndarray] = []
+        contact_pts: list[np.ndarray] = []
         for sel, sign in ((inrun & (y <= y_min[:, None] + 0.003), -1.0), (inrun & (y >= y_max[:, None] - 0.003), 1.0)):
-            w = sel.astype(f32)
-            cnt = np.maximum(w.sum(1), 1)
-            along = sign * np.einsum("ak,ak->a", w, Ny) / cnt  # outward normal: away from the centre
-            facing = -np.einsum("ak,ak->a", w, Na) / cnt  # normal faces the hand: the side itself is unseen
-            observed = facing < 0.7
+            # how far each pad reaches past the part's first observed surface at its contact
+            overlap = np.minimum(overlap, gripper.FINGER_Z[1] - np.where(sel, zc, np.inf).min(1))
+            contact_pts.append((sel.astype(f32) @ P32) / np.maximum(sel.sum(1), 1)[:, None])  # the band's mean point
+            # the contact's face: the band's points whose normal points out toward this finger (a thin wall puts
+            # both of its faces in the band; the face toward the other finger and the top are not this contact)
+            outward = sign * Ny
+            face = sel & (outward >= FACE_MIN_COS)
+            n_face = face.sum(1)
+            along = np.where(face, outward, 0.0).sum(1) / np.maximum(n_face, 1)
+            observed = n_face >= 2
+            seen.append(observed)
             cone_ok &= ~observed | (along >= cos_cone)
             quality += np.where(observed, along, 0.5) / 2
+        # unseen side faces (a flat part seen from above): the part's outline across the pads stands in
+        # for their normals, so a rectangle is not closed on along its diagonal
+        x = (R32[g, :, 0] @ P32.T - off[g, 0:1])
+        outline = self._edge_alignment(x, y, inrun)
+        edge = np.where(np.stack(seen, 1), 1.0, outline).min(1)
+        # an outline that meets a pad at an angle reaches past its extreme sample toward the pad's far corner:
+        # open that much more on each side (tan of the angle times the pad's half width)
+        lean = np.where(outline > 0, np.sqrt(np.maximum(1.0 / np.maximum(outline, 1e-6) ** 2 - 1.0, 0.0)), 0.0)
+        lean = np.minimum(lean, 1.0) * gripper.FINGER_HALF_X
+        cone_ok &= edge >= EDGE_MIN_COS
         keep = np.nonzero(cone_ok)[0]
         if len(keep) == 0:
             return GraspSet()
+        quality = quality * edge
+        overlap = overlap[keep]
+        contacts = np.stack(contact_pts, axis=1)[keep].astype(np.float64)  # (A, 2, 3): -y and +y contacts
         g = g[keep]
         R, centers, seed_pts = R[g], centers[g], seed_pts[g]
-        width, count, quality = width[keep], count[keep], quality[keep]
-        y_min, y_max = y_min[keep].astype(np.float64), y_max[keep].astype(np.float64)
+        count, quality, lean = count[keep], quality[keep], lean[keep]
+        # the span the open fingers must clear
+        y_min, y_max = y_min[keep].astype(np.float64) - lean[:, 0], y_max[keep].astype(np.float64) + lean[:, 1]
+        width = y_max - y_min + 2 * CLEARANCE_M
+        fits = width <= gripper.MAX_WIDTH_M
+        if not fits.all():
+            f = np.nonzero(fits)[0]
+            if len(f) == 0:
+                return GraspSet()
+            R, centers, seed_pts, count, quality = R[f], centers[f], seed_pts[f], count[f], quality[f]
+            y_min, y_max, width, overlap, contacts = y_min[f], y_max[f], width[f], overlap[f], contacts[f]
         shift = (y_min + y_max) / 2
         centers = centers + R[:, :, 1] * shift[:, None]  # centre the fingers on the part
         ray = _unit(centers)
         view = np.einsum("aj,aj->a", R[:, :, 2], ray)
-        depth_in = np.einsum("aj,aj->a", centers - seed_pts, R[:, :, 2]) / self.depths.max()
         support = np.minimum(count / 30.0, 1.0)
-        score = 0.35 * quality + 0.25 * support + 0.2 * view + 0.2 * np.clip(depth_in, 0, 1)
+        pads = np.clip(overlap / PAD_FULL_OVERLAP_M, 0.0, 1.0)
+        foreign = self._foreign_between_pads(scene, P, R, centers, width)
+        score = (0.35 * quality + 0.25 * support + 0.2 * view + 0.2 * pads) * np.exp(-foreign / FOREIGN_SCALE)
         # the support plane analytically first (exact for the box model, and right where the table is
         # occluded), then the point check on the best-scored first (stable: ties keep candidate order)
         above = gripper.lowest_above_plane(R, centers, width, scene.up, scene.plane_d) > 0.001
@@ -203,17 +254,60 @@ class AntipodalBackend(GraspBackend):
             n_free += len(f)
             if n_free >= max_grasps:
                 break
-        g = np.concatenate(free_idx)[:max_grasps]
+        g = np.concatenate(free_idx)[:max_grasps] if free_idx else np.zeros(0, dtype=np.int64)
         if len(g) == 0:
             return GraspSet()
         R, centers, seed_pts, width, score = R[g], centers[g], seed_pts[g], width[g], score[g]
-        shift, y_min, y_max = shift[g], y_min[g], y_max[g]
         poses = stack_poses(R, centers)
-        # contacts: at the seed's surface level, at the part's extremes along the closing axis
-        surf = centers + R[:, :, 2] * np.einsum("aj,aj->a", seed_pts - centers, R[:, :, 2])[:, None]
-        ca = surf + R[:, :, 1] * (y_min - shift)[:, None]
-        cb = surf + R[:, :, 1] * (y_max - shift)[:, None]
-        return GraspSet(poses, width, score, np.stack([ca, cb], axis=1))
+        return GraspSet(poses, width, score, contacts[g])
+
+    @staticmethod
+    def _foreign_between_pads(scene: Scene, P: np.ndarray, R: np.ndarray, centers: np.ndarray,
+                              width: np.ndarray) -> np.ndarray:
+        """Observed points between the pads that are not the part (nor the table), per candidate, (A,).
+
+        Fingers that reach past the part close on whatever lies beyond it: the body below a mug's 1 cm rim,
+        a brush's bristles beside its handle. Scene points (4 mm cloud) farther than FOREIGN_GAP_M from every
+        part point and more than FOREIGN_GAP_M above the support plane count.
+        """
+        from scipy.spatial import cKDTree
+
+        lo, hi = P.min(0) - gripper.REACH_M, P.max(0) + gripper.REACH_M
+        S = scene.points[np.all((scene.points >= lo) & (scene.points <= hi), axis=1)]
+        S = S[(S @ scene.up + scene.plane_d) > FOREIGN_GAP_M]
+        if len(S):
+            d, _ = cKDTree(P).query(S, k=1, distance_upper_bound=FOREIGN_GAP_M)
+            S = S[~np.isfinite(d)]
+        if len(S) == 0:
+            return np.zeros(len(R))
+        S32, R32 = S.astype(np.float32).T, R.astype(np.float32)
+        off = np.einsum("ai,aij->aj", centers.astype(np.float32), R32)
+        x, y, z = (R32[:, :, j] @ S32 - off[:, j:j + 1] for j in range(3))
+        inside = (np.abs(x) <= gripper.FINGER_HALF_X) & (np.abs(y) <= (width / 2)[:, None]) & \
+            (z >= gripper.FINGER_Z[0]) & (z <= gripper.FINGER_Z[1])
+        return inside.sum(1).astype(np.float64)
+
+    @staticmethod
+    def _edge_alignment(x: np.ndarray, y: np.ndarray, inrun: np.ndarray) -> np.ndarray:
+        """How square each pad meets the part's outline: cos of the angle between the closing axis and the
+        outline's normal at the (-y, +y) contacts, (A, 2).
+
+        Per contact, the part's extreme along the closing axis (y) is taken in two bands across the finger
+        width (x < -EDGE_BAND_M and x > EDGE_BAND_M, TCP frame); the outline's slope is their difference over
+        their distance. A band the part does not reach means its outline crosses the pad (a bar closed on
+        along its diagonal touches a pad with one corner): 0. Exact side normals are not observable from
+        one view; this is the silhouette's, within the 4 mm voxel resolution.
+        """
+        bands = (inrun & (x < -EDGE_BAND_M), inrun & (x > EDGE_BAND_M))
+        n0, n1 = bands[0].sum(1), bands[1].sum(1)
+        covered = (n0 >= 2) & (n1 >= 2)
+        dx = np.where(bands[1], x, 0).sum(1) / np.maximum(n1, 1) - np.where(bands[0], x, 0).sum(1) / np.maximum(n0, 1)
+        out = np.zeros((len(y), 2))
+        for k, sign in enumerate((-1.0, 1.0)):
+            e0, e1 = (np.where(b, sign * y, -1.0).max(1) for b in bands)  # sign * y >= -HALF_SPAN_M > -1 in a band
+            slope = np.where(covered, (e1 - e0) / np.maximum(dx, EDGE_BAND_M), np.inf)
+            out[:, k] = 1.0 / np.sqrt(1.0 + slope.astype(np.float64) ** 2)
+        return out
 
     @staticmethod
     def _collision_free(scene: Scene, R: np.ndarray, centers: np.ndarray, width: np.ndarray) -> np.ndarray:

@@ -1,0 +1,117 @@
+"""Thin and flat parts (issue 11, item 3): known geometry, judged against the true primitives, not the planner's
+own filters. A bar lying flat is closed across, square to its sides, with the pads reaching down its sides; a
+thin wall (a cup's rim) is straddled with the contacts on the rim; the support plane is refit to the millimetre."""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from anypart.geometry import look_at
+from anypart.grasp import gripper
+from anypart.grasp.backends.antipodal import AntipodalBackend
+from anypart.grasp.scene import prepare_scene, support_plane
+from anypart.grasp.stage import predict_grasps
+from anypart.grasp.synthetic import Box, render
+from anypart.robot.depth_sensor import DepthNoise
+
+EYE = (0.0, -0.35, 0.45)
+
+
+def _corners_world(T_world_tcp, width):
+    out = []
+    for name, (lo, hi) in gripper.boxes(width).items():
+        if name != "closing":
+            out.append(np.array(np.meshgrid(*zip(lo, hi))).T.reshape(-1, 3))
+    c = np.concatenate(out)
+    return c @ T_world_tcp[:3, :3].T + T_world_tcp[:3, 3]
+
+
+def _inside(p, box: Box, tol=1e-3):
+    c, s = math.cos(box.yaw), math.sin(box.yaw)
+    R = np.array([[c, -s, 0], [s, c, 0], [0, 0, 1]])
+    local = (p - np.asarray(box.center)) @ R
+    return np.all(np.abs(local) < np.asarray(box.size) / 2 - tol, axis=1)
+
+
+def _fingertip_height(T_world_tcp, width):
+    """Height above the table (z = 0) of the lowest point of the fingers, m."""
+    lo, hi = gripper.boxes(width)["finger_pos"]
+    lo2, hi2 = gripper.boxes(width)["finger_neg"]
+    pts = np.concatenate([np.array(np.meshgrid(*zip(a, b))).T.reshape(-1, 3) for a, b in ((lo, hi), (lo2, hi2))])
+    return float((pts @ T_world_tcp[:3, :3].T + T_world_tcp[:3, 3])[:, 2].min())
+
+
+def _grasps(prims, label, noise: bool, seed=0, top_k=5):
+    s = render(prims, look_at(EYE, (0.0, 0.0, 0.02)))
+    depth = s.depth
+    if noise:
+        depth = DepthNoise.named("d435").apply(depth, s.K.fx, s.K.fy, np.random.default_rng(seed))
+    scene = prepare_scene(depth, s.K)
+    mask = s.mask(label) & (depth > 0)
+    g = predict_grasps(AntipodalBackend(), scene, mask, top_k=top_k, seed=seed, ranking="backend")
+    return s, g
+
+
+@pytest.mark.parametrize("yaw", [0.0, 0.7, 1.6])
+@pytest.mark.parametrize("noise", [False, True])
+def test_a_flat_bar_is_closed_across_its_width_with_the_pads_down_its_sides(yaw, noise):
+    bar = Box((0.0, 0.0, 0.006), (0.10, 0.018, 0.012), yaw, "blade")  # 10 cm x 18 mm x 12 mm, lying flat
+    s, g = _grasps([bar], "blade", noise)
+    assert len(g) >= 3
+    across = np.array([-math.sin(yaw), math.cos(yaw), 0.0])  # the bar's width axis, world
+    for T_cam, w in zip(g.poses, g.widths):
+        T = s.T_world_cam @ T_cam
+        cos_closing = abs(float(T[:3, 1] @ across))
+        assert cos_closing >= 0.8, f"closing {np.round(T[:3, 1], 2)} is {math.degrees(math.acos(cos_closing)):.0f} deg off the bar's width"
+        tip = _fingertip_height(T, w)
+        assert -0.001 < tip < 0.007, f"fingertips {tip * 1000:.1f} mm above the table: the pads miss a 12 mm bar's sides"
+        assert not _inside(_corners_world(T, w), bar).any(), "a finger or palm corner lies inside the bar"
+
+
+def _cup(r=0.033, wall=0.003, height=0.09, rim=0.01, n=24):
+    """A thin-walled cup as n wall boxes: 'body' below, 'rim' the top ``rim`` metres (the trials' families)."""
+    rc, chord = r - wall / 2, 2 * r * math.tan(math.pi / n) + 0.0005
+    prims = []
+    for k in range(n):
+        a = 2 * math.pi * k / n
+        xy = (rc * math.cos(a), rc * math.sin(a))
+        prims.append(Box((*xy, (height - rim) / 2), (wall, chord, height - rim), a, "body"))
+        prims.append(Box((*xy, height - rim / 2), (wall, chord, rim), a, "rim"))
+    prims.append(Box((0.0, 0.0, 0.003), (1.4 * r, 1.4 * r, 0.006), 0.0, "body"))  # the bottom
+    return prims
+
+
+@pytest.mark.parametrize("noise", [False, True])
+def test_a_thin_rim_is_straddled_with_the_contacts_on_the_rim(noise):
+    height, rim, r, wall = 0.09, 0.01, 0.033, 0.003
+    prims = _cup(r=r, wall=wall, height=height, rim=rim)
+    s, g = _grasps(prims, "rim", noise)
+    assert len(g) >= 3
+    for T_cam, w, contacts in zip(g.poses[:3], g.widths[:3], g.contacts[:3]):
+        T = s.T_world_cam @ T_cam
+        corners = _corners_world(T, w)
+        assert not any(_inside(corners, b).any() for b in prims), "a finger or palm corner lies inside the cup"
+        # the contacts the planner reports lie on the rim's true geometry (its 10 mm band of the 3 mm wall)
+        for c in contacts @ s.T_world_cam[:3, :3].T + s.T_world_cam[:3, 3]:
+            assert height - rim - 0.004 <= c[2] <= height + 0.004, f"contact at {c[2]:.3f} m is not on the rim"
+            assert abs(np.hypot(c[0], c[1]) - (r - wall / 2)) <= 0.006, "contact off the wall"
+    widths = np.asarray(g.widths[:3])
+    assert (widths < 0.025).any(), f"no grasp straddles the 3 mm wall (widths {np.round(widths, 3)})"
+
+
+def test_the_support_plane_is_refit_to_a_millimetre():
+    rng = np.random.default_rng(4)
+    n_true = np.array([0.05, -0.6, -0.8])
+    n_true /= np.linalg.norm(n_true)
+    d_true = 0.55
+    # 20k points on the plane n . p + d = 0 with 1.5 mm noise along the normal, and 3k off-plane clutter
+    u = np.cross(n_true, [1.0, 0, 0])
+    u /= np.linalg.norm(u)
+    v = np.cross(n_true, u)
+    a, b = rng.uniform(-0.3, 0.3, (2, 20000))
+    pts = -d_true * n_true + a[:, None] * u + b[:, None] * v + rng.normal(0, 0.0015, 20000)[:, None] * n_true
+    clutter = -d_true * n_true + rng.uniform(-0.1, 0.1, (3000, 3)) + 0.05 * n_true
+    n, d, _ = support_plane(np.concatenate([pts, clutter]), np.random.default_rng(0))
+    assert abs(d - d_true) < 0.0005 and float(n @ n_true) > math.cos(math.radians(0.3))
