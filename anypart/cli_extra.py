@@ -189,11 +189,34 @@ def bench_robustness(n_fuzz: int = typer.Option(10000, help="fuzzed GraspPart re
 
 @bench_app.command("grasp")
 def bench_grasp(repeats: int = typer.Option(5), as_json: bool = typer.Option(False, "--json"),
-                no_reference: bool = typer.Option(False, help="skip timing cgn-pytorch's own code")):
-    """Per grasp backend: median / p95 time and grasps per call; the reference package in the same run."""
+                no_reference: bool = typer.Option(False, help="skip timing cgn-pytorch's own code"),
+                backends: str = typer.Option("antipodal,contact-graspnet,hybrid", help="comma-separated grasp backends"),
+                sim: bool = typer.Option(True, help="also execute each backend's top-k grasps open-loop in pybullet"),
+                sim_variant_seed: int = typer.Option(4, help="object variants of the open-loop cases (held out)"),
+                sim_top_k: int = typer.Option(3, help="grasps executed per backend and case"),
+                sim_yaws: str = typer.Option("0", help="comma-separated object yaws of the open-loop cases, degrees"),
+                sim_types: str = typer.Option("", help="comma-separated object types to keep (default: all)")):
+    """Per grasp backend: median / p95 time and grasps per call, the reference package in the same run, and
+    open-loop success of its grasps in simulation on held-out variants."""
     from anypart.bench.grasp import run
 
-    res = run(repeats, reference=not no_reference)
+    names = tuple(b.strip() for b in backends.split(",") if b.strip())
+    res = run(repeats, backends=names, reference=not no_reference)
+    if sim:
+        from rich.progress import Progress
+
+        from anypart.bench.grasp_sim import OpenLoopConfig, run as run_open_loop
+
+        try:
+            cfg = OpenLoopConfig(variant_seed=sim_variant_seed, top_k=sim_top_k,
+                                 yaws_deg=tuple(float(y) for y in sim_yaws.split(",") if y.strip()),
+                                 types=tuple(t.strip() for t in sim_types.split(",") if t.strip()))
+        except ValueError as e:
+            raise typer.BadParameter(str(e), param_hint="--sim-yaws") from e
+        with Progress(console=console, transient=True, disable=as_json and not console.is_terminal) as prog:
+            task = prog.add_task("open-loop grasps", total=None)
+            res["open_loop"] = run_open_loop(names, cfg, progress=lambda d, n, label: prog.update(
+                task, completed=d, total=n, description=f"open-loop: {label}"))
     if as_json:
         print(json.dumps(res))
         return
@@ -219,6 +242,19 @@ def bench_grasp(repeats: int = typer.Option(5), as_json: bool = typer.Option(Fal
     for scene, v in res["scenes"].items():
         st.add_row(scene, *[f"{v[n]['median_ms']:.0f} ({v[n]['grasps']})" if n in v else "" for n in names])
     Console().print(st)
+    ol = res.get("open_loop")
+    if ol:
+        t = Table(title=f"open-loop success in simulation (variants seed {ol['variant_seed']}, top-{ol['top_k']}, "
+                        f"depth {ol['depth_noise']})")
+        for c in ("backend", "cases", "success@1", "executed", "success (executed)", "unreachable", "no grasp"):
+            t.add_column(c)
+        for k, v in ol["backends"].items():
+            if "error" in v:
+                t.add_row(k, v["error"], "", "", "", "", "")
+                continue
+            t.add_row(k, str(v["cases"]), f"{100 * v['success_at_1']:.1f}%", str(v["executed"]),
+                      f"{100 * v['success_executed']:.1f}%", str(v["unreachable"]), str(v["no_grasp_cases"]))
+        Console().print(t)
 
 
 @bench_app.command("vision")

@@ -308,26 +308,10 @@ class TrialRunner:
         if choice.plan is None:
             rec.outcome = outcomes.classify(obs)
             return rec
-        plan = choice.plan
-        rec.chosen_rank = plan.index
-        z0 = {o.body: world.object_height(o) for o in placed.values()}
-        world.set_gripper(0.08)
-        world.follow(plan.segments["pregrasp"].q)
-        self.on_phase("pre-grasp", world)
-        world.follow(plan.segments["approach"].q)
-        self.on_phase("approach", world)
-        world.close_gripper()
-        self.on_phase("close", world)
-        obs.contacts_closed = world.finger_contacts()
-        world.follow(plan.segments["lift"].q, settle_steps=int(round(self.config.hold_s * 240)))
-        self.on_phase("lift + hold", world)
-        # judged from the simulator: what happened, not what the robot decided
-        obs.contacts_held = world.finger_contacts()
-        obs.lift_m = {o.body: world.object_height(o) - z0[o.body] for o in placed.values()}
+        rec.chosen_rank = choice.plan.index
+        rec.outcome = execute_plan(world, choice.plan, placed, target, spec.part, frame, obs,
+                                   self.config.hold_s, self.on_phase)
         rec.lift_m = float(obs.lift_m[target.body])
-        gt_mask = world.part_mask(frame, target, spec.part)
-        obs.tcp_offset_along_m, obs.tcp_offset_lateral_m = _tcp_offsets(plan.T_base_tcp, frame, gt_mask)
-        rec.outcome = outcomes.classify(obs)
         return rec
 
     def _save_images(self, spec: TrialSpec, frame, res) -> dict:
@@ -344,6 +328,33 @@ class TrialRunner:
         save_rgb(ov_p, draw_overlay(frame["rgb"], frame["K"], res.mask if res.mask.size else None, res.box,
                                     res.grasps, label=f"{spec.target}, {spec.part}"))
         return {"rgb": rgb_p, "overlay": ov_p}
+
+
+def execute_plan(world: SimWorld, plan, placed: dict, target, part: str, frame: dict, obs: outcomes.Observation,
+                 hold_s: float = 2.0, on_phase=None) -> str:
+    """Execute a checked plan (pre-grasp, approach, close, lift + hold) and judge it from the simulator.
+
+    ``placed``: every object in the scene by name; ``frame``: the capture the grasp came from (for the
+    judge's TCP offsets). Fills ``obs`` (contacts, lifts) and returns the outcome category.
+    """
+    phase = on_phase or (lambda name, w: None)
+    z0 = {o.body: world.object_height(o) for o in placed.values()}
+    world.set_gripper(0.08)
+    world.follow(plan.segments["pregrasp"].q)
+    phase("pre-grasp", world)
+    world.follow(plan.segments["approach"].q)
+    phase("approach", world)
+    world.close_gripper()
+    phase("close", world)
+    obs.contacts_closed = world.finger_contacts()
+    world.follow(plan.segments["lift"].q, settle_steps=int(round(hold_s * 240)))
+    phase("lift + hold", world)
+    # judged from the simulator: what happened, not what the robot decided
+    obs.contacts_held = world.finger_contacts()
+    obs.lift_m = {o.body: world.object_height(o) - z0[o.body] for o in placed.values()}
+    gt_mask = world.part_mask(frame, target, part)
+    obs.tcp_offset_along_m, obs.tcp_offset_lateral_m = _tcp_offsets(plan.T_base_tcp, frame, gt_mask)
+    return outcomes.classify(obs)
 
 
 def _perception_iou(frame, world: SimWorld, target, part: str, res) -> tuple[float | None, float]:

@@ -9,7 +9,7 @@ from anypart.codec import decode_depth, decode_intrinsics, decode_mask
 from anypart.errors import InvalidArgument, NotFound
 from anypart.grasp.registry import GRASP_BACKENDS
 from anypart.grasp.scene import SceneCache, prepare_scene
-from anypart.grasp.stage import Mode, predict_grasps
+from anypart.grasp.stage import Mode, predict_grasps, resolve_ranking
 from anypart.grasps import to_proto
 from anypart.serving.config import ServerConfig
 from anypart.serving.host import ServiceHost
@@ -40,9 +40,7 @@ class GraspServicer(grasp_pb2_grpc.GraspServiceServicer, ModelServicer):
         return await asyncio.to_thread(decode_and_prepare)
 
     def _ranking(self) -> str:
-        if self.ranking != "auto":
-            return self.ranking
-        return "quality" if getattr(self.backend, "needs_quality_ranking", False) else "backend"
+        return resolve_ranking(self.backend, self.ranking)
 
     async def PrepareScene(self, request, context):
         self.require_ready()

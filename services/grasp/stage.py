@@ -179,6 +179,15 @@ def rank_by_quality(scene: Scene, cands: GraspSet, part_points: np.ndarray,
 RANKINGS = ("quality", "backend")  # quality: the one quality model; backend: each backend's own score (ablation)
 
 
+def resolve_ranking(backend: GraspBackend, ranking: str = "auto") -> str:
+    """``auto``: the quality model for backends that ask for it (hybrid), else the backend's own score."""
+    if ranking == "auto":
+        return "quality" if getattr(backend, "needs_quality_ranking", False) else "backend"
+    if ranking not in RANKINGS:
+        raise ValueError(f"ranking must be auto or one of {RANKINGS}, got {ranking!r}")
+    return ranking
+
+
 def predict_grasps(backend: GraspBackend, scene: Scene, part_mask: np.ndarray, mode: Mode = Mode.MASK,
                    top_k: int = 10, seed: int = 0, quality_model: "GripModel | None" = None,
                    ranking: str = "quality") -> GraspSet:

@@ -1,0 +1,149 @@
+"""Open-loop grasp success per backend: each backend's ranked grasps executed in pybullet on held-out variants.
+
+A fixed grid of cases (one generated instance per object type with a variant seed the planners were not
+developed on, every part, each yaw of ``yaws_deg`` at the trials' placement) is captured from the trials'
+fixed views through the D435-like sensor model; the view showing most of the part (ground-truth mask:
+perception isolated) is given to every backend in-process. Each backend's top-k grasps are then executed
+one by one, each in a fresh world from the ready pose, open-loop: Pinocchio IK and Ruckig segments, no
+world-model collision check and no fallback to another grasp, judged by the trials' outcome categories.
+
+- ``success_at_1``: cases whose top-ranked grasp lifted and held the part (an unreachable or missing grasp
+  counts as a failure);
+- ``success_executed``: successes among all executed top-k grasps (unreachable ones left out);
+- ``unreachable``: grasps with no IK solution, a limit violation or an approach off its straight line.
+"""
+from __future__ import annotations
+
+import tempfile
+import time
+from collections import Counter
+from dataclasses import dataclass
+
+import numpy as np
+
+
+@dataclass(frozen=True)
+class OpenLoopConfig:
+    variant_seed: int = 4  # generated object instances; the planners were developed on seed 1
+    yaws_deg: tuple[float, ...] = (0.0,)  # object yaw at the trials' placement, degrees
+    top_k: int = 3  # grasps executed per backend and case
+    depth_noise: str = "d435"  # the sensor model, or "none"
+    types: tuple[str, ...] = ()  # object types to keep ("mug", "frying pan"); empty: all sixteen
+    hold_s: float = 2.0  # hold after the lift before judging, s
+
+
+def cases(cfg: OpenLoopConfig, out_dir: str) -> tuple[list, list[tuple[str, str, float]]]:
+    from anypart.robot.objects import load_library
+    from anypart.robot.objects.families import generate_variants
+    from anypart.robot.trials import object_type
+
+    generate_variants(1, cfg.variant_seed, out_dir)
+    lib = load_library(out_dir)
+    if cfg.types:
+        lib = [o for o in lib if object_type(o.name) in cfg.types]
+    return lib, [(o.name, part, float(yaw)) for o in lib for part in o.parts for yaw in cfg.yaws_deg]
+
+
+def _place(lib: dict, name: str, yaw_deg: float, seed: int):
+    from anypart.robot.sim import SimWorld
+    from anypart.robot.trials import OBJECT_XY
+
+    world = SimWorld(seed=seed)
+    target = world.add_object(lib[name], OBJECT_XY, float(np.radians(yaw_deg)))
+    world.settle(240)
+    return world, target
+
+
+def run(backends: tuple[str, ...] = ("antipodal", "contact-graspnet", "hybrid"), cfg: OpenLoopConfig = OpenLoopConfig(),
+        progress=None) -> dict:
+    """``progress(done, total, label)`` is called after each case."""
+    from anypart.grasp.registry import GRASP_BACKENDS
+    from anypart.grasp.scene import prepare_scene
+    from anypart.grasp.stage import predict_grasps, resolve_ranking
+    from anypart.robot import outcomes
+    from anypart.robot.depth_sensor import DepthNoise
+    from anypart.robot.errors import RobotError
+    from anypart.robot.executor import GraspExecutor
+    from anypart.robot.panda import Q_READY
+    from anypart.robot.trials import TrialConfig, TrialRunner, execute_plan, object_type
+
+    t_start = time.perf_counter()
+    loaded = {}
+    out: dict = {"variant_seed": cfg.variant_seed, "yaws_deg": list(cfg.yaws_deg), "top_k": cfg.top_k,
+                 "depth_noise": cfg.depth_noise, "backends": {}}
+    for name in backends:
+        b = GRASP_BACKENDS.create(name)
+        if not b.weights_present():
+            out["backends"][name] = {"error": "weights not present"}
+            continue
+        b.load()
+        b.warmup()
+        loaded[name] = b
+    with tempfile.TemporaryDirectory() as tmp:
+        library, grid = cases(cfg, tmp)
+        lib = {o.name: o for o in library}
+        runner = TrialRunner(None, library, "gt", "", None, save_images=False,
+                             config=TrialConfig(depth_noise=DepthNoise.named(cfg.depth_noise)))
+        stats = {n: {"cases": 0, "top1": 0, "executed": 0, "success": 0, "unreachable": 0, "no_grasp": 0,
+                     "outcomes": Counter(), "by_type": {}, "ms": []} for n in loaded}
+        for ci, (obj, part, yaw) in enumerate(grid):
+            seed = 1000 + ci
+            world, target = _place(lib, obj, yaw, seed)
+            frames = runner.capture_views(world, np.random.default_rng(seed))
+            masks = [world.part_mask(f, target, part) & (f["depth"] > 0) for f in frames]
+            world.close()
+            v = int(np.argmax([m.sum() for m in masks]))
+            frame, mask = frames[v], masks[v]
+            scene = prepare_scene(frame["depth"], frame["K"])
+            for name, backend in loaded.items():
+                st = stats[name]
+                st["cases"] += 1
+                t = time.perf_counter()
+                g = predict_grasps(backend, scene, mask, top_k=cfg.top_k, seed=0,
+                                   ranking=resolve_ranking(backend)) if mask.any() else None
+                st["ms"].append((time.perf_counter() - t) * 1000.0)
+                typ = object_type(obj)
+                row = st["by_type"].setdefault(typ, {"cases": 0, "top1": 0})
+                row["cases"] += 1
+                if g is None or len(g) == 0:
+                    st["no_grasp"] += 1
+                    st["outcomes"][outcomes.NO_GRASP] += 1
+                    continue
+                gb = g.transformed(frame["T_base_cam"])
+                for k in range(len(gb)):
+                    world, target = _place(lib, obj, yaw, seed)
+                    try:
+                        world.reset_arm(Q_READY)
+                        choice = GraspExecutor(runner.kin, None, protocol="paper").choose(gb.take([k]), world.q())
+                        if choice.plan is None:
+                            st["unreachable"] += 1
+                            st["outcomes"][outcomes.KINEMATICS] += 1
+                            continue
+                        links = frozenset(l for l, n in target.links.items() if n == part)
+                        obs = outcomes.Observation(produced=True, feasible=True, target_body=target.body,
+                                                   target_links=links)
+                        res = execute_plan(world, choice.plan, {obj: target}, target, part, frame, obs, cfg.hold_s)
+                    except RobotError:
+                        st["unreachable"] += 1
+                        st["outcomes"][outcomes.KINEMATICS] += 1
+                        continue
+                    finally:
+                        world.close()
+                    st["executed"] += 1
+                    st["outcomes"][res] += 1
+                    ok = res == outcomes.SUCCESS
+                    st["success"] += ok
+                    if k == 0 and ok:
+                        st["top1"] += 1
+                        row["top1"] += 1
+            if progress is not None:
+                progress(ci + 1, len(grid), f"{obj} / {part}")
+    for name, st in stats.items():
+        out["backends"][name] = {
+            "cases": st["cases"], "success_at_1": st["top1"] / max(1, st["cases"]),
+            "success_executed": st["success"] / max(1, st["executed"]), "executed": st["executed"],
+            "unreachable": st["unreachable"], "no_grasp_cases": st["no_grasp"],
+            "outcomes": dict(st["outcomes"]), "stage_ms_median": float(np.median(st["ms"])) if st["ms"] else None,
+            "by_type": {t: r["top1"] / r["cases"] for t, r in sorted(st["by_type"].items())}}
+    out["wall_s"] = time.perf_counter() - t_start
+    return out
