@@ -93,6 +93,19 @@ def estimate_object(scene: Scene, part_points: np.ndarray, model: GripModel = Gr
     return ObjectEstimate(com, model.density_kg_m3 * volume, len(obj))
 
 
+def gravity_hold(obj: ObjectEstimate, R: np.ndarray, centers: np.ndarray, up: np.ndarray,
+                 model: GripModel = GripModel(), with_lever: bool = False):
+    """The gravity-wrench term (A,) of grasps (rotations R (A, 3, 3), TCPs (A, 3), camera frame): 1 / (1 + (tau /
+    tau_max)^2) with tau the object's weight's torque about each closing axis; with ``with_lever`` also the lever
+    arms (A,), m."""
+    rel = obj.com_m[None] - centers
+    down = -up  # gravity, in the camera frame (the support plane's normal points up)
+    d_axis = np.abs(np.einsum("nj,nj->n", np.cross(rel, down[None]), R[:, :, 1]))  # lever arm about y
+    tau = obj.mass_kg * G_M_S2 * d_axis
+    hold = 1.0 / (1.0 + (tau / model.torque_capacity_nm) ** 2)
+    return (hold, d_axis) if with_lever else hold
+
+
 def grasp_quality(scene: Scene, grasps: GraspSet, part_points: np.ndarray, model: GripModel = GripModel(),
                   obj: ObjectEstimate | None = None) -> tuple[np.ndarray, dict[str, np.ndarray]]:
     """Scores (N,) in [0, 1] and the terms (fc, area, clear, hold) of each grasp (see the module docstring)."""
@@ -139,10 +152,7 @@ def grasp_quality(scene: Scene, grasps: GraspSet, part_points: np.ndarray, model
                 clear[i] = float(np.exp(-foreign / 8.0))
     # the gravity wrench about the closing axis
     obj = obj if obj is not None else estimate_object(scene, part_points, model)
-    rel = obj.com_m[None] - grasps.poses[:, :3, 3]
-    down = -scene.up  # gravity, in the camera frame (the support plane's normal points up)
-    d_axis = np.abs(np.einsum("nj,nj->n", np.cross(rel, down[None]), y))  # lever arm of the weight about y
-    tau = obj.mass_kg * G_M_S2 * d_axis
-    hold = 1.0 / (1.0 + (tau / model.torque_capacity_nm) ** 2)
+    hold, d_axis = gravity_hold(obj, grasps.poses[:, :3, :3], grasps.poses[:, :3, 3], scene.up, model,
+                                with_lever=True)
     score = fc * (0.25 + 0.75 * area) * clear * hold
     return score, {"fc": fc, "area": area, "clear": clear, "hold": hold, "d_axis_m": d_axis, "extent_m": extent}

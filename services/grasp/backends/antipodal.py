@@ -24,9 +24,11 @@ import numpy as np
 
 from anypart.grasp import gripper
 from anypart.grasp.base import GraspBackend
+from anypart.grasp.quality import GripModel, estimate_object, gravity_hold
 from anypart.grasp.scene import Scene, backproject, estimate_normals, voxel_downsample
 from anypart.grasp.stage import in_free_space
 from anypart.grasps import GraspSet, stack_poses
+from anypart.torch_utils import ieee_denormals
 
 BIN_M = 0.004  # closing-axis histogram bin, metres
 HALF_SPAN_M = 0.06  # how far along the closing axis to look for the part's extent
@@ -40,7 +42,10 @@ PAD_FULL_OVERLAP_M = 0.02  # pads reaching this far past the contact surface sco
 # a side, whose estimated normals lie between the two, is neither)
 FACE_MIN_COS = 0.7
 FOREIGN_GAP_M = 0.005  # a scene point this far from every part point is not the part, metres
-FOREIGN_SCALE = 4.0  # each foreign point between the pads costs exp(-1/FOREIGN_SCALE) of the score
+CONTACT_BAND_M = 0.004  # the pads touch the closing region's points this far inward of the part's extremes, m
+WEDGE_LOOK_M = 0.012  # how far past the fingertips to look for the part widening, metres
+WEDGE_MARGIN_M = 0.003  # ... by more than this beyond the contacts, metres
+HOLD_WEIGHT = 0.6  # share of the score scaled by the gravity-wrench term (a heavy part is held near the mass)
 EDGE_BAND_M = 0.004  # the outline's two sample bands lie beyond +-this across the finger width, metres
 EDGE_MIN_COS = 0.8  # outline normal within 37 degrees of the closing axis (the 0.6 friction cone + 6 deg for voxels)
 
@@ -66,6 +71,7 @@ class AntipodalBackend(GraspBackend):
         self.num_seeds = int(num_seeds)
         self.num_angles = int(num_angles)
         self.depths = np.array(depths, dtype=np.float64)
+        self.grip = GripModel()  # the gripper and the object's assumed density, for the gravity-wrench term
 
     def frames(self, p: np.ndarray, n: np.ndarray, up: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Candidate rotations (A, 3, 3) (columns x, y, z) and the seed index of each."""
@@ -199,7 +205,7 @@ class AntipodalBackend(GraspBackend):
             face = sel & (outward >= FACE_MIN_COS)
             n_face = face.sum(1)
             along = np.where(face, outward, 0.0).sum(1) / np.maximum(n_face, 1)
-            observed = n_face >= 2
+            observed = n_face >= 1  # one 4 mm voxel of a seen face decides (a curved side shows few)
             seen.append(observed)
             cone_ok &= ~observed | (along >= cos_cone)
             quality += np.where(observed, along, 0.5) / 2
@@ -213,6 +219,13 @@ class AntipodalBackend(GraspBackend):
         lean = np.where(outline > 0, np.sqrt(np.maximum(1.0 / np.maximum(outline, 1e-6) ** 2 - 1.0, 0.0)), 0.0)
         lean = np.minimum(lean, 1.0) * gripper.FINGER_HALF_X
         cone_ok &= edge >= EDGE_MIN_COS
+        # a part that widens just past the fingertips (a cylinder's front taken at a shallow depth) meets the pads
+        # on a surface that tapers toward the palm: closing squeezes it out of the hand
+        beyond = (zc > gripper.FINGER_Z[1]) & (zc <= gripper.FINGER_Z[1] + WEDGE_LOOK_M) & \
+            (np.abs(x) <= gripper.FINGER_HALF_X)
+        wider = beyond & ((y < y_min[:, None] - WEDGE_MARGIN_M) | (y > y_max[:, None] + WEDGE_MARGIN_M)) & \
+            (np.abs(y) <= HALF_SPAN_M)
+        cone_ok &= wider.sum(1) < 2
         keep = np.nonzero(cone_ok)[0]
         if len(keep) == 0:
             return GraspSet()
@@ -238,8 +251,12 @@ class AntipodalBackend(GraspBackend):
         view = np.einsum("aj,aj->a", R[:, :, 2], ray)
         support = np.minimum(count / 30.0, 1.0)
         pads = np.clip(overlap / PAD_FULL_OVERLAP_M, 0.0, 1.0)
-        foreign = self._foreign_between_pads(scene, P, R, centers, width)
-        score = (0.35 * quality + 0.25 * support + 0.2 * view + 0.2 * pads) * np.exp(-foreign / FOREIGN_SCALE)
+        with ieee_denormals():  # scipy KD-trees (see ieee_denormals)
+            foreign = self._foreign_share(scene, P, R, centers, width)
+            obj = estimate_object(scene, P, self.grip)
+        hold = gravity_hold(obj, R, centers, scene.up, self.grip)
+        score = (0.35 * quality + 0.25 * support + 0.2 * view + 0.2 * pads) * (1.0 - foreign) * \
+            (1.0 - HOLD_WEIGHT + HOLD_WEIGHT * hold)
         # the support plane analytically first (exact for the box model, and right where the table is
         # occluded), then the point check on the best-scored first (stable: ties keep candidate order)
         above = gripper.lowest_above_plane(R, centers, width, scene.up, scene.plane_d) > 0.001
@@ -262,13 +279,13 @@ class AntipodalBackend(GraspBackend):
         return GraspSet(poses, width, score, contacts[g])
 
     @staticmethod
-    def _foreign_between_pads(scene: Scene, P: np.ndarray, R: np.ndarray, centers: np.ndarray,
-                              width: np.ndarray) -> np.ndarray:
-        """Observed points between the pads that are not the part (nor the table), per candidate, (A,).
+    def _foreign_share(scene: Scene, P: np.ndarray, R: np.ndarray, centers: np.ndarray, width: np.ndarray) -> np.ndarray:
+        """The share of what each candidate's pads would touch that is not the part, (A,) in [0, 1].
 
-        Fingers that reach past the part close on whatever lies beyond it: the body below a mug's 1 cm rim,
-        a brush's bristles beside its handle. Scene points (4 mm cloud) farther than FOREIGN_GAP_M from every
-        part point and more than FOREIGN_GAP_M above the support plane count.
+        The pads touch what lies in the closing region next to them: from each pad inward to CONTACT_BAND_M
+        past the part's extreme there. Observed scene points (4 mm cloud) farther than FOREIGN_GAP_M from
+        every part point and from the support plane are foreign (the body under a mug's 1 cm rim when the
+        pads reach deep, bristles beside a brush's handle); the share is foreign / (foreign + part) points.
         """
         from scipy.spatial import cKDTree
 
@@ -280,12 +297,26 @@ class AntipodalBackend(GraspBackend):
             S = S[~np.isfinite(d)]
         if len(S) == 0:
             return np.zeros(len(R))
-        S32, R32 = S.astype(np.float32).T, R.astype(np.float32)
+        R32, half = R.astype(np.float32), (width / 2)[:, None]
         off = np.einsum("ai,aij->aj", centers.astype(np.float32), R32)
-        x, y, z = (R32[:, :, j] @ S32 - off[:, j:j + 1] for j in range(3))
-        inside = (np.abs(x) <= gripper.FINGER_HALF_X) & (np.abs(y) <= (width / 2)[:, None]) & \
-            (z >= gripper.FINGER_Z[0]) & (z <= gripper.FINGER_Z[1])
-        return inside.sum(1).astype(np.float64)
+
+        def local(Q):
+            Q32 = Q.astype(np.float32).T
+            x, y, z = (R32[:, :, j] @ Q32 - off[:, j:j + 1] for j in range(3))
+            return y, (np.abs(x) <= gripper.FINGER_HALF_X) & (np.abs(y) <= half) & \
+                (z >= gripper.FINGER_Z[0]) & (z <= gripper.FINGER_Z[1])
+
+        yp, inp = local(P)
+        y_lo = np.where(inp, yp, np.inf).min(1)[:, None]
+        y_hi = np.where(inp, yp, -np.inf).max(1)[:, None]
+
+        def touched(y, inside):
+            return (inside & ((y <= y_lo + CONTACT_BAND_M) | (y >= y_hi - CONTACT_BAND_M))).sum(1)
+
+        n_part = touched(yp, inp)
+        ys, ins = local(S)
+        n_foreign = touched(ys, ins)
+        return n_foreign / np.maximum(n_foreign + n_part, 1)
 
     @staticmethod
     def _edge_alignment(x: np.ndarray, y: np.ndarray, inrun: np.ndarray) -> np.ndarray:
