@@ -11,7 +11,7 @@ import time
 
 import numpy as np
 
-from anypart.detector.base import Detection, DetectorBackend
+from anypart.detection import Detection, DetectorBackend
 from anypart.errors import MissingWeights
 from anypart.segmenter.base import SegmenterBackend
 

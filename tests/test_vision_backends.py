@@ -32,8 +32,8 @@ def test_real_clip_tokenisation_offline():
 
 @pytest.mark.parametrize("family", ["owlv2", "owlvit", "grounding-dino"])
 def test_detector_families_load_and_detect(model_dirs, family):
-    from anypart.detector.backends.hf import HFZeroShotDetector
-    from anypart.detector.server import detect
+    from anypart.hf_detection import HFZeroShotDetector
+    from anypart.detection import detect
 
     b = HFZeroShotDetector(f"tiny-{family}", local_dir=model_dirs[family])
     assert b.weights_present()
@@ -43,7 +43,8 @@ def test_detector_families_load_and_detect(model_dirs, family):
     boxes = detect(b, IMG, ["red mug", "cup"], max_boxes=5)
     assert 1 <= len(boxes) <= 5
     for bx in boxes:
-        assert 0 <= bx.x0 < bx.x1 <= 160 and 0 <= bx.y0 < bx.y1 <= 120 and bx.label in ("red mug", "cup")
+        x0, y0, x1, y1 = bx.box
+        assert 0 <= x0 < x1 <= 160 and 0 <= y0 < y1 <= 120 and bx.label in ("red mug", "cup")
     assert [bx.score for bx in boxes] == sorted((bx.score for bx in boxes), reverse=True)
     assert ("red mug", "cup") in b._text_cache  # the prompts' tokens are cached ...
     n = len(b._text_cache)
@@ -60,7 +61,7 @@ def test_boxes_come_back_in_original_pixels(model_dirs, family, expected, monkey
     import torch
     from types import SimpleNamespace
 
-    from anypart.detector.backends.hf import HFZeroShotDetector
+    from anypart.hf_detection import HFZeroShotDetector
 
     b = HFZeroShotDetector("t", local_dir=model_dirs[family])
     b.load()
@@ -81,7 +82,7 @@ def test_cached_text_embeddings_give_the_models_own_forward(model_dirs, family):
     import torch
     from PIL import Image
 
-    from anypart.detector.backends.hf import HFZeroShotDetector
+    from anypart.hf_detection import HFZeroShotDetector
 
     b = HFZeroShotDetector("t", local_dir=model_dirs[family])
     b.load()
@@ -150,7 +151,7 @@ def test_any_hub_id_or_directory_is_a_backend(model_dirs):
 
 
 def test_vlpart_without_detectron2_is_not_serving_with_a_clear_message():
-    from anypart.detector.server import detect  # noqa: F401  (module import must not need detectron2)
+    from anypart.detection import detect  # noqa: F401  (module import must not need detectron2)
     from anypart.errors import FailedPrecondition
     from anypart.segmenter.registry import SEGMENTER_BACKENDS
 
@@ -161,7 +162,7 @@ def test_vlpart_without_detectron2_is_not_serving_with_a_clear_message():
 
 def test_detector_and_segmenter_serve_tiny_models_over_grpc(model_dirs):
     from anypart.codec import decode_mask, encode_image
-    from anypart.detector.backends.hf import HFZeroShotDetector
+    from anypart.hf_detection import HFZeroShotDetector
     from anypart.detector.server import create as det
     from anypart.segmenter.backends.clipseg import CLIPSegBackend
     from anypart.segmenter.server import create as seg
@@ -185,7 +186,7 @@ def test_detector_and_segmenter_serve_tiny_models_over_grpc(model_dirs):
 
 
 def test_grounded_sam_detects_the_part_then_masks_it(model_dirs, monkeypatch):
-    from anypart.detector.base import Detection
+    from anypart.detection import Detection
     from anypart.segmenter.backends.grounded_sam import GroundedSamBackend
     from anypart.segmenter.server import segment
 
@@ -209,7 +210,7 @@ def test_grounded_sam_detects_the_part_then_masks_it(model_dirs, monkeypatch):
 
 
 def test_grounded_sam2_masks_the_detected_box_at_crop_resolution(model_dirs, monkeypatch):
-    from anypart.detector.base import Detection
+    from anypart.detection import Detection
     from anypart.segmenter.registry import SEGMENTER_BACKENDS
     from anypart.segmenter.server import segment
 
@@ -319,7 +320,7 @@ def test_omdet_turbo_loads_a_timm_backbone_checkpoint_and_detects(omdet_dir):
     import json
 
     from anypart.detector.registry import DETECTOR_BACKENDS
-    from anypart.detector.server import detect
+    from anypart.detection import detect
 
     assert json.load(open(f"{omdet_dir}/config.json"))["backbone_config"]["model_type"] == "timm_backbone"
     b = DETECTOR_BACKENDS.create("omdet-turbo", local_dir=omdet_dir)
@@ -329,7 +330,8 @@ def test_omdet_turbo_loads_a_timm_backbone_checkpoint_and_detects(omdet_dir):
     boxes = detect(b, IMG, ["red mug", "cup"], max_boxes=5)
     assert 1 <= len(boxes) <= 5
     for bx in boxes:
-        assert 0 <= bx.x0 <= bx.x1 <= 160 and 0 <= bx.y0 <= bx.y1 <= 120 and bx.label in ("red mug", "cup")
+        x0, y0, x1, y1 = bx.box
+        assert 0 <= x0 <= x1 <= 160 and 0 <= y0 <= y1 <= 120 and bx.label in ("red mug", "cup")
     t = b._text_inputs(["red mug", "cup"])
     assert t["classes_input_ids"].shape == (2, 77) and t["classes_structure"].tolist() == [2]
     # the checkpoint's DetrImageProcessor settings: resize, then (pixel - mean) / std on 0-255 values

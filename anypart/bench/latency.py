@@ -12,7 +12,7 @@ import time
 
 import numpy as np
 
-from anypart.detector.base import Detection, DetectorBackend
+from anypart.detection import Detection, DetectorBackend
 from anypart.segmenter.base import SegmenterBackend
 
 DETECT_DELAY_S = float(os.environ.get("ANYPART_BENCH_DETECT_S", "0.15"))
@@ -66,9 +66,9 @@ class LocalStages:
 
     async def detect(self, rid, image, prompts, timeout, depth=None):
         from anypart.codec import decode_image
-        from anypart.detector.server import detect
+        from anypart.detection import detect, to_proto
 
-        return await asyncio.to_thread(detect, self.det, decode_image(image), prompts)
+        return to_proto(await asyncio.to_thread(detect, self.det, decode_image(image), prompts))
 
     async def segment(self, rid, crop, part, obj, timeout, depth=None):
         from anypart.codec import decode_image

@@ -256,7 +256,7 @@ def evaluate(root: str, detector, segmenter, held_out_types=()) -> dict:
     backends that use it when the dataset has it. ``held_out_types``: object types reported apart (``by_group``)."""
     import resource
 
-    from anypart.detector.server import detect
+    from anypart.detection import detect
     from anypart.orchestrator.pipeline import BOX_EXPAND, expand_box
     from anypart.robot.trials import object_type
     from anypart.segmenter.server import segment
@@ -275,8 +275,8 @@ def evaluate(root: str, detector, segmenter, held_out_types=()) -> dict:
         if boxes:
             b = boxes[0]
             if meta.get("object_box"):
-                box_ious.append(box_iou((b.x0, b.y0, b.x1, b.y1), meta["object_box"]))
-            x0, y0, x1, y1 = expand_box((b.x0, b.y0, b.x1, b.y1), BOX_EXPAND, w, h)
+                box_ious.append(box_iou(b.box, meta["object_box"]))
+            x0, y0, x1, y1 = expand_box(b.box, BOX_EXPAND, w, h)
             t = time.perf_counter()
             sd = depth[y0:y1, x0:x1] if depth is not None and getattr(segmenter, "uses_depth", False) else None
             m, _ = segment(segmenter, rgb[y0:y1, x0:x1], meta["part"], meta["object"], sd)

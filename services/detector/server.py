@@ -6,31 +6,16 @@ import asyncio
 import time
 
 from anypart.codec import decode_image_and_depth
+from anypart.detection import detect, to_proto
 from anypart.errors import InvalidArgument
 from anypart.prompt import MAX_PROMPTS, check_text
 from anypart.serving.config import ServerConfig
 from anypart.serving.host import ServiceHost
 from anypart.serving.metrics import stage_timer
 from anypart.serving.model import ModelServicer, model_host
-from anypart.v1 import common_pb2, detector_pb2, detector_pb2_grpc
+from anypart.v1 import detector_pb2, detector_pb2_grpc
 
 SERVICE = "anypart.v1.DetectorService"
-
-
-def detect(backend, image, prompts: list[str], score_threshold: float = 0.0, max_boxes: int = 0, depth=None):
-    """The detection stage: boxes clipped to the image, best first, thresholded (depth for backends that use it)."""
-    h, w = image.shape[:2]
-    dets = []
-    found = backend.detect(image, prompts, depth=depth) if depth is not None else backend.detect(image, prompts)
-    for d in found:
-        x0, y0, x1, y1 = (float(v) for v in d.box)
-        x0, x1 = max(0.0, min(x0, x1)), min(float(w), max(x0, x1))
-        y0, y1 = max(0.0, min(y0, y1)), min(float(h), max(y0, y1))
-        if x1 - x0 < 1 or y1 - y0 < 1 or d.score < score_threshold:
-            continue
-        dets.append(common_pb2.Box(x0=x0, y0=y0, x1=x1, y1=y1, score=float(d.score), label=d.label))
-    dets.sort(key=lambda b: -b.score)
-    return dets[:max_boxes] if max_boxes else dets
 
 
 class DetectorServicer(detector_pb2_grpc.DetectorServiceServicer, ModelServicer):
@@ -45,9 +30,9 @@ class DetectorServicer(detector_pb2_grpc.DetectorServiceServicer, ModelServicer)
         image, depth = await asyncio.to_thread(decode_image_and_depth, request, getattr(self.backend, "uses_depth", False))
         t0 = time.perf_counter()
         with stage_timer("detect"):
-            boxes = await self.run(detect, self.backend, image, prompts, request.score_threshold,
-                                   request.max_boxes, depth)
-        return detector_pb2.DetectResponse(boxes=boxes, inference_ms=(time.perf_counter() - t0) * 1000.0)
+            dets = await self.run(detect, self.backend, image, prompts, request.score_threshold,
+                                  request.max_boxes, depth)
+        return detector_pb2.DetectResponse(boxes=to_proto(dets), inference_ms=(time.perf_counter() - t0) * 1000.0)
 
     async def Describe(self, request, context):
         return detector_pb2.DetectorServiceDescribeResponse(backend=self.backend_info())

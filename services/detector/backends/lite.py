@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from anypart.detector.base import Detection, DetectorBackend
+from anypart.detection import Detection, DetectorBackend
 from anypart.lite import model as lite
 
 MASK_THRESHOLD = 0.5  # probability above which a pixel belongs to the object

@@ -22,8 +22,8 @@ import os
 
 import numpy as np
 
-from anypart.detector.backends.hf import HFZeroShotDetector
-from anypart.detector.base import Detection
+from anypart.hf_detection import HFZeroShotDetector
+from anypart.detection import Detection
 from anypart.errors import FailedPrecondition
 
 

@@ -15,7 +15,8 @@ from __future__ import annotations
 import numpy as np
 
 from anypart import weights
-from anypart.detector.backends.hf import HFZeroShotDetector
+from anypart.detection import HF_DETECTORS, detect
+from anypart.hf_detection import HFZeroShotDetector
 from anypart.segmenter.base import SegmenterBackend
 
 
@@ -72,9 +73,7 @@ class GroundedSamBackend(SegmenterBackend):
         self.local_dir = local_dir
         self.threads = threads
         self.box_threshold = float(box_threshold)
-        from anypart.detector.registry import DETECTOR_BACKENDS
-
-        entry_id = detector_model_id or (DETECTOR_BACKENDS.entry(detector).model_id if detector else None)
+        entry_id = detector_model_id or (HF_DETECTORS[detector][0] if detector in HF_DETECTORS else detector)
         self.detector = HFZeroShotDetector(detector, entry_id, device, local_dir=detector_dir, threads=threads)
 
     def weights_present(self) -> bool:
@@ -135,12 +134,10 @@ class GroundedSamBackend(SegmenterBackend):
         return masks[0][0, 0].numpy().astype(bool), float(out.iou_scores.float().reshape(-1)[0])
 
     def segment(self, crop: np.ndarray, part: str, object_: str = "") -> tuple[np.ndarray, float]:
-        from anypart.detector.server import detect
-
         prompt = f"{object_} {part}".strip() if object_ else part
         boxes = detect(self.detector, crop, [prompt], score_threshold=self.box_threshold, max_boxes=1)
         if not boxes:
             return np.zeros(crop.shape[:2], bool), 0.0
         b = boxes[0]
-        mask, iou = self.mask_for_box(crop, (b.x0, b.y0, b.x1, b.y1))
+        mask, iou = self.mask_for_box(crop, b.box)
         return mask, iou * float(b.score)

@@ -15,7 +15,7 @@ from __future__ import annotations
 import numpy as np
 
 from anypart import weights
-from anypart.detector.base import Detection, DetectorBackend
+from anypart.detection import Detection, DetectorBackend
 from anypart.errors import FailedPrecondition
 
 SUPPORTED = ("owlv2", "owlvit", "grounding-dino")
