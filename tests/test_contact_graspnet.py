@@ -39,7 +39,8 @@ def backend():
 @pytest.mark.parametrize("kind,part", [("mug", "handle"), ("box", "box")])
 def test_grasps_on_the_part_collision_free(backend, kind, part):
     from anypart.grasp.scene import prepare_scene
-    from anypart.grasp.stage import Mode, collision_free, on_mask, predict_grasps
+    from anypart.grasp.collision import collision_free
+    from anypart.grasp.stage import Mode, on_mask, predict_grasps
     from anypart.grasp.synthetic import default_scene
 
     s = default_scene(kind, yaw=0.3)

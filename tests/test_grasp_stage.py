@@ -8,7 +8,8 @@ from anypart.errors import InvalidArgument
 from anypart.grasp import gripper
 from anypart.grasp.backends.antipodal import AntipodalBackend
 from anypart.grasp.scene import prepare_scene
-from anypart.grasp.stage import Mode, collision_free, on_mask, predict_grasps
+from anypart.grasp.collision import collision_free
+from anypart.grasp.stage import Mode, on_mask, predict_grasps
 from anypart.geometry import look_at
 from anypart.grasp.synthetic import Box, default_scene, mug, render
 

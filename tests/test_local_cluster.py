@@ -2,6 +2,7 @@
 from __future__ import annotations
 
 import json
+import os
 import subprocess
 import sys
 
@@ -39,15 +40,26 @@ def test_cli_grasp_json_on_a_real_depth_png(local_cluster, mug_scene, tmp_path):
     assert r.returncode == 0, r.stderr
     res = json.loads(r.stdout.strip().splitlines()[-1])
     assert res["grasps"] and res["box"] is None and "predict_grasps" in res["timings_ms"]
-    from anypart.grasp.scene import project
+    from anypart.grasp import gripper
+    from anypart.grasps import matrix_from_quat
+    from anypart.grasp.synthetic import Box
 
-    dil = cv2.dilate(s.mask("handle").astype(np.uint8), np.ones((9, 9), np.uint8)) > 0
+    handle = [p for p in s.primitives if p.label == "handle" and isinstance(p, Box)]
     for g in res["grasps"]:
         assert 0 < g["width"] <= 0.08
-        u, v = np.round(project(np.array([g["position"]]), s.K)[0]).astype(int)
-        # the TCP lies between the fingertips, on the handle's image region
-        assert dil[v, u], (u, v)
         assert abs(np.linalg.norm(g["quaternion"]) - 1) < 1e-6
+        # the handle's true geometry lies between the fingers: samples of the closing region (TCP frame) in the world
+        R = s.T_world_cam[:3, :3] @ matrix_from_quat(g["quaternion"])
+        t = s.T_world_cam[:3, :3] @ np.asarray(g["position"]) + s.T_world_cam[:3, 3]
+        lo, hi = gripper.boxes(g["width"])["closing"]
+        grid = np.stack(np.meshgrid(*[np.linspace(a, b, 7) for a, b in zip(lo, hi)]), -1).reshape(-1, 3)
+        pts = grid @ R.T + t
+        inside = False
+        for b in handle:
+            c, sn = np.cos(b.yaw), np.sin(b.yaw)
+            local = (pts - np.asarray(b.center)) @ np.array([[c, -sn, 0], [sn, c, 0], [0, 0, 1]])
+            inside |= bool(np.all(np.abs(local) <= np.asarray(b.size) / 2, axis=1).any())
+        assert inside, f"no part of the handle between the fingers of the grasp at {np.round(t, 3)}"
     assert out.exists() and cv2.imread(str(out)).shape == s.rgb.shape
 
 
@@ -71,6 +83,18 @@ def test_models_list_runs_without_weights():
     assert r.returncode == 0, r.stderr
     rows = {x["name"]: x for x in json.loads(r.stdout)}
     assert rows["antipodal"]["weights_present"] and not rows["owlv2-b16-ensemble"]["weights_present"]
+
+
+def test_models_list_never_cuts_a_name_in_a_narrow_pipe():
+    env = {**os.environ, "COLUMNS": "50"}
+    r = subprocess.run([sys.executable, "-m", "anypart", "models", "list"], capture_output=True, text=True,
+                       timeout=120, env=env)
+    assert r.returncode == 0, r.stderr
+    rows = json.loads(subprocess.run([sys.executable, "-m", "anypart", "models", "list", "--json"],
+                                     capture_output=True, text=True, timeout=120).stdout)
+    cells = {c.strip() for line in r.stdout.splitlines() for c in line.split("│")}
+    assert "…" not in r.stdout
+    assert all(row["name"] in cells for row in rows), [row["name"] for row in rows if row["name"] not in cells]
 
 
 def test_orchestrator_never_imports_torch():

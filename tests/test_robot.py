@@ -121,7 +121,6 @@ def test_short_trials_run_end_to_end(cluster, tmp_path):
 
     from typer.testing import CliRunner
 
-    from anypart import cli_extra  # noqa: F401
     from anypart.cli import app
 
     r = CliRunner().invoke(app, ["sim", "trials", "--server", cluster["orchestrator"].address, "--scenes", "both",

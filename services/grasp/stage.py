@@ -14,6 +14,7 @@ import numpy as np
 from anypart.errors import InvalidArgument
 from anypart.grasp import gripper
 from anypart.grasp.base import GraspBackend
+from anypart.grasp.collision import collision_free
 from anypart.grasp.scene import Scene, backproject, project
 from anypart.grasps import GraspSet
 
@@ -54,46 +55,6 @@ def on_mask(scene: Scene, grasps: GraspSet, mask: np.ndarray, dilate_px: int = 3
     ok = np.zeros(len(grasps), dtype=bool)
     ok[inside] = m[uv[inside, 1], uv[inside, 0]]
     return ok
-
-
-OCCLUSION_TOL_M = 0.03  # a finger's inner face this far behind the observed surface lies in unseen volume
-
-
-def in_free_space(scene: Scene, poses: np.ndarray, widths: np.ndarray) -> np.ndarray:
-    """Which grasps' fingers stay out of the space hidden behind observed surfaces.
-
-    A single view does not see an object's back. A finger's inner face that projects onto a pixel
-    whose observed depth is nearer by more than OCCLUSION_TOL_M would lie inside a thick hidden
-    volume (the back of a bottle seen from the side), so it counts as occupied; thin parts (handles,
-    up to ~2 cm) may hide the far finger (pixels without depth count as free).
-    """
-    if len(poses) == 0:
-        return np.zeros(0, dtype=bool)
-    local = gripper.finger_samples(widths, n_y=1)  # (A, m, 3): the fingers' inner faces
-    pts = np.einsum("aij,amj->ami", poses[:, :3, :3], local) + poses[:, None, :3, 3]
-    flat = pts.reshape(-1, 3)
-    uv = np.round(project(flat, scene.K)).astype(np.int64)
-    h, w = scene.shape
-    inside = (uv[:, 0] >= 0) & (uv[:, 0] < w) & (uv[:, 1] >= 0) & (uv[:, 1] < h) & (flat[:, 2] > 0)
-    observed = np.zeros(len(flat))
-    observed[inside] = scene.depth[uv[inside, 1], uv[inside, 0]]
-    hidden = (observed > 0) & (flat[:, 2] > observed + OCCLUSION_TOL_M)
-    return ~hidden.reshape(len(poses), -1).any(axis=1)
-
-
-def collision_free(scene: Scene, grasps: GraspSet, margin: float = 0.0) -> np.ndarray:
-    """Which grasps' hand (palm and fingers at their width) contains no scene point, with the fingers
-    out of unseen space."""
-    ok = np.zeros(len(grasps), dtype=bool)
-    for i in range(len(grasps)):
-        T = grasps.poses[i]
-        idx = scene.tree.query_ball_point(T[:3, 3], r=gripper.REACH_M + 0.01)
-        if not idx:
-            ok[i] = True
-            continue
-        local = (scene.points[idx] - T[:3, 3]) @ T[:3, :3]
-        ok[i] = gripper.collision_counts(local[None], grasps.widths[i:i + 1], margin)[0] == 0
-    return ok & in_free_space(scene, grasps.poses, grasps.widths)
 
 
 BACKOFF_M = (0.004, 0.008, 0.012)  # how far a colliding grasp may retreat along its approach

@@ -26,7 +26,7 @@ from anypart.grasp import gripper
 from anypart.grasp.base import GraspBackend
 from anypart.grasp.quality import GripModel, estimate_object, gravity_hold
 from anypart.grasp.scene import Scene, backproject, estimate_normals, voxel_downsample
-from anypart.grasp.stage import in_free_space
+from anypart.grasp.collision import in_free_space
 from anypart.grasps import GraspSet, stack_poses
 from anypart.torch_utils import ieee_denormals
 

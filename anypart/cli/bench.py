@@ -1,7 +1,6 @@
-"""Commands whose modules are larger (benchmarks, demo, simulation); their imports happen per command."""
+"""`anypart bench`: benchmarks, each with a --json summary."""
 from __future__ import annotations
 
-import fnmatch
 import json
 import os
 from typing import Optional
@@ -10,143 +9,12 @@ import typer
 from rich.console import Console
 from rich.table import Table
 
-from anypart.cli import app, bench_app, console, sim_app, train_app
+from anypart.cli._common import console
+
+app = typer.Typer(no_args_is_help=True, help="Benchmarks.")
 
 
-@app.command()
-def demo(out_dir: str = typer.Option("out/demo"), grasp: Optional[str] = typer.Option(None),
-         detector: Optional[str] = typer.Option(None), segmenter: Optional[str] = typer.Option(None),
-         yaw: float = typer.Option(30.0, help="mug orientation, degrees")):
-    """Start the local cluster, ask for "mug, handle" in simulation, execute, report."""
-    from anypart.robot.demo import run_demo
-
-    res = run_demo(out_dir, grasp, detector, segmenter, yaw, console=console)
-    if res["outcome"] != "success":
-        raise typer.Exit(1)
-
-
-@sim_app.command("trials")
-def sim_trials(
-    objects: Optional[str] = typer.Option(None, help="a folder of object URDFs (default: the shipped library)"),
-    variants: int = typer.Option(0, help="N > 0: trials on N generated instances of every object type instead"),
-    variant_seed: int = typer.Option(2, help="seed of the generated instances (develop on one, report on another)"),
-    scenes: str = typer.Option("both", help="single, multi or both"),
-    perception: str = typer.Option("gt", help="gt (ground-truth part masks: perception isolated) or models"),
-    protocol: str = typer.Option("robust", help="paper (top-ranked grasp only) or robust (ranked until feasible)"),
-    depth_noise: str = typer.Option("d435", help="d435 (the sensor model) or none (exact depth)"),
-    unobserved: str = typer.Option("free", help="unobserved space in the world model: free or occupied"),
-    table_height: Optional[float] = typer.Option(None, help="known table height in the base frame, m (default: estimated)"),
-    views: Optional[str] = typer.Option(None, help="a JSON file of observation views [[[eye x,y,z],[look-at x,y,z]], ...]"),
-    grasp: Optional[str] = typer.Option(None, help="grasp backend"),
-    grasp_ranking: str = typer.Option("auto", help="auto (quality for hybrid, else the backend's own score), quality or backend"),
-    seed: int = typer.Option(0),
-    limit: int = typer.Option(0, help="run at most this many trials (0: all)"),
-    only: Optional[str] = typer.Option(None, help="comma-separated shell patterns of trial ids to run, "
-                                                  "e.g. 'single/cup*/rim/*,multi/*'"),
-    multi_scenes: int = typer.Option(10, help="number of cluttered scenes"),
-    out_dir: str = typer.Option("out/trials"),
-    server: Optional[str] = typer.Option(None, help="use a running cluster instead of starting one"),
-    as_json: bool = typer.Option(False, "--json", help="last line: one JSON summary"),
-):
-    """The paper's trial protocol in simulation, decided only from the robot's own sensing; resumes from its JSONL."""
-    from rich.progress import Progress
-
-    from anypart.client import AnyPartClient
-    from anypart.launcher import LocalCluster
-    from anypart.robot.depth_sensor import DepthNoise
-    from anypart.robot.objects import load_library
-    from anypart.robot.objects.families import generate_variants
-    from anypart.robot.trials import (DEFAULT_VIEWS, TrialConfig, TrialConfigError, TrialRunner, append_record,
-                                      load_done, multi_object_trials, sankey_png, single_object_trials, summarise,
-                                      validate_trials)
-    from anypart.robot.world_model import WorldModelConfig
-
-    if scenes not in ("single", "multi", "both"):
-        raise typer.BadParameter("scenes must be single, multi or both", param_hint="--scenes")
-    try:
-        noise = DepthNoise.named(depth_noise)
-        view_list = DEFAULT_VIEWS
-        if views:
-            with open(views) as f:
-                view_list = tuple((tuple(map(float, e)), tuple(map(float, t))) for e, t in json.load(f))
-        cfg = TrialConfig(protocol=protocol, depth_noise=noise, views=view_list,
-                          world=WorldModelConfig(unobserved=unobserved, table_height_m=table_height)).validate()
-    except (ValueError, OSError, TypeError) as e:
-        raise typer.BadParameter(str(e)) from e
-    objects_tag = "shipped" if not objects else os.path.basename(os.path.normpath(objects))
-    if variants:
-        vdir = os.path.join(out_dir, f"objects_v{variants}_seed{variant_seed}")
-        generate_variants(variants, variant_seed, vdir)
-        objects, objects_tag = vdir, f"variants{variants}-seed{variant_seed}"
-    try:
-        lib = load_library(objects)
-    except (ValueError, FileNotFoundError) as e:
-        raise typer.BadParameter(str(e), param_hint="--objects") from e
-    specs = []
-    if scenes in ("single", "both"):
-        specs += single_object_trials(lib, seed)
-    if scenes in ("multi", "both"):
-        specs += multi_object_trials(lib, multi_scenes, seed=seed)
-    if only:
-        patterns = [p.strip() for p in only.split(",") if p.strip()]
-        specs = [s for s in specs if any(fnmatch.fnmatchcase(s.trial_id, p) for p in patterns)]
-        if not specs:
-            raise typer.BadParameter(f"no trial id matches {only!r}", param_hint="--only")
-    if limit:
-        specs = specs[:limit]
-    try:
-        validate_trials(specs, lib)
-    except TrialConfigError as e:
-        raise typer.BadParameter(str(e)) from e
-    os.makedirs(out_dir, exist_ok=True)
-    cluster = None
-    if server is None:
-        console.print("starting the local cluster ...")
-        cluster = LocalCluster(grasp=grasp, port=0, ephemeral=True,
-                               env={"HF_HUB_OFFLINE": "1", "ANYPART_GRASP_RANKING": grasp_ranking}).start()
-        server = cluster.address
-    try:
-        with AnyPartClient(server, timeout_s=120) as client:
-            backend = next((b.name for b in client.list_backends() if b.stage == "grasp"), grasp or "")
-            tag = "" if grasp_ranking == "auto" else f"_rank-{grasp_ranking}"
-            path = os.path.join(out_dir, f"trials_{backend}{tag}_{perception}_{protocol}_{noise.name}_{objects_tag}.jsonl")
-            done = load_done(path)
-            runner = TrialRunner(client, lib, perception, backend, out_dir, config=cfg)
-            records = [done[s.trial_id] for s in specs if s.trial_id in done]
-            todo = [s for s in specs if s.trial_id not in done]
-            console.print(f"{len(specs)} trials ({len(records)} already in {path}); protocol {protocol}, "
-                          f"depth noise {noise.name}, objects {objects_tag}, {len(cfg.views)} views")
-            with Progress(console=console, transient=True) as prog:
-                task = prog.add_task(f"{backend} trials", total=len(specs), completed=len(records))
-                for s in todo:
-                    records.append(append_record(path, runner.run(s)))
-                    prog.advance(task)
-    except TrialConfigError as e:
-        raise typer.BadParameter(str(e)) from e
-    finally:
-        if cluster is not None:
-            cluster.stop()
-    out = Console()
-    summary = summarise(records)
-    summary["objects"] = objects_tag
-    summary["grasp_ranking"] = grasp_ranking
-    for scene, s in summary["by_scene"].items():
-        t = Table(title=f"{scene}-object scenes ({backend}, perception {perception}, protocol {protocol}): "
-                        f"{s['trials']} trials")
-        t.add_column("outcome")
-        t.add_column("count", justify="right")
-        t.add_column("share", justify="right")
-        for k, v in s["outcomes"].items():
-            t.add_row(k, str(v), f"{100 * v / max(1, s['trials']):.1f}%")
-        out.print(t)
-    sankey = os.path.join(out_dir, f"sankey_{perception}_{protocol}.png")
-    sankey_png({backend: records}, sankey)
-    console.print(f"records: {path}  sankey: {sankey}")
-    if as_json:
-        print(json.dumps(summary))
-
-
-@bench_app.command("latency")
+@app.command("latency")
 def bench_latency(n: int = typer.Option(10, help="requests per configuration"),
                   as_json: bool = typer.Option(False, "--json")):
     """In-process vs loopback cluster, with and without the PrepareScene overlap; the bare round trip."""
@@ -172,7 +40,7 @@ def bench_latency(n: int = typer.Option(10, help="requests per configuration"),
                     f"({res['overhead_ratio_to_bare']:.2f}x a bare round trip); overlap ratio {res['overlap_ratio']:.2f}")
 
 
-@bench_app.command("robustness")
+@app.command("robustness")
 def bench_robustness(n_fuzz: int = typer.Option(10000, help="fuzzed GraspPart requests"),
                      clients: int = typer.Option(8), seconds: float = typer.Option(60.0, help="load duration"),
                      grasp: str = typer.Option("antipodal"), as_json: bool = typer.Option(False, "--json")):
@@ -187,7 +55,7 @@ def bench_robustness(n_fuzz: int = typer.Option(10000, help="fuzzed GraspPart re
     print(json.dumps(res) if as_json else json.dumps(res, indent=1))
 
 
-@bench_app.command("grasp")
+@app.command("grasp")
 def bench_grasp(repeats: int = typer.Option(5), as_json: bool = typer.Option(False, "--json"),
                 no_reference: bool = typer.Option(False, help="skip timing cgn-pytorch's own code"),
                 backends: str = typer.Option("antipodal,contact-graspnet,hybrid", help="comma-separated grasp backends"),
@@ -257,7 +125,7 @@ def bench_grasp(repeats: int = typer.Option(5), as_json: bool = typer.Option(Fal
         Console().print(t)
 
 
-@bench_app.command("vision")
+@app.command("vision")
 def bench_vision(arch_only: bool = typer.Option(False, "--arch-only", help="full-size random weights: timings and memory only"),
                  dataset: Optional[str] = typer.Option(None, help="an AnyPart-Vision layout folder"),
                  generate: Optional[str] = typer.Option(None, help="write a dataset from the simulator here, then stop"),
@@ -321,27 +189,3 @@ def bench_vision(arch_only: bool = typer.Option(False, "--arch-only", help="full
                   "" if not r["peak_mb"] else f"{r['peak_mb']:.0f}", r["note"][:60])
     Console().print(t)
     console.print("plots: " + ", ".join(plots))
-
-
-@train_app.command("lite")
-def train_lite(scenes: int = typer.Option(1500, help="randomised scenes to render (1-2 views each)"),
-               steps: int = typer.Option(1800, help="optimiser steps (about 25 minutes on 2 CPU cores)"),
-               seed: int = typer.Option(0, help="renders, initialisation and batches are deterministic from it"),
-               threads: int = typer.Option(2, help="torch CPU threads"),
-               out_dir: str = typer.Option(None, help="default: the package's anypart/lite/weights"),
-               quiet: bool = typer.Option(False, "--quiet")):
-    """Render a domain-randomised training set from the simulator and train the lite RGB-D perception."""
-    from rich.progress import BarColumn, Progress, TextColumn, TimeElapsedColumn, TimeRemainingColumn
-
-    from anypart.lite.model import WEIGHTS_DIR
-    from anypart.train.lite import train
-
-    with Progress(TextColumn("{task.description}"), BarColumn(), TextColumn("{task.completed}/{task.total}"),
-                  TimeElapsedColumn(), TimeRemainingColumn(), console=console, disable=quiet) as prog:
-        def factory(what, total):
-            task = prog.add_task(what, total=total)
-            return lambda done: prog.update(task, completed=done)
-
-        card = train(out_dir or WEIGHTS_DIR, scenes, steps, seed, threads=threads, say=console.print,
-                     progress_factory=factory)
-    print(json.dumps({k: card[k] for k in ("steps", "render_s", "train_s", "final_loss", "parameters", "command")}))

@@ -1,0 +1,4 @@
+"""``python -m anypart``: the ``anypart`` command."""
+from anypart.cli import main
+
+main()

@@ -1,0 +1,3 @@
+from anypart.cli import main
+
+main()

@@ -1,0 +1,34 @@
+"""`anypart train`: train the models that run here."""
+from __future__ import annotations
+
+import json
+
+import typer
+
+from anypart.cli._common import console
+
+app = typer.Typer(no_args_is_help=True, help="Train the models that run here.")
+
+
+@app.command("lite")
+def train_lite(scenes: int = typer.Option(1500, help="randomised scenes to render (1-2 views each)"),
+               steps: int = typer.Option(1800, help="optimiser steps (about 25 minutes on 2 CPU cores)"),
+               seed: int = typer.Option(0, help="renders, initialisation and batches are deterministic from it"),
+               threads: int = typer.Option(2, help="torch CPU threads"),
+               out_dir: str = typer.Option(None, help="default: the package's anypart/lite/weights"),
+               quiet: bool = typer.Option(False, "--quiet")):
+    """Render a domain-randomised training set from the simulator and train the lite RGB-D perception."""
+    from rich.progress import BarColumn, Progress, TextColumn, TimeElapsedColumn, TimeRemainingColumn
+
+    from anypart.lite.model import WEIGHTS_DIR
+    from anypart.train.lite import train
+
+    with Progress(TextColumn("{task.description}"), BarColumn(), TextColumn("{task.completed}/{task.total}"),
+                  TimeElapsedColumn(), TimeRemainingColumn(), console=console, disable=quiet) as prog:
+        def factory(what, total):
+            task = prog.add_task(what, total=total)
+            return lambda done: prog.update(task, completed=done)
+
+        card = train(out_dir or WEIGHTS_DIR, scenes, steps, seed, threads=threads, say=console.print,
+                     progress_factory=factory)
+    print(json.dumps({k: card[k] for k in ("steps", "render_s", "train_s", "final_loss", "parameters", "command")}))
