@@ -309,8 +309,8 @@ class TrialRunner:
             rec.outcome = outcomes.classify(obs)
             return rec
         rec.chosen_rank = choice.plan.index
-        rec.outcome = execute_plan(world, choice.plan, placed, target, spec.part, frame, obs,
-                                   self.config.hold_s, self.on_phase)
+        rec.outcome = execute_and_judge(world, choice.plan, placed, target, spec.part, frame, obs,
+                                        self.config.hold_s, self.on_phase)
         rec.lift_m = float(obs.lift_m[target.body])
         return rec
 
@@ -330,26 +330,44 @@ class TrialRunner:
         return {"rgb": rgb_p, "overlay": ov_p}
 
 
-def execute_plan(world: SimWorld, plan, placed: dict, target, part: str, frame: dict, obs: outcomes.Observation,
-                 hold_s: float = 2.0, on_phase=None) -> str:
-    """Execute a checked plan (pre-grasp, approach, close, lift + hold) and judge it from the simulator.
+def execute_plan(robot, plan, hold_s: float = 2.0, on_phase=None) -> None:
+    """Execute a checked plan through a :class:`anypart.robot.robot.Robot`: open, pre-grasp, approach, close,
+    lift, hold. ``on_phase(name)`` is called after each phase."""
+    phase = on_phase or (lambda name: None)
+    robot.open_gripper()
+    robot.execute(plan.segments["pregrasp"])
+    phase("pre-grasp")
+    robot.execute(plan.segments["approach"])
+    phase("approach")
+    robot.close_gripper()
+    phase("close")
+    robot.execute(plan.segments["lift"])
+    robot.hold(hold_s)
+    phase("lift + hold")
+
+
+def execute_and_judge(world: SimWorld, plan, placed: dict, target, part: str, frame: dict, obs: outcomes.Observation,
+                      hold_s: float = 2.0, on_phase=None) -> str:
+    """Execute a checked plan on the simulated robot and judge it from the simulator.
 
     ``placed``: every object in the scene by name; ``frame``: the capture the grasp came from (for the
     judge's TCP offsets). Fills ``obs`` (contacts, lifts) and returns the outcome category.
     """
-    phase = on_phase or (lambda name, w: None)
+    from anypart.robot.robot import SimRobot
+
     z0 = {o.body: world.object_height(o) for o in placed.values()}
-    world.set_gripper(0.08)
-    world.follow(plan.segments["pregrasp"].q)
-    phase("pre-grasp", world)
-    world.follow(plan.segments["approach"].q)
-    phase("approach", world)
-    world.close_gripper()
-    phase("close", world)
-    obs.contacts_closed = world.finger_contacts()
-    world.follow(plan.segments["lift"].q, settle_steps=int(round(hold_s * 240)))
-    phase("lift + hold", world)
+    closed: set = set()
+
+    def phase(name: str) -> None:
+        nonlocal closed
+        if name == "close":
+            closed = world.finger_contacts()
+        if on_phase is not None:
+            on_phase(name, world)
+
+    execute_plan(SimRobot(world), plan, hold_s, phase)
     # judged from the simulator: what happened, not what the robot decided
+    obs.contacts_closed = closed
     obs.contacts_held = world.finger_contacts()
     obs.lift_m = {o.body: world.object_height(o) - z0[o.body] for o in placed.values()}
     gt_mask = world.part_mask(frame, target, part)

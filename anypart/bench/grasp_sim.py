@@ -65,7 +65,7 @@ def run(backends: tuple[str, ...] = ("antipodal", "contact-graspnet", "hybrid"),
     from anypart.robot.errors import RobotError
     from anypart.robot.executor import GraspExecutor
     from anypart.robot.panda import Q_READY
-    from anypart.robot.trials import TrialConfig, TrialRunner, execute_plan, object_type
+    from anypart.robot.trials import TrialConfig, TrialRunner, execute_and_judge, object_type
 
     t_start = time.perf_counter()
     loaded = {}
@@ -122,7 +122,7 @@ def run(backends: tuple[str, ...] = ("antipodal", "contact-graspnet", "hybrid"),
                         links = frozenset(l for l, n in target.links.items() if n == part)
                         obs = outcomes.Observation(produced=True, feasible=True, target_body=target.body,
                                                    target_links=links)
-                        res = execute_plan(world, choice.plan, {obj: target}, target, part, frame, obs, cfg.hold_s)
+                        res = execute_and_judge(world, choice.plan, {obj: target}, target, part, frame, obs, cfg.hold_s)
                     except RobotError:
                         st["unreachable"] += 1
                         st["outcomes"][outcomes.KINEMATICS] += 1
