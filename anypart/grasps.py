@@ -2,7 +2,7 @@
 
 Convention (the Panda TCP, ``panda_grasptarget``): origin between the fingertips,
 z = approach direction (from the hand into the object), y = closing direction of the
-fingers, x = y cross z. Width is the opening in metres, clipped to [0, ``MAX_WIDTH_M``].
+fingers, x = y cross z. Width is the opening in metres, clipped to [0, ``anypart.hand.MAX_OPENING_M``].
 A grasp is symmetric under a 180-degree turn about z (the fingers swap).
 """
 from __future__ import annotations
@@ -12,8 +12,6 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from anypart.v1 import common_pb2 as pb
-
-MAX_WIDTH_M = 0.08  # Panda gripper opening, metres
 
 
 def grasp_frame(approach: np.ndarray, closing: np.ndarray, center: np.ndarray) -> np.ndarray:

@@ -5,7 +5,7 @@ import cv2
 import numpy as np
 
 from anypart.codec import Intrinsics, project
-from anypart.grasp.gripper import FINGER_Z
+from anypart.hand import FINGER_Z
 from anypart.grasps import GraspSet
 
 FINGER_BASE_Z = FINGER_Z[0]  # TCP frame, metres

@@ -19,7 +19,8 @@ import numpy as np
 from anypart.grasps import GraspSet
 from anypart.robot.errors import CollisionDetected, RobotError
 from anypart.robot.motion import Trajectory, plan
-from anypart.robot.panda import MAX_OPENING_M, PandaKinematics
+from anypart.hand import MAX_OPENING_M
+from anypart.robot.panda import PandaKinematics
 
 PREGRASP_M = 0.10
 LIFT_M = 0.10

@@ -18,7 +18,6 @@ A_MAX = np.array([15.0, 7.5, 10.0, 12.5, 15.0, 20.0, 20.0])  # rad/s^2
 J_MAX = np.array([7500.0, 3750.0, 5000.0, 6250.0, 7500.0, 10000.0, 10000.0])  # rad/s^3
 Q_READY = np.array([0.0, -0.785, 0.0, -2.356, 0.0, 1.571, 0.785])  # rad, the libfranka "ready" pose
 TCP_FRAME = "panda_grasptarget"
-MAX_OPENING_M = 0.08
 
 
 def urdf_path() -> str:

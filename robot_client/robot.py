@@ -19,7 +19,7 @@ from typing import Any, Callable, Protocol
 import numpy as np
 
 from anypart.robot.motion import Trajectory
-from anypart.robot.panda import MAX_OPENING_M
+from anypart.hand import MAX_OPENING_M
 
 
 class Robot(Protocol):

@@ -9,6 +9,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from anypart.hand import GRIP_FORCE_N, MAX_OPENING_M
 from anypart.robot.camera import CameraSpec
 from anypart.robot.objects import ObjectSpec
 from anypart.robot.panda import Q_READY, urdf_path
@@ -16,7 +17,7 @@ from anypart.robot.panda import Q_READY, urdf_path
 ARM_JOINTS = list(range(7))
 FINGER_JOINTS = (9, 10)
 HAND_LINK, TCP_LINK = 8, 11
-FINGER_FORCE_N = 35.0  # N per finger: 70 N together, the Panda gripper's continuous force
+FINGER_FORCE_N = GRIP_FORCE_N / 2  # N per finger: the Panda gripper's continuous force shared by the fingers
 FRICTION = 1.0  # the table and the finger pads (objects carry their own in their URDF <contact>)
 TABLE_SIZE = (1.2, 1.4, 0.05)  # m
 TABLE_CENTER_X = 0.45  # m
@@ -71,7 +72,7 @@ class SimWorld:
             self.p.disconnect(self.cid)
             self.cid = None
 
-    def reset_arm(self, q: np.ndarray, opening_m: float = 0.08) -> None:
+    def reset_arm(self, q: np.ndarray, opening_m: float = MAX_OPENING_M) -> None:
         p = self.p
         for j, v in zip(ARM_JOINTS, q):
             p.resetJointState(self.robot, j, float(v), physicsClientId=self.cid)

@@ -32,7 +32,8 @@ import numpy as np
 
 from anypart.geometry import backproject, transform_points
 from anypart.robot.errors import CollisionDetected
-from anypart.robot.panda import MAX_OPENING_M, Q_READY, urdf_path
+from anypart.hand import MAX_OPENING_M
+from anypart.robot.panda import Q_READY, urdf_path
 
 FINGER_GEOMS = ("panda_leftfinger_0", "panda_rightfinger_0")
 HAND_GEOM = "panda_hand_0"

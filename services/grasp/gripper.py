@@ -1,21 +1,12 @@
-"""The Panda hand as boxes in the TCP frame (``panda_grasptarget``), from pybullet_data's meshes.
-
-TCP frame (the one grasp convention): origin between the fingertips, z approach, y closing,
-x = y cross z. Measured from ``franka_panda/meshes/collision``: the hand body spans
-x +-0.0316, y +-0.104 and z -0.131 .. -0.0466 m; each finger x +-0.0105, 0.0264 thick along y
-from its inner face at +-width/2, and z -0.0466 .. +0.0072 m.
-"""
+"""The Panda hand as boxes in the TCP frame (``panda_grasptarget``): the dimensions of :mod:`anypart.hand`
+turned into the boxes, lowest points and point samples that the planners and the stage check."""
 from __future__ import annotations
 
 import numpy as np
 
-MAX_WIDTH_M = 0.08
-FINGER_HALF_X = 0.0105
-FINGER_THICK_Y = 0.0264
-FINGER_Z = (-0.0466, 0.0072)
-PALM_HALF_X = 0.0316
-PALM_HALF_Y = 0.104
-PALM_Z = (-0.131, -0.0466)
+from anypart.hand import (FINGER_HALF_X, FINGER_THICK_Y, FINGER_Z, PALM_HALF_X, PALM_HALF_Y,  # noqa: F401
+                          PALM_Z, MAX_OPENING_M as MAX_WIDTH_M)
+
 # distance from the TCP to the farthest point of the hand, for neighbourhood queries
 REACH_M = float(np.linalg.norm([PALM_HALF_X, PALM_HALF_Y, PALM_Z[0]]))
 

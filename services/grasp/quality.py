@@ -31,6 +31,7 @@ import numpy as np
 from anypart.grasp import gripper
 from anypart.grasp.scene import Scene
 from anypart.grasps import GraspSet
+from anypart.hand import GRIP_FORCE_N
 
 G_M_S2 = 9.81
 CONTACT_RADIUS_M = 0.006  # observed points this near a contact belong to its face
@@ -40,7 +41,7 @@ UNSEEN_FACE = 0.5  # force-closure term of a contact whose face the camera did n
 
 @dataclass(frozen=True)
 class GripModel:
-    grip_force_n: float = 70.0  # Panda gripper, continuous grip force, N (both fingers together)
+    grip_force_n: float = GRIP_FORCE_N  # Panda gripper, continuous grip force, N (both fingers together)
     friction: float = 0.6  # pad-object Coulomb friction used for the cone (the simulator: 1.0 x object 0.6-1.0)
     torsion_radius_m: float = 0.004  # effective radius of each pad's torsional friction patch, m
     density_kg_m3: float = 600.0  # assumed bulk density for the weight estimate, kg/m^3

@@ -14,6 +14,7 @@ from anypart.errors import FailedPrecondition
 from anypart.grasp.base import GraspBackend
 from anypart.grasp.scene import Scene, backproject
 from anypart.grasps import GraspSet, stack_poses
+from anypart.hand import MAX_OPENING_M
 
 # AnyGrasp's gripper frame (graspnetAPI): x the approach (fingers run along +x from the palm to the fingertips
 # at x = depth), y the closing direction, z = x cross y; its translation is the grasp point on the object.
@@ -62,7 +63,7 @@ class AnyGraspBackend(GraspBackend):
 
         class Cfg:
             checkpoint_path = self.checkpoint
-            max_gripper_width = 0.08
+            max_gripper_width = MAX_OPENING_M
             gripper_height = 0.03
             top_down_grasp = False
             debug = False

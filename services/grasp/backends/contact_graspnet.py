@@ -25,6 +25,7 @@ from anypart.errors import MissingWeights
 from anypart.grasp.base import GraspBackend
 from anypart.grasp.scene import Scene, backproject
 from anypart.grasps import GraspSet, stack_poses
+from anypart.hand import MAX_OPENING_M
 
 GRIPPER_DEPTH_M = 0.1034  # contact to gripper base, as the checkpoint was trained
 FPS_POOL = 6000  # contact candidates are sampled by FPS from this many of the 20k points (speed)
@@ -120,7 +121,7 @@ class ContactGraspNetBackend(GraspBackend):
         pool = torch.from_numpy(rng.choice(self.num_points, min(FPS_POOL, self.num_points), replace=False)).to(self.device)
         idx0 = pool[farthest_point_sample(pts[pool], 2048)]
         with torch.inference_mode():
-            out = self.model(pts, idx0, gripper_depth=GRIPPER_DEPTH_M, gripper_width=0.08)
+            out = self.model(pts, idx0, gripper_depth=GRIPPER_DEPTH_M, gripper_width=MAX_OPENING_M)
         return (out["points"].cpu().numpy().astype(np.float64), out["grasps"].cpu().numpy().astype(np.float64),
                 torch.sigmoid(out["logits"]).cpu().numpy(), out["widths"].cpu().numpy().astype(np.float64))
 
@@ -146,5 +147,5 @@ class ContactGraspNetBackend(GraspBackend):
         poses, cts = to_tcp(T_cgn[keep], widths[keep])
         poses = T[None] @ poses  # back to the camera frame
         cts = cts @ R.T + o
-        opening = np.full(len(keep), 0.08)  # the hand approaches fully open (the executor opens to 8 cm)
+        opening = np.full(len(keep), MAX_OPENING_M)  # the hand approaches fully open (the executor opens to 8 cm)
         return GraspSet(poses, opening, conf[keep].astype(np.float64), cts)
