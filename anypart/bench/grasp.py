@@ -43,30 +43,41 @@ def _rendered_scenes():
     return scenes
 
 
+def ready_backends(names) -> tuple[dict, dict]:
+    """Grasp backends by name, loaded and warmed up; and ``{name: {"error": ...}}`` for those without weights."""
+    from anypart.grasp.registry import GRASP_BACKENDS
+
+    loaded, missing = {}, {}
+    for name in names:
+        b = GRASP_BACKENDS.create(name)
+        if not b.weights_present():
+            missing[name] = {"error": "weights not present"}
+            continue
+        b.load()
+        b.warmup()
+        loaded[name] = b
+    return loaded, missing
+
+
 def run(repeats: int = 5, backends: tuple[str, ...] = ("antipodal", "contact-graspnet"), reference: bool = True) -> dict:
     import torch
 
-    from anypart.grasp.registry import GRASP_BACKENDS
     from anypart.grasp.scene import prepare_scene
-    from anypart.grasp.stage import Mode, predict_grasps
+    from anypart.grasp.stage import Mode, predict_grasps, resolve_ranking
 
     torch.set_flush_denormal(True)
     out: dict = {"backends": {}, "reference": None, "device": "cuda" if torch.cuda.is_available() else "cpu",
                  "threads": torch.get_num_threads(), "scenes": {}}
     scenes = [(n, prepare_scene(d, K), m) for n, d, K, m in _rendered_scenes()]
-    for name in backends:
-        b = GRASP_BACKENDS.create(name)
-        if not b.weights_present():
-            out["backends"][name] = {"error": "weights not present"}
-            continue
-        b.load()
-        b.warmup()
+    loaded, missing = ready_backends(backends)
+    out["backends"].update(missing)
+    for name, b in loaded.items():
         ts, counts = [], []
         for label, scene, mask in scenes:
             per = []
             for r in range(repeats):
                 t = time.perf_counter()
-                g = predict_grasps(b, scene, mask, Mode.MASK, top_k=10, seed=r)
+                g = predict_grasps(b, scene, mask, Mode.MASK, top_k=10, seed=r, ranking=resolve_ranking(b))
                 per.append(time.perf_counter() - t)
                 counts.append(len(g))
             ts += per

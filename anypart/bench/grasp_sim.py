@@ -57,7 +57,7 @@ def _place(lib: dict, name: str, yaw_deg: float, seed: int):
 def run(backends: tuple[str, ...] = ("antipodal", "contact-graspnet", "hybrid"), cfg: OpenLoopConfig = OpenLoopConfig(),
         progress=None) -> dict:
     """``progress(done, total, label)`` is called after each case."""
-    from anypart.grasp.registry import GRASP_BACKENDS
+    from anypart.bench.grasp import ready_backends
     from anypart.grasp.scene import prepare_scene
     from anypart.grasp.stage import predict_grasps, resolve_ranking
     from anypart.robot import outcomes
@@ -68,17 +68,9 @@ def run(backends: tuple[str, ...] = ("antipodal", "contact-graspnet", "hybrid"),
     from anypart.robot.trials import TrialConfig, TrialRunner, execute_and_judge, object_type
 
     t_start = time.perf_counter()
-    loaded = {}
+    loaded, missing = ready_backends(backends)
     out: dict = {"variant_seed": cfg.variant_seed, "yaws_deg": list(cfg.yaws_deg), "top_k": cfg.top_k,
-                 "depth_noise": cfg.depth_noise, "backends": {}}
-    for name in backends:
-        b = GRASP_BACKENDS.create(name)
-        if not b.weights_present():
-            out["backends"][name] = {"error": "weights not present"}
-            continue
-        b.load()
-        b.warmup()
-        loaded[name] = b
+                 "depth_noise": cfg.depth_noise, "backends": dict(missing)}
     with tempfile.TemporaryDirectory() as tmp:
         library, grid = cases(cfg, tmp)
         lib = {o.name: o for o in library}
