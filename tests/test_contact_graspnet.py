@@ -39,15 +39,15 @@ def backend():
 @pytest.mark.parametrize("kind,part", [("mug", "handle"), ("box", "box")])
 def test_grasps_on_the_part_collision_free(backend, kind, part):
     from anypart.grasp.scene import prepare_scene
-    from anypart.grasp.collision import collision_free
-    from anypart.grasp.stage import Mode, on_mask, predict_grasps
+    from anypart.grasp.stage import Mode, predict_grasps
     from anypart.grasp.synthetic import default_scene
+    from tests.true_geometry import check_grasps
 
     s = default_scene(kind, yaw=0.3)
     scene = prepare_scene(s.depth, s.K)
     g = predict_grasps(backend, scene, s.mask(part), Mode.MASK, top_k=5, seed=0)
     assert len(g) >= 1
-    assert on_mask(scene, g, s.mask(part)).all() and collision_free(scene, g).all()
+    check_grasps(s, g, part)  # against the true primitives, not the observed points the stage filtered on
     assert np.all(g.widths <= 0.08) and np.all((g.scores > 0) & (g.scores <= 1))
     again = predict_grasps(backend, scene, s.mask(part), Mode.MASK, top_k=5, seed=0)
     np.testing.assert_array_equal(g.poses, again.poses)  # deterministic with a seed

@@ -8,31 +8,10 @@ from anypart.errors import InvalidArgument
 from anypart.grasp import gripper
 from anypart.grasp.backends.antipodal import AntipodalBackend
 from anypart.grasp.scene import prepare_scene
-from anypart.grasp.collision import collision_free
-from anypart.grasp.stage import Mode, on_mask, predict_grasps
+from anypart.grasp.stage import Mode, predict_grasps
 from anypart.geometry import look_at
 from anypart.grasp.synthetic import Box, default_scene, mug, render
-
-
-def _hand_points_world(T_world_grasp, width):
-    """Corners of the finger and palm boxes in the world frame."""
-    pts = []
-    for name, (lo, hi) in gripper.boxes(width).items():
-        if name == "closing":
-            continue
-        for corner in np.array(np.meshgrid(*zip(lo, hi))).T.reshape(-1, 3):
-            pts.append(T_world_grasp[:3, :3] @ corner + T_world_grasp[:3, 3])
-    return np.array(pts)
-
-
-def _inside_primitive(p, prim):
-    if isinstance(prim, Box):
-        c, s = np.cos(prim.yaw), np.sin(prim.yaw)
-        R = np.array([[c, -s, 0], [s, c, 0], [0, 0, 1]])
-        local = (p - np.asarray(prim.center)) @ R
-        return np.all(np.abs(local) < np.asarray(prim.size) / 2 - 1e-3, axis=1)
-    d = p - np.asarray(prim.center)
-    return (d[:, 0] ** 2 + d[:, 1] ** 2 < (prim.radius - 1e-3) ** 2) & (np.abs(d[:, 2]) < prim.height / 2 - 1e-3)
+from tests.true_geometry import check_grasps
 
 
 SCENES = [("mug", 0.0, "handle"), ("mug", 0.9, "handle"), ("mug", -0.6, "body"), ("box", 0.4, "box")]
@@ -46,24 +25,8 @@ def test_grasps_lie_on_the_part_and_penetrate_nothing(kind, yaw, part, mode):
     mask = s.mask(part)
     g = predict_grasps(AntipodalBackend(), scene, mask, mode, top_k=8, seed=1)
     assert len(g) >= 1, f"no grasp on {kind}/{part}"
-    assert on_mask(scene, g, mask).all()
     assert np.all((g.widths > 0) & (g.widths <= gripper.MAX_WIDTH_M))
-    assert collision_free(scene, g).all()
-    # the contact midpoint lies on the requested part's primitive (world frame, within 1.5 cm)
-    part_prims = [p for p in s.primitives if p.label == part]
-    for T_cam, contacts, width in zip(g.poses, g.contacts, g.widths):
-        T_w = s.T_world_cam @ T_cam
-        hand = _hand_points_world(T_w, width)
-        assert hand[:, 2].min() > -0.002, "the hand goes below the table"
-        for prim in s.primitives:
-            assert not _inside_primitive(hand, prim).any(), "a hand corner lies inside an object"
-        mid_w = s.T_world_cam[:3, :3] @ contacts.mean(0) + s.T_world_cam[:3, 3]
-        near = np.inf
-        for prim in part_prims:
-            c = np.asarray(prim.center)
-            near = min(near, np.linalg.norm(mid_w[:2] - c[:2]) - (getattr(prim, "radius", 0.0)
-                                                                      or np.linalg.norm(prim.size[:2]) / 2))
-        assert near < 0.015
+    check_grasps(s, g, part)  # against the true primitives, not the observed points the stage filtered on
 
 
 def test_deterministic_with_a_seed(mug_scene):
@@ -98,7 +61,8 @@ def test_cluttered_scene_grasps_avoid_neighbours():
     handles = [i + 1 for i, p in enumerate(prims[:4]) if p.label == "handle"]
     m = np.isin(s.labels, handles)
     g = predict_grasps(AntipodalBackend(), scene, m, top_k=6, seed=0)
-    assert len(g) >= 1 and collision_free(scene, g).all()
+    assert len(g) >= 1
+    check_grasps(s, g, "handle", [p for p in prims[:4] if p.label == "handle"])  # the neighbours are true bodies too
 
 
 def test_hand_height_above_the_table_is_exact_for_the_box_model():

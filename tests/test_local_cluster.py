@@ -40,26 +40,18 @@ def test_cli_grasp_json_on_a_real_depth_png(local_cluster, mug_scene, tmp_path):
     assert r.returncode == 0, r.stderr
     res = json.loads(r.stdout.strip().splitlines()[-1])
     assert res["grasps"] and res["box"] is None and "predict_grasps" in res["timings_ms"]
-    from anypart.grasp import gripper
-    from anypart.grasps import matrix_from_quat
-    from anypart.grasp.synthetic import Box
+    from anypart.grasps import GraspSet, matrix_from_quat
+    from tests.true_geometry import check_grasps
 
-    handle = [p for p in s.primitives if p.label == "handle" and isinstance(p, Box)]
     for g in res["grasps"]:
         assert 0 < g["width"] <= 0.08
         assert abs(np.linalg.norm(g["quaternion"]) - 1) < 1e-6
-        # the handle's true geometry lies between the fingers: samples of the closing region (TCP frame) in the world
-        R = s.T_world_cam[:3, :3] @ matrix_from_quat(g["quaternion"])
-        t = s.T_world_cam[:3, :3] @ np.asarray(g["position"]) + s.T_world_cam[:3, 3]
-        lo, hi = gripper.boxes(g["width"])["closing"]
-        grid = np.stack(np.meshgrid(*[np.linspace(a, b, 7) for a, b in zip(lo, hi)]), -1).reshape(-1, 3)
-        pts = grid @ R.T + t
-        inside = False
-        for b in handle:
-            c, sn = np.cos(b.yaw), np.sin(b.yaw)
-            local = (pts - np.asarray(b.center)) @ np.array([[c, -sn, 0], [sn, c, 0], [0, 0, 1]])
-            inside |= bool(np.all(np.abs(local) <= np.asarray(b.size) / 2, axis=1).any())
-        assert inside, f"no part of the handle between the fingers of the grasp at {np.round(t, 3)}"
+    poses = np.stack([np.eye(4)] * len(res["grasps"]))
+    for T, g in zip(poses, res["grasps"]):
+        T[:3, :3], T[:3, 3] = matrix_from_quat(g["quaternion"]), g["position"]
+    # the hand out of every true body, the handle between the fingers (the printed JSON, camera frame)
+    check_grasps(s, GraspSet(poses, np.array([g["width"] for g in res["grasps"]]), np.ones(len(poses)),
+                             np.zeros((len(poses), 2, 3))), "handle")
     assert out.exists() and cv2.imread(str(out)).shape == s.rgb.shape
 
 

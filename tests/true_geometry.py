@@ -1,0 +1,42 @@
+"""Judging grasps against the true primitives of a synthetic scene, independently of the planner's own filters
+(which check observed points): the hand stays out of every true body and above the table, and the part
+lies between the fingers."""
+from __future__ import annotations
+
+import numpy as np
+
+from anypart.grasp import gripper
+from anypart.grasp.synthetic import Box
+
+
+def _grid(lo, hi, step_m: float = 0.003) -> np.ndarray:
+    """Points filling the box (lo, hi) no farther apart than ``step_m``, its faces included."""
+    axes = [np.linspace(a, b, max(2, int(np.ceil((b - a) / step_m)) + 1)) for a, b in zip(lo, hi)]
+    return np.stack(np.meshgrid(*axes), -1).reshape(-1, 3)
+
+
+def inside(points: np.ndarray, prim, tol: float = 1e-3) -> np.ndarray:
+    """Which world points lie inside a primitive (shrunk by ``tol``)."""
+    if isinstance(prim, Box):
+        c, s = np.cos(prim.yaw), np.sin(prim.yaw)
+        local = (points - np.asarray(prim.center)) @ np.array([[c, -s, 0], [s, c, 0], [0, 0, 1]])
+        return np.all(np.abs(local) < np.asarray(prim.size) / 2 - tol, axis=1)
+    d = points - np.asarray(prim.center)
+    return (d[:, 0] ** 2 + d[:, 1] ** 2 < (prim.radius - tol) ** 2) & (np.abs(d[:, 2]) < prim.height / 2 - tol)
+
+
+def check_grasps(scene, grasps, part: str, part_prims=None) -> None:
+    """Assert, for every grasp (camera frame) of a :class:`SyntheticScene`, that no sample of the palm or the
+    fingers lies inside a true body or below the table, and that a sample between the fingers lies in the part
+    (``part_prims``: the target's primitives when several objects share the part's label)."""
+    parts = part_prims if part_prims is not None else [p for p in scene.primitives if p.label == part]
+    for T_cam, w in zip(grasps.poses, grasps.widths):
+        T = scene.T_world_cam @ T_cam
+        boxes = gripper.boxes(w)
+        hand = np.concatenate([_grid(*boxes[k]) for k in ("palm", "finger_pos", "finger_neg")]) @ T[:3, :3].T + T[:3, 3]
+        assert hand[:, 2].min() > -0.002, f"the hand goes {-hand[:, 2].min() * 1000:.1f} mm below the table"
+        for prim in scene.primitives:
+            assert not inside(hand, prim).any(), f"the hand enters the {prim.label} (grasp at {np.round(T[:3, 3], 3)})"
+        closing = _grid(*boxes["closing"]) @ T[:3, :3].T + T[:3, 3]
+        assert any(inside(closing, p, tol=0.0).any() for p in parts), \
+            f"no part of the {part} between the fingers (grasp at {np.round(T[:3, 3], 3)})"
