@@ -6,7 +6,7 @@ import time
 
 import numpy as np
 
-from anypart.robot.trials import TrialRunner, TrialSpec
+from anypart.robot.trials import TrialConfig, TrialRunner, TrialSpec
 
 
 def _external_view(world, width=480, height=360) -> np.ndarray:
@@ -87,7 +87,8 @@ def run_demo(out_dir: str = "out/demo", grasp: str | None = None, detector: str 
                                            (distractor.name, 0.52, -0.2, 0.0)], mug.name, "handle", 0)
         with AnyPartClient(cluster.address, timeout_s=120) as client:
             backend = next((b.name for b in client.list_backends() if b.stage == "grasp"), "")
-            runner = FilmingRunner(client, lib, perception=perception, grasp_backend=backend, out_dir=out_dir)
+            runner = FilmingRunner(client, lib, perception=perception, grasp_backend=backend, out_dir=out_dir,
+                                   config=TrialConfig(view3d="all"))
             rec = runner.run(spec)
         if runner.frames:
             motion_strip(runner.frames, os.path.join(out_dir, "motion.png"))
@@ -99,8 +100,10 @@ def run_demo(out_dir: str = "out/demo", grasp: str | None = None, detector: str 
         say(f"perception vs ground truth: part mask IoU {rec.mask_iou:.2f}, object box IoU "
             f"{rec.box_iou if rec.box_iou is None else round(rec.box_iou, 2)}")
     say("timings (ms): " + ", ".join(f"{k} {v:.0f}" for k, v in rec.timings_ms.items()))
-    if rec.images:
+    if rec.images.get("overlay"):
         say(f"overlay: {rec.images['overlay']}")
+    if rec.images.get("view3d"):
+        say(f"3D view: {rec.images['view3d']} (opens offline in a browser)")
     if runner.frames:
         say(f"motion: {os.path.join(out_dir, 'motion.png')}")
     return {"outcome": rec.outcome, "perception": perception, "backends": names, "grasp_backend": backend, "timings_ms": rec.timings_ms,

@@ -192,6 +192,13 @@ class SimWorld:
             sets.append({(c[2], c[4]) for c in pts if c[2] != self.robot})
         return sets[0] & sets[1]
 
+    def finger_contact_points(self) -> np.ndarray:
+        """Where the fingers touch other bodies now, (N, 3) base frame, m (judging and display only)."""
+        pts = [c[5] for j in FINGER_JOINTS
+               for c in self.p.getContactPoints(bodyA=self.robot, linkIndexA=j, physicsClientId=self.cid)
+               if c[2] != self.robot]
+        return np.asarray(pts, dtype=np.float64).reshape(-1, 3)
+
     def robot_collisions(self, exclude_fingers: bool = False) -> list[tuple[int, int, int]]:
         """(robot link, other body, other link) in contact now (after collision detection)."""
         p = self.p

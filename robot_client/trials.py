@@ -42,6 +42,7 @@ DEFAULT_VIEWS = (
     ((0.42, -0.30, 0.46), (0.53, 0.02, 0.0)),
 )
 STAGES = ("none", "perception", "grasp", "planning", "execution")
+VIEW3D = ("failures", "all", "none")
 
 
 class TrialConfigError(ValueError):
@@ -177,12 +178,15 @@ class TrialConfig:
     hold_s: float = 2.0  # hold after the 10 cm lift before judging, s
     top_k: int = 10  # grasps asked of the cluster
     timeout_s: float = 60.0  # GraspPart deadline, s
+    view3d: str = "failures"  # write a 3D view (HTML, anypart.view3d) of: failures, all trials or none
 
     def validate(self) -> "TrialConfig":
         if self.protocol not in PROTOCOLS:
             raise TrialConfigError(f"protocol must be one of {PROTOCOLS}, got {self.protocol!r}")
         if not self.views:
             raise TrialConfigError("at least one observation view is needed")
+        if self.view3d not in VIEW3D:
+            raise TrialConfigError(f"view3d must be one of {VIEW3D}, got {self.view3d!r}")
         self.world.validate()
         return self
 
@@ -224,12 +228,36 @@ class TrialRunner:
                           self.grasp_backend, protocol=self.config.protocol,
                           depth_noise=self.config.depth_noise.name)
         world = SimWorld(seed=spec.seed)
+        self._seen: dict = {}
         try:
             rec = self._run(world, spec, rec)
         finally:
             world.close()
         rec.stage = failure_stage(rec)
+        want = self.config.view3d == "all" or (self.config.view3d == "failures" and rec.outcome != outcomes.SUCCESS)
+        if want and self.out_dir is not None and "frame" in self._seen:
+            rec.images["view3d"] = self._write_view(spec, rec)
         return rec
+
+    def _write_view(self, spec: TrialSpec, rec: TrialRecord) -> str:
+        """The trial's 3D view (what the robot saw, the grasps, what it executed, where the fingers touched)."""
+        from anypart.view3d import ViewExtras, write_view
+
+        seen = self._seen
+        frame, res, plan = seen["frame"], seen["res"], seen.get("plan")
+        tcp = None
+        if plan is not None:
+            qs = np.concatenate([plan.segments[k].q[::20] for k in ("pregrasp", "approach", "lift")])
+            tcp = np.array([self.kin.fk(q)[:3, 3] for q in qs])
+        notes = [f"{spec.target}, {spec.part}", rec.outcome, f"stage {rec.stage}"]
+        if rec.chosen_rank is not None:
+            notes.append(f"executed #{rec.chosen_rank}")
+        extras = ViewExtras(executed=rec.chosen_rank, contacts_m=seen.get("contacts"), tcp_path_m=tcp,
+                            plane=seen.get("plane"), notes=notes)
+        path = os.path.join(self.out_dir, "views", spec.trial_id.replace("/", "_") + ".html")
+        return write_view(path, frame["rgb"], frame["depth"], frame["K"], mask=res.mask if res.mask.size else None,
+                          box=res.box, grasps=res.grasps, T_base_cam=frame["T_base_cam"], extras=extras,
+                          title=spec.trial_id, shared_js=True)
 
     def capture_views(self, world: SimWorld, rng: np.random.Generator) -> list[dict]:
         """Move to each fixed view and capture; the depth passes through the sensor model."""
@@ -284,6 +312,7 @@ class TrialRunner:
         frame, res, mask = self._perceive(frames, world, target, spec, rec)
         if res is None:
             return rec
+        self._seen.update(frame=frame, res=res, plane=(wm.plane.normal, wm.plane.offset_m))
         rec.n_grasps = len(res.grasps)
         if self.perception == "models":
             rec.box_iou, rec.mask_iou = _perception_iou(frame, world, target, spec.part, res)
@@ -309,8 +338,15 @@ class TrialRunner:
             rec.outcome = outcomes.classify(obs)
             return rec
         rec.chosen_rank = choice.plan.index
+        self._seen["plan"] = choice.plan
+
+        def phase(name: str, w: SimWorld) -> None:
+            if name == "close":
+                self._seen["contacts"] = w.finger_contact_points()
+            self.on_phase(name, w)
+
         rec.outcome = execute_and_judge(world, choice.plan, placed, target, spec.part, frame, obs,
-                                        self.config.hold_s, self.on_phase)
+                                        self.config.hold_s, phase)
         rec.lift_m = float(obs.lift_m[target.body])
         return rec
 

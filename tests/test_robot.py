@@ -1,6 +1,8 @@
 """Kinematics, motion limits, outcome classification and a real simulated grasp."""
 from __future__ import annotations
 
+import os
+
 import numpy as np
 import pytest
 
@@ -124,7 +126,8 @@ def test_short_trials_run_end_to_end(cluster, tmp_path):
     from anypart.cli import app
 
     r = CliRunner().invoke(app, ["sim", "trials", "--server", cluster["orchestrator"].address, "--scenes", "both",
-                                 "--limit", "3", "--multi-scenes", "1", "--out-dir", str(tmp_path), "--json"])
+                                 "--limit", "3", "--multi-scenes", "1", "--out-dir", str(tmp_path), "--view3d", "all",
+                                 "--json"])
     assert r.exit_code == 0, r.output
     summary = json.loads(r.output.strip().splitlines()[-1])
     assert summary["trials"] == 3 and sum(summary["outcomes"].values()) == 3
@@ -133,6 +136,10 @@ def test_short_trials_run_end_to_end(cluster, tmp_path):
     jsonl = tmp_path / "trials_antipodal_gt_robust_d435_shipped.jsonl"
     lines = jsonl.read_text().splitlines()
     assert len(lines) == 3
+    # every trial that reached the cluster has its 3D view, beside one shared plotly.min.js
+    views = [json.loads(x)["images"].get("view3d") for x in lines if json.loads(x)["view"] is not None]
+    assert views and all(v and os.path.exists(v) for v in views)
+    assert (tmp_path / "views" / "plotly.min.js").exists()
     # an interrupted run resumes: a second invocation runs nothing new
     r2 = CliRunner().invoke(app, ["sim", "trials", "--server", cluster["orchestrator"].address, "--limit", "3",
                                   "--multi-scenes", "1", "--out-dir", str(tmp_path), "--json"])

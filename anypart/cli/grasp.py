@@ -38,6 +38,7 @@ def grasp_cmd(
     timeout: float = typer.Option(30.0, help="deadline, seconds"),
     as_json: bool = typer.Option(False, "--json", help="print one JSON object"),
     out: Optional[str] = typer.Option(None, help="write an overlay PNG (box, mask, grasps)"),
+    view: Optional[str] = typer.Option(None, help="write an interactive 3D view (one HTML file that opens offline)"),
 ):
     """Send one RGB-D frame and a prompt; print (or draw) the ranked grasps (camera frame)."""
     import cv2
@@ -72,6 +73,14 @@ def grasp_cmd(
 
         save_rgb(out, draw_overlay(image, K, res.mask if res.mask.size else None, res.box, res.grasps,
                                    label=prompt))
+    if view:
+        try:
+            from anypart.view3d import write_view
+        except ImportError as e:
+            raise typer.BadParameter(f"--view needs plotly (pip install 'anypart[view]'): {e}") from e
+        write_view(view, image, d, K, mask=res.mask if res.mask.size else m, box=res.box, grasps=res.grasps,
+                   title=prompt)
+        console.print(f"3D view: {view}")
     if as_json:
         print(json.dumps(res.to_json()))
         return

@@ -36,6 +36,7 @@ def sim_trials(
     protocol: str = typer.Option("robust", help="paper (top-ranked grasp only) or robust (ranked until feasible)"),
     depth_noise: str = typer.Option("d435", help="d435 (the sensor model) or none (exact depth)"),
     unobserved: str = typer.Option("free", help="unobserved space in the world model: free or occupied"),
+    view3d: str = typer.Option("failures", help="3D views (HTML under OUT_DIR/views) of: failures, all or none"),
     table_height: Optional[float] = typer.Option(None, help="known table height in the base frame, m (default: estimated)"),
     views: Optional[str] = typer.Option(None, help="a JSON file of observation views [[[eye x,y,z],[look-at x,y,z]], ...]"),
     grasp: Optional[str] = typer.Option(None, help="grasp backend"),
@@ -70,7 +71,7 @@ def sim_trials(
         if views:
             with open(views) as f:
                 view_list = tuple((tuple(map(float, e)), tuple(map(float, t))) for e, t in json.load(f))
-        cfg = TrialConfig(protocol=protocol, depth_noise=noise, views=view_list,
+        cfg = TrialConfig(protocol=protocol, depth_noise=noise, views=view_list, view3d=view3d,
                           world=WorldModelConfig(unobserved=unobserved, table_height_m=table_height)).validate()
     except (ValueError, OSError, TypeError) as e:
         raise typer.BadParameter(str(e)) from e

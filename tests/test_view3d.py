@@ -1,0 +1,81 @@
+"""The interactive 3D view: the layers it must draw, the gripper's geometry, and a real headless browser that
+opens the file offline and draws the cloud (Debian's chromium; the test says so when it is not installed)."""
+from __future__ import annotations
+
+import shutil
+import subprocess
+
+import numpy as np
+import pytest
+
+from anypart.grasp.backends.antipodal import AntipodalBackend
+from anypart.grasp.scene import prepare_scene
+from anypart.grasp.stage import predict_grasps
+from anypart.hand import FINGER_Z, PALM_Z
+from anypart.view3d import ViewExtras, build_figure, gripper_lines, write_view
+
+
+@pytest.fixture(scope="module")
+def view_inputs(mug_scene):
+    s = mug_scene
+    g = predict_grasps(AntipodalBackend(), prepare_scene(s.depth, s.K), s.mask("handle"), top_k=4, seed=0)
+    extras = ViewExtras(executed=1, contacts_m=np.array([[0.05, 0.02, 0.08], [0.06, 0.02, 0.08]]),
+                        tcp_path_m=np.array([[0.05, 0.02, 0.2], [0.05, 0.02, 0.09]]),
+                        plane=(np.array([0.0, 0.0, 1.0]), 0.0), notes=["success"])
+    return s, g, extras
+
+
+def test_gripper_wireframe_known_answer():
+    L = gripper_lines(np.eye(4), 0.06)
+    assert np.allclose(L[0], [0, -0.03, FINGER_Z[1]]) and np.allclose(L[3], [0, 0.03, FINGER_Z[1]])
+    assert np.allclose(L[1], [0, -0.03, FINGER_Z[0]]) and np.allclose(L[-1], [0, 0, PALM_Z[0]])
+    T = np.eye(4)
+    T[:3, :3] = [[1, 0, 0], [0, -1, 0], [0, 0, -1]]  # approach straight down in the world
+    T[:3, 3] = [0.5, 0.0, 0.1]
+    tips = gripper_lines(T, 0.06)[[0, 3]]
+    assert np.allclose(tips[:, 2], 0.1 - FINGER_Z[1])  # fingertips below the TCP, along the approach
+
+
+def test_the_view_has_every_layer(view_inputs):
+    s, g, extras = view_inputs
+    fig = build_figure(s.rgb, s.depth, s.K, mask=s.mask("handle"), box=(300, 150, 420, 300), grasps=g,
+                       T_base_cam=s.T_world_cam, extras=extras, title="mug, handle")
+    names = [t.name for t in fig.data]
+    for layer in ("scene points", "part mask", "object box", "finger contacts", "planned TCP path", "support plane"):
+        assert layer in names, names
+    grasp_traces = [n for n in names if n.startswith("grasp #")]
+    assert len(grasp_traces) == len(g) and "(executed)" in grasp_traces[1]
+    part = next(t for t in fig.data if t.name == "part mask")
+    assert len(part.x) == int((s.mask("handle") & (s.depth > 0)).sum())  # every part point is drawn
+    # drawn in the base frame: the part's points lie above the table (z > 0)
+    assert np.min(part.z) > -0.005 and "base frame" in fig.layout.title.text
+
+
+def _screenshot(chromium, url, path):
+    subprocess.run([chromium, "--headless", "--no-sandbox", "--disable-gpu", "--enable-unsafe-swiftshader",
+                    "--use-angle=swiftshader", "--hide-scrollbars", "--window-size=900,700",
+                    "--proxy-server=127.0.0.1:9", "--virtual-time-budget=15000",  # no network: loopback, closed
+                    f"--screenshot={path}", url], capture_output=True, timeout=120, check=True)
+    import cv2
+
+    img = cv2.imread(str(path))
+    assert img is not None
+    return img
+
+
+def test_the_view_opens_offline_in_a_headless_browser(view_inputs, tmp_path):
+    chromium = shutil.which("chromium") or shutil.which("chromium-browser")
+    if chromium is None:
+        pytest.skip("Debian's chromium is not installed (make test installs it where apt can)")
+    s, g, extras = view_inputs
+    page = write_view(str(tmp_path / "view.html"), s.rgb, s.depth, s.K, mask=s.mask("handle"), grasps=g,
+                      T_base_cam=s.T_world_cam, extras=extras, title="mug, handle")
+    assert "cdn.plot.ly" not in open(page).read()[:2000]  # the bundle is inside, not fetched
+    (tmp_path / "blank.html").write_text("<html><body></body></html>")
+    shot = _screenshot(chromium, f"file://{page}", tmp_path / "shot.png")
+    blank = _screenshot(chromium, f"file://{tmp_path / 'blank.html'}", tmp_path / "blank.png")
+    assert (np.abs(shot.astype(int) - blank.astype(int)).sum(axis=2) > 30).mean() > 0.05
+    # the WebGL canvas drew the cloud: many pixels of the part mask's magenta (255, 40, 200), more than a legend's
+    b, gch, r = shot[..., 0].astype(int), shot[..., 1].astype(int), shot[..., 2].astype(int)
+    magenta = (r > 200) & (gch < 110) & (b > 150)
+    assert magenta.sum() > 300, magenta.sum()
