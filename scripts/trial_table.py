@@ -9,7 +9,7 @@ def row(s: dict) -> str:
     o = s["outcomes"]
     sc = s["by_scene"]
     pct = lambda v: f"{100 * v:.1f} %"  # noqa: E731
-    return (f"| {s['grasp_backend']} | {s.get('grasp_ranking', 'auto')} | {s['perception']} | {s['protocol']} | "
+    return (f"| {s.get('code', '')} | {s['grasp_backend']} | {s.get('grasp_ranking', 'auto')} | {s['perception']} | {s['protocol']} | "
             f"{s['objects']} | {s['trials']} | **{pct(s['success_rate'])}** | "
             f"{pct(sc['single']['success_rate']) if 'single' in sc else ''} | "
             f"{pct(sc['multi']['success_rate']) if 'multi' in sc else ''} | {o['could not produce a grasp']} | "
@@ -19,9 +19,9 @@ def row(s: dict) -> str:
 
 
 if __name__ == "__main__":
-    print("| backend | ranking | perception | protocol | objects | trials | success | single | clutter | no grasp "
+    print("| code | backend | ranking | perception | protocol | objects | trials | success | single | clutter | no grasp "
           "| slipped | wrong part/object | misaligned/depth | kinematics | round trip (median) |")
-    print("|" + "---|" * 15)
+    print("|" + "---|" * 16)
     for path in sys.argv[1:]:
         with open(path) as f:
             print(row(json.loads(f.read().strip().splitlines()[-1])))

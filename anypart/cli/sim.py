@@ -15,6 +15,21 @@ from anypart.cli._common import console
 app = typer.Typer(no_args_is_help=True, help="The simulated Panda.")
 
 
+def _code_version() -> str:
+    """The commit of the source tree the package runs from (a git checkout), else the package version."""
+    import subprocess
+
+    import anypart
+
+    here = os.path.dirname(os.path.abspath(anypart.__file__))
+    try:
+        sha = subprocess.run(["git", "-C", here, "rev-parse", "--short", "HEAD"], capture_output=True, text=True,
+                             timeout=5).stdout.strip()
+    except (OSError, subprocess.SubprocessError):
+        sha = ""
+    return sha or anypart.__version__
+
+
 def demo(out_dir: str = typer.Option("out/demo"), grasp: Optional[str] = typer.Option(None),
          detector: Optional[str] = typer.Option(None), segmenter: Optional[str] = typer.Option(None),
          yaw: float = typer.Option(30.0, help="mug orientation, degrees")):
@@ -132,6 +147,7 @@ def sim_trials(
     summary = summarise(records)
     summary["objects"] = objects_tag
     summary["grasp_ranking"] = grasp_ranking
+    summary["code"] = _code_version()
     for scene, s in summary["by_scene"].items():
         t = Table(title=f"{scene}-object scenes ({backend}, perception {perception}, protocol {protocol}): "
                         f"{s['trials']} trials")
