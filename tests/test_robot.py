@@ -140,6 +140,14 @@ def test_short_trials_run_end_to_end(cluster, tmp_path):
     views = [json.loads(x)["images"].get("view3d") for x in lines if json.loads(x)["view"] is not None]
     assert views and all(v and os.path.exists(v) for v in views)
     assert (tmp_path / "views" / "plotly.min.js").exists()
+    # the report: its tables and flow are there and every link and image it names exists
+    import re
+
+    page = (tmp_path / "report.html").read_text()
+    for heading in ("Outcome flow", "By scene type", "Outcomes", "By object / part", "Failed trials"):
+        assert f"<h2>{heading}" in page
+    links = re.findall(r'(?:href|src)="([^"]+)"', page) + re.findall(r"src='([^']+)'", page)
+    assert "plotly.min.js" in links and all((tmp_path / l).exists() for l in links), links
     # an interrupted run resumes: a second invocation runs nothing new
     r2 = CliRunner().invoke(app, ["sim", "trials", "--server", cluster["orchestrator"].address, "--limit", "3",
                                   "--multi-scenes", "1", "--out-dir", str(tmp_path), "--json"])

@@ -79,3 +79,36 @@ def test_the_view_opens_offline_in_a_headless_browser(view_inputs, tmp_path):
     b, gch, r = shot[..., 0].astype(int), shot[..., 1].astype(int), shot[..., 2].astype(int)
     magenta = (r > 200) & (gch < 110) & (b > 150)
     assert magenta.sum() > 300, magenta.sum()
+
+
+def _rec(tid, outcome, stage, images=None, scene="single"):
+    return {"trial_id": tid, "scene": scene, "target": "red mug", "part": "handle", "outcome": outcome,
+            "stage": stage, "perception": "gt", "grasp_backend": "antipodal", "protocol": "robust",
+            "depth_noise": "d435", "timings_ms": {"client_roundtrip": 300.0, "motion_planning": 200.0},
+            "images": images or {}}
+
+
+def test_the_trial_report_links_every_failure_to_its_view(tmp_path):
+    import re
+
+    from anypart.robot import outcomes
+    from anypart.robot.report import outcome_flow, write_report
+
+    (tmp_path / "images").mkdir()
+    (tmp_path / "views").mkdir()
+    ov, view = tmp_path / "images" / "t2_overlay.png", tmp_path / "views" / "t2.html"
+    import cv2
+
+    cv2.imwrite(str(ov), np.zeros((8, 8, 3), np.uint8))
+    view.write_text("<html></html>")
+    recs = [_rec("t1", outcomes.SUCCESS, "none"), _rec("t2", outcomes.SLIPPED, "execution", {"overlay": str(ov), "view3d": str(view)}),
+            _rec("t3", outcomes.NO_GRASP, "perception"), _rec("t4", outcomes.KINEMATICS, "planning", scene="multi")]
+    flow = outcome_flow(recs)
+    assert flow[("trials", "perception ok")] == 3 and flow[("trials", "perception failed")] == 1
+    assert flow[("grasp found", "kinematics issue")] == 1 and flow[("executed", "slipped")] == 1
+    assert flow[("executed", "held (success)")] == 1
+    page = open(write_report(recs, str(tmp_path), "test")).read()
+    links = re.findall(r'(?:href|src)="([^"]+)"', page) + re.findall(r"src='([^']+)'", page)
+    assert "views/t2.html" in links and "images/t2_overlay.png" in links
+    assert all((tmp_path / l).exists() for l in links)
+    assert "<h2>Failed trials (3)" in page and "25.0 %" in page  # 1 of 4 succeeded

@@ -159,6 +159,10 @@ def sim_trials(
         out.print(t)
     sankey = os.path.join(out_dir, f"sankey_{perception}_{protocol}.png")
     sankey_png({backend: records}, sankey)
-    console.print(f"records: {path}  sankey: {sankey}")
+    from anypart.robot.report import write_report
+
+    report = write_report(records, out_dir, f"{backend}, perception {perception}, protocol {protocol}, {objects_tag}")
+    console.print(f"records: {path}\nreport: {report}  (3D views of failed trials under {os.path.join(out_dir, 'views')})"
+                  f"\nsankey: {sankey}")
     if as_json:
         print(json.dumps(summary))
