@@ -135,6 +135,8 @@ def test_each_downstream_call_gets_at_most_the_time_left(mug_scene):
     """A recording Stages: every timeout passed down is <= what the caller had left at that moment."""
     import asyncio
 
+    from anypart.detection import Detection
+    from anypart.grasps import GraspSet
     from anypart.orchestrator.pipeline import grasp_part
 
     seen = []
@@ -146,15 +148,15 @@ def test_each_downstream_call_gets_at_most_the_time_left(mug_scene):
         async def detect(self, rid, image, prompts, timeout, depth=None):
             seen.append(("detect", timeout, dl.t_end - time.monotonic()))
             await asyncio.sleep(0.2)
-            return [common_pb2.Box(x0=100, y0=100, x1=400, y1=400, score=0.9)]
+            return [Detection((100, 100, 400, 400), 0.9, prompts[0])]
 
         async def segment(self, rid, crop, part, obj, timeout, depth=None):
             seen.append(("segment", timeout, dl.t_end - time.monotonic()))
-            return np.ones((crop.height, crop.width), bool), 1.0
+            return np.ones(crop.shape[:2], bool), 1.0
 
-        async def predict(self, rid, mask, options, timeout, depth=None, intrinsics=None):
+        async def predict(self, key, mask, request, timeout, depth=None, K=None):
             seen.append(("predict", timeout, dl.t_end - time.monotonic()))
-            return []
+            return GraspSet()
 
     dl = Deadline(1.5)
     asyncio.run(grasp_part(_request(mug_scene), Recording(), dl))

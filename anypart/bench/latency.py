@@ -47,44 +47,12 @@ def _stats(ts):
     return {"median_ms": float(np.median(a)), "p95_ms": float(np.percentile(a, 95))}
 
 
-class LocalStages:
-    """The stages called in-process (no gRPC): what the cluster's overhead is measured against."""
+def _local_stages():
+    """The in-process stages of this benchmark: the synthetic-delay doubles and the antipodal planner."""
+    from anypart.bench.inprocess import InProcessStages
+    from anypart.grasp.backends.antipodal import AntipodalBackend
 
-    def __init__(self):
-        from anypart.grasp.backends.antipodal import AntipodalBackend
-        from anypart.grasp.scene import SceneCache
-
-        self.grasp = AntipodalBackend()
-        self.cache = SceneCache()
-        self.det, self.seg = DelayDetector("delay"), DelaySegmenter("delay")
-
-    async def prepare_scene(self, rid, depth, intrinsics, timeout):
-        from anypart.codec import decode_depth, decode_intrinsics
-        from anypart.grasp.scene import prepare_scene
-
-        self.cache.put(rid, await asyncio.to_thread(prepare_scene, decode_depth(depth), decode_intrinsics(intrinsics)))
-
-    async def detect(self, rid, image, prompts, timeout, depth=None):
-        from anypart.codec import decode_image
-        from anypart.detection import detect, to_proto
-
-        return to_proto(await asyncio.to_thread(detect, self.det, decode_image(image), prompts))
-
-    async def segment(self, rid, crop, part, obj, timeout, depth=None):
-        from anypart.codec import decode_image
-        from anypart.segmenter.server import segment
-
-        return await asyncio.to_thread(segment, self.seg, decode_image(crop), part, obj)
-
-    async def predict(self, rid, mask, options, timeout, depth=None, intrinsics=None):
-        from anypart.grasp.stage import predict_grasps
-        from anypart.grasps import to_proto
-
-        g = await asyncio.to_thread(predict_grasps, self.grasp, self.cache.get(rid), mask, top_k=int(options.top_k))
-        return to_proto(g)
-
-    async def describe(self, timeout):
-        return []
+    return InProcessStages(DelayDetector("delay"), DelaySegmenter("delay"), AntipodalBackend())
 
 
 def _bare_roundtrip_ms(payload: bytes, n: int) -> float:
@@ -131,7 +99,7 @@ def run(n: int = 10) -> dict:
     req_perc = AnyPartClient.build_request(s.rgb, s.depth, s.K, "mug, handle", top_k=5)
     out: dict = {"configs": {}, "synthetic_perception_ms": {"detect": DETECT_DELAY_S * 1000,
                                                             "segment": SEGMENT_DELAY_S * 1000}}
-    local = LocalStages()
+    local = _local_stages()
 
     def inproc(req, overlap=True):
         ts, tim = [], []

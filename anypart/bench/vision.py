@@ -256,34 +256,30 @@ def evaluate(root: str, detector, segmenter, held_out_types=()) -> dict:
     backends that use it when the dataset has it. ``held_out_types``: object types reported apart (``by_group``)."""
     import resource
 
-    from anypart.detection import detect
-    from anypart.orchestrator.pipeline import BOX_EXPAND, expand_box
-    from anypart.robot.trials import object_type
-    from anypart.segmenter.server import segment
+    import asyncio
 
+    from anypart.bench.inprocess import InProcessStages
+    from anypart.orchestrator.pipeline import perceive
+    from anypart.orchestrator.stages import Deadline
+    from anypart.prompt import PartPrompt
+    from anypart.robot.trials import object_type
+    from anypart.serving.metrics import StageClock
+
+    stages = InProcessStages(detector, segmenter)
     res = {"single": [], "multi": []}
     groups: dict[str, list[float]] = {"trained types": [], "held-out types": []}
     box_ious, t_det, t_seg = [], [], []
     for split, _, rgb, gt, meta in read_dataset(root):
-        h, w = gt.shape
         depth = meta.get("depth_m")
-        dd = depth if getattr(detector, "uses_depth", False) else None
-        t = time.perf_counter()
-        boxes = detect(detector, rgb, [meta["object"]], depth=dd)
-        t_det.append((time.perf_counter() - t) * 1000)
-        pred = np.zeros_like(gt)
-        if boxes:
-            b = boxes[0]
-            if meta.get("object_box"):
-                box_ious.append(box_iou(b.box, meta["object_box"]))
-            x0, y0, x1, y1 = expand_box(b.box, BOX_EXPAND, w, h)
-            t = time.perf_counter()
-            sd = depth[y0:y1, x0:x1] if depth is not None and getattr(segmenter, "uses_depth", False) else None
-            m, _ = segment(segmenter, rgb[y0:y1, x0:x1], meta["part"], meta["object"], sd)
-            t_seg.append((time.perf_counter() - t) * 1000)
-            pred[y0:y1, x0:x1] = m
-        elif meta.get("object_box"):
-            box_ious.append(0.0)
+        prompt = PartPrompt(meta["object"], meta["part"])
+        tm = StageClock(observe=False)
+        seen = asyncio.run(perceive(stages, Deadline(600.0), "bench", prompt, rgb, depth, tm=tm, require_part=False))
+        t_det.append(tm.ms.get("detect", 0.0))
+        if "segment" in tm.ms:
+            t_seg.append(tm.ms["segment"])
+        pred = seen.mask
+        if meta.get("object_box"):
+            box_ious.append(box_iou(seen.box.box, meta["object_box"]) if seen.box is not None else 0.0)
         res[split].append(iou(pred, gt))
         groups["held-out types" if object_type(meta["object"]) in held_out_types else "trained types"].append(res[split][-1])
     return {"miou_single": float(np.mean(res["single"])) if res["single"] else None,

@@ -14,17 +14,29 @@ RPC_INFLIGHT = Gauge("anypart_rpc_inflight", "RPCs in flight", ["service"])
 STAGE_SECONDS = Histogram("anypart_stage_seconds", "Pipeline stage time", ["stage"], buckets=_BUCKETS)
 
 
-@contextmanager
-def stage_timer(stage: str, timings: dict[str, float] | None = None):
-    """Time a block into the stage histogram and, when given, ``timings[stage]`` in ms."""
-    t0 = time.perf_counter()
-    try:
-        yield
-    finally:
+class StageClock:
+    """The stage times of one call, kept once: milliseconds per stage for the response, each also observed in
+    the Prometheus stage histogram (``observe=False``: the response's times only, as benchmarks want)."""
+
+    def __init__(self, observe: bool = True):
+        self.ms: dict[str, float] = {}
+        self.observe = observe
+
+    def add(self, stage: str, t0: float) -> float:
+        """Add the time since ``t0`` (``time.perf_counter()``) to ``stage``; returns it, ms."""
         dt = time.perf_counter() - t0
-        STAGE_SECONDS.labels(stage).observe(dt)
-        if timings is not None:
-            timings[stage] = dt * 1000.0
+        self.ms[stage] = self.ms.get(stage, 0.0) + dt * 1000.0
+        if self.observe:
+            STAGE_SECONDS.labels(stage).observe(dt)
+        return dt * 1000.0
+
+    @contextmanager
+    def time(self, stage: str):
+        t0 = time.perf_counter()
+        try:
+            yield self
+        finally:
+            self.add(stage, t0)
 
 
 def start_metrics_server(port: int, host: str = "127.0.0.1") -> None:

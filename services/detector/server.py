@@ -3,7 +3,6 @@ from __future__ import annotations
 
 import asyncio
 
-import time
 
 from anypart.codec import decode_image_and_depth
 from anypart.detection import detect, to_proto
@@ -11,7 +10,7 @@ from anypart.errors import InvalidArgument
 from anypart.prompt import MAX_PROMPTS, check_text
 from anypart.serving.config import ServerConfig
 from anypart.serving.host import ServiceHost
-from anypart.serving.metrics import stage_timer
+from anypart.serving.metrics import StageClock
 from anypart.serving.model import ModelServicer, model_host
 from anypart.v1 import detector_pb2, detector_pb2_grpc
 
@@ -28,11 +27,11 @@ class DetectorServicer(detector_pb2_grpc.DetectorServiceServicer, ModelServicer)
         if not prompts:
             raise InvalidArgument("at least one non-empty object prompt is required", field="prompts")
         image, depth = await asyncio.to_thread(decode_image_and_depth, request, getattr(self.backend, "uses_depth", False))
-        t0 = time.perf_counter()
-        with stage_timer("detect"):
+        clock = StageClock()
+        with clock.time("detect"):
             dets = await self.run(detect, self.backend, image, prompts, request.score_threshold,
                                   request.max_boxes, depth)
-        return detector_pb2.DetectResponse(boxes=to_proto(dets), inference_ms=(time.perf_counter() - t0) * 1000.0)
+        return detector_pb2.DetectResponse(boxes=to_proto(dets), inference_ms=clock.ms["detect"])
 
     async def Describe(self, request, context):
         return detector_pb2.DetectorServiceDescribeResponse(backend=self.backend_info())

@@ -13,7 +13,7 @@ from anypart.grasp.stage import Mode, predict_grasps, resolve_ranking
 from anypart.grasps import to_proto
 from anypart.serving.config import ServerConfig
 from anypart.serving.host import ServiceHost
-from anypart.serving.metrics import stage_timer
+from anypart.serving.metrics import StageClock
 from anypart.serving.model import ModelServicer, model_host
 from anypart.v1 import common_pb2, grasp_pb2, grasp_pb2_grpc
 
@@ -46,13 +46,14 @@ class GraspServicer(grasp_pb2_grpc.GraspServiceServicer, ModelServicer):
         self.require_ready()
         if not request.request_id:
             raise InvalidArgument("request_id is required to key the prepared scene", field="request_id")
-        with stage_timer("prepare_scene"):
+        with StageClock().time("prepare_scene"):
             scene = await self._scene(request.depth, request.intrinsics)
         self.cache.put(request.request_id, scene)
         return grasp_pb2.PrepareSceneResponse(num_points=len(scene.points), prepare_ms=scene.prepare_ms)
 
     async def PredictGrasps(self, request, context):
         self.require_ready()
+        clock = StageClock()
         t0 = time.perf_counter()
         cached = False
         if request.HasField("depth") and request.depth.data:
@@ -66,11 +67,12 @@ class GraspServicer(grasp_pb2_grpc.GraspServiceServicer, ModelServicer):
             cached = True
         mask = decode_mask(request.part_mask, "part_mask", shape=scene.shape)
         opts = request.options
-        with stage_timer("predict_grasps"):
+        with clock.time("predict_grasps"):
             grasps = await self.run(predict_grasps, self.backend, scene, mask, mode_from_proto(opts.mode),
                                     int(opts.top_k or 10), int(opts.seed), None, self._ranking())
+        clock.add("predict_call", t0)  # the whole call: the stage, scene lookup (or inline preparation), mask decode
         return grasp_pb2.PredictGraspsResponse(grasps=to_proto(grasps), scene_cached=cached,
-                                               predict_ms=(time.perf_counter() - t0) * 1000.0)
+                                               predict_ms=clock.ms["predict_call"])
 
     async def Describe(self, request, context):
         return grasp_pb2.GraspServiceDescribeResponse(backend=self.backend_info())

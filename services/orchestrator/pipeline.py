@@ -1,9 +1,12 @@
-"""The paper's pipeline as one coroutine over :class:`~anypart.orchestrator.stages.Stages`, and better.
+"""The paper's pipeline as four steps with typed values between them, over :class:`~anypart.orchestrator.stages.Stages`.
 
-parse prompt -> (PrepareScene starts at t=0, overlapping perception) -> detect with the object prompt
--> top box, expanded 5 % -> crop -> segment the part -> paste the mask into the full frame (falling back
-to the next box when the mask is empty, if asked) -> predict grasps on the part -> base frame.
-A provided box skips detection; a provided mask skips detection and segmentation.
+1. ``decode_job``: the request -> a :class:`GraspJob` (arrays, intrinsics, options); INVALID_ARGUMENT names the field.
+2. ``perceive``: detect with the object prompt -> top box, expanded 5 % -> crop -> segment the part -> paste the
+   mask into the full frame (the next box when the mask is empty, if asked) -> :class:`Perceived`. A provided
+   box skips detection; a provided mask skips detection and segmentation.
+3. ``predict``: grasps on the part from the scene prepared at t=0 (overlapping step 2), or with the depth inline
+   when that scene is not found.
+4. ``encode_response``: camera- and base-frame grasps, the mask, the box, the stage timings.
 """
 from __future__ import annotations
 
@@ -11,17 +14,19 @@ import asyncio
 import logging
 import time
 import uuid
+from dataclasses import dataclass
 
 import numpy as np
 
-from anypart.codec import (decode_depth, decode_image, decode_intrinsics, decode_mask, decode_transform,
-                           encode_depth, encode_image, encode_mask, has_mask)
-from anypart.errors import AnyPartError, FailedPrecondition, InvalidArgument, NotFound
-from anypart.grasps import from_proto, to_proto
-from anypart.orchestrator.stages import Deadline, Stages, is_scene_miss
-from anypart.prompt import check_request_id, parse_prompt
-from anypart.serving.metrics import STAGE_SECONDS
-from anypart.v1 import anypart_pb2, common_pb2, grasp_pb2
+from anypart.codec import (Intrinsics, decode_depth, decode_image, decode_intrinsics, decode_mask, decode_transform,
+                           encode_mask, has_mask)
+from anypart.detection import Detection
+from anypart.errors import FailedPrecondition, InvalidArgument, NotFound
+from anypart.grasps import GraspSet, to_proto
+from anypart.orchestrator.stages import Deadline, GraspRequest, Stages
+from anypart.prompt import PartPrompt, check_request_id, parse_prompt
+from anypart.serving.metrics import StageClock
+from anypart.v1 import anypart_pb2, common_pb2
 
 log = logging.getLogger(__name__)
 
@@ -39,18 +44,44 @@ def expand_box(box: tuple[float, float, float, float], scale: float, width: int,
     return ix0, iy0, max(ix1, ix0 + 1), max(iy1, iy0 + 1)
 
 
-class _Timings:
-    def __init__(self):
-        self.ms: dict[str, float] = {}
+@dataclass(frozen=True)
+class JobOptions:
+    """The request's options, decoded (``anypart.v1.GraspOptions`` / ``GraspPartOptions``)."""
 
-    def add(self, stage: str, t0: float) -> None:
-        dt = time.perf_counter() - t0
-        self.ms[stage] = self.ms.get(stage, 0.0) + dt * 1000.0
-        STAGE_SECONDS.labels(stage).observe(dt)
+    top_k: int = 10  # grasps returned
+    mode: int = 0  # grasp_pb2.GraspMode: mask (0) or post-filter
+    seed: int = 0  # the grasp backend's sampling seed
+    detection_threshold: float = DEFAULT_DETECTION_THRESHOLD  # boxes below this score are not used
+    box_fallbacks: int = 0  # further boxes tried when the part is empty in the first
+    mask_encoding: int = common_pb2.MASK_ENCODING_RLE  # how the response's mask is encoded
+    grasp_backend: str = ""  # the caller's expected grasp backend ("" = any)
 
 
-def _decode_request(req: anypart_pb2.GraspPartRequest):
-    """The typed job of a request: prompt, RGB, T_base_cam, provided mask; InvalidArgument names the field."""
+@dataclass
+class GraspJob:
+    """One GraspPart request as typed values: what every later step reads."""
+
+    request_id: str  # the caller's id (echoed, logged) or a generated one
+    prompt: PartPrompt
+    rgb: np.ndarray  # H x W x 3 uint8
+    depth: np.ndarray  # H x W float32, metres, 0 = no depth
+    K: Intrinsics
+    T_base_cam: np.ndarray | None  # 4 x 4, when the caller wants base-frame grasps too
+    provided_mask: np.ndarray | None  # H x W bool: skips detection and segmentation
+    provided_box: tuple[float, float, float, float] | None  # x0, y0, x1, y1 pixels: skips detection
+    options: JobOptions
+
+
+@dataclass
+class Perceived:
+    mask: np.ndarray  # H x W bool, the part
+    box: Detection | None  # the object box the mask came from (None when the caller gave the mask)
+    score: float  # the segmenter's confidence (1.0 for a provided mask)
+
+
+def decode_job(req: anypart_pb2.GraspPartRequest) -> GraspJob:
+    """Step 1: the request as a typed job; InvalidArgument names the field. Runs at the servicer, in a thread."""
+    rid = check_request_id(req.request_id) or uuid.uuid4().hex[:12]
     prompt = parse_prompt(req.prompt.object, req.prompt.part, req.prompt.text)
     rgb = decode_image(req.rgb, "rgb")
     h, w = rgb.shape[:2]
@@ -58,125 +89,150 @@ def _decode_request(req: anypart_pb2.GraspPartRequest):
     if depth.shape != (h, w):
         raise InvalidArgument(f"depth is {depth.shape[1]}x{depth.shape[0]} but rgb is {w}x{h}; align them first",
                               field="depth")
-    decode_intrinsics(req.intrinsics, "intrinsics", size=(h, w))
+    K = decode_intrinsics(req.intrinsics, "intrinsics", size=(h, w))
     T_base_cam = decode_transform(req.t_base_cam, "t_base_cam")
     provided_mask = decode_mask(req.provided_mask, "provided_mask", shape=(h, w)) if has_mask(req.provided_mask) else None
     if provided_mask is not None and not provided_mask.any():
         raise InvalidArgument("provided mask is empty", field="provided_mask")
     if provided_mask is not None and int((provided_mask & (depth > 0)).sum()) < 3:
         raise InvalidArgument("provided mask covers fewer than 3 pixels with valid depth", field="provided_mask")
-    return prompt, rgb, depth, T_base_cam, provided_mask
+    box = None
+    if req.HasField("provided_box") and (req.provided_box.x1 > req.provided_box.x0):
+        b = req.provided_box
+        if not (0 <= b.x0 < b.x1 <= w and 0 <= b.y0 < b.y1 <= h):
+            raise InvalidArgument(f"box must lie inside the {w}x{h} image with x0 < x1, y0 < y1",
+                                  field="provided_box")
+        box = (float(b.x0), float(b.y0), float(b.x1), float(b.y1))
+    o = req.options
+    opts = JobOptions(top_k=int(o.top_k or 10), mode=int(o.mode), seed=int(o.seed),
+                      detection_threshold=float(o.detection_threshold or DEFAULT_DETECTION_THRESHOLD),
+                      box_fallbacks=int(o.box_fallbacks), mask_encoding=int(o.mask_encoding or common_pb2.MASK_ENCODING_RLE),
+                      grasp_backend=o.grasp_backend)
+    return GraspJob(rid, prompt, rgb, depth, K, T_base_cam, provided_mask, box, opts)
 
 
-async def grasp_part(req: anypart_pb2.GraspPartRequest, stages: Stages, deadline: Deadline,
-                     grasp_backend: str | None = None, overlap: bool = True) -> anypart_pb2.GraspPartResponse:
-    """``overlap=False`` prepares the scene before perception (the paper's serial order, for benchmarks)."""
+async def perceive(stages: Stages, deadline: Deadline, request_id: str, prompt: PartPrompt, rgb: np.ndarray,
+                   depth: np.ndarray | None, options: JobOptions = JobOptions(),
+                   provided_box: tuple[float, float, float, float] | None = None, tm: StageClock | None = None,
+                   require_part: bool = True) -> Perceived:
+    """Step 2: detect the object (RGB and depth), crop the top box expanded by 5 %, segment the part on the crop,
+    paste the mask into the full frame (the next box when the part is empty there, if asked). Arrays in, arrays
+    out; the vision benchmark runs the same function. NOT_FOUND names what was missing; with
+    ``require_part=False`` an empty mask (and the top box, if any) comes back instead."""
+    tm = tm or StageClock()
+    h, w = rgb.shape[:2]
+    empty = np.zeros((h, w), dtype=bool)
+    if provided_box is not None:
+        boxes = [Detection(provided_box, 1.0, prompt.object)]
+    else:
+        t = time.perf_counter()
+        found = await stages.detect(request_id, rgb, [prompt.object], deadline.left("detect"), depth=depth)
+        tm.add("detect", t)
+        best = max((b.score for b in found), default=None)
+        boxes = sorted((b for b in found if b.score >= options.detection_threshold), key=lambda b: -b.score)
+        if not boxes:
+            if not require_part:
+                return Perceived(empty, None, 0.0)
+            seen = "nothing" if best is None else f"best score {best:.3f} < threshold {options.detection_threshold:.3f}"
+            raise NotFound(f"object {prompt.object!r} not detected ({seen})", reason="OBJECT_NOT_FOUND",
+                           metadata={"best_score": "" if best is None else f"{best:.4f}"})
+    tries = 1 + options.box_fallbacks
+    for box in boxes[:tries]:
+        x0, y0, x1, y1 = expand_box(box.box, BOX_EXPAND, w, h)
+        t = time.perf_counter()
+        crop_depth = depth[y0:y1, x0:x1] if depth is not None else None
+        crop_mask, score = await stages.segment(request_id, rgb[y0:y1, x0:x1], prompt.part, prompt.object,
+                                                deadline.left("segment"), depth=crop_depth)
+        tm.add("segment", t)
+        if crop_mask.any():
+            mask = empty.copy()
+            mask[y0:y1, x0:x1] = crop_mask
+            return Perceived(mask, box, float(score))
+        log.info("part %r empty in box %s; %s", prompt.part, [round(v, 1) for v in box.box],
+                 "trying the next box" if tries > 1 else "no fallback asked")
+    if not require_part:
+        return Perceived(empty, boxes[0], 0.0)
+    raise NotFound(f"part {prompt.part!r} not found on {prompt.object!r} (tried {min(tries, len(boxes))} box(es))",
+                   reason="PART_NOT_FOUND")
+
+
+async def predict(job: GraspJob, scene_key: str, prepared: bool, mask: np.ndarray, stages: Stages,
+                  deadline: Deadline) -> GraspSet:
+    """Step 3: grasps on the part from the prepared scene; when it is not there (it was not prepared, or lives on
+    another replica, or expired), the same call with the depth inline."""
+    o = job.options
+    g_opts = GraspRequest(top_k=o.top_k, mode=o.mode, seed=o.seed)
+    if prepared:
+        grasps = await stages.predict(scene_key, mask, g_opts, deadline.left("predict_grasps"))
+        if grasps is not None:
+            return grasps
+    return await stages.predict(scene_key, mask, g_opts, deadline.left("predict_grasps"), depth=job.depth, K=job.K)
+
+
+def encode_response(job: GraspJob, seen: Perceived, grasps: GraspSet, timings: dict[str, float]
+                    ) -> anypart_pb2.GraspPartResponse:
+    """Step 4: the wire response (base-frame poses beside the camera-frame ones when T_base_cam was sent)."""
+    resp = anypart_pb2.GraspPartResponse(
+        request_id=job.request_id, grasps=to_proto(grasps, job.T_base_cam) if len(grasps) else [],
+        mask=encode_mask(seen.mask, job.options.mask_encoding), mask_score=seen.score,
+        prompt=anypart_pb2.Prompt(object=job.prompt.object, part=job.prompt.part))
+    if seen.box is not None:
+        x0, y0, x1, y1 = seen.box.box
+        resp.box.CopyFrom(common_pb2.Box(x0=x0, y0=y0, x1=x1, y1=y1, score=seen.box.score, label=seen.box.label))
+        resp.has_box = True
+    resp.timings.extend(common_pb2.StageTiming(stage=k, ms=v) for k, v in timings.items())
+    return resp
+
+
+async def run_job(job: GraspJob, stages: Stages, deadline: Deadline, overlap: bool = True,
+                  tm: StageClock | None = None) -> tuple[Perceived, GraspSet, dict[str, float]]:
+    """Steps 2 and 3 with the scene prepared at t=0, overlapping perception (``overlap=False``: before it, the
+    paper's serial order, for benchmarks). Returns what was perceived, the grasps and the stage timings (ms)."""
     t_start = time.perf_counter()
-    tm = _Timings()
-    rid = check_request_id(req.request_id) or uuid.uuid4().hex[:12]  # the caller's id: echoed and logged
+    tm = tm or StageClock()
     # The scene's key is ours, never the caller's string: two callers that send one request id cannot
     # read or replace each other's prepared scene.
     scene_key = uuid.uuid4().hex
-    opts = req.options
 
-    # ---- validation (INVALID_ARGUMENT names the field); nothing is sent downstream before it passes.
-    # Decoding runs in a worker thread: the event loop (health checks, other calls) never waits on it.
-    t0 = time.perf_counter()
-    if opts.grasp_backend and grasp_backend and opts.grasp_backend != grasp_backend:
-        raise FailedPrecondition(f"this cluster's grasp service runs {grasp_backend!r}, not "
-                                 f"{opts.grasp_backend[:64]!r}")
-    prompt, rgb, depth, T_base_cam, provided_mask = await asyncio.to_thread(_decode_request, req)
-    h, w = rgb.shape[:2]
-    tm.add("validate", t0)
-
-    # ---- scene work starts now and overlaps perception
     async def prepare():
         t = time.perf_counter()
-        await stages.prepare_scene(scene_key, req.depth, req.intrinsics, deadline.left("prepare_scene"))
+        await stages.prepare_scene(scene_key, job.depth, job.K, deadline.left("prepare_scene"))
         tm.add("prepare_scene", t)
 
     prep = asyncio.create_task(prepare())
     if not overlap:
         await asyncio.wait([prep])
     try:
-        box_used = None
-        mask_score = 1.0
-        if provided_mask is not None:
-            mask = provided_mask
-        else:
-            mask, box_used, mask_score = await _perceive(req, stages, deadline, tm, rid, prompt, rgb, depth, opts)
+        seen = Perceived(job.provided_mask, None, 1.0) if job.provided_mask is not None else await perceive(
+            stages, deadline, job.request_id, job.prompt, job.rgb, job.depth, job.options, job.provided_box, tm)
         t_wait = time.perf_counter()
-        prepared = True
         try:
             await prep
+            prepared = True
         except NotFound:
             prepared = False
         tm.add("wait_prepare", t_wait)
-        g_opts = grasp_pb2.GraspOptions(top_k=opts.top_k or 10, mode=opts.mode, seed=opts.seed)
         t = time.perf_counter()
-        try:
-            if not prepared:
-                raise NotFound("scene not prepared", reason="SCENE_NOT_FOUND")
-            grasps = await stages.predict(scene_key, mask, g_opts, deadline.left("predict_grasps"))
-        except AnyPartError as e:
-            if not is_scene_miss(e):
-                raise
-            # the prepared scene lives on another replica (or expired): send depth inline
-            grasps = await stages.predict(scene_key, mask, g_opts, deadline.left("predict_grasps"), req.depth,
-                                          req.intrinsics)
+        grasps = await predict(job, scene_key, prepared, seen.mask, stages, deadline)
         tm.add("predict_grasps", t)
     finally:
         if not prep.done():
             prep.cancel()
-
-    if T_base_cam is not None and grasps:
-        grasps = to_proto(from_proto(grasps), T_base_cam)
-    resp = anypart_pb2.GraspPartResponse(
-        request_id=rid, grasps=grasps, mask=encode_mask(mask, opts.mask_encoding or common_pb2.MASK_ENCODING_RLE),
-        mask_score=mask_score, prompt=anypart_pb2.Prompt(object=prompt.object, part=prompt.part))
-    if box_used is not None:
-        resp.box.CopyFrom(box_used)
-        resp.has_box = True
     tm.ms["total"] = (time.perf_counter() - t_start) * 1000.0
-    resp.timings.extend(common_pb2.StageTiming(stage=k, ms=v) for k, v in tm.ms.items())
-    return resp
+    return seen, grasps, tm.ms
 
 
-async def _perceive(req, stages: Stages, deadline: Deadline, tm: _Timings, rid: str, prompt, rgb: np.ndarray,
-                    depth: np.ndarray, opts):
-    """Detect (on RGB and depth), crop the top box expanded by 5 %, segment the part on the crop (RGB and depth)."""
-    h, w = rgb.shape[:2]
-    if req.HasField("provided_box") and (req.provided_box.x1 > req.provided_box.x0):
-        b = req.provided_box
-        if not (0 <= b.x0 < b.x1 <= w and 0 <= b.y0 < b.y1 <= h):
-            raise InvalidArgument(f"box must lie inside the {w}x{h} image with x0 < x1, y0 < y1",
-                                  field="provided_box")
-        boxes = [b]
-    else:
-        t = time.perf_counter()
-        boxes = await stages.detect(rid, req.rgb, [prompt.object], deadline.left("detect"), depth=req.depth)
-        tm.add("detect", t)
-        threshold = opts.detection_threshold or DEFAULT_DETECTION_THRESHOLD
-        best = max((b.score for b in boxes), default=None)
-        boxes = sorted((b for b in boxes if b.score >= threshold), key=lambda b: -b.score)
-        if not boxes:
-            seen = "nothing" if best is None else f"best score {best:.3f} < threshold {threshold:.3f}"
-            raise NotFound(f"object {prompt.object!r} not detected ({seen})", reason="OBJECT_NOT_FOUND",
-                           metadata={"best_score": "" if best is None else f"{best:.4f}"})
-    tries = 1 + int(opts.box_fallbacks)
-    for box in boxes[:tries]:
-        x0, y0, x1, y1 = expand_box((box.x0, box.y0, box.x1, box.y1), BOX_EXPAND, w, h)
-        crop = encode_image(rgb[y0:y1, x0:x1])
-        crop_depth = encode_depth(depth[y0:y1, x0:x1])
-        t = time.perf_counter()
-        crop_mask, score = await stages.segment(rid, crop, prompt.part, prompt.object, deadline.left("segment"),
-                                                depth=crop_depth)
-        tm.add("segment", t)
-        if crop_mask.any():
-            mask = np.zeros((h, w), dtype=bool)
-            mask[y0:y1, x0:x1] = crop_mask
-            return mask, box, score
-        log.info("part %r empty in box %s; %s", prompt.part, [box.x0, box.y0, box.x1, box.y1],
-                 "trying the next box" if tries > 1 else "no fallback asked")
-    raise NotFound(f"part {prompt.part!r} not found on {prompt.object!r} (tried {min(tries, len(boxes))} box(es))",
-                   reason="PART_NOT_FOUND")
+async def grasp_part(req: anypart_pb2.GraspPartRequest, stages: Stages, deadline: Deadline,
+                     grasp_backend: str | None = None, overlap: bool = True) -> anypart_pb2.GraspPartResponse:
+    """The four steps for one request: decode (in a worker thread: the event loop never waits on it), perceive,
+    predict, encode. ``grasp_backend``: the backend this cluster runs, checked against the caller's expectation."""
+    t0 = time.perf_counter()
+    tm = StageClock()
+    if req.options.grasp_backend and grasp_backend and req.options.grasp_backend != grasp_backend:
+        raise FailedPrecondition(f"this cluster's grasp service runs {grasp_backend!r}, not "
+                                 f"{req.options.grasp_backend[:64]!r}")
+    job = await asyncio.to_thread(decode_job, req)
+    tm.add("validate", t0)
+    seen, grasps, ms = await run_job(job, stages, deadline, overlap, tm)
+    ms["total"] += ms["validate"]
+    return encode_response(job, seen, grasps, ms)

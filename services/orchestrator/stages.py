@@ -14,8 +14,10 @@ from typing import Protocol
 import grpc
 import numpy as np
 
-from anypart.codec import decode_mask, encode_mask
-from anypart.errors import AnyPartError, DeadlineExceeded, NotFound, from_rpc_error
+from anypart.codec import Intrinsics, decode_mask, encode_depth, encode_image, encode_intrinsics, encode_mask
+from anypart.detection import Detection
+from anypart.errors import DeadlineExceeded, NotFound, from_rpc_error
+from anypart.grasps import GraspSet, from_proto
 from anypart.serving.config import DEFAULT_MAX_MESSAGE_BYTES, channel_options
 from anypart.v1 import (common_pb2, detector_pb2, detector_pb2_grpc, grasp_pb2, grasp_pb2_grpc, segmenter_pb2,
                         segmenter_pb2_grpc)
@@ -34,19 +36,30 @@ class Deadline:
         return min(left, cap_s) if cap_s else left
 
 
+@dataclass(frozen=True)
+class GraspRequest:
+    """What the grasp stage is asked for besides the mask."""
+
+    top_k: int = 10
+    mode: int = 0  # grasp_pb2.GraspMode
+    seed: int = 0
+
+
 class Stages(Protocol):
-    async def prepare_scene(self, request_id: str, depth: common_pb2.DepthImage,
-                            intrinsics: common_pb2.CameraIntrinsics, timeout: float) -> None: ...
+    """The model stages as the pipeline sees them: arrays in, arrays out (the gRPC side does all proto work)."""
 
-    async def detect(self, request_id: str, image: common_pb2.Image, prompts: list[str],
-                     timeout: float, depth: common_pb2.DepthImage | None = None) -> list[common_pb2.Box]: ...
+    async def prepare_scene(self, scene_key: str, depth: np.ndarray, K: Intrinsics, timeout: float) -> None: ...
 
-    async def segment(self, request_id: str, crop: common_pb2.Image, part: str, object_: str,
-                      timeout: float, depth: common_pb2.DepthImage | None = None) -> tuple[np.ndarray, float]: ...
+    async def detect(self, request_id: str, rgb: np.ndarray, prompts: list[str], timeout: float,
+                     depth: np.ndarray | None = None) -> list[Detection]: ...
 
-    async def predict(self, request_id: str, mask: np.ndarray, options: grasp_pb2.GraspOptions, timeout: float,
-                      depth: common_pb2.DepthImage | None = None,
-                      intrinsics: common_pb2.CameraIntrinsics | None = None) -> list[common_pb2.Grasp]: ...
+    async def segment(self, request_id: str, crop: np.ndarray, part: str, object_: str, timeout: float,
+                      depth: np.ndarray | None = None) -> tuple[np.ndarray, float]: ...
+
+    async def predict(self, scene_key: str, mask: np.ndarray, request: GraspRequest, timeout: float,
+                      depth: np.ndarray | None = None, K: Intrinsics | None = None) -> GraspSet | None:
+        """Grasps (camera frame) on the prepared scene, or with ``depth`` and ``K`` inline; None when the
+        prepared scene is not where the call landed (another replica, or expired)."""
 
     async def describe(self, timeout: float) -> list[common_pb2.BackendInfo]: ...
 
@@ -114,32 +127,38 @@ class GrpcStages:
                 err.message = f"{stage}: {err.message}"
             raise err from None
 
-    async def prepare_scene(self, request_id, depth, intrinsics, timeout):
+    async def prepare_scene(self, scene_key, depth, K, timeout):
         await self._call("grasp", self.grasp.PrepareScene, grasp_pb2.PrepareSceneRequest(
-            request_id=request_id, depth=depth, intrinsics=intrinsics), timeout, request_id)
+            request_id=scene_key, depth=encode_depth(depth), intrinsics=encode_intrinsics(K)), timeout, scene_key)
 
-    async def detect(self, request_id, image, prompts, timeout, depth=None):
-        req = detector_pb2.DetectRequest(request_id=request_id, image=image, prompts=prompts)
+    async def detect(self, request_id, rgb, prompts, timeout, depth=None):
+        req = detector_pb2.DetectRequest(request_id=request_id, image=encode_image(rgb), prompts=prompts)
         if depth is not None:
-            req.depth.CopyFrom(depth)
+            req.depth.CopyFrom(encode_depth(depth))
         r = await self._call("detector", self.detector.Detect, req, timeout, request_id)
-        return list(r.boxes)
+        return [Detection((b.x0, b.y0, b.x1, b.y1), float(b.score), b.label) for b in r.boxes]
 
     async def segment(self, request_id, crop, part, object_, timeout, depth=None):
-        req = segmenter_pb2.SegmentRequest(request_id=request_id, image=crop, part_prompt=part, object_prompt=object_)
+        req = segmenter_pb2.SegmentRequest(request_id=request_id, image=encode_image(crop), part_prompt=part,
+                                           object_prompt=object_)
         if depth is not None:
-            req.depth.CopyFrom(depth)
+            req.depth.CopyFrom(encode_depth(depth))
         r = await self._call("segmenter", self.segmenter.Segment, req, timeout, request_id)
-        h, w = crop.height, crop.width
-        return decode_mask(r.mask, "segmenter.mask", shape=(h, w)), float(r.score)
+        return decode_mask(r.mask, "segmenter.mask", shape=crop.shape[:2]), float(r.score)
 
-    async def predict(self, request_id, mask, options, timeout, depth=None, intrinsics=None):
-        req = grasp_pb2.PredictGraspsRequest(request_id=request_id, part_mask=encode_mask(mask), options=options)
+    async def predict(self, scene_key, mask, request, timeout, depth=None, K=None):
+        req = grasp_pb2.PredictGraspsRequest(request_id=scene_key, part_mask=encode_mask(mask), options=grasp_pb2.GraspOptions(
+            top_k=request.top_k, mode=request.mode, seed=request.seed))
         if depth is not None:
-            req.depth.CopyFrom(depth)
-            req.intrinsics.CopyFrom(intrinsics)
-        r = await self._call("grasp", self.grasp.PredictGrasps, req, timeout, request_id)
-        return list(r.grasps)
+            req.depth.CopyFrom(encode_depth(depth))
+            req.intrinsics.CopyFrom(encode_intrinsics(K))
+        try:
+            r = await self._call("grasp", self.grasp.PredictGrasps, req, timeout, scene_key)
+        except NotFound as e:
+            if depth is None and e.reason == "SCENE_NOT_FOUND":
+                return None  # the scene lives on another replica (or expired): the caller sends depth inline
+            raise
+        return from_proto(list(r.grasps))
 
     async def describe(self, timeout):
         out = []
@@ -156,7 +175,3 @@ class GrpcStages:
 
     async def close(self):
         await asyncio.gather(*(c.close() for c in self._channels))
-
-
-def is_scene_miss(err: AnyPartError) -> bool:
-    return isinstance(err, NotFound) and err.reason == "SCENE_NOT_FOUND"

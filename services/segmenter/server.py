@@ -3,7 +3,6 @@ from __future__ import annotations
 
 import asyncio
 
-import time
 
 import cv2
 import numpy as np
@@ -13,7 +12,7 @@ from anypart.errors import InvalidArgument
 from anypart.prompt import check_text
 from anypart.serving.config import ServerConfig
 from anypart.serving.host import ServiceHost
-from anypart.serving.metrics import stage_timer
+from anypart.serving.metrics import StageClock
 from anypart.serving.model import ModelServicer, model_host
 from anypart.v1 import segmenter_pb2, segmenter_pb2_grpc
 
@@ -38,11 +37,10 @@ class SegmenterServicer(segmenter_pb2_grpc.PartSegmenterServiceServicer, ModelSe
         if not part:
             raise InvalidArgument("the part prompt must not be empty", field="part_prompt")
         crop, depth = await asyncio.to_thread(decode_image_and_depth, request, getattr(self.backend, "uses_depth", False))
-        t0 = time.perf_counter()
-        with stage_timer("segment"):
+        clock = StageClock()
+        with clock.time("segment"):
             mask, score = await self.run(segment, self.backend, crop, part, obj, depth)
-        return segmenter_pb2.SegmentResponse(mask=encode_mask(mask), score=score,
-                                             inference_ms=(time.perf_counter() - t0) * 1000.0)
+        return segmenter_pb2.SegmentResponse(mask=encode_mask(mask), score=score, inference_ms=clock.ms["segment"])
 
     async def Describe(self, request, context):
         return segmenter_pb2.PartSegmenterServiceDescribeResponse(backend=self.backend_info())
