@@ -15,13 +15,13 @@ from typing import Sequence
 
 import grpc
 import numpy as np
-from grpc_health.v1 import health_pb2, health_pb2_grpc
 
 from anypart.codec import (Intrinsics, decode_mask, encode_depth, encode_image, encode_intrinsics, encode_mask,
                            encode_transform)
 from anypart.errors import from_rpc_error
 from anypart.grasps import GraspSet, from_proto
 from anypart.serving.config import DEFAULT_MAX_MESSAGE_BYTES, channel_options
+from anypart.services import SERVICE_NAMES, health_status
 from anypart.v1 import anypart_pb2, anypart_pb2_grpc, common_pb2
 
 MODES = {"mask": common_pb2.CONDITIONING_MODE_MASK, "post_filter": common_pb2.CONDITIONING_MODE_POST_FILTER}
@@ -64,7 +64,7 @@ class _TokenAuth(grpc.AuthMetadataPlugin):
 class AnyPartClient:
     def __init__(self, address: str, *, token: str | None = None, tls_root_cert: bytes | None = None,
                  tls: bool = False, timeout_s: float = 30.0, max_message_bytes: int = DEFAULT_MAX_MESSAGE_BYTES):
-        opts = channel_options(max_message_bytes, round_robin=False, service="anypart.v1.AnyPartService")
+        opts = channel_options(max_message_bytes, round_robin=False, service=SERVICE_NAMES["orchestrator"])
         if tls or tls_root_cert is not None:
             creds = grpc.ssl_channel_credentials(root_certificates=tls_root_cert)
             if token:
@@ -75,7 +75,6 @@ class AnyPartClient:
             self._channel = grpc.insecure_channel(address, options=opts)
             self._metadata = (("authorization", f"Bearer {token}"),) if token else ()
         self._stub = anypart_pb2_grpc.AnyPartServiceStub(self._channel)
-        self._health = health_pb2_grpc.HealthStub(self._channel)
         self.timeout_s = timeout_s
 
     def __enter__(self) -> "AnyPartClient":
@@ -130,10 +129,9 @@ class AnyPartClient:
 
     def health(self, service: str = "", timeout: float = 2.0) -> str:
         try:
-            r = self._health.Check(health_pb2.HealthCheckRequest(service=service), timeout=timeout)
+            return health_status(self._channel, service, timeout)
         except grpc.RpcError as e:
             raise from_rpc_error(e) from None
-        return health_pb2.HealthCheckResponse.ServingStatus.Name(r.status)
 
 
 def result_from_response(resp: anypart_pb2.GraspPartResponse) -> GraspResult:

@@ -6,21 +6,14 @@ from __future__ import annotations
 
 import sys
 
-import grpc
-from grpc_health.v1 import health_pb2, health_pb2_grpc
+from anypart.services import check_address, default_address
 
 
 def main(argv: list[str]) -> int:
-    addr = argv[1] if len(argv) > 1 else "127.0.0.1:50051"
+    addr = argv[1] if len(argv) > 1 else default_address("orchestrator")
     service = argv[2] if len(argv) > 2 else ""
-    try:
-        with grpc.insecure_channel(addr) as ch:
-            r = health_pb2_grpc.HealthStub(ch).Check(health_pb2.HealthCheckRequest(service=service), timeout=3)
-    except grpc.RpcError as e:
-        print(f"{addr}: {e.code().name}", file=sys.stderr)
-        return 1
-    status = health_pb2.HealthCheckResponse.ServingStatus.Name(r.status)
-    print(f"{addr}: {status}")
+    status = check_address(addr, service, timeout=3.0)
+    print(f"{addr}: {status}", file=sys.stdout if status == "SERVING" else sys.stderr)
     return 0 if status == "SERVING" else 1
 
 

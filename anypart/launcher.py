@@ -11,11 +11,8 @@ import time
 from dataclasses import dataclass, field
 
 import grpc
-from grpc_health.v1 import health_pb2, health_pb2_grpc
 
-from anypart.v1 import detector_pb2, detector_pb2_grpc, grasp_pb2, grasp_pb2_grpc, segmenter_pb2, segmenter_pb2_grpc
-
-DEFAULT_PORTS = {"orchestrator": 50051, "detector": 50052, "segmenter": 50053, "grasp": 50054}
+from anypart.services import DEFAULT_PORTS, check_address, describe
 
 
 def _child_setup() -> None:
@@ -33,26 +30,6 @@ def free_port(host: str = "127.0.0.1") -> int:
     with socket.socket() as s:
         s.bind((host, 0))
         return s.getsockname()[1]
-
-
-def health_status(address: str, timeout: float = 1.0) -> str:
-    with grpc.insecure_channel(address) as ch:
-        try:
-            r = health_pb2_grpc.HealthStub(ch).Check(health_pb2.HealthCheckRequest(), timeout=timeout)
-            return health_pb2.HealthCheckResponse.ServingStatus.Name(r.status)
-        except grpc.RpcError as e:
-            return e.code().name
-
-
-def describe(service: str, address: str, timeout: float = 2.0):
-    calls = {
-        "detector": (detector_pb2_grpc.DetectorServiceStub, detector_pb2.DetectorServiceDescribeRequest),
-        "segmenter": (segmenter_pb2_grpc.PartSegmenterServiceStub, segmenter_pb2.PartSegmenterServiceDescribeRequest),
-        "grasp": (grasp_pb2_grpc.GraspServiceStub, grasp_pb2.GraspServiceDescribeRequest),
-    }
-    stub_cls, req_cls = calls[service]
-    with grpc.insecure_channel(address) as ch:
-        return stub_cls(ch).Describe(req_cls(), timeout=timeout).backend
 
 
 @dataclass
@@ -138,7 +115,7 @@ class LocalCluster:
                 if p.popen.poll() is not None:
                     raise RuntimeError(f"{name} exited with {p.popen.returncode}; log {p.log_path}:\n"
                                        + open(p.log_path).read()[-3000:])
-                p.status = health_status(p.address, 0.5)
+                p.status = check_address(p.address, timeout=0.5)
                 if p.status == "SERVING":
                     pending.discard(name)
                 elif p.status == "NOT_SERVING" and name != "orchestrator":

@@ -8,6 +8,7 @@ import typer
 from rich.table import Table
 
 from anypart.cli._common import console
+from anypart.services import DEFAULT_PORTS
 
 
 def serve(
@@ -61,7 +62,7 @@ def up(
     detector: Optional[str] = typer.Option(None, help="detector backend (default owlv2-b16-ensemble when its weights are here, else lite)"),
     segmenter: Optional[str] = typer.Option(None, help="part segmenter backend (default clipseg when its weights are here, else lite)"),
     grasp: Optional[str] = typer.Option(None, help="grasp backend (default antipodal, the measured best)"),
-    port: int = typer.Option(50051, help="public orchestrator port"),
+    port: int = typer.Option(DEFAULT_PORTS["orchestrator"], help="public orchestrator port"),
 ):
     """Start the four servers on loopback, wait until healthy, stay in the foreground; Ctrl-C stops them."""
     from anypart.launcher import LocalCluster

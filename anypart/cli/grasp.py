@@ -9,6 +9,7 @@ from rich.console import Console
 from rich.table import Table
 
 from anypart.cli._common import console
+from anypart.services import default_address
 
 
 def _load_depth(path: str, scale: Optional[float]):
@@ -25,7 +26,7 @@ def _load_depth(path: str, scale: Optional[float]):
 
 
 def grasp_cmd(
-    server: str = typer.Option("127.0.0.1:50051", help="orchestrator address"),
+    server: str = typer.Option(default_address("orchestrator"), help="orchestrator address"),
     rgb: str = typer.Option(..., help="RGB image (PNG/JPEG)"),
     depth: str = typer.Option(..., help="16-bit PNG in millimetres or float32 .npy in metres"),
     intrinsics: str = typer.Option(..., help="fx,fy,cx,cy in pixels"),

@@ -4,6 +4,7 @@ from __future__ import annotations
 import asyncio
 
 
+from anypart.services import SERVICE_NAMES
 from anypart.codec import decode_image_and_depth
 from anypart.detection import detect, to_proto
 from anypart.errors import InvalidArgument
@@ -14,7 +15,7 @@ from anypart.serving.metrics import StageClock
 from anypart.serving.model import ModelServicer, model_host
 from anypart.v1 import detector_pb2, detector_pb2_grpc
 
-SERVICE = "anypart.v1.DetectorService"
+SERVICE = SERVICE_NAMES["detector"]
 
 
 class DetectorServicer(detector_pb2_grpc.DetectorServiceServicer, ModelServicer):

@@ -5,6 +5,7 @@ import asyncio
 import os
 import time
 
+from anypart.services import SERVICE_NAMES
 from anypart.codec import decode_depth, decode_intrinsics, decode_mask
 from anypart.errors import InvalidArgument, NotFound
 from anypart.grasp.registry import GRASP_BACKENDS
@@ -17,7 +18,7 @@ from anypart.serving.metrics import StageClock
 from anypart.serving.model import ModelServicer, model_host
 from anypart.v1 import common_pb2, grasp_pb2, grasp_pb2_grpc
 
-SERVICE = "anypart.v1.GraspService"
+SERVICE = SERVICE_NAMES["grasp"]
 
 
 def mode_from_proto(mode: int) -> Mode:

@@ -3,23 +3,22 @@ from __future__ import annotations
 
 import os
 
+from anypart.services import ADDRESS_ENV, SERVICE_NAMES, default_address
 from anypart.orchestrator.pipeline import grasp_part
 from anypart.orchestrator.stages import Deadline, Endpoints, GrpcStages, Stages
 from anypart.serving.config import ServerConfig
 from anypart.serving.host import ServiceHost, ServiceSpec
 from anypart.v1 import anypart_pb2, anypart_pb2_grpc
 
-SERVICE = "anypart.v1.AnyPartService"
+SERVICE = SERVICE_NAMES["orchestrator"]
 DEFAULT_TIMEOUT_S = 30.0  # when the caller sets no deadline
 
 
 def endpoints_from_env(detector: str | None = None, segmenter: str | None = None,
                        grasp: str | None = None) -> Endpoints:
-    return Endpoints(
-        detector=detector or os.environ.get("ANYPART_DETECTOR_ADDR", "127.0.0.1:50052"),
-        segmenter=segmenter or os.environ.get("ANYPART_SEGMENTER_ADDR", "127.0.0.1:50053"),
-        grasp=grasp or os.environ.get("ANYPART_GRASP_ADDR", "127.0.0.1:50054"),
-    )
+    given = {"detector": detector, "segmenter": segmenter, "grasp": grasp}
+    return Endpoints(**{role: given[role] or os.environ.get(ADDRESS_ENV[role], default_address(role))
+                        for role in given})
 
 
 class AnyPartServicer(anypart_pb2_grpc.AnyPartServiceServicer):

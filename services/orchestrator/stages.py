@@ -19,8 +19,8 @@ from anypart.detection import Detection
 from anypart.errors import DeadlineExceeded, NotFound, from_rpc_error
 from anypart.grasps import GraspSet, from_proto
 from anypart.serving.config import DEFAULT_MAX_MESSAGE_BYTES, channel_options
-from anypart.v1 import (common_pb2, detector_pb2, detector_pb2_grpc, grasp_pb2, grasp_pb2_grpc, segmenter_pb2,
-                        segmenter_pb2_grpc)
+from anypart.services import DESCRIBE, SERVICE_NAMES
+from anypart.v1 import common_pb2, detector_pb2, grasp_pb2, segmenter_pb2
 
 
 class Deadline:
@@ -96,12 +96,10 @@ class GrpcStages:
                                                                                   service=service))
 
         e = self.endpoints
-        self._channels = [chan(e.detector, "anypart.v1.DetectorService"),
-                          chan(e.segmenter, "anypart.v1.PartSegmenterService"),
-                          chan(e.grasp, "anypart.v1.GraspService")]
-        self._detector = detector_pb2_grpc.DetectorServiceStub(self._channels[0])
-        self._segmenter = segmenter_pb2_grpc.PartSegmenterServiceStub(self._channels[1])
-        self._grasp = grasp_pb2_grpc.GraspServiceStub(self._channels[2])
+        self._channels = [chan(e.detector, SERVICE_NAMES["detector"]), chan(e.segmenter, SERVICE_NAMES["segmenter"]),
+                          chan(e.grasp, SERVICE_NAMES["grasp"])]
+        self._detector, self._segmenter, self._grasp = (DESCRIBE[role][0](ch) for role, ch in
+                                                        zip(("detector", "segmenter", "grasp"), self._channels))
 
     @property
     def detector(self):
@@ -162,15 +160,13 @@ class GrpcStages:
 
     async def describe(self, timeout):
         out = []
-        for stage, call, req in (
-                ("detector", self.detector.Describe, detector_pb2.DetectorServiceDescribeRequest()),
-                ("segmenter", self.segmenter.Describe, segmenter_pb2.PartSegmenterServiceDescribeRequest()),
-                ("grasp", self.grasp.Describe, grasp_pb2.GraspServiceDescribeRequest())):
+        for role in ("detector", "segmenter", "grasp"):
+            _, req_cls = DESCRIBE[role]
             try:
-                r = await call(req, timeout=timeout, metadata=self._auth or None)
+                r = await getattr(self, role).Describe(req_cls(), timeout=timeout, metadata=self._auth or None)
                 out.append(r.backend)
             except grpc.aio.AioRpcError as e:
-                out.append(common_pb2.BackendInfo(stage=stage, message=f"unreachable: {e.code().name}"))
+                out.append(common_pb2.BackendInfo(stage=role, message=f"unreachable: {e.code().name}"))
         return out
 
     async def close(self):

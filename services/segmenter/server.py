@@ -7,6 +7,7 @@ import asyncio
 import cv2
 import numpy as np
 
+from anypart.services import SERVICE_NAMES
 from anypart.codec import decode_image_and_depth, encode_mask
 from anypart.errors import InvalidArgument
 from anypart.prompt import check_text
@@ -16,7 +17,7 @@ from anypart.serving.metrics import StageClock
 from anypart.serving.model import ModelServicer, model_host
 from anypart.v1 import segmenter_pb2, segmenter_pb2_grpc
 
-SERVICE = "anypart.v1.PartSegmenterService"
+SERVICE = SERVICE_NAMES["segmenter"]
 
 
 def segment(backend, crop: np.ndarray, part: str, object_: str = "", depth=None) -> tuple[np.ndarray, float]:

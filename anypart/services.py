@@ -1,0 +1,52 @@
+"""The cluster's services by role, in one place: their gRPC names (from the generated descriptors, as grpc's
+greeter_server_with_reflection example takes them), default ports, the environment variables that point the
+orchestrator at each model service, each model service's Describe call, and one health check."""
+from __future__ import annotations
+
+import grpc
+from grpc_health.v1 import health_pb2, health_pb2_grpc
+
+from anypart.v1 import (anypart_pb2, detector_pb2, detector_pb2_grpc, grasp_pb2, grasp_pb2_grpc, segmenter_pb2,
+                        segmenter_pb2_grpc)
+
+SERVICE_NAMES = {
+    "orchestrator": anypart_pb2.DESCRIPTOR.services_by_name["AnyPartService"].full_name,
+    "detector": detector_pb2.DESCRIPTOR.services_by_name["DetectorService"].full_name,
+    "segmenter": segmenter_pb2.DESCRIPTOR.services_by_name["PartSegmenterService"].full_name,
+    "grasp": grasp_pb2.DESCRIPTOR.services_by_name["GraspService"].full_name,
+}
+DEFAULT_PORTS = {"orchestrator": 50051, "detector": 50052, "segmenter": 50053, "grasp": 50054}
+ADDRESS_ENV = {"detector": "ANYPART_DETECTOR_ADDR", "segmenter": "ANYPART_SEGMENTER_ADDR", "grasp": "ANYPART_GRASP_ADDR"}
+# each model service's Describe: (stub class, request class); the stubs work on sync and asyncio channels
+DESCRIBE = {
+    "detector": (detector_pb2_grpc.DetectorServiceStub, detector_pb2.DetectorServiceDescribeRequest),
+    "segmenter": (segmenter_pb2_grpc.PartSegmenterServiceStub, segmenter_pb2.PartSegmenterServiceDescribeRequest),
+    "grasp": (grasp_pb2_grpc.GraspServiceStub, grasp_pb2.GraspServiceDescribeRequest),
+}
+
+
+def default_address(role: str, host: str = "127.0.0.1") -> str:
+    return f"{host}:{DEFAULT_PORTS[role]}"
+
+
+def health_status(channel: grpc.Channel, service: str = "", timeout: float = 2.0) -> str:
+    """The gRPC health protocol's answer for ``service`` ("" = the server) as its name (SERVING, NOT_SERVING);
+    raises grpc.RpcError when the server does not answer."""
+    r = health_pb2_grpc.HealthStub(channel).Check(health_pb2.HealthCheckRequest(service=service), timeout=timeout)
+    return health_pb2.HealthCheckResponse.ServingStatus.Name(r.status)
+
+
+def check_address(address: str, service: str = "", timeout: float = 2.0) -> str:
+    """:func:`health_status` over a fresh channel; the error code's name when the server does not answer."""
+    with grpc.insecure_channel(address) as ch:
+        try:
+            return health_status(ch, service, timeout)
+        except grpc.RpcError as e:
+            return e.code().name
+
+
+def describe(role: str, address: str, timeout: float = 2.0):
+    """A model service's ``BackendInfo`` (sync)."""
+    stub_cls, req_cls = DESCRIBE[role]
+    with grpc.insecure_channel(address) as ch:
+        return stub_cls(ch).Describe(req_cls(), timeout=timeout).backend
