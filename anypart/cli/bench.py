@@ -9,7 +9,7 @@ import typer
 from rich.console import Console
 from rich.table import Table
 
-from anypart.cli._common import console
+from anypart.cli._common import console, progress
 
 app = typer.Typer(no_args_is_help=True, help="Benchmarks.")
 
@@ -45,11 +45,9 @@ def bench_robustness(n_fuzz: int = typer.Option(10000, help="fuzzed GraspPart re
                      clients: int = typer.Option(8), seconds: float = typer.Option(60.0, help="load duration"),
                      grasp: str = typer.Option("antipodal"), as_json: bool = typer.Option(False, "--json")):
     """Fuzz, load with shared request ids (answers checked), peak memory per server, against a local cluster."""
-    from rich.progress import Progress
-
     from anypart.bench.robustness import run
 
-    with Progress(console=console, transient=True) as prog:
+    with progress(every=500) as prog:
         task = prog.add_task("fuzzing", total=n_fuzz)
         res = run(n_fuzz, clients, seconds, grasp, progress=lambda i: prog.update(task, completed=i))
     print(json.dumps(res) if as_json else json.dumps(res, indent=1))
@@ -71,8 +69,6 @@ def bench_grasp(repeats: int = typer.Option(5), as_json: bool = typer.Option(Fal
     names = tuple(b.strip() for b in backends.split(",") if b.strip())
     res = run(repeats, backends=names, reference=not no_reference)
     if sim:
-        from rich.progress import Progress
-
         from anypart.bench.grasp_sim import OpenLoopConfig, run as run_open_loop
 
         try:
@@ -81,7 +77,7 @@ def bench_grasp(repeats: int = typer.Option(5), as_json: bool = typer.Option(Fal
                                  types=tuple(t.strip() for t in sim_types.split(",") if t.strip()))
         except ValueError as e:
             raise typer.BadParameter(str(e), param_hint="--sim-yaws") from e
-        with Progress(console=console, transient=True, disable=as_json and not console.is_terminal) as prog:
+        with progress(every=5) as prog:
             task = prog.add_task("open-loop grasps", total=None)
             res["open_loop"] = run_open_loop(names, cfg, progress=lambda d, n, label: prog.update(
                 task, completed=d, total=n, description=f"open-loop: {label}"))

@@ -10,7 +10,7 @@ import typer
 from rich.console import Console
 from rich.table import Table
 
-from anypart.cli._common import console
+from anypart.cli._common import console, progress
 
 app = typer.Typer(no_args_is_help=True, help="The simulated Panda.")
 
@@ -64,10 +64,9 @@ def sim_trials(
     out_dir: str = typer.Option("out/trials"),
     server: Optional[str] = typer.Option(None, help="use a running cluster instead of starting one"),
     as_json: bool = typer.Option(False, "--json", help="last line: one JSON summary"),
+    quiet: bool = typer.Option(False, "--quiet", help="no progress lines"),
 ):
     """The paper's trial protocol in simulation, decided only from the robot's own sensing; resumes from its JSONL."""
-    from rich.progress import Progress
-
     from anypart.client import AnyPartClient
     from anypart.launcher import LocalCluster
     from anypart.robot.depth_sensor import DepthNoise
@@ -133,7 +132,7 @@ def sim_trials(
             todo = [s for s in specs if s.trial_id not in done]
             console.print(f"{len(specs)} trials ({len(records)} already in {path}); protocol {protocol}, "
                           f"depth noise {noise.name}, objects {objects_tag}, {len(cfg.views)} views")
-            with Progress(console=console, transient=True) as prog:
+            with progress(quiet) as prog:
                 task = prog.add_task(f"{backend} trials", total=len(specs), completed=len(records))
                 for s in todo:
                     records.append(append_record(path, runner.run(s)))

@@ -5,7 +5,7 @@ import json
 
 import typer
 
-from anypart.cli._common import console
+from anypart.cli._common import console, progress
 
 app = typer.Typer(no_args_is_help=True, help="Train the models that run here.")
 
@@ -18,13 +18,10 @@ def train_lite(scenes: int = typer.Option(1500, help="randomised scenes to rende
                out_dir: str = typer.Option(None, help="default: the package's anypart/lite/weights"),
                quiet: bool = typer.Option(False, "--quiet")):
     """Render a domain-randomised training set from the simulator and train the lite RGB-D perception."""
-    from rich.progress import BarColumn, Progress, TextColumn, TimeElapsedColumn, TimeRemainingColumn
-
     from anypart.lite.model import WEIGHTS_DIR
     from anypart.train.lite import train
 
-    with Progress(TextColumn("{task.description}"), BarColumn(), TextColumn("{task.completed}/{task.total}"),
-                  TimeElapsedColumn(), TimeRemainingColumn(), console=console, disable=quiet) as prog:
+    with progress(quiet, every=100) as prog:
         def factory(what, total):
             task = prog.add_task(what, total=total)
             return lambda done: prog.update(task, completed=done)
