@@ -64,6 +64,8 @@ def test_graph_ops_match_brute_force():
 @pytest.mark.slow
 @pytest.mark.parametrize("scene", SCENES, ids=[s.stem for s in SCENES])
 def test_same_contacts_scores_and_grasps_as_the_reference(reference, ours, scene):
+    from anypart.grasp.cgn_model import FoldedContactGraspNet
+
     pts = torch.from_numpy(np.load(scene, allow_pickle=True)["arr_0"][0]).float()
     idx0 = ref_fps(pts, ratio=2048 / pts.shape[0])
     zeros = torch.zeros(len(pts), dtype=torch.long)
@@ -72,18 +74,22 @@ def test_same_contacts_scores_and_grasps_as_the_reference(reference, ours, scene
         r_pts, r_grasps, r_s, r_w, _, _ = reference.double()(pts[:, 3:].double(), pcd_poses=pts.double(), batch=zeros,
                                                              idxs=idx0, gripper_depth=0.1034, gripper_width=0.08)
         out = ours.double()(pts.double(), idx0, gripper_depth=0.1034, gripper_width=0.08)
-    torch.testing.assert_close(out["points"], r_pts[0], atol=0, rtol=0)
-    torch.testing.assert_close(out["logits"], r_s[0], atol=1e-7, rtol=1e-9)
-    torch.testing.assert_close(out["widths"], r_w[0], atol=1e-9, rtol=0)
-    # the reference builds its poses in float32 (torch.eye(4)): compare at float32 precision
-    torch.testing.assert_close(out["grasps"].float(), r_grasps[0].float(), atol=2e-6, rtol=0)
+    folded = FoldedContactGraspNet(ours, torch.float64)(pts.double(), idx0, gripper_depth=0.1034, gripper_width=0.08)
+    for o in (out, folded):  # the served network (batch norms folded, heads fused) is the same function too
+        torch.testing.assert_close(o["points"], r_pts[0], atol=0, rtol=0)
+        torch.testing.assert_close(o["logits"], r_s[0], atol=1e-7, rtol=1e-9)
+        torch.testing.assert_close(o["widths"], r_w[0], atol=1e-9, rtol=0)
+        # the reference builds its poses in float32 (torch.eye(4)): compare at float32 precision
+        torch.testing.assert_close(o["grasps"].float(), r_grasps[0].float(), atol=2e-6, rtol=0)
     # float32, as served: decisions and poses agree within rounding
     with torch.inference_mode():
         r_pts, r_grasps, r_s, r_w, _, _ = reference.float()(pts[:, 3:], pcd_poses=pts, batch=zeros, idxs=idx0,
                                                             gripper_depth=0.1034, gripper_width=0.08)
         out = ours.float()(pts, idx0, gripper_depth=0.1034, gripper_width=0.08)
-    torch.testing.assert_close(out["points"], r_pts[0], atol=0, rtol=0)
-    torch.testing.assert_close(torch.sigmoid(out["logits"]), torch.sigmoid(r_s[0]), atol=1e-3, rtol=0)
-    torch.testing.assert_close(out["grasps"][:, :3, 3], r_grasps[0][:, :3, 3], atol=5e-4, rtol=0)
-    torch.testing.assert_close(out["grasps"][:, :3, :3], r_grasps[0][:, :3, :3], atol=1e-2, rtol=0)
-    torch.testing.assert_close(out["widths"], r_w[0], atol=1e-4, rtol=0)
+        folded = FoldedContactGraspNet(ours.float())(pts, idx0, gripper_depth=0.1034, gripper_width=0.08)
+    for o in (out, folded):
+        torch.testing.assert_close(o["points"], r_pts[0], atol=0, rtol=0)
+        torch.testing.assert_close(torch.sigmoid(o["logits"]), torch.sigmoid(r_s[0]), atol=1e-3, rtol=0)
+        torch.testing.assert_close(o["grasps"][:, :3, 3], r_grasps[0][:, :3, 3], atol=5e-4, rtol=0)
+        torch.testing.assert_close(o["grasps"][:, :3, :3], r_grasps[0][:, :3, :3], atol=1e-2, rtol=0)
+        torch.testing.assert_close(o["widths"], r_w[0], atol=1e-4, rtol=0)

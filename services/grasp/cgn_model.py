@@ -292,3 +292,125 @@ def first_level_count(n_points: int) -> int:
 
 __all__ = ["ContactGraspNet", "load_checkpoint", "farthest_point_sample", "ball_query", "knn_interpolate", "build_grasps",
            "NUM_POINTS", "math"]
+
+
+# ------------------------------------------------------------------------------- folded inference
+def _bn_affine(bn: nn.BatchNorm1d) -> tuple[torch.Tensor, torch.Tensor]:
+    """Eval-mode batch norm as y = a * x + c (float64)."""
+    a = bn.weight.double() / torch.sqrt(bn.running_var.double() + bn.eps)
+    return a, bn.bias.double() - bn.running_mean.double() * a
+
+
+class _FoldedMLP:
+    """A (Linear, ReLU, BatchNorm) chain for inference: each eval-mode batch norm as one in-place affine
+    (a * x + c, computed in float64 then cast), weights transposed and contiguous in ``dtype``. The last affine
+    (a_L, c_L) is left to the caller where it commutes with a max over neighbours (scale >= 0).
+
+    The batch norms are not folded into the next linear map: some of the checkpoint's scales are large enough
+    that W diag(a) and W c + b lose float32 precision (measured: grasp translations 1.6 mm off the reference on
+    7 of 6144 coordinates of one bundled scene), so the affine stays a separate, exact step."""
+
+    def __init__(self, seq: nn.Sequential, dtype):
+        self.wt, self.b, self.aff = [], [], []
+        for lin, _, bn in seq:
+            self.wt.append(lin.weight.detach().T.contiguous().to(dtype))
+            self.b.append(lin.bias.detach().to(dtype))
+            a, c = _bn_affine(bn)
+            self.aff.append((a.to(dtype), c.to(dtype)))
+        self.a, self.c = self.aff[-1]
+
+    def hidden(self, h: torch.Tensor, start: int = 0) -> torch.Tensor:
+        """Layers ``start``.. up to the last ReLU (the last affine not applied)."""
+        n = len(self.wt)
+        for i in range(start, n):
+            if i > start or start > 0:
+                a, c = self.aff[i - 1]
+                h = h.mul_(a).add_(c)
+            h = torch.relu_(torch.addmm(self.b[i], h, self.wt[i]))
+        return h
+
+    def __call__(self, h: torch.Tensor) -> torch.Tensor:
+        return torch.addcmul(self.c, self.hidden(h), self.a)
+
+
+class FoldedContactGraspNet:
+    """:class:`ContactGraspNet` for inference: batch norms as in-place affines (computed in float64, then cast),
+    the per-edge last batch norm of each point convolution moved after the max over neighbours (exact where its
+    scale is >= 0; channels with a negative scale take the min), the four heads (1x1 conv, BN, dropout, 1x1
+    conv: affine) fused into one matrix, and the unused final set-abstraction MLP skipped. The same function as
+    the reference up to float rounding (``tests/test_cgn_equivalence.py``)."""
+
+    def __init__(self, model: ContactGraspNet, dtype=torch.float32):
+        with torch.no_grad():
+            self._fold(model, dtype)
+
+    def _fold(self, model: ContactGraspNet, dtype) -> None:
+        self.dtype = dtype
+        self.sa = []
+        for modules in model.set_abstract_msg:
+            level = []
+            for m in modules:
+                f = _FoldedMLP(m.conv.local_nn, dtype)
+                neg = (f.a < 0).nonzero().flatten()
+                level.append((f, neg))
+            self.sa.append(level)
+        self.fp = [_FoldedMLP(m.nn, dtype) for m in model.feat_prop]
+        Ws, bs = [], []
+        for h in model.multihead:
+            c1, bn, _, c2 = h
+            a, c = _bn_affine(bn)
+            W1, b1 = c1.weight.double()[:, :, 0], c1.bias.double()
+            W2, b2 = c2.weight.double()[:, :, 0], c2.bias.double()
+            Ws.append(W2 @ (a[:, None] * W1))
+            bs.append(W2 @ (a * b1 + c) + b2)
+        self.head_wt = torch.cat(Ws).T.contiguous().to(dtype)  # (131, 8)
+        self.head_b = torch.cat(bs).to(dtype)
+
+    @staticmethod
+    def _conv(f: _FoldedMLP, neg: torch.Tensor, x, src, centers, idx) -> torch.Tensor:
+        M, K = idx.shape
+        rel = (src[idx] - centers[:, None]).reshape(M * K, 3)
+        wt0 = f.wt[0]
+        if x is None or x.shape[1] == 0:
+            h = torch.addmm(f.b[0], rel, wt0)
+        else:
+            c = x.shape[1]
+            hx = x @ wt0[:c]  # per source point once, gathered per edge
+            h = torch.addmm(f.b[0], rel, wt0[c:]).add_(hx[idx.reshape(-1)])
+        h = f.hidden(torch.relu_(h), start=1).reshape(M, K, -1)
+        r = h.max(dim=1).values
+        if len(neg):
+            r[:, neg] = h[:, :, neg].min(dim=1).values
+        return torch.addcmul(f.c, r, f.a)
+
+    def __call__(self, pos: torch.Tensor, idx0: torch.Tensor, gripper_depth: float = 0.1034,
+                 gripper_width: float = 0.08):
+        pos = pos.to(self.dtype)
+        x = None
+        src = pos
+        skips = []
+        idx = idx0
+        for level, modules in enumerate(self.sa):
+            if level > 0:
+                idx = farthest_point_sample(src, SA_CENTERS[level])
+            centers = src[idx]
+            self_idx = torch.arange(centers.shape[0], device=src.device)
+            feats = []
+            for (nb, valid), (f, neg) in zip(ball_query_multi(src, centers, SA_RADII[level]), modules):
+                nb = torch.cat([torch.where(valid, nb, self_idx[:, None]), self_idx[:, None]], dim=1)
+                feats.append(self._conv(f, neg, x, src, centers, nb))
+            x = torch.cat(feats, dim=1)
+            src = centers
+            skips.insert(0, (x, src))
+        x, p = skips[0]
+        for f, (x_skip, p_skip) in zip(self.fp, skips):
+            x = f(torch.cat([knn_interpolate(x, p, p_skip, 3), x_skip], dim=1))
+            p = p_skip
+        heads = torch.addmm(self.head_b, torch.cat([p, x], dim=1), self.head_wt)  # (M, 8)
+        s, z1, z2, w = heads[:, 0], heads[:, 1:4], heads[:, 4:7], heads[:, 7:8]
+        z1 = z1 / torch.linalg.norm(z1, dim=1, keepdim=True)
+        z2 = z2 - (z1 * z2).sum(-1, keepdim=True) * z1
+        z2 = z2 / torch.linalg.norm(z2, dim=1, keepdim=True)
+        w = torch.clamp(w, min=-gripper_width, max=gripper_width / 2)
+        grasps = build_grasps(p, z1, z2, w, gripper_depth)
+        return {"points": p, "grasps": grasps, "logits": s, "widths": torch.relu(w)[:, 0]}
