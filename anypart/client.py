@@ -16,8 +16,8 @@ from typing import Sequence
 import grpc
 import numpy as np
 
-from anypart.codec import (Intrinsics, decode_mask, encode_depth, encode_image, encode_intrinsics, encode_mask,
-                           encode_transform)
+from anypart.codec import decode_mask, encode_depth, encode_image, encode_intrinsics, encode_mask, encode_transform
+from anypart.geometry import Intrinsics
 from anypart.errors import from_rpc_error
 from anypart.grasps import GraspSet, from_proto
 from anypart.serving.config import DEFAULT_MAX_MESSAGE_BYTES, channel_options

@@ -6,37 +6,17 @@ images H x W x 3 uint8 RGB, depth H x W float32 metres (0 = no measurement), mas
 """
 from __future__ import annotations
 
-from dataclasses import dataclass
-
 import cv2
 import numpy as np
 
 from anypart.errors import InvalidArgument
+from anypart.geometry import Intrinsics
 from anypart.v1 import common_pb2 as pb
 
 MAX_SIDE = 8192  # pixels; larger images are rejected before any allocation
 MAX_PIXELS = 4096 * 3072  # width x height of any decoded image or mask (12.6 MP: 38 MB as RGB), read from its header
 MAX_FOCAL_PX = 1e5  # focal lengths beyond this (or below MIN_FOCAL_PX) are not a camera
 MIN_FOCAL_PX = 1.0
-
-
-@dataclass(frozen=True)
-class Intrinsics:
-    """Pinhole intrinsics in pixels."""
-
-    fx: float
-    fy: float
-    cx: float
-    cy: float
-
-    def matrix(self) -> np.ndarray:
-        return np.array([[self.fx, 0, self.cx], [0, self.fy, self.cy], [0, 0, 1]], dtype=np.float64)
-
-
-def project(points: np.ndarray, K: Intrinsics) -> np.ndarray:
-    """Pixel (col, row) coordinates of camera-frame points (N, 3)."""
-    z = np.maximum(points[:, 2], 1e-9)
-    return np.stack([points[:, 0] * K.fx / z + K.cx, points[:, 1] * K.fy / z + K.cy], axis=1)
 
 
 # ---------------------------------------------------------------- images

@@ -1,15 +1,35 @@
-"""Camera geometry on the floor every service and application stands on: back-projection, look-at, rigid transforms.
+"""Camera geometry on the floor every service and application stands on: the pinhole camera (intrinsics,
+projection), back-projection, look-at, rigid transforms.
 
 Frames and units: metres; the camera frame is OpenCV's (x right, y down, z forward); ``T_a_b`` maps
 frame-b coordinates to frame a. Depth is distance along the camera's z; 0 means no return.
 """
 from __future__ import annotations
 
+from dataclasses import dataclass
+
 import numpy as np
 
-from anypart.codec import Intrinsics
-
 MAX_RANGE_M = 5.0  # depth beyond this is ignored, m
+
+
+@dataclass(frozen=True)
+class Intrinsics:
+    """Pinhole intrinsics in pixels."""
+
+    fx: float
+    fy: float
+    cx: float
+    cy: float
+
+    def matrix(self) -> np.ndarray:
+        return np.array([[self.fx, 0, self.cx], [0, self.fy, self.cy], [0, 0, 1]], dtype=np.float64)
+
+
+def project(points: np.ndarray, K: Intrinsics) -> np.ndarray:
+    """Pixel (col, row) coordinates of camera-frame points (N, 3)."""
+    z = np.maximum(points[:, 2], 1e-9)
+    return np.stack([points[:, 0] * K.fx / z + K.cx, points[:, 1] * K.fy / z + K.cy], axis=1)
 
 
 def backproject(depth: np.ndarray, K: Intrinsics, mask: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:

@@ -4,7 +4,7 @@ from __future__ import annotations
 import cv2
 import numpy as np
 
-from anypart.codec import Intrinsics, project
+from anypart.geometry import Intrinsics, project
 from anypart.hand import FINGER_Z
 from anypart.grasps import GraspSet
 

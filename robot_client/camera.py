@@ -5,7 +5,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from anypart.codec import Intrinsics
+from anypart.geometry import Intrinsics
 
 # D435 colour stream, approximate pinhole intrinsics (pixels)
 D435 = {

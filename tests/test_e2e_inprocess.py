@@ -6,7 +6,7 @@ import pytest
 
 from anypart.client import AnyPartClient
 from anypart.errors import InvalidArgument, NotFound
-from anypart.grasp.scene import project
+from anypart.geometry import project
 
 
 def _on_mask(result, mask, K):

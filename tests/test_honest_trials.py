@@ -7,7 +7,7 @@ import pathlib
 import numpy as np
 import pytest
 
-from anypart.codec import Intrinsics
+from anypart.geometry import Intrinsics
 from anypart.robot.depth_sensor import DepthNoise
 from anypart.robot.errors import CollisionDetected
 from anypart.robot.panda import Q_READY

@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 from scipy.spatial import cKDTree
 
-from anypart.codec import Intrinsics
+from anypart.geometry import Intrinsics
 from anypart.grasp.quality import GripModel, grasp_quality
 from anypart.grasp.scene import Scene
 from anypart.grasps import GraspSet, stack_poses

@@ -40,7 +40,8 @@ import grpc  # noqa: E402
 import numpy as np  # noqa: E402
 
 from anypart.client import AnyPartClient  # noqa: E402
-from anypart.codec import Intrinsics, encode_mask  # noqa: E402
+from anypart.codec import encode_mask  # noqa: E402
+from anypart.geometry import Intrinsics  # noqa: E402,F401
 from anypart.errors import AnyPartError, InvalidArgument  # noqa: E402
 from anypart.v1 import anypart_pb2, common_pb2  # noqa: E402
 

@@ -15,7 +15,8 @@ import grpc
 import numpy as np
 
 from anypart.client import AnyPartClient
-from anypart.codec import Intrinsics, encode_mask
+from anypart.codec import encode_mask
+from anypart.geometry import Intrinsics
 from anypart.v1 import anypart_pb2
 
 

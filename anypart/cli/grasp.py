@@ -45,7 +45,7 @@ def grasp_cmd(
     import cv2
 
     from anypart.client import AnyPartClient
-    from anypart.codec import Intrinsics
+    from anypart.geometry import Intrinsics
     from anypart.errors import AnyPartError
 
     bgr = cv2.imread(rgb, cv2.IMREAD_COLOR)

@@ -82,7 +82,7 @@ def render_scene(rng: np.random.Generator, types: list[str], cfg: LiteConfig, tm
     """One randomised scene rendered from 1-2 views: (detector samples, segmenter samples) as lists."""
     import cv2
 
-    from anypart.codec import Intrinsics
+    from anypart.geometry import Intrinsics
     from anypart.robot.camera import D435
     from anypart.robot.depth_sensor import DepthNoise
     from anypart.robot.objects import read_object

@@ -8,7 +8,8 @@ from __future__ import annotations
 import numpy as np
 
 from anypart.grasp import gripper
-from anypart.grasp.scene import Scene, project
+from anypart.geometry import project
+from anypart.grasp.scene import Scene
 from anypart.grasps import GraspSet
 
 OCCLUSION_TOL_M = 0.03  # a finger's inner face this far behind the observed surface lies in unseen volume

@@ -12,9 +12,8 @@ from dataclasses import dataclass, field
 import numpy as np
 from scipy.spatial import cKDTree
 
-from anypart.codec import Intrinsics, project  # noqa: F401  (project: re-exported for the stage)
 from anypart.errors import InvalidArgument
-from anypart.geometry import MAX_RANGE_M, backproject  # noqa: F401  (re-exported for the backends)
+from anypart.geometry import MAX_RANGE_M, Intrinsics, backproject
 
 VOXEL_M = 0.004  # scene voxel size, metres
 COARSE_VOXEL_M = 0.008  # voxel size of the coarse collision cloud, metres

@@ -15,7 +15,8 @@ from anypart.errors import InvalidArgument
 from anypart.grasp import gripper
 from anypart.grasp.base import GraspBackend
 from anypart.grasp.collision import collision_free
-from anypart.grasp.scene import Scene, backproject, project
+from anypart.geometry import backproject, project
+from anypart.grasp.scene import Scene
 from anypart.grasps import GraspSet
 
 

@@ -9,7 +9,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from anypart.codec import Intrinsics
+from anypart.geometry import Intrinsics
 from anypart.geometry import look_at  # noqa: F401  (the scenes and tests use it)
 
 D435_640 = Intrinsics(fx=615.0, fy=615.0, cx=319.5, cy=239.5)

@@ -18,8 +18,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from anypart.codec import (Intrinsics, decode_depth, decode_image, decode_intrinsics, decode_mask, decode_transform,
-                           encode_mask, has_mask)
+from anypart.codec import decode_depth, decode_image, decode_intrinsics, decode_mask, decode_transform, encode_mask, has_mask
+from anypart.geometry import Intrinsics
 from anypart.detection import Detection
 from anypart.errors import FailedPrecondition, InvalidArgument, NotFound
 from anypart.grasps import GraspSet, to_proto

@@ -14,7 +14,8 @@ from typing import Protocol
 import grpc
 import numpy as np
 
-from anypart.codec import Intrinsics, decode_mask, encode_depth, encode_image, encode_intrinsics, encode_mask
+from anypart.codec import decode_mask, encode_depth, encode_image, encode_intrinsics, encode_mask
+from anypart.geometry import Intrinsics
 from anypart.detection import Detection
 from anypart.errors import DeadlineExceeded, NotFound, from_rpc_error
 from anypart.grasps import GraspSet, from_proto

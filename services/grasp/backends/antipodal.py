@@ -25,7 +25,8 @@ import numpy as np
 from anypart.grasp import gripper
 from anypart.grasp.base import GraspBackend
 from anypart.grasp.quality import GripModel, estimate_object, gravity_hold
-from anypart.grasp.scene import Scene, backproject, estimate_normals, voxel_downsample
+from anypart.geometry import backproject
+from anypart.grasp.scene import Scene, estimate_normals, voxel_downsample
 from anypart.grasp.collision import in_free_space
 from anypart.grasps import GraspSet, stack_poses
 from anypart.torch_utils import ieee_denormals

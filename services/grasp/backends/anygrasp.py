@@ -12,7 +12,8 @@ import numpy as np
 
 from anypart.errors import FailedPrecondition
 from anypart.grasp.base import GraspBackend
-from anypart.grasp.scene import Scene, backproject
+from anypart.geometry import backproject
+from anypart.grasp.scene import Scene
 from anypart.grasps import GraspSet, stack_poses
 from anypart.hand import MAX_OPENING_M
 
