@@ -6,11 +6,11 @@ the client turns them back into the same exception types.
 """
 from __future__ import annotations
 
-from typing import Iterable, Sequence
+from typing import Sequence
 
 import grpc
 from google.protobuf import any_pb2
-from google.rpc import code_pb2, error_details_pb2, status_pb2
+from google.rpc import error_details_pb2, status_pb2
 from grpc_status import rpc_status
 
 DOMAIN = "anypart.v1"
@@ -167,8 +167,6 @@ def from_rpc_error(err: grpc.RpcError) -> AnyPartError:
             reason, metadata = info.reason, dict(info.metadata)
     if cls is InvalidArgument:
         exc: AnyPartError = InvalidArgument(violations or [("", message)])
-    elif cls is FailedPrecondition and reason == "MISSING_WEIGHTS":
-        exc = FailedPrecondition(message, reason=reason, metadata=metadata)
     else:
         exc = cls(message, reason=reason, metadata=metadata)
         if cls is AnyPartError:
@@ -176,12 +174,7 @@ def from_rpc_error(err: grpc.RpcError) -> AnyPartError:
     return exc
 
 
-def field_violations(exc: AnyPartError) -> Iterable[tuple[str, str]]:
-    return getattr(exc, "violations", [])
-
-
 __all__ = [
     "AnyPartError", "InvalidArgument", "NotFound", "FailedPrecondition", "MissingWeights", "ResourceExhausted",
-    "Unavailable", "DeadlineExceeded", "Unauthenticated", "Internal", "from_rpc_error", "status_details",
-    "code_pb2",
+    "Unavailable", "DeadlineExceeded", "Cancelled", "Unauthenticated", "Internal", "from_rpc_error", "status_details",
 ]
