@@ -1,7 +1,11 @@
-"""Markdown rows from `anypart sim trials --json` summaries: python scripts/trial_table.py SUMMARY.json ..."""
+"""Markdown rows from `anypart sim trials --json` summaries: python scripts/trial_table.py [SUMMARY.json ...]
+
+Without arguments: the README's table, the summaries of docs/results/ in the order of docs/results/table_order.txt.
+"""
 from __future__ import annotations
 
 import json
+import os
 import sys
 
 
@@ -22,6 +26,8 @@ if __name__ == "__main__":
     print("| code | backend | ranking | perception | protocol | objects | trials | success | single | clutter | no grasp "
           "| slipped | wrong part/object | misaligned/depth | kinematics | round trip (median) |")
     print("|" + "---|" * 16)
-    for path in sys.argv[1:]:
+    here = os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), "docs", "results")
+    paths = sys.argv[1:] or [os.path.join(here, n.strip()) for n in open(os.path.join(here, "table_order.txt")) if n.strip()]
+    for path in paths:
         with open(path) as f:
             print(row(json.loads(f.read().strip().splitlines()[-1])))
