@@ -1,6 +1,6 @@
 """Regenerate the README's pictures of a 3D view and a trial report: python scripts/docs_pictures.py
 
-Runs a short trial set on the shipped objects (a local cluster, ground-truth masks, every trial viewed),
+Runs a short trial set on seed-2 variants (a local cluster, ground-truth masks, every trial viewed),
 then photographs the first trial's 3D view and the report with Debian's headless chromium (network off).
 """
 from __future__ import annotations
@@ -27,9 +27,9 @@ def shot(url: str, path: str, size: str) -> None:
 
 
 def main() -> None:
-    subprocess.run([sys.executable, "-m", "anypart", "sim", "trials", "--scenes", "both", "--only",
-                    "single/blue_mug/handle/+45/0,single/*spatula*/flipper/+0/0,multi/0/*", "--multi-scenes", "1",
-                    "--view3d", "all", "--out-dir", OUT, "--quiet"], check=True)
+    subprocess.run([sys.executable, "-m", "anypart", "sim", "trials", "--variants", "1", "--variant-seed", "2",
+                    "--scenes", "both", "--only", "single/*mug/handle/+45/0,single/*spatula/flipper/*,multi/0/*",
+                    "--multi-scenes", "1", "--view3d", "all", "--out-dir", OUT, "--quiet"], check=True)
     recs = [json.loads(x) for f in glob.glob(os.path.join(OUT, "trials_*.jsonl")) for x in open(f)]
     viewed = [r for r in recs if r["images"].get("view3d")]
     view = next((r for r in viewed if r["scene"] == "multi"), viewed[0])["images"]["view3d"]

@@ -89,22 +89,27 @@ def run(repeats: int = 5, backends: tuple[str, ...] = ("antipodal", "contact-gra
 
     pkg = package_dir()
     if pkg is not None and "contact-graspnet" in backends:
-        from anypart.grasp.cgn_model import farthest_point_sample, load_checkpoint
+        from anypart.grasp.cgn_model import FoldedContactGraspNet, farthest_point_sample, load_checkpoint
 
         ours = load_checkpoint(pkg / "checkpoints" / "current.pth")
+        served = FoldedContactGraspNet(ours)
         clouds = [torch.from_numpy(np.load(p, allow_pickle=True)["arr_0"][0]).float()
                   for p in sorted((pkg / "scenes").glob("*.npz"))]
-        t_ours = []
-        for pts in clouds:
-            for _ in range(repeats):
-                t = time.perf_counter()
-                idx0 = farthest_point_sample(pts, 2048)
-                with torch.inference_mode():
-                    ours(pts, idx0)
-                t_ours.append(time.perf_counter() - t)
-        med, p95 = _stats(t_ours)
-        out["backends"]["contact-graspnet (network, bundled scenes)"] = {"median_ms": med, "p95_ms": p95,
-                                                                         "grasps_per_call": 2048.0}
+        times: dict[str, list[float]] = {"module": [], "served": []}
+        for _ in range(repeats):  # interleaved, so both see the same machine
+            for pts in clouds:
+                for key, net in (("module", ours), ("served", served)):
+                    t = time.perf_counter()
+                    idx0 = farthest_point_sample(pts, 2048)
+                    with torch.inference_mode():
+                        net(pts, idx0)
+                    times[key].append(time.perf_counter() - t)
+        med, p95 = _stats(times["served"])
+        out["backends"]["contact-graspnet (network as served: folded, bundled scenes)"] = {
+            "median_ms": med, "p95_ms": p95, "grasps_per_call": 2048.0}
+        mmed, mp95 = _stats(times["module"])
+        out["backends"]["contact-graspnet (network module, unfolded, bundled scenes)"] = {
+            "median_ms": mmed, "p95_ms": mp95, "grasps_per_call": 2048.0}
         if reference:
             try:
                 from anypart.bench.reference_cgn import load_reference, ref_fps, run_reference
@@ -118,7 +123,7 @@ def run(repeats: int = 5, backends: tuple[str, ...] = ("antipodal", "contact-gra
                         t_ref.append(time.perf_counter() - t)
                 rmed, rp95 = _stats(t_ref)
                 out["reference"] = {"median_ms": rmed, "p95_ms": rp95, "what": "cgn_pytorch 0.4.3 CGN.forward + FPS"}
-                out["ratio_reference_over_ours"] = rmed / med
+                out["ratio_reference_over_ours"] = rmed / med  # the served network
             except ImportError as e:
                 out["reference"] = {"error": f"reference not runnable: {e} (pip install torch-geometric==2.4.0)"}
     return out

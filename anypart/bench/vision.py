@@ -269,19 +269,23 @@ def evaluate(root: str, detector, segmenter, held_out_types=()) -> dict:
     res = {"single": [], "multi": []}
     groups: dict[str, list[float]] = {"trained types": [], "held-out types": []}
     box_ious, t_det, t_seg = [], [], []
-    for split, _, rgb, gt, meta in read_dataset(root):
-        depth = meta.get("depth_m")
-        prompt = PartPrompt(meta["object"], meta["part"])
-        tm = StageClock(observe=False)
-        seen = asyncio.run(perceive(stages, Deadline(600.0), "bench", prompt, rgb, depth, tm=tm, require_part=False))
-        t_det.append(tm.ms.get("detect", 0.0))
-        if "segment" in tm.ms:
-            t_seg.append(tm.ms["segment"])
-        pred = seen.mask
-        if meta.get("object_box"):
-            box_ious.append(box_iou(seen.box.box, meta["object_box"]) if seen.box is not None else 0.0)
-        res[split].append(iou(pred, gt))
-        groups["held-out types" if object_type(meta["object"]) in held_out_types else "trained types"].append(res[split][-1])
+
+    async def run_all():  # one event loop (and one worker thread) for the whole dataset, as a server has
+        for split, _, rgb, gt, meta in read_dataset(root):
+            depth = meta.get("depth_m")
+            tm = StageClock(observe=False)
+            seen = await perceive(stages, Deadline(600.0), "bench", PartPrompt(meta["object"], meta["part"]), rgb,
+                                  depth, tm=tm, require_part=False)
+            t_det.append(tm.ms.get("detect", 0.0))
+            if "segment" in tm.ms:
+                t_seg.append(tm.ms["segment"])
+            if meta.get("object_box"):
+                box_ious.append(box_iou(seen.box.box, meta["object_box"]) if seen.box is not None else 0.0)
+            res[split].append(iou(seen.mask, gt))
+            group = "held-out types" if object_type(meta["object"]) in held_out_types else "trained types"
+            groups[group].append(res[split][-1])
+
+    asyncio.run(run_all())
     return {"miou_single": float(np.mean(res["single"])) if res["single"] else None,
             "by_group": {k: {"miou": float(np.mean(v)), "n": len(v)} for k, v in groups.items() if v},
             "peak_rss_mb": resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0,

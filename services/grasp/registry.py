@@ -15,9 +15,9 @@ GRASP_BACKENDS.register("anygrasp", "anypart.grasp.backends.anygrasp:AnyGraspBac
                         "AnyGrasp SDK (licensed) with the paper's mask post-filter")
 
 
-# The backend that measured best on held-out variants (README, "Grasping in simulation"): antipodal and
-# hybrid within one standard error of each other (82.6 % vs 83.6 % robust, seed 3), contact-graspnet well
-# below (62.1 % vs antipodal's 75.4 %, paper protocol, seed 2); antipodal is about 8x faster than hybrid.
+# The backend that measured best on held-out variants (README, "Grasp backends"): `anypart bench grasp`'s open-loop
+# runs on seed-4 variants, success of the top grasp: antipodal 97.0 %, hybrid 84.8 %, contact-graspnet 78.8 %;
+# antipodal is also the fastest (77 ms vs 905 / 676 ms per stage there).
 DEFAULT_GRASP = "antipodal"
 
 
