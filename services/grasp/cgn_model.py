@@ -200,6 +200,37 @@ class _FP(nn.Module):
         return self.nn(torch.cat([y, x_skip], dim=1))
 
 
+def _set_abstraction(pos: torch.Tensor, idx0: torch.Tensor, levels) -> list[tuple[torch.Tensor, torch.Tensor]]:
+    """The three multi-scale set-abstraction levels: ``levels[l]`` holds one callable per radius,
+    ``conv(x, src, centers, neighbour_idx) -> features``. Returns the skips (features, positions), deepest first."""
+    x: torch.Tensor | None = None
+    src, idx, skips = pos, idx0, []
+    for level, convs in enumerate(levels):
+        if level > 0:
+            idx = farthest_point_sample(src, SA_CENTERS[level])
+        centers = src[idx]
+        self_idx = torch.arange(centers.shape[0], device=src.device)  # PyG's bipartite self loop
+        feats = []
+        for (nb, valid), conv in zip(ball_query_multi(src, centers, SA_RADII[level]), convs):
+            # empty slots repeat the self-loop edge (always present): the max is the same, unmasked
+            nb = torch.cat([torch.where(valid, nb, self_idx[:, None]), self_idx[:, None]], dim=1)
+            feats.append(conv(x, src, centers, nb))
+        x = torch.cat(feats, dim=1)
+        src = centers
+        skips.insert(0, (x, src))
+    return skips
+
+
+def _grasp_outputs(p, s, z1, z2, w, gripper_depth: float, gripper_width: float) -> dict:
+    """The heads' outputs as contacts, cgn-convention poses, logits and widths (the reference's post-processing)."""
+    z1 = z1 / torch.linalg.norm(z1, dim=1, keepdim=True)
+    z2 = z2 - (z1 * z2).sum(-1, keepdim=True) * z1
+    z2 = z2 / torch.linalg.norm(z2, dim=1, keepdim=True)
+    w = torch.clamp(w, min=-gripper_width, max=gripper_width / 2)
+    grasps = build_grasps(p, z1, z2, w, gripper_depth)
+    return {"points": p, "grasps": grasps, "logits": s, "widths": torch.relu(w)[:, 0]}
+
+
 class ContactGraspNet(nn.Module):
     """Same module names and shapes as cgn_pytorch's ``CGN`` (295 tensors)."""
 
@@ -226,38 +257,15 @@ class ContactGraspNet(nn.Module):
                 gripper_width: float = 0.08):
         """pos (N, 3) points; idx0 (2048,) the sampled contact candidates. Returns a dict per candidate:
         points (M, 3), grasps (M, 4, 4) in cgn's convention, logits (M,), widths (M,)."""
-        x: torch.Tensor | None = None
-        src = pos
-        skips = []
-        idx = idx0
-        for level, modules in enumerate(self.set_abstract_msg):
-            if level > 0:
-                idx = farthest_point_sample(src, SA_CENTERS[level])
-            centers = src[idx]
-            self_idx = torch.arange(centers.shape[0], device=src.device)  # PyG's bipartite self loop
-            feats = []
-            for (nb, valid), module in zip(ball_query_multi(src, centers, SA_RADII[level]), modules):
-                # empty slots repeat the self-loop edge (always present): the max is the same, unmasked
-                nb = torch.cat([torch.where(valid, nb, self_idx[:, None]), self_idx[:, None]], dim=1)
-                feats.append(module.conv(x, src, centers, nb))
-            x = torch.cat(feats, dim=1)
-            src = centers
-            skips.insert(0, (x, src))
-        self.set_abstract_final(x)  # computed as in the reference; its output is not propagated
-        skips_fp = skips  # [L2, L1, L0]
+        skips = _set_abstraction(pos, idx0, [[m.conv for m in modules] for modules in self.set_abstract_msg])
+        self.set_abstract_final(skips[0][0])  # computed as in the reference; its output is not propagated
         x, p = skips[0]
-        for module, (x_skip, p_skip) in zip(self.feat_prop, skips_fp):
+        for module, (x_skip, p_skip) in zip(self.feat_prop, skips):
             x = module(x, p, x_skip, p_skip)
             p = p_skip
         feat = torch.cat([p, x], dim=1).T.unsqueeze(0)  # (1, 131, M)
         heads = [h(feat)[0].T for h in self.multihead]  # (M, out)
-        s, z1, z2, w = heads[0][:, 0], heads[1], heads[2], heads[3]
-        z1 = z1 / torch.linalg.norm(z1, dim=1, keepdim=True)
-        z2 = z2 - (z1 * z2).sum(-1, keepdim=True) * z1
-        z2 = z2 / torch.linalg.norm(z2, dim=1, keepdim=True)
-        w = torch.clamp(w, min=-gripper_width, max=gripper_width / 2)
-        grasps = build_grasps(p, z1, z2, w, gripper_depth)
-        return {"points": p, "grasps": grasps, "logits": s, "widths": torch.relu(w)[:, 0]}
+        return _grasp_outputs(p, heads[0][:, 0], heads[1], heads[2], heads[3], gripper_depth, gripper_width)
 
 
 def load_checkpoint(path) -> ContactGraspNet:
@@ -385,32 +393,12 @@ class FoldedContactGraspNet:
 
     def __call__(self, pos: torch.Tensor, idx0: torch.Tensor, gripper_depth: float = 0.1034,
                  gripper_width: float = 0.08):
-        pos = pos.to(self.dtype)
-        x = None
-        src = pos
-        skips = []
-        idx = idx0
-        for level, modules in enumerate(self.sa):
-            if level > 0:
-                idx = farthest_point_sample(src, SA_CENTERS[level])
-            centers = src[idx]
-            self_idx = torch.arange(centers.shape[0], device=src.device)
-            feats = []
-            for (nb, valid), (f, neg) in zip(ball_query_multi(src, centers, SA_RADII[level]), modules):
-                nb = torch.cat([torch.where(valid, nb, self_idx[:, None]), self_idx[:, None]], dim=1)
-                feats.append(self._conv(f, neg, x, src, centers, nb))
-            x = torch.cat(feats, dim=1)
-            src = centers
-            skips.insert(0, (x, src))
+        levels = [[(lambda x, src, c, nb, f=f, neg=neg: self._conv(f, neg, x, src, c, nb)) for f, neg in modules]
+                  for modules in self.sa]
+        skips = _set_abstraction(pos.to(self.dtype), idx0, levels)
         x, p = skips[0]
         for f, (x_skip, p_skip) in zip(self.fp, skips):
             x = f(torch.cat([knn_interpolate(x, p, p_skip, 3), x_skip], dim=1))
             p = p_skip
         heads = torch.addmm(self.head_b, torch.cat([p, x], dim=1), self.head_wt)  # (M, 8)
-        s, z1, z2, w = heads[:, 0], heads[:, 1:4], heads[:, 4:7], heads[:, 7:8]
-        z1 = z1 / torch.linalg.norm(z1, dim=1, keepdim=True)
-        z2 = z2 - (z1 * z2).sum(-1, keepdim=True) * z1
-        z2 = z2 / torch.linalg.norm(z2, dim=1, keepdim=True)
-        w = torch.clamp(w, min=-gripper_width, max=gripper_width / 2)
-        grasps = build_grasps(p, z1, z2, w, gripper_depth)
-        return {"points": p, "grasps": grasps, "logits": s, "widths": torch.relu(w)[:, 0]}
+        return _grasp_outputs(p, heads[:, 0], heads[:, 1:4], heads[:, 4:7], heads[:, 7:8], gripper_depth, gripper_width)
