@@ -2,6 +2,7 @@
 opens the file offline and draws the cloud (Debian's chromium; the test says so when it is not installed)."""
 from __future__ import annotations
 
+import os
 import shutil
 import subprocess
 
@@ -112,3 +113,24 @@ def test_the_trial_report_links_every_failure_to_its_view(tmp_path):
     assert "views/t2.html" in links and "images/t2_overlay.png" in links
     assert all((tmp_path / l).exists() for l in links)
     assert "<h2>Failed trials (3)" in page and "25.0 %" in page  # 1 of 4 succeeded
+
+
+@pytest.mark.slow
+def test_the_demo_prints_its_3d_view_and_the_view_opens_offline(tmp_path):
+    import io
+
+    from rich.console import Console
+
+    from anypart.robot.demo import run_demo
+
+    buf = io.StringIO()
+    res = run_demo(str(tmp_path / "demo"), console=Console(file=buf, width=200))
+    view = res["images"].get("view3d")
+    assert view and os.path.exists(view) and f"3D view: {view}" in buf.getvalue()
+    assert (tmp_path / "demo" / "views" / "plotly.min.js").exists()  # beside it: the page needs no network
+    chromium = shutil.which("chromium") or shutil.which("chromium-browser")
+    if chromium is None:
+        pytest.skip("Debian's chromium is not installed (make test installs it where apt can)")
+    shot = _screenshot(chromium, f"file://{os.path.abspath(view)}", tmp_path / "demo.png")
+    b, g, r = (shot[..., i].astype(int) for i in range(3))
+    assert ((r > 200) & (g < 110) & (b > 150)).sum() > 180  # the handle's points in magenta (measured: 293; the legend's dot and one point: 109)
