@@ -26,6 +26,17 @@ def _child_setup() -> None:
         ctypes.CDLL("libc.so.6", use_errno=True).prctl(PR_SET_PDEATHSIG, signal.SIGTERM)
 
 
+def _peak_rss_mb(pid: int) -> float | None:
+    try:
+        with open(f"/proc/{pid}/status") as f:
+            for line in f:
+                if line.startswith("VmHWM:"):
+                    return int(line.split()[1]) / 1024.0
+    except OSError:
+        return None
+    return None
+
+
 def free_port(host: str = "127.0.0.1") -> int:
     with socket.socket() as s:
         s.bind((host, 0))
@@ -58,6 +69,10 @@ class LocalCluster:
     extra_args: dict[str, list[str]] = field(default_factory=dict)
     procs: dict[str, Proc] = field(default_factory=dict)
     log_dir: str = field(default_factory=lambda: tempfile.mkdtemp(prefix="anypart-logs-"))
+
+    def peak_rss_mb(self) -> dict[str, float | None]:
+        """Each server process's peak resident memory so far (VmHWM), MB; None where it cannot be read."""
+        return {name: _peak_rss_mb(p.popen.pid) for name, p in self.procs.items()}
 
     @property
     def address(self) -> str:

@@ -94,3 +94,9 @@ def test_orchestrator_never_imports_torch():
             "assert 'torch' not in sys.modules, 'torch imported'; print('ok')")
     r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=60)
     assert r.returncode == 0 and "ok" in r.stdout, r.stderr
+
+
+def test_peak_memory_per_server_is_read(local_cluster):
+    rss = local_cluster.peak_rss_mb()
+    assert set(rss) == {"detector", "segmenter", "grasp", "orchestrator"}
+    assert all(v is not None and 20 < v < 4000 for v in rss.values()), rss  # MB, from /proc/<pid>/status VmHWM

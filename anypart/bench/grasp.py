@@ -126,4 +126,7 @@ def run(repeats: int = 5, backends: tuple[str, ...] = ("antipodal", "contact-gra
                 out["ratio_reference_over_ours"] = rmed / med  # the served network
             except ImportError as e:
                 out["reference"] = {"error": f"reference not runnable: {e} (pip install torch-geometric==2.4.0)"}
+    import resource
+
+    out["peak_rss_mb"] = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0  # this process: every backend
     return out

@@ -137,5 +137,8 @@ def run(backends: tuple[str, ...] = ("antipodal", "contact-graspnet", "hybrid"),
             "unreachable": st["unreachable"], "no_grasp_cases": st["no_grasp"],
             "outcomes": dict(st["outcomes"]), "stage_ms_median": float(np.median(st["ms"])) if st["ms"] else None,
             "by_type": {t: r["top1"] / r["cases"] for t, r in sorted(st["by_type"].items())}}
+    import resource
+
     out["wall_s"] = time.perf_counter() - t_start
+    out["peak_rss_mb"] = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0
     return out

@@ -138,6 +138,8 @@ def run(n: int = 10) -> dict:
                         perception = stages.get("detect", 0) + stages.get("segment", 0)
                         slowest = max(perception, stages.get("prepare_scene", 0)) + stages.get("predict_grasps", 0)
                         out["overlap_ratio"] = out["configs"][key]["median_ms"] / slowest
+            if overlap:
+                out["peak_rss_mb"] = cluster.peak_rss_mb()
     out["bare_roundtrip_ms"] = _bare_roundtrip_ms(req_mask.SerializeToString(), n * 2)
     out["payload_bytes"] = req_mask.ByteSize()
     out["overhead_ms"] = out["configs"]["cluster, provided mask"]["median_ms"] - \

@@ -146,17 +146,6 @@ def load(address: str, clients: int = 8, seconds: float = 60.0) -> dict:
             "p50_ms": float(np.percentile(ms, 50)) if ms else None, "p99_ms": float(np.percentile(ms, 99)) if ms else None}
 
 
-def peak_rss_mb(pid: int) -> float | None:
-    try:
-        with open(f"/proc/{pid}/status") as f:
-            for line in f:
-                if line.startswith("VmHWM:"):
-                    return int(line.split()[1]) / 1024.0
-    except OSError:
-        return None
-    return None
-
-
 def run(n_fuzz: int = 10000, clients: int = 8, seconds: float = 60.0, grasp: str = "antipodal", progress=None) -> dict:
     from anypart.launcher import LocalCluster
 
@@ -166,7 +155,7 @@ def run(n_fuzz: int = 10000, clients: int = 8, seconds: float = 60.0, grasp: str
                "load": load(cluster.address, clients, seconds)}
         alive = {name: p.popen.poll() is None for name, p in cluster.procs.items()}
         out["servers_alive"] = alive
-        out["peak_rss_mb"] = {name: peak_rss_mb(p.popen.pid) for name, p in cluster.procs.items()}
+        out["peak_rss_mb"] = cluster.peak_rss_mb()
         return out
     finally:
         cluster.stop()
