@@ -160,3 +160,13 @@ def test_both_roles_over_grpc_and_not_found_with_the_best_score(lite_cluster, mu
         for bad in ("mug\x00, handle", "mug, " + "h" * 300):
             with pytest.raises(InvalidArgument):
                 c.grasp_part(f["rgb"], f["depth"], f["K"], bad, timeout=60)
+
+
+@pytest.mark.slow
+def test_end_to_end_latency_with_lite_perception_reports_stages_and_memory():
+    from anypart.bench.latency import run_perception
+
+    res = run_perception(n=1, grasps=("antipodal",))
+    row = res["configs"]["lite perception + antipodal"]
+    assert row["median_ms"] > 0 and {"detect", "segment", "prepare_scene", "predict_grasps"} <= set(row["stages_ms"])
+    assert set(row["peak_rss_mb"]) == {"detector", "segmenter", "grasp", "orchestrator"}

@@ -146,3 +146,51 @@ def run(n: int = 10) -> dict:
         out["configs"]["in-process, provided mask"]["median_ms"]
     out["overhead_ratio_to_bare"] = out["overhead_ms"] / out["bare_roundtrip_ms"]
     return out
+
+
+def _simulated_frame():
+    """A pybullet frame of the shipped blue mug from the trials' first fixed view, with the D435-like noise."""
+    from anypart.robot.depth_sensor import DepthNoise
+    from anypart.robot.objects import load_library
+    from anypart.robot.panda import PandaKinematics
+    from anypart.robot.sim import SimWorld
+    from anypart.robot.trials import DEFAULT_VIEWS, view_q
+
+    lib = {o.name: o for o in load_library()}
+    w = SimWorld()
+    try:
+        w.add_object(lib["blue mug"], (0.5, 0.0), 0.5)
+        w.settle(240)
+        w.reset_arm(view_q(PandaKinematics(), w.camera.T_hand_cam, *DEFAULT_VIEWS[0]))
+        f = w.capture()
+    finally:
+        w.close()
+    f["depth"] = DepthNoise.named("d435").apply(f["depth"], f["K"].fx, f["K"].fy, np.random.default_rng(0))
+    return f
+
+
+def run_perception(n: int = 10, perception: str = "lite", grasps: tuple[str, ...] = ("antipodal", "contact-graspnet")) -> dict:
+    """The whole GraspPart round trip with real trained perception (``lite`` detector and segmenter) on a simulated
+    frame ("blue mug, handle"), per grasp backend: median / p95 ms, the per-stage medians and each server's peak
+    memory."""
+    from anypart.client import AnyPartClient
+    from anypart.launcher import LocalCluster
+
+    f = _simulated_frame()
+    req = AnyPartClient.build_request(f["rgb"], f["depth"], f["K"], "blue mug, handle", top_k=5)
+    out: dict = {"perception": perception, "frame": "pybullet blue mug, D435-like depth, 640x480", "configs": {}}
+    for grasp in grasps:
+        with LocalCluster(perception, perception, grasp, port=0, ephemeral=True, env={"HF_HUB_OFFLINE": "1"}) as cluster:
+            with AnyPartClient(cluster.address, timeout_s=120) as c:
+                c.grasp_part_raw(req)  # warm-up
+                ts, tim = [], []
+                for _ in range(n):
+                    t = time.perf_counter()
+                    r = c.grasp_part_raw(req)
+                    ts.append((time.perf_counter() - t) * 1000)
+                    tim.append({x.stage: x.ms for x in r.timings})
+            row = _stats(ts)
+            row["stages_ms"] = {k: float(np.median([t.get(k, 0.0) for t in tim])) for k in tim[0]}
+            row["peak_rss_mb"] = cluster.peak_rss_mb()
+            out["configs"][f"{perception} perception + {grasp}"] = row
+    return out

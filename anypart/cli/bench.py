@@ -16,8 +16,27 @@ app = typer.Typer(no_args_is_help=True, help="Benchmarks.")
 
 @app.command("latency")
 def bench_latency(n: int = typer.Option(10, help="requests per configuration"),
+                  perception: Optional[str] = typer.Option(None, help="lite: the whole round trip with this trained "
+                                                                      "perception and each grasp backend"),
+                  grasps: str = typer.Option("antipodal,contact-graspnet", help="grasp backends for --perception"),
                   as_json: bool = typer.Option(False, "--json")):
-    """In-process vs loopback cluster, with and without the PrepareScene overlap; the bare round trip."""
+    """In-process vs loopback cluster, with and without the PrepareScene overlap; the bare round trip. With
+    --perception: end to end with real perception models instead of the synthetic-delay stages."""
+    if perception:
+        from anypart.bench.latency import run_perception
+
+        res = run_perception(n, perception, tuple(g.strip() for g in grasps.split(",") if g.strip()))
+        if as_json:
+            print(json.dumps(res))
+            return
+        t = Table(title=f"GraspPart end to end, {res['frame']} (median of {n}, ms)")
+        for c in ("configuration", "median", "p95", "stages (median ms)"):
+            t.add_column(c, overflow="fold")
+        for k, v in res["configs"].items():
+            t.add_row(k, f"{v['median_ms']:.0f}", f"{v['p95_ms']:.0f}",
+                      ", ".join(f"{s} {x:.0f}" for s, x in v["stages_ms"].items()))
+        Console().print(t)
+        return
     from anypart.bench.latency import run
 
     res = run(n)
