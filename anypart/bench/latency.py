@@ -55,6 +55,18 @@ def _local_stages():
     return InProcessStages(DelayDetector("delay"), DelaySegmenter("delay"), AntipodalBackend())
 
 
+def _time_requests(client, req, n: int) -> tuple[list[float], list[dict[str, float]]]:
+    """One warm-up call, then ``n`` timed GraspPart round trips: their times (ms) and each response's stage times."""
+    client.grasp_part_raw(req)
+    ts, tim = [], []
+    for _ in range(n):
+        t = time.perf_counter()
+        r = client.grasp_part_raw(req)
+        ts.append((time.perf_counter() - t) * 1000)
+        tim.append({x.stage: x.ms for x in r.timings})
+    return ts, tim
+
+
 def _bare_roundtrip_ms(payload: bytes, n: int) -> float:
     """One unary gRPC round trip of ``payload`` bytes to an echo server on loopback (median ms)."""
     from concurrent import futures
@@ -122,13 +134,7 @@ def run(n: int = 10) -> dict:
                 for label, req in (("provided mask", req_mask), ("perception", req_perc)):
                     if label == "provided mask" and not overlap:
                         continue
-                    c.grasp_part_raw(req)
-                    ts, tim = [], []
-                    for _ in range(n):
-                        t = time.perf_counter()
-                        r = c.grasp_part_raw(req)
-                        ts.append((time.perf_counter() - t) * 1000)
-                        tim.append({x.stage: x.ms for x in r.timings})
+                    ts, tim = _time_requests(c, req, n)
                     key = f"cluster, {label}" + (", overlap" if label == "perception" and overlap else
                                                   ", serial" if label == "perception" else "")
                     out["configs"][key] = _stats(ts)
@@ -182,13 +188,7 @@ def run_perception(n: int = 10, perception: str = "lite", grasps: tuple[str, ...
     for grasp in grasps:
         with LocalCluster(perception, perception, grasp, port=0, ephemeral=True, env={"HF_HUB_OFFLINE": "1"}) as cluster:
             with AnyPartClient(cluster.address, timeout_s=120) as c:
-                c.grasp_part_raw(req)  # warm-up
-                ts, tim = [], []
-                for _ in range(n):
-                    t = time.perf_counter()
-                    r = c.grasp_part_raw(req)
-                    ts.append((time.perf_counter() - t) * 1000)
-                    tim.append({x.stage: x.ms for x in r.timings})
+                ts, tim = _time_requests(c, req, n)
             row = _stats(ts)
             row["stages_ms"] = {k: float(np.median([t.get(k, 0.0) for t in tim])) for k in tim[0]}
             row["peak_rss_mb"] = cluster.peak_rss_mb()
