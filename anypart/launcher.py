@@ -65,6 +65,7 @@ class LocalCluster:
     port: int = DEFAULT_PORTS["orchestrator"]
     host: str = "127.0.0.1"
     ephemeral: bool = False  # pick free ports for the internal services (tests, demo)
+    grasp_replicas: int = 1  # grasp servers; more than one: the orchestrator round-robins over them (ipv4: target)
     env: dict[str, str] = field(default_factory=dict)
     extra_args: dict[str, list[str]] = field(default_factory=dict)
     procs: dict[str, Proc] = field(default_factory=dict)
@@ -78,8 +79,8 @@ class LocalCluster:
     def address(self) -> str:
         return self.procs["orchestrator"].address
 
-    def _spawn(self, service: str, port: int, args: list[str]) -> Proc:
-        log_path = os.path.join(self.log_dir, f"{service}.log")
+    def _spawn(self, service: str, port: int, args: list[str], name: str | None = None) -> Proc:
+        log_path = os.path.join(self.log_dir, f"{(name or service).replace('#', '-')}.log")
         cmd = [sys.executable, "-m", "anypart.cli", "serve", service, "--port", str(port), "--host", self.host, *args,
                *self.extra_args.get(service, [])]
         env = {**os.environ, **self.env}
@@ -97,7 +98,7 @@ class LocalCluster:
             if code is None:
                 continue
             port = int(p.address.rsplit(":", 1)[1])
-            self.procs[name] = self._spawn(name, port, p.args)
+            self.procs[name] = self._spawn(p.service, port, p.args, name)
             self.procs[name].restarts = p.restarts + 1
             out.append((name, code))
         return out
@@ -111,9 +112,15 @@ class LocalCluster:
         for service, backend in (("detector", self.detector), ("segmenter", self.segmenter), ("grasp", self.grasp)):
             args = ["--backend", backend] if backend else []
             self.procs[service] = self._spawn(service, ports[service], args)
+        grasp_addrs = [self.procs["grasp"].address]
+        for k in range(2, self.grasp_replicas + 1):  # further replicas on their own free ports
+            name = f"grasp#{k}"
+            self.procs[name] = self._spawn("grasp", free_port(self.host), self.procs["grasp"].args, name)
+            grasp_addrs.append(self.procs[name].address)
+        grasp_target = grasp_addrs[0] if len(grasp_addrs) == 1 else "ipv4:" + ",".join(grasp_addrs)
         self.procs["orchestrator"] = self._spawn("orchestrator", ports["orchestrator"], [
             "--detector-addr", self.procs["detector"].address, "--segmenter-addr", self.procs["segmenter"].address,
-            "--grasp-addr", self.procs["grasp"].address])
+            "--grasp-addr", grasp_target])
         try:
             self._wait(timeout_s)
         except BaseException:
@@ -133,9 +140,9 @@ class LocalCluster:
                 p.status = check_address(p.address, timeout=0.5)
                 if p.status == "SERVING":
                     pending.discard(name)
-                elif p.status == "NOT_SERVING" and name != "orchestrator":
+                elif p.status == "NOT_SERVING" and p.service != "orchestrator":
                     try:
-                        info = describe(name, p.address)
+                        info = describe(p.service, p.address)
                     except grpc.RpcError:
                         continue
                     if info.message:  # it tried to load and cannot: serving stays off, say why

@@ -100,3 +100,14 @@ def test_peak_memory_per_server_is_read(local_cluster):
     rss = local_cluster.peak_rss_mb()
     assert set(rss) == {"detector", "segmenter", "grasp", "orchestrator"}
     assert all(v is not None and 20 < v < 4000 for v in rss.values()), rss  # MB, from /proc/<pid>/status VmHWM
+
+
+@pytest.mark.slow
+def test_throughput_with_two_grasp_replicas_serves_every_request():
+    from anypart.bench.throughput import run
+
+    res = run(replicas=(1, 2), concurrency=2, seconds=2.0)
+    one, two = res["configs"]["1 grasp replica"], res["configs"]["2 grasp replicas"]
+    for row in (one, two):
+        assert row["requests"] > 0 and row["errors"] == 0 and row["rps"] > 0 and row["p99_ms"] >= row["p50_ms"]
+    assert {"grasp", "grasp#2"} <= set(two["peak_rss_mb"]) and "grasp#2" not in one["peak_rss_mb"]

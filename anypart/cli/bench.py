@@ -59,6 +59,26 @@ def bench_latency(n: int = typer.Option(10, help="requests per configuration"),
                     f"({res['overhead_ratio_to_bare']:.2f}x a bare round trip); overlap ratio {res['overlap_ratio']:.2f}")
 
 
+@app.command("throughput")
+def bench_throughput(replicas: str = typer.Option("1,2", help="comma-separated grasp replica counts"),
+                     concurrency: int = typer.Option(4, help="clients sending at once"),
+                     seconds: float = typer.Option(15.0, help="duration per configuration"),
+                     grasp: str = typer.Option("antipodal"), as_json: bool = typer.Option(False, "--json")):
+    """GraspPart requests per second with 1 and more grasp replicas behind the orchestrator, p50 / p99, memory."""
+    from anypart.bench.throughput import run
+
+    res = run(tuple(int(r) for r in replicas.split(",") if r.strip()), concurrency, seconds, grasp)
+    if as_json:
+        print(json.dumps(res))
+        return
+    t = Table(title=f"throughput, {grasp}, {concurrency} clients, {seconds:.0f} s each")
+    for c in ("configuration", "requests/s", "p50 ms", "p99 ms", "errors"):
+        t.add_column(c)
+    for k, v in res["configs"].items():
+        t.add_row(k, f"{v['rps']:.2f}", f"{v['p50_ms']:.0f}", f"{v['p99_ms']:.0f}", str(v["errors"]))
+    Console().print(t)
+
+
 @app.command("robustness")
 def bench_robustness(n_fuzz: int = typer.Option(10000, help="fuzzed GraspPart requests"),
                      clients: int = typer.Option(8), seconds: float = typer.Option(60.0, help="load duration"),

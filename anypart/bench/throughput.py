@@ -1,0 +1,54 @@
+"""Throughput: GraspPart requests per second at a fixed concurrency, with 1 and more grasp replicas behind the
+orchestrator (round-robin over them: a scene prepared on one replica and asked for on another falls back to
+depth inline, by design). Provided-mask requests on the synthetic mug, so the grasp stage is what is scaled."""
+from __future__ import annotations
+
+import threading
+import time
+
+import numpy as np
+
+
+def run(replicas: tuple[int, ...] = (1, 2), concurrency: int = 4, seconds: float = 15.0,
+        grasp: str = "antipodal") -> dict:
+    from anypart.client import AnyPartClient
+    from anypart.grasp.synthetic import default_scene
+    from anypart.launcher import LocalCluster
+
+    s = default_scene("mug", yaw=0.3)
+    req = AnyPartClient.build_request(s.rgb, s.depth, s.K, "mug, handle", mask=s.mask("handle"), top_k=5)
+    out: dict = {"grasp_backend": grasp, "concurrency": concurrency, "seconds": seconds, "configs": {}}
+    for r in replicas:
+        with LocalCluster("anypart.bench.latency:DelayDetector", "anypart.bench.latency:DelaySegmenter", grasp,
+                          port=0, ephemeral=True, grasp_replicas=r, env={"HF_HUB_OFFLINE": "1"}) as cluster:
+            lat: list[float] = []
+            errors: list[str] = []
+            lock = threading.Lock()
+            t_end = time.monotonic() + seconds
+
+            def client():
+                with AnyPartClient(cluster.address, timeout_s=60) as c:
+                    c.grasp_part_raw(req)  # warm-up, not counted
+                    while time.monotonic() < t_end:
+                        t = time.perf_counter()
+                        try:
+                            c.grasp_part_raw(req)
+                        except Exception as e:  # counted, not hidden
+                            with lock:
+                                errors.append(type(e).__name__)
+                            continue
+                        with lock:
+                            lat.append((time.perf_counter() - t) * 1000)
+
+            t0 = time.monotonic()
+            threads = [threading.Thread(target=client) for _ in range(concurrency)]
+            for th in threads:
+                th.start()
+            for th in threads:
+                th.join()
+            wall = time.monotonic() - t0
+            out["configs"][f"{r} grasp replica{'s' if r > 1 else ''}"] = {
+                "requests": len(lat), "errors": len(errors), "rps": len(lat) / wall,
+                "p50_ms": float(np.percentile(lat, 50)) if lat else None,
+                "p99_ms": float(np.percentile(lat, 99)) if lat else None, "peak_rss_mb": cluster.peak_rss_mb()}
+    return out
