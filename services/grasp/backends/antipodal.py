@@ -125,7 +125,7 @@ class AntipodalBackend(GraspBackend):
         depth = np.tile(self.depths, len(R) // nd)
         centers = seed_pts + R[:, :, 2] * depth[:, None]  # the TCP lies `depth` beyond the surface point
         centers = self._above_table(scene, R, centers)
-        return self._evaluate(scene, pts, normals, R, centers, seed_pts, max_grasps)
+        return self._evaluate(scene, pts, normals, R, centers, max_grasps)
 
     @staticmethod
     def _above_table(scene: Scene, R: np.ndarray, centers: np.ndarray) -> np.ndarray:
@@ -141,7 +141,7 @@ class AntipodalBackend(GraspBackend):
         return centers - R[:, :, 2] * lift[:, None]
 
     def _evaluate(self, scene: Scene, P: np.ndarray, Np: np.ndarray, R: np.ndarray, centers: np.ndarray,
-                  seed_pts: np.ndarray, max_grasps: int = 200) -> GraspSet:
+                  max_grasps: int = 200) -> GraspSet:
         """Geometry of every candidate, then the friction cone on the survivors, then the collision check
         on the best-scored first until ``max_grasps`` are collision-free.
 
@@ -234,7 +234,7 @@ class AntipodalBackend(GraspBackend):
         overlap = overlap[keep]
         contacts = np.stack(contact_pts, axis=1)[keep].astype(np.float64)  # (A, 2, 3): -y and +y contacts
         g = g[keep]
-        R, centers, seed_pts = R[g], centers[g], seed_pts[g]
+        R, centers = R[g], centers[g]
         count, quality, lean = count[keep], quality[keep], lean[keep]
         # the span the open fingers must clear
         y_min, y_max = y_min[keep].astype(np.float64) - lean[:, 0], y_max[keep].astype(np.float64) + lean[:, 1]
@@ -244,7 +244,7 @@ class AntipodalBackend(GraspBackend):
             f = np.nonzero(fits)[0]
             if len(f) == 0:
                 return GraspSet()
-            R, centers, seed_pts, count, quality = R[f], centers[f], seed_pts[f], count[f], quality[f]
+            R, centers, count, quality = R[f], centers[f], count[f], quality[f]
             y_min, y_max, width, overlap, contacts = y_min[f], y_max[f], width[f], overlap[f], contacts[f]
         shift = (y_min + y_max) / 2
         centers = centers + R[:, :, 1] * shift[:, None]  # centre the fingers on the part
@@ -275,7 +275,7 @@ class AntipodalBackend(GraspBackend):
         g = np.concatenate(free_idx)[:max_grasps] if free_idx else np.zeros(0, dtype=np.int64)
         if len(g) == 0:
             return GraspSet()
-        R, centers, seed_pts, width, score = R[g], centers[g], seed_pts[g], width[g], score[g]
+        R, centers, width, score = R[g], centers[g], width[g], score[g]
         poses = stack_poses(R, centers)
         return GraspSet(poses, width, score, contacts[g])
 
