@@ -53,6 +53,7 @@ class Entry:
     model_id: str = ""
     summary: str = ""
     options: dict[str, Any] = field(default_factory=dict)
+    mock: bool = False  # a stand-in without a model (answers from known scenes), listed apart from the models
 
 
 class Registry:
@@ -64,11 +65,12 @@ class Registry:
         self._fallback = fallback
 
     def register(self, name: str, target: str | Callable[..., Backend], model_id: str = "", summary: str = "",
-                 **options: Any) -> None:
-        self._entries[name] = Entry(name, target, model_id, summary, options)
+                 mock: bool = False, **options: Any) -> None:
+        self._entries[name] = Entry(name, target, model_id, summary, options, mock)
 
-    def names(self) -> list[str]:
-        return list(self._entries)
+    def names(self, mocks: bool = True) -> list[str]:
+        """Registered names; ``mocks=False`` leaves out the stand-ins that run no model."""
+        return [n for n, e in self._entries.items() if mocks or not e.mock]
 
     def entries(self) -> list[Entry]:
         return list(self._entries.values())

@@ -18,7 +18,7 @@ def catalogue() -> list[dict]:
                 present = False
                 e = type(e)(e.name, e.target, e.model_id, f"{e.summary} ({type(ex).__name__}: {ex})")
             rows.append({"stage": reg.stage, "name": e.name, "model_id": e.model_id, "weights_present": present,
-                         "summary": e.summary})
+                         "summary": e.summary, "mock": e.mock})
     return rows
 
 
@@ -29,7 +29,12 @@ def download(name: str, local_dir: str | None = None) -> str:
 
     for reg in (DETECTOR_BACKENDS, SEGMENTER_BACKENDS):
         if name in reg.names():
-            model_id = reg.entry(name).model_id
+            entry = reg.entry(name)
+            if entry.mock:
+                return f"{name!r} is a mock: it runs no model and needs no download"
+            if entry.model_id.startswith("anypart/"):
+                return f"{name!r}: its weights ship inside the anypart package; nothing to download"
+            model_id = entry.model_id
             if "/" not in model_id or name.startswith("vlpart"):
                 break
             from huggingface_hub import snapshot_download

@@ -11,7 +11,7 @@ os.environ.setdefault("TRANSFORMERS_OFFLINE", "1")
 
 @pytest.fixture(scope="session")
 def mug_scene():
-    from anypart.grasp.synthetic import default_scene
+    from anypart.synthetic import default_scene
 
     return default_scene("mug", yaw=0.3)
 
@@ -24,11 +24,12 @@ def cluster(mug_scene):
     from anypart.orchestrator.server import create as orch
     from anypart.orchestrator.stages import Endpoints
     from anypart.segmenter.server import create as seg
-    from tests.doubles import ColourDetector, ColourSegmenter
+    from anypart.detector.backends.synthetic import SyntheticDetector
+    from anypart.segmenter.backends.synthetic import SyntheticSegmenter
     from tests.helpers import ServerThread, config
 
-    d = ServerThread(*det(config=config(), backend=ColourDetector("colour")))
-    s = ServerThread(*seg(config=config(), backend=ColourSegmenter("colour")))
+    d = ServerThread(*det(config=config(), backend=SyntheticDetector("synthetic")))
+    s = ServerThread(*seg(config=config(), backend=SyntheticSegmenter("synthetic")))
     g = ServerThread(*gr("antipodal", config()))
     o = ServerThread(*orch(config(), endpoints=Endpoints(d.address, s.address, g.address)))
     yield {"detector": d, "segmenter": s, "grasp": g, "orchestrator": o}

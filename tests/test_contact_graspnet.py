@@ -40,7 +40,7 @@ def backend():
 def test_grasps_on_the_part_collision_free(backend, kind, part):
     from anypart.grasp.scene import prepare_scene
     from anypart.grasp.stage import Mode, predict_grasps
-    from anypart.grasp.synthetic import default_scene
+    from anypart.synthetic import default_scene
     from tests.true_geometry import check_grasps
 
     s = default_scene(kind, yaw=0.3)

@@ -10,7 +10,7 @@ from anypart.grasp.backends.antipodal import AntipodalBackend
 from anypart.grasp.scene import prepare_scene
 from anypart.grasp.stage import Mode, predict_grasps
 from anypart.geometry import look_at
-from anypart.grasp.synthetic import Box, default_scene, mug, render
+from anypart.synthetic import Box, default_scene, mug, render
 from tests.true_geometry import check_grasps
 
 

@@ -15,7 +15,7 @@ from anypart.launcher import LocalCluster
 
 @pytest.fixture(scope="module")
 def local_cluster():
-    c = LocalCluster("tests.doubles:ColourDetector", "tests.doubles:ColourSegmenter", None, port=0,
+    c = LocalCluster("synthetic", "synthetic", None, port=0,
                      ephemeral=True, env={"HF_HUB_OFFLINE": "1"})
     c.start(timeout_s=120)
     yield c
@@ -111,3 +111,24 @@ def test_throughput_with_two_grasp_replicas_serves_every_request():
     for row in (one, two):
         assert row["requests"] > 0 and row["errors"] == 0 and row["rps"] > 0 and row["p99_ms"] >= row["p50_ms"]
     assert {"grasp", "grasp#2"} <= set(two["peak_rss_mb"]) and "grasp#2" not in one["peak_rss_mb"]
+
+
+def test_backend_options_reach_the_server_and_the_mock_needs_no_download(mug_scene):
+    """`anypart serve -o delay_s=0.25`: the synthetic detector sleeps that long (the response's detect timing)."""
+    import typer
+
+    from anypart.cli.cluster import parse_options
+    from anypart.client import AnyPartClient
+    from anypart.models import download
+
+    assert parse_options(["delay_s=0.25", "name=x", "flag=true"]) == {"delay_s": 0.25, "name": "x", "flag": True}
+    with pytest.raises(typer.BadParameter):
+        parse_options(["delay_s"])
+    assert "mock" in download("synthetic") and "ship inside" in download("lite")  # no network attempted
+    s = mug_scene
+    with LocalCluster("synthetic", "synthetic", None, port=0, ephemeral=True, env={"HF_HUB_OFFLINE": "1"},
+                      extra_args={"detector": ["-o", "delay_s=0.25"]}) as cluster:
+        with AnyPartClient(cluster.address) as c:
+            resp = c.grasp_part_raw(AnyPartClient.build_request(s.rgb, s.depth, s.K, "mug, handle", top_k=3))
+    detect_ms = {t.stage: t.ms for t in resp.timings}["detect"]
+    assert 250 <= detect_ms < 2000, detect_ms

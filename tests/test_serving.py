@@ -14,7 +14,9 @@ from anypart.errors import (DeadlineExceeded, FailedPrecondition, InvalidArgumen
                             from_rpc_error)
 from anypart.orchestrator.stages import Deadline, Endpoints
 from anypart.v1 import common_pb2, detector_pb2, detector_pb2_grpc, grasp_pb2, grasp_pb2_grpc
-from tests.doubles import ColourDetector, ColourSegmenter, SlowSegmenter, WeightlessDetector
+from anypart.detector.backends.synthetic import SyntheticDetector
+from anypart.segmenter.backends.synthetic import SyntheticSegmenter
+from tests.doubles import WeightlessDetector
 from tests.helpers import ServerThread, config
 
 
@@ -67,7 +69,7 @@ def test_message_one_byte_over_the_limit_is_rejected(mug_scene):
 def test_health_goes_serving_after_load_and_missing_weights_stay_not_serving():
     from anypart.detector.server import create as det
 
-    host, servicer = det(config=config(), backend=ColourDetector("colour"))
+    host, servicer = det(config=config(), backend=SyntheticDetector("synthetic"))
     t = ServerThread(host, servicer, ready=False)
     try:
         assert _health(t.address) == "NOT_SERVING"
@@ -96,7 +98,7 @@ def test_concurrency_limit_answers_resource_exhausted(mug_scene):
     from anypart.segmenter.server import create as seg
     from anypart.segmenter.server import segmenter_pb2, segmenter_pb2_grpc
 
-    t = ServerThread(*seg(config=config(max_concurrency=1), backend=SlowSegmenter("slow", delay_s=1.0)))
+    t = ServerThread(*seg(config=config(max_concurrency=1), backend=SyntheticSegmenter("slow", delay_s=1.0)))
     try:
         with grpc.insecure_channel(t.address) as ch:
             stub = segmenter_pb2_grpc.PartSegmenterServiceStub(ch)
@@ -117,8 +119,8 @@ def test_deadline_is_honoured_end_to_end(mug_scene):
     from anypart.orchestrator.server import create as orch
     from anypart.segmenter.server import create as seg
 
-    d = ServerThread(*det(config=config(), backend=ColourDetector("colour")))
-    s = ServerThread(*seg(config=config(), backend=SlowSegmenter("slow", delay_s=3.0)))
+    d = ServerThread(*det(config=config(), backend=SyntheticDetector("synthetic")))
+    s = ServerThread(*seg(config=config(), backend=SyntheticSegmenter("slow", delay_s=3.0)))
     g = ServerThread(*gr("antipodal", config()))
     o = ServerThread(*orch(config(), endpoints=Endpoints(d.address, s.address, g.address)))
     try:

@@ -13,7 +13,7 @@ from anypart.grasp import gripper
 from anypart.grasp.backends.antipodal import AntipodalBackend
 from anypart.grasp.scene import prepare_scene, support_plane
 from anypart.grasp.stage import predict_grasps
-from anypart.grasp.synthetic import Box, render
+from anypart.synthetic import Box, render
 from anypart.robot.depth_sensor import DepthNoise
 
 EYE = (0.0, -0.35, 0.45)

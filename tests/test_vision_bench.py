@@ -21,7 +21,8 @@ def _write(root, split, sid, rgb, mask, meta):
 
 
 def test_evaluate_scores_a_perfect_pipeline_as_perfect(tmp_path, mug_scene):
-    from tests.doubles import ColourDetector, ColourSegmenter
+    from anypart.detector.backends.synthetic import SyntheticDetector
+    from anypart.segmenter.backends.synthetic import SyntheticSegmenter
 
     s = mug_scene
     rows, cols = np.nonzero(s.labels > 0)
@@ -29,7 +30,7 @@ def test_evaluate_scores_a_perfect_pipeline_as_perfect(tmp_path, mug_scene):
     _write(tmp_path, "single", "0", s.rgb, s.mask("handle"), {"object": "mug", "part": "handle", "object_box": box})
     _write(tmp_path, "multi", "0", s.rgb, s.mask("body"), {"object": "mug", "part": "body", "object_box": box})
     _write(tmp_path, "multi", "1", s.rgb, s.mask("handle"), {"object": "banana", "part": "peel", "object_box": box})
-    res = vision.evaluate(str(tmp_path), ColourDetector("c"), ColourSegmenter("c"))
+    res = vision.evaluate(str(tmp_path), SyntheticDetector("c"), SyntheticSegmenter("c"))
     assert res["miou_single"] == pytest.approx(1.0)
     assert res["miou_multi"] == pytest.approx(0.5)  # the body is perfect, the banana is not found
     assert res["box_iou_lt_0.8"] == pytest.approx(1 / 3)
@@ -69,7 +70,8 @@ def test_arch_only_rows_cover_every_detector_and_segmenter():
     from anypart.detector.registry import DETECTOR_BACKENDS
     from anypart.segmenter.registry import SEGMENTER_BACKENDS
 
-    assert set(SEGMENTER_BACKENDS.names()) <= segs and set(DETECTOR_BACKENDS.names()) <= dets
+    assert set(SEGMENTER_BACKENDS.names(mocks=False)) <= segs and set(DETECTOR_BACKENDS.names(mocks=False)) <= dets
+    assert "synthetic" in DETECTOR_BACKENDS.names() and "synthetic" not in dets  # the mock runs no model
     gs = next(r for r in rows if r["segmenter"] == "grounded-sam2")
     assert gs["segmenter_ms"] == 20.0 and "owlv2-b16 on the crop" in gs["note"]  # SAM 2 + its detector
     assert all(r["miou_single"] is None for r in rows)

@@ -6,7 +6,7 @@ from __future__ import annotations
 import numpy as np
 
 from anypart.grasp import gripper
-from anypart.grasp.synthetic import Box
+from anypart.synthetic import Box
 
 
 def _grid(lo, hi, step_m: float = 0.003) -> np.ndarray:

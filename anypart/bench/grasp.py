@@ -18,7 +18,7 @@ def _stats(ts):
 
 
 def _rendered_scenes():
-    from anypart.grasp.synthetic import default_scene
+    from anypart.synthetic import default_scene
 
     scenes = []
     for kind, part, yaw in (("mug", "handle", 0.3), ("mug", "body", -0.6), ("box", "box", 0.4)):

@@ -1,8 +1,8 @@
 """Latency benchmark: in-process vs the loopback cluster, PrepareScene overlap on and off.
 
 Grasping runs the real antipodal backend on a synthetic 640x480 mug scene. Perception uses the
-synthetic-delay backends below (they return the scene's true box and part mask after a fixed
-delay) so that the orchestration, not a model, is what is measured; their delays are printed.
+registered ``synthetic`` backends with a fixed delay (they return the scene's true box and part
+mask) so that the orchestration, not a model, is what is measured; their delays are printed.
 """
 from __future__ import annotations
 
@@ -12,34 +12,14 @@ import time
 
 import numpy as np
 
-from anypart.detection import Detection, DetectorBackend
-from anypart.segmenter.base import SegmenterBackend
-
 DETECT_DELAY_S = float(os.environ.get("ANYPART_BENCH_DETECT_S", "0.15"))
 SEGMENT_DELAY_S = float(os.environ.get("ANYPART_BENCH_SEGMENT_S", "0.15"))
-HANDLE_RGB = (220, 180, 40)
 
 
-class DelayDetector(DetectorBackend):
-    """Synthetic-delay detector: the box of every non-table pixel of the synthetic scene."""
-
-    default_model_id = "bench/synthetic-delay"
-
-    def detect(self, image, prompts):
-        time.sleep(DETECT_DELAY_S)
-        fg = np.any(image != (170, 150, 120), axis=2)
-        r, c = np.nonzero(fg)
-        return [Detection((c.min(), r.min(), c.max() + 1, r.max() + 1), 0.99, prompts[0])] if len(r) else []
-
-
-class DelaySegmenter(SegmenterBackend):
-    """Synthetic-delay segmenter: the handle-coloured pixels of the synthetic scene."""
-
-    default_model_id = "bench/synthetic-delay"
-
-    def segment(self, crop, part, object_=""):
-        time.sleep(SEGMENT_DELAY_S)
-        return np.all(crop == HANDLE_RGB, axis=2), 0.9
+def synthetic_perception_args() -> dict[str, list[str]]:
+    """LocalCluster ``extra_args``: the ``synthetic`` backends with this benchmark's delays."""
+    return {"detector": ["--option", f"delay_s={DETECT_DELAY_S}"],
+            "segmenter": ["--option", f"delay_s={SEGMENT_DELAY_S}"]}
 
 
 def _stats(ts):
@@ -48,11 +28,14 @@ def _stats(ts):
 
 
 def _local_stages():
-    """The in-process stages of this benchmark: the synthetic-delay doubles and the antipodal planner."""
+    """The in-process stages of this benchmark: the delayed synthetic backends and the antipodal planner."""
     from anypart.bench.inprocess import InProcessStages
+    from anypart.detector.backends.synthetic import SyntheticDetector
     from anypart.grasp.backends.antipodal import AntipodalBackend
+    from anypart.segmenter.backends.synthetic import SyntheticSegmenter
 
-    return InProcessStages(DelayDetector("delay"), DelaySegmenter("delay"), AntipodalBackend())
+    return InProcessStages(SyntheticDetector("synthetic", delay_s=DETECT_DELAY_S),
+                           SyntheticSegmenter("synthetic", delay_s=SEGMENT_DELAY_S), AntipodalBackend())
 
 
 def _time_requests(client, req, n: int) -> tuple[list[float], list[dict[str, float]]]:
@@ -100,7 +83,7 @@ def _bare_roundtrip_ms(payload: bytes, n: int) -> float:
 
 def run(n: int = 10) -> dict:
     from anypart.client import AnyPartClient
-    from anypart.grasp.synthetic import default_scene
+    from anypart.synthetic import default_scene
     from anypart.launcher import LocalCluster
     from anypart.orchestrator.pipeline import grasp_part
     from anypart.orchestrator.stages import Deadline
@@ -128,8 +111,8 @@ def run(n: int = 10) -> dict:
     out["configs"]["in-process, perception, overlap"] = _stats(ts)
     for overlap in (True, False):
         env = {"HF_HUB_OFFLINE": "1", "ANYPART_OVERLAP": "1" if overlap else "0"}
-        with LocalCluster("anypart.bench.latency:DelayDetector", "anypart.bench.latency:DelaySegmenter",
-                          "antipodal", port=0, ephemeral=True, env=env) as cluster:
+        with LocalCluster("synthetic", "synthetic", "antipodal", port=0, ephemeral=True, env=env,
+                          extra_args=synthetic_perception_args()) as cluster:
             with AnyPartClient(cluster.address) as c:
                 for label, req in (("provided mask", req_mask), ("perception", req_perc)):
                     if label == "provided mask" and not overlap:

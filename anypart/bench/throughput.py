@@ -12,15 +12,15 @@ import numpy as np
 def run(replicas: tuple[int, ...] = (1, 2), concurrency: int = 4, seconds: float = 15.0,
         grasp: str = "antipodal") -> dict:
     from anypart.client import AnyPartClient
-    from anypart.grasp.synthetic import default_scene
+    from anypart.synthetic import default_scene
     from anypart.launcher import LocalCluster
 
     s = default_scene("mug", yaw=0.3)
     req = AnyPartClient.build_request(s.rgb, s.depth, s.K, "mug, handle", mask=s.mask("handle"), top_k=5)
     out: dict = {"grasp_backend": grasp, "concurrency": concurrency, "seconds": seconds, "configs": {}}
     for r in replicas:
-        with LocalCluster("anypart.bench.latency:DelayDetector", "anypart.bench.latency:DelaySegmenter", grasp,
-                          port=0, ephemeral=True, grasp_replicas=r, env={"HF_HUB_OFFLINE": "1"}) as cluster:
+        with LocalCluster("synthetic", "synthetic", grasp, port=0, ephemeral=True, grasp_replicas=r,
+                          env={"HF_HUB_OFFLINE": "1"}) as cluster:
             lat: list[float] = []
             errors: list[str] = []
             lock = threading.Lock()

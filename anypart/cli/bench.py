@@ -21,7 +21,7 @@ def bench_latency(n: int = typer.Option(10, help="requests per configuration"),
                   grasps: str = typer.Option("antipodal,contact-graspnet", help="grasp backends for --perception"),
                   as_json: bool = typer.Option(False, "--json")):
     """In-process vs loopback cluster, with and without the PrepareScene overlap; the bare round trip. With
-    --perception: end to end with real perception models instead of the synthetic-delay stages."""
+    --perception: end to end with real perception models instead of the delayed synthetic backends."""
     if perception:
         from anypart.bench.latency import run_perception
 

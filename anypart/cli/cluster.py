@@ -19,6 +19,9 @@ def serve(
     model_dir: Optional[str] = typer.Option(None, help="a local model directory instead of the HF cache"),
     device: Optional[str] = typer.Option(None, help="cpu or cuda (default: cuda when present)"),
     threads: Optional[int] = typer.Option(None, help="torch CPU threads for this server"),
+    option: list[str] = typer.Option([], "--option", "-o",
+                                     help="a backend option KEY=VALUE (repeatable; VALUE read as JSON when it parses, "
+                                          "e.g. -o delay_s=0.15 for the synthetic backends)"),
     token: Optional[str] = typer.Option(None, envvar="ANYPART_TOKEN", help="require this bearer token"),
     tls_cert: Optional[str] = typer.Option(None, envvar="ANYPART_TLS_CERT"),
     tls_key: Optional[str] = typer.Option(None, envvar="ANYPART_TLS_KEY"),
@@ -44,9 +47,25 @@ def serve(
         from anypart.orchestrator.server import endpoints_from_env
 
         endpoints = endpoints_from_env(detector_addr, segmenter_addr, grasp_addr)
-    main(service, cfg, log_level, backend=backend,
-         backend_options={"local_dir": model_dir, "device": device, "threads": threads}
-         if service != "orchestrator" else None, endpoints=endpoints, port_file=port_file)
+    options = {"local_dir": model_dir, "device": device, "threads": threads, **parse_options(option)}
+    main(service, cfg, log_level, backend=backend, backend_options=options if service != "orchestrator" else None,
+         endpoints=endpoints, port_file=port_file)
+
+
+def parse_options(pairs: list[str]) -> dict:
+    """``["delay_s=0.15", "name=x"]`` -> ``{"delay_s": 0.15, "name": "x"}`` (a value is JSON when it parses)."""
+    import json
+
+    out = {}
+    for pair in pairs:
+        key, sep, value = pair.partition("=")
+        if not sep or not key.strip():
+            raise typer.BadParameter(f"{pair!r} is not KEY=VALUE", param_hint="--option")
+        try:
+            out[key.strip()] = json.loads(value)
+        except ValueError:
+            out[key.strip()] = value
+    return out
 
 
 def _cluster_table(cluster) -> Table:

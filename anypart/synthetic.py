@@ -14,6 +14,11 @@ from anypart.geometry import look_at  # noqa: F401  (the scenes and tests use it
 
 D435_640 = Intrinsics(fx=615.0, fy=615.0, cx=319.5, cy=239.5)
 
+# The scenes' colours (RGB): the `synthetic` detector and segmenter backends key on them.
+TABLE_RGB = (170, 150, 120)
+PART_RGB = {"handle": (220, 180, 40), "body": (40, 90, 200), "box": (200, 60, 60)}
+OBJECTS = ("mug", "box", "cup")  # the object names the synthetic detector answers to
+
 
 @dataclass
 class Box:
@@ -21,7 +26,7 @@ class Box:
     size: tuple[float, float, float]  # full extents along its local axes, m
     yaw: float = 0.0  # rad about world z
     label: str = "box"
-    color: tuple[int, int, int] = (200, 60, 60)
+    color: tuple[int, int, int] = PART_RGB["box"]
 
 
 @dataclass
@@ -107,14 +112,14 @@ def render(primitives: list, T_world_cam: np.ndarray, K: Intrinsics = D435_640, 
     depth = depth.reshape(height, width).astype(np.float32)
     labels = label.reshape(height, width)
     rgb = np.zeros((height, width, 3), np.uint8)
-    rgb[labels == 0] = (170, 150, 120)
+    rgb[labels == 0] = TABLE_RGB
     for i, p in enumerate(primitives):
         rgb[labels == i + 1] = p.color
     return SyntheticScene(depth, rgb, labels, [p.label for p in primitives], K, T_world_cam, list(primitives))
 
 
 def mug(x: float = 0.0, y: float = 0.0, yaw: float = 0.0, radius: float = 0.034, height: float = 0.10,
-        handle_reach: float = 0.045, color=(40, 90, 200)) -> list:
+        handle_reach: float = 0.045, color=PART_RGB["body"]) -> list:
     """A mug: a cylinder body and a C-shaped handle of three boxes (1.2 cm thick, 8 cm tall) on its +x side."""
     c, s = np.cos(yaw), np.sin(yaw)
 
@@ -125,10 +130,10 @@ def mug(x: float = 0.0, y: float = 0.0, yaw: float = 0.0, radius: float = 0.034,
     out_x = radius + handle_reach
     prims = [Cylinder((x, y, height / 2), radius, height, "body", color)]
     hh = 0.08  # handle height, m
-    prims.append(Box(at(out_x - th / 2, height / 2), (th, th, hh), yaw, "handle", (220, 180, 40)))
+    prims.append(Box(at(out_x - th / 2, height / 2), (th, th, hh), yaw, "handle", PART_RGB["handle"]))
     for z in (height / 2 + hh / 2 - th / 2, height / 2 - hh / 2 + th / 2):
         prims.append(Box(at(radius + handle_reach / 2 - 0.002, z), (handle_reach + 0.004, th, th), yaw, "handle",
-                         (220, 180, 40)))
+                         PART_RGB["handle"]))
     return prims
 
 
