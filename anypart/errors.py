@@ -23,11 +23,25 @@ def bounded(text: str, limit: int = MAX_MESSAGE_CHARS) -> str:
     return text if len(text) <= limit else text[: limit - 3] + "..."
 
 
+_BY_CODE: dict[grpc.StatusCode, type["AnyPartError"]] = {}  # the class a client raises for each status code
+
+
 class AnyPartError(Exception):
-    """Base class: an error a caller can act on."""
+    """Base class: an error a caller can act on.
+
+    A subclass names its canonical code in its header, ``class NotFound(AnyPartError,
+    code=grpc.StatusCode.NOT_FOUND)``: that sets ``code``, the ``ErrorInfo`` reason (the code's name)
+    and makes it the class :func:`from_rpc_error` raises for that code (the first one per code).
+    """
 
     code: grpc.StatusCode = grpc.StatusCode.UNKNOWN
     reason: str = "ERROR"
+
+    def __init_subclass__(cls, code: grpc.StatusCode | None = None, **kwargs):
+        super().__init_subclass__(**kwargs)
+        if code is not None:
+            cls.code, cls.reason = code, code.name
+            _BY_CODE.setdefault(code, cls)
 
     def __init__(self, message: str, *, reason: str | None = None, metadata: dict[str, str] | None = None):
         message = bounded(message)
@@ -48,11 +62,8 @@ class AnyPartError(Exception):
         return rpc_status.to_status(st)
 
 
-class InvalidArgument(AnyPartError):
+class InvalidArgument(AnyPartError, code=grpc.StatusCode.INVALID_ARGUMENT):
     """A request field is wrong; ``violations`` lists (field, description)."""
-
-    code = grpc.StatusCode.INVALID_ARGUMENT
-    reason = "INVALID_ARGUMENT"
 
     def __init__(self, violations: Sequence[tuple[str, str]] | str, field: str | None = None):
         if isinstance(violations, str):
@@ -72,18 +83,12 @@ class InvalidArgument(AnyPartError):
         return [packed]
 
 
-class NotFound(AnyPartError):
+class NotFound(AnyPartError, code=grpc.StatusCode.NOT_FOUND):
     """The object (or its part) was not seen, or a prepared scene is unknown."""
 
-    code = grpc.StatusCode.NOT_FOUND
-    reason = "NOT_FOUND"
 
-
-class FailedPrecondition(AnyPartError):
+class FailedPrecondition(AnyPartError, code=grpc.StatusCode.FAILED_PRECONDITION):
     """The server cannot serve yet, typically because model weights are missing."""
-
-    code = grpc.StatusCode.FAILED_PRECONDITION
-    reason = "FAILED_PRECONDITION"
 
 
 class MissingWeights(FailedPrecondition):
@@ -100,41 +105,28 @@ class MissingWeights(FailedPrecondition):
         self.model_id = model_id
 
 
-class ResourceExhausted(AnyPartError):
-    code = grpc.StatusCode.RESOURCE_EXHAUSTED
-    reason = "RESOURCE_EXHAUSTED"
+class ResourceExhausted(AnyPartError, code=grpc.StatusCode.RESOURCE_EXHAUSTED):
+    """Too large (a message, an image, a mask) or too many at once (the server's concurrency limit)."""
 
 
-class Unavailable(AnyPartError):
-    code = grpc.StatusCode.UNAVAILABLE
-    reason = "UNAVAILABLE"
+class Unavailable(AnyPartError, code=grpc.StatusCode.UNAVAILABLE):
+    """A server or a stage behind it is not reachable or not serving now; retrying later may help."""
 
 
-class DeadlineExceeded(AnyPartError):
-    code = grpc.StatusCode.DEADLINE_EXCEEDED
-    reason = "DEADLINE_EXCEEDED"
+class DeadlineExceeded(AnyPartError, code=grpc.StatusCode.DEADLINE_EXCEEDED):
+    """The request's deadline ran out before the answer was ready."""
 
 
-class Cancelled(AnyPartError):
-    code = grpc.StatusCode.CANCELLED
-    reason = "CANCELLED"
+class Cancelled(AnyPartError, code=grpc.StatusCode.CANCELLED):
+    """The caller cancelled the request."""
 
 
-class Unauthenticated(AnyPartError):
-    code = grpc.StatusCode.UNAUTHENTICATED
-    reason = "UNAUTHENTICATED"
+class Unauthenticated(AnyPartError, code=grpc.StatusCode.UNAUTHENTICATED):
+    """A bearer token is required and was missing or wrong."""
 
 
-class Internal(AnyPartError):
-    code = grpc.StatusCode.INTERNAL
-    reason = "INTERNAL"
-
-
-_BY_CODE = {
-    c.code: c
-    for c in (InvalidArgument, NotFound, FailedPrecondition, ResourceExhausted, Unavailable, DeadlineExceeded,
-              Cancelled, Unauthenticated, Internal)
-}
+class Internal(AnyPartError, code=grpc.StatusCode.INTERNAL):
+    """A bug or an unexpected failure on the server; its log has the traceback."""
 
 
 def status_details(err: grpc.RpcError) -> status_pb2.Status | None:
