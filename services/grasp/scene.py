@@ -24,14 +24,46 @@ def voxel_downsample(points: np.ndarray, voxel: float) -> np.ndarray:
     """One point per occupied voxel: the mean of the points in it."""
     if len(points) == 0:
         return points
-    keys = np.floor(points / voxel).astype(np.int64)
-    keys -= keys.min(axis=0)
-    span = keys.max(axis=0) + 1
-    flat = (keys[:, 0] * span[1] + keys[:, 1]) * span[2] + keys[:, 2]  # one int64 key per voxel
+    # one int64 key per voxel: 21 bits per axis around a fixed bias (+-2^20 voxels: kilometres at any voxel size
+    # used here; points lie within MAX_RANGE_M), so no min/max pass over the cloud is needed
+    keys = np.floor(points.T * (1.0 / voxel)).astype(np.int64) + (1 << 20)  # 3 x N, each row contiguous
+    if keys.min() < 0 or keys.max() >= (1 << 21):
+        raise ValueError(f"points beyond +-{(1 << 20) * voxel:.0f} m cannot be voxelised at {voxel} m")
+    flat = (keys[0] << 42) | (keys[1] << 21) | keys[2]
     _, inv, counts = np.unique(flat, return_inverse=True, return_counts=True)
-    out = np.zeros((counts.size, 3))
-    np.add.at(out, inv, points)
-    return out / counts[:, None]
+    sums = [np.bincount(inv, weights=points[:, j], minlength=counts.size) for j in range(3)]  # 4x np.add.at's speed
+    return np.stack(sums, axis=1) / counts[:, None]
+
+
+def smallest_eigenvectors(cov: np.ndarray) -> np.ndarray:
+    """Unit eigenvector of the smallest eigenvalue of each symmetric 3x3 matrix (N x 3 x 3 -> N x 3).
+
+    Closed form (the trigonometric eigenvalue of a symmetric 3x3, then the longest cross product of two
+    rows of A - lambda I), about 4x ``np.linalg.eigh`` on a frame's 33k covariances; rows where that is
+    ill-conditioned (a repeated smallest eigenvalue: collinear or coincident neighbours) go to eigh.
+    """
+    a00, a11, a22 = cov[:, 0, 0], cov[:, 1, 1], cov[:, 2, 2]
+    a01, a02, a12 = cov[:, 0, 1], cov[:, 0, 2], cov[:, 1, 2]
+    q = (a00 + a11 + a22) / 3.0
+    b00, b11, b22 = a00 - q, a11 - q, a22 - q
+    p = np.sqrt((b00**2 + b11**2 + b22**2 + 2.0 * (a01**2 + a02**2 + a12**2)) / 6.0)
+    ps = np.where(p > 0, p, 1.0)
+    det_b = b00 * (b11 * b22 - a12 * a12) - a01 * (a01 * b22 - a12 * a02) + a02 * (a01 * a12 - b11 * a02)
+    phi = np.arccos(np.clip(det_b / (2.0 * ps**3), -1.0, 1.0)) / 3.0
+    lam = q + 2.0 * p * np.cos(phi + 2.0 * np.pi / 3.0)  # the smallest of q + 2 p cos(phi + 2 pi k / 3)
+    r0 = np.stack([a00 - lam, a01, a02], 1)
+    r1 = np.stack([a01, a11 - lam, a12], 1)
+    r2 = np.stack([a02, a12, a22 - lam], 1)
+    cands = np.stack([np.cross(r0, r1), np.cross(r0, r2), np.cross(r1, r2)], 1)  # each is orthogonal to 2 rows
+    n2 = np.einsum("nki,nki->nk", cands, cands)
+    best = n2.argmax(1)
+    rows = np.arange(len(cov))
+    v, norm = cands[rows, best], np.sqrt(n2[rows, best])
+    ill = norm <= 1e-6 * np.maximum(p, 1e-300) ** 2  # the cross products vanish: no unique smallest direction
+    out = v / np.where(ill, 1.0, norm)[:, None]
+    if ill.any():
+        out[ill] = np.linalg.eigh(cov[ill])[1][:, :, 0]
+    return out
 
 
 def estimate_normals(points: np.ndarray, tree: cKDTree, k: int = 12, viewpoint: np.ndarray | None = None,
@@ -46,8 +78,7 @@ def estimate_normals(points: np.ndarray, tree: cKDTree, k: int = 12, viewpoint: 
     nb = points[idx]
     nb = nb - nb.mean(axis=1, keepdims=True)
     cov = np.matmul(nb.transpose(0, 2, 1), nb)  # batched 3x3 scatter matrices (3x faster than the einsum)
-    _, vecs = np.linalg.eigh(cov)
-    n = vecs[:, :, 0]
+    n = smallest_eigenvectors(cov)
     vp = np.zeros(3) if viewpoint is None else viewpoint
     flip = np.einsum("ni,ni->n", n, vp - q) < 0
     n[flip] *= -1
