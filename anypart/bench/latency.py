@@ -50,6 +50,18 @@ def _time_requests(client, req, n: int) -> tuple[list[float], list[dict[str, flo
     return ts, tim
 
 
+def _interleaved(a, b, n: int) -> tuple[list[float], list[float]]:
+    """One warm-up of each, then ``n`` rounds of a then b: the times (ms) of each side."""
+    a(), b()
+    ta, tb = [], []
+    for _ in range(n):
+        for f, ts in ((a, ta), (b, tb)):
+            t = time.perf_counter()
+            f()
+            ts.append((time.perf_counter() - t) * 1000)
+    return ta, tb
+
+
 def _bare_roundtrip_ms(payload: bytes, n: int) -> float:
     """One unary gRPC round trip of ``payload`` bytes to an echo server on loopback (median ms)."""
     from concurrent import futures
@@ -96,7 +108,7 @@ def run(n: int = 10) -> dict:
                                                             "segment": SEGMENT_DELAY_S * 1000}}
     local = _local_stages()
 
-    def inproc(req, overlap=True):
+    def inproc(req, overlap=True, n=n):
         ts, tim = [], []
         for _ in range(n + 1):
             t = time.perf_counter()
@@ -105,8 +117,6 @@ def run(n: int = 10) -> dict:
             tim.append({x.stage: x.ms for x in r.timings})
         return ts[1:], tim[1:]
 
-    ts, _ = inproc(req_mask)
-    out["configs"]["in-process, provided mask"] = _stats(ts)
     ts, _ = inproc(req_perc)
     out["configs"]["in-process, perception, overlap"] = _stats(ts)
     for overlap in (True, False):
@@ -114,9 +124,11 @@ def run(n: int = 10) -> dict:
         with LocalCluster("synthetic", "synthetic", "antipodal", port=0, ephemeral=True, env=env,
                           extra_args=synthetic_perception_args()) as cluster:
             with AnyPartClient(cluster.address) as c:
-                for label, req in (("provided mask", req_mask), ("perception", req_perc)):
-                    if label == "provided mask" and not overlap:
-                        continue
+                if overlap:  # the overhead pair, interleaved so that both sides see the same machine
+                    t_in, t_cl = _interleaved(lambda: inproc(req_mask, n=0), lambda: c.grasp_part_raw(req_mask), n)
+                    out["configs"]["in-process, provided mask"] = _stats(t_in)
+                    out["configs"]["cluster, provided mask"] = _stats(t_cl)
+                for label, req in (("perception", req_perc),):
                     ts, tim = _time_requests(c, req, n)
                     key = f"cluster, {label}" + (", overlap" if label == "perception" and overlap else
                                                   ", serial" if label == "perception" else "")
@@ -134,6 +146,27 @@ def run(n: int = 10) -> dict:
     out["overhead_ms"] = out["configs"]["cluster, provided mask"]["median_ms"] - \
         out["configs"]["in-process, provided mask"]["median_ms"]
     out["overhead_ratio_to_bare"] = out["overhead_ms"] / out["bare_roundtrip_ms"]
+    return out
+
+
+def run_repeated(n: int = 10, runs: int = 1, busy_core: bool = False) -> dict:
+    """``runs`` consecutive :func:`run` s (the last one's figures, plus every run's overhead); with ``busy_core``
+    a second process spins on CPU 0 throughout (a robot's other work), and the result says so."""
+    import subprocess
+    import sys
+
+    spinner = None
+    if busy_core:
+        spinner = subprocess.Popen([sys.executable, "-c", "import os\nos.sched_setaffinity(0, {0})\nwhile True: pass"])
+    try:
+        results = [run(n) for _ in range(runs)]
+    finally:
+        if spinner is not None:
+            spinner.kill()
+            spinner.wait()
+    out = results[-1]
+    out.update(runs=runs, busy_core=busy_core, n=n, overhead_runs_ms=[r["overhead_ms"] for r in results],
+               overhead_max_ms=max(r["overhead_ms"] for r in results))
     return out
 
 

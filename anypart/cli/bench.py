@@ -19,6 +19,8 @@ def bench_latency(n: int = typer.Option(10, help="requests per configuration"),
                   perception: Optional[str] = typer.Option(None, help="lite: the whole round trip with this trained "
                                                                       "perception and each grasp backend"),
                   grasps: str = typer.Option("antipodal,contact-graspnet", help="grasp backends for --perception"),
+                  runs: int = typer.Option(1, help="consecutive runs (the overhead of each is reported)"),
+                  busy_core: bool = typer.Option(False, "--busy-core", help="a second process spins on CPU 0 meanwhile"),
                   as_json: bool = typer.Option(False, "--json")):
     """In-process vs loopback cluster, with and without the PrepareScene overlap; the bare round trip. With
     --perception: end to end with real perception models instead of the delayed synthetic backends."""
@@ -37,9 +39,9 @@ def bench_latency(n: int = typer.Option(10, help="requests per configuration"),
                       ", ".join(f"{s} {x:.0f}" for s, x in v["stages_ms"].items()))
         Console().print(t)
         return
-    from anypart.bench.latency import run
+    from anypart.bench.latency import run_repeated
 
-    res = run(n)
+    res = run_repeated(n, runs, busy_core)
     if as_json:
         print(json.dumps(res))
         return
@@ -55,6 +57,8 @@ def bench_latency(n: int = typer.Option(10, help="requests per configuration"),
     for k, v in res["stages_ms"].items():
         st.add_row(k, f"{v:.1f}")
     Console().print(st)
+    if runs > 1:
+        Console().print("cluster overhead per run (ms): " + ", ".join(f"{x:.1f}" for x in res["overhead_runs_ms"]))
     Console().print(f"bare round trip {res['bare_roundtrip_ms']:.1f} ms; cluster overhead {res['overhead_ms']:.1f} ms "
                     f"({res['overhead_ratio_to_bare']:.2f}x a bare round trip); overlap ratio {res['overlap_ratio']:.2f}")
 

@@ -1,0 +1,30 @@
+"""The latency benchmark's synthetic run: every figure the README's latency table reads is present, the
+overhead pair is measured, and a --busy-core spinner is gone afterwards."""
+from __future__ import annotations
+
+import os
+
+
+def _children() -> set[int]:
+    out: set[int] = set()
+    for tid in os.listdir(f"/proc/{os.getpid()}/task"):
+        with open(f"/proc/{os.getpid()}/task/{tid}/children") as f:
+            out |= {int(x) for x in f.read().split()}
+    return out
+
+
+def test_latency_benchmark_reports_each_configuration_and_stops_its_spinner():
+    from anypart.bench.latency import run_repeated
+
+    before = _children()
+    res = run_repeated(n=1, runs=1, busy_core=True)
+    assert set(res["configs"]) == {"in-process, provided mask", "in-process, perception, overlap",
+                                   "cluster, provided mask", "cluster, perception, overlap",
+                                   "cluster, perception, serial"}
+    assert res["busy_core"] and res["runs"] == 1 and len(res["overhead_runs_ms"]) == 1
+    assert res["overhead_ms"] == res["configs"]["cluster, provided mask"]["median_ms"] - \
+        res["configs"]["in-process, provided mask"]["median_ms"]
+    # the synthetic perception's delays are really spent (the servers got their -o delay_s)
+    assert res["stages_ms"]["detect"] >= 150 and res["stages_ms"]["segment"] >= 150
+    assert set(res["peak_rss_mb"]) == {"detector", "segmenter", "grasp", "orchestrator"}
+    assert _children() <= before  # the spinner and the clusters are gone
