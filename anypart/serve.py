@@ -8,6 +8,8 @@ from typing import Any
 from anypart.serving.config import ServerConfig
 from anypart.serving.host import run_forever
 from anypart.serving.logs import setup_logging
+from anypart.serving.threads import ThreadBudget
+from anypart.serving.threads import apply as apply_threads
 
 SERVICES = ("detector", "segmenter", "grasp", "orchestrator")
 
@@ -33,7 +35,12 @@ def build(service: str, config: ServerConfig, backend: str | None = None, backen
 
 async def serve(service: str, config: ServerConfig, backend: str | None = None,
                 backend_options: dict[str, Any] | None = None, endpoints=None, port_file: str | None = None) -> None:
+    budget = ThreadBudget.for_service(service, (backend_options or {}).get("threads"))
+    if service != "orchestrator":
+        backend_options = {**(backend_options or {}), "threads": budget.compute}  # torch's pool, set at load
     host, servicer = build(service, config, backend, backend_options, endpoints)
+    apply_threads(budget)  # after the service's imports: their BLAS pools exist now
+    logging.getLogger("anypart").info("thread budget: %d compute, %d BLAS", budget.compute, budget.blas)
 
     async def on_started():
         if service == "orchestrator":

@@ -155,6 +155,9 @@ def run_repeated(n: int = 10, runs: int = 1, busy_core: bool = False) -> dict:
     import subprocess
     import sys
 
+    from anypart.serving.threads import ThreadBudget, apply
+
+    apply(ThreadBudget.for_service("grasp"))  # the in-process side runs under the grasp server's thread budget
     spinner = None
     if busy_core:
         spinner = subprocess.Popen([sys.executable, "-c", "import os\nos.sched_setaffinity(0, {0})\nwhile True: pass"])

@@ -20,6 +20,8 @@ import math
 import torch
 from torch import nn
 
+from anypart.serving.threads import compute_threads
+
 SA_RADII = ((0.02, 0.04, 0.08), (0.04, 0.08, 0.16), (0.08, 0.16, 0.32))
 SA_CENTERS = (2048, 512, 128)
 SA_MLPS = (((32, 32, 64), (64, 64, 128), (64, 96, 128)),
@@ -118,7 +120,7 @@ def _ball_query_kdtree(S, C, radii, k: int):
                 break
             if lo not in trees:
                 trees[lo] = cKDTree(S[lo:hi])
-            lists = trees[lo].query_ball_point(C[todo], r=r, return_sorted=True, workers=-1)
+            lists = trees[lo].query_ball_point(C[todo], r=r, return_sorted=True, workers=compute_threads())
             lens = np.fromiter(map(len, lists), dtype=np.int64, count=len(lists))
             total = int(lens.sum())
             if total:

@@ -14,6 +14,7 @@ from scipy.spatial import cKDTree
 
 from anypart.errors import InvalidArgument
 from anypart.geometry import MAX_RANGE_M, Intrinsics, backproject
+from anypart.serving.threads import compute_threads
 
 VOXEL_M = 0.004  # scene voxel size, metres
 COARSE_VOXEL_M = 0.008  # voxel size of the coarse collision cloud, metres
@@ -73,7 +74,8 @@ def estimate_normals(points: np.ndarray, tree: cKDTree, k: int = 12, viewpoint: 
     if len(q) == 0:
         return np.zeros((0, 3))
     k = int(min(k, len(points)))
-    _, idx = tree.query(q, k=k, workers=-1)  # the KD-tree's own threads: the same neighbours, about 1.6x faster here
+    # the KD-tree's own threads (the server's compute budget): the same neighbours, about 1.6x faster on 2 idle cores
+    _, idx = tree.query(q, k=k, workers=compute_threads())
     idx = np.asarray(idx).reshape(len(q), k)
     nb = points[idx]
     nb = nb - nb.mean(axis=1, keepdims=True)

@@ -1,13 +1,15 @@
 """The orchestrator's view of the model services: detect, segment, prepare, predict.
 
-:class:`GrpcStages` calls the model servers over gRPC (round-robin over replicas, UNAVAILABLE
-retried on another one, each call given at most the time the caller has left). Tests and the
+:class:`GrpcStages` calls the model servers over gRPC (detector and segmenter: round-robin over replicas,
+UNAVAILABLE retried on another one; grasp: a scene's two calls on one replica, :mod:`.replicas`; each call
+given at most the time the caller has left). Tests and the
 latency benchmark can pass any other object with the same coroutines.
 """
 from __future__ import annotations
 
 import asyncio
 import time
+from collections import OrderedDict
 from dataclasses import dataclass
 from typing import Protocol
 
@@ -17,10 +19,11 @@ import numpy as np
 from anypart.codec import decode_mask, encode_depth, encode_image, encode_intrinsics, encode_mask
 from anypart.geometry import Intrinsics
 from anypart.detection import Detection
-from anypart.errors import DeadlineExceeded, NotFound, from_rpc_error
+from anypart.errors import DeadlineExceeded, NotFound, Unavailable, from_rpc_error
 from anypart.grasps import GraspSet, from_proto
 from anypart.serving.config import DEFAULT_MAX_MESSAGE_BYTES, channel_options
 from anypart.services import DESCRIBE, SERVICE_NAMES
+from anypart.orchestrator.replicas import ReplicaSet
 from anypart.v1 import common_pb2, detector_pb2, grasp_pb2, segmenter_pb2
 
 
@@ -87,6 +90,7 @@ class GrpcStages:
         # the internal services' bearer token (ANYPART_INTERNAL_TOKEN): only the orchestrator holds it
         self._auth = (("authorization", f"Bearer {internal_token}"),) if internal_token else ()
         self._channels: list = []
+        self._prepared_on: OrderedDict[str, str] = OrderedDict()  # scene key -> the grasp replica that holds it
 
     def _open(self) -> None:
         if self._channels:
@@ -96,11 +100,15 @@ class GrpcStages:
             return grpc.aio.insecure_channel(_target(addr), options=channel_options(self.max_message_bytes,
                                                                                   service=service))
 
+        def grasp_stub(addr: str):
+            ch = chan(addr, SERVICE_NAMES["grasp"])
+            return DESCRIBE["grasp"][0](ch), ch
+
         e = self.endpoints
-        self._channels = [chan(e.detector, SERVICE_NAMES["detector"]), chan(e.segmenter, SERVICE_NAMES["segmenter"]),
-                          chan(e.grasp, SERVICE_NAMES["grasp"])]
-        self._detector, self._segmenter, self._grasp = (DESCRIBE[role][0](ch) for role, ch in
-                                                        zip(("detector", "segmenter", "grasp"), self._channels))
+        self._channels = [chan(e.detector, SERVICE_NAMES["detector"]), chan(e.segmenter, SERVICE_NAMES["segmenter"])]
+        self._detector, self._segmenter = (DESCRIBE[role][0](ch) for role, ch in
+                                           zip(("detector", "segmenter"), self._channels))
+        self._grasps = ReplicaSet(e.grasp, grasp_stub)
 
     @property
     def detector(self):
@@ -112,10 +120,23 @@ class GrpcStages:
         self._open()
         return self._segmenter
 
-    @property
-    def grasp(self):
+    async def _grasp_order(self, scene_key: str) -> list[tuple[str, object]]:
         self._open()
-        return self._grasp
+        return await self._grasps.order(scene_key)
+
+    async def _grasp_call(self, method: str, request, timeout: float, scene_key: str, first: str | None = None):
+        """``method`` on the scene's replica (``first`` when given), the next in its order on UNAVAILABLE;
+        returns (address, response)."""
+        order = await self._grasp_order(scene_key)
+        if first is not None:
+            order.sort(key=lambda a_s: a_s[0] != first)
+        for i, (addr, stub) in enumerate(order):
+            try:
+                return addr, await self._call("grasp", getattr(stub, method), request, timeout, scene_key)
+            except Unavailable:
+                if i == len(order) - 1:
+                    raise
+        raise Unavailable("grasp: no replica")  # an empty set: not reached (a set has at least its target)
 
     async def _call(self, stage: str, method, request, timeout: float, request_id: str):
         try:
@@ -127,8 +148,11 @@ class GrpcStages:
             raise err from None
 
     async def prepare_scene(self, scene_key, depth, K, timeout):
-        await self._call("grasp", self.grasp.PrepareScene, grasp_pb2.PrepareSceneRequest(
+        addr, _ = await self._grasp_call("PrepareScene", grasp_pb2.PrepareSceneRequest(
             request_id=scene_key, depth=encode_depth(depth), intrinsics=encode_intrinsics(K)), timeout, scene_key)
+        self._prepared_on[scene_key] = addr  # where PredictGrasps must go (its first choice was maybe down)
+        while len(self._prepared_on) > 4096:  # requests that never predicted (failed perception): forget the oldest
+            self._prepared_on.popitem(last=False)
 
     async def detect(self, request_id, rgb, prompts, timeout, depth=None):
         req = detector_pb2.DetectRequest(request_id=request_id, image=encode_image(rgb), prompts=prompts)
@@ -151,20 +175,26 @@ class GrpcStages:
         if depth is not None:
             req.depth.CopyFrom(encode_depth(depth))
             req.intrinsics.CopyFrom(encode_intrinsics(K))
+        prepared_on = self._prepared_on.pop(scene_key, None)
         try:
-            r = await self._call("grasp", self.grasp.PredictGrasps, req, timeout, scene_key)
+            _, r = await self._grasp_call("PredictGrasps", req, timeout, scene_key, first=prepared_on)
         except NotFound as e:
             if depth is None and e.reason == "SCENE_NOT_FOUND":
-                return None  # the scene lives on another replica (or expired): the caller sends depth inline
+                return None  # the scene expired or its replica restarted: the caller sends depth inline
+            raise
+        except Unavailable:
+            if depth is None:
+                return None  # no replica answers now: the caller's inline call tries them again
             raise
         return from_proto(list(r.grasps))
 
     async def describe(self, timeout):
         out = []
-        for role in ("detector", "segmenter", "grasp"):
+        grasp = (await self._grasp_order(""))[0][1]
+        for role, stub in (("detector", self.detector), ("segmenter", self.segmenter), ("grasp", grasp)):
             _, req_cls = DESCRIBE[role]
             try:
-                r = await getattr(self, role).Describe(req_cls(), timeout=timeout, metadata=self._auth or None)
+                r = await stub.Describe(req_cls(), timeout=timeout, metadata=self._auth or None)
                 out.append(r.backend)
             except grpc.aio.AioRpcError as e:
                 out.append(common_pb2.BackendInfo(stage=role, message=f"unreachable: {e.code().name}"))
@@ -172,3 +202,5 @@ class GrpcStages:
 
     async def close(self):
         await asyncio.gather(*(c.close() for c in self._channels))
+        if self._channels:
+            await self._grasps.close()

@@ -1,0 +1,74 @@
+"""Each server's thread budget: how many threads its own compute may use, set once at start.
+
+Four servers share the machine (two cores here), so each one decides what it runs in parallel instead of every
+library taking every core:
+
+- ``compute``: threads for a model's own parallel work: torch's intra-op pool (Contact-GraspNet, lite, the HF
+  models) and the KD-tree queries of scene preparation and Contact-GraspNet's grouping. Default: the CPUs this
+  process may run on (``os.sched_getaffinity``) for the model servers, 1 for the orchestrator (it does no
+  maths). ``anypart serve --threads N`` or ``ANYPART_THREADS`` overrides it.
+- ``blas``: numpy / scipy BLAS (OpenBLAS) threads, always 1: their calls here are small matrices, where a second
+  thread costs more than it gives, and a BLAS pool that shares a core with another busy process stalls every
+  call on its slower thread (measured: the antipodal planner's predict 87 ms on an idle machine, 289 ms in the
+  cluster with one core busy at 2 BLAS threads; see the README's latency section).
+
+gRPC's own threads (the completion-queue poller) and the one model thread per server (``serving.model``) are
+not counted: they wait rather than compute.
+"""
+from __future__ import annotations
+
+import os
+from dataclasses import dataclass
+
+_compute_threads: int | None = None
+_blas_limiter = None  # threadpoolctl's limiter, kept alive while the process runs
+
+
+def available_cpus() -> int:
+    try:
+        return max(1, len(os.sched_getaffinity(0)))
+    except AttributeError:  # not Linux
+        return max(1, os.cpu_count() or 1)
+
+
+@dataclass(frozen=True)
+class ThreadBudget:
+    compute: int  # threads for the model's own parallel work (torch intra-op, KD-tree queries)
+    blas: int = 1  # numpy/scipy BLAS threads (small matrices: 1)
+
+    @classmethod
+    def for_service(cls, service: str, threads: int | None = None) -> "ThreadBudget":
+        """``threads`` (or ANYPART_THREADS) when given, else the service's default (module docstring)."""
+        env = os.environ.get("ANYPART_THREADS", "").strip()
+        n = threads or (int(env) if env else None)
+        if n is None:
+            n = 1 if service == "orchestrator" else available_cpus()
+        if n < 1:
+            raise ValueError(f"threads must be >= 1 (got {n})")
+        return cls(compute=int(n))
+
+
+def apply(budget: ThreadBudget) -> None:
+    """Set the budget for this process: BLAS pools of the libraries loaded so far and later (environment),
+    torch's intra-op threads when torch is loaded, and :func:`compute_threads` for the KD-tree queries."""
+    global _compute_threads, _blas_limiter
+    _compute_threads = budget.compute
+    for var in ("OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS"):
+        os.environ[var] = str(budget.blas)  # libraries loaded from now on
+    os.environ["OMP_NUM_THREADS"] = str(budget.compute)
+    try:
+        from threadpoolctl import threadpool_limits
+
+        _blas_limiter = threadpool_limits(limits=budget.blas, user_api="blas")  # libraries already loaded
+    except ImportError:  # the orchestrator's image has no threadpoolctl: it loads no BLAS-heavy code
+        pass
+    import sys
+
+    if "torch" in sys.modules:
+        sys.modules["torch"].set_num_threads(budget.compute)
+
+
+def compute_threads() -> int:
+    """Threads for this process's own parallel work (``workers=`` of a KD-tree query): the budget once applied,
+    else every CPU this process may run on."""
+    return _compute_threads or available_cpus()

@@ -1,0 +1,64 @@
+"""Grasp replicas with scene affinity (services/orchestrator/replicas.py): a scene's PrepareScene and
+PredictGrasps meet on one replica, a replica that goes down hands its keys to the next, and the targets users
+write (lists, DNS names, address literals) are read as they mean."""
+from __future__ import annotations
+
+import asyncio
+
+import numpy as np
+
+from anypart.orchestrator.replicas import rendezvous_order, resolve, static_addresses
+from anypart.orchestrator.stages import Endpoints, GraspRequest, GrpcStages
+from tests.helpers import ServerThread, config
+
+
+def test_targets_are_read_as_written():
+    assert static_addresses("ipv4:127.0.0.1:1,127.0.0.1:2") == ["127.0.0.1:1", "127.0.0.1:2"]
+    assert static_addresses("10.0.0.1:5,10.0.0.2:5") == ["10.0.0.1:5", "10.0.0.2:5"]
+    assert static_addresses("127.0.0.1:50054") == ["127.0.0.1:50054"]
+    assert static_addresses("[::1]:50054") == ["[::1]:50054"]
+    assert static_addresses("unix:/tmp/grasp.sock") == ["unix:/tmp/grasp.sock"]
+    assert static_addresses("grasp:50054") is None and static_addresses("dns:///anypart-grasp:50054") is None
+    assert resolve("dns:///localhost:7") == ["127.0.0.1:7"]  # one server, not a v4 and a v6 "replica"
+    assert resolve("no-such-host.invalid:7") == []
+
+
+def test_rendezvous_moves_only_the_keys_of_a_replica_that_leaves():
+    addrs = [f"10.0.0.{i}:1" for i in range(4)]
+    keys = [f"scene-{i}" for i in range(400)]
+    before = {k: rendezvous_order(k, addrs)[0] for k in keys}
+    after = {k: rendezvous_order(k, addrs[:3])[0] for k in keys}
+    moved = [k for k in keys if before[k] != after[k]]
+    assert moved and all(before[k] == addrs[3] for k in moved)
+    share = np.bincount([addrs.index(v) for v in before.values()], minlength=4) / len(keys)
+    assert share.min() > 0.15  # spread over every replica
+
+
+def test_a_scene_is_predicted_where_it_was_prepared_and_survives_a_replica_going_down(mug_scene):
+    from anypart.grasp.server import create as gr
+
+    reps = [ServerThread(*gr("antipodal", config())) for _ in range(2)]
+    s = mug_scene
+    mask = s.mask("handle")
+    stages = GrpcStages(Endpoints("127.0.0.1:1", "127.0.0.1:1", ",".join(r.address for r in reps)))
+
+    async def go():
+        hits = 0
+        for i in range(12):  # with round-robin about half of these would miss their scene
+            key = f"scene-{i}"
+            await stages.prepare_scene(key, s.depth, s.K, 30)
+            hits += (await stages.predict(key, mask, GraspRequest(top_k=3), 30)) is not None
+        reps[0].stop()  # one replica gone: every key still gets grasps (prepared on the survivor)
+        for i in range(6):
+            key = f"after-{i}"
+            await stages.prepare_scene(key, s.depth, s.K, 30)
+            g = await stages.predict(key, mask, GraspRequest(top_k=3), 30)
+            assert g is not None and len(g) > 0
+        await stages.close()
+        return hits
+
+    try:
+        assert asyncio.run(go()) == 12
+    finally:
+        for r in reps:
+            r.stop()
