@@ -65,6 +65,9 @@ def run(repeats: int = 5, backends: tuple[str, ...] = ("antipodal", "contact-gra
     from anypart.grasp.scene import prepare_scene
     from anypart.grasp.stage import Mode, predict_grasps, resolve_ranking
 
+    from anypart.serving.threads import ThreadBudget, apply
+
+    apply(ThreadBudget.for_service("grasp"))  # as the grasp server runs: BLAS 1, torch and KD-trees every CPU
     torch.set_flush_denormal(True)
     out: dict = {"backends": {}, "reference": None, "device": "cuda" if torch.cuda.is_available() else "cpu",
                  "threads": torch.get_num_threads(), "scenes": {}}

@@ -32,6 +32,7 @@ FP_LAYERS = ((256, 256), (256, 128), (128, 128, 128))
 HEAD_OUT = (1, 3, 3, 1)  # confidence, z1 (closing direction), z2 (approach), width
 NUM_POINTS = 20000
 MAX_NEIGHBOURS = 64
+EDGES_PER_BLOCK = 4096  # edges per block of the served point convolutions (activations stay in cache)
 
 
 def mlp(channels) -> nn.Sequential:
@@ -378,20 +379,32 @@ class FoldedContactGraspNet:
 
     @staticmethod
     def _conv(f: _FoldedMLP, neg: torch.Tensor, x, src, centers, idx) -> torch.Tensor:
+        """The point convolution, a block of centres at a time: each block's edges (about EDGES_PER_BLOCK) run
+        the whole MLP and the max while their activations are still in cache. The per-edge matrices are tall
+        and thin, so unblocked they are memory-bound (measured on this CPU: 45-90 GFLOP/s against 300 for a
+        square GEMM; one level-0 MLP 98 -> 40 ms blocked). Rows do not interact, so blocking changes no number."""
         M, K = idx.shape
-        rel = (src[idx] - centers[:, None]).reshape(M * K, 3)
         wt0 = f.wt[0]
-        if x is None or x.shape[1] == 0:
-            h = torch.addmm(f.b[0], rel, wt0)
-        else:
+        hx = None
+        if x is not None and x.shape[1] > 0:
             c = x.shape[1]
-            hx = x @ wt0[:c]  # per source point once, gathered per edge
-            h = torch.addmm(f.b[0], rel, wt0[c:]).add_(hx[idx.reshape(-1)])
-        h = f.hidden(torch.relu_(h), start=1).reshape(M, K, -1)
-        r = h.max(dim=1).values
-        if len(neg):
-            r[:, neg] = h[:, :, neg].min(dim=1).values
-        return torch.addcmul(f.c, r, f.a)
+            hx, wt_rel = x @ wt0[:c], wt0[c:]  # per source point once, gathered per edge
+        else:
+            wt_rel = wt0
+        out = torch.empty(M, f.a.shape[0], dtype=src.dtype)
+        step = max(1, EDGES_PER_BLOCK // K)
+        for s in range(0, M, step):
+            nb = idx[s:s + step]
+            m = nb.shape[0]
+            rel = (src[nb] - centers[s:s + step, None]).reshape(m * K, 3)
+            h = torch.addmm(f.b[0], rel, wt_rel)
+            if hx is not None:
+                h.add_(hx[nb.reshape(-1)])
+            h = f.hidden(torch.relu_(h), start=1).reshape(m, K, -1)
+            out[s:s + m] = h.amax(dim=1)  # amax: no indices (max(dim).values computes them: 14x slower here)
+            if len(neg):
+                out[s:s + m, neg] = h[:, :, neg].amin(dim=1)
+        return torch.addcmul(f.c, out, f.a)
 
     def __call__(self, pos: torch.Tensor, idx0: torch.Tensor, gripper_depth: float = 0.1034,
                  gripper_width: float = 0.08):
