@@ -107,30 +107,45 @@ def _ball_query_kdtree(S, C, radii, k: int):
     from scipy.spatial import cKDTree
 
     N, M = len(S), len(C)
-    # The first k by index lie in the lowest index ranges: search growing index prefixes and stop for a
-    # centre once it has k, so dense clouds cost no more than sparse ones. Exact, not an approximation.
-    bounds = [0] + [b for b in (1024, 4096, 16384) if b < N] + [N]
+    workers = compute_threads()
+    # The first k by index lie in the lowest index ranges: search growing (doubling) index prefixes and stop for
+    # a centre once it has k, so a dense cloud's big balls cost about 2k indices each, not every point in
+    # them. A centre with at most k points in its ball takes them all from one query of the whole cloud
+    # (counted first, without building lists). Exact, not an approximation.
+    bounds = [0] + [b for b in (128, 256, 512, 1024, 2048, 4096, 8192, 16384) if b < N] + [N]
     trees = {}
+    whole = cKDTree(S)
+
+    def take_lists(lists, rows_of, lo, idx, count):
+        lens = np.fromiter(map(len, lists), dtype=np.int64, count=len(lists))
+        total = int(lens.sum())
+        if total:
+            flat = np.fromiter(chain.from_iterable(lists), dtype=np.int64, count=total) + lo
+            rows = np.repeat(rows_of, lens)
+            pos = np.arange(len(flat)) - np.repeat(np.cumsum(lens) - lens, lens)  # rank within its list
+            take = pos < np.repeat(k - count[rows_of], lens)  # the first `need` of each (lowest indices)
+            idx[rows[take], (count[rows] + pos)[take]] = flat[take]
+            count[rows_of] += np.minimum(lens, k - count[rows_of])
+
     out = []
-    for r in radii:
+    for i, r in enumerate(radii):
         idx = np.zeros((M, k), dtype=np.int64)
         count = np.zeros(M, dtype=np.int64)
         todo = np.arange(M)
+        if i == 0:  # the smallest ball: most hold fewer than k points (counting the big ones costs more than it saves)
+            n_in = np.asarray(whole.query_ball_point(C, r=r, return_length=True, workers=workers))
+            few = np.nonzero(n_in <= k)[0]
+            if len(few):
+                take_lists(whole.query_ball_point(C[few], r=r, return_sorted=True, workers=workers), few, 0, idx,
+                           count)
+            todo = np.nonzero(n_in > k)[0]
         for lo, hi in zip(bounds[:-1], bounds[1:]):
             if len(todo) == 0:
                 break
             if lo not in trees:
                 trees[lo] = cKDTree(S[lo:hi])
-            lists = trees[lo].query_ball_point(C[todo], r=r, return_sorted=True, workers=compute_threads())
-            lens = np.fromiter(map(len, lists), dtype=np.int64, count=len(lists))
-            total = int(lens.sum())
-            if total:
-                flat = np.fromiter(chain.from_iterable(lists), dtype=np.int64, count=total) + lo
-                rows = np.repeat(todo, lens)
-                pos = np.arange(len(flat)) - np.repeat(np.cumsum(lens) - lens, lens)  # rank within its list
-                take = pos < np.repeat(k - count[todo], lens)  # the first `need` of each (lowest indices)
-                idx[rows[take], (count[rows] + pos)[take]] = flat[take]
-                count[todo] += np.minimum(lens, k - count[todo])
+            take_lists(trees[lo].query_ball_point(C[todo], r=r, return_sorted=True, workers=workers), todo, lo,
+                       idx, count)
             todo = todo[count[todo] < k]
         valid = np.arange(k)[None] < count[:, None]
         out.append((torch.from_numpy(idx), torch.from_numpy(valid)))
