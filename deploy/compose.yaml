@@ -1,7 +1,8 @@
 # AnyPart on one machine: `docker compose -f deploy/compose.yaml up` (CPU), add `-f deploy/compose.gpu.yaml`
 # for GPU reservations, `--scale detector=3` for replicas. Only the orchestrator publishes a port; the
 # scalable services have no fixed host ports or container names, and the orchestrator balances over all
-# replicas (dns:/// + round_robin) and retries UNAVAILABLE on another one.
+# replicas (detector, segmenter: dns:/// + round_robin; grasp: one channel per resolved replica with scene
+# affinity) and retries UNAVAILABLE on another one.
 # Weights: ANYPART_MODELS (default ./models) is mounted read-only at /models: the HF cache under
 # /models/hf, Contact-GraspNet at /models/contact-graspnet/current.pth (`make models-dir`).
 version: "3.8"

@@ -44,7 +44,10 @@ def test_grasp_part_on_the_handle(cluster, mug_scene, provided):
     else:
         assert r.box is not None and "segment" in r.timings_ms
         assert (r.mask == handle).mean() > 0.99
-    assert {"prepare_scene", "predict_grasps", "total"} <= set(r.timings_ms)
+    if provided == "mask":  # nothing to overlap: one PredictGrasps with the depth inline, no PrepareScene
+        assert {"predict_grasps", "total"} <= set(r.timings_ms) and "prepare_scene" not in r.timings_ms
+    else:
+        assert {"prepare_scene", "predict_grasps", "total"} <= set(r.timings_ms)
 
 
 def test_not_found_names_the_object(cluster, mug_scene):
@@ -75,4 +78,4 @@ def test_list_backends(cluster):
     with AnyPartClient(cluster["orchestrator"].address) as c:
         infos = {b.stage: b for b in c.list_backends()}
     assert infos["grasp"].name == "antipodal" and infos["grasp"].loaded
-    assert infos["detector"].model_id == "test/colour-detector"
+    assert infos["detector"].model_id == "anypart/synthetic"

@@ -5,7 +5,8 @@
    mask into the full frame (the next box when the mask is empty, if asked) -> :class:`Perceived`. A provided
    box skips detection; a provided mask skips detection and segmentation.
 3. ``predict``: grasps on the part from the scene prepared at t=0 (overlapping step 2), or with the depth inline
-   when that scene is not found.
+   when that scene is not found; with a provided mask there is nothing to overlap, so one call with the depth
+   inline (one round trip instead of PrepareScene then PredictGrasps).
 4. ``encode_response``: camera- and base-frame grasps, the mask, the box, the stage timings.
 """
 from __future__ import annotations
@@ -193,6 +194,15 @@ async def run_job(job: GraspJob, stages: Stages, deadline: Deadline, overlap: bo
     # The scene's key is ours, never the caller's string: two callers that send one request id cannot
     # read or replace each other's prepared scene.
     scene_key = uuid.uuid4().hex
+    if job.provided_mask is not None:
+        # nothing to overlap: one PredictGrasps with the depth inline (one round trip, no cached scene), not
+        # PrepareScene then PredictGrasps
+        seen = Perceived(job.provided_mask, None, 1.0)
+        t = time.perf_counter()
+        grasps = await predict(job, scene_key, False, seen.mask, stages, deadline)
+        tm.add("predict_grasps", t)
+        tm.ms["total"] = (time.perf_counter() - t_start) * 1000.0
+        return seen, grasps, tm.ms
 
     async def prepare():
         t = time.perf_counter()
@@ -203,8 +213,8 @@ async def run_job(job: GraspJob, stages: Stages, deadline: Deadline, overlap: bo
     if not overlap:
         await asyncio.wait([prep])
     try:
-        seen = Perceived(job.provided_mask, None, 1.0) if job.provided_mask is not None else await perceive(
-            stages, deadline, job.request_id, job.prompt, job.rgb, job.depth, job.options, job.provided_box, tm)
+        seen = await perceive(stages, deadline, job.request_id, job.prompt, job.rgb, job.depth, job.options,
+                              job.provided_box, tm)
         t_wait = time.perf_counter()
         try:
             await prep
