@@ -14,6 +14,9 @@ import numpy as np
 
 DETECT_DELAY_S = float(os.environ.get("ANYPART_BENCH_DETECT_S", "0.15"))
 SEGMENT_DELAY_S = float(os.environ.get("ANYPART_BENCH_SEGMENT_S", "0.15"))
+# the overhead is a difference of two ~200 ms medians: 3n interleaved pairs (30 at the default n) keep its
+# spread from sampling below the 10 ms it is judged against (10 pairs gave 3-21 ms across five runs)
+OVERHEAD_PAIRS_PER_N = 3
 
 
 def synthetic_perception_args() -> dict[str, list[str]]:
@@ -125,7 +128,9 @@ def run(n: int = 10) -> dict:
                           extra_args=synthetic_perception_args()) as cluster:
             with AnyPartClient(cluster.address) as c:
                 if overlap:  # the overhead pair, interleaved so that both sides see the same machine
-                    t_in, t_cl = _interleaved(lambda: inproc(req_mask, n=0), lambda: c.grasp_part_raw(req_mask), n)
+                    t_in, t_cl = _interleaved(lambda: inproc(req_mask, n=0), lambda: c.grasp_part_raw(req_mask),
+                                              OVERHEAD_PAIRS_PER_N * n)
+                    out["overhead_pairs"] = OVERHEAD_PAIRS_PER_N * n
                     out["configs"]["in-process, provided mask"] = _stats(t_in)
                     out["configs"]["cluster, provided mask"] = _stats(t_cl)
                 for label, req in (("perception", req_perc),):
