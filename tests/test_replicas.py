@@ -62,3 +62,29 @@ def test_a_scene_is_predicted_where_it_was_prepared_and_survives_a_replica_going
     finally:
         for r in reps:
             r.stop()
+
+
+def test_a_dns_target_is_re_resolved_and_a_replica_that_left_is_closed(monkeypatch):
+    from anypart.orchestrator import replicas
+
+    answers = [[], ["10.0.0.1:5", "10.0.0.2:5"], ["10.0.0.2:5", "10.0.0.3:5"], []]
+    monkeypatch.setattr(replicas, "resolve", lambda target: answers.pop(0))
+    closed = []
+
+    class Channel:
+        def __init__(self, addr):
+            self.addr = addr
+
+        async def close(self):
+            closed.append(self.addr)
+
+    rs = replicas.ReplicaSet("dns:///grasp:5", lambda a: (f"stub-{a}", Channel(a)), resolve_every_s=0.0)
+
+    async def go():
+        return [sorted(a for a, _ in await rs.order("k")) for _ in range(4)]
+
+    unresolved, first, second, hiccup = asyncio.run(go())
+    assert unresolved == ["dns:///grasp:5"]  # nothing resolved yet: one channel on the name, gRPC resolves it
+    assert first == ["10.0.0.1:5", "10.0.0.2:5"] and second == ["10.0.0.2:5", "10.0.0.3:5"]
+    assert hiccup == second  # a failed resolution keeps the replicas known so far
+    assert closed == ["dns:///grasp:5", "10.0.0.1:5"]  # the ones that left are closed

@@ -106,7 +106,9 @@ class ReplicaSet:
                     return
                 found = await asyncio.to_thread(resolve, self.target)
                 self._resolved_at = time.monotonic()
-                addrs = found or [self.target]  # unresolvable now: one channel that keeps trying the name
+                # unresolvable now: keep the replicas known so far (a DNS hiccup is not a scale-down), or at first
+                # one channel on the name itself, which gRPC keeps resolving
+                addrs = found or list(self._stubs) or [self.target]
         for a in addrs:
             if a not in self._stubs:
                 self._stubs[a] = self._make(a)
