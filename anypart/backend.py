@@ -18,6 +18,7 @@ class Backend:
 
     stage: str = ""
     default_model_id: str = ""
+    preferred_threads: int | None = None  # compute threads this model runs best with (None: every CPU); see serving.threads
 
     def __init__(self, name: str, model_id: str | None = None, device: str | None = None, **options: Any):
         self.name = name

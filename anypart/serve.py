@@ -35,10 +35,14 @@ def build(service: str, config: ServerConfig, backend: str | None = None, backen
 
 async def serve(service: str, config: ServerConfig, backend: str | None = None,
                 backend_options: dict[str, Any] | None = None, endpoints=None, port_file: str | None = None) -> None:
-    budget = ThreadBudget.for_service(service, (backend_options or {}).get("threads"))
-    if service != "orchestrator":
-        backend_options = {**(backend_options or {}), "threads": budget.compute}  # torch's pool, set at load
     host, servicer = build(service, config, backend, backend_options, endpoints)
+    model = getattr(servicer, "backend", None)
+    budget = ThreadBudget.for_service(service, (backend_options or {}).get("threads"),
+                                      getattr(model, "preferred_threads", None))
+    if model is not None:  # torch's pool is sized at load, from the backend's threads
+        model.options["threads"] = budget.compute
+        if hasattr(model, "threads"):
+            model.threads = budget.compute
     apply_threads(budget)  # after the service's imports: their BLAS pools exist now
     logging.getLogger("anypart").info("thread budget: %d compute, %d BLAS", budget.compute, budget.blas)
 

@@ -31,7 +31,7 @@ def test_each_server_sets_its_thread_budget(local_cluster):
 
     logs = {name: open(p.log_path).read() for name, p in local_cluster.procs.items()}
     assert "thread budget: 1 compute, 1 BLAS" in logs["orchestrator"]
-    for name in ("detector", "segmenter", "grasp"):
+    for name in ("detector", "segmenter", "grasp"):  # the synthetic mocks name no preference: every CPU
         assert f"thread budget: {available_cpus()} compute, 1 BLAS" in logs[name], logs[name][-500:]
 
 

@@ -19,6 +19,17 @@ def test_defaults_per_service_and_the_override(monkeypatch):
     assert ThreadBudget.for_service("detector").compute == 2 and ThreadBudget.for_service("orchestrator").compute == 2
     with pytest.raises(ValueError):
         ThreadBudget.for_service("grasp", threads=-1)
+    monkeypatch.delenv("ANYPART_THREADS")
+    assert ThreadBudget.for_service("detector", preferred=1).compute == 1  # lite's choice
+    assert ThreadBudget.for_service("detector", threads=2, preferred=1).compute == 2  # the operator's wins
+    assert ThreadBudget.for_service("grasp", preferred=999).compute == available_cpus()
+
+
+def test_lite_prefers_one_thread_and_the_server_passes_the_budget_to_torch():
+    from anypart.detector.backends.lite import LiteDetector
+    from anypart.grasp.backends.contact_graspnet import ContactGraspNetBackend
+
+    assert LiteDetector.preferred_threads == 1 and ContactGraspNetBackend.preferred_threads is None
 
 
 def test_apply_limits_blas_and_torch_and_sets_the_kdtree_workers():

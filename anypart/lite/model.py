@@ -84,6 +84,10 @@ class LiteBackendMixin:
 
     default_model_id = MODEL_ID
     uses_depth = True  # the server passes the request's depth (DetectRequest / SegmentRequest .depth) when present
+    # a 0.57 M-parameter net on 128 x 96: a second torch thread costs more than it gives, and beside the grasp
+    # server's scene preparation it doubled the detect time (measured: 47 ms at 1 thread, 97-159 ms at 2, in the
+    # local cluster's end-to-end benchmark on 2 cores)
+    preferred_threads = 1
 
     def weights_present(self) -> bool:
         return weights_present(self.options.get("local_dir"))

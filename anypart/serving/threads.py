@@ -4,9 +4,10 @@ Four servers share the machine (two cores here), so each one decides what it run
 library taking every core:
 
 - ``compute``: threads for a model's own parallel work: torch's intra-op pool (Contact-GraspNet, lite, the HF
-  models) and the KD-tree queries of scene preparation and Contact-GraspNet's grouping. Default: the CPUs this
-  process may run on (``os.sched_getaffinity``) for the model servers, 1 for the orchestrator (it does no
-  maths). ``anypart serve --threads N`` or ``ANYPART_THREADS`` overrides it.
+  models) and the KD-tree queries of scene preparation and Contact-GraspNet's grouping. Default: the backend's
+  ``preferred_threads`` where it names one (``lite``: 1), else the CPUs this process may run on
+  (``os.sched_getaffinity``) for the model servers; 1 for the orchestrator (it does no maths).
+  ``anypart serve --threads N`` or ``ANYPART_THREADS`` overrides it.
 - ``blas``: numpy / scipy BLAS (OpenBLAS) threads, always 1: their calls here are small matrices, where a second
   thread costs more than it gives, and a BLAS pool that shares a core with another busy process stalls every
   call on its slower thread (measured: the antipodal planner's predict 87 ms on an idle machine, 289 ms in the
@@ -37,10 +38,13 @@ class ThreadBudget:
     blas: int = 1  # numpy/scipy BLAS threads (small matrices: 1)
 
     @classmethod
-    def for_service(cls, service: str, threads: int | None = None) -> "ThreadBudget":
-        """``threads`` (or ANYPART_THREADS) when given, else the service's default (module docstring)."""
+    def for_service(cls, service: str, threads: int | None = None, preferred: int | None = None) -> "ThreadBudget":
+        """``threads`` (or ANYPART_THREADS) when given, else the backend's ``preferred`` count (at most the CPUs
+        there are), else the service's default (module docstring)."""
         env = os.environ.get("ANYPART_THREADS", "").strip()
         n = threads or (int(env) if env else None)
+        if n is None and preferred:
+            n = min(int(preferred), available_cpus())
         if n is None:
             n = 1 if service == "orchestrator" else available_cpus()
         if n < 1:
