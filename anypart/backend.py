@@ -28,6 +28,15 @@ class Backend:
         self.loaded = False
         self.message = ""
 
+    @property
+    def threads(self) -> int | None:
+        """Compute threads for this model (torch's pool at load); the server sets them from its thread budget."""
+        return self.options.get("threads")
+
+    @threads.setter
+    def threads(self, n: int | None) -> None:
+        self.options["threads"] = n
+
     # ---- lifecycle
     def weights_present(self) -> bool:
         return True

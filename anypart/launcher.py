@@ -12,18 +12,7 @@ from dataclasses import dataclass, field
 
 import grpc
 
-from anypart.services import DEFAULT_PORTS, check_address, describe
-
-
-def _child_setup() -> None:
-    """In each server process: a session of its own (signals to the terminal's group do not reach it twice),
-    and SIGTERM when the launcher dies, however it dies (Linux PR_SET_PDEATHSIG)."""
-    os.setsid()
-    if sys.platform.startswith("linux"):
-        import ctypes
-
-        PR_SET_PDEATHSIG = 1
-        ctypes.CDLL("libc.so.6", use_errno=True).prctl(PR_SET_PDEATHSIG, signal.SIGTERM)
+from anypart.services import DEFAULT_PORTS, PARENT_PID_ENV, check_address, describe
 
 
 def _peak_rss_mb(pid: int) -> float | None:
@@ -86,7 +75,12 @@ class LocalCluster:
         env = {**os.environ, **self.env}
         env.pop("ANYPART_REUSE_PORT", None)  # never share a port with another cluster
         log = open(log_path, "a")
-        popen = subprocess.Popen(cmd, stdout=log, stderr=subprocess.STDOUT, env=env, preexec_fn=_child_setup)
+        # a session of its own (signals to the terminal's group do not reach it twice); no preexec_fn: Python code
+        # between fork and exec, with this process's gRPC fork handlers active, crashed a child before its exec
+        # (gRPC's poller restarted on an fd that close_fds had closed: grpc/grpc#43055). The server arranges to
+        # end with this process itself (PARENT_PID_ENV, anypart.serve.die_with_parent).
+        env[PARENT_PID_ENV] = str(os.getpid())
+        popen = subprocess.Popen(cmd, stdout=log, stderr=subprocess.STDOUT, env=env, start_new_session=True)
         log.close()
         return Proc(service, f"{self.host}:{port}", popen, log_path, args=args)
 

@@ -17,6 +17,7 @@ SERVICE_NAMES = {
 }
 DEFAULT_PORTS = {"orchestrator": 50051, "detector": 50052, "segmenter": 50053, "grasp": 50054}
 ADDRESS_ENV = {"detector": "ANYPART_DETECTOR_ADDR", "segmenter": "ANYPART_SEGMENTER_ADDR", "grasp": "ANYPART_GRASP_ADDR"}
+PARENT_PID_ENV = "ANYPART_PARENT_PID"  # set by the local launcher: a server it started ends when the launcher ends
 # each model service's Describe: (stub class, request class); the stubs work on sync and asyncio channels
 DESCRIBE = {
     "detector": (detector_pb2_grpc.DetectorServiceStub, detector_pb2.DetectorServiceDescribeRequest),

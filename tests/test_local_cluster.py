@@ -141,3 +141,31 @@ def test_backend_options_reach_the_server_and_the_mock_needs_no_download(mug_sce
             resp = c.grasp_part_raw(AnyPartClient.build_request(s.rgb, s.depth, s.K, "mug, handle", top_k=3))
     detect_ms = {t.stage: t.ms for t in resp.timings}["detect"]
     assert 250 <= detect_ms < 2000, detect_ms
+
+
+def test_servers_end_when_their_launcher_is_killed():
+    """SIGKILL leaves the launcher no time to stop its servers: each server ends itself (PR_SET_PDEATHSIG set by
+    the server at start; the launcher spawns without a preexec_fn, see anypart.launcher)."""
+    import signal
+    import time
+
+    code = ("import json, time\nfrom anypart.launcher import LocalCluster\n"
+            "c = LocalCluster('synthetic', 'synthetic', None, port=0, ephemeral=True).start(timeout_s=120)\n"
+            "print(json.dumps([p.popen.pid for p in c.procs.values()]), flush=True)\ntime.sleep(600)\n")
+    launcher = subprocess.Popen([sys.executable, "-c", code], stdout=subprocess.PIPE, text=True,
+                                env={**os.environ, "HF_HUB_OFFLINE": "1"})
+    try:
+        pids = json.loads(launcher.stdout.readline())
+        assert len(pids) == 4 and all(os.path.exists(f"/proc/{p}") for p in pids)
+        launcher.send_signal(signal.SIGKILL)
+        launcher.wait(10)
+        t_end = time.monotonic() + 30
+        alive = pids
+        while alive and time.monotonic() < t_end:
+            time.sleep(0.2)
+            alive = [p for p in pids if os.path.exists(f"/proc/{p}")
+                     and "zombie" not in open(f"/proc/{p}/status").read().lower()]
+        assert not alive, f"servers outlived their launcher: {alive}"
+    finally:
+        if launcher.poll() is None:
+            launcher.kill()

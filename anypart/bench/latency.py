@@ -53,15 +53,19 @@ def _time_requests(client, req, n: int) -> tuple[list[float], list[dict[str, flo
     return ts, tim
 
 
+def _timed_ms(f) -> float:
+    t = time.perf_counter()
+    f()
+    return (time.perf_counter() - t) * 1000
+
+
 def _interleaved(a, b, n: int) -> tuple[list[float], list[float]]:
     """One warm-up of each, then ``n`` rounds of a then b: the times (ms) of each side."""
     a(), b()
     ta, tb = [], []
     for _ in range(n):
-        for f, ts in ((a, ta), (b, tb)):
-            t = time.perf_counter()
-            f()
-            ts.append((time.perf_counter() - t) * 1000)
+        ta.append(_timed_ms(a))
+        tb.append(_timed_ms(b))
     return ta, tb
 
 
@@ -111,39 +115,34 @@ def run(n: int = 10) -> dict:
                                                             "segment": SEGMENT_DELAY_S * 1000}}
     local = _local_stages()
 
-    def inproc(req, overlap=True, n=n):
-        ts, tim = [], []
-        for _ in range(n + 1):
-            t = time.perf_counter()
-            r = asyncio.run(grasp_part(req, local, Deadline(60), overlap=overlap))
-            ts.append((time.perf_counter() - t) * 1000)
-            tim.append({x.stage: x.ms for x in r.timings})
-        return ts[1:], tim[1:]
+    def inproc_once(req):
+        return asyncio.run(grasp_part(req, local, Deadline(60)))
 
-    ts, _ = inproc(req_perc)
-    out["configs"]["in-process, perception, overlap"] = _stats(ts)
+    def inproc(req):
+        inproc_once(req)  # warm-up
+        return [_timed_ms(lambda: inproc_once(req)) for _ in range(n)]
+
+    out["configs"]["in-process, perception, overlap"] = _stats(inproc(req_perc))
     for overlap in (True, False):
         env = {"HF_HUB_OFFLINE": "1", "ANYPART_OVERLAP": "1" if overlap else "0"}
         with LocalCluster("synthetic", "synthetic", "antipodal", port=0, ephemeral=True, env=env,
                           extra_args=synthetic_perception_args()) as cluster:
             with AnyPartClient(cluster.address) as c:
                 if overlap:  # the overhead pair, interleaved so that both sides see the same machine
-                    t_in, t_cl = _interleaved(lambda: inproc(req_mask, n=0), lambda: c.grasp_part_raw(req_mask),
-                                              OVERHEAD_PAIRS_PER_N * n)
-                    out["overhead_pairs"] = OVERHEAD_PAIRS_PER_N * n
+                    pairs = OVERHEAD_PAIRS_PER_N * n
+                    t_in, t_cl = _interleaved(lambda: inproc_once(req_mask), lambda: c.grasp_part_raw(req_mask), pairs)
+                    out["overhead_pairs"] = pairs
                     out["configs"]["in-process, provided mask"] = _stats(t_in)
                     out["configs"]["cluster, provided mask"] = _stats(t_cl)
-                for label, req in (("perception", req_perc),):
-                    ts, tim = _time_requests(c, req, n)
-                    key = f"cluster, {label}" + (", overlap" if label == "perception" and overlap else
-                                                  ", serial" if label == "perception" else "")
-                    out["configs"][key] = _stats(ts)
-                    if label == "perception" and overlap:
-                        stages = {k: float(np.median([t.get(k, 0.0) for t in tim])) for k in tim[0]}
-                        out["stages_ms"] = stages
-                        perception = stages.get("detect", 0) + stages.get("segment", 0)
-                        slowest = max(perception, stages.get("prepare_scene", 0)) + stages.get("predict_grasps", 0)
-                        out["overlap_ratio"] = out["configs"][key]["median_ms"] / slowest
+                ts, tim = _time_requests(c, req_perc, n)
+            key = "cluster, perception, " + ("overlap" if overlap else "serial")
+            out["configs"][key] = _stats(ts)
+            if overlap:
+                stages = {k: float(np.median([t.get(k, 0.0) for t in tim])) for k in tim[0]}
+                out["stages_ms"] = stages
+                perception = stages.get("detect", 0) + stages.get("segment", 0)
+                slowest = max(perception, stages.get("prepare_scene", 0)) + stages.get("predict_grasps", 0)
+                out["overlap_ratio"] = out["configs"][key]["median_ms"] / slowest
             if overlap:
                 out["peak_rss_mb"] = cluster.peak_rss_mb()
     out["bare_roundtrip_ms"] = _bare_roundtrip_ms(req_mask.SerializeToString(), n * 2)

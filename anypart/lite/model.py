@@ -93,5 +93,5 @@ class LiteBackendMixin:
         return weights_present(self.options.get("local_dir"))
 
     def load(self) -> None:
-        self.model = shared_model(self.options.get("local_dir"), self.options.get("threads"))
+        self.model = shared_model(self.options.get("local_dir"), self.threads)
         self.loaded = True

@@ -52,14 +52,19 @@ class ThreadBudget:
         return cls(compute=int(n))
 
 
+def set_blas_environment(blas: int = ThreadBudget.blas) -> None:
+    """BLAS thread counts for the libraries this process loads from now on. Call it before any thread exists
+    (before the gRPC server is built): changing the environment while other threads read it is not safe in C."""
+    for var in ("OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS"):
+        os.environ[var] = str(blas)
+
+
 def apply(budget: ThreadBudget) -> None:
-    """Set the budget for this process: BLAS pools of the libraries loaded so far and later (environment),
-    torch's intra-op threads when torch is loaded, and :func:`compute_threads` for the KD-tree queries."""
+    """Set the budget for this process: the BLAS pools of the libraries loaded so far (threadpoolctl; the ones
+    loaded later read :func:`set_blas_environment`'s variables), torch's intra-op threads when torch is loaded,
+    and :func:`compute_threads` for the KD-tree queries. Changes no environment variable (threads may run)."""
     global _compute_threads, _blas_limiter
     _compute_threads = budget.compute
-    for var in ("OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS"):
-        os.environ[var] = str(budget.blas)  # libraries loaded from now on
-    os.environ["OMP_NUM_THREADS"] = str(budget.compute)
     try:
         from threadpoolctl import threadpool_limits
 

@@ -127,16 +127,16 @@ class GrpcStages:
     async def _grasp_call(self, method: str, request, timeout: float, scene_key: str, first: str | None = None):
         """``method`` on the scene's replica (``first`` when given), the next in its order on UNAVAILABLE;
         returns (address, response)."""
-        order = await self._grasp_order(scene_key)
+        order = await self._grasp_order(scene_key)  # never empty: a set holds at least its target
         if first is not None:
             order.sort(key=lambda a_s: a_s[0] != first)
-        for i, (addr, stub) in enumerate(order):
+        for addr, stub in order[:-1]:
             try:
                 return addr, await self._call("grasp", getattr(stub, method), request, timeout, scene_key)
             except Unavailable:
-                if i == len(order) - 1:
-                    raise
-        raise Unavailable("grasp: no replica")  # an empty set: not reached (a set has at least its target)
+                continue  # the next replica in the key's order
+        addr, stub = order[-1]
+        return addr, await self._call("grasp", getattr(stub, method), request, timeout, scene_key)
 
     async def _call(self, stage: str, method, request, timeout: float, request_id: str):
         try:
