@@ -8,8 +8,11 @@ import os
 def _children() -> set[int]:
     out: set[int] = set()
     for tid in os.listdir(f"/proc/{os.getpid()}/task"):
-        with open(f"/proc/{os.getpid()}/task/{tid}/children") as f:
-            out |= {int(x) for x in f.read().split()}
+        try:
+            with open(f"/proc/{os.getpid()}/task/{tid}/children") as f:
+                out |= {int(x) for x in f.read().split()}
+        except FileNotFoundError:  # the thread ended between the listing and the read
+            continue
     return out
 
 
@@ -27,4 +30,5 @@ def test_latency_benchmark_reports_each_configuration_and_stops_its_spinner():
     # the synthetic perception's delays are really spent (the servers got their -o delay_s)
     assert res["stages_ms"]["detect"] >= 150 and res["stages_ms"]["segment"] >= 150
     assert set(res["peak_rss_mb"]) == {"detector", "segmenter", "grasp", "orchestrator"}
-    assert _children() <= before  # the spinner and the clusters are gone
+    left = _children() - before
+    assert not left, f"processes left running: {left}"  # the spinner and the clusters are gone
