@@ -159,12 +159,18 @@ def test_servers_end_when_their_launcher_is_killed():
         assert len(pids) == 4 and all(os.path.exists(f"/proc/{p}") for p in pids)
         launcher.send_signal(signal.SIGKILL)
         launcher.wait(10)
+        def running(pid: int) -> bool:
+            try:
+                with open(f"/proc/{pid}/status") as f:
+                    return "zombie" not in f.read().lower()
+            except FileNotFoundError:  # gone (and reaped)
+                return False
+
         t_end = time.monotonic() + 30
         alive = pids
         while alive and time.monotonic() < t_end:
             time.sleep(0.2)
-            alive = [p for p in pids if os.path.exists(f"/proc/{p}")
-                     and "zombie" not in open(f"/proc/{p}/status").read().lower()]
+            alive = [p for p in pids if running(p)]
         assert not alive, f"servers outlived their launcher: {alive}"
     finally:
         if launcher.poll() is None:
