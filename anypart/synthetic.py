@@ -20,6 +20,17 @@ PART_RGB = {"handle": (220, 180, 40), "body": (40, 90, 200), "box": (200, 60, 60
 OBJECTS = ("mug", "box", "cup")  # the object names the synthetic detector answers to
 
 
+def delay_option(options: dict) -> float:
+    """The synthetic backends' ``delay_s`` option (seconds slept per call): a finite number >= 0."""
+    try:
+        d = float(options.get("delay_s", 0.0))
+    except (TypeError, ValueError):
+        d = float("nan")
+    if not (d >= 0.0 and d < float("inf")):
+        raise ValueError(f"delay_s must be a number of seconds >= 0 (got {options.get('delay_s')!r})")
+    return d
+
+
 @dataclass
 class Box:
     center: tuple[float, float, float]  # world, m

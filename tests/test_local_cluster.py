@@ -134,6 +134,11 @@ def test_backend_options_reach_the_server_and_the_mock_needs_no_download(mug_sce
     with pytest.raises(typer.BadParameter):
         parse_options(["delay_s"])
     assert "mock" in download("synthetic") and "ship inside" in download("lite")  # no network attempted
+    from anypart.detector.registry import DETECTOR_BACKENDS
+
+    for bad in ("soon", -1, float("nan")):
+        with pytest.raises(ValueError, match="delay_s"):
+            DETECTOR_BACKENDS.create("synthetic", delay_s=bad)
     s = mug_scene
     with LocalCluster("synthetic", "synthetic", None, port=0, ephemeral=True, env={"HF_HUB_OFFLINE": "1"},
                       extra_args={"detector": ["-o", "delay_s=0.25"]}) as cluster:

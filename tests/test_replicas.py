@@ -6,8 +6,9 @@ from __future__ import annotations
 import asyncio
 
 import numpy as np
+import pytest
 
-from anypart.orchestrator.replicas import rendezvous_order, resolve, static_addresses
+from anypart.orchestrator.replicas import ReplicaSet, rendezvous_order, resolve, static_addresses
 from anypart.orchestrator.stages import Endpoints, GraspRequest, GrpcStages
 from tests.helpers import ServerThread, config
 
@@ -21,6 +22,8 @@ def test_targets_are_read_as_written():
     assert static_addresses("grasp:50054") is None and static_addresses("dns:///anypart-grasp:50054") is None
     assert resolve("dns:///localhost:7") == ["127.0.0.1:7"]  # one server, not a v4 and a v6 "replica"
     assert resolve("no-such-host.invalid:7") == []
+    with pytest.raises(ValueError, match="lists no address"):
+        ReplicaSet("ipv4:", lambda a: (a, None))
 
 
 def test_rendezvous_moves_only_the_keys_of_a_replica_that_leaves():
@@ -88,3 +91,11 @@ def test_a_dns_target_is_re_resolved_and_a_replica_that_left_is_closed(monkeypat
     assert first == ["10.0.0.1:5", "10.0.0.2:5"] and second == ["10.0.0.2:5", "10.0.0.3:5"]
     assert hiccup == second  # a failed resolution keeps the replicas known so far
     assert closed == ["dns:///grasp:5", "10.0.0.1:5"]  # the ones that left are closed
+
+
+def test_an_empty_grasp_list_is_refused_at_start():
+    from anypart.orchestrator.server import endpoints_from_env
+
+    with pytest.raises(ValueError, match="ANYPART_GRASP_ADDR"):
+        endpoints_from_env(grasp="ipv4:")
+    assert endpoints_from_env(grasp="127.0.0.1:1,127.0.0.1:2").grasp == "127.0.0.1:1,127.0.0.1:2"

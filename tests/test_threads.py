@@ -19,6 +19,10 @@ def test_defaults_per_service_and_the_override(monkeypatch):
     assert ThreadBudget.for_service("detector").compute == 2 and ThreadBudget.for_service("orchestrator").compute == 2
     with pytest.raises(ValueError):
         ThreadBudget.for_service("grasp", threads=-1)
+    monkeypatch.setenv("ANYPART_THREADS", "two")
+    with pytest.raises(ValueError, match="positive integer"):
+        ThreadBudget.for_service("grasp")
+    monkeypatch.setenv("ANYPART_THREADS", "2")
     monkeypatch.delenv("ANYPART_THREADS")
     assert ThreadBudget.for_service("detector", preferred=1).compute == 1  # lite's choice
     assert ThreadBudget.for_service("detector", threads=2, preferred=1).compute == 2  # the operator's wins

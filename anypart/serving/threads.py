@@ -42,6 +42,8 @@ class ThreadBudget:
         """``threads`` (or ANYPART_THREADS) when given, else the backend's ``preferred`` count (at most the CPUs
         there are), else the service's default (module docstring)."""
         env = os.environ.get("ANYPART_THREADS", "").strip()
+        if env and not env.isdigit():
+            raise ValueError(f"ANYPART_THREADS must be a positive integer (got {env[:20]!r})")
         n = threads or (int(env) if env else None)
         if n is None and preferred:
             n = min(int(preferred), available_cpus())

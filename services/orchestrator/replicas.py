@@ -90,6 +90,8 @@ class ReplicaSet:
         self.target = target
         self._make = make_stub
         self._static = static_addresses(target)
+        if self._static == []:
+            raise ValueError(f"grasp target {target!r} lists no address")
         self.resolve_every_s = resolve_every_s
         self._stubs: dict[str, tuple[Any, Any]] = {}
         self._resolved_at = -1e18

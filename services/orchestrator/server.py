@@ -5,6 +5,7 @@ import os
 
 from anypart.services import ADDRESS_ENV, SERVICE_NAMES, default_address
 from anypart.orchestrator.pipeline import grasp_part
+from anypart.orchestrator.replicas import static_addresses
 from anypart.orchestrator.stages import Deadline, Endpoints, GrpcStages, Stages
 from anypart.serving.config import ServerConfig
 from anypart.serving.host import ServiceHost, ServiceSpec
@@ -17,8 +18,10 @@ DEFAULT_TIMEOUT_S = 30.0  # when the caller sets no deadline
 def endpoints_from_env(detector: str | None = None, segmenter: str | None = None,
                        grasp: str | None = None) -> Endpoints:
     given = {"detector": detector, "segmenter": segmenter, "grasp": grasp}
-    return Endpoints(**{role: given[role] or os.environ.get(ADDRESS_ENV[role], default_address(role))
-                        for role in given})
+    e = Endpoints(**{role: given[role] or os.environ.get(ADDRESS_ENV[role], default_address(role)) for role in given})
+    if static_addresses(e.grasp) == []:  # refused at start, not at the first request
+        raise ValueError(f"{ADDRESS_ENV['grasp']}={e.grasp!r} lists no address")
+    return e
 
 
 class AnyPartServicer(anypart_pb2_grpc.AnyPartServiceServicer):

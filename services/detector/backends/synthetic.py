@@ -13,16 +13,19 @@ import time
 import numpy as np
 
 from anypart.detection import Detection, DetectorBackend
-from anypart.synthetic import OBJECTS, TABLE_RGB
+from anypart.synthetic import OBJECTS, TABLE_RGB, delay_option
 
 
 class SyntheticDetector(DetectorBackend):
     default_model_id = "anypart/synthetic"
 
+    def __init__(self, name: str, model_id: str | None = None, device: str | None = None, **options):
+        super().__init__(name, model_id, device, **options)
+        self.delay_s = delay_option(self.options)  # a bad value stops the server at start, not at a request
+
     def detect(self, image: np.ndarray, prompts: list[str]) -> list[Detection]:
-        delay_s = float(self.options.get("delay_s", 0.0))
-        if delay_s > 0:
-            time.sleep(delay_s)
+        if self.delay_s > 0:
+            time.sleep(self.delay_s)
         fg = np.any(image != TABLE_RGB, axis=2) & np.any(image != 0, axis=2)
         rows, cols = np.nonzero(fg)
         if not len(rows):

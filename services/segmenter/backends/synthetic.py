@@ -11,16 +11,19 @@ import time
 import numpy as np
 
 from anypart.segmenter.base import SegmenterBackend
-from anypart.synthetic import PART_RGB
+from anypart.synthetic import PART_RGB, delay_option
 
 
 class SyntheticSegmenter(SegmenterBackend):
     default_model_id = "anypart/synthetic"
 
+    def __init__(self, name: str, model_id: str | None = None, device: str | None = None, **options):
+        super().__init__(name, model_id, device, **options)
+        self.delay_s = delay_option(self.options)  # a bad value stops the server at start, not at a request
+
     def segment(self, crop: np.ndarray, part: str, object_: str = "") -> tuple[np.ndarray, float]:
-        delay_s = float(self.options.get("delay_s", 0.0))
-        if delay_s > 0:
-            time.sleep(delay_s)
+        if self.delay_s > 0:
+            time.sleep(self.delay_s)
         colour = PART_RGB.get(part)
         if colour is None:
             return np.zeros(crop.shape[:2], bool), 0.0
