@@ -15,6 +15,7 @@ COMMANDS = {
     "latency.json": "anypart bench latency --runs 5 --json",
     "latency_busy.json": "anypart bench latency --runs 2 --busy-core --json",
     "throughput.json": "anypart bench throughput --json",
+    "throughput_perception.json": "anypart bench throughput --perception --json",
     "latency_lite.json": "anypart bench latency --perception lite --json",
 }
 
@@ -92,7 +93,8 @@ def lite_table(d: dict) -> list[str]:
 
 def main(which: list[str]) -> None:
     blocks = {"grasp.json": lambda d: grasp_tables(d), "latency.json": lambda d: latency_tables(d, load("latency_busy.json")),
-              "throughput.json": throughput_table, "latency_lite.json": lite_table}
+              "throughput.json": throughput_table, "throughput_perception.json": throughput_table,
+              "latency_lite.json": lite_table}
     for name, render in blocks.items():
         if which and name not in which:
             continue

@@ -1,6 +1,10 @@
 """Throughput: GraspPart requests per second at a fixed concurrency, with 1 and more grasp replicas behind the
-orchestrator (round-robin over them: a scene prepared on one replica and asked for on another falls back to
-depth inline, by design). Provided-mask requests on the synthetic mug, so the grasp stage is what is scaled."""
+orchestrator, on the synthetic mug.
+
+Two workloads: provided-mask requests (the default: one PredictGrasps with the depth inline per request, so the
+grasp stage is what is scaled) and ``perception=True`` (the registered ``synthetic`` detector and segmenter with
+no delay: each request runs PrepareScene beside detection and segmentation, then PredictGrasps on the prepared
+scene, which is what the orchestrator's scene affinity keeps on one replica)."""
 from __future__ import annotations
 
 import threading
@@ -10,17 +14,20 @@ import numpy as np
 
 
 def run(replicas: tuple[int, ...] = (1, 2), concurrency: int = 4, seconds: float = 15.0,
-        grasp: str = "antipodal") -> dict:
+        grasp: str = "antipodal", perception: bool = False, env: dict[str, str] | None = None) -> dict:
+    """``env``: extra environment for the cluster's servers (e.g. PYTHONPATH to measure another build)."""
     from anypart.client import AnyPartClient
     from anypart.synthetic import default_scene
     from anypart.launcher import LocalCluster
 
     s = default_scene("mug", yaw=0.3)
-    req = AnyPartClient.build_request(s.rgb, s.depth, s.K, "mug, handle", mask=s.mask("handle"), top_k=5)
-    out: dict = {"grasp_backend": grasp, "concurrency": concurrency, "seconds": seconds, "configs": {}}
+    req = AnyPartClient.build_request(s.rgb, s.depth, s.K, "mug, handle", top_k=5,
+                                      mask=None if perception else s.mask("handle"))
+    out: dict = {"grasp_backend": grasp, "concurrency": concurrency, "seconds": seconds,
+                 "requests": "synthetic perception" if perception else "provided mask", "configs": {}}
     for r in replicas:
         with LocalCluster("synthetic", "synthetic", grasp, port=0, ephemeral=True, grasp_replicas=r,
-                          env={"HF_HUB_OFFLINE": "1"}) as cluster:
+                          env={"HF_HUB_OFFLINE": "1", **(env or {})}) as cluster:
             lat: list[float] = []
             errors: list[str] = []
             lock = threading.Lock()

@@ -67,11 +67,14 @@ def bench_latency(n: int = typer.Option(10, help="requests per configuration"),
 def bench_throughput(replicas: str = typer.Option("1,2", help="comma-separated grasp replica counts"),
                      concurrency: int = typer.Option(4, help="clients sending at once"),
                      seconds: float = typer.Option(15.0, help="duration per configuration"),
-                     grasp: str = typer.Option("antipodal"), as_json: bool = typer.Option(False, "--json")):
+                     grasp: str = typer.Option("antipodal"),
+                     perception: bool = typer.Option(False, "--perception", help="requests without a mask: synthetic "
+                                                     "perception beside PrepareScene, then PredictGrasps"),
+                     as_json: bool = typer.Option(False, "--json")):
     """GraspPart requests per second with 1 and more grasp replicas behind the orchestrator, p50 / p99, memory."""
     from anypart.bench.throughput import run
 
-    res = run(tuple(int(r) for r in replicas.split(",") if r.strip()), concurrency, seconds, grasp)
+    res = run(tuple(int(r) for r in replicas.split(",") if r.strip()), concurrency, seconds, grasp, perception)
     if as_json:
         print(json.dumps(res))
         return
