@@ -120,6 +120,9 @@ def test_throughput_with_two_grasp_replicas_serves_every_request():
     for row in (one, two):
         assert row["requests"] > 0 and row["errors"] == 0 and row["rps"] > 0 and row["p99_ms"] >= row["p50_ms"]
     assert {"grasp", "grasp#2"} <= set(two["peak_rss_mb"]) and "grasp#2" not in one["peak_rss_mb"]
+    perc = run(replicas=(2,), concurrency=2, seconds=2.0, perception=True)  # PrepareScene + PredictGrasps
+    row = perc["configs"]["2 grasp replicas"]
+    assert perc["requests"] == "synthetic perception" and row["requests"] > 0 and row["errors"] == 0
 
 
 def test_backend_options_reach_the_server_and_the_mock_needs_no_download(mug_scene):
