@@ -406,7 +406,7 @@ class FoldedContactGraspNet:
             hx, wt_rel = x @ wt0[:c], wt0[c:]  # per source point once, gathered per edge
         else:
             wt_rel = wt0
-        out = torch.empty(M, f.a.shape[0], dtype=src.dtype)
+        out = torch.empty(M, f.a.shape[0], dtype=src.dtype, device=src.device)
         step = max(1, EDGES_PER_BLOCK // K)
         for s in range(0, M, step):
             nb = idx[s:s + step]
