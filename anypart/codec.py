@@ -153,11 +153,14 @@ def decode_depth(msg: pb.DepthImage, field: str = "depth") -> np.ndarray:
     if not np.isfinite(scale) or scale <= 0:
         raise InvalidArgument(f"scale must be a positive finite number (got {msg.scale})", field=f"{field}.scale")
     raw = np.frombuffer(msg.data, dtype).reshape(msg.height, msg.width)
-    depth = raw.astype(np.float32) * np.float32(scale)
+    depth = raw.astype(np.float32)  # one writable copy; the scale in place (x * 1 is x: skipped)
+    if scale != 1.0:
+        depth *= np.float32(scale)
     if msg.encoding == pb.DEPTH_ENCODING_FLOAT32:
-        if not np.isfinite(depth).all():
+        lo, hi = depth.min(), depth.max()  # NaN propagates through both: one pass each, no temporaries
+        if not (np.isfinite(lo) and np.isfinite(hi)):
             raise InvalidArgument("depth contains NaN or infinite values (use 0 for no measurement)", field=f"{field}.data")
-        if (depth < 0).any():
+        if lo < 0:
             raise InvalidArgument("depth contains negative values", field=f"{field}.data")
     return depth
 
@@ -180,7 +183,8 @@ def encode_depth(depth_m: np.ndarray, encoding: int = pb.DEPTH_ENCODING_FLOAT32)
     if encoding == pb.DEPTH_ENCODING_UINT16:
         mm = np.clip(np.round(np.nan_to_num(depth_m) * 1000.0), 0, 65535).astype("<u2")
         return pb.DepthImage(encoding=encoding, data=mm.tobytes(), width=w, height=h, scale=0.001)
-    return pb.DepthImage(encoding=encoding, data=depth_m.astype("<f4").tobytes(), width=w, height=h, scale=1.0)
+    data = np.ascontiguousarray(depth_m, dtype="<f4").tobytes()  # no extra copy when it is float32 already
+    return pb.DepthImage(encoding=encoding, data=data, width=w, height=h, scale=1.0)
 
 
 # ---------------------------------------------------------------- intrinsics / transforms
