@@ -18,9 +18,9 @@ def serve(
     backend: Optional[str] = typer.Option(None, help="backend name (see `anypart models list`) or module:Class"),
     model_dir: Optional[str] = typer.Option(None, help="a local model directory instead of the HF cache"),
     device: Optional[str] = typer.Option(None, help="cpu or cuda (default: cuda when present)"),
-    threads: Optional[int] = typer.Option(None, envvar="ANYPART_THREADS",
-                                          help="this server's compute threads (torch, KD-tree queries); default: "
-                                               "every CPU for a model server, 1 for the orchestrator"),
+    threads: Optional[int] = typer.Option(None, help="this server's compute threads (torch, KD-tree queries); "
+                                                     "default: ANYPART_THREADS, else the backend's preference, else "
+                                                     "every CPU for a model server, 1 for the orchestrator"),
     option: list[str] = typer.Option([], "--option", "-o",
                                      help="a backend option KEY=VALUE (repeatable; VALUE read as JSON when it parses, "
                                           "e.g. -o delay_s=0.15 for the synthetic backends)"),

@@ -31,11 +31,9 @@ def _split_host_port(hp: str) -> tuple[str, str] | None:
 
 def static_addresses(target: str) -> list[str] | None:
     """The replicas a target lists explicitly, or None when it names something to resolve (or one channel)."""
-    body = target
     for scheme in ("ipv4:", "ipv6:"):
         if target.startswith(scheme):
-            body = target[len(scheme):]
-            return [a.strip() for a in body.split(",") if a.strip()]
+            return [a.strip() for a in target[len(scheme):].split(",") if a.strip()]
     if "," in target and "://" not in target:
         return [a.strip() for a in target.split(",") if a.strip()]
     if "://" not in target and not target.startswith(("dns:", "unix:")):
@@ -97,34 +95,35 @@ class ReplicaSet:
         self._resolved_at = -1e18
         self._lock = asyncio.Lock()
 
+    def _fresh(self) -> bool:
+        return bool(self._stubs) and time.monotonic() - self._resolved_at < self.resolve_every_s
+
     async def _refresh(self) -> None:
-        if self._static is not None:
-            addrs = self._static
-        else:
-            if time.monotonic() - self._resolved_at < self.resolve_every_s and self._stubs:
+        if self._static is not None:  # a list: its channels once
+            if not self._stubs:
+                self._stubs = {a: self._make(a) for a in self._static}
+            return
+        if self._fresh():
+            return
+        async with self._lock:  # one resolution at a time; the set changes only under the lock
+            if self._fresh():
                 return
-            async with self._lock:
-                if time.monotonic() - self._resolved_at < self.resolve_every_s and self._stubs:
-                    return
-                found = await asyncio.to_thread(resolve, self.target)
-                self._resolved_at = time.monotonic()
-                # unresolvable now: keep the replicas known so far (a DNS hiccup is not a scale-down), or at first
-                # one channel on the name itself, which gRPC keeps resolving
-                addrs = found or list(self._stubs) or [self.target]
-        for a in addrs:
-            if a not in self._stubs:
-                self._stubs[a] = self._make(a)
-        for a in [a for a in self._stubs if a not in addrs]:
-            _, ch = self._stubs.pop(a)
-            await ch.close()
+            found = await asyncio.to_thread(resolve, self.target)
+            self._resolved_at = time.monotonic()
+            # unresolvable now: keep the replicas known so far (a DNS hiccup is not a scale-down), or at first
+            # one channel on the name itself, which gRPC keeps resolving
+            addrs = found or list(self._stubs) or [self.target]
+            for a in addrs:
+                if a not in self._stubs:
+                    self._stubs[a] = self._make(a)
+            for a in [a for a in self._stubs if a not in addrs]:
+                _, ch = self._stubs.pop(a)
+                await ch.close()
 
     async def order(self, key: str) -> list[tuple[str, Any]]:
         """(address, stub) pairs, the key's replica first."""
         await self._refresh()
         return [(a, self._stubs[a][0]) for a in rendezvous_order(key, list(self._stubs))]
-
-    def addresses(self) -> list[str]:
-        return list(self._stubs)
 
     async def close(self) -> None:
         await asyncio.gather(*(ch.close() for _, ch in self._stubs.values()))
