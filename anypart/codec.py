@@ -77,12 +77,13 @@ def _imdecode(data: bytes, flags: int, field: str) -> np.ndarray:
 
 
 def decode_image(msg: pb.Image, field: str = "rgb") -> np.ndarray:
-    """An RGB uint8 H x W x 3 array from an Image message."""
+    """An RGB uint8 H x W x 3 array from an Image message (raw pixels: a read-only view of the message's bytes)."""
     fmt = msg.format
-    if not msg.data:
+    data = msg.data  # one read: each read of a bytes field copies it
+    if not data:
         raise InvalidArgument("image data is empty", field=f"{field}.data")
     if fmt in (pb.PIXEL_FORMAT_PNG, pb.PIXEL_FORMAT_JPEG):
-        arr = _imdecode(msg.data, cv2.IMREAD_UNCHANGED, field)
+        arr = _imdecode(data, cv2.IMREAD_UNCHANGED, field)
         if arr.dtype != np.uint8:
             arr = (arr / 257).astype(np.uint8) if arr.dtype == np.uint16 else arr.astype(np.uint8)
         if arr.ndim == 2:
@@ -97,13 +98,13 @@ def decode_image(msg: pb.Image, field: str = "rgb") -> np.ndarray:
             raise InvalidArgument(f"channels must be {want} for this format (got {channels})", field=f"{field}.channels")
         _check_size(msg.width, msg.height, field)
         expected = msg.width * msg.height * channels
-        if len(msg.data) != expected:
+        if len(data) != expected:
             raise InvalidArgument(
-                f"byte length {len(msg.data)} does not match width x height x channels = "
+                f"byte length {len(data)} does not match width x height x channels = "
                 f"{msg.width}x{msg.height}x{channels} = {expected}",
                 field=f"{field}.data",
             )
-        arr = np.frombuffer(msg.data, np.uint8).reshape(msg.height, msg.width, channels)
+        arr = np.frombuffer(data, np.uint8).reshape(msg.height, msg.width, channels)
         return np.repeat(arr, 3, axis=2) if channels == 1 else arr
     raise InvalidArgument("format must be set (RGB8, GRAY8, PNG or JPEG)", field=f"{field}.format")
 
@@ -135,7 +136,9 @@ def image_size(msg: pb.Image) -> tuple[int, int]:
 
 # ---------------------------------------------------------------- depth
 def decode_depth(msg: pb.DepthImage, field: str = "depth") -> np.ndarray:
-    """Float32 H x W depth in metres; 0 marks pixels without a measurement."""
+    """Float32 H x W depth in metres; 0 marks pixels without a measurement. Float32 metres at scale 1 (what the
+    SDK and the orchestrator send) come back as a read-only view of the message's bytes, without a copy; other
+    encodings as a new array."""
     _check_size(msg.width, msg.height, field)
     n = msg.width * msg.height
     if msg.encoding == pb.DEPTH_ENCODING_UINT16:
@@ -144,17 +147,18 @@ def decode_depth(msg: pb.DepthImage, field: str = "depth") -> np.ndarray:
         itemsize, dtype, default_scale = 4, "<f4", 1.0
     else:
         raise InvalidArgument("encoding must be UINT16 (millimetres) or FLOAT32 (metres)", field=f"{field}.encoding")
-    if len(msg.data) != n * itemsize:
+    data = msg.data  # one read: each read of a bytes field copies it
+    if len(data) != n * itemsize:
         raise InvalidArgument(
-            f"byte length {len(msg.data)} does not match width x height x {itemsize} = {n * itemsize}",
+            f"byte length {len(data)} does not match width x height x {itemsize} = {n * itemsize}",
             field=f"{field}.data",
         )
     scale = msg.scale or default_scale
     if not np.isfinite(scale) or scale <= 0:
         raise InvalidArgument(f"scale must be a positive finite number (got {msg.scale})", field=f"{field}.scale")
-    raw = np.frombuffer(msg.data, dtype).reshape(msg.height, msg.width)
-    depth = raw.astype(np.float32)  # one writable copy; the scale in place (x * 1 is x: skipped)
-    if scale != 1.0:
+    depth = np.frombuffer(data, dtype).reshape(msg.height, msg.width)
+    if depth.dtype != np.float32 or scale != 1.0:
+        depth = depth.astype(np.float32)  # one writable copy; the scale in place
         depth *= np.float32(scale)
     if msg.encoding == pb.DEPTH_ENCODING_FLOAT32:
         lo, hi = depth.min(), depth.max()  # NaN propagates through both: one pass each, no temporaries
@@ -177,14 +181,32 @@ def decode_image_and_depth(request, wants_depth: bool) -> tuple[np.ndarray, np.n
     return image, depth
 
 
-def encode_depth(depth_m: np.ndarray, encoding: int = pb.DEPTH_ENCODING_FLOAT32) -> pb.DepthImage:
+def encode_depth(depth_m: np.ndarray, encoding: int = pb.DEPTH_ENCODING_FLOAT32, out: pb.DepthImage | None = None
+                 ) -> pb.DepthImage:
+    """A DepthImage of ``depth_m`` (metres); filled into ``out`` (a request's field) when given, which saves the
+    copy that assigning a finished message would make. A depth that :func:`decode_depth` returned as a view of a
+    message's bytes is sent as those bytes (read-only: they are the array)."""
     depth_m = np.asarray(depth_m)
     h, w = depth_m.shape
+    msg = pb.DepthImage() if out is None else out
+    msg.encoding, msg.width, msg.height = encoding, w, h
     if encoding == pb.DEPTH_ENCODING_UINT16:
-        mm = np.clip(np.round(np.nan_to_num(depth_m) * 1000.0), 0, 65535).astype("<u2")
-        return pb.DepthImage(encoding=encoding, data=mm.tobytes(), width=w, height=h, scale=0.001)
-    data = np.ascontiguousarray(depth_m, dtype="<f4").tobytes()  # no extra copy when it is float32 already
-    return pb.DepthImage(encoding=encoding, data=data, width=w, height=h, scale=1.0)
+        msg.data = np.clip(np.round(np.nan_to_num(depth_m) * 1000.0), 0, 65535).astype("<u2").tobytes()
+        msg.scale = 0.001
+        return msg
+    wire = _wire_bytes(depth_m)
+    msg.data = wire if wire is not None else np.ascontiguousarray(depth_m, dtype="<f4").tobytes()
+    msg.scale = 1.0
+    return msg
+
+
+def _wire_bytes(a: np.ndarray) -> bytes | None:
+    """The bytes object a read-only little-endian float32 array is a whole, contiguous view of, else None."""
+    base = a.base.base if isinstance(a.base, np.ndarray) else a.base
+    if (isinstance(base, bytes) and a.dtype == np.dtype("<f4") and a.flags.c_contiguous
+            and not a.flags.writeable and len(base) == a.nbytes):
+        return base
+    return None
 
 
 # ---------------------------------------------------------------- intrinsics / transforms

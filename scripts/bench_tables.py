@@ -59,15 +59,22 @@ def latency_tables(d: dict, busy: dict | None) -> list[str]:
     for k, v in d["configs"].items():
         out.append(f"| {k} | {v['median_ms']:.1f} | {v['p95_ms']:.1f} |")
     st = d["stages_ms"]
-    out += ["", f"Cluster overhead (`overhead_ms`, cluster minus in-process on the same provided-mask request, interleaved) "
-                f"in {d['runs']} consecutive runs: " + ", ".join(f"{x:.1f}" for x in d["overhead_runs_ms"]) +
+    paired = d.get("overhead_paired_runs_ms")
+    out += ["", f"Cluster overhead on the same provided-mask request ({d['overhead_pairs']} interleaved in-process / "
+                f"cluster pairs per run) in {d['runs']} consecutive runs: "
+            + (("median of the pairs' differences (`overhead_paired_ms`) " + ", ".join(f"{x:.1f}" for x in paired)
+                + f" ms (max {d['overhead_paired_max_ms']:.1f}); difference of the two medians (`overhead_ms`) ")
+               if paired else "")
+            + ", ".join(f"{x:.1f}" for x in d["overhead_runs_ms"]) +
             f" ms (max {d['overhead_max_ms']:.1f}); a bare loopback round trip of the same "
             f"{d['payload_bytes'] / 1e6:.2f} MB payload {d['bare_roundtrip_ms']:.1f} ms. Overlap ratio "
             f"{d['overlap_ratio']:.2f} (stages: prepare_scene {st['prepare_scene']:.0f} ms beside detect "
             f"{st['detect']:.0f} + segment {st['segment']:.0f} ms, then predict_grasps {st['predict_grasps']:.0f} ms). "
             f"Peak RSS MB: {rss(d['peak_rss_mb'])}."]
     if busy:
+        bp = busy.get("overhead_paired_runs_ms")
         out += ["", f"With a second process spinning on CPU 0 (`--busy-core`, {busy['runs']} runs): overhead "
+                    + (("paired " + ", ".join(f"{x:.1f}" for x in bp) + " ms, difference of medians ") if bp else "")
                     + ", ".join(f"{x:.1f}" for x in busy["overhead_runs_ms"]) + " ms; cluster, provided mask "
                     f"{busy['configs']['cluster, provided mask']['median_ms']:.0f} ms (in-process "
                     f"{busy['configs']['in-process, provided mask']['median_ms']:.0f}); cluster, perception, overlap "

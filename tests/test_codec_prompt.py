@@ -51,6 +51,24 @@ def test_depth_uint16_millimetres():
     np.testing.assert_allclose(out, 0.512, atol=1e-6)
 
 
+def test_float32_depth_is_forwarded_without_copies():
+    """What the orchestrator does with a request's depth: decode (a read-only view of the message's bytes), then
+    fill the next request's field with those same bytes; a writable or sliced array is encoded afresh."""
+    d = np.random.default_rng(0).uniform(0.2, 2.0, (48, 64)).astype(np.float32)
+    wire = codec.encode_depth(d)
+    view = codec.decode_depth(wire)
+    assert not view.flags.writeable and view.base is not None
+    np.testing.assert_array_equal(view, d)
+    assert codec._wire_bytes(view) is view.base.base  # the one bytes object read from the message
+    out = pb.DepthImage()
+    assert codec.encode_depth(view, out=out) is out and out.data == wire.data and (out.width, out.height) == (64, 48)
+    assert codec._wire_bytes(d) is None and codec._wire_bytes(view[:, :32]) is None  # writable; not the whole bytes
+    np.testing.assert_array_equal(codec.decode_depth(codec.encode_depth(view[:, :32])), d[:, :32])
+    scaled = codec.decode_depth(pb.DepthImage(encoding=pb.DEPTH_ENCODING_FLOAT32, width=64, height=48,
+                                              data=d.tobytes(), scale=0.5))
+    assert scaled.flags.writeable and np.allclose(scaled, d * 0.5)  # a scale: a new array
+
+
 def test_zero_intrinsics_rejected_per_field():
     with pytest.raises(InvalidArgument) as e:
         codec.decode_intrinsics(pb.CameraIntrinsics(fx=0, fy=0, cx=1, cy=1))

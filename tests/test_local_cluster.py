@@ -26,13 +26,15 @@ def test_all_four_processes_serve(local_cluster):
     assert {p.status for p in local_cluster.procs.values()} == {"SERVING"}
 
 
-def test_each_server_sets_its_thread_budget(local_cluster):
+def test_each_server_sets_its_thread_budget_and_allocator(local_cluster):
     from anypart.serving.threads import available_cpus
 
     logs = {name: open(p.log_path).read() for name, p in local_cluster.procs.items()}
     assert "thread budget: 1 compute, 1 BLAS" in logs["orchestrator"]
     for name in ("detector", "segmenter", "grasp"):  # the synthetic mocks name no preference: every CPU
         assert f"thread budget: {available_cpus()} compute, 1 BLAS" in logs[name], logs[name][-500:]
+    for name, log in logs.items():  # and its allocator settings (anypart.serving.memory)
+        assert "allocator: glibc mmap threshold 32 MiB, trim threshold 256 MiB" in log, (name, log[-500:])
 
 
 def test_cli_grasp_json_on_a_real_depth_png(local_cluster, mug_scene, tmp_path):

@@ -59,9 +59,13 @@ def _timed_ms(f) -> float:
     return (time.perf_counter() - t) * 1000
 
 
+WARMUP_ROUNDS = 3  # the first rounds after a cluster starts ran 10-30 % slower on both sides (caches, lazy set-up)
+
+
 def _interleaved(a, b, n: int) -> tuple[list[float], list[float]]:
-    """One warm-up of each, then ``n`` rounds of a then b: the times (ms) of each side."""
-    a(), b()
+    """``WARMUP_ROUNDS`` of each, then ``n`` rounds of a then b: the times (ms) of each side."""
+    for _ in range(WARMUP_ROUNDS):
+        a(), b()
     ta, tb = [], []
     for _ in range(n):
         ta.append(_timed_ms(a))
@@ -134,6 +138,7 @@ def run(n: int = 10) -> dict:
                     out["overhead_pairs"] = pairs
                     out["configs"]["in-process, provided mask"] = _stats(t_in)
                     out["configs"]["cluster, provided mask"] = _stats(t_cl)
+                    out["overhead_samples_ms"] = {"in_process": t_in, "cluster": t_cl}
                 ts, tim = _time_requests(c, req_perc, n)
             key = "cluster, perception, " + ("overlap" if overlap else "serial")
             out["configs"][key] = _stats(ts)
@@ -150,6 +155,10 @@ def run(n: int = 10) -> dict:
     out["overhead_ms"] = out["configs"]["cluster, provided mask"]["median_ms"] - \
         out["configs"]["in-process, provided mask"]["median_ms"]
     out["overhead_ratio_to_bare"] = out["overhead_ms"] / out["bare_roundtrip_ms"]
+    pairs = out["overhead_samples_ms"]
+    # the same pairs, each cluster call against the in-process call beside it: a burst of the machine's own load
+    # that slows one round moves both of its sides, where a difference of two medians carries the spread of both
+    out["overhead_paired_ms"] = float(np.median(np.subtract(pairs["cluster"], pairs["in_process"])))
     return out
 
 
@@ -159,9 +168,12 @@ def run_repeated(n: int = 10, runs: int = 1, busy_core: bool = False) -> dict:
     import subprocess
     import sys
 
+    from anypart.serving.memory import tune_allocator
     from anypart.serving.threads import ThreadBudget, apply
 
-    apply(ThreadBudget.for_service("grasp"))  # the in-process side runs under the grasp server's thread budget
+    # the in-process side runs under the grasp server's thread budget and allocator settings
+    apply(ThreadBudget.for_service("grasp"))
+    tune_allocator()
     spinner = None
     if busy_core:
         spinner = subprocess.Popen([sys.executable, "-c", "import os\nos.sched_setaffinity(0, {0})\nwhile True: pass"])
@@ -173,7 +185,9 @@ def run_repeated(n: int = 10, runs: int = 1, busy_core: bool = False) -> dict:
             spinner.wait()
     out = results[-1]
     out.update(runs=runs, busy_core=busy_core, n=n, overhead_runs_ms=[r["overhead_ms"] for r in results],
-               overhead_max_ms=max(r["overhead_ms"] for r in results))
+               overhead_max_ms=max(r["overhead_ms"] for r in results),
+               overhead_paired_runs_ms=[r["overhead_paired_ms"] for r in results],
+               overhead_paired_max_ms=max(r["overhead_paired_ms"] for r in results))
     return out
 
 

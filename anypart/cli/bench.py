@@ -58,8 +58,10 @@ def bench_latency(n: int = typer.Option(10, help="requests per configuration"),
         st.add_row(k, f"{v:.1f}")
     Console().print(st)
     if runs > 1:
-        Console().print("cluster overhead per run (ms): " + ", ".join(f"{x:.1f}" for x in res["overhead_runs_ms"]))
+        Console().print("cluster overhead per run (ms): " + ", ".join(f"{x:.1f}" for x in res["overhead_runs_ms"])
+                        + "; paired: " + ", ".join(f"{x:.1f}" for x in res["overhead_paired_runs_ms"]))
     Console().print(f"bare round trip {res['bare_roundtrip_ms']:.1f} ms; cluster overhead {res['overhead_ms']:.1f} ms "
+                    f"(median of the pairs' differences {res['overhead_paired_ms']:.1f} ms) "
                     f"({res['overhead_ratio_to_bare']:.2f}x a bare round trip); overlap ratio {res['overlap_ratio']:.2f}")
 
 

@@ -148,8 +148,9 @@ class GrpcStages:
             raise err from None
 
     async def prepare_scene(self, scene_key, depth, K, timeout):
-        addr, _ = await self._grasp_call("PrepareScene", grasp_pb2.PrepareSceneRequest(
-            request_id=scene_key, depth=encode_depth(depth), intrinsics=encode_intrinsics(K)), timeout, scene_key)
+        req = grasp_pb2.PrepareSceneRequest(request_id=scene_key, intrinsics=encode_intrinsics(K))
+        encode_depth(depth, out=req.depth)
+        addr, _ = await self._grasp_call("PrepareScene", req, timeout, scene_key)
         self._prepared_on[scene_key] = addr  # where PredictGrasps must go (its first choice was maybe down)
         while len(self._prepared_on) > 4096:  # requests that never predicted (failed perception): forget the oldest
             self._prepared_on.popitem(last=False)
@@ -157,7 +158,7 @@ class GrpcStages:
     async def detect(self, request_id, rgb, prompts, timeout, depth=None):
         req = detector_pb2.DetectRequest(request_id=request_id, image=encode_image(rgb), prompts=prompts)
         if depth is not None:
-            req.depth.CopyFrom(encode_depth(depth))
+            encode_depth(depth, out=req.depth)
         r = await self._call("detector", self.detector.Detect, req, timeout, request_id)
         return [Detection((b.x0, b.y0, b.x1, b.y1), float(b.score), b.label) for b in r.boxes]
 
@@ -165,7 +166,7 @@ class GrpcStages:
         req = segmenter_pb2.SegmentRequest(request_id=request_id, image=encode_image(crop), part_prompt=part,
                                            object_prompt=object_)
         if depth is not None:
-            req.depth.CopyFrom(encode_depth(depth))
+            encode_depth(depth, out=req.depth)
         r = await self._call("segmenter", self.segmenter.Segment, req, timeout, request_id)
         return decode_mask(r.mask, "segmenter.mask", shape=crop.shape[:2]), float(r.score)
 
@@ -173,7 +174,7 @@ class GrpcStages:
         req = grasp_pb2.PredictGraspsRequest(request_id=scene_key, part_mask=encode_mask(mask), options=grasp_pb2.GraspOptions(
             top_k=request.top_k, mode=request.mode, seed=request.seed))
         if depth is not None:
-            req.depth.CopyFrom(encode_depth(depth))
+            encode_depth(depth, out=req.depth)
             req.intrinsics.CopyFrom(encode_intrinsics(K))
         prepared_on = self._prepared_on.pop(scene_key, None)
         try:
