@@ -135,22 +135,30 @@ def image_size(msg: pb.Image) -> tuple[int, int]:
 
 
 # ---------------------------------------------------------------- depth
-def decode_depth(msg: pb.DepthImage, field: str = "depth") -> np.ndarray:
-    """Float32 H x W depth in metres; 0 marks pixels without a measurement. Float32 metres at scale 1 (what the
-    SDK and the orchestrator send) come back as a read-only view of the message's bytes, without a copy; other
-    encodings as a new array."""
+_DEPTH_FORMATS = {pb.DEPTH_ENCODING_UINT16: (2, "<u2", 0.001),  # bytes per pixel, dtype, default scale to metres
+                  pb.DEPTH_ENCODING_FLOAT32: (4, "<f4", 1.0)}
+
+
+def depth_nbytes(msg: pb.DepthImage, field: str = "depth") -> int:
+    """The byte count a DepthImage's width, height and encoding imply, after the size bounds."""
     _check_size(msg.width, msg.height, field)
-    n = msg.width * msg.height
-    if msg.encoding == pb.DEPTH_ENCODING_UINT16:
-        itemsize, dtype, default_scale = 2, "<u2", 0.001
-    elif msg.encoding == pb.DEPTH_ENCODING_FLOAT32:
-        itemsize, dtype, default_scale = 4, "<f4", 1.0
-    else:
+    if msg.encoding not in _DEPTH_FORMATS:
         raise InvalidArgument("encoding must be UINT16 (millimetres) or FLOAT32 (metres)", field=f"{field}.encoding")
-    data = msg.data  # one read: each read of a bytes field copies it
-    if len(data) != n * itemsize:
+    return msg.width * msg.height * _DEPTH_FORMATS[msg.encoding][0]
+
+
+def decode_depth(msg: pb.DepthImage, field: str = "depth", data: bytes | bytearray | None = None) -> np.ndarray:
+    """Float32 H x W depth in metres; 0 marks pixels without a measurement. Float32 metres at scale 1 (what the
+    SDK and the orchestrator send) come back as a view of the message's bytes (read-only), without a copy;
+    other encodings as a new array. ``data``: the pixels when they did not come in the message (shared memory:
+    :mod:`anypart.serving.shm`), checked the same way."""
+    nbytes = depth_nbytes(msg, field)
+    itemsize, dtype, default_scale = _DEPTH_FORMATS[msg.encoding]
+    if data is None:
+        data = msg.data  # one read: each read of a bytes field copies it
+    if len(data) != nbytes:
         raise InvalidArgument(
-            f"byte length {len(data)} does not match width x height x {itemsize} = {n * itemsize}",
+            f"byte length {len(data)} does not match width x height x {itemsize} = {nbytes}",
             field=f"{field}.data",
         )
     scale = msg.scale or default_scale

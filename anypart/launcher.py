@@ -12,7 +12,17 @@ from dataclasses import dataclass, field
 
 import grpc
 
+from anypart.serving.shm import SHM_DIR_ENV
 from anypart.services import DEFAULT_PORTS, PARENT_PID_ENV, check_address, describe
+
+_SHM_USERS = ("orchestrator", "grasp")  # the servers that hand depth frames through shared memory
+
+
+def _private_shm_dir() -> str | None:
+    """A new mode-0700 directory under /dev/shm (tmpfs) for this cluster's frames; None where there is none."""
+    if not (os.path.isdir("/dev/shm") and os.access("/dev/shm", os.W_OK)):
+        return None
+    return tempfile.mkdtemp(prefix="anypart-shm-", dir="/dev/shm")
 
 
 def _peak_rss_mb(pid: int) -> float | None:
@@ -59,6 +69,10 @@ class LocalCluster:
     extra_args: dict[str, list[str]] = field(default_factory=dict)
     procs: dict[str, Proc] = field(default_factory=dict)
     log_dir: str = field(default_factory=lambda: tempfile.mkdtemp(prefix="anypart-logs-"))
+    # depth from the orchestrator to the grasp servers through a private /dev/shm directory (anypart.serving.shm),
+    # removed at stop; False, or no /dev/shm: over the socket. An ANYPART_SHM_DIR in ``env`` is used as given.
+    shared_memory: bool = True
+    shm_dir: str | None = None  # the directory in use (set by start)
 
     def peak_rss_mb(self) -> dict[str, float | None]:
         """Each server process's peak resident memory so far (VmHWM), MB; None where it cannot be read."""
@@ -74,6 +88,10 @@ class LocalCluster:
                *self.extra_args.get(service, [])]
         env = {**os.environ, **self.env}
         env.pop("ANYPART_REUSE_PORT", None)  # never share a port with another cluster
+        if SHM_DIR_ENV not in self.env:  # only this cluster's own directory, never one inherited from the shell
+            env.pop(SHM_DIR_ENV, None)
+            if self.shm_dir and service in _SHM_USERS:
+                env[SHM_DIR_ENV] = self.shm_dir
         log = open(log_path, "a")
         # a session of its own (signals to the terminal's group do not reach it twice); no preexec_fn: Python code
         # between fork and exec, with this process's gRPC fork handlers active, crashed a child before its exec
@@ -98,6 +116,8 @@ class LocalCluster:
         return out
 
     def start(self, timeout_s: float = 180.0) -> "LocalCluster":
+        if self.shared_memory and SHM_DIR_ENV not in self.env and self.shm_dir is None:
+            self.shm_dir = _private_shm_dir()
         ports = {s: (free_port(self.host) if self.ephemeral else p) for s, p in DEFAULT_PORTS.items()}
         if self.port:
             ports["orchestrator"] = self.port
@@ -158,6 +178,11 @@ class LocalCluster:
             except subprocess.TimeoutExpired:
                 p.popen.kill()
                 p.popen.wait()
+        if self.shm_dir is not None:  # our own directory: frames of calls cut short go with it
+            import shutil
+
+            shutil.rmtree(self.shm_dir, ignore_errors=True)
+            self.shm_dir = None
 
     def __enter__(self) -> "LocalCluster":
         return self.start()

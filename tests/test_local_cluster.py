@@ -37,6 +37,25 @@ def test_each_server_sets_its_thread_budget_and_allocator(local_cluster):
         assert "allocator: glibc mmap threshold 32 MiB, trim threshold 256 MiB" in log, (name, log[-500:])
 
 
+def test_depth_reaches_the_grasp_server_through_the_clusters_private_shared_memory(local_cluster, mug_scene):
+    from anypart.client import AnyPartClient
+    from anypart.serving.shm import SHM_DIR_ENV
+
+    d = local_cluster.shm_dir
+    assert d and d.startswith("/dev/shm/") and os.stat(d).st_mode & 0o777 == 0o700
+    for name, p in local_cluster.procs.items():  # only the two servers that hand frames over get it
+        with open(f"/proc/{p.popen.pid}/environ", "rb") as f:
+            env = dict(e.split(b"=", 1) for e in f.read().split(b"\0") if b"=" in e)
+        assert env.get(SHM_DIR_ENV.encode()) == (d.encode() if name in ("orchestrator", "grasp") else None), name
+    s = mug_scene
+    with AnyPartClient(local_cluster.address) as c:
+        for mask in (s.mask("handle"), None):  # one inline PredictGrasps; PrepareScene then PredictGrasps
+            assert len(c.grasp_part_raw(AnyPartClient.build_request(s.rgb, s.depth, s.K, "mug, handle", mask=mask,
+                                                                    top_k=3)).grasps) == 3
+    assert os.listdir(d) == []  # each frame removed when its call returned
+    assert "shared memory" not in open(local_cluster.procs["orchestrator"].log_path).read()  # no fallback
+
+
 def test_cli_grasp_json_on_a_real_depth_png(local_cluster, mug_scene, tmp_path):
     s = mug_scene
     rgb, depth, mask = tmp_path / "rgb.png", tmp_path / "depth.png", tmp_path / "mask.png"
@@ -149,6 +168,8 @@ def test_backend_options_reach_the_server_and_the_mock_needs_no_download(mug_sce
                       extra_args={"detector": ["-o", "delay_s=0.25"]}) as cluster:
         with AnyPartClient(cluster.address) as c:
             resp = c.grasp_part_raw(AnyPartClient.build_request(s.rgb, s.depth, s.K, "mug, handle", top_k=3))
+        shm_dir = cluster.shm_dir
+    assert shm_dir and not os.path.exists(shm_dir)  # the cluster's shared-memory directory goes at stop
     detect_ms = {t.stage: t.ms for t in resp.timings}["detect"]
     assert 250 <= detect_ms < 2000, detect_ms
 

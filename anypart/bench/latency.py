@@ -118,9 +118,12 @@ def run(n: int = 10) -> dict:
     out: dict = {"configs": {}, "synthetic_perception_ms": {"detect": DETECT_DELAY_S * 1000,
                                                             "segment": SEGMENT_DELAY_S * 1000}}
     local = _local_stages()
+    # one event loop for every in-process call, as in a program that runs the pipeline (a fresh loop per call,
+    # asyncio.run, adds its set-up and new worker threads: 0.5 ms more per call, measured)
+    loop = asyncio.new_event_loop()
 
     def inproc_once(req):
-        return asyncio.run(grasp_part(req, local, Deadline(60)))
+        return loop.run_until_complete(grasp_part(req, local, Deadline(60)))
 
     def inproc(req):
         inproc_once(req)  # warm-up
@@ -150,6 +153,8 @@ def run(n: int = 10) -> dict:
                 out["overlap_ratio"] = out["configs"][key]["median_ms"] / slowest
             if overlap:
                 out["peak_rss_mb"] = cluster.peak_rss_mb()
+    loop.run_until_complete(loop.shutdown_default_executor())
+    loop.close()
     out["bare_roundtrip_ms"] = _bare_roundtrip_ms(req_mask.SerializeToString(), n * 2)
     out["payload_bytes"] = req_mask.ByteSize()
     out["overhead_ms"] = out["configs"]["cluster, provided mask"]["median_ms"] - \

@@ -6,7 +6,7 @@ import os
 import time
 
 from anypart.services import SERVICE_NAMES
-from anypart.codec import decode_depth, decode_intrinsics, decode_mask
+from anypart.codec import decode_depth, decode_intrinsics, decode_mask, depth_nbytes
 from anypart.errors import InvalidArgument, NotFound
 from anypart.grasp.registry import GRASP_BACKENDS
 from anypart.grasp.scene import SceneCache, prepare_scene
@@ -16,6 +16,7 @@ from anypart.serving.config import ServerConfig
 from anypart.serving.host import ServiceHost
 from anypart.serving.metrics import StageClock
 from anypart.serving.model import ModelServicer, model_host
+from anypart.serving.shm import check_directory, read_frame, shm_dir_from_env
 from anypart.v1 import common_pb2, grasp_pb2, grasp_pb2_grpc
 
 SERVICE = SERVICE_NAMES["grasp"]
@@ -26,16 +27,22 @@ def mode_from_proto(mode: int) -> Mode:
 
 
 class GraspServicer(grasp_pb2_grpc.GraspServiceServicer, ModelServicer):
-    def __init__(self, backend, cache: SceneCache | None = None, ranking: str | None = None):
+    def __init__(self, backend, cache: SceneCache | None = None, ranking: str | None = None,
+                 shm_dir: str | None = None):
         ModelServicer.__init__(self, backend)
         self.cache = cache or SceneCache()
+        # where co-located orchestrators put depth frames (anypart.serving.shm; default: ANYPART_SHM_DIR, checked
+        # here, at start); None: inline depth only
+        shm_dir = shm_dir if shm_dir is not None else shm_dir_from_env()
+        self.shm_dir = check_directory(shm_dir) if shm_dir else None
         # auto (default): the quality model for backends whose candidates have no common score (hybrid),
         # each backend's own score otherwise (it measured better for antipodal: see the README); or force one
         self.ranking = ranking or os.environ.get("ANYPART_GRASP_RANKING", "auto")
 
-    async def _scene(self, depth_msg, k_msg):
+    async def _scene(self, depth_msg, k_msg, shm_key: str = ""):
         def decode_and_prepare():
-            depth = decode_depth(depth_msg, "depth")
+            data = read_frame(self.shm_dir, shm_key, depth_nbytes(depth_msg), "depth_shm_key") if shm_key else None
+            depth = decode_depth(depth_msg, "depth", data)
             return prepare_scene(depth, decode_intrinsics(k_msg, "intrinsics", size=depth.shape))
 
         return await asyncio.to_thread(decode_and_prepare)
@@ -48,7 +55,7 @@ class GraspServicer(grasp_pb2_grpc.GraspServiceServicer, ModelServicer):
         if not request.request_id:
             raise InvalidArgument("request_id is required to key the prepared scene", field="request_id")
         with StageClock().time("prepare_scene"):
-            scene = await self._scene(request.depth, request.intrinsics)
+            scene = await self._scene(request.depth, request.intrinsics, request.depth_shm_key)
         self.cache.put(request.request_id, scene)
         return grasp_pb2.PrepareSceneResponse(num_points=len(scene.points), prepare_ms=scene.prepare_ms)
 
@@ -57,8 +64,8 @@ class GraspServicer(grasp_pb2_grpc.GraspServiceServicer, ModelServicer):
         clock = StageClock()
         t0 = time.perf_counter()
         cached = False
-        if request.HasField("depth") and request.depth.data:
-            scene = await self._scene(request.depth, request.intrinsics)
+        if request.HasField("depth") and (request.depth.data or request.depth_shm_key):
+            scene = await self._scene(request.depth, request.intrinsics, request.depth_shm_key)
         else:
             scene = self.cache.get(request.request_id) if request.request_id else None
             if scene is None:

@@ -9,6 +9,7 @@ from anypart.orchestrator.replicas import static_addresses
 from anypart.orchestrator.stages import Deadline, Endpoints, GrpcStages, Stages
 from anypart.serving.config import ServerConfig
 from anypart.serving.host import ServiceHost, ServiceSpec
+from anypart.serving.shm import shm_dir_from_env
 from anypart.v1 import anypart_pb2, anypart_pb2_grpc
 
 SERVICE = SERVICE_NAMES["orchestrator"]
@@ -51,7 +52,7 @@ def create(config: ServerConfig | None = None, stages: Stages | None = None,
            endpoints: Endpoints | None = None) -> tuple[ServiceHost, AnyPartServicer]:
     if stages is None:
         stages = GrpcStages(endpoints or endpoints_from_env(), (config or ServerConfig()).max_message_bytes,
-                            os.environ.get("ANYPART_INTERNAL_TOKEN") or None)
+                            os.environ.get("ANYPART_INTERNAL_TOKEN") or None, shm_dir_from_env())
     servicer = AnyPartServicer(stages, overlap=os.environ.get("ANYPART_OVERLAP", "1") != "0")
     host = ServiceHost("orchestrator", config or ServerConfig(), [
         ServiceSpec(SERVICE, anypart_pb2_grpc.add_AnyPartServiceServicer_to_server, servicer)])

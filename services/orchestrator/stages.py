@@ -8,6 +8,7 @@ latency benchmark can pass any other object with the same coroutines.
 from __future__ import annotations
 
 import asyncio
+import logging
 import time
 from collections import OrderedDict
 from dataclasses import dataclass
@@ -19,12 +20,16 @@ import numpy as np
 from anypart.codec import decode_mask, encode_depth, encode_image, encode_intrinsics, encode_mask
 from anypart.geometry import Intrinsics
 from anypart.detection import Detection
-from anypart.errors import DeadlineExceeded, NotFound, Unavailable, from_rpc_error
+from anypart.errors import DeadlineExceeded, FailedPrecondition, NotFound, Unavailable, from_rpc_error
 from anypart.grasps import GraspSet, from_proto
 from anypart.serving.config import DEFAULT_MAX_MESSAGE_BYTES, channel_options
+from anypart.serving.shm import SharedFrames
 from anypart.services import DESCRIBE, SERVICE_NAMES
 from anypart.orchestrator.replicas import ReplicaSet
 from anypart.v1 import common_pb2, detector_pb2, grasp_pb2, segmenter_pb2
+
+log = logging.getLogger(__name__)
+_SHM_UNREADABLE = ("SHM_NOT_FOUND", "SHM_DISABLED")  # a grasp server that cannot read our frames
 
 
 class Deadline:
@@ -84,8 +89,11 @@ class GrpcStages:
     """Channels are opened on first use, inside the serving event loop (aio channels belong to one loop)."""
 
     def __init__(self, endpoints: Endpoints, max_message_bytes: int = DEFAULT_MAX_MESSAGE_BYTES,
-                 internal_token: str | None = None):
+                 internal_token: str | None = None, shm_dir: str | None = None):
         self.endpoints = endpoints
+        # depth to the grasp servers through shared memory when they share this host's directory
+        # (anypart.serving.shm; checked here, at start); None: inline, over the socket
+        self._shm = SharedFrames(shm_dir) if shm_dir else None
         self.max_message_bytes = max_message_bytes
         # the internal services' bearer token (ANYPART_INTERNAL_TOKEN): only the orchestrator holds it
         self._auth = (("authorization", f"Bearer {internal_token}"),) if internal_token else ()
@@ -147,10 +155,38 @@ class GrpcStages:
                 err.message = f"{stage}: {err.message}"
             raise err from None
 
+    async def _grasp_call_with_depth(self, method: str, request, depth: np.ndarray, timeout: float, scene_key: str,
+                                     first: str | None = None):
+        """:meth:`_grasp_call` with ``depth`` in ``request``: through shared memory when it is on (the frame is
+        removed when the call returns), else inline; a grasp server that cannot read the frame gets it inline,
+        and shared memory stays off from then on."""
+        shm, key = self._shm, None
+        if shm is not None and depth.dtype == np.dtype("<f4"):
+            key = shm.put(depth)
+        if key is None:
+            encode_depth(depth, out=request.depth)
+        else:
+            d = request.depth
+            d.encoding, d.height, d.width, d.scale = common_pb2.DEPTH_ENCODING_FLOAT32, *depth.shape, 1.0
+            request.depth_shm_key = key
+        try:
+            return await self._grasp_call(method, request, timeout, scene_key, first)
+        except (NotFound, FailedPrecondition) as e:
+            if key is None or e.reason not in _SHM_UNREADABLE:
+                raise
+            log.warning("a grasp server cannot read this host's shared memory (%s: %s); depth goes inline from now on",
+                        e.reason, e.message)
+            self._shm = None
+            request.ClearField("depth_shm_key")
+            encode_depth(depth, out=request.depth)
+            return await self._grasp_call(method, request, timeout, scene_key, first)
+        finally:
+            if key is not None:
+                shm.drop(key)
+
     async def prepare_scene(self, scene_key, depth, K, timeout):
         req = grasp_pb2.PrepareSceneRequest(request_id=scene_key, intrinsics=encode_intrinsics(K))
-        encode_depth(depth, out=req.depth)
-        addr, _ = await self._grasp_call("PrepareScene", req, timeout, scene_key)
+        addr, _ = await self._grasp_call_with_depth("PrepareScene", req, depth, timeout, scene_key)
         self._prepared_on[scene_key] = addr  # where PredictGrasps must go (its first choice was maybe down)
         while len(self._prepared_on) > 4096:  # requests that never predicted (failed perception): forget the oldest
             self._prepared_on.popitem(last=False)
@@ -173,12 +209,13 @@ class GrpcStages:
     async def predict(self, scene_key, mask, request, timeout, depth=None, K=None):
         req = grasp_pb2.PredictGraspsRequest(request_id=scene_key, part_mask=encode_mask(mask), options=grasp_pb2.GraspOptions(
             top_k=request.top_k, mode=request.mode, seed=request.seed))
-        if depth is not None:
-            encode_depth(depth, out=req.depth)
-            req.intrinsics.CopyFrom(encode_intrinsics(K))
         prepared_on = self._prepared_on.pop(scene_key, None)
         try:
-            _, r = await self._grasp_call("PredictGrasps", req, timeout, scene_key, first=prepared_on)
+            if depth is None:
+                _, r = await self._grasp_call("PredictGrasps", req, timeout, scene_key, first=prepared_on)
+            else:
+                req.intrinsics.CopyFrom(encode_intrinsics(K))
+                _, r = await self._grasp_call_with_depth("PredictGrasps", req, depth, timeout, scene_key, prepared_on)
         except NotFound as e:
             if depth is None and e.reason == "SCENE_NOT_FOUND":
                 return None  # the scene expired or its replica restarted: the caller sends depth inline
