@@ -27,9 +27,10 @@ def test_latency_benchmark_reports_each_configuration_and_stops_its_spinner():
     assert res["busy_core"] and res["runs"] == 1 and len(res["overhead_runs_ms"]) == 1
     assert res["overhead_ms"] == res["configs"]["cluster, provided mask"]["median_ms"] - \
         res["configs"]["in-process, provided mask"]["median_ms"]
-    pairs = res["overhead_samples_ms"]  # 3 interleaved pairs at n=1, each side's samples in order
-    assert len(pairs["in_process"]) == len(pairs["cluster"]) == res["overhead_pairs"] == 3
-    assert res["overhead_paired_ms"] == sorted(c - i for c, i in zip(pairs["cluster"], pairs["in_process"]))[1]
+    pairs = res["overhead_samples_ms"]  # 9 interleaved pairs at n=1, each side's samples in order
+    assert len(pairs["in_process"]) == len(pairs["cluster"]) == res["overhead_pairs"] == 9
+    assert res["overhead_paired_ms"] == sorted(c - i for c, i in zip(pairs["cluster"], pairs["in_process"]))[4]
+    assert res["shared_memory"]  # the local cluster's default: depth to the grasp server through /dev/shm
     assert res["overhead_paired_runs_ms"] == [res["overhead_paired_ms"]]
     # the synthetic perception's delays are really spent (the servers got their -o delay_s)
     assert res["stages_ms"]["detect"] >= 150 and res["stages_ms"]["segment"] >= 150

@@ -14,9 +14,9 @@ import numpy as np
 
 DETECT_DELAY_S = float(os.environ.get("ANYPART_BENCH_DETECT_S", "0.15"))
 SEGMENT_DELAY_S = float(os.environ.get("ANYPART_BENCH_SEGMENT_S", "0.15"))
-# the overhead is a difference of two ~200 ms medians: 3n interleaved pairs (30 at the default n) keep its
-# spread from sampling below the 10 ms it is judged against (10 pairs gave 3-21 ms across five runs)
-OVERHEAD_PAIRS_PER_N = 3
+# the overhead is a few ms between two ~190 ms times whose pair-to-pair spread is tens of ms on this 2-core
+# machine: 9n interleaved pairs (90 at the default n); 30 pairs put five runs' paired medians 4-10.5 ms apart
+OVERHEAD_PAIRS_PER_N = 9
 
 
 def synthetic_perception_args() -> dict[str, list[str]]:
@@ -104,7 +104,7 @@ def _bare_roundtrip_ms(payload: bytes, n: int) -> float:
         server.stop(0)
 
 
-def run(n: int = 10) -> dict:
+def run(n: int = 10, shared_memory: bool = True) -> dict:
     from anypart.client import AnyPartClient
     from anypart.synthetic import default_scene
     from anypart.launcher import LocalCluster
@@ -133,7 +133,8 @@ def run(n: int = 10) -> dict:
     for overlap in (True, False):
         env = {"HF_HUB_OFFLINE": "1", "ANYPART_OVERLAP": "1" if overlap else "0"}
         with LocalCluster("synthetic", "synthetic", "antipodal", port=0, ephemeral=True, env=env,
-                          extra_args=synthetic_perception_args()) as cluster:
+                          extra_args=synthetic_perception_args(), shared_memory=shared_memory) as cluster:
+            out["shared_memory"] = cluster.shm_dir is not None  # depth to the grasp server through /dev/shm
             with AnyPartClient(cluster.address) as c:
                 if overlap:  # the overhead pair, interleaved so that both sides see the same machine
                     pairs = OVERHEAD_PAIRS_PER_N * n
@@ -167,7 +168,7 @@ def run(n: int = 10) -> dict:
     return out
 
 
-def run_repeated(n: int = 10, runs: int = 1, busy_core: bool = False) -> dict:
+def run_repeated(n: int = 10, runs: int = 1, busy_core: bool = False, shared_memory: bool = True) -> dict:
     """``runs`` consecutive :func:`run` s (the last one's figures, plus every run's overhead); with ``busy_core``
     a second process spins on CPU 0 throughout (a robot's other work), and the result says so."""
     import subprocess
@@ -183,7 +184,7 @@ def run_repeated(n: int = 10, runs: int = 1, busy_core: bool = False) -> dict:
     if busy_core:
         spinner = subprocess.Popen([sys.executable, "-c", "import os\nos.sched_setaffinity(0, {0})\nwhile True: pass"])
     try:
-        results = [run(n) for _ in range(runs)]
+        results = [run(n, shared_memory) for _ in range(runs)]
     finally:
         if spinner is not None:
             spinner.kill()

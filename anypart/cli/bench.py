@@ -21,6 +21,9 @@ def bench_latency(n: int = typer.Option(10, help="requests per configuration"),
                   grasps: str = typer.Option("antipodal,contact-graspnet", help="grasp backends for --perception"),
                   runs: int = typer.Option(1, help="consecutive runs (the overhead of each is reported)"),
                   busy_core: bool = typer.Option(False, "--busy-core", help="a second process spins on CPU 0 meanwhile"),
+                  shared_memory: bool = typer.Option(True, "--shared-memory/--no-shared-memory",
+                                                     help="depth to the grasp server through /dev/shm (the local "
+                                                          "cluster's default) or over the socket"),
                   as_json: bool = typer.Option(False, "--json")):
     """In-process vs loopback cluster, with and without the PrepareScene overlap; the bare round trip. With
     --perception: end to end with real perception models instead of the delayed synthetic backends."""
@@ -41,7 +44,7 @@ def bench_latency(n: int = typer.Option(10, help="requests per configuration"),
         return
     from anypart.bench.latency import run_repeated
 
-    res = run_repeated(n, runs, busy_core)
+    res = run_repeated(n, runs, busy_core, shared_memory)
     if as_json:
         print(json.dumps(res))
         return
