@@ -2,11 +2,12 @@
 
 A grasp request allocates and frees tens of arrays of 1-10 MB (a 640 x 480 frame's points, normals, voxel keys)
 in worker threads. With glibc's defaults each of them is its own ``mmap`` (or the freed top of the heap is
-returned to the kernel at once), so every request page-faults its arrays in again: measured on the 2-core
-machine, the antipodal planner's served call took 176 ms of CPU (207 ms wall) against 158 ms for the same call
-in a plain process, 11 ms of the difference in the kernel. Keeping freed memory in the process (a fixed mmap
-threshold of 32 MiB, glibc's largest, and a trim threshold of 256 MiB) made the served call equal the plain
-one (153 ms CPU, 178 ms wall; ``docs/results/bench/latency.json`` has the benchmark's figures).
+returned to the kernel at once), so every request page-faults its arrays in again: measured ad hoc on the
+2-core machine, the antipodal planner's served call took 176 ms of CPU (207 ms wall) against 158 ms for the same
+call in a plain process, 11 ms of the difference in the kernel. Keeping freed memory in the process (a fixed
+mmap threshold of 32 MiB, glibc's largest, and a trim threshold of 256 MiB) made the served call equal the plain
+one (153 ms CPU, 178 ms wall). The benchmark's figures, on and off: ``docs/results/bench/latency.json`` and
+``latency_ablation.json`` (the README's latency section).
 
 The price: a server's resident memory stays near its peak between requests instead of falling back (the peak
 itself, ``VmHWM`` in the benchmarks' JSON, is what bounds it). The standard glibc variables

@@ -2,9 +2,9 @@
 
 A 640 x 480 float32 depth is 1.2 MB; sent over the loopback socket it is copied about eight times on its way
 (serialise, the kernel both ways, gRPC's slices, the message, the field) while the grasp server wakes from idle:
-2.3-2.6 ms of the cluster's overhead (``anypart bench latency``). Through a file in a tmpfs directory it is
-written once and read once (0.3 + 0.3 ms, measured). Triton's system shared memory does the same for
-co-located clients.
+2.3-2.6 ms of the cluster's overhead, timed ad hoc. Through a file in a tmpfs directory it is written once and
+read once (0.3 + 0.3 ms, ad hoc; ``anypart bench latency --no-shared-memory`` compares the two). Triton's system
+shared memory does the same for co-located clients.
 
 How it is kept safe:
 
