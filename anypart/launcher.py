@@ -83,8 +83,12 @@ class LocalCluster:
         return self.procs["orchestrator"].address
 
     def _spawn(self, service: str, port: int, args: list[str], name: str | None = None) -> Proc:
-        log_path = os.path.join(self.log_dir, f"{(name or service).replace('#', '-')}.log")
-        cmd = [sys.executable, "-m", "anypart.cli", "serve", service, "--port", str(port), "--host", self.host, *args,
+        """Start one server; ``port`` 0: the server binds a free port itself and writes it to a port file
+        (:meth:`_bound_address` reads it), so no other process can take it between the choice and the bind."""
+        stem = os.path.join(self.log_dir, (name or service).replace("#", "-"))
+        log_path = stem + ".log"
+        port_args = ["--port", str(port)] + (["--port-file", stem + ".port"] if port == 0 else [])
+        cmd = [sys.executable, "-m", "anypart.cli", "serve", service, *port_args, "--host", self.host, *args,
                *self.extra_args.get(service, [])]
         env = {**os.environ, **self.env}
         env.pop("ANYPART_REUSE_PORT", None)  # never share a port with another cluster
@@ -98,9 +102,26 @@ class LocalCluster:
         # (gRPC's poller restarted on an fd that close_fds had closed: grpc/grpc#43055). The server arranges to
         # end with this process itself (PARENT_PID_ENV, anypart.serve.die_with_parent).
         env[PARENT_PID_ENV] = str(os.getpid())
+        if port == 0 and os.path.exists(stem + ".port"):
+            os.unlink(stem + ".port")
         popen = subprocess.Popen(cmd, stdout=log, stderr=subprocess.STDOUT, env=env, start_new_session=True)
         log.close()
         return Proc(service, f"{self.host}:{port}", popen, log_path, args=args)
+
+    def _bound_address(self, name: str, t_end: float) -> str:
+        """Wait for a server spawned with port 0 to write the port it bound; its address (host:port)."""
+        p = self.procs[name]
+        path = p.log_path[:-len(".log")] + ".port"
+        while not os.path.exists(path):
+            if p.popen.poll() is not None:
+                raise RuntimeError(f"{name} exited with {p.popen.returncode} before binding; log {p.log_path}:\n"
+                                   + open(p.log_path).read()[-3000:])
+            if time.monotonic() > t_end:
+                raise TimeoutError(f"{name} bound no port in time; log {p.log_path}")
+            time.sleep(0.05)
+        with open(path) as f:
+            p.address = f"{self.host}:{int(f.read())}"
+        return p.address
 
     def supervise(self) -> list[tuple[str, int]]:
         """Restart every server that exited, on its port; returns (service, exit code) of each restarted."""
@@ -118,25 +139,28 @@ class LocalCluster:
     def start(self, timeout_s: float = 180.0) -> "LocalCluster":
         if self.shared_memory and SHM_DIR_ENV not in self.env and self.shm_dir is None:
             self.shm_dir = _private_shm_dir()
-        ports = {s: (free_port(self.host) if self.ephemeral else p) for s, p in DEFAULT_PORTS.items()}
+        # ephemeral: every server binds port 0 itself and reports the port (no race with other processes)
+        ports = {s: (0 if self.ephemeral else p) for s, p in DEFAULT_PORTS.items()}
         if self.port:
             ports["orchestrator"] = self.port
-        elif self.ephemeral:
-            ports["orchestrator"] = free_port(self.host)
-        for service, backend in (("detector", self.detector), ("segmenter", self.segmenter), ("grasp", self.grasp)):
-            args = ["--backend", backend] if backend else []
-            self.procs[service] = self._spawn(service, ports[service], args)
-        grasp_addrs = [self.procs["grasp"].address]
-        for k in range(2, self.grasp_replicas + 1):  # further replicas on their own free ports
-            name = f"grasp#{k}"
-            self.procs[name] = self._spawn("grasp", free_port(self.host), self.procs["grasp"].args, name)
-            grasp_addrs.append(self.procs[name].address)
-        grasp_target = grasp_addrs[0] if len(grasp_addrs) == 1 else "ipv4:" + ",".join(grasp_addrs)
-        self.procs["orchestrator"] = self._spawn("orchestrator", ports["orchestrator"], [
-            "--detector-addr", self.procs["detector"].address, "--segmenter-addr", self.procs["segmenter"].address,
-            "--grasp-addr", grasp_target])
+        t_end = time.monotonic() + timeout_s
         try:
-            self._wait(timeout_s)
+            for service, backend in (("detector", self.detector), ("segmenter", self.segmenter), ("grasp", self.grasp)):
+                args = ["--backend", backend] if backend else []
+                self.procs[service] = self._spawn(service, ports[service], args)
+            for k in range(2, self.grasp_replicas + 1):  # further replicas on their own free ports
+                self.procs[f"grasp#{k}"] = self._spawn("grasp", 0, self.procs["grasp"].args, f"grasp#{k}")
+            for name, p in self.procs.items():  # the model servers bind before they load: this is quick
+                if p.address.endswith(":0"):
+                    self._bound_address(name, t_end)
+            grasp_addrs = [p.address for p in self.procs.values() if p.service == "grasp"]
+            grasp_target = grasp_addrs[0] if len(grasp_addrs) == 1 else "ipv4:" + ",".join(grasp_addrs)
+            self.procs["orchestrator"] = self._spawn("orchestrator", ports["orchestrator"], [
+                "--detector-addr", self.procs["detector"].address, "--segmenter-addr", self.procs["segmenter"].address,
+                "--grasp-addr", grasp_target])
+            if ports["orchestrator"] == 0:
+                self._bound_address("orchestrator", t_end)
+            self._wait(max(1.0, t_end - time.monotonic()))
         except BaseException:
             self.stop()
             raise

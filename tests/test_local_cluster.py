@@ -26,6 +26,18 @@ def test_all_four_processes_serve(local_cluster):
     assert {p.status for p in local_cluster.procs.values()} == {"SERVING"}
 
 
+def test_each_server_binds_its_own_free_port(local_cluster):
+    """Ports are not chosen by the launcher and bound later (another process could take one in between): each
+    server binds port 0 and reports the port it got, which is the address the cluster uses."""
+    for name, p in local_cluster.procs.items():
+        with open(f"/proc/{p.popen.pid}/cmdline", "rb") as f:
+            argv = f.read().split(b"\0")
+        assert argv[argv.index(b"--port") + 1] == b"0", name
+        port = int(p.address.rsplit(":", 1)[1])
+        with open(p.log_path[:-len(".log")] + ".port") as f:
+            assert port > 0 and int(f.read()) == port, name
+
+
 def test_each_server_sets_its_thread_budget_and_allocator(local_cluster):
     from anypart.serving.threads import available_cpus
 

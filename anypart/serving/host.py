@@ -3,6 +3,7 @@ from __future__ import annotations
 
 import asyncio
 import logging
+import os
 import signal
 from dataclasses import dataclass
 from typing import Any, Awaitable, Callable
@@ -106,9 +107,10 @@ async def run_forever(host: ServiceHost, on_started: Callable[[], Awaitable[None
                       port_file: str | None = None) -> None:
     """Start, run ``on_started`` (loading, warm-up), serve until SIGTERM/SIGINT, stop gracefully."""
     await host.start()
-    if port_file:
-        with open(port_file, "w") as f:
+    if port_file:  # written whole or not at all: a reader polling for it never sees a part of the number
+        with open(port_file + ".tmp", "w") as f:
             f.write(str(host.port))
+        os.replace(port_file + ".tmp", port_file)
     host.install_signal_handlers()
     if on_started is not None:
         await on_started()
