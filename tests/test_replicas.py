@@ -78,19 +78,55 @@ def test_a_dns_target_is_re_resolved_and_a_replica_that_left_is_closed(monkeypat
         def __init__(self, addr):
             self.addr = addr
 
-        async def close(self):
-            closed.append(self.addr)
+        async def close(self, grace=None):
+            closed.append((self.addr, grace))
 
     rs = replicas.ReplicaSet("dns:///grasp:5", lambda a: (f"stub-{a}", Channel(a)), resolve_every_s=0.0)
 
     async def go():
-        return [sorted(a for a, _ in await rs.order("k")) for _ in range(4)]
+        out = [sorted(a for a, _ in await rs.order("k")) for _ in range(4)]
+        await asyncio.sleep(0)  # the retiring closes run as tasks
+        return out
 
     unresolved, first, second, hiccup = asyncio.run(go())
     assert unresolved == ["dns:///grasp:5"]  # nothing resolved yet: one channel on the name, gRPC resolves it
     assert first == ["10.0.0.1:5", "10.0.0.2:5"] and second == ["10.0.0.2:5", "10.0.0.3:5"]
     assert hiccup == second  # a failed resolution keeps the replicas known so far
-    assert closed == ["dns:///grasp:5", "10.0.0.1:5"]  # the ones that left are closed
+    # the ones that left are closed, after the calls in flight on them (a grace, not a cancel)
+    grace = replicas.ReplicaSet.RETIRE_GRACE_S
+    assert closed == [("dns:///grasp:5", grace), ("10.0.0.1:5", grace)]
+
+
+def test_a_call_in_flight_on_a_replica_that_leaves_the_set_finishes(mug_scene, monkeypatch):
+    """A real grasp server leaves the resolved set while a PredictGrasps with inline depth runs on it: the call
+    completes (its channel closes with a grace), and the next call goes to the replica that stayed."""
+    from anypart.grasp.server import create as gr
+    from anypart.orchestrator import replicas
+
+    reps = [ServerThread(*gr("antipodal", config())) for _ in range(2)]
+    answers = [[r.address for r in reps]]
+    monkeypatch.setattr(replicas, "resolve", lambda target: answers[-1])
+    stages = GrpcStages(Endpoints("127.0.0.1:1", "127.0.0.1:1", "dns:///grasp.test:5"))
+    s, mask = mug_scene, mug_scene.mask("handle")
+
+    async def go():
+        stages._open()
+        stages._grasps.resolve_every_s = 0.0
+        key = next(f"k{i}" for i in range(100) if replicas.rendezvous_order(f"k{i}", answers[0])[0] == reps[0].address)
+        call = asyncio.create_task(stages.predict(key, mask, GraspRequest(top_k=3), 30, depth=s.depth, K=s.K))
+        await asyncio.sleep(0.05)  # the call is on replica 0 now
+        answers.append([reps[1].address])  # replica 0 leaves the set
+        order = await stages._grasp_order("other")
+        grasps = await call
+        await stages.close()
+        return grasps, [a for a, _ in order]
+
+    try:
+        grasps, order = asyncio.run(go())
+    finally:
+        for r in reps:
+            r.stop()
+    assert len(grasps) == 3 and order == [reps[1].address]
 
 
 def test_an_empty_grasp_list_is_refused_at_start():

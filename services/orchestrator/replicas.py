@@ -82,7 +82,10 @@ def rendezvous_order(key: str, addresses: list[str]) -> list[str]:
 class ReplicaSet:
     """One stub per replica address of a target; ``order(key)`` the stubs best first for that key.
 
-    ``make_stub(address) -> (stub, channel)``; a channel is closed when its address leaves the set."""
+    ``make_stub(address) -> (stub, channel)``; when an address leaves the set its channel takes no new calls and
+    is closed once the calls on it have ended (at most ``RETIRE_GRACE_S`` later: then they are cancelled)."""
+
+    RETIRE_GRACE_S = 60.0  # longer than a request's default deadline (30 s)
 
     def __init__(self, target: str, make_stub: Callable[[str], tuple[Any, Any]], resolve_every_s: float = 30.0):
         self.target = target
@@ -94,6 +97,7 @@ class ReplicaSet:
         self._stubs: dict[str, tuple[Any, Any]] = {}
         self._resolved_at = -1e18
         self._lock = asyncio.Lock()
+        self._retiring: set[asyncio.Task] = set()  # closes of channels whose address left, waiting on their calls
 
     def _fresh(self) -> bool:
         return bool(self._stubs) and time.monotonic() - self._resolved_at < self.resolve_every_s
@@ -117,8 +121,10 @@ class ReplicaSet:
                 if a not in self._stubs:
                     self._stubs[a] = self._make(a)
             for a in [a for a in self._stubs if a not in addrs]:
-                _, ch = self._stubs.pop(a)
-                await ch.close()
+                _, ch = self._stubs.pop(a)  # no new call picks it; the ones in flight finish first
+                task = asyncio.create_task(ch.close(grace=self.RETIRE_GRACE_S))
+                self._retiring.add(task)
+                task.add_done_callback(self._retiring.discard)
 
     async def order(self, key: str) -> list[tuple[str, Any]]:
         """(address, stub) pairs, the key's replica first."""
@@ -126,5 +132,8 @@ class ReplicaSet:
         return [(a, self._stubs[a][0]) for a in rendezvous_order(key, list(self._stubs))]
 
     async def close(self) -> None:
+        for task in list(self._retiring):  # shutting down: no grace for the retiring channels either
+            task.cancel()
+        await asyncio.gather(*self._retiring, return_exceptions=True)
         await asyncio.gather(*(ch.close() for _, ch in self._stubs.values()))
         self._stubs.clear()
