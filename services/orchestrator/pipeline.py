@@ -185,25 +185,11 @@ def encode_response(job: GraspJob, seen: Perceived, grasps: GraspSet, timings: d
     return resp
 
 
-async def run_job(job: GraspJob, stages: Stages, deadline: Deadline, overlap: bool = True,
-                  tm: StageClock | None = None) -> tuple[Perceived, GraspSet, dict[str, float]]:
-    """Steps 2 and 3 with the scene prepared at t=0, overlapping perception (``overlap=False``: before it, the
-    paper's serial order, for benchmarks). Returns what was perceived, the grasps and the stage timings (ms)."""
-    t_start = time.perf_counter()
-    tm = tm or StageClock()
-    # The scene's key is ours, never the caller's string: two callers that send one request id cannot
-    # read or replace each other's prepared scene.
-    scene_key = uuid.uuid4().hex
-    if job.provided_mask is not None:
-        # nothing to overlap: one PredictGrasps with the depth inline (one round trip, no cached scene), not
-        # PrepareScene then PredictGrasps
-        seen = Perceived(job.provided_mask, None, 1.0)
-        t = time.perf_counter()
-        grasps = await predict(job, scene_key, False, seen.mask, stages, deadline)
-        tm.add("predict_grasps", t)
-        tm.ms["total"] = (time.perf_counter() - t_start) * 1000.0
-        return seen, grasps, tm.ms
-
+async def _perceive_beside_prepare(job: GraspJob, stages: Stages, deadline: Deadline, scene_key: str, overlap: bool,
+                                   tm: StageClock) -> tuple[Perceived, bool]:
+    """Step 2 with PrepareScene started first and running beside it (``overlap=False``: before it). Returns what
+    was perceived and whether the scene was prepared (a failed preparation is not an error: step 3 then sends
+    the depth inline)."""
     async def prepare():
         t = time.perf_counter()
         await stages.prepare_scene(scene_key, job.depth, job.K, deadline.left("prepare_scene"))
@@ -222,12 +208,30 @@ async def run_job(job: GraspJob, stages: Stages, deadline: Deadline, overlap: bo
         except NotFound:
             prepared = False
         tm.add("wait_prepare", t_wait)
-        t = time.perf_counter()
-        grasps = await predict(job, scene_key, prepared, seen.mask, stages, deadline)
-        tm.add("predict_grasps", t)
+        return seen, prepared
     finally:
         if not prep.done():
             prep.cancel()
+
+
+async def run_job(job: GraspJob, stages: Stages, deadline: Deadline, overlap: bool = True,
+                  tm: StageClock | None = None) -> tuple[Perceived, GraspSet, dict[str, float]]:
+    """Steps 2 and 3 with the scene prepared at t=0, overlapping perception (``overlap=False``: before it, the
+    paper's serial order, for benchmarks). Returns what was perceived, the grasps and the stage timings (ms)."""
+    t_start = time.perf_counter()
+    tm = tm or StageClock()
+    # The scene's key is ours, never the caller's string: two callers that send one request id cannot
+    # read or replace each other's prepared scene.
+    scene_key = uuid.uuid4().hex
+    if job.provided_mask is not None:
+        # nothing to overlap: one PredictGrasps with the depth inline (one round trip, no cached scene), not
+        # PrepareScene then PredictGrasps
+        seen, prepared = Perceived(job.provided_mask, None, 1.0), False
+    else:
+        seen, prepared = await _perceive_beside_prepare(job, stages, deadline, scene_key, overlap, tm)
+    t = time.perf_counter()
+    grasps = await predict(job, scene_key, prepared, seen.mask, stages, deadline)
+    tm.add("predict_grasps", t)
     tm.ms["total"] = (time.perf_counter() - t_start) * 1000.0
     return seen, grasps, tm.ms
 
