@@ -18,11 +18,47 @@ from anypart.services import DEFAULT_PORTS, PARENT_PID_ENV, check_address, descr
 _SHM_USERS = ("orchestrator", "grasp")  # the servers that hand depth frames through shared memory
 
 
+_SHM_ROOT = "/dev/shm"
+_SHM_PREFIX = "anypart-shm-"  # + the launcher's pid + "-" + mkdtemp's random part
+
+
 def _private_shm_dir() -> str | None:
-    """A new mode-0700 directory under /dev/shm (tmpfs) for this cluster's frames; None where there is none."""
-    if not (os.path.isdir("/dev/shm") and os.access("/dev/shm", os.W_OK)):
+    """A new mode-0700 directory under /dev/shm (tmpfs) for this cluster's frames, after removing the ones of this
+    user's launchers that died without stopping (SIGKILL); None where there is no /dev/shm."""
+    if not (os.path.isdir(_SHM_ROOT) and os.access(_SHM_ROOT, os.W_OK)):
         return None
-    return tempfile.mkdtemp(prefix="anypart-shm-", dir="/dev/shm")
+    remove_orphaned_shm_dirs()
+    return tempfile.mkdtemp(prefix=f"{_SHM_PREFIX}{os.getpid()}-", dir=_SHM_ROOT)
+
+
+def _alive(pid: int) -> bool:
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return False
+    except PermissionError:  # another user's process
+        return True
+    return True
+
+
+def remove_orphaned_shm_dirs(root: str = _SHM_ROOT) -> list[str]:
+    """Remove this user's launcher directories whose launcher process is gone; the paths removed."""
+    import shutil
+
+    removed = []
+    for name in os.listdir(root):
+        pid = name[len(_SHM_PREFIX):].split("-", 1)[0]
+        path = os.path.join(root, name)
+        if not (name.startswith(_SHM_PREFIX) and pid.isdigit()) or _alive(int(pid)):
+            continue
+        try:
+            if os.lstat(path).st_uid != os.getuid() or os.path.islink(path):
+                continue
+        except FileNotFoundError:
+            continue
+        shutil.rmtree(path, ignore_errors=True)
+        removed.append(path)
+    return removed
 
 
 def _peak_rss_mb(pid: int) -> float | None:

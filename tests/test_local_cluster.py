@@ -192,13 +192,16 @@ def test_servers_end_when_their_launcher_is_killed():
     import signal
     import time
 
+    from anypart.launcher import remove_orphaned_shm_dirs
+
     code = ("import json, time\nfrom anypart.launcher import LocalCluster\n"
             "c = LocalCluster('synthetic', 'synthetic', None, port=0, ephemeral=True).start(timeout_s=120)\n"
-            "print(json.dumps([p.popen.pid for p in c.procs.values()]), flush=True)\ntime.sleep(600)\n")
+            "print(json.dumps([p.popen.pid for p in c.procs.values()] + [c.shm_dir]), flush=True)\n"
+            "time.sleep(600)\n")
     launcher = subprocess.Popen([sys.executable, "-c", code], stdout=subprocess.PIPE, text=True,
                                 env={**os.environ, "HF_HUB_OFFLINE": "1"})
     try:
-        pids = json.loads(launcher.stdout.readline())
+        *pids, shm_dir = json.loads(launcher.stdout.readline())
         assert len(pids) == 4 and all(os.path.exists(f"/proc/{p}") for p in pids)
         launcher.send_signal(signal.SIGKILL)
         launcher.wait(10)
@@ -215,6 +218,9 @@ def test_servers_end_when_their_launcher_is_killed():
             time.sleep(0.2)
             alive = [p for p in pids if running(p)]
         assert not alive, f"servers outlived their launcher: {alive}"
+        # its shared-memory directory outlives it, until the next launcher's start removes it
+        assert os.path.isdir(shm_dir) and str(launcher.pid) in os.path.basename(shm_dir)
+        assert shm_dir in remove_orphaned_shm_dirs() and not os.path.exists(shm_dir)
     finally:
         if launcher.poll() is None:
             launcher.kill()
