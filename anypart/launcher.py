@@ -2,6 +2,7 @@
 from __future__ import annotations
 
 import os
+import shutil
 import signal
 import socket
 import subprocess
@@ -43,8 +44,6 @@ def _alive(pid: int) -> bool:
 
 def remove_orphaned_shm_dirs(root: str = _SHM_ROOT) -> list[str]:
     """Remove this user's launcher directories whose launcher process is gone; the paths removed."""
-    import shutil
-
     removed = []
     for name in os.listdir(root):
         pid = name[len(_SHM_PREFIX):].split("-", 1)[0]
@@ -239,8 +238,6 @@ class LocalCluster:
                 p.popen.kill()
                 p.popen.wait()
         if self.shm_dir is not None:  # our own directory: frames of calls cut short go with it
-            import shutil
-
             shutil.rmtree(self.shm_dir, ignore_errors=True)
             self.shm_dir = None
 

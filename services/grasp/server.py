@@ -39,10 +39,12 @@ class GraspServicer(grasp_pb2_grpc.GraspServiceServicer, ModelServicer):
         # each backend's own score otherwise (it measured better for antipodal: see the README); or force one
         self.ranking = ranking or os.environ.get("ANYPART_GRASP_RANKING", "auto")
 
-    async def _scene(self, depth_msg, k_msg, shm_key: str = ""):
+    async def _scene(self, depth_msg, k_msg, shm_key: str = "", data: bytes | None = None):
+        """Decode and prepare a scene off the loop; the pixels from shared memory (``shm_key``), or ``data`` when
+        the caller has read the message's bytes already (each read of a bytes field copies it), or the message."""
         def decode_and_prepare():
-            data = read_frame(self.shm_dir, shm_key, depth_nbytes(depth_msg), "depth_shm_key") if shm_key else None
-            depth = decode_depth(depth_msg, "depth", data)
+            pixels = read_frame(self.shm_dir, shm_key, depth_nbytes(depth_msg), "depth_shm_key") if shm_key else data
+            depth = decode_depth(depth_msg, "depth", pixels)
             return prepare_scene(depth, decode_intrinsics(k_msg, "intrinsics", size=depth.shape))
 
         return await asyncio.to_thread(decode_and_prepare)
@@ -64,8 +66,9 @@ class GraspServicer(grasp_pb2_grpc.GraspServiceServicer, ModelServicer):
         clock = StageClock()
         t0 = time.perf_counter()
         cached = False
-        if request.HasField("depth") and (request.depth.data or request.depth_shm_key):
-            scene = await self._scene(request.depth, request.intrinsics, request.depth_shm_key)
+        inline = request.depth.data if request.HasField("depth") and not request.depth_shm_key else b""
+        if inline or (request.HasField("depth") and request.depth_shm_key):
+            scene = await self._scene(request.depth, request.intrinsics, request.depth_shm_key, inline or None)
         else:
             scene = self.cache.get(request.request_id) if request.request_id else None
             if scene is None:
