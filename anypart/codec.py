@@ -180,9 +180,10 @@ def decode_depth(msg: pb.DepthImage, field: str = "depth", data: bytes | bytearr
 def decode_image_and_depth(request, wants_depth: bool) -> tuple[np.ndarray, np.ndarray | None]:
     """A Detect / Segment request's image, and its depth when the backend uses depth and one came (same size)."""
     image = decode_image(request.image, "image")
-    if not (wants_depth and request.HasField("depth") and request.depth.data):
+    data = request.depth.data if wants_depth and request.HasField("depth") else b""  # one read (each copies)
+    if not data:
         return image, None
-    depth = decode_depth(request.depth, "depth")
+    depth = decode_depth(request.depth, "depth", data)
     if depth.shape != image.shape[:2]:
         raise InvalidArgument(f"depth is {depth.shape[1]}x{depth.shape[0]} but the image is "
                               f"{image.shape[1]}x{image.shape[0]}", field="depth")
@@ -297,16 +298,18 @@ def encode_mask(mask: np.ndarray, encoding: int = pb.MASK_ENCODING_RLE) -> pb.Ma
 def decode_mask(msg: pb.Mask, field: str = "mask", shape: tuple[int, int] | None = None) -> np.ndarray:
     """A boolean H x W mask; ``shape`` (H, W) when it must match an image."""
     if msg.encoding == pb.MASK_ENCODING_PNG:
-        if not msg.data:
+        data = msg.data  # one read: each read of a bytes field copies it
+        if not data:
             raise InvalidArgument("PNG mask data is empty", field=f"{field}.data")
-        mask = _imdecode(msg.data, cv2.IMREAD_GRAYSCALE, field) > 0
+        mask = _imdecode(data, cv2.IMREAD_GRAYSCALE, field) > 0
     else:
         _check_size(msg.width, msg.height, field)
         if msg.encoding == pb.MASK_ENCODING_RAW:
-            if len(msg.data) != msg.width * msg.height:
-                raise InvalidArgument(f"byte length {len(msg.data)} does not match width x height = "
+            data = msg.data
+            if len(data) != msg.width * msg.height:
+                raise InvalidArgument(f"byte length {len(data)} does not match width x height = "
                                       f"{msg.width * msg.height}", field=f"{field}.data")
-            mask = np.frombuffer(msg.data, np.uint8).reshape(msg.height, msg.width) > 0
+            mask = np.frombuffer(data, np.uint8).reshape(msg.height, msg.width) > 0
         elif msg.encoding == pb.MASK_ENCODING_RLE:
             try:
                 mask = rle_decode(list(msg.counts), msg.height, msg.width)
