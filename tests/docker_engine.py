@@ -66,6 +66,15 @@ def run(cmd, env=None, timeout=1800, check=True, **kw):
     return r
 
 
+
+def _service_requirements() -> str:
+    """The base dependencies and the service extras, as pyproject.toml lists them (one per line)."""
+    import tomllib
+
+    project = tomllib.loads((ROOT / "pyproject.toml").read_text())["project"]
+    extras = project["optional-dependencies"]
+    return "\n".join([*project["dependencies"], *(r for e in ("detector", "segmenter", "grasp") for r in extras[e])])
+
 class Engine:
     def __init__(self):
         self.cache = cache_dir()
@@ -189,12 +198,13 @@ class Engine:
         # a reproducible wheel (fixed timestamps): unchanged sources keep the image layers cached
         run([sys.executable, "-m", "pip", "wheel", "--no-deps", "--no-build-isolation", "-q", "-w", str(dist),
              str(ROOT)], env={**os.environ, "SOURCE_DATE_EPOCH": "315532800"}, timeout=600)
-        stamp = wh / ".complete"
-        if not stamp.exists():
+        # complete for these requirements: a changed dependency list downloads again (into the same directory)
+        stamp, wanted = wh / ".complete", _service_requirements()
+        if not stamp.exists() or stamp.read_text() != wanted:
             wh.mkdir(exist_ok=True)
             run([sys.executable, "-m", "pip", "download", "-q", "-d", str(wh), "--find-links", str(dist),
                  "anypart[detector,segmenter,grasp]"], timeout=1800)
-            stamp.touch()
+            stamp.write_text(wanted)
         return wh
 
     def build_all(self) -> None:

@@ -63,3 +63,31 @@ def test_the_table_plane_and_the_box_top_get_their_true_normals():
     far_from_edges = flat & (np.hypot(pts_w[:, 0], pts_w[:, 1]) > 0.12) | flat & (pts_w[:, 2] > 0.03)
     dots = scene.normals[far_from_edges] @ up_cam
     assert far_from_edges.sum() > 500 and np.quantile(dots, 0.05) > 0.999
+
+
+def test_a_scene_prepared_without_normals_estimates_the_same_ones_at_first_use():
+    s = render([Box((0.0, 0.0, 0.03), (0.05, 0.12, 0.06), 0.4)], look_at((0.0, -0.35, 0.45), (0.0, 0.0, 0.04)))
+    eager, lazy = prepare_scene(s.depth, s.K), prepare_scene(s.depth, s.K, normals=False)
+    assert lazy._normals is None and eager._normals is not None
+    assert np.array_equal(lazy.points, eager.points) and np.array_equal(lazy.up, eager.up)
+    assert np.array_equal(lazy.normals, eager.normals)
+    assert lazy.normals is lazy.normals  # estimated once
+
+
+def test_the_grasp_server_prepares_normals_only_for_the_quality_ranking():
+    import asyncio
+
+    from anypart.codec import encode_depth, encode_intrinsics
+    from anypart.grasp.backends.antipodal import AntipodalBackend
+    from anypart.grasp.server import GraspServicer
+    from anypart.v1 import grasp_pb2
+
+    s = render([Box((0.0, 0.0, 0.03), (0.05, 0.12, 0.06), 0.4)], look_at((0.0, -0.35, 0.45), (0.0, 0.0, 0.04)))
+    for ranking, has_normals in (("backend", False), ("quality", True)):
+        servicer = GraspServicer(AntipodalBackend(), ranking=ranking, shm_dir="")
+        servicer.backend.load()
+        servicer.ready = True
+        req = grasp_pb2.PrepareSceneRequest(request_id="r", depth=encode_depth(s.depth),
+                                            intrinsics=encode_intrinsics(s.K))
+        asyncio.run(servicer.PrepareScene(req, None))
+        assert (servicer.cache.get("r")._normals is not None) is has_normals, ranking

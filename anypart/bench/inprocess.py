@@ -23,10 +23,16 @@ class InProcessStages:
             self._cache = SceneCache()
         return self._cache
 
+    def _scene_normals(self) -> bool:
+        """Scene normals where the ranking reads them, as the grasp server decides."""
+        from anypart.grasp.stage import resolve_ranking
+
+        return resolve_ranking(self.grasp) == "quality"
+
     async def prepare_scene(self, key, depth, K, timeout):
         from anypart.grasp.scene import prepare_scene
 
-        self.cache.put(key, await asyncio.to_thread(prepare_scene, depth, K))
+        self.cache.put(key, await asyncio.to_thread(prepare_scene, depth, K, normals=self._scene_normals()))
 
     async def detect(self, rid, rgb, prompts, timeout, depth=None):
         from anypart.detection import detect
@@ -44,7 +50,8 @@ class InProcessStages:
         from anypart.grasp.scene import prepare_scene
         from anypart.grasp.stage import predict_grasps, resolve_ranking
 
-        scene = self.cache.get(key) if depth is None else await asyncio.to_thread(prepare_scene, depth, K)
+        scene = self.cache.get(key) if depth is None else await asyncio.to_thread(
+            prepare_scene, depth, K, normals=self._scene_normals())
         if scene is None:
             return None
         return await asyncio.to_thread(predict_grasps, self.grasp, scene, mask, top_k=int(request.top_k),

@@ -17,6 +17,7 @@ from __future__ import annotations
 
 import math
 
+import numpy as np
 import torch
 from torch import nn
 
@@ -45,7 +46,10 @@ def mlp(channels) -> nn.Sequential:
 def farthest_point_sample(pos: torch.Tensor, n: int, start: int = 0) -> torch.Tensor:
     """Indices of n points chosen greedily, each the farthest from those chosen before (ties: lowest index)."""
     if pos.device.type == "cpu":
-        return torch.from_numpy(_fps_numpy(pos.detach().numpy(), n, start))
+        from anypart.grasp import kernels
+
+        fn = kernels.farthest_point_sample if kernels.available() else _fps_numpy
+        return torch.from_numpy(fn(pos.detach().numpy(), n, start))
     N = pos.shape[0]
     n = min(n, N)
     idx = torch.empty(n, dtype=torch.long, device=pos.device)
@@ -90,11 +94,21 @@ def _fps_numpy(pos, n: int, start: int = 0):
 
 
 def ball_query_multi(src: torch.Tensor, centers: torch.Tensor, radii, k: int = MAX_NEIGHBOURS):
-    """ball_query for several radii at once; on the CPU through a KD-tree (scipy), on a GPU by brute force."""
+    """ball_query for several radii at once; on the CPU by a compiled loop that stops at the k-th hit
+    (``anypart.grasp.kernels``, numba) or, without numba, through a KD-tree (scipy); on a GPU by brute force."""
     if src.device.type != "cpu":
         d2 = torch.cdist(centers, src, compute_mode="donot_use_mm_for_euclid_dist").pow_(2)
         return [ball_query(src, centers, r, k, d2=d2) for r in radii]
+    from anypart.grasp import kernels
     from anypart.torch_utils import ieee_denormals
+
+    if kernels.available():
+        S, C = src.detach().numpy(), centers.detach().numpy()
+        out = []
+        for r in radii:
+            idx, count = kernels.ball_query(S, C, r, k, workers=compute_threads())
+            out.append((torch.from_numpy(idx), torch.from_numpy(np.arange(k)[None] < count[:, None])))
+        return out
 
     with ieee_denormals():  # cKDTree crashes in flush-to-zero mode (see ieee_denormals)
         return _ball_query_kdtree(src.detach().numpy(), centers.detach().numpy(), radii, k)

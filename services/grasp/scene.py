@@ -126,7 +126,7 @@ class Scene:
     depth: np.ndarray  # H x W, metres
     K: Intrinsics
     points: np.ndarray  # (N, 3) voxel-downsampled scene cloud, camera frame
-    normals: np.ndarray  # (N, 3) unit, toward the camera
+    _normals: np.ndarray | None  # (N, 3) unit, toward the camera; None: estimated at first use (``normals``)
     tree: cKDTree
     coarse_points: np.ndarray  # (M, 3) the cloud at COARSE_VOXEL_M, for fast candidate rejection
     coarse_tree: cKDTree
@@ -134,14 +134,28 @@ class Scene:
     plane_d: float  # up . p + plane_d = 0 on the support plane
     prepare_ms: float = 0.0
     created: float = field(default_factory=time.monotonic)
+    _lock: threading.Lock = field(default_factory=threading.Lock, repr=False, compare=False)
 
     @property
     def shape(self) -> tuple[int, int]:
         return self.depth.shape  # type: ignore[return-value]
 
+    @property
+    def normals(self) -> np.ndarray:
+        """(N, 3) unit normals of ``points``, toward the camera: estimated here, once, if the scene was prepared
+        without them (only the quality model reads them)."""
+        if self._normals is None:
+            with self._lock:
+                if self._normals is None:
+                    self._normals = estimate_normals(self.points, self.tree)
+        return self._normals
 
-def prepare_scene(depth: np.ndarray, K: Intrinsics, voxel: float = VOXEL_M) -> Scene:
-    """Back-project (at most MAX_SCENE_POINTS points: a pixel stride beyond that), voxelise, normals, KD-tree."""
+
+def prepare_scene(depth: np.ndarray, K: Intrinsics, voxel: float = VOXEL_M, normals: bool = True) -> Scene:
+    """Back-project (at most MAX_SCENE_POINTS points: a pixel stride beyond that), voxelise, KD-tree, support
+    plane, and the normals unless ``normals=False`` (then ``Scene.normals`` estimates them at first use: about
+    60 % of the preparation of a 640x480 frame, and only the quality model reads them; the grasp server asks for
+    them when its ranking is the quality model's)."""
     t0 = time.perf_counter()
     n_valid = int(np.count_nonzero((depth > 0) & (depth < MAX_RANGE_M)))
     if n_valid < 10:
@@ -156,10 +170,10 @@ def prepare_scene(depth: np.ndarray, K: Intrinsics, voxel: float = VOXEL_M) -> S
     pts, _ = backproject(depth_for_points, K)
     pts = voxel_downsample(pts, voxel)
     tree = cKDTree(pts)
-    normals = estimate_normals(pts, tree)
+    scene_normals = estimate_normals(pts, tree) if normals else None
     coarse = voxel_downsample(pts, COARSE_VOXEL_M)
     up, d, _ = support_plane(pts, np.random.default_rng(0))
-    return Scene(depth, K, pts, normals, tree, coarse, cKDTree(coarse), up, d, (time.perf_counter() - t0) * 1000.0)
+    return Scene(depth, K, pts, scene_normals, tree, coarse, cKDTree(coarse), up, d, (time.perf_counter() - t0) * 1000.0)
 
 
 class SceneCache:

@@ -45,7 +45,10 @@ class GraspServicer(grasp_pb2_grpc.GraspServiceServicer, ModelServicer):
         def decode_and_prepare():
             pixels = read_frame(self.shm_dir, shm_key, depth_nbytes(depth_msg), "depth_shm_key") if shm_key else data
             depth = decode_depth(depth_msg, "depth", pixels)
-            return prepare_scene(depth, decode_intrinsics(k_msg, "intrinsics", size=depth.shape))
+            # scene normals only where the ranking reads them (the quality model): the other backends estimate
+            # their own on the part, or need none
+            return prepare_scene(depth, decode_intrinsics(k_msg, "intrinsics", size=depth.shape),
+                                 normals=self._ranking() == "quality")
 
         return await asyncio.to_thread(decode_and_prepare)
 

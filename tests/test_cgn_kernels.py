@@ -1,0 +1,69 @@
+"""The compiled graph kernels (``anypart.grasp.kernels``, numba) against the numpy / scipy versions they replace.
+
+The ball query must return the same first-k-by-index neighbours as the KD-tree path (which
+``test_cgn_equivalence`` ties to torch-cluster's semantics), and FPS the same indices as the numpy loop, on
+clouds with sparse and dense balls, duplicate points (ties) and fewer points than k.
+"""
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+torch = pytest.importorskip("torch")
+pytest.importorskip("scipy")
+
+from anypart.grasp import cgn_model, kernels  # noqa: E402
+from anypart.torch_utils import ieee_denormals  # noqa: E402
+
+
+def _clouds():
+    rng = np.random.default_rng(0)
+    table = np.c_[rng.uniform(-0.15, 0.15, (6000, 2)), rng.normal(0, 0.001, 6000)]
+    mug = rng.normal([0.0, 0.0, 0.05], [0.03, 0.03, 0.03], (4000, 3))
+    dense = np.concatenate([table, mug]).astype(np.float32)
+    rng.shuffle(dense)
+    grid = (np.round(rng.uniform(0, 0.1, (3000, 3)) * 50) / 50).astype(np.float32)  # many exact duplicates: ties
+    return {"dense": dense, "grid": grid, "few": rng.uniform(0, 0.05, (40, 3)).astype(np.float32)}
+
+
+def test_the_kernels_are_available_where_the_grasp_extra_is_installed():
+    assert kernels.available(), "numba is part of the grasp extra (pyproject.toml); make setup installs it"
+
+
+@pytest.mark.parametrize("name", ["dense", "grid", "few"])
+@pytest.mark.parametrize("workers", [1, 2])
+def test_ball_query_equals_the_kdtree_path(name, workers):
+    S = _clouds()[name]
+    C = S[cgn_model._fps_numpy(S, min(512, len(S)))]
+    radii = (0.01, 0.02, 0.04, 0.08)
+    with ieee_denormals():
+        ref = cgn_model._ball_query_kdtree(S, C, radii, 64)
+    for r, (idx_ref, valid_ref) in zip(radii, ref):
+        idx, count = kernels.ball_query(S, C, r, 64, workers=workers)
+        valid = np.arange(64)[None] < count[:, None]
+        assert np.array_equal(valid, valid_ref.numpy()), r
+        assert np.array_equal(np.where(valid, idx, -1), np.where(valid, idx_ref.numpy(), -1)), r
+        # and what the kernel claims holds: in the ball, ascending, the first ones
+        d2 = ((S[None].astype(np.float64) - C[:, None].astype(np.float64)) ** 2).sum(-1)
+        for m in range(0, len(C), 37):
+            inside = np.nonzero(d2[m] <= r * r)[0]
+            assert idx[m, :count[m]].tolist() == inside[:64].tolist()
+
+
+def test_ball_query_multi_is_the_same_with_and_without_the_kernels(monkeypatch):
+    S = torch.from_numpy(_clouds()["dense"])
+    C = S[:300]
+    fast = cgn_model.ball_query_multi(S, C, (0.02, 0.04))
+    monkeypatch.setattr(kernels, "available", lambda: False)
+    slow = cgn_model.ball_query_multi(S, C, (0.02, 0.04))
+    for (a, va), (b, vb) in zip(fast, slow):
+        assert torch.equal(va, vb)
+        assert torch.equal(torch.where(va, a, -1), torch.where(vb, b, -1))
+
+
+@pytest.mark.parametrize("name", ["dense", "grid", "few"])
+def test_fps_equals_the_numpy_loop(name):
+    S = _clouds()[name]
+    for n, start in ((min(2048, len(S)), 0), (min(100, len(S)), 7)):
+        assert np.array_equal(kernels.farthest_point_sample(S, n, start), cgn_model._fps_numpy(S, n, start))
+    assert kernels.farthest_point_sample(S, 0).shape == (0,)
