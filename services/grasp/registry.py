@@ -17,7 +17,7 @@ GRASP_BACKENDS.register("anygrasp", "anypart.grasp.backends.anygrasp:AnyGraspBac
 
 # The backend that measured best on held-out variants (README, "Grasp backends"): `anypart bench grasp`'s open-loop
 # runs on seed-4 variants, success of the top grasp: antipodal 97.0 %, hybrid 84.8 %, contact-graspnet 78.8 %;
-# antipodal is also the fastest (77 ms vs 905 / 676 ms per stage there).
+# antipodal is also the fastest (stage medians there 80 ms vs 295 / 563 ms for contact-graspnet / hybrid).
 DEFAULT_GRASP = "antipodal"
 
 
