@@ -45,8 +45,7 @@ class ModelServicer:
         try:
             await self.run(self.backend.load)
             await self.run(self.backend.warmup)
-            self.ready = True
-            self.backend.message = ""
+            self.ready = True  # the backend's own message (a degraded mode it runs in) stays
             log.info("backend %s (%s) ready on %s", self.backend.name, self.backend.model_id, self.backend.device)
             if host is not None:
                 await host.set_serving(True)

@@ -16,6 +16,7 @@ robot client commands), and the collision check uses that opening.
 from __future__ import annotations
 
 import importlib.util
+import logging
 import os
 import pathlib
 
@@ -27,6 +28,8 @@ from anypart.geometry import backproject
 from anypart.grasp.scene import Scene
 from anypart.grasps import GraspSet, stack_poses
 from anypart.hand import MAX_OPENING_M
+
+log = logging.getLogger(__name__)
 
 GRIPPER_DEPTH_M = 0.1034  # contact to gripper base, as the checkpoint was trained
 FPS_POOL = 6000  # contact candidates are sampled by FPS from this many of the 20k points (speed)
@@ -95,7 +98,13 @@ class ContactGraspNetBackend(GraspBackend):
         from anypart.grasp.cgn_model import FoldedContactGraspNet, load_checkpoint
         from anypart.torch_utils import setup_torch
 
+        from anypart.grasp import kernels
+
         self.device = setup_torch(self.threads, self.device)
+        if self.device == "cpu" and not kernels.available():
+            self.message = ("numba is not installed: the ball query and FPS run through scipy / numpy, about 150 ms "
+                            "slower per call here (install the grasp extra)")
+            log.warning("contact-graspnet: %s", self.message)
         # served with its batch norms folded and heads fused: the same function (tests/test_cgn_equivalence.py)
         self.model = FoldedContactGraspNet(load_checkpoint(path).to(self.device))
         self.model_id = f"{self.default_model_id} ({path})"
