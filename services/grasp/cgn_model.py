@@ -425,10 +425,11 @@ class FoldedContactGraspNet:
         for s in range(0, M, step):
             nb = idx[s:s + step]
             m = nb.shape[0]
-            rel = (src[nb] - centers[s:s + step, None]).reshape(m * K, 3)
+            flat = nb.reshape(-1)
+            rel = (src.index_select(0, flat).view(m, K, 3) - centers[s:s + step, None]).view(m * K, 3)
             h = torch.addmm(f.b[0], rel, wt_rel)
             if hx is not None:
-                h.add_(hx[nb.reshape(-1)])
+                h.add_(hx.index_select(0, flat))
             h = f.hidden(torch.relu_(h), start=1).reshape(m, K, -1)
             out[s:s + m] = h.amax(dim=1)  # amax: no indices (max(dim).values computes them: 14x slower here)
             if len(neg):
