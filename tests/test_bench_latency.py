@@ -32,6 +32,7 @@ def test_latency_benchmark_reports_each_configuration_and_stops_its_spinner():
     assert res["overhead_paired_ms"] == sorted(c - i for c, i in zip(pairs["cluster"], pairs["in_process"]))[4]
     assert res["shared_memory"]  # the local cluster's default: depth to the grasp server through /dev/shm
     assert res["overhead_paired_runs_ms"] == [res["overhead_paired_ms"]]
+    assert res["overhead_samples_runs_ms"] == [pairs]
     # the synthetic perception's delays are really spent (the servers got their -o delay_s)
     assert res["stages_ms"]["detect"] >= 150 and res["stages_ms"]["segment"] >= 150
     assert set(res["peak_rss_mb"]) == {"detector", "segmenter", "grasp", "orchestrator"}

@@ -190,6 +190,8 @@ def run_repeated(n: int = 10, runs: int = 1, busy_core: bool = False, shared_mem
             spinner.kill()
             spinner.wait()
     out = results[-1]
+    # every run's pairs, so each run's figures can be recomputed from the JSON (overhead_samples_ms: the last run's)
+    out["overhead_samples_runs_ms"] = [r["overhead_samples_ms"] for r in results]
     out.update(runs=runs, busy_core=busy_core, n=n, overhead_runs_ms=[r["overhead_ms"] for r in results],
                overhead_max_ms=max(r["overhead_ms"] for r in results),
                overhead_paired_runs_ms=[r["overhead_paired_ms"] for r in results],
