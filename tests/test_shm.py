@@ -125,3 +125,65 @@ def test_a_grasp_server_without_the_directory_gets_depth_inline(monkeypatch, shm
     assert len(first) == 3 and len(second) == 3
     assert off is None and "SHM_DISABLED" in caplog.text  # said once, then inline for good
     assert os.listdir(shm_dir) == []
+
+
+@pytest.mark.parametrize("use_shm", [True, False])
+def test_large_frames_are_copied_off_the_event_loop(shm_dir, monkeypatch, use_shm):
+    """A frame above LOOP_COPY_MAX_BYTES is written to shared memory / encoded into the request in a worker
+    thread (the loop serves every other caller meanwhile); a 640x480 one stays on the loop (a thread hop costs
+    more than its copy)."""
+    import threading
+
+    from anypart.geometry import Intrinsics
+    from anypart.orchestrator import stages as st
+    from anypart.v1 import common_pb2
+
+    threads: list[tuple[str, str]] = []
+
+    def recording(name, fn):
+        def wrapper(*args, **kwargs):
+            threads.append((name, threading.current_thread().name))
+            return fn(*args, **kwargs)
+        return wrapper
+
+    monkeypatch.setattr(st, "encode_depth", recording("encode_depth", st.encode_depth))
+    monkeypatch.setattr(st, "encode_image", recording("encode_image", st.encode_image))
+    stages = st.GrpcStages(st.Endpoints("127.0.0.1:1", "127.0.0.1:1", "127.0.0.1:1"),
+                           shm_dir=shm_dir if use_shm else None)
+    if use_shm:
+        monkeypatch.setattr(stages._shm, "put", recording("shm.put", stages._shm.put))
+    sent = []
+
+    async def fake_grasp_call(method, request, timeout, scene_key, first=None):
+        sent.append(request)
+        return "127.0.0.1:1", None
+
+    async def fake_call(stage, method, request, timeout, request_id):
+        sent.append(request)
+        return type("R", (), {"boxes": []})()
+
+    monkeypatch.setattr(stages, "_grasp_call", fake_grasp_call)
+    monkeypatch.setattr(stages, "_call", fake_call)
+    K = Intrinsics(500.0, 500.0, 320.0, 240.0)
+
+    async def main():
+        loop_thread = threading.current_thread().name
+        for h, w in ((480, 640), (1536, 2048)):  # 1.2 MB and 12.6 MB of float32
+            threads.clear()
+            depth = np.full((h, w), 0.8, np.float32)
+            rgb = np.zeros((h, w, 3), np.uint8)
+            await stages.prepare_scene("k", depth, K, 5.0)
+            await stages.detect("r", rgb, ["mug"], 5.0, depth=depth)
+            big = depth.nbytes > st.LOOP_COPY_MAX_BYTES
+            assert threads and all((t != loop_thread) is big for _, t in threads), (h, w, threads)
+            assert {n for n, _ in threads} == ({"shm.put", "encode_image", "encode_depth"} if use_shm
+                                               else {"encode_depth", "encode_image"})
+        return loop_thread
+
+    asyncio.run(main())
+    prepare = sent[-2]
+    if use_shm:
+        assert prepare.depth_shm_key and not prepare.depth.data
+    else:
+        assert prepare.depth.encoding == common_pb2.DEPTH_ENCODING_FLOAT32 and len(prepare.depth.data) == 1536 * 2048 * 4
+    assert not os.listdir(shm_dir)  # every frame removed when its call returned

@@ -30,6 +30,19 @@ from anypart.v1 import common_pb2, detector_pb2, grasp_pb2, segmenter_pb2
 
 log = logging.getLogger(__name__)
 _SHM_UNREADABLE = ("SHM_NOT_FOUND", "SHM_DISABLED")  # a grasp server that cannot read our frames
+# Frames larger than this are copied into requests (and into shared memory) in a worker thread, not on the event
+# loop every request shares. Measured here: a 640x480 depth encodes in 0.9 ms (0.4 ms into shared memory), where
+# a thread hop would cost more than it saves; the largest frame the codec admits (12.6 MP: 50 MB of float32 depth,
+# 38 MB of RGB) took 60 ms to encode its depth, 21 ms into shared memory and 42 ms for its RGB, holding every
+# other caller's request on this loop that long.
+LOOP_COPY_MAX_BYTES = 4 << 20
+
+
+async def _copy(nbytes: int, fn, *args, **kwargs):
+    """``fn(*args, **kwargs)``: on the loop for a small frame, in a worker thread above LOOP_COPY_MAX_BYTES."""
+    if nbytes > LOOP_COPY_MAX_BYTES:
+        return await asyncio.to_thread(fn, *args, **kwargs)
+    return fn(*args, **kwargs)
 
 
 class Deadline:
@@ -162,9 +175,9 @@ class GrpcStages:
         and shared memory stays off from then on."""
         shm, key = self._shm, None
         if shm is not None and depth.dtype == np.dtype("<f4"):
-            key = shm.put(depth)
+            key = await _copy(depth.nbytes, shm.put, depth)
         if key is None:
-            encode_depth(depth, out=request.depth)
+            await _copy(depth.nbytes, encode_depth, depth, out=request.depth)
         else:
             d = request.depth
             d.encoding, d.height, d.width, d.scale = common_pb2.DEPTH_ENCODING_FLOAT32, *depth.shape, 1.0
@@ -178,7 +191,7 @@ class GrpcStages:
                         e.reason, e.message)
             self._shm = None
             request.ClearField("depth_shm_key")
-            encode_depth(depth, out=request.depth)
+            await _copy(depth.nbytes, encode_depth, depth, out=request.depth)
             return await self._grasp_call(method, request, timeout, scene_key, first)
         finally:
             if key is not None:
@@ -192,17 +205,25 @@ class GrpcStages:
             self._prepared_on.popitem(last=False)
 
     async def detect(self, request_id, rgb, prompts, timeout, depth=None):
-        req = detector_pb2.DetectRequest(request_id=request_id, image=encode_image(rgb), prompts=prompts)
-        if depth is not None:
-            encode_depth(depth, out=req.depth)
+        def build():
+            req = detector_pb2.DetectRequest(request_id=request_id, image=encode_image(rgb), prompts=prompts)
+            if depth is not None:
+                encode_depth(depth, out=req.depth)
+            return req
+
+        req = await _copy(rgb.nbytes + (depth.nbytes if depth is not None else 0), build)
         r = await self._call("detector", self.detector.Detect, req, timeout, request_id)
         return [Detection((b.x0, b.y0, b.x1, b.y1), float(b.score), b.label) for b in r.boxes]
 
     async def segment(self, request_id, crop, part, object_, timeout, depth=None):
-        req = segmenter_pb2.SegmentRequest(request_id=request_id, image=encode_image(crop), part_prompt=part,
-                                           object_prompt=object_)
-        if depth is not None:
-            encode_depth(depth, out=req.depth)
+        def build():
+            req = segmenter_pb2.SegmentRequest(request_id=request_id, image=encode_image(crop), part_prompt=part,
+                                               object_prompt=object_)
+            if depth is not None:
+                encode_depth(depth, out=req.depth)
+            return req
+
+        req = await _copy(crop.nbytes + (depth.nbytes if depth is not None else 0), build)
         r = await self._call("segmenter", self.segmenter.Segment, req, timeout, request_id)
         return decode_mask(r.mask, "segmenter.mask", shape=crop.shape[:2]), float(r.score)
 
