@@ -88,3 +88,30 @@ def test_a_server_without_numba_says_so_and_the_message_survives_loading(monkeyp
     servicer = ModelServicer(ContactGraspNetBackend())
     asyncio.run(servicer.load())
     assert servicer.ready and servicer.backend_info().message == ""
+
+
+def test_a_numba_that_cannot_compile_leaves_the_scipy_path_on(monkeypatch, caplog):
+    import logging
+    import sys
+    import types
+
+    def njit(*args, **kwargs):
+        def decorate(fn):
+            def broken(*a, **k):
+                raise RuntimeError("no LLVM target for this CPU")
+            return broken
+        return decorate
+
+    monkeypatch.setitem(sys.modules, "numba", types.SimpleNamespace(njit=njit))
+    kernels._numba_kernels.cache_clear()
+    try:
+        with caplog.at_level(logging.WARNING, logger=kernels.__name__):
+            assert not kernels.available()
+        assert "could not compile" in caplog.text and "no LLVM target" in caplog.text
+        S = torch.from_numpy(_clouds()["few"])
+        (nb, valid), = cgn_model.ball_query_multi(S, S[:5], (0.02,))  # the KD-tree path answers
+        assert valid.any(dim=1).all()  # each centre finds itself
+    finally:
+        monkeypatch.undo()
+        kernels._numba_kernels.cache_clear()
+    assert kernels.available()

@@ -13,28 +13,41 @@ Both kernels compute exactly what the numpy versions do (float64 squared distanc
 ((dx^2 + dy^2) + dz^2) in float32 and the lowest index among equal maxima for FPS): ``tests/test_cgn_kernels.py``
 checks each against the other on random and real clouds.
 
-Compilation happens at the first call in each process (about half a second per kernel; the grasp server's
-warm-up makes that call), so nothing is cached on disk.
+Both kernels are compiled at the first ``available()`` in each process (about a second in all; Contact-GraspNet's
+load asks), so nothing is cached on disk; a numba that cannot compile here leaves the numpy / scipy path on.
 """
 from __future__ import annotations
 
 import functools
+import logging
 import threading
 from concurrent.futures import ThreadPoolExecutor
 
 import numpy as np
 
+log = logging.getLogger(__name__)
 _pool: ThreadPoolExecutor | None = None
 _pool_lock = threading.Lock()
 
 
 @functools.lru_cache(maxsize=1)
 def _numba_kernels():
-    """(ball_query, fps) compiled with numba, or None where numba is not installed."""
+    """(ball_query, fps) compiled with numba, or None where numba is not installed or cannot compile here (the
+    numpy / scipy path then runs; the reason is logged)."""
     try:
         from numba import njit
     except ImportError:
         return None
+    try:
+        return _compile(njit)
+    except Exception as e:  # a numba / llvmlite build that cannot compile on this machine
+        log.warning("numba could not compile the graph kernels (%s: %s); using the scipy / numpy path",
+                    type(e).__name__, str(e)[:300])
+        return None
+
+
+def _compile(njit):
+    """Both kernels, compiled now (one call each on tiny inputs of the served types) rather than at first use."""
 
     @njit(nogil=True, cache=False)
     def first_k_within(S, C, r2, k, idx, count):  # pragma: no cover - compiled
@@ -73,6 +86,10 @@ def _numba_kernels():
                     best, best_j = dist[j], j
             far = best_j
 
+    S = np.zeros((2, 3))
+    first_k_within(S, S, 1.0, 1, np.zeros((2, 1), np.int64), np.zeros(2, np.int64))
+    x = np.zeros(2, np.float32)
+    fps(x, x, x, 1, 0, np.zeros(1, np.int64))
     return first_k_within, fps
 
 
