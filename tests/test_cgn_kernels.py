@@ -83,7 +83,7 @@ def test_a_server_without_numba_says_so_and_the_message_survives_loading(monkeyp
     servicer = ModelServicer(ContactGraspNetBackend())
     asyncio.run(servicer.load())
     assert servicer.ready
-    assert "numba is not installed" in servicer.backend_info().message
+    assert "numba is not available" in servicer.backend_info().message
     monkeypatch.undo()
     servicer = ModelServicer(ContactGraspNetBackend())
     asyncio.run(servicer.load())

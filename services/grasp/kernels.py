@@ -1,5 +1,5 @@
 """Compiled loops for Contact-GraspNet's graph operations on the CPU (numba), with the pure numpy / scipy
-versions as the fallback where numba is not installed.
+versions as the fallback where numba is not installed or cannot compile.
 
 Why loops: the ball query asks, for each centre, for the *first* k source points by index within r
 (torch-cluster's semantics, which the checkpoint was trained with). A loop over the sources that stops at the
@@ -27,6 +27,7 @@ import numpy as np
 
 log = logging.getLogger(__name__)
 _pool: ThreadPoolExecutor | None = None
+_pool_workers = 0
 _pool_lock = threading.Lock()
 
 
@@ -94,15 +95,16 @@ def _compile(njit):
 
 
 def available() -> bool:
-    """Whether the compiled kernels can be used (numba installed)."""
+    """Whether the compiled kernels can be used (numba installed, and it compiled them here)."""
     return _numba_kernels() is not None
 
 
 def _executor(workers: int) -> ThreadPoolExecutor:
-    global _pool
+    """One pool per process for the ball query's threads, grown when a caller asks for more workers."""
+    global _pool, _pool_workers
     with _pool_lock:
-        if _pool is None or _pool._max_workers < workers:
-            _pool = ThreadPoolExecutor(max_workers=workers, thread_name_prefix="anypart-kernel")
+        if _pool is None or _pool_workers < workers:
+            _pool, _pool_workers = ThreadPoolExecutor(max_workers=workers, thread_name_prefix="anypart-kernel"), workers
         return _pool
 
 
