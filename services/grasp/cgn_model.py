@@ -103,7 +103,8 @@ def ball_query_multi(src: torch.Tensor, centers: torch.Tensor, radii, k: int = M
     from anypart.torch_utils import ieee_denormals
 
     if kernels.available():
-        S, C = src.detach().numpy(), centers.detach().numpy()
+        # float64 once for all radii (the kernel's distances are float64, as the KD-tree's)
+        S, C = (np.ascontiguousarray(t.detach().numpy(), dtype=np.float64) for t in (src, centers))
         out = []
         for r in radii:
             idx, count = kernels.ball_query(S, C, r, k, workers=compute_threads())

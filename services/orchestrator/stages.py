@@ -46,6 +46,18 @@ async def _copy(nbytes: int, fn, *args, **kwargs):
     return fn(*args, **kwargs)
 
 
+async def _image_request(cls, image: np.ndarray, depth: np.ndarray | None, **fields):
+    """A Detect / Segment request: ``fields``, the image and, when given, the depth (built off the loop when
+    large, :func:`_copy`)."""
+    def build():
+        req = cls(image=encode_image(image), **fields)
+        if depth is not None:
+            encode_depth(depth, out=req.depth)
+        return req
+
+    return await _copy(image.nbytes + (depth.nbytes if depth is not None else 0), build)
+
+
 class Deadline:
     """The time a request has left; each downstream call gets at most that (seconds)."""
 
@@ -206,25 +218,13 @@ class GrpcStages:
             self._prepared_on.popitem(last=False)
 
     async def detect(self, request_id, rgb, prompts, timeout, depth=None):
-        def build():
-            req = detector_pb2.DetectRequest(request_id=request_id, image=encode_image(rgb), prompts=prompts)
-            if depth is not None:
-                encode_depth(depth, out=req.depth)
-            return req
-
-        req = await _copy(rgb.nbytes + (depth.nbytes if depth is not None else 0), build)
+        req = await _image_request(detector_pb2.DetectRequest, rgb, depth, request_id=request_id, prompts=prompts)
         r = await self._call("detector", self.detector.Detect, req, timeout, request_id)
         return [Detection((b.x0, b.y0, b.x1, b.y1), float(b.score), b.label) for b in r.boxes]
 
     async def segment(self, request_id, crop, part, object_, timeout, depth=None):
-        def build():
-            req = segmenter_pb2.SegmentRequest(request_id=request_id, image=encode_image(crop), part_prompt=part,
-                                               object_prompt=object_)
-            if depth is not None:
-                encode_depth(depth, out=req.depth)
-            return req
-
-        req = await _copy(crop.nbytes + (depth.nbytes if depth is not None else 0), build)
+        req = await _image_request(segmenter_pb2.SegmentRequest, crop, depth, request_id=request_id,
+                                   part_prompt=part, object_prompt=object_)
         r = await self._call("segmenter", self.segmenter.Segment, req, timeout, request_id)
         return decode_mask(r.mask, "segmenter.mask", shape=crop.shape[:2]), float(r.score)
 
