@@ -1,6 +1,7 @@
 """From ranked grasps to a safe motion: IK, Ruckig segments, limit and collision checks, execution.
 
-Pre-grasp 10 cm back along the approach, approach, close, lift 10 cm, hold. Two protocols:
+Pre-grasp 10 cm back along the approach, approach, close, lift 15 cm (success is judged at 10 cm of
+clearance above the table, ``outcomes.LIFT_SUCCESS_M``), hold. Two protocols:
 
 - ``paper``: the top-ranked grasp only (both finger symmetries, which are the same grasp); if it fails
   IK, the joint limits or the collision check, nothing moves and the trial is a kinematics issue.
@@ -23,7 +24,7 @@ from anypart.hand import MAX_OPENING_M
 from anypart.robot.panda import PandaKinematics
 
 PREGRASP_M = 0.10
-LIFT_M = 0.10
+LIFT_M = 0.15  # commanded lift, m: above the 10 cm the paper's success rule asks
 PROTOCOLS = ("paper", "robust")
 R_FLIP = np.diag([-1.0, -1.0, 1.0, 1.0])  # 180 degrees about the approach axis: the fingers swap
 

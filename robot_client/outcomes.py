@@ -13,7 +13,7 @@ MISALIGNED = "grasp misaligned"
 KINEMATICS = "kinematics issue"
 CATEGORIES = (SUCCESS, NO_GRASP, DEPTH, SLIPPED, WRONG_PART, WRONG_OBJECT, MISALIGNED, KINEMATICS)
 
-LIFT_SUCCESS_M = 0.08  # lifted at least this much (of the 10 cm lift) while held
+LIFT_SUCCESS_M = 0.10  # the paper's rule: the object's lowest point at least this far above the table, still held
 
 
 @dataclass
@@ -24,7 +24,8 @@ class Observation:
     target_links: frozenset = frozenset()
     contacts_closed: set = field(default_factory=set)  # (body, link) between both fingers after closing
     contacts_held: set = field(default_factory=set)  # ... after lift and hold
-    lift_m: dict = field(default_factory=dict)  # body -> height gained, m
+    lift_m: dict = field(default_factory=dict)  # body -> height its frame gained, m
+    clearance_m: dict = field(default_factory=dict)  # body -> its lowest point above the table after the hold, m
     tcp_offset_along_m: float = 0.0  # TCP to the target part's nearest point, along the approach
     tcp_offset_lateral_m: float = 1.0  # ... perpendicular to it
 
@@ -34,7 +35,7 @@ def classify(o: Observation) -> str:
         return NO_GRASP
     if not o.feasible:
         return KINEMATICS
-    lifted = {b for b, dz in o.lift_m.items() if dz >= LIFT_SUCCESS_M}
+    lifted = {b for b, dz in o.clearance_m.items() if dz >= LIFT_SUCCESS_M}
     held_bodies = {b for b, _ in o.contacts_held}
     if o.target_body in lifted and o.target_body in held_bodies:
         held_links = {l for b, l in o.contacts_held if b == o.target_body}

@@ -21,6 +21,19 @@ FINGER_FORCE_N = GRIP_FORCE_N / 2  # N per finger: the Panda gripper's continuou
 FRICTION = 1.0  # the table and the finger pads (objects carry their own in their URDF <contact>)
 TABLE_SIZE = (1.2, 1.4, 0.05)  # m
 TABLE_CENTER_X = 0.45  # m
+REST_CLEARANCE_M = 0.001  # an object's lowest point starts this far above the table top
+REST_MAX_TILT_DEG = 20.0  # settling may turn an object at most this much (more: it fell over)
+REST_MAX_SHIFT_M = 0.03  # ... and move it at most this far across the table (more: it rolled or slid away)
+
+
+class ObjectRestError(RuntimeError):
+    """An object that does not rest where it was placed: it fell over, rolled away or left the table."""
+
+
+def _quat_xyzw(R: np.ndarray) -> tuple[float, float, float, float]:
+    from scipy.spatial.transform import Rotation
+
+    return tuple(Rotation.from_matrix(R).as_quat())
 
 
 @dataclass
@@ -99,11 +112,19 @@ class SimWorld:
         return self.link_pose(HAND_LINK) @ self.camera.T_hand_cam
 
     # ------------------------------------------------------------------ objects
-    def add_object(self, spec: ObjectSpec, xy: tuple[float, float], yaw: float) -> PlacedObject:
-        """Load an object URDF at (x, y) on the table, turned by yaw (rad); its friction comes from the file."""
+    def add_object(self, spec: ObjectSpec, xy: tuple[float, float], yaw: float,
+                   rest_quat: tuple[float, float, float, float] = (0.0, 0.0, 0.0, 1.0)) -> PlacedObject:
+        """Load an object URDF resting at (x, y) on the table: turned by ``rest_quat`` (x, y, z, w: a resting
+        orientation of the object's own frame) and then by yaw (rad) about the vertical, and lowered so that
+        its lowest point (the axis-aligned bounds of every link) is 1 mm above the table top, wherever the
+        file's frame lies. Its friction comes from the file. Call :meth:`settle_objects` once all are placed."""
         p = self.p
-        quat = p.getQuaternionFromEuler([0, 0, yaw])
-        body = p.loadURDF(spec.path, [xy[0], xy[1], 0.001], quat, physicsClientId=self.cid)
+        quat = p.multiplyTransforms([0, 0, 0], p.getQuaternionFromEuler([0, 0, yaw]), [0, 0, 0], rest_quat)[1]
+        body = p.loadURDF(spec.path, [xy[0], xy[1], 1.0], quat, physicsClientId=self.cid)
+        z_low = self.lowest_point(body)
+        pos, orn = p.getBasePositionAndOrientation(body, physicsClientId=self.cid)  # the centre of mass
+        p.resetBasePositionAndOrientation(body, [pos[0], pos[1], pos[2] - z_low + REST_CLEARANCE_M], orn,
+                                          physicsClientId=self.cid)
         links = {-1: p.getBodyInfo(body, physicsClientId=self.cid)[0].decode()}
         for j in range(p.getNumJoints(body, physicsClientId=self.cid)):
             links[j] = p.getJointInfo(body, j, physicsClientId=self.cid)[12].decode()
@@ -111,9 +132,48 @@ class SimWorld:
         self.objects.append(obj)
         return obj
 
+    def lowest_point(self, body: int) -> float:
+        """The lowest point of a posed body (its links' axis-aligned bounds), m above the table top."""
+        p = self.p
+        lows = [p.getAABB(body, link, physicsClientId=self.cid)[0][2]
+                for link in range(-1, p.getNumJoints(body, physicsClientId=self.cid))]
+        return float(min(lows))
+
     def settle(self, steps: int = 120) -> None:
         for _ in range(steps):
             self.p.stepSimulation(physicsClientId=self.cid)
+
+    def settle_objects(self, steps: int = 240, objects: list[PlacedObject] | None = None) -> list[dict]:
+        """Let the placed objects settle; each must stay where it was put. Returns each one's settled pose
+        (``{"name", "position_m", "quat_xyzw"}`` of its URDF frame); raises :class:`ObjectRestError` naming
+        every object that fell over (tilted more than ``REST_MAX_TILT_DEG``), rolled or slid away (more
+        than ``REST_MAX_SHIFT_M``), left the table or is still moving."""
+        p = self.p
+        objs = list(self.objects if objects is None else objects)
+        before = {o.body: self.base_frame(o) for o in objs}
+        self.settle(steps)
+        problems, poses = [], []
+        x0, x1 = TABLE_CENTER_X - TABLE_SIZE[0] / 2, TABLE_CENTER_X + TABLE_SIZE[0] / 2
+        for o in objs:
+            T0, T1 = before[o.body], self.base_frame(o)
+            shift = float(np.linalg.norm(T1[:2, 3] - T0[:2, 3]))
+            cos = np.clip((np.trace(T0[:3, :3].T @ T1[:3, :3]) - 1) / 2, -1.0, 1.0)
+            tilt = float(np.degrees(np.arccos(cos)))
+            lin, ang = p.getBaseVelocity(o.body, physicsClientId=self.cid)
+            low = self.lowest_point(o.body)
+            on_table = x0 <= T1[0, 3] <= x1 and abs(T1[1, 3]) <= TABLE_SIZE[1] / 2 and low > -0.01
+            why = ("left the table" if not on_table else
+                   f"fell over (turned {tilt:.0f} deg)" if tilt > REST_MAX_TILT_DEG else
+                   f"rolled or slid {100 * shift:.1f} cm" if shift > REST_MAX_SHIFT_M else
+                   "is still moving" if np.linalg.norm(lin) > 0.02 or np.linalg.norm(ang) > 0.3 else "")
+            if why:
+                problems.append(f"{o.spec.name!r} ({o.spec.path}) {why}")
+            quat = _quat_xyzw(T1[:3, :3])
+            poses.append({"name": o.spec.name, "position_m": [round(float(v), 5) for v in T1[:3, 3]],
+                          "quat_xyzw": [round(float(v), 6) for v in quat]})
+        if problems:
+            raise ObjectRestError("objects that do not rest on the table: " + "; ".join(problems))
+        return poses
 
     def object_height(self, obj: PlacedObject) -> float:
         """Height of the object's URDF base frame above the table, m (not its centre of mass)."""

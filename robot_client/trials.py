@@ -5,8 +5,13 @@ remote robot would, sending its ``T_base_cam`` so grasps come back in the base f
 decides from what a real robot has: fixed observation views (``DEFAULT_VIEWS``, chosen without the
 target's position), a D435-like depth sensor model (``anypart.robot.depth_sensor``), its own world
 model (``anypart.robot.world_model``: its URDF, the support plane, an occupancy grid from its depth)
-and the cluster's answers. Success: the object rises at least 9 cm of the 10 cm lift and both
-fingers still hold it after a 2 s hold.
+and the cluster's answers. Success, as the paper defines it: the object lifted at least 10 cm above
+the table (its lowest point, ``outcomes.LIFT_SUCCESS_M``; the robot commands a 15 cm lift) by the
+named part, and both fingers still hold it there after a 2 s hold.
+
+The trial seed draws what should vary: placements (x, y, yaw within the reachable workspace), the
+resting orientation of each object (``anypart.robot.objects.rest``), the clutter layouts and their
+unlabelled distractors (pybullet_data's random objects).
 """
 from __future__ import annotations
 
@@ -26,12 +31,21 @@ from anypart.robot.depth_sensor import DepthNoise
 from anypart.robot.errors import RobotError
 from anypart.robot.executor import PROTOCOLS, GraspExecutor
 from anypart.robot.objects import ObjectSpec
+from anypart.robot.objects.split import GROUPS
 from anypart.robot.panda import Q_READY, PandaKinematics
 from anypart.robot.sim import SimWorld
 from anypart.robot.world_model import Capture, PandaBody, WorldModel, WorldModelChecker, WorldModelConfig
 
-ORIENTATIONS_DEG = (-90, -45, 0, 45, 90)  # the paper's single-object protocol
-OBJECT_XY = (0.5, 0.0)  # m, base frame
+ORIENTATIONS_DEG = (-90, -45, 0, 45, 90)  # the paper's single-object protocol: five yaws per part ...
+YAW_JITTER_DEG = 22.5  # ... each drawn within this of its orientation by the trial seed
+OBJECT_XY = (0.5, 0.0)  # m, base frame: the centre of the single-object placements (benchmarks use it as is)
+SINGLE_X_M = (0.42, 0.60)  # single-object placements drawn from this box, base frame, m
+SINGLE_Y_M = (-0.15, 0.15)
+CLUTTER_X_M = (0.40, 0.62)  # clutter layouts, base frame, m
+CLUTTER_Y_M = (-0.20, 0.20)
+CLUTTER_SPACING_M = 0.17  # between object placements in clutter
+OWN_POSE_WEIGHT = 0.5  # chance that an object rests in its file's own orientation (when it rests in it)
+N_DISTRACTOR_FILES = 1000  # pybullet_data/random_urdfs/000..999
 WORKSPACE_X_M = (0.30, 0.72)  # where objects may be placed, base frame, m
 WORKSPACE_Y_M = (-0.30, 0.30)
 # Fixed observation views over the workspace: (camera position, look-at point), base frame, m.
@@ -53,7 +67,7 @@ class TrialConfigError(ValueError):
 class TrialSpec:
     trial_id: str
     scene: str  # single | multi
-    objects: list[tuple[str, float, float, float]]  # (object name, x, y, yaw)
+    objects: list[tuple]  # (object name, x m, y m, yaw rad, resting pose index into rest_poses(object))
     target: str  # object name
     part: str
     seed: int
@@ -77,7 +91,10 @@ class TrialRecord:
     skipped: list[str] = field(default_factory=list)
     timings_ms: dict = field(default_factory=dict)
     error: str = ""
-    lift_m: float = 0.0
+    lift_m: float = 0.0  # how far the target's frame rose, m
+    clearance_m: float = 0.0  # the target's lowest point above the table after the hold, m (success: >= 0.10)
+    group: str = ""  # the target's type: trained | held-out (anypart.robot.objects.split)
+    placements: list = field(default_factory=list)  # every object: name, x, y, yaw, pose and its settled pose
     box_iou: float | None = None  # model perception: predicted object box vs ground truth
     mask_iou: float | None = None  # model perception: predicted part mask vs ground truth
     world_model: dict = field(default_factory=dict)
@@ -99,13 +116,18 @@ def failure_stage(rec: TrialRecord) -> str:
     return "execution"
 
 
-def validate_trials(specs: list["TrialSpec"], library: list[ObjectSpec], kin: PandaKinematics | None = None) -> None:
-    """Every target and part exists and every placement is on the reachable table; TrialConfigError otherwise."""
+def validate_trials(specs: list["TrialSpec"], library: list[ObjectSpec], kin: PandaKinematics | None = None,
+                    check_rest: bool = False) -> None:
+    """Every target and part exists, every placement is on the reachable table and, with ``check_rest``,
+    every scene's objects rest where they are placed (settled in a world without the robot);
+    TrialConfigError naming the trial and object otherwise."""
+    from anypart.robot.sim import ObjectRestError
+
     lib = {o.name: o for o in library}
     kin = kin or PandaKinematics()
     checked: set[tuple[float, float]] = set()
     for s in specs:
-        for name, x, y, _ in s.objects:
+        for name, x, y, *_ in s.objects:
             if name not in lib:
                 raise TrialConfigError(f"{s.trial_id}: object {name!r} is not in the library ({len(lib)} objects)")
             if not (WORKSPACE_X_M[0] <= x <= WORKSPACE_X_M[1] and WORKSPACE_Y_M[0] <= y <= WORKSPACE_Y_M[1]):
@@ -123,39 +145,109 @@ def validate_trials(specs: list["TrialSpec"], library: list[ObjectSpec], kin: Pa
         if s.part not in lib[s.target].parts:
             raise TrialConfigError(f"{s.trial_id}: {s.target!r} has no part {s.part!r} "
                                    f"(its parts: {', '.join(lib[s.target].parts)})")
+    if check_rest:
+        for s in specs:
+            world = SimWorld(robot=False)
+            try:
+                place_objects(world, s, lib)
+            except ObjectRestError as e:
+                raise TrialConfigError(f"{s.trial_id}: {e}") from e
+            finally:
+                world.close()
+
+
+def place_objects(world: SimWorld, spec: "TrialSpec", library: dict) -> tuple[dict, list[dict]]:
+    """Place a trial's objects (each in its drawn resting pose, by its lowest point) and let them settle;
+    returns (placed objects by name, their placements with settled poses). ObjectRestError if one does not rest."""
+    from anypart.robot.objects.rest import rest_poses
+
+    placed, info = {}, []
+    for name, x, y, yaw, *pose in spec.objects:
+        k = int(pose[0]) if pose else 0
+        rp = rest_poses(library[name])
+        quat = rp[min(k, len(rp) - 1)].quat_xyzw
+        placed[name] = world.add_object(library[name], (x, y), yaw, quat)
+        info.append({"name": name, "x_m": round(x, 4), "y_m": round(y, 4), "yaw_rad": round(yaw, 4), "pose": k})
+    settled = world.settle_objects(240, list(placed.values()))
+    for i, sp in zip(info, settled):
+        i["settled"] = {"position_m": sp["position_m"], "quat_xyzw": sp["quat_xyzw"]}
+    return placed, info
+
+
+def _draw_pose(rng: np.random.Generator, poses) -> int:
+    """A resting pose index: the file's own orientation with OWN_POSE_WEIGHT, else by the drops' shares."""
+    if len(poses) == 1:
+        return 0
+    own = poses[0].up_in_object == (0.0, 0.0, 1.0)
+    w = np.array([p.share for p in poses], float) + 1e-6
+    if own:
+        w[0] = 0.0
+        w = w / w.sum() * (1 - OWN_POSE_WEIGHT)
+        w[0] = OWN_POSE_WEIGHT
+    return int(rng.choice(len(poses), p=w / w.sum()))
 
 
 def single_object_trials(library: list[ObjectSpec], seed: int = 0, repeats: int = 1) -> list[TrialSpec]:
+    """Every part of every object at the paper's five orientations; the seed draws each trial's placement
+    (x, y in SINGLE_X_M x SINGLE_Y_M, the yaw within YAW_JITTER_DEG of its orientation) and resting pose."""
+    from anypart.robot.objects.rest import rest_poses
+
     out = []
     for spec in library:
+        poses = rest_poses(spec)
         for part in spec.parts:
             for deg in ORIENTATIONS_DEG:
                 for r in range(repeats):
                     tid = f"single/{spec.name.replace(' ', '_')}/{part}/{deg:+d}/{r}"
-                    out.append(TrialSpec(tid, "single", [(spec.name, *OBJECT_XY, float(np.radians(deg)))],
+                    rng = np.random.default_rng([seed, zlib.crc32(tid.encode())])
+                    x, y = float(rng.uniform(*SINGLE_X_M)), float(rng.uniform(*SINGLE_Y_M))
+                    yaw = float(np.radians(deg + rng.uniform(-YAW_JITTER_DEG, YAW_JITTER_DEG)))
+                    out.append(TrialSpec(tid, "single", [(spec.name, x, y, yaw, _draw_pose(rng, poses))],
                                          spec.name, part, seed + r))
     return out
 
 
+def distractor_library(n: int, seed: int) -> list[ObjectSpec]:
+    """n unlabelled distractors from pybullet_data's random objects (no parts anyone asks for), drawn by the seed."""
+    import pybullet_data
+
+    root = os.path.join(pybullet_data.getDataPath(), "random_urdfs")
+    rng = np.random.default_rng([seed, 0xD15])
+    out = []
+    for k in rng.choice(N_DISTRACTOR_FILES, size=n, replace=False):
+        path = os.path.join(root, f"{k:03d}", f"{k:03d}.urdf")
+        out.append(ObjectSpec(f"distractor {k:03d}", ("random_obj",), path))
+    return out
+
+
 def multi_object_trials(library: list[ObjectSpec], n_scenes: int = 10, per_scene: int = 3, seed: int = 0,
-                        objects_per_scene: int = 3) -> list[TrialSpec]:
-    """Cluttered scenes: random non-overlapping placements, reproducible from the seed."""
-    rng = np.random.default_rng(seed)
+                        objects_per_scene: int = 3, distractors: list[ObjectSpec] | None = None,
+                        distractors_per_scene: int = 1) -> list[TrialSpec]:
+    """Cluttered scenes, reproducible from the seed: which objects, their non-overlapping placements, yaws
+    and resting poses, plus unlabelled distractors (never a target)."""
+    from anypart.robot.objects.rest import rest_poses
+
+    rng = np.random.default_rng([seed, 0xC1])
     out = []
     for s in range(n_scenes):
         idx = rng.choice(len(library), size=min(objects_per_scene, len(library)), replace=False)
-        placed: list[tuple[str, float, float, float]] = []
-        for i in idx:
+        chosen = [library[i] for i in idx]
+        if distractors:
+            di = rng.choice(len(distractors), size=min(distractors_per_scene, len(distractors)), replace=False)
+            chosen += [distractors[i] for i in di]
+        placed: list[tuple] = []
+        for spec in chosen:
             for _ in range(50):
-                x, y = rng.uniform(0.4, 0.62), rng.uniform(-0.2, 0.2)
-                if all(np.hypot(x - px, y - py) > 0.17 for _, px, py, _ in placed):
-                    placed.append((library[i].name, float(x), float(y), float(rng.uniform(-np.pi, np.pi))))
+                x, y = rng.uniform(*CLUTTER_X_M), rng.uniform(*CLUTTER_Y_M)
+                if all(np.hypot(x - px, y - py) > CLUTTER_SPACING_M for _, px, py, *_ in placed):
+                    pose = _draw_pose(rng, rest_poses(spec))
+                    placed.append((spec.name, float(x), float(y), float(rng.uniform(-np.pi, np.pi)), pose))
                     break
+        targets = [o for o in chosen if not o.name.startswith("distractor ") and any(p[0] == o.name for p in placed)]
         for t in range(per_scene):
-            name = placed[int(rng.integers(len(placed)))][0]
-            spec = next(o for o in library if o.name == name)
+            spec = targets[int(rng.integers(len(targets)))]
             part = spec.parts[int(rng.integers(len(spec.parts)))]
-            out.append(TrialSpec(f"multi/{s}/{t}", "multi", placed, name, part, seed + s))
+            out.append(TrialSpec(f"multi/{s}/{t}", "multi", placed, spec.name, part, seed + s))
     return out
 
 
@@ -175,7 +267,7 @@ class TrialConfig:
     views: tuple = DEFAULT_VIEWS  # fixed observation poses: (camera eye, look-at point), base frame, m
     world: WorldModelConfig = field(default_factory=WorldModelConfig)  # the robot's own world model
     max_candidates: int = 10  # robust protocol: grasps tried at most (each with both finger symmetries)
-    hold_s: float = 2.0  # hold after the 10 cm lift before judging, s
+    hold_s: float = 2.0  # hold after the lift before judging, s
     top_k: int = 10  # grasps asked of the cluster
     timeout_s: float = 60.0  # GraspPart deadline, s
     view3d: str = "failures"  # write a 3D view (HTML, anypart.view3d) of: failures, all trials or none
@@ -226,7 +318,7 @@ class TrialRunner:
     def run(self, spec: TrialSpec) -> TrialRecord:
         rec = TrialRecord(spec.trial_id, spec.scene, spec.target, spec.part, outcomes.NO_GRASP, self.perception,
                           self.grasp_backend, protocol=self.config.protocol,
-                          depth_noise=self.config.depth_noise.name)
+                          depth_noise=self.config.depth_noise.name, group=self.library[spec.target].group)
         world = SimWorld(seed=spec.seed)
         self._seen: dict = {}
         try:
@@ -302,9 +394,8 @@ class TrialRunner:
         return None, None, None
 
     def _run(self, world: SimWorld, spec: TrialSpec, rec: TrialRecord) -> TrialRecord:
-        placed = {name: world.add_object(self.library[name], (x, y), yaw) for name, x, y, yaw in spec.objects}
+        placed, rec.placements = place_objects(world, spec, self.library)
         target = placed[spec.target]
-        world.settle(240)
         rng = np.random.default_rng([spec.seed, zlib.crc32(spec.trial_id.encode())])
         frames = self.capture_views(world, rng)
         wm = WorldModel.from_captures([Capture(f["depth"], f["K"], f["T_base_cam"]) for f in frames],
@@ -348,6 +439,7 @@ class TrialRunner:
         rec.outcome = execute_and_judge(world, choice.plan, placed, target, spec.part, frame, obs,
                                         self.config.hold_s, phase)
         rec.lift_m = float(obs.lift_m[target.body])
+        rec.clearance_m = float(obs.clearance_m.get(target.body, 0.0))
         return rec
 
     def _save_images(self, spec: TrialSpec, frame, res) -> dict:
@@ -406,6 +498,7 @@ def execute_and_judge(world: SimWorld, plan, placed: dict, target, part: str, fr
     obs.contacts_closed = closed
     obs.contacts_held = world.finger_contacts()
     obs.lift_m = {o.body: world.object_height(o) - z0[o.body] for o in placed.values()}
+    obs.clearance_m = {o.body: world.lowest_point(o.body) for o in placed.values()}
     gt_mask = world.part_mask(frame, target, part)
     obs.tcp_offset_along_m, obs.tcp_offset_lateral_m = _tcp_offsets(plan.T_base_tcp, frame, gt_mask)
     return outcomes.classify(obs)
@@ -437,11 +530,8 @@ def _tcp_offsets(T_base_tcp, frame, mask) -> tuple[float, float]:
 
 
 def object_type(name: str) -> str:
-    """"red mug" -> "mug": an object's name without its colour word (palette colours only)."""
-    from anypart.robot.objects.families import PALETTE
-
-    first, _, rest = name.partition(" ")
-    return rest if first in PALETTE and rest else name
+    """"red milk jug" -> "milk jug": an object's type (its library family, else its name without a colour word)."""
+    return ObjectSpec(name, (), "").type
 
 
 def _rates(records: list[dict]) -> dict:
@@ -450,6 +540,12 @@ def _rates(records: list[dict]) -> dict:
     for r in records:
         counts[r["outcome"]] = counts.get(r["outcome"], 0) + 1
     return {"trials": n, "success_rate": (counts[outcomes.SUCCESS] / n) if n else 0.0, "outcomes": counts}
+
+
+def _group(r: dict) -> str:
+    from anypart.robot.objects.split import group_of
+
+    return r.get("group") or group_of(object_type(r["target"]))
 
 
 def _stat(values: list[float], q: float) -> float | None:
@@ -464,6 +560,11 @@ def summarise(records: list[dict]) -> dict:
     out["by_stage"] = {st: sum(1 for r in records if r.get("stage") == st) for st in STAGES}
     out["by_scene"] = {sc: _rates([r for r in records if r["scene"] == sc])
                        for sc in sorted({r["scene"] for r in records})}
+    out["by_group"] = {}  # trained and held-out types apart (anypart.robot.objects.split)
+    for g in GROUPS:
+        rs = [r for r in records if _group(r) == g]
+        out["by_group"][g] = {**_rates(rs), "by_scene": {sc: {k: v for k, v in _rates([r for r in rs if r["scene"] == sc]).items()
+                                                              if k != "outcomes"} for sc in sorted({r["scene"] for r in rs})}}
     parts = sorted({f"{object_type(r['target'])}/{r['part']}" for r in records})
     out["by_part"] = {k: {kk: v for kk, v in _rates([r for r in records if f"{object_type(r['target'])}/{r['part']}" == k]).items()
                           if kk != "outcomes"} for k in parts}
@@ -478,15 +579,40 @@ def summarise(records: list[dict]) -> dict:
     return out
 
 
-def load_done(path: str) -> dict[str, dict]:
-    done = {}
+RUN_KEY = "run"  # the first line of a trial JSONL: {"run": {option: value}}, every option that changes a trial
+
+
+def load_done(path: str, run_options: dict | None = None) -> dict[str, dict]:
+    """The records of an earlier run of the same trial set (resume). ``run_options``: every option that changes
+    a trial; a file written with other options is refused (TrialConfigError naming them), and a new file
+    starts with them as its first line."""
+    done: dict[str, dict] = {}
+    header = None
     if os.path.exists(path):
         with open(path) as f:
             for line in f:
                 line = line.strip()
                 if line:
                     r = json.loads(line)
+                    if RUN_KEY in r and "trial_id" not in r:
+                        header = r[RUN_KEY]
+                        continue
                     done[r["trial_id"]] = r
+    if run_options is None:
+        return done
+    want = json.loads(json.dumps(run_options))  # as it reads back from JSON
+    if header is None and done:
+        raise TrialConfigError(f"{path} holds {len(done)} trials of a run whose options were not recorded; "
+                               f"move it away or use another --out-dir")
+    if header is not None and header != want:
+        diff = sorted(k for k in set(header) | set(want) if header.get(k) != want.get(k))
+        raise TrialConfigError(f"{path} was written by a run with other options: "
+                               + ", ".join(f"{k} {header.get(k)!r} there, {want.get(k)!r} now" for k in diff)
+                               + "; use another --out-dir or the same options")
+    if header is None:
+        os.makedirs(os.path.dirname(os.path.abspath(path)), exist_ok=True)
+        with open(path, "a") as f:
+            f.write(json.dumps({RUN_KEY: want}) + "\n")
     return done
 
 

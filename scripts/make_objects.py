@@ -3,7 +3,7 @@
     python scripts/make_objects.py            # rewrites robot_client/objects/*.urdf
 
 The shapes and their parameter ranges live in ``anypart.robot.objects.families``; this script writes
-each family's default instance (two mugs) with the colours below. Random instances:
+each family's default instance (two mugs) with the colours below, mesh files beside them. Random instances:
 ``anypart sim trials --variants N --variant-seed S``.
 """
 from __future__ import annotations
@@ -14,7 +14,7 @@ from anypart.robot.objects.families import FAMILIES, Variant, default_variant
 
 OUT = pathlib.Path(__file__).resolve().parent.parent / "robot_client" / "objects"
 
-# (name, type, colours, parameter overrides): the 17 shipped objects
+# (name, type, colours, parameter overrides): every family's default and a second mug
 LIBRARY = [(f"{f.colours[0]} {t}", t, f.colours, {}) for t, f in FAMILIES.items()] + [
     ("red mug", "mug", ("red", "white"), {"r": 0.03, "h": 0.09, "reach": 0.05}),
 ]
@@ -23,12 +23,12 @@ LIBRARY = [(n.replace("grey wrench", "silver wrench"), t, c, kw) for n, t, c, kw
 
 def main() -> None:
     OUT.mkdir(parents=True, exist_ok=True)
-    for old in OUT.glob("*.urdf"):
+    for old in [*OUT.glob("*.urdf"), *OUT.glob("*__*.obj"), *OUT.glob("*__*.png")]:
         old.unlink()
     for name, t, colours, kw in LIBRARY:
         v = default_variant(t)
-        v = Variant(name, t, {**v.params, **kw}, colours, v.density_kg_m3, v.friction)
-        (OUT / f"{name.replace(' ', '_')}.urdf").write_text(v.urdf())
+        v = Variant(name, t, {**v.params, **kw}, colours, v.materials)
+        v.write(OUT / f"{name.replace(' ', '_')}.urdf")
     print(f"wrote {len(LIBRARY)} objects to {OUT}")
 
 

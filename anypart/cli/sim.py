@@ -45,7 +45,7 @@ def demo(out_dir: str = typer.Option("out/demo"), grasp: Optional[str] = typer.O
 def sim_trials(
     objects: Optional[str] = typer.Option(None, help="a folder of object URDFs (default: the shipped library)"),
     variants: int = typer.Option(0, help="N > 0: trials on N generated instances of every object type instead"),
-    variant_seed: int = typer.Option(2, help="seed of the generated instances (develop on one, report on another)"),
+    variant_seed: Optional[int] = typer.Option(None, help="seed of the generated instances (default: --seed)"),
     scenes: str = typer.Option("both", help="single, multi or both"),
     perception: str = typer.Option("gt", help="gt (ground-truth part masks: perception isolated) or models"),
     protocol: str = typer.Option("robust", help="paper (top-ranked grasp only) or robust (ranked until feasible)"),
@@ -56,11 +56,13 @@ def sim_trials(
     views: Optional[str] = typer.Option(None, help="a JSON file of observation views [[[eye x,y,z],[look-at x,y,z]], ...]"),
     grasp: Optional[str] = typer.Option(None, help="grasp backend"),
     grasp_ranking: str = typer.Option("auto", help="auto (quality for hybrid, else the backend's own score), quality or backend"),
-    seed: int = typer.Option(0),
+    seed: int = typer.Option(0, help="the trial seed: placements, yaws, resting poses, clutter layouts "
+                                      "(and the instances, unless --variant-seed); see anypart.robot.objects.split"),
     limit: int = typer.Option(0, help="run at most this many trials (0: all)"),
     only: Optional[str] = typer.Option(None, help="comma-separated shell patterns of trial ids to run, "
                                                   "e.g. 'single/cup*/rim/*,multi/*'"),
     multi_scenes: int = typer.Option(10, help="number of cluttered scenes"),
+    distractors: int = typer.Option(1, help="unlabelled distractor objects per cluttered scene (pybullet_data's random objects)"),
     out_dir: str = typer.Option("out/trials"),
     server: Optional[str] = typer.Option(None, help="use a running cluster instead of starting one"),
     as_json: bool = typer.Option(False, "--json", help="last line: one JSON summary"),
@@ -72,9 +74,12 @@ def sim_trials(
     from anypart.robot.depth_sensor import DepthNoise
     from anypart.robot.objects import load_library
     from anypart.robot.objects.families import generate_variants
+    from anypart.robot.executor import LIFT_M
+    from anypart.robot.outcomes import LIFT_SUCCESS_M
+    from anypart.robot.sim import ObjectRestError
     from anypart.robot.trials import (DEFAULT_VIEWS, TrialConfig, TrialConfigError, TrialRunner, append_record,
-                                      load_done, multi_object_trials, sankey_png, single_object_trials, summarise,
-                                      validate_trials)
+                                      distractor_library, load_done, multi_object_trials, sankey_png,
+                                      single_object_trials, summarise, validate_trials)
     from anypart.robot.world_model import WorldModelConfig
 
     if scenes not in ("single", "multi", "both"):
@@ -90,6 +95,7 @@ def sim_trials(
     except (ValueError, OSError, TypeError) as e:
         raise typer.BadParameter(str(e)) from e
     objects_tag = "shipped" if not objects else os.path.basename(os.path.normpath(objects))
+    variant_seed = seed if variant_seed is None else variant_seed
     if variants:
         vdir = os.path.join(out_dir, f"objects_v{variants}_seed{variant_seed}")
         generate_variants(variants, variant_seed, vdir)
@@ -99,10 +105,15 @@ def sim_trials(
     except (ValueError, FileNotFoundError) as e:
         raise typer.BadParameter(str(e), param_hint="--objects") from e
     specs = []
-    if scenes in ("single", "both"):
-        specs += single_object_trials(lib, seed)
-    if scenes in ("multi", "both"):
-        specs += multi_object_trials(lib, multi_scenes, seed=seed)
+    distractor_specs = distractor_library(max(distractors, 0) * max(multi_scenes, 1), seed) if distractors > 0 else []
+    try:
+        if scenes in ("single", "both"):
+            specs += single_object_trials(lib, seed)
+        if scenes in ("multi", "both"):
+            specs += multi_object_trials(lib, multi_scenes, seed=seed, distractors=distractor_specs,
+                                         distractors_per_scene=distractors)
+    except ObjectRestError as e:
+        raise typer.BadParameter(str(e), param_hint="--objects") from e
     if only:
         patterns = [p.strip() for p in only.split(",") if p.strip()]
         specs = [s for s in specs if any(fnmatch.fnmatchcase(s.trial_id, p) for p in patterns)]
@@ -111,9 +122,16 @@ def sim_trials(
     if limit:
         specs = specs[:limit]
     try:
-        validate_trials(specs, lib)
+        validate_trials(specs, lib + distractor_specs, check_rest=True)
     except TrialConfigError as e:
         raise typer.BadParameter(str(e)) from e
+    run_options = {"objects": objects_tag, "variants": variants, "variant_seed": variant_seed if variants else None,
+                   "seed": seed, "scenes": scenes, "multi_scenes": multi_scenes, "distractors": distractors,
+                   "perception": perception, "protocol": protocol, "depth_noise": noise.name,
+                   "unobserved": unobserved, "table_height_m": table_height,
+                   "views": [list(map(list, v)) for v in cfg.views], "grasp_ranking": grasp_ranking,
+                   "top_k": cfg.top_k, "max_candidates": cfg.max_candidates, "hold_s": cfg.hold_s,
+                   "lift_m": LIFT_M, "success_clearance_m": LIFT_SUCCESS_M, "code": _code_version()}
     os.makedirs(out_dir, exist_ok=True)
     cluster = None
     if server is None:
@@ -125,9 +143,10 @@ def sim_trials(
         with AnyPartClient(server, timeout_s=120) as client:
             backend = next((b.name for b in client.list_backends() if b.stage == "grasp"), grasp or "")
             tag = "" if grasp_ranking == "auto" else f"_rank-{grasp_ranking}"
-            path = os.path.join(out_dir, f"trials_{backend}{tag}_{perception}_{protocol}_{noise.name}_{objects_tag}.jsonl")
-            done = load_done(path)
-            runner = TrialRunner(client, lib, perception, backend, out_dir, config=cfg)
+            path = os.path.join(out_dir, f"trials_{backend}{tag}_{perception}_{protocol}_{noise.name}_{objects_tag}"
+                                         f"_seed{seed}.jsonl")
+            done = load_done(path, {**run_options, "grasp_backend": backend})
+            runner = TrialRunner(client, lib + distractor_specs, perception, backend, out_dir, config=cfg)
             records = [done[s.trial_id] for s in specs if s.trial_id in done]
             todo = [s for s in specs if s.trial_id not in done]
             console.print(f"{len(specs)} trials ({len(records)} already in {path}); protocol {protocol}, "
@@ -145,6 +164,8 @@ def sim_trials(
     out = Console()
     summary = summarise(records)
     summary["objects"] = objects_tag
+    summary["seed"] = seed
+    summary["variant_seed"] = variant_seed if variants else None
     summary["grasp_ranking"] = grasp_ranking
     summary["code"] = _code_version()
     for scene, s in summary["by_scene"].items():
@@ -165,3 +186,43 @@ def sim_trials(
                   f"\nsankey: {sankey}")
     if as_json:
         print(json.dumps(summary))
+
+
+@app.command("objects")
+def sim_objects(
+    objects: Optional[str] = typer.Option(None, help="a folder of object files to list and validate instead "
+                                                     "(URDFs, or meshes with a .parts.json beside them)"),
+    as_json: bool = typer.Option(False, "--json", help="one JSON object"),
+):
+    """Every object type of the world: its parts, its part names and whether it is held out."""
+    from anypart.robot.objects.families import FAMILIES
+    from anypart.robot.objects.split import HELD_OUT_PART_WORDS, HELD_OUT_TYPES, check_split, group_of
+
+    check_split()
+    if objects:
+        from anypart.robot.objects import load_library
+
+        try:
+            lib = load_library(objects)
+        except (ValueError, FileNotFoundError) as e:
+            raise typer.BadParameter(str(e), param_hint="--objects") from e
+        types = {}
+        for o in lib:
+            types.setdefault(o.type, {"parts": list(o.parts), "held_out": group_of(o.type) == "held-out",
+                                      "objects": []})["objects"].append(o.name)
+    else:
+        types = {t: {"parts": list(f.parts), "held_out": t in HELD_OUT_TYPES} for t, f in FAMILIES.items()}
+    part_names = sorted({p for v in types.values() for p in v["parts"]})
+    out = {"types": types, "n_types": len(types), "n_held_out": sum(v["held_out"] for v in types.values()),
+           "part_names": part_names, "n_part_names": len(part_names),
+           "held_out_part_words": [w for w in HELD_OUT_PART_WORDS if w in part_names]}
+    if as_json:
+        print(json.dumps(out))
+        return
+    t = Table(title=f"{out['n_types']} object types ({out['n_held_out']} held out), {out['n_part_names']} part names")
+    t.add_column("type")
+    t.add_column("parts")
+    t.add_column("group")
+    for name, v in types.items():
+        t.add_row(name, ", ".join(v["parts"]), "held-out" if v["held_out"] else "trained")
+    Console().print(t)

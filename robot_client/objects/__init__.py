@@ -21,6 +21,25 @@ class ObjectSpec:
     def category(self) -> str:
         return self.name.split()[-1]
 
+    @property
+    def type(self) -> str:
+        """The object's type: its library family ("red milk jug" -> "milk jug"), else its name without a
+        leading palette colour word."""
+        from anypart.robot.objects.families import PALETTE, family_of
+
+        f = family_of(self.name)
+        if f is not None:
+            return f.type
+        first, _, rest = self.name.partition(" ")
+        return rest if first in PALETTE and rest else self.name
+
+    @property
+    def group(self) -> str:
+        """"trained" or "held-out" (``anypart.robot.objects.split``)."""
+        from anypart.robot.objects.split import group_of
+
+        return group_of(self.type)
+
 
 def read_object(path: str | pathlib.Path) -> ObjectSpec:
     root = ET.parse(path).getroot()

@@ -1,8 +1,8 @@
 <?xml version="1.0"?>
 <robot name="black frying pan">
   <link name="bowl">
-    <contact><lateral_friction value="1.000"/><spinning_friction value="0.001"/><rolling_friction value="0.0001"/></contact>
-    <inertial><origin xyz="-0.0000 -0.0000 0.0093"/><mass value="0.1660"/><inertia ixx="0.000735" ixy="0" ixz="0" iyy="0.000735" iyz="0" izz="0.000721"/></inertial>
+    <contact><lateral_friction value="0.500"/><spinning_friction value="0.001"/><rolling_friction value="0.0001"/></contact>
+    <inertial><origin xyz="-0.00000 -0.00000 0.00930"/><mass value="0.7468"/><inertia ixx="0.0020977" ixy="0" ixz="0" iyy="0.0020977" iyz="0" izz="0.0038665"/></inertial>
     <visual><origin xyz="0.0850 0.0000 0.0175" rpy="0.0000 0.0000 0.0000"/><geometry><box size="0.0060 0.0477 0.0350"/></geometry><material name="bowl_mat"><color rgba="0.120 0.120 0.120 1"/></material></visual>
     <collision><origin xyz="0.0850 0.0000 0.0175" rpy="0.0000 0.0000 0.0000"/><geometry><box size="0.0060 0.0477 0.0350"/></geometry></collision>
     <visual><origin xyz="0.0736 0.0425 0.0175" rpy="0.0000 0.0000 0.5236"/><geometry><box size="0.0060 0.0477 0.0350"/></geometry><material name="bowl_mat"><color rgba="0.120 0.120 0.120 1"/></material></visual>
@@ -31,8 +31,8 @@
     <collision><origin xyz="0.0000 0.0000 0.0030" rpy="0.0000 0.0000 0.0000"/><geometry><box size="0.1615 0.1615 0.0060"/></geometry></collision>
   </link>
   <link name="handle">
-    <contact><lateral_friction value="1.000"/><spinning_friction value="0.001"/><rolling_friction value="0.0001"/></contact>
-    <inertial><origin xyz="0.1600 0.0000 0.0200"/><mass value="0.0515"/><inertia ixx="0.000221" ixy="0" ixz="0" iyy="0.000536" iyz="0" izz="0.000509"/></inertial>
+    <contact><lateral_friction value="0.550"/><spinning_friction value="0.001"/><rolling_friction value="0.0001"/></contact>
+    <inertial><origin xyz="0.16000 0.00000 0.02000"/><mass value="0.0922"/><inertia ixx="0.0000089" ixy="0" ixz="0" iyy="0.0001767" iyz="0" izz="0.0001781"/></inertial>
     <visual><origin xyz="0.1600 0.0000 0.0200" rpy="0.0000 0.0000 0.0000"/><geometry><box size="0.1500 0.0260 0.0220"/></geometry><material name="handle_mat"><color rgba="0.500 0.320 0.150 1"/></material></visual>
     <collision><origin xyz="0.1600 0.0000 0.0200" rpy="0.0000 0.0000 0.0000"/><geometry><box size="0.1500 0.0260 0.0220"/></geometry></collision>
   </link>

@@ -1,8 +1,8 @@
 <?xml version="1.0"?>
 <robot name="red mug">
   <link name="body">
-    <contact><lateral_friction value="1.000"/><spinning_friction value="0.001"/><rolling_friction value="0.0001"/></contact>
-    <inertial><origin xyz="-0.0000 0.0000 0.0326"/><mass value="0.0477"/><inertia ixx="0.000104" ixy="0" ixz="0" iyy="0.000104" iyz="0" izz="0.000093"/></inertial>
+    <contact><lateral_friction value="0.650"/><spinning_friction value="0.001"/><rolling_friction value="0.0001"/></contact>
+    <inertial><origin xyz="-0.00000 0.00000 0.03262"/><mass value="0.1749"/><inertia ixx="0.0001837" ixy="0" ixz="0" iyy="0.0001837" iyz="0" izz="0.0001056"/></inertial>
     <visual><origin xyz="0.0280 0.0000 0.0400" rpy="0.0000 0.0000 0.0000"/><geometry><box size="0.0040 0.0124 0.0800"/></geometry><material name="body_mat"><color rgba="0.800 0.150 0.150 1"/></material></visual>
     <collision><origin xyz="0.0280 0.0000 0.0400" rpy="0.0000 0.0000 0.0000"/><geometry><box size="0.0040 0.0124 0.0800"/></geometry></collision>
     <visual><origin xyz="0.0259 0.0107 0.0400" rpy="0.0000 0.0000 0.3927"/><geometry><box size="0.0040 0.0124 0.0800"/></geometry><material name="body_mat"><color rgba="0.800 0.150 0.150 1"/></material></visual>
@@ -39,8 +39,8 @@
     <collision><origin xyz="0.0000 0.0000 0.0030" rpy="0.0000 0.0000 0.0000"/><geometry><cylinder radius="0.0290" length="0.0060"/></geometry></collision>
   </link>
   <link name="handle">
-    <contact><lateral_friction value="1.000"/><spinning_friction value="0.001"/><rolling_friction value="0.0001"/></contact>
-    <inertial><origin xyz="0.0614 0.0000 0.0450"/><mass value="0.0156"/><inertia ixx="0.000028" ixy="0" ixz="0" iyy="0.000049" iyz="0" izz="0.000034"/></inertial>
+    <contact><lateral_friction value="0.650"/><spinning_friction value="0.001"/><rolling_friction value="0.0001"/></contact>
+    <inertial><origin xyz="0.06140 0.00000 0.04500"/><mass value="0.0570"/><inertia ixx="0.0000253" ixy="0" ixz="0" iyy="0.0000485" iyz="0" izz="0.0000245"/></inertial>
     <visual><origin xyz="0.0740 0.0000 0.0450" rpy="0.0000 0.0000 0.0000"/><geometry><box size="0.0120 0.0120 0.0720"/></geometry><material name="handle_mat"><color rgba="0.920 0.920 0.900 1"/></material></visual>
     <collision><origin xyz="0.0740 0.0000 0.0450" rpy="0.0000 0.0000 0.0000"/><geometry><box size="0.0120 0.0120 0.0720"/></geometry></collision>
     <visual><origin xyz="0.0530 0.0000 0.0750" rpy="0.0000 0.0000 0.0000"/><geometry><box size="0.0540 0.0120 0.0120"/></geometry><material name="handle_mat"><color rgba="0.920 0.920 0.900 1"/></material></visual>
@@ -49,8 +49,8 @@
     <collision><origin xyz="0.0530 0.0000 0.0150" rpy="0.0000 0.0000 0.0000"/><geometry><box size="0.0540 0.0120 0.0120"/></geometry></collision>
   </link>
   <link name="rim">
-    <contact><lateral_friction value="1.000"/><spinning_friction value="0.001"/><rolling_friction value="0.0001"/></contact>
-    <inertial><origin xyz="-0.0000 0.0000 0.0850"/><mass value="0.0050"/><inertia ixx="0.000005" ixy="0" ixz="0" iyy="0.000005" iyz="0" izz="0.000001"/></inertial>
+    <contact><lateral_friction value="0.650"/><spinning_friction value="0.001"/><rolling_friction value="0.0001"/></contact>
+    <inertial><origin xyz="-0.00000 0.00000 0.08500"/><mass value="0.0175"/><inertia ixx="0.0000054" ixy="0" ixz="0" iyy="0.0000054" iyz="0" izz="0.0000106"/></inertial>
     <visual><origin xyz="0.0280 0.0000 0.0850" rpy="0.0000 0.0000 0.0000"/><geometry><box size="0.0040 0.0124 0.0100"/></geometry><material name="rim_mat"><color rgba="0.800 0.150 0.150 1"/></material></visual>
     <collision><origin xyz="0.0280 0.0000 0.0850" rpy="0.0000 0.0000 0.0000"/><geometry><box size="0.0040 0.0124 0.0100"/></geometry></collision>
     <visual><origin xyz="0.0259 0.0107 0.0850" rpy="0.0000 0.0000 0.3927"/><geometry><box size="0.0040 0.0124 0.0100"/></geometry><material name="rim_mat"><color rgba="0.800 0.150 0.150 1"/></material></visual>

@@ -1,8 +1,8 @@
 <?xml version="1.0"?>
 <robot name="white cup">
   <link name="body">
-    <contact><lateral_friction value="1.000"/><spinning_friction value="0.001"/><rolling_friction value="0.0001"/></contact>
-    <inertial><origin xyz="-0.0000 0.0000 0.0300"/><mass value="0.0430"/><inertia ixx="0.000096" ixy="0" ixz="0" iyy="0.000096" iyz="0" izz="0.000089"/></inertial>
+    <contact><lateral_friction value="0.550"/><spinning_friction value="0.001"/><rolling_friction value="0.0001"/></contact>
+    <inertial><origin xyz="-0.00000 0.00000 0.03003"/><mass value="0.0770"/><inertia ixx="0.0000922" ixy="0" ixz="0" iyy="0.0000922" iyz="0" izz="0.0000562"/></inertial>
     <visual><origin xyz="0.0315 0.0000 0.0400" rpy="0.0000 0.0000 0.0000"/><geometry><box size="0.0030 0.0136 0.0800"/></geometry><material name="body_mat"><color rgba="0.920 0.920 0.900 1"/></material></visual>
     <collision><origin xyz="0.0315 0.0000 0.0400" rpy="0.0000 0.0000 0.0000"/><geometry><box size="0.0030 0.0136 0.0800"/></geometry></collision>
     <visual><origin xyz="0.0291 0.0121 0.0400" rpy="0.0000 0.0000 0.3927"/><geometry><box size="0.0030 0.0136 0.0800"/></geometry><material name="body_mat"><color rgba="0.920 0.920 0.900 1"/></material></visual>
@@ -39,8 +39,8 @@
     <collision><origin xyz="0.0000 0.0000 0.0030" rpy="0.0000 0.0000 0.0000"/><geometry><cylinder radius="0.0320" length="0.0060"/></geometry></collision>
   </link>
   <link name="rim">
-    <contact><lateral_friction value="1.000"/><spinning_friction value="0.001"/><rolling_friction value="0.0001"/></contact>
-    <inertial><origin xyz="-0.0000 0.0000 0.0850"/><mass value="0.0050"/><inertia ixx="0.000005" ixy="0" ixz="0" iyy="0.000005" iyz="0" izz="0.000002"/></inertial>
+    <contact><lateral_friction value="0.550"/><spinning_friction value="0.001"/><rolling_friction value="0.0001"/></contact>
+    <inertial><origin xyz="-0.00000 0.00000 0.08500"/><mass value="0.0070"/><inertia ixx="0.0000026" ixy="0" ixz="0" iyy="0.0000026" iyz="0" izz="0.0000051"/></inertial>
     <visual><origin xyz="0.0315 0.0000 0.0850" rpy="0.0000 0.0000 0.0000"/><geometry><box size="0.0030 0.0136 0.0100"/></geometry><material name="rim_mat"><color rgba="0.150 0.300 0.850 1"/></material></visual>
     <collision><origin xyz="0.0315 0.0000 0.0850" rpy="0.0000 0.0000 0.0000"/><geometry><box size="0.0030 0.0136 0.0100"/></geometry></collision>
     <visual><origin xyz="0.0291 0.0121 0.0850" rpy="0.0000 0.0000 0.3927"/><geometry><box size="0.0030 0.0136 0.0100"/></geometry><material name="rim_mat"><color rgba="0.150 0.300 0.850 1"/></material></visual>

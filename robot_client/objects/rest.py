@@ -1,0 +1,132 @@
+"""Resting orientations of any object file, found by physics and checked before any trial.
+
+An object rests on the table in a few stable orientations (a mug upright or on its side, a bottle
+standing or lying). :func:`rest_poses` finds them for any URDF, whatever its frame: the object is
+dropped onto the table from ``drops`` fixed random orientations in a robot-less world, each settled
+orientation is reduced to the object's up direction (world z in the object's frame), directions
+within ``CLUSTER_DEG`` are one pose, and a pose that at least ``MIN_SHARE`` of the drops reached is
+kept if the object, placed in it by its lowest point, stays put (:meth:`SimWorld.settle_objects`).
+The file's own orientation (its frame's z up) comes first when it rests. An object with no resting
+orientation is an :class:`~anypart.robot.sim.ObjectRestError` naming it.
+
+Results are cached on disk by the content of the URDF and the files beside it.
+"""
+from __future__ import annotations
+
+import hashlib
+import json
+import os
+import pathlib
+from dataclasses import asdict, dataclass
+
+import numpy as np
+
+DROPS = 16  # drop orientations per object
+CLUSTER_DEG = 15.0  # up directions closer than this are one resting pose
+MIN_SHARE = 0.12  # a pose reached by fewer of the drops is not kept
+SETTLE_STEPS = 480  # 2 s at 240 Hz
+CACHE_VERSION = 1
+CACHE_DIR = pathlib.Path(os.environ.get("ANYPART_CACHE", pathlib.Path.home() / ".cache" / "anypart")) / "rest"
+
+
+@dataclass(frozen=True)
+class RestPose:
+    quat_xyzw: tuple[float, float, float, float]  # turns the object's frame into this resting orientation
+    share: float  # of the drops that ended in it (1.0 for the file's own orientation when nothing else)
+    up_in_object: tuple[float, float, float]  # world up, in the object's frame
+
+
+def _align(u: np.ndarray) -> np.ndarray:
+    """The shortest rotation taking unit vector u (object frame) to world +z."""
+    from scipy.spatial.transform import Rotation
+
+    z = np.array([0.0, 0.0, 1.0])
+    axis = np.cross(u, z)
+    s, c = np.linalg.norm(axis), float(u @ z)
+    if s < 1e-9:
+        return np.eye(3) if c > 0 else Rotation.from_rotvec([np.pi, 0, 0]).as_matrix()
+    return Rotation.from_rotvec(axis / s * np.arctan2(s, c)).as_matrix()
+
+
+def _file_key(path: str) -> str:
+    h = hashlib.sha256(f"v{CACHE_VERSION}-{DROPS}-{CLUSTER_DEG}-{MIN_SHARE}".encode())
+    p = pathlib.Path(path)
+    h.update(p.read_bytes())
+    for f in sorted(p.parent.glob(p.stem + "__*")):  # mesh and texture files written beside it
+        h.update(f.name.encode() + f.read_bytes())
+    return h.hexdigest()[:24]
+
+
+def rest_poses(spec, cache: bool = True) -> list[RestPose]:
+    """The resting orientations of an object (an ``ObjectSpec``), most likely first; the file's own first."""
+    key = _file_key(spec.path)
+    hit = CACHE_DIR / f"{key}.json"
+    if cache and hit.exists():
+        return [RestPose(tuple(r["quat_xyzw"]), r["share"], tuple(r["up_in_object"])) for r in json.loads(hit.read_text())]
+    poses = _find(spec)
+    if cache:
+        CACHE_DIR.mkdir(parents=True, exist_ok=True)
+        tmp = CACHE_DIR / f"{key}.{os.getpid()}.tmp"
+        tmp.write_text(json.dumps([asdict(r) for r in poses]))
+        os.replace(tmp, hit)
+    return poses
+
+
+def _find(spec) -> list[RestPose]:
+    from scipy.spatial.transform import Rotation
+
+    from anypart.robot.sim import ObjectRestError, SimWorld
+
+    world = SimWorld(robot=False)
+    p = world.p
+    try:
+        ups = []
+        for R0 in Rotation.random(DROPS, random_state=7).as_matrix():
+            obj = world.add_object(spec, (0.45, 0.0), 0.0, tuple(Rotation.from_matrix(R0).as_quat()))
+            # a drop: from 5 cm up, so it turns onto a face it would reach
+            pos, orn = p.getBasePositionAndOrientation(obj.body, physicsClientId=world.cid)
+            p.resetBasePositionAndOrientation(obj.body, [pos[0], pos[1], pos[2] + 0.05], orn, physicsClientId=world.cid)
+            world.settle(SETTLE_STEPS)
+            R = world.base_frame(obj)[:3, :3]
+            if world.lowest_point(obj.body) > -0.01:
+                ups.append(R.T @ np.array([0.0, 0.0, 1.0]))
+            p.removeBody(obj.body, physicsClientId=world.cid)
+            world.objects.clear()
+        clusters: list[list[np.ndarray]] = []
+        cos_lim = np.cos(np.radians(CLUSTER_DEG))
+        for u in ups:
+            for c in clusters:
+                if float(np.mean(c, axis=0) @ u) / np.linalg.norm(np.mean(c, axis=0)) > cos_lim:
+                    c.append(u)
+                    break
+            else:
+                clusters.append([u])
+        candidates = [(np.array([0.0, 0.0, 1.0]), None)]  # the file's own orientation first
+        for c in sorted(clusters, key=len, reverse=True):
+            if len(c) / DROPS >= MIN_SHARE:
+                m = np.mean(c, axis=0)
+                candidates.append((m / np.linalg.norm(m), len(c) / DROPS))
+        kept: list[RestPose] = []
+        for u, share in candidates:
+            if any(float(np.asarray(k.up_in_object) @ u) > cos_lim for k in kept):
+                continue
+            R = _align(u)
+            obj = world.add_object(spec, (0.45, 0.0), 0.0, tuple(Rotation.from_matrix(R).as_quat()))
+            try:
+                world.settle_objects(SETTLE_STEPS, [obj])
+                ok = True
+            except ObjectRestError:
+                ok = False
+            p.removeBody(obj.body, physicsClientId=world.cid)
+            world.objects.clear()
+            if ok:
+                if share is None:  # the file's orientation: its share is that of the drops that found it
+                    share = sum(1 for c in clusters for v in c if float(v @ u) > cos_lim) / max(DROPS, 1)
+                kept.append(RestPose(tuple(float(v) for v in Rotation.from_matrix(R).as_quat()), float(share),
+                                     tuple(float(v) for v in u)))
+        if not kept:
+            raise ObjectRestError(f"{spec.name!r} ({spec.path}) rests in no orientation: it rolls, falls over or "
+                                  f"leaves the table from every one of {DROPS} drops")
+        return kept
+    finally:
+        world.close()
