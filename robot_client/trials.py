@@ -44,6 +44,7 @@ SINGLE_Y_M = (-0.15, 0.15)
 CLUTTER_X_M = (0.40, 0.62)  # clutter layouts, base frame, m
 CLUTTER_Y_M = (-0.20, 0.20)
 CLUTTER_SPACING_M = 0.17  # between object placements in clutter
+DISTRACTOR_SPACING_M = 0.12  # between a distractor (small: about 5 cm) and any other placement
 OWN_POSE_WEIGHT = 0.5  # chance that an object rests in its file's own orientation (when it rests in it)
 N_DISTRACTOR_FILES = 1000  # pybullet_data/random_urdfs/000..999
 WORKSPACE_X_M = (0.30, 0.72)  # where objects may be placed, base frame, m
@@ -211,12 +212,21 @@ def distractor_library(n: int, seed: int) -> list[ObjectSpec]:
     """n unlabelled distractors from pybullet_data's random objects (no parts anyone asks for), drawn by the seed."""
     import pybullet_data
 
+    from anypart.robot.objects.rest import rest_poses
+    from anypart.robot.sim import ObjectRestError
+
     root = os.path.join(pybullet_data.getDataPath(), "random_urdfs")
     rng = np.random.default_rng([seed, 0xD15])
     out = []
-    for k in rng.choice(N_DISTRACTOR_FILES, size=n, replace=False):
-        path = os.path.join(root, f"{k:03d}", f"{k:03d}.urdf")
-        out.append(ObjectSpec(f"distractor {k:03d}", ("random_obj",), path))
+    for k in rng.permutation(N_DISTRACTOR_FILES):
+        if len(out) == n:
+            break
+        spec = ObjectSpec(f"distractor {k:03d}", ("random_obj",), os.path.join(root, f"{k:03d}", f"{k:03d}.urdf"))
+        try:
+            rest_poses(spec)  # only those that rest on the table (some of the random shapes roll)
+        except ObjectRestError:
+            continue
+        out.append(spec)
     return out
 
 
@@ -237,9 +247,10 @@ def multi_object_trials(library: list[ObjectSpec], n_scenes: int = 10, per_scene
             chosen += [distractors[i] for i in di]
         placed: list[tuple] = []
         for spec in chosen:
-            for _ in range(50):
+            gap = CLUTTER_SPACING_M if not spec.name.startswith("distractor ") else DISTRACTOR_SPACING_M
+            for _ in range(200):
                 x, y = rng.uniform(*CLUTTER_X_M), rng.uniform(*CLUTTER_Y_M)
-                if all(np.hypot(x - px, y - py) > CLUTTER_SPACING_M for _, px, py, *_ in placed):
+                if all(np.hypot(x - px, y - py) > gap for _, px, py, *_ in placed):
                     pose = _draw_pose(rng, rest_poses(spec))
                     placed.append((spec.name, float(x), float(y), float(rng.uniform(-np.pi, np.pi)), pose))
                     break

@@ -77,26 +77,35 @@ def test_trajectory_rejects_out_of_limit_and_nan_goals():
         plan(Q_READY, bad)
 
 
+def _obs(closed, held, clearance, along=0.0, lateral=1.0):
+    return outcomes.Observation(True, True, 5, frozenset({1}), closed, held, {b: c for b, c in clearance.items()},
+                                clearance_m=dict(clearance), tcp_offset_along_m=along, tcp_offset_lateral_m=lateral)
+
+
 @pytest.mark.parametrize("obs,expected", [
     (outcomes.Observation(produced=False), outcomes.NO_GRASP),
     (outcomes.Observation(produced=True, feasible=False), outcomes.KINEMATICS),
-    (outcomes.Observation(True, True, 5, frozenset({1}), {(5, 1)}, {(5, 1)}, {5: 0.1}), outcomes.SUCCESS),
-    (outcomes.Observation(True, True, 5, frozenset({1}), {(5, -1)}, {(5, -1)}, {5: 0.1}), outcomes.WRONG_PART),
-    (outcomes.Observation(True, True, 5, frozenset({1}), {(7, -1)}, {(7, -1)}, {5: 0.0, 7: 0.1}),
-     outcomes.WRONG_OBJECT),
-    (outcomes.Observation(True, True, 5, frozenset({1}), {(5, 1)}, set(), {5: 0.01}), outcomes.SLIPPED),
-    (outcomes.Observation(True, True, 5, frozenset({1}), set(), set(), {5: 0.0}, 0.03, 0.005), outcomes.DEPTH),
-    (outcomes.Observation(True, True, 5, frozenset({1}), set(), set(), {5: 0.0}, 0.0, 0.05), outcomes.MISALIGNED),
+    (_obs({(5, 1)}, {(5, 1)}, {5: 0.10}), outcomes.SUCCESS),  # 10 cm above the table by the part, held
+    (_obs({(5, 1)}, {(5, 1)}, {5: 0.099}), outcomes.SLIPPED),  # held but 1 mm short of 10 cm: not a success
+    (_obs({(5, 1)}, {(5, -1)}, {5: 0.12}), outcomes.WRONG_PART),  # slid onto another part during the hold
+    (_obs({(5, -1)}, {(5, -1)}, {5: 0.1}), outcomes.WRONG_PART),
+    (_obs({(7, -1)}, {(7, -1)}, {5: 0.0, 7: 0.1}), outcomes.WRONG_OBJECT),
+    (_obs({(5, 1)}, set(), {5: 0.01}), outcomes.SLIPPED),
+    (_obs({(5, 1)}, set(), {5: 0.14}), outcomes.SLIPPED),  # lifted but let go by the end of the hold
+    (_obs(set(), set(), {5: 0.0}, 0.03, 0.005), outcomes.DEPTH),
+    (_obs(set(), set(), {5: 0.0}, 0.0, 0.05), outcomes.MISALIGNED),
 ])
 def test_outcome_classification(obs, expected):
+    """The paper's success rule: at least 10 cm above the table, by the named part, still held after the hold."""
     assert outcomes.classify(obs) == expected
+    assert outcomes.LIFT_SUCCESS_M == 0.10
 
 
 def test_object_library_has_part_links():
     from anypart.robot.objects import load_library
 
     lib = load_library()
-    assert len({o.category for o in lib}) >= 15
+    assert len({o.type for o in lib}) >= 40
     mug = next(o for o in lib if o.name == "blue mug")
     assert set(mug.parts) == {"body", "handle", "rim"}
 
@@ -104,17 +113,17 @@ def test_object_library_has_part_links():
 @pytest.mark.slow
 @pytest.mark.parametrize("yaw_deg", [-45, 30])
 def test_simulated_panda_lifts_the_mug_by_its_handle(cluster, yaw_deg):
-    """Through the real servers: capture, GraspPart (ground-truth mask), IK, Ruckig, execute, lift 10 cm."""
+    """Through the real servers: capture, GraspPart (ground-truth mask), IK, Ruckig, execute, lift 15 cm."""
     from anypart.client import AnyPartClient
     from anypart.robot.objects import load_library
     from anypart.robot.trials import TrialRunner, TrialSpec
 
     lib = load_library()
-    spec = TrialSpec("t", "single", [("blue mug", 0.5, 0.0, float(np.radians(yaw_deg)))], "blue mug", "handle", 0)
+    spec = TrialSpec("t", "single", [("blue mug", 0.5, 0.0, float(np.radians(yaw_deg)), 0)], "blue mug", "handle", 0)
     with AnyPartClient(cluster["orchestrator"].address) as c:
         rec = TrialRunner(c, lib, "gt", "antipodal").run(spec)
     assert rec.outcome == outcomes.SUCCESS, (rec.outcome, rec.error, rec.skipped[:3])
-    assert rec.lift_m > 0.08
+    assert rec.clearance_m >= outcomes.LIFT_SUCCESS_M and rec.lift_m > 0.10
 
 
 @pytest.mark.slow
@@ -133,9 +142,9 @@ def test_short_trials_run_end_to_end(cluster, tmp_path):
     assert summary["trials"] == 3 and sum(summary["outcomes"].values()) == 3
     assert (tmp_path / "sankey_gt_robust.png").exists()
     assert summary["protocol"] == "robust" and summary["depth_noise"] == "d435" and "by_part" in summary
-    jsonl = tmp_path / "trials_antipodal_gt_robust_d435_shipped.jsonl"
-    lines = jsonl.read_text().splitlines()
-    assert len(lines) == 3
+    jsonl = tmp_path / "trials_antipodal_gt_robust_d435_shipped_seed0.jsonl"
+    head, *lines = jsonl.read_text().splitlines()
+    assert len(lines) == 3 and json.loads(head)["run"]["seed"] == 0  # the run's options come first
     # every trial that reached the cluster has its 3D view, beside one shared plotly.min.js
     views = [json.loads(x)["images"].get("view3d") for x in lines if json.loads(x)["view"] is not None]
     assert views and all(v and os.path.exists(v) for v in views)
@@ -151,4 +160,8 @@ def test_short_trials_run_end_to_end(cluster, tmp_path):
     # an interrupted run resumes: a second invocation runs nothing new
     r2 = CliRunner().invoke(app, ["sim", "trials", "--server", cluster["orchestrator"].address, "--limit", "3",
                                   "--multi-scenes", "1", "--out-dir", str(tmp_path), "--json"])
-    assert r2.exit_code == 0 and len(jsonl.read_text().splitlines()) == 3
+    assert r2.exit_code == 0 and len(jsonl.read_text().splitlines()) == 4
+    # ... and one with another option is refused, naming it
+    r3 = CliRunner().invoke(app, ["sim", "trials", "--server", cluster["orchestrator"].address, "--limit", "3",
+                                  "--multi-scenes", "2", "--out-dir", str(tmp_path), "--json"])
+    assert r3.exit_code != 0 and "multi_scenes" in r3.output

@@ -101,7 +101,7 @@ def sim_trials(
         generate_variants(variants, variant_seed, vdir)
         objects, objects_tag = vdir, f"variants{variants}-seed{variant_seed}"
     try:
-        lib = load_library(objects)
+        lib = load_library(objects, validate=bool(objects) and not variants)
     except (ValueError, FileNotFoundError) as e:
         raise typer.BadParameter(str(e), param_hint="--objects") from e
     specs = []
@@ -203,7 +203,7 @@ def sim_objects(
         from anypart.robot.objects import load_library
 
         try:
-            lib = load_library(objects)
+            lib = load_library(objects, validate=True)
         except (ValueError, FileNotFoundError) as e:
             raise typer.BadParameter(str(e), param_hint="--objects") from e
         types = {}

@@ -1,6 +1,7 @@
 """The shipped object library: URDF files whose robot name is the object and whose links are its parts.
 
-Regenerate with ``python scripts/make_objects.py``; add your own files and pass ``--objects DIR``.
+Regenerate with ``python scripts/make_objects.py``; add your own files (URDFs, or meshes with a
+``.parts.json`` beside them: ``anypart.robot.objects.external``) and pass ``--objects DIR``.
 """
 from __future__ import annotations
 
@@ -49,9 +50,28 @@ def read_object(path: str | pathlib.Path) -> ObjectSpec:
     return ObjectSpec(root.get("name"), links, str(path))
 
 
-def load_library(directory: str | pathlib.Path | None = None) -> list[ObjectSpec]:
+def load_library(directory: str | pathlib.Path | None = None, validate: bool = False) -> list[ObjectSpec]:
+    """Every object in a folder (default: the shipped library): its URDFs and its ``*.parts.json`` meshes
+    (converted once, cached). ``validate``: each must pass :func:`external.validate_object` (parts a prompt
+    can name, a hand can span, resting on the table), else :class:`external.ObjectFileError` naming it."""
     d = pathlib.Path(directory) if directory else LIBRARY_DIR
+    if not d.is_dir():
+        raise FileNotFoundError(f"{d} is not a folder of object files")
     specs = [read_object(p) for p in sorted(d.glob("*.urdf"))]
+    labelled = sorted(d.glob("*.parts.json"))
+    if labelled:
+        from anypart.robot.objects.external import import_mesh_object
+
+        specs += [read_object(import_mesh_object(p)) for p in labelled]
     if not specs:
-        raise FileNotFoundError(f"no object URDF files in {d}")
+        raise FileNotFoundError(f"no object files in {d} (URDFs, or meshes with a .parts.json beside them)")
+    names = [s.name for s in specs]
+    dup = sorted({n for n in names if names.count(n) > 1})
+    if dup:
+        raise ValueError(f"{d}: object names must be unique (they are prompts): {dup} more than once")
+    if validate:
+        from anypart.robot.objects.external import validate_object
+
+        for s in specs:
+            validate_object(s)
     return specs
