@@ -188,16 +188,21 @@ def _draw_pose(rng: np.random.Generator, poses) -> int:
     return int(rng.choice(len(poses), p=w / w.sum()))
 
 
-def single_object_trials(library: list[ObjectSpec], seed: int = 0, repeats: int = 1) -> list[TrialSpec]:
-    """Every part of every object at the paper's five orientations; the seed draws each trial's placement
-    (x, y in SINGLE_X_M x SINGLE_Y_M, the yaw within YAW_JITTER_DEG of its orientation) and resting pose."""
+def single_object_trials(library: list[ObjectSpec], seed: int = 0, repeats: int = 1,
+                         orientations: int = len(ORIENTATIONS_DEG)) -> list[TrialSpec]:
+    """Every part of every object at the paper's five orientations (or ``orientations`` of them, evenly spread);
+    the seed draws each trial's placement (x, y in SINGLE_X_M x SINGLE_Y_M, the yaw within YAW_JITTER_DEG of
+    its orientation) and resting pose."""
     from anypart.robot.objects.rest import rest_poses
 
+    if not 1 <= orientations <= len(ORIENTATIONS_DEG):
+        raise TrialConfigError(f"orientations must be 1 to {len(ORIENTATIONS_DEG)}, got {orientations}")
+    degs = [ORIENTATIONS_DEG[int(i)] for i in np.linspace(0, len(ORIENTATIONS_DEG) - 1, orientations).round()]
     out = []
     for spec in library:
         poses = rest_poses(spec)
         for part in spec.parts:
-            for deg in ORIENTATIONS_DEG:
+            for deg in degs:
                 for r in range(repeats):
                     tid = f"single/{spec.name.replace(' ', '_')}/{part}/{deg:+d}/{r}"
                     rng = np.random.default_rng([seed, zlib.crc32(tid.encode())])

@@ -62,6 +62,7 @@ def sim_trials(
     only: Optional[str] = typer.Option(None, help="comma-separated shell patterns of trial ids to run, "
                                                   "e.g. 'single/cup*/rim/*,multi/*'"),
     multi_scenes: int = typer.Option(10, help="number of cluttered scenes"),
+    orientations: int = typer.Option(5, help="single-object trials per part: 1-5 of the paper's five yaws, evenly spread"),
     distractors: int = typer.Option(1, help="unlabelled distractor objects per cluttered scene (pybullet_data's random objects)"),
     out_dir: str = typer.Option("out/trials"),
     server: Optional[str] = typer.Option(None, help="use a running cluster instead of starting one"),
@@ -108,12 +109,14 @@ def sim_trials(
     distractor_specs = distractor_library(max(distractors, 0) * max(multi_scenes, 1), seed) if distractors > 0 else []
     try:
         if scenes in ("single", "both"):
-            specs += single_object_trials(lib, seed)
+            specs += single_object_trials(lib, seed, orientations=orientations)
         if scenes in ("multi", "both"):
             specs += multi_object_trials(lib, multi_scenes, seed=seed, distractors=distractor_specs,
                                          distractors_per_scene=distractors)
     except ObjectRestError as e:
         raise typer.BadParameter(str(e), param_hint="--objects") from e
+    except TrialConfigError as e:
+        raise typer.BadParameter(str(e)) from e
     if only:
         patterns = [p.strip() for p in only.split(",") if p.strip()]
         specs = [s for s in specs if any(fnmatch.fnmatchcase(s.trial_id, p) for p in patterns)]
@@ -127,6 +130,7 @@ def sim_trials(
         raise typer.BadParameter(str(e)) from e
     run_options = {"objects": objects_tag, "variants": variants, "variant_seed": variant_seed if variants else None,
                    "seed": seed, "scenes": scenes, "multi_scenes": multi_scenes, "distractors": distractors,
+                   "orientations": orientations,
                    "perception": perception, "protocol": protocol, "depth_noise": noise.name,
                    "unobserved": unobserved, "table_height_m": table_height,
                    "views": [list(map(list, v)) for v in cfg.views], "grasp_ranking": grasp_ranking,
@@ -165,6 +169,7 @@ def sim_trials(
     summary = summarise(records)
     summary["objects"] = objects_tag
     summary["seed"] = seed
+    summary["orientations"] = orientations
     summary["variant_seed"] = variant_seed if variants else None
     summary["grasp_ranking"] = grasp_ranking
     summary["code"] = _code_version()
