@@ -11,7 +11,7 @@ import numpy as np
 
 from anypart.hand import GRIP_FORCE_N, MAX_OPENING_M
 from anypart.robot.camera import CameraSpec
-from anypart.robot.objects import ObjectSpec
+
 from anypart.robot.panda import Q_READY, urdf_path
 
 ARM_JOINTS = list(range(7))
@@ -38,7 +38,7 @@ def _quat_xyzw(R: np.ndarray) -> tuple[float, float, float, float]:
 
 @dataclass
 class PlacedObject:
-    spec: ObjectSpec
+    spec: "ObjectSpec"  # anypart.robot.objects.ObjectSpec (not imported: the objects package stands on the sim)
     body: int
     links: dict[int, str] = field(default_factory=dict)  # link index (-1 base) -> part name
 

@@ -330,7 +330,7 @@ def generate(root: str, n_single: int = 6, n_multi: int = 3, seed: int = 0,
     from anypart.robot.objects import load_library
     from anypart.robot.panda import PandaKinematics
     from anypart.robot.sim import SimWorld
-    from anypart.robot.trials import multi_object_trials, single_object_trials, view_q
+    from anypart.robot.trials import multi_object_trials, place_objects, single_object_trials, view_q
 
     lib = load_library(objects)
     kin = PandaKinematics()
@@ -343,9 +343,8 @@ def generate(root: str, n_single: int = 6, n_multi: int = 3, seed: int = 0,
     for k, spec in enumerate(specs):
         w = SimWorld(seed=spec.seed)
         try:
-            placed = {n: w.add_object(next(o for o in lib if o.name == n), (x, y), yaw) for n, x, y, yaw in spec.objects}
-            w.settle(240)
-            tx, ty = next((x, y) for n, x, y, _ in spec.objects if n == spec.target)
+            placed, _ = place_objects(w, spec, {o.name: o for o in lib})
+            tx, ty = next((x, y) for n, x, y, *_ in spec.objects if n == spec.target)
             # a dataset render framed on the object (data generation, not a robot decision)
             w.reset_arm(view_q(kin, w.camera.T_hand_cam, (tx - 0.2, ty * 0.6, 0.42), (tx, ty, 0.02)))
             f = w.capture()

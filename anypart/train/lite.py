@@ -26,8 +26,9 @@ import numpy as np
 
 from anypart.geometry import look_at
 from anypart.lite.net import DETECTOR, SEGMENTER, LiteConfig, prepare_input
+from anypart.robot.objects import split as _split
 
-HELD_OUT_TYPES = ("ladle", "wrench", "toothbrush")  # never rendered in training
+HELD_OUT_TYPES = _split.HELD_OUT_TYPES  # the world's one split (anypart.robot.objects.split): never rendered in training
 TYPE_SYNONYMS = {
     "mug": ["mug", "coffee mug"], "cup": ["cup", "paper cup"], "knife": ["knife", "kitchen knife"],
     "hammer": ["hammer"], "screwdriver": ["screwdriver"], "spatula": ["spatula", "turner"],
@@ -99,9 +100,7 @@ def render_scene(rng: np.random.Generator, types: list[str], cfg: LiteConfig, tm
         placed = []
         for t in chosen:
             v = sample_variant(t, rng)
-            path = os.path.join(tmp, f"{len(os.listdir(tmp))}.urdf")
-            with open(path, "w") as f:
-                f.write(v.urdf())
+            path = v.write(os.path.join(tmp, f"{len(os.listdir(tmp))}.urdf"))
             spec = read_object(path)
             for _ in range(30):
                 xy = (float(rng.uniform(0.35, 0.68)), float(rng.uniform(-0.22, 0.22)))
