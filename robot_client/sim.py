@@ -63,6 +63,7 @@ class SimWorld:
         self.table = p.createMultiBody(0, col, vis, [TABLE_CENTER_X, 0, -half[2]], physicsClientId=self.cid)
         p.changeDynamics(self.table, -1, lateralFriction=FRICTION, physicsClientId=self.cid)
         self.objects: list[PlacedObject] = []
+        self._textures: dict[str, int] = {}  # texture file -> pybullet texture id
         if not robot:  # a scene without the Panda (training renders)
             self.robot = None
             return
@@ -128,9 +129,31 @@ class SimWorld:
         links = {-1: p.getBodyInfo(body, physicsClientId=self.cid)[0].decode()}
         for j in range(p.getNumJoints(body, physicsClientId=self.cid)):
             links[j] = p.getJointInfo(body, j, physicsClientId=self.cid)[12].decode()
+        self._apply_textures(body, spec.path, links)
         obj = PlacedObject(spec, body, links)
         self.objects.append(obj)
         return obj
+
+    def _apply_textures(self, body: int, urdf_path: str, links: dict[int, str]) -> None:
+        """The URDF's ``<material><texture filename>`` on links whose visuals are all meshes (pybullet's URDF
+        loader ignores textures; primitives have no texture coordinates). The texture's own colours show."""
+        import os
+        import xml.etree.ElementTree as ET
+
+        p = self.p
+        by_name = {}
+        for link in ET.parse(urdf_path).getroot().findall("link"):
+            vis = link.findall("visual")
+            tex = [v.find("material/texture") for v in vis]
+            if vis and all(t is not None for t in tex) and all(v.find("geometry/mesh") is not None for v in vis):
+                by_name[link.get("name")] = os.path.join(os.path.dirname(urdf_path), tex[0].get("filename"))
+        for index, name in links.items():
+            f = by_name.get(name)
+            if f and os.path.exists(f):
+                if f not in self._textures:
+                    self._textures[f] = p.loadTexture(f, physicsClientId=self.cid)
+                p.changeVisualShape(body, index, textureUniqueId=self._textures[f], rgbaColor=[1, 1, 1, 1],
+                                    physicsClientId=self.cid)
 
     def lowest_point(self, body: int) -> float:
         """The lowest point of a posed body (its links' axis-aligned bounds), m above the table top."""

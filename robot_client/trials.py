@@ -160,7 +160,7 @@ def validate_trials(specs: list["TrialSpec"], library: list[ObjectSpec], kin: Pa
 def place_objects(world: SimWorld, spec: "TrialSpec", library: dict) -> tuple[dict, list[dict]]:
     """Place a trial's objects (each in its drawn resting pose, by its lowest point) and let them settle;
     returns (placed objects by name, their placements with settled poses). ObjectRestError if one does not rest."""
-    from anypart.robot.objects.rest import rest_poses
+    from anypart.robot.objects.rest import SETTLE_STEPS, rest_poses
 
     placed, info = {}, []
     for name, x, y, yaw, *pose in spec.objects:
@@ -169,7 +169,7 @@ def place_objects(world: SimWorld, spec: "TrialSpec", library: dict) -> tuple[di
         quat = rp[min(k, len(rp) - 1)].quat_xyzw
         placed[name] = world.add_object(library[name], (x, y), yaw, quat)
         info.append({"name": name, "x_m": round(x, 4), "y_m": round(y, 4), "yaw_rad": round(yaw, 4), "pose": k})
-    settled = world.settle_objects(240, list(placed.values()))
+    settled = world.settle_objects(SETTLE_STEPS, list(placed.values()))
     for i, sp in zip(info, settled):
         i["settled"] = {"position_m": sp["position_m"], "quat_xyzw": sp["quat_xyzw"]}
     return placed, info

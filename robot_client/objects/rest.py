@@ -5,7 +5,8 @@ standing or lying). :func:`rest_poses` finds them for any URDF, whatever its fra
 dropped onto the table from ``drops`` fixed random orientations in a robot-less world, each settled
 orientation is reduced to the object's up direction (world z in the object's frame), directions
 within ``CLUSTER_DEG`` are one pose, and a pose that at least ``MIN_SHARE`` of the drops reached is
-kept if the object, placed in it by its lowest point, stays put (:meth:`SimWorld.settle_objects`).
+kept if the object, placed in it by its lowest point at each of ``CHECK_YAWS_RAD``, stays put for
+``SETTLE_STEPS`` (:meth:`SimWorld.settle_objects`; trials settle as long).
 The file's own orientation (its frame's z up) comes first when it rests. An object with no resting
 orientation is an :class:`~anypart.robot.sim.ObjectRestError` naming it.
 
@@ -25,7 +26,8 @@ DROPS = 16  # drop orientations per object
 CLUSTER_DEG = 15.0  # up directions closer than this are one resting pose
 MIN_SHARE = 0.12  # a pose reached by fewer of the drops is not kept
 SETTLE_STEPS = 480  # 2 s at 240 Hz
-CACHE_VERSION = 1
+CACHE_VERSION = 2
+CHECK_YAWS_RAD = (0.0, 2.1, 4.2)  # a kept pose must rest at each of these yaws
 CACHE_DIR = pathlib.Path(os.environ.get("ANYPART_CACHE", pathlib.Path.home() / ".cache" / "anypart")) / "rest"
 
 
@@ -111,14 +113,17 @@ def _find(spec) -> list[RestPose]:
             if any(float(np.asarray(k.up_in_object) @ u) > cos_lim for k in kept):
                 continue
             R = _align(u)
-            obj = world.add_object(spec, (0.45, 0.0), 0.0, tuple(Rotation.from_matrix(R).as_quat()))
-            try:
-                world.settle_objects(SETTLE_STEPS, [obj])
-                ok = True
-            except ObjectRestError:
-                ok = False
-            p.removeBody(obj.body, physicsClientId=world.cid)
-            world.objects.clear()
+            ok = True
+            for yaw in CHECK_YAWS_RAD:
+                obj = world.add_object(spec, (0.45, 0.0), yaw, tuple(Rotation.from_matrix(R).as_quat()))
+                try:
+                    world.settle_objects(SETTLE_STEPS, [obj])
+                except ObjectRestError:
+                    ok = False
+                p.removeBody(obj.body, physicsClientId=world.cid)
+                world.objects.clear()
+                if not ok:
+                    break
             if ok:
                 if share is None:  # the file's orientation: its share is that of the drops that found it
                     share = sum(1 for c in clusters for v in c if float(v @ u) > cos_lim) / max(DROPS, 1)
