@@ -19,11 +19,18 @@ FINGER_JOINTS = (9, 10)
 HAND_LINK, TCP_LINK = 8, 11
 FINGER_FORCE_N = GRIP_FORCE_N / 2  # N per finger: the Panda gripper's continuous force shared by the fingers
 FRICTION = 1.0  # the table and the finger pads (objects carry their own in their URDF <contact>)
+# torsional friction of the table top, m (Bullet: torque limit = (this x the object's friction + the object's
+# spinning friction x 1.0) x normal force): an object's footprint resists turning in place, as a real one's does
+TABLE_SPINNING_FRICTION_M = 0.005
+TABLE_ROLLING_FRICTION_M = 0.002  # rolling resistance, the same way: a round handle rocks to rest instead of rolling on
 TABLE_SIZE = (1.2, 1.4, 0.05)  # m
 TABLE_CENTER_X = 0.45  # m
 REST_CLEARANCE_M = 0.001  # an object's lowest point starts this far above the table top
 REST_MAX_TILT_DEG = 20.0  # settling may turn an object at most this much (more: it fell over)
 REST_MAX_SHIFT_M = 0.03  # ... and move it at most this far across the table (more: it rolled or slid away)
+REST_WINDOW_STEPS = 60  # the last 0.25 s of settling: an object at rest ...
+REST_MAX_DRIFT_M = 0.002  # ... moves less than this in it ...
+REST_MAX_TURN_DEG = 2.0  # ... and turns less than this (an instant's velocity spikes in contact jitter)
 
 
 class ObjectRestError(RuntimeError):
@@ -61,7 +68,8 @@ class SimWorld:
         vis = p.createVisualShape(p.GEOM_BOX, halfExtents=half, rgbaColor=[0.67, 0.59, 0.47, 1],
                                   physicsClientId=self.cid)
         self.table = p.createMultiBody(0, col, vis, [TABLE_CENTER_X, 0, -half[2]], physicsClientId=self.cid)
-        p.changeDynamics(self.table, -1, lateralFriction=FRICTION, physicsClientId=self.cid)
+        p.changeDynamics(self.table, -1, lateralFriction=FRICTION, spinningFriction=TABLE_SPINNING_FRICTION_M,
+                         rollingFriction=TABLE_ROLLING_FRICTION_M, physicsClientId=self.cid)
         self.objects: list[PlacedObject] = []
         self._textures: dict[str, int] = {}  # texture file -> pybullet texture id
         if not robot:  # a scene without the Panda (training renders)
@@ -174,7 +182,9 @@ class SimWorld:
         p = self.p
         objs = list(self.objects if objects is None else objects)
         before = {o.body: self.base_frame(o) for o in objs}
-        self.settle(steps)
+        self.settle(max(steps - REST_WINDOW_STEPS, 0))
+        late = {o.body: self.base_frame(o) for o in objs}  # still moving: it moved in the last window
+        self.settle(min(steps, REST_WINDOW_STEPS))
         problems, poses = [], []
         x0, x1 = TABLE_CENTER_X - TABLE_SIZE[0] / 2, TABLE_CENTER_X + TABLE_SIZE[0] / 2
         for o in objs:
@@ -182,13 +192,15 @@ class SimWorld:
             shift = float(np.linalg.norm(T1[:2, 3] - T0[:2, 3]))
             cos = np.clip((np.trace(T0[:3, :3].T @ T1[:3, :3]) - 1) / 2, -1.0, 1.0)
             tilt = float(np.degrees(np.arccos(cos)))
-            lin, ang = p.getBaseVelocity(o.body, physicsClientId=self.cid)
+            drift = float(np.linalg.norm(T1[:3, 3] - late[o.body][:3, 3]))
+            turn = float(np.degrees(np.arccos(np.clip((np.trace(late[o.body][:3, :3].T @ T1[:3, :3]) - 1) / 2, -1, 1))))
             low = self.lowest_point(o.body)
             on_table = x0 <= T1[0, 3] <= x1 and abs(T1[1, 3]) <= TABLE_SIZE[1] / 2 and low > -0.01
             why = ("left the table" if not on_table else
                    f"fell over (turned {tilt:.0f} deg)" if tilt > REST_MAX_TILT_DEG else
                    f"rolled or slid {100 * shift:.1f} cm" if shift > REST_MAX_SHIFT_M else
-                   "is still moving" if np.linalg.norm(lin) > 0.02 or np.linalg.norm(ang) > 0.3 else "")
+                   f"is still moving ({1000 * drift:.1f} mm, {turn:.1f} deg in the last "
+                   f"{REST_WINDOW_STEPS / 240:.2f} s)" if drift > REST_MAX_DRIFT_M or turn > REST_MAX_TURN_DEG else "")
             if why:
                 problems.append(f"{o.spec.name!r} ({o.spec.path}) {why}")
             quat = _quat_xyzw(T1[:3, :3])

@@ -41,10 +41,9 @@ YAW_JITTER_DEG = 22.5  # ... each drawn within this of its orientation by the tr
 OBJECT_XY = (0.5, 0.0)  # m, base frame: the centre of the single-object placements (benchmarks use it as is)
 SINGLE_X_M = (0.42, 0.60)  # single-object placements drawn from this box, base frame, m
 SINGLE_Y_M = (-0.15, 0.15)
-CLUTTER_X_M = (0.40, 0.62)  # clutter layouts, base frame, m
-CLUTTER_Y_M = (-0.20, 0.20)
-CLUTTER_SPACING_M = 0.17  # between object placements in clutter
-DISTRACTOR_SPACING_M = 0.12  # between a distractor (small: about 5 cm) and any other placement
+CLUTTER_X_M = (0.36, 0.66)  # clutter layouts, base frame, m
+CLUTTER_Y_M = (-0.25, 0.25)
+CLUTTER_GAP_M = 0.015  # clutter: at least this between two objects' footprint circles (in their resting poses)
 OWN_POSE_WEIGHT = 0.5  # chance that an object rests in its file's own orientation (when it rests in it)
 N_DISTRACTOR_FILES = 1000  # pybullet_data/random_urdfs/000..999
 WORKSPACE_X_M = (0.30, 0.72)  # where objects may be placed, base frame, m
@@ -251,13 +250,18 @@ def multi_object_trials(library: list[ObjectSpec], n_scenes: int = 10, per_scene
             di = rng.choice(len(distractors), size=min(distractors_per_scene, len(distractors)), replace=False)
             chosen += [distractors[i] for i in di]
         placed: list[tuple] = []
+        circles: list[tuple[float, float, float]] = []  # footprint centre x, y and radius, m
         for spec in chosen:
-            gap = CLUTTER_SPACING_M if not spec.name.startswith("distractor ") else DISTRACTOR_SPACING_M
-            for _ in range(200):
+            poses = rest_poses(spec)
+            pose = _draw_pose(rng, poses)
+            r, (dx, dy) = poses[pose].footprint_m, poses[pose].footprint_center_m
+            for _ in range(200):  # footprints do not overlap (CLUTTER_GAP_M between them); else the object stays out
                 x, y = rng.uniform(*CLUTTER_X_M), rng.uniform(*CLUTTER_Y_M)
-                if all(np.hypot(x - px, y - py) > gap for _, px, py, *_ in placed):
-                    pose = _draw_pose(rng, rest_poses(spec))
-                    placed.append((spec.name, float(x), float(y), float(rng.uniform(-np.pi, np.pi)), pose))
+                yaw = float(rng.uniform(-np.pi, np.pi))
+                cx, cy = x + np.cos(yaw) * dx - np.sin(yaw) * dy, y + np.sin(yaw) * dx + np.cos(yaw) * dy
+                if all(np.hypot(cx - qx, cy - qy) > r + qr + CLUTTER_GAP_M for qx, qy, qr in circles):
+                    placed.append((spec.name, float(x), float(y), yaw, pose))
+                    circles.append((cx, cy, r))
                     break
         targets = [o for o in chosen if not o.name.startswith("distractor ") and any(p[0] == o.name for p in placed)]
         for t in range(per_scene):

@@ -26,7 +26,7 @@ DROPS = 16  # drop orientations per object
 CLUSTER_DEG = 15.0  # up directions closer than this are one resting pose
 MIN_SHARE = 0.12  # a pose reached by fewer of the drops is not kept
 SETTLE_STEPS = 480  # 2 s at 240 Hz
-CACHE_VERSION = 2
+CACHE_VERSION = 5
 CHECK_YAWS_RAD = (0.0, 2.1, 4.2)  # a kept pose must rest at each of these yaws
 CACHE_DIR = pathlib.Path(os.environ.get("ANYPART_CACHE", pathlib.Path.home() / ".cache" / "anypart")) / "rest"
 
@@ -36,6 +36,8 @@ class RestPose:
     quat_xyzw: tuple[float, float, float, float]  # turns the object's frame into this resting orientation
     share: float  # of the drops that ended in it (1.0 for the file's own orientation when nothing else)
     up_in_object: tuple[float, float, float]  # world up, in the object's frame
+    footprint_m: float = 0.0  # radius of the circle around the object's footprint in this pose, m ...
+    footprint_center_m: tuple[float, float] = (0.0, 0.0)  # ... centred here from where it is placed (at yaw 0), m
 
 
 def _align(u: np.ndarray) -> np.ndarray:
@@ -48,6 +50,19 @@ def _align(u: np.ndarray) -> np.ndarray:
     if s < 1e-9:
         return np.eye(3) if c > 0 else Rotation.from_rotvec([np.pi, 0, 0]).as_matrix()
     return Rotation.from_rotvec(axis / s * np.arctan2(s, c)).as_matrix()
+
+
+def _footprint(world, body: int, xy) -> tuple[float, tuple[float, float]]:
+    """The circle around the posed body's horizontal bounds: (radius, centre relative to ``xy``), m."""
+    p = world.p
+    los, his = [], []
+    for link in range(-1, p.getNumJoints(body, physicsClientId=world.cid)):
+        lo, hi = p.getAABB(body, link, physicsClientId=world.cid)
+        los.append(lo[:2])
+        his.append(hi[:2])
+    lo, hi = np.min(los, axis=0), np.max(his, axis=0)
+    c = (lo + hi) / 2
+    return round(float(np.linalg.norm(hi - lo) / 2), 4), (round(float(c[0] - xy[0]), 4), round(float(c[1] - xy[1]), 4))
 
 
 def _file_key(path: str) -> str:
@@ -64,7 +79,8 @@ def rest_poses(spec, cache: bool = True) -> list[RestPose]:
     key = _file_key(spec.path)
     hit = CACHE_DIR / f"{key}.json"
     if cache and hit.exists():
-        return [RestPose(tuple(r["quat_xyzw"]), r["share"], tuple(r["up_in_object"])) for r in json.loads(hit.read_text())]
+        return [RestPose(tuple(r["quat_xyzw"]), r["share"], tuple(r["up_in_object"]), r["footprint_m"],
+                         tuple(r["footprint_center_m"])) for r in json.loads(hit.read_text())]
     poses = _find(spec)
     if cache:
         CACHE_DIR.mkdir(parents=True, exist_ok=True)
@@ -113,11 +129,13 @@ def _find(spec) -> list[RestPose]:
             if any(float(np.asarray(k.up_in_object) @ u) > cos_lim for k in kept):
                 continue
             R = _align(u)
-            ok = True
+            ok, circle = True, (0.0, (0.0, 0.0))
             for yaw in CHECK_YAWS_RAD:
                 obj = world.add_object(spec, (0.45, 0.0), yaw, tuple(Rotation.from_matrix(R).as_quat()))
                 try:
                     world.settle_objects(SETTLE_STEPS, [obj])
+                    if yaw == 0.0:
+                        circle = _footprint(world, obj.body, (0.45, 0.0))
                 except ObjectRestError:
                     ok = False
                 p.removeBody(obj.body, physicsClientId=world.cid)
@@ -128,7 +146,7 @@ def _find(spec) -> list[RestPose]:
                 if share is None:  # the file's orientation: its share is that of the drops that found it
                     share = sum(1 for c in clusters for v in c if float(v @ u) > cos_lim) / max(DROPS, 1)
                 kept.append(RestPose(tuple(float(v) for v in Rotation.from_matrix(R).as_quat()), float(share),
-                                     tuple(float(v) for v in u)))
+                                     tuple(float(v) for v in u), circle[0], circle[1]))
         if not kept:
             raise ObjectRestError(f"{spec.name!r} ({spec.path}) rests in no orientation: it rolls, falls over or "
                                   f"leaves the table from every one of {DROPS} drops")
