@@ -37,6 +37,7 @@ class GraspResult:
     mask: np.ndarray  # H x W bool, the part mask used
     timings_ms: dict[str, float] = field(default_factory=dict)
     response: anypart_pb2.GraspPartResponse | None = None
+    resolution: dict = field(default_factory=dict)  # how the cluster read the prompt: object, part, task, why
 
     def to_json(self) -> dict:
         from anypart.grasps import quat_from_matrix
@@ -49,6 +50,7 @@ class GraspResult:
                 "width": float(w), "score": float(s), "approach": [float(v) for v in T[:3, 2]],
             } for T, w, s in zip(self.grasps.poses, self.grasps.widths, self.grasps.scores)],
             "box": list(self.box) if self.box is not None else None,
+            "resolution": self.resolution,
             "timings_ms": {k: round(v, 3) for k, v in self.timings_ms.items()},
         }
 
@@ -142,4 +144,13 @@ def result_from_response(resp: anypart_pb2.GraspPartResponse) -> GraspResult:
         request_id=resp.request_id, grasps=grasps, grasps_base=base, box=box,
         box_score=resp.box.score if resp.has_box else None,
         mask=decode_mask(resp.mask) if (resp.mask.counts or resp.mask.data) else np.zeros((0, 0), bool),
-        timings_ms={t.stage: t.ms for t in resp.timings}, response=resp)
+        timings_ms={t.stage: t.ms for t in resp.timings}, response=resp, resolution=_resolution(resp))
+
+
+def _resolution(resp: anypart_pb2.GraspPartResponse) -> dict:
+    if not resp.HasField("resolution"):
+        return {}
+    r = resp.resolution
+    return {"object": r.object, "part": r.part, "task": r.task, "qualifiers": list(r.qualifiers),
+            "part_candidates": list(r.part_candidates), "rule": r.rule, "confidence": round(float(r.confidence), 3),
+            "chosen_detection": int(r.chosen_detection)}

@@ -1,4 +1,4 @@
-"""Parse "red mug, handle" style prompts into (object, part)."""
+"""Prompts into (object, part): explicit fields, or a free instruction resolved by ``anypart.instructions``."""
 from __future__ import annotations
 
 import re
@@ -11,6 +11,16 @@ from anypart.errors import InvalidArgument
 class PartPrompt:
     object: str
     part: str
+    part_candidates: tuple[str, ...] = ()  # parts to try in order (a task's); empty: ``part`` only
+    task: str = ""
+    qualifiers: tuple[str, ...] = ()  # left, right, nearest, farthest, biggest, smallest, first, second, third
+    rule: str = "object and part fields"
+    confidence: float = 1.0
+    free_text: bool = False  # an instruction, not "object, part": ambiguity among detections is then an error
+
+    @property
+    def parts(self) -> tuple[str, ...]:
+        return self.part_candidates or (self.part,)
 
 
 MAX_PROMPT_CHARS = 200  # an object or part name, or the free text, longer than this is refused
@@ -34,16 +44,10 @@ def check_request_id(rid: str, field: str = "request_id") -> str:
     return rid
 
 
-_OF = re.compile(r"^(?:the\s+)?(?P<part>.+?)\s+of\s+(?:the\s+|a\s+|an\s+)?(?P<object>.+)$", re.I)
-_POSS = re.compile(r"^(?:the\s+)?(?P<object>.+?)'s\s+(?P<part>.+)$", re.I)
-
-
 def parse_prompt(object_: str = "", part: str = "", text: str = "", field: str = "prompt") -> PartPrompt:
-    """Object and part from explicit fields, or from free text.
-
-    Accepted free text: "red mug, handle", "red mug: handle", "handle of the red mug",
-    "red mug's handle". Raises InvalidArgument naming the field otherwise.
-    """
+    """Object and part from explicit fields, or from a free instruction (``anypart.instructions.resolve``, rules
+    backend): "red mug, handle", "pick up the red mug by its handle", "pour from the jug", "the left cup's rim".
+    Raises InvalidArgument naming the field otherwise."""
     for name, value in (("object", object_), ("part", part), ("text", text)):
         check_text(value, f"{field}.{name}")
     object_, part, text = object_.strip(), part.strip(), " ".join(text.split())
@@ -53,15 +57,11 @@ def parse_prompt(object_: str = "", part: str = "", text: str = "", field: str =
             raise InvalidArgument(bad)
         return PartPrompt(object_, part)
     if not text:
-        raise InvalidArgument("give object and part, or text such as 'red mug, handle'", field=f"{field}.text")
-    for sep in (",", ":", ";", "|"):
-        if sep in text:
-            obj, _, prt = text.partition(sep)
-            if obj.strip() and prt.strip():
-                return PartPrompt(obj.strip(), prt.strip())
-    for rx in (_OF, _POSS):
-        m = rx.match(text)
-        if m:
-            return PartPrompt(m.group("object").strip(), m.group("part").strip())
-    raise InvalidArgument(f"cannot split {text[:60]!r} into object and part; write it as 'object, part'",
-                          field=f"{field}.text")
+        raise InvalidArgument("give object and part, or an instruction such as 'pick up the red mug by its handle'",
+                              field=f"{field}.text")
+    from anypart.instructions import resolve
+
+    r = resolve(text)
+    # the paper's "object, part" keeps its meaning (the top box); an instruction must not be ambiguous
+    return PartPrompt(r.object, r.part, r.part_candidates, r.task, r.qualifiers, r.rule, r.confidence,
+                      r.rule != "object, part")

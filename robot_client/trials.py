@@ -56,6 +56,12 @@ DEFAULT_VIEWS = (
     ((0.42, -0.30, 0.46), (0.53, 0.02, 0.0)),
 )
 STAGES = ("none", "perception", "grasp", "planning", "execution")
+# --instructions: each trial's (object, part) said as one of these, drawn by the trial seed
+INSTRUCTION_TEMPLATES = (
+    "pick up the {o} by its {p}", "grab the {p} of the {o}", "the {o}'s {p}", "take the {o} by the {p}",
+    "{o} {p}", "could you lift the {o} by its {p} please", "hold the {p} on the {o}", "{o}, {p}",
+    "please grasp the {o} by the {p}", "get the {p} of the {o}",
+)
 VIEW3D = ("failures", "all", "none")
 
 
@@ -88,6 +94,7 @@ class TrialRecord:
     view: int | None = None  # index of the observation view sent to the cluster
     n_grasps: int = 0
     chosen_rank: int | None = None
+    instruction: str = ""  # the prompt said, with --instructions
     skipped: list[str] = field(default_factory=list)
     timings_ms: dict = field(default_factory=dict)
     error: str = ""
@@ -291,6 +298,7 @@ class TrialConfig:
     top_k: int = 10  # grasps asked of the cluster
     timeout_s: float = 60.0  # GraspPart deadline, s
     view3d: str = "failures"  # write a 3D view (HTML, anypart.view3d) of: failures, all trials or none
+    instructions: bool = False  # say each (object, part) as an instruction (INSTRUCTION_TEMPLATES) instead of fields
 
     def validate(self) -> "TrialConfig":
         if self.protocol not in PROTOCOLS:
@@ -395,12 +403,17 @@ class TrialRunner:
         else:
             order = list(range(len(frames)))
         last_error = ""
+        prompt = (spec.target, spec.part)
+        if self.config.instructions:
+            rng = np.random.default_rng([spec.seed, zlib.crc32(spec.trial_id.encode()), 7])
+            t = INSTRUCTION_TEMPLATES[int(rng.integers(len(INSTRUCTION_TEMPLATES)))]
+            prompt = rec.instruction = t.format(o=spec.target, p=spec.part)
         for v in order:
             f = frames[v]
             kw = {"mask": masks[v]} if self.perception == "gt" else {}
             t0 = time.perf_counter()
             try:
-                res = self.client.grasp_part(f["rgb"], f["depth"], f["K"], (spec.target, spec.part),
+                res = self.client.grasp_part(f["rgb"], f["depth"], f["K"], prompt,
                                              T_base_cam=f["T_base_cam"], top_k=self.config.top_k,
                                              timeout=self.config.timeout_s, seed=spec.seed, **kw)
             except AnyPartError as e:

@@ -92,9 +92,15 @@ def test_parse_prompt(text, obj, part):
     assert (p.object, p.part) == (obj, part)
 
 
-def test_parse_prompt_rejects_unsplittable():
-    with pytest.raises(InvalidArgument):
-        parse_prompt(text="mug")
+def test_parse_prompt_resolves_instructions_and_rejects_what_names_nothing():
+    p = parse_prompt(text="mug")  # an object alone: pick it up, by its handle if it has one, else its body
+    assert (p.object, p.parts, p.task, p.free_text) == ("mug", ("handle", "body"), "", True)
+    p = parse_prompt(text="pour from the red jug")
+    assert (p.object, p.part, p.task) == ("red jug", "handle", "pour")
+    for bad in ("!!!", "the", "12 34"):
+        with pytest.raises(InvalidArgument) as e:
+            parse_prompt(text=bad)
+        assert e.value.violations[0][0] == "prompt.text"
     with pytest.raises(InvalidArgument) as e:
         parse_prompt(object_="mug")
     assert e.value.violations[0][0] == "prompt.part"

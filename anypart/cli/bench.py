@@ -236,3 +236,35 @@ def bench_vision(arch_only: bool = typer.Option(False, "--arch-only", help="full
                   "" if not r["peak_mb"] else f"{r['peak_mb']:.0f}", r["note"][:60])
     Console().print(t)
     console.print("plots: " + ", ".join(plots))
+
+
+@app.command("instructions")
+def bench_instructions(backend: str = typer.Option("rules", help="resolver backend"),
+                       as_json: bool = typer.Option(False, "--json", help="last line: one JSON summary"),
+                       show_wrong: bool = typer.Option(False, "--wrong", help="list every instruction resolved wrong")):
+    """The instruction resolver on the development and held-out instruction sets, by phrasing kind."""
+    import time
+
+    from anypart.bench.instructions import SPLITS, evaluate
+    from anypart.cli.sim import _code_version
+
+    t0 = time.perf_counter()
+    res = {s: evaluate(s, backend) for s in SPLITS}
+    out = Console()
+    for s, r in res.items():
+        t = Table(title=f"{s}: {r['n']} instructions, backend {backend}, "
+                        f"{r['ms_per_instruction']['median']:.2f} ms median per instruction")
+        for col in ("kind", "n", "correct (first part)", "correct (first part the object has)"):
+            t.add_column(col, justify="right" if col != "kind" else "left")
+        for k, v in r["by_kind"].items():
+            t.add_row(k, str(v["n"]), f"{100 * v['strict']:.1f}%", f"{100 * v['first_present']:.1f}%")
+        out.print(t)
+        if show_wrong:
+            for w in r["wrong"]:
+                out.print(f"  {s} {w['kind']}: {w['text']!r} -> {w['got']}")
+    if as_json:
+        summary = {"backend": backend, "code": _code_version(), "seconds": round(time.perf_counter() - t0, 2),
+                   "splits": {s: {k: v for k, v in r.items() if k != "wrong"} | {"wrong": [
+                       {"kind": w["kind"], "text": w["text"], "intended": [w["object"], w["part"]], "got": w["got"]}
+                       for w in r["wrong"]]} for s, r in res.items()}}
+        print(json.dumps(summary))

@@ -26,11 +26,13 @@ def _load_depth(path: str, scale: Optional[float]):
 
 
 def grasp_cmd(
+    instruction: Optional[str] = typer.Argument(None, help='what to grasp, as a person says it: "serve the juice '
+                                                           'from the red jug" (or use --prompt)'),
     server: str = typer.Option(default_address("orchestrator"), help="orchestrator address"),
     rgb: str = typer.Option(..., help="RGB image (PNG/JPEG)"),
     depth: str = typer.Option(..., help="16-bit PNG in millimetres or float32 .npy in metres"),
     intrinsics: str = typer.Option(..., help="fx,fy,cx,cy in pixels"),
-    prompt: str = typer.Option(..., help='"object, part", e.g. "mug, handle"'),
+    prompt: Optional[str] = typer.Option(None, help='"object, part" ("mug, handle") or any instruction'),
     mask: Optional[str] = typer.Option(None, help="part mask PNG (non-zero = part): skips perception"),
     depth_scale: Optional[float] = typer.Option(None, help="metres per depth unit"),
     top_k: int = typer.Option(5),
@@ -41,8 +43,13 @@ def grasp_cmd(
     out: Optional[str] = typer.Option(None, help="write an overlay PNG (box, mask, grasps)"),
     view: Optional[str] = typer.Option(None, help="write an interactive 3D view (one HTML file that opens offline)"),
 ):
-    """Send one RGB-D frame and a prompt; print (or draw) the ranked grasps (camera frame)."""
+    """Send one RGB-D frame and an instruction; print (or draw) the ranked grasps (camera frame) and how the
+    cluster read the instruction."""
     import cv2
+
+    prompt = instruction or prompt
+    if not prompt:
+        raise typer.BadParameter("say what to grasp: an INSTRUCTION argument or --prompt")
 
     from anypart.client import AnyPartClient
     from anypart.geometry import Intrinsics
@@ -93,6 +100,11 @@ def grasp_cmd(
         t.add_row(str(i + 1), " ".join(f"{v:+.3f}" for v in T[:3, 3]), " ".join(f"{v:+.2f}" for v in T[:3, 2]),
                   f"{res.grasps.widths[i]:.3f}", f"{res.grasps.scores[i]:.3f}")
     Console().print(t)
+    r = res.resolution
+    if r:
+        Console().print(f"resolved: object {r['object']!r}, part {r['part']!r}" + (f", task {r['task']}" if r["task"] else "")
+                        + (f", qualifiers {', '.join(r['qualifiers'])}" if r["qualifiers"] else "")
+                        + f" ({r['rule']}; confidence {r['confidence']:.2f})")
     Console().print("timings (ms): " + ", ".join(f"{k} {v:.1f}" for k, v in res.timings_ms.items()))
 
 

@@ -94,3 +94,14 @@ POLITE_PREFIXES = ("please", "could you please", "could you", "can you please", 
 POLITE_SUFFIXES = ("please", "for me", "now", "carefully", "gently", "thanks", "thank you", "right now")
 DETERMINERS = ("the", "a", "an", "my", "your", "this", "that", "these", "those", "some", "its", "his", "her", "their",
                "our")
+
+# what each task sounds like with its object said as "it": the encoder backend maps an instruction whose verb the
+# table does not know to the task of its nearest example (``anypart.instructions.encoder``)
+TASK_EXAMPLES = {
+    "pour": ("pour water out of it", "serve juice from it"), "drink": ("drink from it", "sip coffee from it"),
+    "use": ("cut bread with it", "hit a nail with it", "stir soup with it", "scrub the floor with it"),
+    "handover": ("hand it to me", "give it to me", "pass it over"), "open": ("open it", "take the top off it"),
+    "close": ("close it", "put the lid on it"), "hang": ("hang it up on a hook",), "carry": ("carry it around",),
+    "wash": ("wash it", "clean it in the sink"), "fill": ("fill it with water",), "pick": ("pick it up", "lift it"),
+    "cook": ("fry eggs in it", "boil water in it"),
+}

@@ -9,6 +9,7 @@ from anypart.instructions.affordances import (ARGUMENT, DETERMINERS, PART_SYNONY
                                               POLITE_SUFFIXES, QUALIFIERS, TASKS, VERBS)
 
 FIELD = "prompt.text"
+MAX_PART_WORDS = 2  # a part is named in at most this many words ("spout tip"); longer is a task's phrase
 _SEPARATORS = (",", ":", ";", "|")
 _VERB_LIST = sorted(VERBS, key=lambda v: -len(v))  # longest phrase first
 _WORD = re.compile(r"[a-z]")
@@ -84,7 +85,7 @@ _P = r"(?P<part>[a-z][a-z ']*?)"
 _O = r"(?P<obj>[a-z0-9][a-z0-9 ']*?)"
 _PATTERNS = [
     ("the lid off Y by its X", re.compile(rf"^(?:the )?lid off (?:the )?{_O} by (?:its|the) {_P}$")),
-    ("Y by its X", re.compile(rf"^{_O} (?:up )?(?:by|at|from) (?:its|the|their|his|her) {_P}$")),
+    ("Y by its X", re.compile(rf"^{_O} (?:up )?(?:by|at) (?:its|the|their|his|her) {_P}$")),
     ("Y by X", re.compile(rf"^{_O} (?:up )?by {_P}$")),
     ("X of Y", re.compile(rf"^(?:the )?{_P} of (?:the |a |an |that |this )?{_O}$")),
     ("Y's X", re.compile(rf"^(?:the )?{_O}'s? {_P}$")),
@@ -103,6 +104,8 @@ def _explicit(rest: str):
         m = rx.match(rest)
         if m and m.group("part") and m.group("obj"):
             part = _part(m.group("part"))
+            if len(part.split()) > MAX_PART_WORDS:
+                continue  # "tip the water out of the jug" names no part
             if name == "X on the Y" and part.split()[-1] not in PART_WORDS:
                 continue  # "the cup on the left" is not a part on a cup
             return m.group("obj"), part, name
@@ -110,6 +113,13 @@ def _explicit(rest: str):
     if len(words) >= 2 and words[-1] in PART_WORDS:
         return " ".join(words[:-1]), _part(words[-1]), "Y X compound"
     return None
+
+
+def _has_preposition(phrase: str) -> bool:
+    p = f" {phrase} "
+    for rx, _ in _PHRASE_QUALIFIERS:
+        p = rx.sub(" ", p)
+    return bool(set(p.split()) & {"from", "with", "using", "out", "into", "in", "to", "onto"})
 
 
 def _task_verb(t: str):
@@ -124,6 +134,7 @@ _WITH = re.compile(r"\b(?:with|using) (?P<obj>.+)$")
 _FROM = re.compile(r"\b(?:from|out of|in|into) (?P<obj>.+)$")
 _USE_TO = re.compile(r"^use (?P<obj>.+?) to (?P<verb>.+)$")
 _PARTICLES = ("up", "out", "in", "off", "over", "me", "to me")
+_PREPOSITIONS = r"\b(?:in|into|on|onto|to|from|at|with|using|under|over|for|off|out of)\b"
 
 
 class RulesResolver(ResolverBackend):
@@ -132,8 +143,9 @@ class RulesResolver(ResolverBackend):
     def load(self) -> None:
         self.loaded = True
 
-    def unknown_verb(self, verb: str) -> tuple[str, str, float] | None:
-        """A task for a verb the table does not know: (task, why, confidence); None: by the sentence's shape."""
+    def unknown_task(self, t: str, object_phrase: str) -> tuple[str, str, float] | None:
+        """A task for an instruction whose verb the table does not know: (task, why, confidence), or None to read
+        it by the sentence's shape ("VERB ... with X": a tool; "VERB ... from X": pouring)."""
         return None
 
     def resolve(self, text: str, objects: list[str] | None = None) -> Resolution:
@@ -157,6 +169,8 @@ class RulesResolver(ResolverBackend):
         # 3. explicit parts, after a grasping verb (or none)
         if task in (None, "pick") or (task and " by " in rest):
             e = _explicit(rest)
+            if e and task is None and (_has_preposition(e[0]) or (e[2] == "Y X compound" and " on " in f" {e[0]} ")):
+                e = None  # "slurp the soup from the bowl": an unknown verb, not "slurp soup"'s bowl
             if e:
                 obj, quals = _clean_object(e[0])
                 part = e[1]
@@ -169,12 +183,17 @@ class RulesResolver(ResolverBackend):
         if task is None:
             first = t.split()[0]
             if len(t.split()) > 1:
-                guess = self.unknown_verb(first)
+                after = t[len(first):].strip()
+                m = _WITH.search(after) or _FROM.search(after)
+                phrase = m.group("obj") if m else re.split(_PREPOSITIONS, after)[0].strip()
+                guess = self.unknown_task(t, phrase)
                 if guess:
                     task, why, conf = guess
-                    return self._task_in(task, t[len(first):].strip(), why, conf)
+                    return self._task(task, *_clean_object(phrase), why, conf)
                 if _WITH.search(t):  # "VERB ... with X": X used as a tool
                     return self._task_in("use", t[len(first):].strip(), f"unknown verb {first!r} ... with Y: a tool", 0.6)
+                if re.search(r"\b(?:from|out of)\b", t):  # "VERB ... from X": something taken out of X
+                    return self._task_in("pour", t[len(first):].strip(), f"unknown verb {first!r} ... from Y: pouring", 0.5)
             obj, quals = _clean_object(t)  # a bare object: pick it up
             return self._task("pick", obj, quals, "object only: pick it up", 0.7)
         return self._task_in(task, rest, f"task {task} ({verb!r})", 0.9 if task != "pick" else 0.75)
@@ -188,7 +207,7 @@ class RulesResolver(ResolverBackend):
             obj_phrase = m.group("obj")
         elif where == "direct":
             # the direct object ends before a destination or instrument phrase ("put the mug in the sink")
-            obj_phrase = re.split(r"\b(?:in|into|on|onto|to|from|at|with|under|over|for|off)\b", rest)[0] or rest
+            obj_phrase = re.split(_PREPOSITIONS, rest)[0] or rest
         elif task == "use":
             return self._task("use", *_clean_object(rest), why, conf * 0.8)
         for pre in _PARTICLES:

@@ -25,6 +25,7 @@ from anypart.detection import Detection
 from anypart.errors import FailedPrecondition, InvalidArgument, NotFound
 from anypart.grasps import GraspSet, to_proto
 from anypart.orchestrator.stages import Deadline, GraspRequest, Stages
+from anypart.orchestrator.qualifiers import select
 from anypart.prompt import PartPrompt, check_request_id, parse_prompt
 from anypart.serving.metrics import StageClock
 from anypart.v1 import anypart_pb2, common_pb2
@@ -32,6 +33,7 @@ from anypart.v1 import anypart_pb2, common_pb2
 log = logging.getLogger(__name__)
 
 BOX_EXPAND = 0.05  # the paper: the selected box's scale grows by 5 % before cropping
+MAX_PART_CANDIDATES = 6  # a task's parts tried at most per box (each one Segment call)
 DEFAULT_DETECTION_THRESHOLD = 0.05
 
 
@@ -78,6 +80,8 @@ class Perceived:
     mask: np.ndarray  # H x W bool, the part
     box: Detection | None  # the object box the mask came from (None when the caller gave the mask)
     score: float  # the segmenter's confidence (1.0 for a provided mask)
+    part: str = ""  # which of the prompt's part candidates the mask is of
+    detection_rank: int = 0  # the chosen box's rank by score among the detections
 
 
 def decode_job(req: anypart_pb2.GraspPartRequest) -> GraspJob:
@@ -137,24 +141,29 @@ async def perceive(stages: Stages, deadline: Deadline, request_id: str, prompt: 
             seen = "nothing" if best is None else f"best score {best:.3f} < threshold {options.detection_threshold:.3f}"
             raise NotFound(f"object {prompt.object!r} not detected ({seen})", reason="OBJECT_NOT_FOUND",
                            metadata={"best_score": "" if best is None else f"{best:.4f}"})
+    rank = 0
+    if provided_box is None:
+        boxes, rank = select(boxes, prompt.qualifiers, prompt.free_text, prompt.object, depth)
     tries = 1 + options.box_fallbacks
-    for box in boxes[:tries]:
+    parts = prompt.parts[:MAX_PART_CANDIDATES]
+    for i, box in enumerate(boxes[:tries]):
         x0, y0, x1, y1 = expand_box(box.box, BOX_EXPAND, w, h)
-        t = time.perf_counter()
         crop_depth = depth[y0:y1, x0:x1] if depth is not None else None
-        crop_mask, score = await stages.segment(request_id, rgb[y0:y1, x0:x1], prompt.part, prompt.object,
-                                                deadline.left("segment"), depth=crop_depth)
-        tm.add("segment", t)
-        if crop_mask.any():
-            mask = empty.copy()
-            mask[y0:y1, x0:x1] = crop_mask
-            return Perceived(mask, box, float(score))
-        log.info("part %r empty in box %s; %s", prompt.part, [round(v, 1) for v in box.box],
+        for part in parts:
+            t = time.perf_counter()
+            crop_mask, score = await stages.segment(request_id, rgb[y0:y1, x0:x1], part, prompt.object,
+                                                    deadline.left("segment"), depth=crop_depth)
+            tm.add("segment", t)
+            if crop_mask.any():
+                mask = empty.copy()
+                mask[y0:y1, x0:x1] = crop_mask
+                return Perceived(mask, box, float(score), part, rank + i)
+        log.info("part %s empty in box %s; %s", "/".join(parts), [round(v, 1) for v in box.box],
                  "trying the next box" if tries > 1 else "no fallback asked")
     if not require_part:
-        return Perceived(empty, boxes[0], 0.0)
-    raise NotFound(f"part {prompt.part!r} not found on {prompt.object!r} (tried {min(tries, len(boxes))} box(es))",
-                   reason="PART_NOT_FOUND")
+        return Perceived(empty, boxes[0], 0.0, parts[0], rank)
+    raise NotFound(f"part {'/'.join(map(repr, parts))} not found on {prompt.object!r} "
+                   f"(tried {min(tries, len(boxes))} box(es))", reason="PART_NOT_FOUND")
 
 
 async def predict(job: GraspJob, scene_key: str, prepared: bool, mask: np.ndarray, stages: Stages,
@@ -176,7 +185,11 @@ def encode_response(job: GraspJob, seen: Perceived, grasps: GraspSet, timings: d
     resp = anypart_pb2.GraspPartResponse(
         request_id=job.request_id, grasps=to_proto(grasps, job.T_base_cam) if len(grasps) else [],
         mask=encode_mask(seen.mask, job.options.mask_encoding), mask_score=seen.score,
-        prompt=anypart_pb2.Prompt(object=job.prompt.object, part=job.prompt.part))
+        prompt=anypart_pb2.Prompt(object=job.prompt.object, part=seen.part or job.prompt.part))
+    p = job.prompt
+    resp.resolution.CopyFrom(anypart_pb2.Resolution(
+        object=p.object, part=seen.part or p.part, task=p.task, qualifiers=list(p.qualifiers),
+        part_candidates=list(p.parts), rule=p.rule, confidence=p.confidence, chosen_detection=seen.detection_rank))
     if seen.box is not None:
         x0, y0, x1, y1 = seen.box.box
         resp.box.CopyFrom(common_pb2.Box(x0=x0, y0=y0, x1=x1, y1=y1, score=seen.box.score, label=seen.box.label))
@@ -226,7 +239,7 @@ async def run_job(job: GraspJob, stages: Stages, deadline: Deadline, overlap: bo
     if job.provided_mask is not None:
         # nothing to overlap: one PredictGrasps with the depth inline (one round trip, no cached scene), not
         # PrepareScene then PredictGrasps
-        seen, prepared = Perceived(job.provided_mask, None, 1.0), False
+        seen, prepared = Perceived(job.provided_mask, None, 1.0, job.prompt.part), False
     else:
         seen, prepared = await _perceive_beside_prepare(job, stages, deadline, scene_key, overlap, tm)
     t = time.perf_counter()
