@@ -1,6 +1,7 @@
 """Markdown rows from `anypart sim trials --json` summaries: python scripts/trial_table.py [SUMMARY.json ...]
 
-Without arguments: the README's table, the summaries of docs/results/ in the order of docs/results/table_order.txt.
+Without arguments: the README's table, the summaries of docs/results/world/ in the order of its table_order.txt
+(``--previous``: the previous world's table, docs/results/previous_world/, its 16 families only).
 """
 from __future__ import annotations
 
@@ -8,13 +9,18 @@ import json
 import os
 import sys
 
+HEAD = ("| code | backend | perception | protocol | objects | trials | success | trained types | held-out types "
+        "| single | clutter | no grasp | slipped | wrong part/object | misaligned/depth | kinematics | round trip (median) |")
+
 
 def row(s: dict) -> str:
     o = s["outcomes"]
     sc = s["by_scene"]
+    g = s.get("by_group", {})
     pct = lambda v: f"{100 * v:.1f} %"  # noqa: E731
-    return (f"| {s.get('code', '')} | {s['grasp_backend']} | {s.get('grasp_ranking', 'auto')} | {s['perception']} | {s['protocol']} | "
-            f"{s['objects']} | {s['trials']} | **{pct(s['success_rate'])}** | "
+    grp = lambda k: f"{pct(g[k]['success_rate'])} ({g[k]['trials']})" if g.get(k, {}).get("trials") else ""  # noqa: E731
+    return (f"| {s.get('code', '')} | {s['grasp_backend']} | {s['perception']} | {s['protocol']} | "
+            f"{s['objects']} | {s['trials']} | **{pct(s['success_rate'])}** | {grp('trained')} | {grp('held-out')} | "
             f"{pct(sc['single']['success_rate']) if 'single' in sc else ''} | "
             f"{pct(sc['multi']['success_rate']) if 'multi' in sc else ''} | {o['could not produce a grasp']} | "
             f"{o['grippers slipped']} | {o['grasped wrong part'] + o['grasped wrong object']} | "
@@ -23,11 +29,12 @@ def row(s: dict) -> str:
 
 
 if __name__ == "__main__":
-    print("| code | backend | ranking | perception | protocol | objects | trials | success | single | clutter | no grasp "
-          "| slipped | wrong part/object | misaligned/depth | kinematics | round trip (median) |")
-    print("|" + "---|" * 16)
-    here = os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), "docs", "results")
-    paths = sys.argv[1:] or [os.path.join(here, n.strip()) for n in open(os.path.join(here, "table_order.txt")) if n.strip()]
+    args = [a for a in sys.argv[1:] if a != "--previous"]
+    here = os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), "docs", "results",
+                        "previous_world" if "--previous" in sys.argv else "world")
+    print(HEAD)
+    print("|" + "---|" * (HEAD.count("|") - 1))
+    paths = args or [os.path.join(here, n.strip()) for n in open(os.path.join(here, "table_order.txt")) if n.strip()]
     for path in paths:
         with open(path) as f:
             print(row(json.loads(f.read().strip().splitlines()[-1])))

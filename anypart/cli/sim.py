@@ -30,6 +30,19 @@ def _code_version() -> str:
     return sha or anypart.__version__
 
 
+def _lite_weights_sha() -> str:
+    """The committed lite weights' content hash (which weights a models run measured)."""
+    import glob
+    import hashlib
+
+    from anypart.lite import model
+
+    h = hashlib.sha256()
+    for f in sorted(glob.glob(os.path.join(os.path.dirname(model.__file__), "weights", "*.safetensors"))):
+        h.update(open(f, "rb").read())
+    return h.hexdigest()[:16]
+
+
 def demo(out_dir: str = typer.Option("out/demo"), grasp: Optional[str] = typer.Option(None),
          detector: Optional[str] = typer.Option(None), segmenter: Optional[str] = typer.Option(None),
          yaw: float = typer.Option(30.0, help="mug orientation, degrees")):
@@ -147,7 +160,9 @@ def sim_trials(
         server = cluster.address
     try:
         with AnyPartClient(server, timeout_s=120) as client:
-            backend = next((b.name for b in client.list_backends() if b.stage == "grasp"), grasp or "")
+            listed = client.list_backends()
+            backend = next((b.name for b in listed if b.stage == "grasp"), grasp or "")
+            stage_backends = {b.stage: b.name for b in listed}
             tag = "" if grasp_ranking == "auto" else f"_rank-{grasp_ranking}"
             tag += "_instructions" if instructions else ""
             path = os.path.join(out_dir, f"trials_{backend}{tag}_{perception}_{protocol}_{noise.name}_{objects_tag}"
@@ -175,7 +190,10 @@ def sim_trials(
     summary["orientations"] = orientations
     summary["variant_seed"] = variant_seed if variants else None
     summary["grasp_ranking"] = grasp_ranking
-    summary["code"] = _code_version()
+    summary["code"] = run_options["code"]  # the code the run started with (recorded in its JSONL's first line)
+    summary["backends"] = stage_backends
+    if perception == "models" and "lite" in (stage_backends.get("detector"), stage_backends.get("segmenter")):
+        summary["lite_weights_sha256"] = _lite_weights_sha()
     for scene, s in summary["by_scene"].items():
         t = Table(title=f"{scene}-object scenes ({backend}, perception {perception}, protocol {protocol}): "
                         f"{s['trials']} trials")
