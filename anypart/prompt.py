@@ -39,7 +39,7 @@ def check_text(value: str, field: str, limit: int = MAX_PROMPT_CHARS) -> str:
 
 def check_request_id(rid: str, field: str = "request_id") -> str:
     """A request id is 1-64 characters of [A-Za-z0-9._:/-] (it travels in metadata and logs), or empty."""
-    if rid and not _ID_RX.match(rid):
+    if rid and not _ID_RX.fullmatch(rid):  # fullmatch: "$" alone would let a trailing newline through
         raise InvalidArgument("must be 1-64 characters of A-Z a-z 0-9 . _ : / -", field=field)
     return rid
 

@@ -29,6 +29,19 @@ PROTOCOLS = ("paper", "robust")
 R_FLIP = np.diag([-1.0, -1.0, 1.0, 1.0])  # 180 degrees about the approach axis: the fingers swap
 
 
+def invalid_grasp(T: np.ndarray, width_m: float) -> str:
+    """Why a received grasp cannot be executed ("" when it can): a finite rigid 4 x 4 pose, a width in the hand's range."""
+    T = np.asarray(T, dtype=float)
+    if T.shape != (4, 4) or not np.isfinite(T).all():
+        return "pose is not a finite 4 x 4 transform"
+    R = T[:3, :3]
+    if not np.allclose(R.T @ R, np.eye(3), atol=1e-4) or np.linalg.det(R) < 0.999 or not np.allclose(T[3], [0, 0, 0, 1]):
+        return "pose is not a rigid transform"
+    if not (np.isfinite(width_m) and 0.0 <= width_m <= MAX_OPENING_M + 1e-6):
+        return f"width {width_m!r} m is outside [0, {MAX_OPENING_M}] m"
+    return ""
+
+
 @dataclass
 class GraspPlan:
     index: int  # rank of the grasp in the response
@@ -97,10 +110,17 @@ class GraspExecutor:
         return worst
 
     def choose(self, grasps_base: GraspSet, q_now: np.ndarray) -> PlanResult:
+        """The first ranked grasp (paper: the top one only) that passes validation, IK, the limits and the
+        collision check. Nothing the cluster sent is trusted: a pose that is not a finite rigid transform or a
+        width outside [0, the hand's opening] is skipped with the reason."""
         out = PlanResult(None)
         n = 1 if self.protocol == "paper" else self.max_candidates
         for i in range(min(len(grasps_base), n)):
             T = grasps_base.poses[i]
+            why = invalid_grasp(T, float(grasps_base.widths[i]))
+            if why:
+                out.skipped.append(Skipped(i, False, f"InvalidGrasp: {why}"))
+                continue
             # prefer the symmetry whose closing axis keeps the wrist least rotated from now
             options = [(False, T), (True, T @ R_FLIP)]
             T_now = self.kin.fk(q_now)

@@ -452,7 +452,8 @@ class TrialRunner:
         executor = GraspExecutor(self.kin, WorldModelChecker(wm, self.body), protocol=self.config.protocol,
                                  max_candidates=self.config.max_candidates)
         t1 = time.perf_counter()
-        choice = executor.choose(res.grasps_base, world.q())  # the arm's own joint state
+        # in the base frame by the robot's own T_base_cam, never the server's pose_base
+        choice = executor.choose(res.grasps.transformed(frame["T_base_cam"]), world.q())  # the arm's own joint state
         rec.timings_ms["motion_planning"] = (time.perf_counter() - t1) * 1000.0
         rec.skipped = [f"#{s.index}{' flipped' if s.flipped else ''}: {s.reason}" for s in choice.skipped]
         target_links = frozenset(l for l, n in target.links.items() if n == spec.part)
@@ -623,14 +624,23 @@ def load_done(path: str, run_options: dict | None = None) -> dict[str, dict]:
     header = None
     if os.path.exists(path):
         with open(path) as f:
-            for line in f:
-                line = line.strip()
-                if line:
-                    r = json.loads(line)
-                    if RUN_KEY in r and "trial_id" not in r:
-                        header = r[RUN_KEY]
-                        continue
-                    done[r["trial_id"]] = r
+            lines = [ln.strip() for ln in f]
+        lines = [ln for ln in lines if ln]
+        for k, line in enumerate(lines):
+            try:
+                r = json.loads(line)
+            except json.JSONDecodeError:
+                if k == len(lines) - 1:  # a torn last line (the run was killed mid-write): cut it, that trial reruns
+                    tmp = f"{path}.{os.getpid()}.tmp"
+                    with open(tmp, "w") as f:
+                        f.write("".join(ln + "\n" for ln in lines[:-1]))
+                    os.replace(tmp, path)
+                    break
+                raise TrialConfigError(f"{path}: line {k + 1} is not JSON; the file is damaged") from None
+            if RUN_KEY in r and "trial_id" not in r:
+                header = r[RUN_KEY]
+                continue
+            done[r["trial_id"]] = r
     if run_options is None:
         return done
     want = json.loads(json.dumps(run_options))  # as it reads back from JSON
@@ -650,9 +660,12 @@ def load_done(path: str, run_options: dict | None = None) -> dict[str, dict]:
 
 
 def append_record(path: str, rec: TrialRecord) -> dict:
+    """Append one record and flush it to disk (an interrupted run keeps every finished trial)."""
     d = asdict(rec)
     with open(path, "a") as f:
         f.write(json.dumps(d) + "\n")
+        f.flush()
+        os.fsync(f.fileno())
     return d
 
 

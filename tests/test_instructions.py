@@ -156,3 +156,59 @@ def test_the_language_model_backend_loads_a_tiny_model_and_is_not_serving_withou
     r = resolve("pick up the red mug by its handle", backend="hf-lm", model_id=str(tmp_path))
     assert r.backend == "hf-lm" and (r.object, r.part) == ("red mug", "handle")  # random weights: the rules answer
     assert "language model answer unusable" in r.rule
+
+
+# ------------------------------------------------------------------------------------------ bounds the robot and the cluster keep
+def test_the_robot_skips_grasps_it_cannot_trust():
+    from anypart.grasps import GraspSet
+    from anypart.robot.executor import GraspExecutor, invalid_grasp
+    from anypart.robot.panda import Q_READY, PandaKinematics
+
+    T = np.diag([1.0, -1.0, -1.0, 1.0])
+    T[:3, 3] = [0.5, 0.0, 0.1]
+    assert invalid_grasp(T, 0.04) == ""
+    bad_nan = T.copy()
+    bad_nan[0, 3] = np.nan
+    skew = T.copy()
+    skew[:3, :3] *= 2.0
+    assert "finite" in invalid_grasp(bad_nan, 0.04) and "rigid" in invalid_grasp(skew, 0.04)
+    assert "width" in invalid_grasp(T, float("nan")) and "width" in invalid_grasp(T, 0.5) and invalid_grasp(T, -0.01)
+    poses = np.stack([bad_nan, T])
+    gs = GraspSet(poses, np.array([0.04, 1e9]), np.array([0.9, 0.8]), np.zeros((2, 2, 3)))
+    choice = GraspExecutor(PandaKinematics(), protocol="robust").choose(gs, Q_READY)
+    assert choice.plan is None and [s.reason.split(":")[0] for s in choice.skipped] == ["InvalidGrasp", "InvalidGrasp"]
+
+
+@pytest.mark.parametrize("field,value", [("top_k", 101), ("box_fallbacks", 5), ("detection_threshold", -0.1),
+                                         ("detection_threshold", float("nan")), ("detection_threshold", 2.0)])
+def test_numeric_options_are_bounded_and_named(field, value):
+    from anypart.orchestrator.pipeline import decode_job
+    from anypart.v1 import anypart_pb2
+
+    req = anypart_pb2.GraspPartRequest()
+    req.prompt.object, req.prompt.part = "mug", "handle"
+    setattr(req.options, field, value)
+    with pytest.raises(InvalidArgument) as e:
+        decode_job(req)
+    assert e.value.violations[0][0] == f"options.{field}"
+
+
+def test_a_request_id_ending_in_a_newline_is_refused():
+    from anypart.prompt import check_request_id
+
+    with pytest.raises(InvalidArgument):
+        check_request_id("abc\n")
+    assert check_request_id("abc-1") == "abc-1"
+
+
+def test_a_torn_last_record_is_cut_and_its_trial_runs_again(tmp_path):
+    from anypart.robot.trials import TrialConfigError, load_done
+
+    path = tmp_path / "t.jsonl"
+    head = json.dumps({"run": {"seed": 1}})
+    path.write_text(head + "\n" + json.dumps({"trial_id": "a", "outcome": "success"}) + "\n" + '{"trial_id": "b", "out')
+    assert set(load_done(str(path), {"seed": 1})) == {"a"}
+    assert path.read_text().splitlines()[-1].startswith('{"trial_id": "a"')  # the fragment is gone
+    path.write_text(head + "\n" + "garbage\n" + json.dumps({"trial_id": "a"}) + "\n")
+    with pytest.raises(TrialConfigError, match="line 2"):
+        load_done(str(path), {"seed": 1})

@@ -28,7 +28,7 @@ class OpenLoopConfig:
     yaws_deg: tuple[float, ...] = (0.0,)  # object yaw at the trials' placement, degrees
     top_k: int = 3  # grasps executed per backend and case
     depth_noise: str = "d435"  # the sensor model, or "none"
-    types: tuple[str, ...] = ()  # object types to keep ("mug", "frying pan"); empty: all sixteen
+    types: tuple[str, ...] = ()  # object types to keep ("mug", "frying pan"); empty: every type of the world
     hold_s: float = 2.0  # hold after the lift before judging, s
 
 
@@ -42,6 +42,18 @@ def cases(cfg: OpenLoopConfig, out_dir: str) -> tuple[list, list[tuple[str, str,
     if cfg.types:
         lib = [o for o in lib if object_type(o.name) in cfg.types]
     return lib, [(o.name, part, float(yaw)) for o in lib for part in o.parts for yaw in cfg.yaws_deg]
+
+
+def _by_group(by_type: dict) -> dict:
+    """success_at_1 of trained and held-out types apart (anypart.robot.objects.split)."""
+    from anypart.robot.objects.split import GROUPS, group_of
+
+    out = {}
+    for g in GROUPS:
+        rows = [r for t, r in by_type.items() if group_of(t) == g]
+        n = sum(r["cases"] for r in rows)
+        out[g] = {"cases": n, "success_at_1": sum(r["top1"] for r in rows) / n if n else None}
+    return out
 
 
 def _place(lib: dict, name: str, yaw_deg: float, seed: int):
@@ -136,7 +148,8 @@ def run(backends: tuple[str, ...] = ("antipodal", "contact-graspnet", "hybrid"),
             "success_executed": st["success"] / max(1, st["executed"]), "executed": st["executed"],
             "unreachable": st["unreachable"], "no_grasp_cases": st["no_grasp"],
             "outcomes": dict(st["outcomes"]), "stage_ms_median": float(np.median(st["ms"])) if st["ms"] else None,
-            "by_type": {t: r["top1"] / r["cases"] for t, r in sorted(st["by_type"].items())}}
+            "by_type": {t: r["top1"] / r["cases"] for t, r in sorted(st["by_type"].items())},
+            "by_group": _by_group(st["by_type"])}
     import resource
 
     out["wall_s"] = time.perf_counter() - t_start

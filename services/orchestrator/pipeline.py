@@ -34,6 +34,8 @@ log = logging.getLogger(__name__)
 
 BOX_EXPAND = 0.05  # the paper: the selected box's scale grows by 5 % before cropping
 MAX_PART_CANDIDATES = 6  # a task's parts tried at most per box (each one Segment call)
+MAX_TOP_K = 100  # options.top_k: grasps a request may ask for
+MAX_BOX_FALLBACKS = 4  # options.box_fallbacks: further boxes a request may have segmented
 DEFAULT_DETECTION_THRESHOLD = 0.05
 
 
@@ -88,6 +90,22 @@ def decode_job(req: anypart_pb2.GraspPartRequest) -> GraspJob:
     """Step 1: the request as a typed job; InvalidArgument names the field. Runs at the servicer, in a thread."""
     rid = check_request_id(req.request_id) or uuid.uuid4().hex[:12]
     prompt = parse_prompt(req.prompt.object, req.prompt.part, req.prompt.text)
+    # the options bound the work, so they are checked before any image is decoded
+    o = req.options
+    bad = []
+    if o.top_k > MAX_TOP_K:
+        bad.append(("options.top_k", f"at most {MAX_TOP_K} grasps (0: 10), got {o.top_k}"))
+    if o.box_fallbacks > MAX_BOX_FALLBACKS:
+        bad.append(("options.box_fallbacks", f"at most {MAX_BOX_FALLBACKS} further boxes, got {o.box_fallbacks}"))
+    if not (0.0 <= o.detection_threshold <= 1.0):  # NaN fails this too
+        bad.append(("options.detection_threshold", f"must be in [0, 1] (0: {DEFAULT_DETECTION_THRESHOLD}), "
+                                                   f"got {o.detection_threshold!r}"))
+    if bad:
+        raise InvalidArgument(bad)
+    opts = JobOptions(top_k=int(o.top_k or 10), mode=int(o.mode), seed=int(o.seed),
+                      detection_threshold=float(o.detection_threshold or DEFAULT_DETECTION_THRESHOLD),
+                      box_fallbacks=int(o.box_fallbacks), mask_encoding=int(o.mask_encoding or common_pb2.MASK_ENCODING_RLE),
+                      grasp_backend=o.grasp_backend)
     rgb = decode_image(req.rgb, "rgb")
     h, w = rgb.shape[:2]
     depth = decode_depth(req.depth, "depth")
@@ -108,11 +126,6 @@ def decode_job(req: anypart_pb2.GraspPartRequest) -> GraspJob:
             raise InvalidArgument(f"box must lie inside the {w}x{h} image with x0 < x1, y0 < y1",
                                   field="provided_box")
         box = (float(b.x0), float(b.y0), float(b.x1), float(b.y1))
-    o = req.options
-    opts = JobOptions(top_k=int(o.top_k or 10), mode=int(o.mode), seed=int(o.seed),
-                      detection_threshold=float(o.detection_threshold or DEFAULT_DETECTION_THRESHOLD),
-                      box_fallbacks=int(o.box_fallbacks), mask_encoding=int(o.mask_encoding or common_pb2.MASK_ENCODING_RLE),
-                      grasp_backend=o.grasp_backend)
     return GraspJob(rid, prompt, rgb, depth, K, T_base_cam, provided_mask, box, opts)
 
 
