@@ -5,6 +5,7 @@ import re
 from dataclasses import dataclass
 
 from anypart.errors import InvalidArgument
+from anypart.instructions import MAX_INSTRUCTION_CHARS
 
 
 @dataclass(frozen=True)
@@ -20,11 +21,14 @@ class PartPrompt:
 
     @property
     def parts(self) -> tuple[str, ...]:
-        return self.part_candidates or (self.part,)
+        """The parts to try, in order: at most MAX_PART_CANDIDATES, the list's last (its fallback) kept."""
+        c = self.part_candidates or (self.part,)
+        return c if len(c) <= MAX_PART_CANDIDATES else c[:MAX_PART_CANDIDATES - 1] + c[-1:]
 
 
-MAX_PROMPT_CHARS = 200  # an object or part name, or the free text, longer than this is refused
+MAX_PROMPT_CHARS = MAX_INSTRUCTION_CHARS  # an object or part name, or the free text, longer than this is refused
 MAX_PROMPTS = 16  # object prompts per Detect call
+MAX_PART_CANDIDATES = 6  # a task's parts tried at most per box (each one Segment call)
 _ID_RX = re.compile(r"^[A-Za-z0-9._:/-]{1,64}$")
 
 

@@ -9,6 +9,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from anypart.grasps import quat_from_matrix
 from anypart.hand import GRIP_FORCE_N, MAX_OPENING_M
 from anypart.robot.camera import CameraSpec
 
@@ -37,10 +38,6 @@ class ObjectRestError(RuntimeError):
     """An object that does not rest where it was placed: it fell over, rolled away or left the table."""
 
 
-def _quat_xyzw(R: np.ndarray) -> tuple[float, float, float, float]:
-    from scipy.spatial.transform import Rotation
-
-    return tuple(Rotation.from_matrix(R).as_quat())
 
 
 @dataclass
@@ -191,19 +188,22 @@ class SimWorld:
             T0, T1 = before[o.body], self.base_frame(o)
             shift = float(np.linalg.norm(T1[:2, 3] - T0[:2, 3]))
             cos = np.clip((np.trace(T0[:3, :3].T @ T1[:3, :3]) - 1) / 2, -1.0, 1.0)
-            tilt = float(np.degrees(np.arccos(cos)))
+            turn_total = float(np.degrees(np.arccos(cos)))  # any rotation, spin about the vertical included
+            up0, up1 = T0[:3, :3].T @ [0, 0, 1.0], T1[:3, :3].T @ [0, 0, 1.0]
+            tilt = float(np.degrees(np.arccos(np.clip(up0 @ up1, -1.0, 1.0))))  # its up direction, in its own frame
             drift = float(np.linalg.norm(T1[:3, 3] - late[o.body][:3, 3]))
             turn = float(np.degrees(np.arccos(np.clip((np.trace(late[o.body][:3, :3].T @ T1[:3, :3]) - 1) / 2, -1, 1))))
             low = self.lowest_point(o.body)
             on_table = x0 <= T1[0, 3] <= x1 and abs(T1[1, 3]) <= TABLE_SIZE[1] / 2 and low > -0.01
             why = ("left the table" if not on_table else
-                   f"fell over (turned {tilt:.0f} deg)" if tilt > REST_MAX_TILT_DEG else
+                   f"fell over (tilted {tilt:.0f} deg)" if tilt > REST_MAX_TILT_DEG else
+                   f"turned {turn_total:.0f} deg in place" if turn_total > REST_MAX_TILT_DEG else
                    f"rolled or slid {100 * shift:.1f} cm" if shift > REST_MAX_SHIFT_M else
                    f"is still moving ({1000 * drift:.1f} mm, {turn:.1f} deg in the last "
                    f"{REST_WINDOW_STEPS / 240:.2f} s)" if drift > REST_MAX_DRIFT_M or turn > REST_MAX_TURN_DEG else "")
             if why:
                 problems.append(f"{o.spec.name!r} ({o.spec.path}) {why}")
-            quat = _quat_xyzw(T1[:3, :3])
+            quat = quat_from_matrix(T1[:3, :3])
             poses.append({"name": o.spec.name, "position_m": [round(float(v), 5) for v in T1[:3, 3]],
                           "quat_xyzw": [round(float(v), 6) for v in quat]})
         if problems:

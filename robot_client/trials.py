@@ -153,7 +153,12 @@ def validate_trials(specs: list["TrialSpec"], library: list[ObjectSpec], kin: Pa
             raise TrialConfigError(f"{s.trial_id}: {s.target!r} has no part {s.part!r} "
                                    f"(its parts: {', '.join(lib[s.target].parts)})")
     if check_rest:
+        seen: set = set()
         for s in specs:
+            key = tuple(s.objects)
+            if key in seen:  # a clutter scene's other targets: the same scene
+                continue
+            seen.add(key)
             world = SimWorld(robot=False)
             try:
                 place_objects(world, s, lib)

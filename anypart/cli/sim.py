@@ -121,7 +121,8 @@ def sim_trials(
     except (ValueError, FileNotFoundError) as e:
         raise typer.BadParameter(str(e), param_hint="--objects") from e
     specs = []
-    distractor_specs = distractor_library(max(distractors, 0) * max(multi_scenes, 1), seed) if distractors > 0 else []
+    distractor_specs = distractor_library(distractors * multi_scenes, seed) \
+        if distractors > 0 and multi_scenes > 0 and scenes in ("multi", "both") else []
     try:
         if scenes in ("single", "both"):
             specs += single_object_trials(lib, seed, orientations=orientations)

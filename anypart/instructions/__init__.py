@@ -23,7 +23,7 @@ from dataclasses import dataclass, field
 from anypart.backend import Backend, Registry
 from anypart.errors import FailedPrecondition
 
-MAX_INSTRUCTION_CHARS = 200  # as every prompt string (anypart.prompt.MAX_PROMPT_CHARS)
+MAX_INSTRUCTION_CHARS = 200  # the longest instruction (and every prompt string: anypart.prompt.MAX_PROMPT_CHARS)
 
 
 @dataclass(frozen=True)

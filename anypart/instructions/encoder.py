@@ -3,6 +3,8 @@ of its nearest example sentence (``affordances.TASK_EXAMPLES``) by the project's
 (all-MiniLM-L6-v2, ``anypart.lite.text``; needs torch)."""
 from __future__ import annotations
 
+from dataclasses import replace
+
 import numpy as np
 
 from anypart.instructions.affordances import TASK_EXAMPLES
@@ -31,5 +33,4 @@ class EncoderResolver(RulesResolver):
         return task, f"encoder: {query!r} ~ {ex!r} ({sims[k]:.2f}), task {task}", float(sims[k]) * 0.9
 
     def resolve(self, text, objects=None):
-        r = super().resolve(text, objects)
-        return type(r)(**{**r.__dict__, "backend": "encoder"})
+        return replace(super().resolve(text, objects), backend="encoder")

@@ -10,8 +10,11 @@ from __future__ import annotations
 import json
 import re
 
+from dataclasses import replace
+
 from anypart.instructions import Resolution
-from anypart.instructions.rules import RulesResolver, normalise
+from anypart.instructions.affordances import QUALIFIERS, TASKS
+from anypart.instructions.rules import RulesResolver, _against, normalise
 
 PROMPT = ("Extract what a robot should grasp. Answer with JSON only: "
           '{{"object": "...", "part": "...", "task": "..."}}.\nInstruction: {text}\nJSON:')
@@ -61,7 +64,7 @@ class LanguageModelResolver(RulesResolver):
         t = normalise(text)  # the same bounds and errors as the rules
         raw = self.generate(t)
         m = _JSON.search(raw)
-        fallback = super().resolve(text, objects)
+        fallback = super().resolve(text)  # the rules' reading: qualifiers, and the answer when the model's is unusable
         try:
             got = json.loads(m.group(0)) if m else None
         except json.JSONDecodeError:
@@ -70,8 +73,11 @@ class LanguageModelResolver(RulesResolver):
               and got["object"].strip() and set(got["object"].lower().split()) <= set(t.split())
               and re.fullmatch(r"[a-z][a-z ]{0,30}", got["part"].strip().lower() or "-"))
         if not ok:
-            return Resolution(**{**fallback.__dict__, "backend": "hf-lm",
-                                 "rule": f"language model answer unusable ({raw[:60]!r}); rules: {fallback.rule}"})
+            return _against(replace(fallback, backend="hf-lm",
+                                    rule=f"language model answer unusable ({raw[:60]!r}); rules: {fallback.rule}"), objects)
         part = got["part"].strip().lower()
-        return Resolution(got["object"].strip().lower(), part, (part,), str(got.get("task", "") or "")[:30], (),
-                          f"language model {self.model_id}", 0.8, True, "hf-lm")
+        task = str(got.get("task") or "").strip().lower()
+        task = task if task in TASKS else ""
+        obj = " ".join(w for w in got["object"].strip().lower().split() if w not in QUALIFIERS)
+        return _against(Resolution(obj or fallback.object, part, (part,), task, fallback.qualifiers,
+                                   f"language model {self.model_id}", 0.8, True, "hf-lm"), objects)

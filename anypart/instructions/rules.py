@@ -31,7 +31,7 @@ def normalise(text: str) -> str:
         raise InvalidArgument("contains control characters", field=FIELD)
     t = text.lower().replace("\u2019", "'").replace("\u2018", "'")
     t = re.sub(r"[^a-z0-9',:;| -]", " ", t)
-    t = _SPACE.sub(" ", t).strip(" '-")
+    t = _SPACE.sub(" ", t).strip(" '-,:;|")
     if not _WORD.search(t):
         raise InvalidArgument("names no object: write what to grasp, e.g. 'the red mug by its handle'", field=FIELD)
     return t
@@ -87,6 +87,7 @@ _PATTERNS = [
     ("the lid off Y by its X", re.compile(rf"^(?:the )?lid off (?:the )?{_O} by (?:its|the) {_P}$")),
     ("Y by its X", re.compile(rf"^{_O} (?:up )?(?:by|at) (?:its|the|their|his|her) {_P}$")),
     ("Y by X", re.compile(rf"^{_O} (?:up )?by {_P}$")),
+    ("Y with its X", re.compile(rf"^{_O} (?:up )?with (?:its|the) {_P}$")),
     ("X of Y", re.compile(rf"^(?:the )?{_P} of (?:the |a |an |that |this )?{_O}$")),
     ("Y's X", re.compile(rf"^(?:the )?{_O}'s? {_P}$")),
     ("X on the Y", re.compile(rf"^(?:the )?{_P} (?:on|of|from) (?:the |a |an )?{_O}$")),
@@ -95,24 +96,29 @@ _PATTERNS = [
 
 def _explicit(rest: str):
     """(object phrase, part, rule) when the phrase names a part, else None."""
-    for sep in _SEPARATORS:
-        if sep in rest:
-            obj, _, prt = rest.partition(sep)
-            if obj.strip() and prt.strip():
-                return obj.strip(), _part(prt), "object, part"
     for name, rx in _PATTERNS:
         m = rx.match(rest)
         if m and m.group("part") and m.group("obj"):
             part = _part(m.group("part"))
             if len(part.split()) > MAX_PART_WORDS:
                 continue  # "tip the water out of the jug" names no part
-            if name == "X on the Y" and part.split()[-1] not in PART_WORDS:
+            if name in ("X on the Y", "Y with its X") and part.split()[-1] not in PART_WORDS:
                 continue  # "the cup on the left" is not a part on a cup
             return m.group("obj"), part, name
     words = rest.split()
     if len(words) >= 2 and words[-1] in PART_WORDS:
         return " ".join(words[:-1]), _part(words[-1]), "Y X compound"
     return None
+
+
+def _reads_as_verb(rest: str) -> bool:
+    """Whether what follows a verb-like first word makes it a verb: a determiner, a particle, a preposition
+    (other than by / of: "hammer by its handle" is an object) or a pronoun somewhere after it."""
+    words = rest.split()
+    if not words or words[0] in ("by", "of") or words[0].startswith("'"):
+        return False
+    return bool(set(words) & (set(DETERMINERS) | {"it", "me", "up", "out", "off", "over", "in", "into", "from", "with",
+                                                   "using", "on", "onto", "to", "for", "at"}))
 
 
 def _has_preposition(phrase: str) -> bool:
@@ -131,7 +137,8 @@ def _task_verb(t: str):
 
 
 _WITH = re.compile(r"\b(?:with|using) (?P<obj>.+)$")
-_FROM = re.compile(r"\b(?:from|out of|in|into) (?P<obj>.+)$")
+_FROM = re.compile(r"\b(?:from|out of) (?P<obj>.+)$")
+_IN = re.compile(r"\b(?:in|into|on) (?P<obj>.+)$")
 _USE_TO = re.compile(r"^use (?P<obj>.+?) to (?P<verb>.+)$")
 _PARTICLES = ("up", "out", "in", "off", "over", "me", "to me")
 _PREPOSITIONS = r"\b(?:in|into|on|onto|to|from|at|with|using|under|over|for|off|out of)\b"
@@ -150,26 +157,37 @@ class RulesResolver(ResolverBackend):
 
     def resolve(self, text: str, objects: list[str] | None = None) -> Resolution:
         t = _strip(normalise(text))
-        res = self._resolve(t)
-        return _against(res, objects)
+        if not _WORD.search(t):  # nothing but fillers ("please", "hey")
+            raise InvalidArgument("names no object: write what to grasp, e.g. 'the red mug by its handle'", field=FIELD)
+        return _against(self._resolve(t), objects)
 
     def _resolve(self, t: str) -> Resolution:
-        # 1. "use the X to VERB ...": a tool
+        # 0. the paper's "object, part" (before any verb: "spray bottle, trigger" names no task)
+        for sep in _SEPARATORS:
+            obj, _, prt = t.partition(sep)
+            if sep in t and obj.strip() and prt.strip():
+                obj, quals = _clean_object(obj)
+                if obj:
+                    return Resolution(obj, _part(prt), (_part(prt),), "", quals, "object, part", 1.0, True)
+        # 1. "use the X to VERB ...": a tool (for the task the verb names, else any use)
         m = _USE_TO.match(t)
         if m:
             obj, quals = _clean_object(m.group("obj"))
             task, verb, _ = _task_verb(m.group("verb"))
-            return self._task("use", obj, quals, f"use X to {verb or m.group('verb').split()[0]}", 0.9)
+            task = task if task in ("pour", "drink", "spray", "water", "cook") else "use"
+            return self._task(task, obj, quals, f"use X to {verb or m.group('verb').split()[0]}", 0.9)
         # 2. the lid off X: the knob, for lifting a lid
         m = re.match(r"^(?:take|lift|remove|pull|get) (?:the )?lid off (?P<obj>.+)$", t)
         if m and " by " not in t:
             obj, quals = _clean_object(m.group("obj"))
             return self._task("lid off", obj, quals, "take the lid off Y", 0.85)
         task, verb, rest = _task_verb(t)
+        if task is not None and task != "pick" and not _reads_as_verb(rest):
+            task, verb, rest = None, "", t  # "water bottle", "tote bag", "hammer by its handle": object words
         # 3. explicit parts, after a grasping verb (or none)
         if task in (None, "pick") or (task and " by " in rest):
             e = _explicit(rest)
-            if e and task is None and (_has_preposition(e[0]) or (e[2] == "Y X compound" and " on " in f" {e[0]} ")):
+            if e and (_has_preposition(e[0]) or (e[2] == "Y X compound" and " on " in f" {e[0]} ")):
                 e = None  # "slurp the soup from the bowl": an unknown verb, not "slurp soup"'s bowl
             if e:
                 obj, quals = _clean_object(e[0])
@@ -178,7 +196,7 @@ class RulesResolver(ResolverBackend):
                     return Resolution(obj, part, (part,), "", quals, e[2], 1.0, True)
         # 4. tasks: the object from where the task's argument sits
         m = _WITH.search(rest)
-        if task == "pick" and m and m.group("obj").split()[-1] not in PART_WORDS:
+        if task == "pick" and m and m.group("obj").split()[-1] not in PART_WORDS:  # not "... with its handle"
             return self._task_in("use", rest, f"{verb!r} ... with Y: a tool", 0.75)  # "grab the salad with the tongs"
         if task is None:
             first = t.split()[0]
@@ -201,15 +219,15 @@ class RulesResolver(ResolverBackend):
     def _task_in(self, task: str, rest: str, why: str, conf: float) -> Resolution:
         where = ARGUMENT[task]
         obj_phrase = rest
-        rx = _WITH if where == "with" else _FROM if where in ("from", "in") else None
+        rx = {"with": _WITH, "from": _FROM, "in": _IN}.get(where)
         m = rx.search(rest) if rx is not None else None
-        if m:
-            obj_phrase = m.group("obj")
-        elif where == "direct":
-            # the direct object ends before a destination or instrument phrase ("put the mug in the sink")
-            obj_phrase = re.split(_PREPOSITIONS, rest)[0] or rest
+        if m:  # the object ends where the next phrase begins ("from the jug into the glass")
+            obj_phrase = re.split(_PREPOSITIONS, m.group("obj"))[0].strip() or m.group("obj")
         elif task == "use":
             return self._task("use", *_clean_object(rest), why, conf * 0.8)
+        else:
+            # the direct object ends before a destination or instrument phrase ("put the mug in the sink")
+            obj_phrase = re.split(_PREPOSITIONS, rest)[0] or rest
         for pre in _PARTICLES:
             if obj_phrase.startswith(pre + " "):
                 obj_phrase = obj_phrase[len(pre) + 1:]

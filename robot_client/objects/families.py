@@ -545,7 +545,8 @@ def _link_xml(name, geoms, colour, density, friction, mesh_files, texture: str |
     vol = float(vols.sum())
     com = (np.array([c for _, c in vc]) * vols[:, None]).sum(axis=0) / vol
     mass = max(vol * density, 0.005)
-    # a box inertia from the part's extent about its centre of mass keeps the simulation stable
+    # a box inertia from the part's extent about its centre of mass, for simulators that read it (pybullet,
+    # loaded without URDF_USE_INERTIA_FROM_FILE as here, computes its own from the collision shapes)
     pts = np.concatenate([geom_points(g) for g in geoms]) - com
     ext = 2 * np.abs(pts).max(axis=0)
     ixx = mass * (ext[1] ** 2 + ext[2] ** 2) / 12
@@ -668,8 +669,9 @@ def sample_variant(type_: str, rng: np.random.Generator) -> Variant:
 
 def generate_variants(n: int, seed: int, out_dir: str | pathlib.Path, types: list[str] | None = None) -> list[Variant]:
     """Write n instances of every type (or of ``types``) to out_dir as URDFs; the same seed gives the same files."""
-    if n < 1:
-        raise ValueError("the number of variants per type must be at least 1")
+    if not 1 <= n <= len(PALETTE):
+        raise ValueError(f"the number of variants per type must be 1 to {len(PALETTE)} (one palette colour each: "
+                         f"names are prompts and must differ), got {n}")
     unknown = sorted(set(types or []) - set(FAMILIES))
     if unknown:
         raise ValueError(f"unknown object types {unknown}; known: {sorted(FAMILIES)}")

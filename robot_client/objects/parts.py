@@ -165,6 +165,5 @@ def wire_loops(n: int, length: float, radius: float, r_wire: float, x0: float, z
         a = math.pi * k / n
         for sgn in (1.0, -1.0):
             pts = np.c_[x0 + length * s, sgn * bulge * math.cos(a), z + sgn * bulge * math.sin(a)]
-            pts[0, 1:] = (0.0, z)
             out.append(mesh(tube(pts, r_wire, sides=6)))
     return out

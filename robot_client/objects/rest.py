@@ -10,7 +10,8 @@ kept if the object, placed in it by its lowest point at each of ``CHECK_YAWS_RAD
 The file's own orientation (its frame's z up) comes first when it rests. An object with no resting
 orientation is an :class:`~anypart.robot.sim.ObjectRestError` naming it.
 
-Results are cached on disk by the content of the URDF and the files beside it.
+Results (and an object's failure to rest) are cached on disk by the content of the URDF, every file it
+names and every constant of the search and the rest check.
 """
 from __future__ import annotations
 
@@ -66,27 +67,52 @@ def _footprint(world, body: int, xy) -> tuple[float, tuple[float, float]]:
 
 
 def _file_key(path: str) -> str:
-    h = hashlib.sha256(f"v{CACHE_VERSION}-{DROPS}-{CLUSTER_DEG}-{MIN_SHARE}".encode())
+    """The URDF, every file it names, and every constant the search and the rest check use."""
+    import xml.etree.ElementTree as ET
+
+    from anypart.robot import sim
+
+    consts = (CACHE_VERSION, DROPS, CLUSTER_DEG, MIN_SHARE, SETTLE_STEPS, CHECK_YAWS_RAD, sim.REST_CLEARANCE_M,
+              sim.REST_MAX_TILT_DEG, sim.REST_MAX_SHIFT_M, sim.REST_WINDOW_STEPS, sim.REST_MAX_DRIFT_M,
+              sim.REST_MAX_TURN_DEG, sim.TABLE_SPINNING_FRICTION_M, sim.TABLE_ROLLING_FRICTION_M, sim.FRICTION)
+    h = hashlib.sha256(repr(consts).encode())
     p = pathlib.Path(path)
     h.update(p.read_bytes())
-    for f in sorted(p.parent.glob(p.stem + "__*")):  # mesh and texture files written beside it
-        h.update(f.name.encode() + f.read_bytes())
+    try:
+        names = sorted({e.get("filename") for e in ET.parse(p).getroot().iter() if e.get("filename")})
+    except ET.ParseError:
+        names = []
+    for n in names:  # meshes and textures, wherever they lie
+        f = (p.parent / n)
+        if f.is_file():
+            h.update(n.encode() + f.read_bytes())
     return h.hexdigest()[:24]
 
 
 def rest_poses(spec, cache: bool = True) -> list[RestPose]:
     """The resting orientations of an object (an ``ObjectSpec``), most likely first; the file's own first."""
+    from anypart.robot.sim import ObjectRestError
+
     key = _file_key(spec.path)
     hit = CACHE_DIR / f"{key}.json"
     if cache and hit.exists():
+        got = json.loads(hit.read_text())
+        if isinstance(got, dict):  # an object that rests in no orientation: the same error, not the search again
+            raise ObjectRestError(got["error"])
         return [RestPose(tuple(r["quat_xyzw"]), r["share"], tuple(r["up_in_object"]), r["footprint_m"],
-                         tuple(r["footprint_center_m"])) for r in json.loads(hit.read_text())]
-    poses = _find(spec)
+                         tuple(r["footprint_center_m"])) for r in got]
+    try:
+        poses = _find(spec)
+        out = [asdict(r) for r in poses]
+    except ObjectRestError as e:
+        poses, out = e, {"error": str(e)}
     if cache:
         CACHE_DIR.mkdir(parents=True, exist_ok=True)
         tmp = CACHE_DIR / f"{key}.{os.getpid()}.tmp"
-        tmp.write_text(json.dumps([asdict(r) for r in poses]))
+        tmp.write_text(json.dumps(out))
         os.replace(tmp, hit)
+    if isinstance(poses, ObjectRestError):
+        raise poses
     return poses
 
 

@@ -1,10 +1,10 @@
 """Meshes for object parts where boxes and cylinders are a poor likeness: revolved profiles and swept tubes.
 
 Every builder returns a :class:`MeshGeom`: the visual surface (a closed triangle mesh, metres, with
-cylindrical texture coordinates) and its collision shape as a list of convex pieces. The pieces are
-an exact decomposition of the built shape (each wall segment of a revolved shell between two profile
-points and two of its sections is convex; so is each segment of a tube between two of its rings), so
-collision matches the visual to the sagitta of one section (under 1 mm for the sizes used here).
+cylindrical texture coordinates) and its collision shape as a list of convex pieces built with it (each
+wall segment of a revolved shell between two profile points and two of its sections is convex; so is
+each segment of a tube between two of its rings; wall pieces may overlap the bottom disc), so collision
+lies on the visual surface, to the sagitta of one section (under 1 mm for the sizes used here).
 Meshes from outside (``--objects DIR``) have no such structure and are decomposed with CoACD
 (:func:`convex_decomposition`).
 

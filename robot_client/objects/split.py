@@ -20,7 +20,8 @@ GROUPS = ("trained", "held-out")
 
 
 def group_of(type_: str) -> str:
-    """"trained" or "held-out" for an object type (types from outside the library count as held out)."""
+    """"trained" or "held-out" for an object type; a type the library does not have counts as held out (an
+    outside object's type is its name's library family when it ends in one: "toy mug" is a mug)."""
     from anypart.robot.objects.families import FAMILIES
 
     return "trained" if type_ in FAMILIES and type_ not in HELD_OUT_TYPES else "held-out"

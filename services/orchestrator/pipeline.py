@@ -33,7 +33,6 @@ from anypart.v1 import anypart_pb2, common_pb2
 log = logging.getLogger(__name__)
 
 BOX_EXPAND = 0.05  # the paper: the selected box's scale grows by 5 % before cropping
-MAX_PART_CANDIDATES = 6  # a task's parts tried at most per box (each one Segment call)
 MAX_TOP_K = 100  # options.top_k: grasps a request may ask for
 MAX_BOX_FALLBACKS = 4  # options.box_fallbacks: further boxes a request may have segmented
 DEFAULT_DETECTION_THRESHOLD = 0.05
@@ -158,7 +157,7 @@ async def perceive(stages: Stages, deadline: Deadline, request_id: str, prompt: 
     if provided_box is None:
         boxes, rank = select(boxes, prompt.qualifiers, prompt.free_text, prompt.object, depth)
     tries = 1 + options.box_fallbacks
-    parts = prompt.parts[:MAX_PART_CANDIDATES]
+    parts = prompt.parts  # at most anypart.prompt.MAX_PART_CANDIDATES
     for i, box in enumerate(boxes[:tries]):
         x0, y0, x1, y1 = expand_box(box.box, BOX_EXPAND, w, h)
         crop_depth = depth[y0:y1, x0:x1] if depth is not None else None

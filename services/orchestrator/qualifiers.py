@@ -1,7 +1,8 @@
 """Which detection an instruction means: qualifiers against the boxes, and ambiguity as an error naming them.
 
-Boxes come sorted by score. Duplicates (IoU above ``DUPLICATE_IOU``) are one object. Qualifiers, in the
-camera image (no robot frame is needed): ``left`` / ``right`` by the box centre's column, ``nearest`` /
+Boxes come sorted by score. Duplicates (IoU above ``DUPLICATE_IOU``) are one object; qualifiers choose among
+the boxes scoring at least ``QUALIFIER_RATIO`` of the best. Qualifiers, in the camera image (the caller's
+left when it looks along the camera; no robot frame is needed): ``left`` / ``right`` by the box centre's column, ``nearest`` /
 ``farthest`` by the median valid depth inside the box, ``biggest`` / ``smallest`` by the box's area in
 square metres at that depth (pixels x depth^2), ``first`` / ``second`` / ``third`` from left to right.
 A free instruction without a qualifier whose object fits several distinct boxes scoring at least
@@ -17,6 +18,7 @@ from anypart.geometry import box_iou
 
 DUPLICATE_IOU = 0.5  # boxes overlapping more than this are one object
 AMBIGUITY_RATIO = 0.8  # a second box scoring at least this share of the best makes "the mug" ambiguous
+QUALIFIER_RATIO = 0.5  # qualifiers choose among boxes scoring at least this share of the best (not every faint box)
 ORDINALS = {"first": 0, "second": 1, "third": 2}
 
 
@@ -54,7 +56,7 @@ def select(boxes: list[Detection], qualifiers: tuple[str, ...], free_text: bool,
     """The boxes to try (the chosen one alone when an instruction decides) and its rank among ``boxes``."""
     if not boxes or (not qualifiers and not free_text):
         return boxes, 0
-    cands = distinct(boxes)
+    cands = [b for b in distinct(boxes) if b.score >= QUALIFIER_RATIO * boxes[0].score]
     chosen = cands[0]
     q = next((q for q in qualifiers if q in ("left", "right", "nearest", "farthest", "biggest", "smallest", *ORDINALS)),
              None)
@@ -62,9 +64,16 @@ def select(boxes: list[Detection], qualifiers: tuple[str, ...], free_text: bool,
         rivals = [b for b in cands if b.score >= AMBIGUITY_RATIO * cands[0].score]
         if len(rivals) > 1:
             raise AmbiguousObject(phrase, rivals)
+    elif q in ORDINALS and ORDINALS[q] >= len(cands):
+        raise FailedPrecondition(f"the {q} {phrase!r} was asked for, but {len(cands)} fit", reason="AMBIGUOUS_OBJECT")
     elif len(cands) > 1:
         cx = [(b.box[0] + b.box[2]) / 2 for b in cands]
         z = [_median_depth(depth, b.box) for b in cands]
+        if q in ("nearest", "farthest") and any(zz != zz for zz in z):
+            raise FailedPrecondition(f"{q} {phrase!r}: a candidate box has no valid depth to compare",
+                                     reason="AMBIGUOUS_OBJECT")
+        if q in ("biggest", "smallest") and any(zz != zz for zz in z):
+            z = [1.0] * len(cands)  # without depth everywhere: compare pixel areas alone
         if q == "left":
             chosen = cands[int(np.argmin(cx))]
         elif q == "right":
@@ -73,14 +82,8 @@ def select(boxes: list[Detection], qualifiers: tuple[str, ...], free_text: bool,
             if q in ("nearest", "farthest"):
                 key = np.array(z)
             else:
-                key = np.array([(b.box[2] - b.box[0]) * (b.box[3] - b.box[1]) * (zz if zz == zz else 1.0) ** 2
-                                for b, zz in zip(cands, z)])
-            key = np.where(np.isnan(key), np.inf if q in ("nearest", "smallest") else -np.inf, key)
+                key = np.array([(b.box[2] - b.box[0]) * (b.box[3] - b.box[1]) * zz ** 2 for b, zz in zip(cands, z)])
             chosen = cands[int(np.argmin(key) if q in ("nearest", "smallest") else np.argmax(key))]
         else:
-            order = np.argsort(cx)
-            k = ORDINALS[q]
-            if k >= len(order):
-                raise FailedPrecondition(f"{q} {phrase!r} asked, but {len(cands)} are in view", reason="AMBIGUOUS_OBJECT")
-            chosen = cands[int(order[k])]
+            chosen = cands[int(np.argsort(cx)[ORDINALS[q]])]
     return [chosen], boxes.index(chosen)
