@@ -53,14 +53,16 @@ def test_committed_weights_are_small_and_load_strictly(tmp_path):
 
 @pytest.fixture(scope="module")
 def renders(tmp_path_factory):
-    """A few simulator scenes rendered now (fixed seed, variants nobody trained on), in the dataset layout."""
+    """A few simulator scenes rendered now (fixed seed, variants nobody trained on), in the dataset layout; the objects
+    in their files' own orientation, as the committed weights were trained (the world's drawn resting poses are
+    issue "Open vocabulary for real"'s to learn)."""
     from anypart.bench import vision
     from anypart.robot.objects.families import generate_variants
 
     root = tmp_path_factory.mktemp("lite-renders")
     generate_variants(1, 11, root / "objects", types=["mug", "hammer", "knife", "bottle", "frying pan"])
     vision.generate(str(root / "data"), n_single=5, n_multi=1, seed=3, rotations=(0,), flips=(False,),
-                    objects=str(root / "objects"))
+                    objects=str(root / "objects"), own_pose=True)
     return str(root / "data")
 
 

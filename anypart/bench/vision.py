@@ -318,12 +318,13 @@ def _augment(rgb, mask, box, flip: bool, deg: float, depth=None):
 
 def generate(root: str, n_single: int = 6, n_multi: int = 3, seed: int = 0,
              rotations=(-90, -60, -30, 0, 30, 60, 90), flips=(False, True), objects: str | None = None,
-             depth_noise: bool = True) -> int:
+             depth_noise: bool = True, own_pose: bool = False) -> int:
     """Write an AnyPart-Vision dataset from simulated part-annotated scenes, with the paper's augmentations.
 
     Beside the layout's rgb.png, part_mask.png and meta.json, each sample has depth_mm.png (16-bit,
     millimetres, through the D435-like sensor model unless ``depth_noise`` is off) for RGB-D backends.
-    ``objects``: a folder of object URDFs (e.g. generated variants) instead of the shipped library."""
+    ``objects``: a folder of object URDFs (e.g. generated variants) instead of the shipped library.
+    ``own_pose``: every object in its file's own orientation (the previous world's), not a drawn resting pose."""
     import cv2
 
     from anypart.robot.depth_sensor import DepthNoise
@@ -339,6 +340,9 @@ def generate(root: str, n_single: int = 6, n_multi: int = 3, seed: int = 0,
     singles = single_object_trials(lib, seed)
     specs = [singles[i] for i in rng.choice(len(singles), min(n_single, len(singles)), replace=False)]
     specs += multi_object_trials(lib, n_scenes=n_multi, per_scene=1, seed=seed)
+    if own_pose:
+        specs = [type(sp)(sp.trial_id, sp.scene, [(*o[:4], 0) for o in sp.objects], sp.target, sp.part, sp.seed)
+                 for sp in specs]
     count = 0
     for k, spec in enumerate(specs):
         w = SimWorld(seed=spec.seed)
