@@ -331,6 +331,7 @@ def generate(root: str, n_single: int = 6, n_multi: int = 3, seed: int = 0,
     from anypart.robot.objects import load_library
     from anypart.robot.panda import PandaKinematics
     from anypart.robot.sim import SimWorld
+    from anypart.robot.errors import RobotError
     from anypart.robot.trials import multi_object_trials, place_objects, single_object_trials, view_q
 
     lib = load_library(objects)
@@ -349,8 +350,12 @@ def generate(root: str, n_single: int = 6, n_multi: int = 3, seed: int = 0,
         try:
             placed, _ = place_objects(w, spec, {o.name: o for o in lib})
             tx, ty = next((x, y) for n, x, y, *_ in spec.objects if n == spec.target)
-            # a dataset render framed on the object (data generation, not a robot decision)
-            w.reset_arm(view_q(kin, w.camera.T_hand_cam, (tx - 0.2, ty * 0.6, 0.42), (tx, ty, 0.02)))
+            # a dataset render framed on the object (data generation, not a robot decision); a target the wrist
+            # camera cannot frame from there (too near the base) is left out of the dataset
+            try:
+                w.reset_arm(view_q(kin, w.camera.T_hand_cam, (tx - 0.2, ty * 0.6, 0.42), (tx, ty, 0.02)))
+            except RobotError:
+                continue
             f = w.capture()
             depth = noise.apply(f["depth"], f["K"].fx, f["K"].fy, rng)
             obj = placed[spec.target]
