@@ -19,7 +19,8 @@ def row(s: dict) -> str:
     g = s.get("by_group", {})
     pct = lambda v: f"{100 * v:.1f} %"  # noqa: E731
     grp = lambda k: f"{pct(g[k]['success_rate'])} ({g[k]['trials']})" if g.get(k, {}).get("trials") else ""  # noqa: E731
-    return (f"| {s.get('code', '')} | {s['grasp_backend']} | {s['perception']} | {s['protocol']} | "
+    said = " (instructions)" if s.get("run", {}).get("instructions") else ""
+    return (f"| {s.get('code', '')} | {s['grasp_backend']} | {s['perception']}{said} | {s['protocol']} | "
             f"{s['objects']} | {s['trials']} | **{pct(s['success_rate'])}** | {grp('trained')} | {grp('held-out')} | "
             f"{pct(sc['single']['success_rate']) if 'single' in sc else ''} | "
             f"{pct(sc['multi']['success_rate']) if 'multi' in sc else ''} | {o['could not produce a grasp']} | "
