@@ -156,12 +156,6 @@ def import_mesh_object(label_file: str | pathlib.Path, cache_dir: pathlib.Path |
 
 
 # ------------------------------------------------------------------------------------------ validation
-def _rpy_matrix(rpy) -> np.ndarray:
-    from scipy.spatial.transform import Rotation
-
-    return Rotation.from_euler("xyz", rpy).as_matrix()
-
-
 def _min_width(points: np.ndarray) -> float:
     """The minimum width of a point set's convex hull (over its face normals), m."""
     from scipy.spatial import ConvexHull, QhullError
@@ -181,6 +175,7 @@ def collision_pieces(urdf_path: str | pathlib.Path) -> dict[str, list[np.ndarray
     """Each link's convex collision pieces as point sets in the link's frame (boxes, cylinders, spheres, meshes)."""
     import trimesh
 
+    from anypart.robot.objects.families import geom_points, rpy_matrix
     from anypart.robot.objects.shapes import read_obj_groups
 
     urdf_path = pathlib.Path(urdf_path)
@@ -191,21 +186,19 @@ def collision_pieces(urdf_path: str | pathlib.Path) -> dict[str, list[np.ndarray
         for col in link.findall("collision"):
             o = col.find("origin")
             xyz = np.array([float(x) for x in (o.get("xyz", "0 0 0") if o is not None else "0 0 0").split()])
-            R = _rpy_matrix([float(x) for x in (o.get("rpy", "0 0 0") if o is not None else "0 0 0").split()])
+            rpy = [float(x) for x in (o.get("rpy", "0 0 0") if o is not None else "0 0 0").split()]
             g = col.find("geometry")
             if g is None or len(g) == 0:
                 continue
             shape = g[0]
             if shape.tag == "box":
-                s = np.array([float(x) for x in shape.get("size").split()]) / 2
-                local = [np.array([[a, b, c] for a in (-1, 1) for b in (-1, 1) for c in (-1, 1)]) * s]
-            elif shape.tag in ("cylinder", "sphere"):
+                pieces.append(geom_points(("box", [float(x) for x in shape.get("size").split()], xyz, rpy)))
+                continue
+            if shape.tag in ("cylinder", "sphere"):  # a sphere as its bounding cylinder
                 r = float(shape.get("radius"))
-                L = float(shape.get("length", 2 * r))
-                a = np.linspace(0, 2 * np.pi, 24, endpoint=False)
-                ring = np.c_[r * np.cos(a), r * np.sin(a)]
-                local = [np.concatenate([np.c_[ring, np.full(24, -L / 2)], np.c_[ring, np.full(24, L / 2)]])]
-            elif shape.tag == "mesh":
+                pieces.append(geom_points(("cylinder", (r, float(shape.get("length", 2 * r))), xyz, rpy), sides=24))
+                continue
+            if shape.tag == "mesh":
                 f = urdf_path.parent / shape.get("filename")
                 scale = np.array([float(x) for x in shape.get("scale", "1 1 1").split()])
                 if f.suffix.lower() == ".obj":
@@ -214,7 +207,7 @@ def collision_pieces(urdf_path: str | pathlib.Path) -> dict[str, list[np.ndarray
                     local = [np.asarray(trimesh.load(str(f), force="mesh").vertices) * scale]
             else:
                 continue
-            pieces += [pts @ R.T + xyz for pts in local]
+            pieces += [pts @ rpy_matrix(rpy).T + xyz for pts in local]
         out[link.get("name")] = pieces
     return out
 

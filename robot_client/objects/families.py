@@ -508,7 +508,8 @@ def _geom_xml(g, mesh_files=None):
     return origin, shape_v, shape_c
 
 
-def _rot(rpy) -> np.ndarray:
+def rpy_matrix(rpy) -> np.ndarray:
+    """The rotation of a URDF origin's roll, pitch, yaw (fixed axes x, y, z)."""
     r, p, y = rpy
     Rx = np.array([[1, 0, 0], [0, math.cos(r), -math.sin(r)], [0, math.sin(r), math.cos(r)]])
     Ry = np.array([[math.cos(p), 0, math.sin(p)], [0, 1, 0], [-math.sin(p), 0, math.cos(p)]])
@@ -516,8 +517,9 @@ def _rot(rpy) -> np.ndarray:
     return Rz @ Ry @ Rx
 
 
-def geom_points(g) -> np.ndarray:
-    """Corner / surface points of one geometry element in its link frame (for extents and hulls), m."""
+def geom_points(g, sides: int = 16) -> np.ndarray:
+    """Corner / surface points of one geometry element in its link frame (for extents and hulls; a cylinder's
+    rims as ``sides``-gons), m."""
     kind, dims, xyz, rpy = g
     if kind == "mesh":
         return np.concatenate([np.asarray(h) for h in dims.hulls])
@@ -525,10 +527,10 @@ def geom_points(g) -> np.ndarray:
         s = np.array([[x, y, z] for x in (-1, 1) for y in (-1, 1) for z in (-1, 1)]) * np.asarray(dims) / 2
     else:
         r, L = dims
-        a = np.linspace(0, 2 * np.pi, 16, endpoint=False)
+        a = np.linspace(0, 2 * np.pi, sides, endpoint=False)
         ring_ = np.c_[r * np.cos(a), r * np.sin(a)]
-        s = np.concatenate([np.c_[ring_, np.full(16, -L / 2)], np.c_[ring_, np.full(16, L / 2)]])
-    return s @ _rot(rpy).T + np.asarray(xyz)
+        s = np.concatenate([np.c_[ring_, np.full(sides, -L / 2)], np.c_[ring_, np.full(sides, L / 2)]])
+    return s @ rpy_matrix(rpy).T + np.asarray(xyz)
 
 
 def _volume_centroid(g) -> tuple[float, np.ndarray]:
