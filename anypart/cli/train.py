@@ -12,9 +12,11 @@ app = typer.Typer(no_args_is_help=True, help="Train the models that run here.")
 
 @app.command("lite")
 def train_lite(scenes: int = typer.Option(1500, help="randomised scenes to render (1-2 views each)"),
-               steps: int = typer.Option(1800, help="optimiser steps (about 25 minutes on 2 CPU cores)"),
+               steps: int = typer.Option(1800, help="optimiser steps (about 1.2 s each on 2 CPU cores)"),
                seed: int = typer.Option(0, help="renders, initialisation and batches are deterministic from it"),
                threads: int = typer.Option(2, help="torch CPU threads"),
+               calibration_scenes: int = typer.Option(200, help="scenes of their own seed on which the NOT_FOUND "
+                                                                "score thresholds are chosen"),
                out_dir: str = typer.Option(None, help="default: the package's anypart/lite/weights"),
                quiet: bool = typer.Option(False, "--quiet")):
     """Render a domain-randomised training set from the simulator and train the lite RGB-D perception."""
@@ -27,5 +29,6 @@ def train_lite(scenes: int = typer.Option(1500, help="randomised scenes to rende
             return lambda done: prog.update(task, completed=done)
 
         card = train(out_dir or WEIGHTS_DIR, scenes, steps, seed, threads=threads, say=console.print,
-                     progress_factory=factory)
-    print(json.dumps({k: card[k] for k in ("steps", "render_s", "train_s", "final_loss", "parameters", "command")}))
+                     progress_factory=factory, calibration_scenes=calibration_scenes)
+    print(json.dumps({k: card[k] for k in ("steps", "render_s", "train_s", "wall_s", "final_loss", "parameters",
+                                            "calibration", "command")}))

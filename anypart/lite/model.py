@@ -9,6 +9,14 @@ import numpy as np
 
 from anypart.errors import FailedPrecondition, MissingWeights
 
+MASK_THRESHOLD = 0.5  # probability above which a pixel belongs to the mask (both roles)
+# A detection or part below the weights' calibrated score (their card's "calibration") is reported as a guess
+# scored at this fraction of its score: below any acceptance threshold of 0.05 or more, so it is NOT_FOUND,
+# while the message can still say how close it came.
+GUESS_SCALE = 0.05
+# Scores of weights without a calibration (trained before it existed): every component is accepted.
+UNCALIBRATED = {"detector_min_score": 0.0, "segmenter_min_score": 0.0}
+
 WEIGHTS_DIR = os.path.join(os.path.dirname(os.path.abspath(__file__)), "weights")
 MODEL_ID = "anypart/lite"
 
@@ -51,6 +59,7 @@ class LiteModel:
                                      f"unexpected {unexpected[:3]}, wrong shape {sorted(bad)[:3]}",
                                      reason="WEIGHTS_MISMATCH")
         self.net.load_state_dict(state, strict=True)
+        self.calibration = {**UNCALIBRATED, **self.card.get("calibration", {})}
         self.net.eval()
         self.text = TextEncoder()
         self.torch = torch
@@ -64,6 +73,25 @@ class LiteModel:
             logits = self.net(torch.from_numpy(np.ascontiguousarray(inputs, np.float32)), t,
                               torch.full((len(prompts),), role, dtype=torch.long))
         return torch.sigmoid(logits[:, 0]).numpy()
+
+
+def component_score(p: np.ndarray, min_area_px: int) -> float:
+    """The detector's score of a probability map: the best connected component's mean probability (pixels above
+    MASK_THRESHOLD, at least ``min_area_px``), 0 when there is none."""
+    import cv2
+
+    n, labels, stats, _ = cv2.connectedComponentsWithStats((p > MASK_THRESHOLD).astype(np.uint8), 8)
+    best = 0.0
+    for k in range(1, n):
+        if stats[k][4] >= min_area_px:
+            best = max(best, float(p[labels == k].mean()))
+    return best
+
+
+def mask_score(p: np.ndarray) -> float:
+    """The segmenter's score of a probability map: the mean probability of its mask, 0 when it is empty."""
+    m = p > MASK_THRESHOLD
+    return float(p[m].mean()) if m.any() else 0.0
 
 
 _SHARED: dict[str, LiteModel] = {}

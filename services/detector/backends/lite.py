@@ -12,7 +12,7 @@ import numpy as np
 from anypart.detection import Detection, DetectorBackend
 from anypart.lite import model as lite
 
-MASK_THRESHOLD = 0.5  # probability above which a pixel belongs to the object
+MASK_THRESHOLD = lite.MASK_THRESHOLD  # probability above which a pixel belongs to the object
 MIN_AREA_PX = 30  # components smaller than this (at the resized probability map's resolution) are noise
 
 
@@ -51,7 +51,10 @@ def above_plane(depth: np.ndarray, rng: np.random.Generator | None = None, iters
 
 
 class LiteDetector(lite.LiteBackendMixin, DetectorBackend):
-    """Scores: a component's mean probability (0.5-1); a sub-threshold best guess: a tenth of its peak (< 0.05)."""
+    """Scores: a component's mean probability (0.5-1) when it reaches the weights' calibrated
+    ``detector_min_score``; a component below it, or a best guess without any, is scored at ``GUESS_SCALE`` of
+    its score (< 0.05), so that the default acceptance threshold finds nothing (NOT_FOUND) for a prompt naming
+    nothing in view, while the message can say how close it came."""
 
     def warmup(self) -> None:
         self.detect(np.zeros((96, 128, 3), np.uint8), ["mug"])
@@ -75,6 +78,7 @@ class LiteDetector(lite.LiteBackendMixin, DetectorBackend):
             fg = cv2.resize(fg.astype(np.uint8), (tw, th), interpolation=cv2.INTER_NEAREST)
             n_fg, fg_labels = cv2.connectedComponents(fg, connectivity=8)
         out = []
+        min_score = self.model.calibration["detector_min_score"]
         for prompt, p in zip(prompts, probs):
             n, labels, stats, _ = cv2.connectedComponentsWithStats((p > MASK_THRESHOLD).astype(np.uint8), 8)
             for k in range(1, n):
@@ -89,11 +93,12 @@ class LiteDetector(lite.LiteBackendMixin, DetectorBackend):
                     if len(objs):
                         rows, cols = np.nonzero(comp | np.isin(fg_labels, objs))
                         x0, y0, bw, bh = cols.min(), rows.min(), cols.max() + 1 - cols.min(), rows.max() + 1 - rows.min()
+                if score < min_score:
+                    score *= lite.GUESS_SCALE
                 out.append(Detection((x0 * sx, y0 * sy, (x0 + bw) * sx, (y0 + bh) * sy), score, prompt))
             if all(d.label != prompt for d in out) and p.max() > 0.05:
-                # no component: the best guess (the pixels above half the peak), scored at a tenth of its peak
-                # probability so that no acceptance threshold takes it, while NOT_FOUND can say how close it came
+                # no component: the best guess (the pixels above half the peak), scored as a guess
                 rows, cols = np.nonzero(p >= p.max() / 2)
                 out.append(Detection((cols.min() * sx, rows.min() * sy, (cols.max() + 1) * sx, (rows.max() + 1) * sy),
-                                     0.1 * float(p.max()), prompt))
+                                     lite.GUESS_SCALE * float(p.max()), prompt))
         return out

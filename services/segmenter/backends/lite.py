@@ -7,10 +7,13 @@ from anypart.lite import model as lite
 from anypart.lite.text import without_colours
 from anypart.segmenter.base import SegmenterBackend
 
-MASK_THRESHOLD = 0.5  # probability above which a pixel belongs to the part
+MASK_THRESHOLD = lite.MASK_THRESHOLD  # probability above which a pixel belongs to the part
 
 
 class LiteSegmenter(lite.LiteBackendMixin, SegmenterBackend):
+    """The part's mask where its mean probability reaches the weights' calibrated ``segmenter_min_score``;
+    below it an empty mask (the part is not there)."""
+
     def warmup(self) -> None:
         self.segment(np.zeros((64, 64, 3), np.uint8), "handle", "mug")
 
@@ -25,4 +28,9 @@ class LiteSegmenter(lite.LiteBackendMixin, SegmenterBackend):
         p = self.model.predict(SEGMENTER, x[None], [prompt])[0]
         p = cv2.resize(p, (crop.shape[1], crop.shape[0]), interpolation=cv2.INTER_LINEAR)
         mask = p > MASK_THRESHOLD
-        return mask, float(p[mask].mean()) if mask.any() else float(p.max())
+        score = float(p[mask].mean()) if mask.any() else float(p.max())
+        if score < self.model.calibration["segmenter_min_score"]:
+            # below the weights' calibrated score: a part this object does not have (PART_NOT_FOUND), reported
+            # as a guess's score
+            return np.zeros_like(mask), lite.GUESS_SCALE * score
+        return mask, score
