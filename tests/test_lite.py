@@ -172,3 +172,77 @@ def test_end_to_end_latency_with_lite_perception_reports_stages_and_memory():
     row = res["configs"]["lite perception + antipodal"]
     assert row["median_ms"] > 0 and {"detect", "segment", "prepare_scene", "predict_grasps"} <= set(row["stages_ms"])
     assert set(row["peak_rss_mb"]) == {"detector", "segmenter", "grasp", "orchestrator"}
+
+
+def test_training_prompts_never_read_a_held_out_word():
+    """lite's training words come from the trained types only: no held-out type name or part word, and the words
+    that stand for "no part" name no part of the world (anypart.lite.vocabulary)."""
+    from anypart.lite import vocabulary as voc
+    from anypart.lite.net import LiteConfig
+    from anypart.robot.objects.families import FAMILIES
+    from anypart.robot.objects.split import HELD_OUT_PART_WORDS, HELD_OUT_TYPES
+    from anypart.train import lite as tr
+
+    held = set(HELD_OUT_TYPES) | set(HELD_OUT_PART_WORDS)
+    assert not set(voc.TYPE_SYNONYMS) & set(HELD_OUT_TYPES)
+    assert not {w for ws in voc.PART_SYNONYMS.values() for w in ws} & set(HELD_OUT_PART_WORDS)
+    world_parts = {q for f in FAMILIES.values() for q in f.parts}
+    assert not set(voc.NOT_PART_WORDS) & (world_parts | held)
+    assert set(tr.trained_part_words()) <= world_parts - set(HELD_OUT_PART_WORDS)
+    cfg = LiteConfig(channels=(4, 4, 4, 4), det_size=(48, 64), seg_size=(32, 32))
+    det, seg = tr.render_dataset(3, 5, tr.training_types(), cfg, distractors=False)
+    words = {w for p in det.prompts + seg.prompts for w in p.split()}
+    assert not words & {w for t in held for w in t.split()} - {"body", "handle", "base"}, words
+    # every kind of sample is there: targets and each reason for an empty one; an empty target is empty
+    assert {"present", "absent"} <= set(det.kinds) and "present" in seg.kinds
+    for s in (det, seg):
+        empty = ~s.y.reshape(len(s.y), -1).any(1)
+        assert all(empty[i] for i, k in enumerate(s.kinds) if k != "present")
+
+
+def test_the_calibrated_score_turns_weak_answers_into_not_found():
+    """A component below the weights' calibrated detector score is a guess (score < 0.05: NOT_FOUND at the default
+    threshold); one above keeps its mean probability; the segmenter likewise returns no mask below its score."""
+    from anypart.detector.registry import DETECTOR_BACKENDS
+    from anypart.segmenter.registry import SEGMENTER_BACKENDS
+
+    class Stub:  # the network answers one blob of probability 0.7
+        config = type("C", (), {"det_size": (48, 64), "seg_size": (32, 32), "depth_clip_m": 0.5})()
+
+        def __init__(self, det_min, seg_min):
+            self.calibration = {"detector_min_score": det_min, "segmenter_min_score": seg_min}
+
+        def predict(self, role, x, prompts):
+            p = np.zeros((len(prompts),) + x.shape[-2:], np.float32)
+            p[:, 8:30, 10:40] = 0.7
+            return p
+
+    img = np.zeros((96, 128, 3), np.uint8)
+    for det_min, seg_min, accepted in ((0.6, 0.6, True), (0.8, 0.8, False)):
+        d, s = DETECTOR_BACKENDS.create("lite"), SEGMENTER_BACKENDS.create("lite")
+        d.model = s.model = Stub(det_min, seg_min)
+        (box,) = d.detect(img, ["mug"])
+        mask, score = s.segment(img[:64, :64], "handle", "mug")
+        if accepted:
+            assert box.score == pytest.approx(0.7, abs=0.03) and mask.any() and score == pytest.approx(0.7, abs=0.03)
+        else:
+            assert box.score < 0.05 and not mask.any() and score < 0.05
+
+
+def test_absent_prompts_name_nothing_in_the_sample_and_are_the_same_each_run():
+    from anypart.bench.vision import BENCH_NOT_PART_WORDS, absent_prompts
+    from anypart.lite.vocabulary import NOT_PART_WORDS
+    from anypart.robot.objects.families import FAMILIES
+    from anypart.robot.objects.split import group_of
+
+    assert not set(BENCH_NOT_PART_WORDS) & set(NOT_PART_WORDS)  # the bench asks words training never used
+    types = list(FAMILIES)
+    meta = {"object": "red milk jug", "part": "handle", "parts": ["body", "handle", "neck", "cap"],
+            "scene_objects": ["red milk jug", "blue mug", "green kettle"]}
+    for sid in ("single/000_n+0", "multi/004_f-30", "multi/010_n+90"):
+        a = absent_prompts(meta, sid, types)
+        assert a == absent_prompts(meta, sid, types)
+        assert group_of(a["absent trained type"]) == "trained" and group_of(a["absent held-out type"]) == "held-out"
+        for t in (a["absent trained type"], a["absent held-out type"]):
+            assert not {"milk", "jug", "mug", "kettle"} & set(t.split())
+        assert a["absent part"] not in meta["parts"] and a["not a part"] in BENCH_NOT_PART_WORDS

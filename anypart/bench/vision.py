@@ -251,9 +251,44 @@ def read_dataset(root: str):
             yield split, sid, rgb, mask, meta
 
 
-def evaluate(root: str, detector, segmenter, held_out_types=()) -> dict:
+# Words that name no part, asked of every sample (none is among lite's training words: anypart.lite.vocabulary)
+BENCH_NOT_PART_WORDS = ("piano", "mountain", "letter", "garden", "sunset", "pocket")
+
+
+def absent_prompts(meta: dict, sid: str, types: list[str]) -> dict:
+    """The prompts that name nothing in a sample, drawn from its id (the same every run): an absent type of each
+    group (sharing no word with an object in the scene), a part the target object does not have (sharing no
+    word with one it has) and a word that is no part. ``types``: the library's types."""
+    import zlib
+
+    from anypart.robot.objects.families import FAMILIES
+    from anypart.robot.objects.split import group_of
+    from anypart.robot.trials import object_type
+
+    rng = np.random.default_rng(zlib.crc32(sid.encode()))
+    target = object_type(meta["object"])
+    in_scene = {object_type(n) for n in meta.get("scene_objects", [meta["object"]])}
+    words = {w for t in in_scene for w in t.split()}
+    out = {}
+    for group in ("trained", "held-out"):
+        cands = [t for t in types if group_of(t) == group and t not in in_scene and not words & set(t.split())]
+        if cands:
+            out[f"absent {group} type"] = cands[int(rng.integers(len(cands)))]
+    own = set(meta.get("parts") or (FAMILIES[target].parts if target in FAMILIES else (meta["part"],)))
+    all_parts = sorted({q for f in FAMILIES.values() for q in f.parts} - own)
+    if all_parts:
+        out["absent part"] = all_parts[int(rng.integers(len(all_parts)))]
+    out["not a part"] = BENCH_NOT_PART_WORDS[int(rng.integers(len(BENCH_NOT_PART_WORDS)))]
+    return out
+
+
+def evaluate(root: str, detector, segmenter, held_out_types=(), absent: bool = True) -> dict:
     """The pipeline's perception (top box, +5 %, crop, segment, paste) against the dataset's masks; depth goes to
-    backends that use it when the dataset has it. ``held_out_types``: object types reported apart (``by_group``)."""
+    backends that use it when the dataset has it. ``held_out_types``: object types reported apart (``by_group``).
+
+    ``absent``: each sample is also asked for prompts that name nothing in it (:func:`absent_prompts`); the
+    share answered with a box (absent types) or a part mask (absent parts, words that are no part) is its
+    false-accept rate, by the target's group; ``found`` is the share of present prompts answered at all."""
     import resource
 
     import asyncio
@@ -262,16 +297,20 @@ def evaluate(root: str, detector, segmenter, held_out_types=()) -> dict:
     from anypart.orchestrator.pipeline import perceive
     from anypart.orchestrator.stages import Deadline
     from anypart.prompt import PartPrompt
+    from anypart.robot.objects.families import FAMILIES
     from anypart.robot.trials import object_type
     from anypart.serving.metrics import StageClock
 
     stages = InProcessStages(detector, segmenter)
     res = {"single": [], "multi": []}
     groups: dict[str, list[float]] = {"trained types": [], "held-out types": []}
+    found: dict[str, list[tuple[bool, bool]]] = {"trained types": [], "held-out types": []}
+    accepts: dict[str, dict[str, list[bool]]] = {g: {} for g in groups}
     box_ious, t_det, t_seg = [], [], []
+    types = list(FAMILIES)
 
     async def run_all():  # one event loop (and one worker thread) for the whole dataset, as a server has
-        for split, _, rgb, gt, meta in read_dataset(root):
+        for split, sid, rgb, gt, meta in read_dataset(root):
             depth = meta.get("depth_m")
             tm = StageClock(observe=False)
             seen = await perceive(stages, Deadline(600.0), "bench", PartPrompt(meta["object"], meta["part"]), rgb,
@@ -284,10 +323,30 @@ def evaluate(root: str, detector, segmenter, held_out_types=()) -> dict:
             res[split].append(iou(seen.mask, gt))
             group = "held-out types" if object_type(meta["object"]) in held_out_types else "trained types"
             groups[group].append(res[split][-1])
+            found[group].append((seen.box is not None, bool(seen.mask.any())))
+            if not absent:
+                continue
+            for kind, word in absent_prompts(meta, f"{split}/{sid}", types).items():
+                prompt = (PartPrompt(word, meta["part"]) if kind.endswith("type")
+                          else PartPrompt(meta["object"], word))
+                got = await perceive(stages, Deadline(600.0), "bench", prompt, rgb, depth,
+                                     tm=StageClock(observe=False), require_part=False)
+                accepted = got.box is not None if kind.endswith("type") else bool(got.mask.any())
+                accepts[group].setdefault(kind, []).append(accepted)
 
     asyncio.run(run_all())
+    by_group = {}
+    for k, v in groups.items():
+        if not v:
+            continue
+        by_group[k] = {"miou": float(np.mean(v)), "n": len(v),
+                       "object_found": float(np.mean([a for a, _ in found[k]])),
+                       "part_found": float(np.mean([b for _, b in found[k]]))}
+        if accepts[k]:
+            by_group[k]["false_accept"] = {kind: {"rate": float(np.mean(a)), "n": len(a)}
+                                           for kind, a in sorted(accepts[k].items())}
     return {"miou_single": float(np.mean(res["single"])) if res["single"] else None,
-            "by_group": {k: {"miou": float(np.mean(v)), "n": len(v)} for k, v in groups.items() if v},
+            "by_group": by_group,
             "peak_rss_mb": resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0,
             "miou_multi": float(np.mean(res["multi"])) if res["multi"] else None,
             "box_iou_lt_0.8": float(np.mean(np.array(box_ious) < 0.8)) if box_ious else None,
@@ -374,7 +433,8 @@ def generate(root: str, n_single: int = 6, n_multi: int = 3, seed: int = 0,
                     cv2.imwrite(os.path.join(d, "part_mask.png"), m.astype(np.uint8) * 255)
                     cv2.imwrite(os.path.join(d, "depth_mm.png"), np.clip(np.round(dep * 1000), 0, 65535).astype(np.uint16))
                     with open(os.path.join(d, "meta.json"), "w") as fh:
-                        json.dump({"object": spec.target, "part": spec.part, "object_box": b}, fh)
+                        json.dump({"object": spec.target, "part": spec.part, "object_box": b,
+                                   "parts": list(obj.spec.parts), "scene_objects": sorted(placed)}, fh)
                     count += 1
         finally:
             w.close()

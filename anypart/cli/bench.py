@@ -183,10 +183,13 @@ def bench_vision(arch_only: bool = typer.Option(False, "--arch-only", help="full
                  n_multi: int = typer.Option(3, help="with --generate: cluttered scenes"),
                  detector: list[str] = typer.Option([], help="detector backends to evaluate (with --dataset)"),
                  segmenter: list[str] = typer.Option([], help="segmenter backends to evaluate (with --dataset)"),
+                 absent: bool = typer.Option(True, help="with --dataset: also ask each sample for absent objects and "
+                                                        "parts (false-accept rates)"),
                  repeats: int = typer.Option(3), threads: int = typer.Option(2),
                  out_dir: str = typer.Option("out/bench"), as_json: bool = typer.Option(False, "--json")):
     """The paper's Table II for every detector x segmenter: mIoU single / multi, boxes with IoU < 0.8, times, memory."""
     from anypart.bench import vision
+    from anypart.cli.sim import _code_version
 
     os.makedirs(out_dir, exist_ok=True)
     if generate:
@@ -212,19 +215,30 @@ def bench_vision(arch_only: bool = typer.Option(False, "--arch-only", help="full
                 d, s = DETECTOR_BACKENDS.create(dn, threads=threads), SEGMENTER_BACKENDS.create(sn, threads=threads)
                 d.load()
                 s.load()
-                r = vision.evaluate(dataset, d, s, held_out_types=HELD_OUT_TYPES if "lite" in (dn, sn) else ())
-                rows.append({"detector": dn, "segmenter": sn, "peak_mb": r["peak_rss_mb"], "note": "", **r})
-        results = {}
+                r = vision.evaluate(dataset, d, s, held_out_types=HELD_OUT_TYPES if "lite" in (dn, sn) else (),
+                                    absent=absent)
+                sha = {role: b.describe().get("weights_sha256", "") for role, b in (("detector", d), ("segmenter", s))}
+                rows.append({"detector": dn, "segmenter": sn, "peak_mb": r["peak_rss_mb"], "note": "", **r,
+                             "weights_sha256": {k: v for k, v in sha.items() if v}})
+        results = {"code": _code_version(), "dataset": os.path.abspath(dataset)}
     else:
         raise typer.BadParameter("give --arch-only, --dataset DIR or --generate DIR")
     plots = vision.plot(rows, os.path.join(out_dir, "vision"))
     if as_json:
-        print(json.dumps({"rows": rows, "architectures": results, "plots": plots}))
+        print(json.dumps({"rows": rows, "architectures": {} if dataset else results, "plots": plots,
+                          **({"run": results} if dataset else {})}))
         return
     title = "vision backends" + (" (--arch-only: random weights, accuracy columns meaningless)" if arch_only else "")
     t = Table(title=title)
-    for c in ("detector", "segmenter", "mIoU single", "mIoU multi", "IoU<0.8", "det ms", "seg ms", "peak MB", "note"):
+    for c in ("detector", "segmenter", "mIoU single", "mIoU multi", "IoU<0.8", "det ms", "seg ms", "peak MB",
+              "absent obj accepted", "absent part accepted", "note"):
         t.add_column(c)
+
+    def absent_rate(r, which):  # the false-accept share over every group and kind of absent prompt
+        a = [(v["rate"] * v["n"], v["n"]) for g in r.get("by_group", {}).values()
+             for k, v in g.get("false_accept", {}).items() if k.endswith("type") == (which == "object")]
+        n = sum(b for _, b in a)
+        return f"{sum(x for x, _ in a) / n:.1%}" if n else ""
 
     def f(v, fmt):
         return "n/a (random weights)" if (v is None and arch_only) else ("" if v is None else fmt.format(v))
@@ -233,7 +247,8 @@ def bench_vision(arch_only: bool = typer.Option(False, "--arch-only", help="full
         t.add_row(r["detector"], r["segmenter"], f(r["miou_single"], "{:.3f}"), f(r["miou_multi"], "{:.3f}"),
                   f(r["box_iou_lt_0.8"], "{:.3f}"), "" if r["detector_ms"] is None else f"{r['detector_ms']:.0f}",
                   "" if r["segmenter_ms"] is None else f"{r['segmenter_ms']:.0f}",
-                  "" if not r["peak_mb"] else f"{r['peak_mb']:.0f}", r["note"][:60])
+                  "" if not r["peak_mb"] else f"{r['peak_mb']:.0f}", absent_rate(r, "object"), absent_rate(r, "part"),
+                  r["note"][:60])
     Console().print(t)
     console.print("plots: " + ", ".join(plots))
 

@@ -31,16 +31,11 @@ def _code_version() -> str:
 
 
 def _lite_weights_sha() -> str:
-    """The committed lite weights' content hash (which weights a models run measured)."""
-    import glob
-    import hashlib
-
+    """The lite weights' content hash (which weights a models run measured: the folder ANYPART_LITE_DIR names,
+    else the committed one)."""
     from anypart.lite import model
 
-    h = hashlib.sha256()
-    for f in sorted(glob.glob(os.path.join(os.path.dirname(model.__file__), "weights", "*.safetensors"))):
-        h.update(open(f, "rb").read())
-    return h.hexdigest()[:16]
+    return model.weights_sha256()
 
 
 def demo(out_dir: str = typer.Option("out/demo"), grasp: Optional[str] = typer.Option(None),

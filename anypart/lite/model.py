@@ -30,6 +30,17 @@ def weights_present(override: str | None = None) -> bool:
     return os.path.isfile(os.path.join(d, "lite.safetensors")) and os.path.isfile(os.path.join(d, "config.json"))
 
 
+def weights_sha256(directory: str | None = None) -> str:
+    """The SHA-256 (hex) of a weights folder's lite.safetensors: which weights a figure was measured with."""
+    import hashlib
+
+    h = hashlib.sha256()
+    with open(os.path.join(weights_dir(directory), "lite.safetensors"), "rb") as f:
+        for chunk in iter(lambda: f.read(1 << 20), b""):
+            h.update(chunk)
+    return h.hexdigest()
+
+
 class LiteModel:
     """The network and its text encoder; ``predict(role, inputs, prompts)`` -> mask probabilities."""
 
@@ -60,6 +71,7 @@ class LiteModel:
                                      reason="WEIGHTS_MISMATCH")
         self.net.load_state_dict(state, strict=True)
         self.calibration = {**UNCALIBRATED, **self.card.get("calibration", {})}
+        self.sha256 = weights_sha256(d)
         self.net.eval()
         self.text = TextEncoder()
         self.torch = torch
@@ -123,3 +135,11 @@ class LiteBackendMixin:
     def load(self) -> None:
         self.model = shared_model(self.options.get("local_dir"), self.threads)
         self.loaded = True
+
+    def describe(self) -> dict:
+        d = super().describe()
+        if self.loaded:
+            d["weights_sha256"] = self.model.sha256
+        elif self.weights_present():
+            d["weights_sha256"] = weights_sha256(self.options.get("local_dir"))
+        return d
