@@ -17,6 +17,10 @@ MAX_SIDE = 8192  # pixels; larger images are rejected before any allocation
 MAX_PIXELS = 4096 * 3072  # width x height of any decoded image or mask (12.6 MP: 38 MB as RGB), read from its header
 MAX_FOCAL_PX = 1e5  # focal lengths beyond this (or below MIN_FOCAL_PX) are not a camera
 MIN_FOCAL_PX = 1.0
+MAX_FOV_DEG = 170.0  # a field of view wider than this (a focal length below size / (2 tan 85 deg)) is no camera
+MAX_JPEG_SEGMENTS = 256  # segments before a JPEG's frame header (real files have fewer than 20)
+MAX_MASK_RUNS = 1 << 20  # run lengths in an RLE mask (a part of a 12.6 MP frame has far fewer; send a PNG beyond)
+DECODED_BYTES_PER_PIXEL = 3  # every encoded image is decoded straight to 8-bit RGB: the budget is 3 B per pixel
 
 
 # ---------------------------------------------------------------- images
@@ -30,6 +34,7 @@ def _check_size(width: int, height: int, field: str) -> None:
                               field=field)
 
 
+_JPEG_FILL = __import__("re").compile(rb"\xff+")
 _JPEG_SOF = {0xC0, 0xC1, 0xC2, 0xC3, 0xC5, 0xC6, 0xC7, 0xC9, 0xCA, 0xCB, 0xCD, 0xCE, 0xCF}
 
 
@@ -40,14 +45,17 @@ def encoded_size(data: bytes) -> tuple[int, int]:
             raise ValueError("PNG without an IHDR header")
         return int.from_bytes(data[16:20], "big"), int.from_bytes(data[20:24], "big")
     if data[:2] == b"\xff\xd8":
-        i, n = 2, len(data)
+        i, n, segments = 2, len(data), 0
         while i + 4 <= n:
             if data[i] != 0xFF:
                 raise ValueError("JPEG marker expected")
+            i = _JPEG_FILL.match(data, i).end() - 1  # any run of fill bytes, skipped in C
+            if i + 4 > n:
+                break
             marker = data[i + 1]
-            if marker == 0xFF:  # fill byte
-                i += 1
-                continue
+            segments += 1
+            if segments > MAX_JPEG_SEGMENTS:
+                raise ValueError(f"more than {MAX_JPEG_SEGMENTS} segments before the frame header")
             if marker in (0xD8, 0x01) or 0xD0 <= marker <= 0xD7:  # markers without a length
                 i += 2
                 continue
@@ -64,7 +72,11 @@ def encoded_size(data: bytes) -> tuple[int, int]:
 
 
 def _imdecode(data: bytes, flags: int, field: str) -> np.ndarray:
-    """cv2.imdecode after the header's size has passed the bounds (no allocation before that)."""
+    """cv2.imdecode after the header's size has passed the bounds (no allocation before that). ``flags`` must
+    decode to 8 bits (IMREAD_COLOR or IMREAD_GRAYSCALE): a 16-bit or alpha file is reduced by the decoder row by
+    row, never held at its own depth (3 bytes per pixel at most, whatever the file declares)."""
+    if flags not in (cv2.IMREAD_COLOR, cv2.IMREAD_GRAYSCALE):
+        raise ValueError("decode to 8-bit colour or grey only")
     try:
         w, h = encoded_size(data)
     except ValueError as e:
@@ -73,6 +85,8 @@ def _imdecode(data: bytes, flags: int, field: str) -> np.ndarray:
     arr = cv2.imdecode(np.frombuffer(data, np.uint8), flags)
     if arr is None:
         raise InvalidArgument("could not decode the encoded image", field=f"{field}.data")
+    if arr.shape[:2] != (h, w):  # a header that lies about the size
+        raise InvalidArgument(f"decoded {arr.shape[1]}x{arr.shape[0]} but the header says {w}x{h}", field=f"{field}.data")
     return arr
 
 
@@ -83,14 +97,8 @@ def decode_image(msg: pb.Image, field: str = "rgb") -> np.ndarray:
     if not data:
         raise InvalidArgument("image data is empty", field=f"{field}.data")
     if fmt in (pb.PIXEL_FORMAT_PNG, pb.PIXEL_FORMAT_JPEG):
-        arr = _imdecode(data, cv2.IMREAD_UNCHANGED, field)
-        if arr.dtype != np.uint8:
-            arr = (arr / 257).astype(np.uint8) if arr.dtype == np.uint16 else arr.astype(np.uint8)
-        if arr.ndim == 2:
-            return cv2.cvtColor(arr, cv2.COLOR_GRAY2RGB)
-        if arr.shape[2] == 4:
-            return cv2.cvtColor(arr, cv2.COLOR_BGRA2RGB)
-        return cv2.cvtColor(arr, cv2.COLOR_BGR2RGB)
+        arr = _imdecode(data, cv2.IMREAD_COLOR, field)  # 8-bit BGR whatever the file's depth and channels
+        return cv2.cvtColor(arr, cv2.COLOR_BGR2RGB, dst=arr)  # in place: no second frame
     if fmt in (pb.PIXEL_FORMAT_RGB8, pb.PIXEL_FORMAT_GRAY8):
         channels = msg.channels or (3 if fmt == pb.PIXEL_FORMAT_RGB8 else 1)
         want = 3 if fmt == pb.PIXEL_FORMAT_RGB8 else 1
@@ -123,14 +131,18 @@ def encode_image(rgb: np.ndarray, fmt: int = pb.PIXEL_FORMAT_RGB8) -> pb.Image:
     return pb.Image(format=fmt, data=buf.tobytes(), width=w, height=h, channels=3)
 
 
-def image_size(msg: pb.Image) -> tuple[int, int]:
-    """(height, width) of an image message without decoding raw pixels."""
+def image_size(msg: pb.Image, field: str = "rgb") -> tuple[int, int]:
+    """(height, width) of an image message from its header or fields, within the size bounds, without decoding."""
     if msg.format in (pb.PIXEL_FORMAT_RGB8, pb.PIXEL_FORMAT_GRAY8):
+        _check_size(msg.width, msg.height, field)
         return msg.height, msg.width
+    if msg.format not in (pb.PIXEL_FORMAT_PNG, pb.PIXEL_FORMAT_JPEG):
+        raise InvalidArgument("format must be set (RGB8, GRAY8, PNG or JPEG)", field=f"{field}.format")
     try:
         w, h = encoded_size(msg.data)
     except ValueError as e:
-        raise InvalidArgument(f"could not read the encoded image's header: {e}", field="rgb.data") from None
+        raise InvalidArgument(f"could not read the encoded image's header: {e}", field=f"{field}.data") from None
+    _check_size(w, h, field)
     return h, w
 
 
@@ -227,6 +239,13 @@ def decode_intrinsics(msg: pb.CameraIntrinsics, field: str = "intrinsics",
     bad = [(f"{field}.{k}", "must be finite") for k, v in vals.items() if not np.isfinite(v)]
     bad += [(f"{field}.{k}", f"must lie in [{MIN_FOCAL_PX:g}, {MAX_FOCAL_PX:g}] px")
             for k in ("fx", "fy") if np.isfinite(vals[k]) and not MIN_FOCAL_PX <= vals[k] <= MAX_FOCAL_PX]
+    if size:  # a focal length so short that the view is wider than MAX_FOV_DEG is no camera (and spreads the
+        # frame's points over kilometres)
+        for k, extent in (("fx", size[1]), ("fy", size[0])):
+            f_min = extent / (2.0 * np.tan(np.radians(MAX_FOV_DEG) / 2.0))
+            if np.isfinite(vals[k]) and MIN_FOCAL_PX <= vals[k] < f_min:
+                bad.append((f"{field}.{k}", f"must be at least {f_min:.1f} px for a {extent} px side "
+                                            f"(a field of view below {MAX_FOV_DEG:g} deg)"))
     for k, extent in (("cx", size[1] if size else None), ("cy", size[0] if size else None)):
         lo, hi = (-extent, 2 * extent) if extent else (-MAX_FOCAL_PX, MAX_FOCAL_PX)
         if np.isfinite(vals[k]) and not lo <= vals[k] <= hi:
@@ -275,13 +294,21 @@ def rle_encode(mask: np.ndarray) -> list[int]:
     return [int(r) for r in runs]
 
 
-def rle_decode(counts: list[int], height: int, width: int) -> np.ndarray:
-    total = int(np.sum(counts)) if counts else 0
+def rle_decode(counts, height: int, width: int) -> np.ndarray:
+    """The mask of run lengths (off first); only the first run may be empty (an encoder never writes another),
+    so a mask has at most H x W + 1 runs, and at most MAX_MASK_RUNS are read."""
+    n = len(counts)
+    if n > min(MAX_MASK_RUNS, height * width + 1):
+        raise ValueError(f"{n} run lengths: more than {min(MAX_MASK_RUNS, height * width + 1)} (send such a mask as PNG)")
+    runs = np.asarray(counts, dtype=np.int64)
+    if n > 1 and not runs[1:].all():
+        raise ValueError("a run length after the first is 0")
+    total = int(runs.sum()) if n else 0
     if total != height * width:
         raise ValueError(f"run lengths sum to {total}, expected {height * width}")
-    values = np.zeros(len(counts), dtype=bool)
+    values = np.zeros(n, dtype=bool)
     values[1::2] = True
-    return np.repeat(values, counts).reshape(height, width)
+    return np.repeat(values, runs).reshape(height, width)
 
 
 def encode_mask(mask: np.ndarray, encoding: int = pb.MASK_ENCODING_RLE) -> pb.Mask:
@@ -312,7 +339,7 @@ def decode_mask(msg: pb.Mask, field: str = "mask", shape: tuple[int, int] | None
             mask = np.frombuffer(data, np.uint8).reshape(msg.height, msg.width) > 0
         elif msg.encoding == pb.MASK_ENCODING_RLE:
             try:
-                mask = rle_decode(list(msg.counts), msg.height, msg.width)
+                mask = rle_decode(msg.counts, msg.height, msg.width)
             except ValueError as e:
                 raise InvalidArgument(str(e), field=f"{field}.counts") from None
         else:

@@ -19,6 +19,8 @@ from anypart.serving.threads import compute_threads
 VOXEL_M = 0.004  # scene voxel size, metres
 COARSE_VOXEL_M = 0.008  # voxel size of the coarse collision cloud, metres
 MAX_SCENE_POINTS = 400_000  # valid pixels back-projected per scene at most (1280x720 with a stride of 2)
+MAX_LATERAL_M = 20.0  # back-projected points farther than this from the optical axis (x or y) are dropped, metres
+MIN_SCENE_POINTS = 10  # distinct voxels a scene needs (a support plane and any grasp need more than 3)
 
 
 def voxel_downsample(points: np.ndarray, voxel: float) -> np.ndarray:
@@ -91,8 +93,10 @@ def support_plane(points: np.ndarray, rng: np.random.Generator, iters: int = 64,
                   sample: int = 3000) -> tuple[np.ndarray, float, float]:
     """The dominant plane (the table), by RANSAC: unit normal toward the camera, offset d (n.p + d = 0),
     and the fraction of points on it."""
-    sub = points[rng.choice(len(points), size=min(sample, len(points)), replace=False)]
     best = (np.array([0.0, 0.0, -1.0]), 0.0, -1)
+    if len(points) < 3:
+        return best[0], best[1], 0.0
+    sub = points[rng.choice(len(points), size=min(sample, len(points)), replace=False)]
     for _ in range(iters):
         a, b, c = sub[rng.choice(len(sub), 3, replace=False)]
         n = np.cross(b - a, c - a)
@@ -168,7 +172,13 @@ def prepare_scene(depth: np.ndarray, K: Intrinsics, voxel: float = VOXEL_M, norm
     else:
         depth_for_points = depth
     pts, _ = backproject(depth_for_points, K)
+    far = np.abs(pts[:, :2]).max(axis=1) > MAX_LATERAL_M  # (codec's field-of-view bound keeps these few)
+    if far.any():
+        pts = pts[~far]
     pts = voxel_downsample(pts, voxel)
+    if len(pts) < MIN_SCENE_POINTS:
+        raise InvalidArgument(f"depth gives {len(pts)} distinct points within {MAX_LATERAL_M:g} m of the optical "
+                              f"axis at {voxel * 1000:g} mm, fewer than {MIN_SCENE_POINTS}", field="depth.data")
     tree = cKDTree(pts)
     scene_normals = estimate_normals(pts, tree) if normals else None
     coarse = voxel_downsample(pts, COARSE_VOXEL_M)

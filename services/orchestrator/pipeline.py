@@ -19,7 +19,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from anypart.codec import decode_depth, decode_image, decode_intrinsics, decode_mask, decode_transform, encode_mask, has_mask
+from anypart.codec import (decode_depth, decode_image, decode_intrinsics, decode_mask, decode_transform, depth_nbytes,
+                           encode_mask, has_mask, image_size)
 from anypart.geometry import Intrinsics
 from anypart.detection import Detection
 from anypart.errors import FailedPrecondition, InvalidArgument, NotFound
@@ -105,13 +106,16 @@ def decode_job(req: anypart_pb2.GraspPartRequest) -> GraspJob:
                       detection_threshold=float(o.detection_threshold or DEFAULT_DETECTION_THRESHOLD),
                       box_fallbacks=int(o.box_fallbacks), mask_encoding=int(o.mask_encoding or common_pb2.MASK_ENCODING_RLE),
                       grasp_backend=o.grasp_backend)
-    rgb = decode_image(req.rgb, "rgb")
-    h, w = rgb.shape[:2]
-    depth = decode_depth(req.depth, "depth")
-    if depth.shape != (h, w):
-        raise InvalidArgument(f"depth is {depth.shape[1]}x{depth.shape[0]} but rgb is {w}x{h}; align them first",
+    # every size from the headers first (rgb's header, depth's declared size and byte count, the intrinsics):
+    # nothing is decoded for a request that fails any of them
+    h, w = image_size(req.rgb)
+    depth_nbytes(req.depth, "depth")
+    if (req.depth.height, req.depth.width) != (h, w):
+        raise InvalidArgument(f"depth is {req.depth.width}x{req.depth.height} but rgb is {w}x{h}; align them first",
                               field="depth")
     K = decode_intrinsics(req.intrinsics, "intrinsics", size=(h, w))
+    depth = decode_depth(req.depth, "depth")
+    rgb = decode_image(req.rgb, "rgb")
     T_base_cam = decode_transform(req.t_base_cam, "t_base_cam")
     provided_mask = decode_mask(req.provided_mask, "provided_mask", shape=(h, w)) if has_mask(req.provided_mask) else None
     if provided_mask is not None and not provided_mask.any():

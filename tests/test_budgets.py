@@ -1,0 +1,124 @@
+"""No small request buys large work: decode budgets, header scans, run lengths, far-off cameras, tiny depths.
+
+Each case here was found by a fuzzer or a review on the previous release (issue "Hardening, second
+round"); each test fails on that code.
+"""
+from __future__ import annotations
+
+import json
+import os
+import subprocess
+import sys
+import time
+
+import cv2
+import numpy as np
+import pytest
+
+from anypart import codec
+from anypart.errors import InvalidArgument
+from anypart.v1 import common_pb2 as pb
+
+_RSS_PROBE = r"""
+import json, resource, sys
+from anypart import codec
+from anypart.v1 import common_pb2 as pb
+data = open(sys.argv[1], "rb").read()
+msg = pb.Image(format=pb.PIXEL_FORMAT_PNG, data=data)
+before = int(next(l for l in open("/proc/self/status") if l.startswith("VmRSS")).split()[1])  # kB, now
+rgb = codec.decode_image(msg, "rgb")
+after = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
+print(json.dumps({"shape": list(rgb.shape), "dtype": str(rgb.dtype), "delta_kb": after - before}))
+"""
+
+
+@pytest.mark.slow
+def test_a_16_bit_rgba_png_at_the_pixel_limit_decodes_within_4x_its_frame(tmp_path):
+    """A 16-bit RGBA PNG of 4096 x 3072 compresses to a few hundred KB; decoded it is a 38 MB RGB frame. It once
+    cost ~550 MB (the 16-bit array, then a float64 copy of it)."""
+    big = np.zeros((3072, 4096, 4), np.uint16)
+    big[::7, ::5] = 40000
+    ok, buf = cv2.imencode(".png", big)
+    assert ok and len(buf) < 8 << 20
+    path = tmp_path / "bomb.png"
+    path.write_bytes(buf.tobytes())
+    out = subprocess.run([sys.executable, "-c", _RSS_PROBE, str(path)], capture_output=True, text=True, timeout=120,
+                         env={**os.environ, "PYTHONPATH": os.getcwd()})
+    assert out.returncode == 0, out.stderr[-2000:]
+    r = json.loads(out.stdout.strip().splitlines()[-1])
+    frame_mb = 3072 * 4096 * 3 / 1e6
+    assert r["shape"] == [3072, 4096, 3] and r["dtype"] == "uint8"
+    assert r["delta_kb"] / 1e3 < 4 * frame_mb, r
+
+
+def test_16_bit_and_alpha_pngs_decode_to_the_same_8_bit_rgb():
+    rgb = (np.arange(12 * 10 * 3).reshape(12, 10, 3) % 256).astype(np.uint8)
+    bgr16 = cv2.cvtColor(rgb, cv2.COLOR_RGB2BGR).astype(np.uint16) * 257
+    bgra = np.concatenate([cv2.cvtColor(rgb, cv2.COLOR_RGB2BGR), np.full((12, 10, 1), 255, np.uint8)], 2)
+    for arr in (bgr16, bgra):
+        ok, buf = cv2.imencode(".png", arr)
+        out = codec.decode_image(pb.Image(format=pb.PIXEL_FORMAT_PNG, data=buf.tobytes()))
+        assert out.dtype == np.uint8 and np.array_equal(out, rgb)
+
+
+def test_jpeg_fill_bytes_are_scanned_in_bounded_time_and_segments_are_capped():
+    ok, buf = cv2.imencode(".jpg", np.zeros((8, 8, 3), np.uint8))
+    jpg = buf.tobytes()
+    filled = jpg[:2] + b"\xff" * (8 << 20) + jpg[2:]  # 8 MB of fill bytes before the first marker
+    t0 = time.perf_counter()
+    assert codec.encoded_size(filled) == (8, 8)
+    assert time.perf_counter() - t0 < 0.2  # was ~3 s in Python
+    segments = jpg[:2] + b"\xff\xfe\x00\x02" * 100_000 + jpg[2:]  # 100k empty comment segments
+    t0 = time.perf_counter()
+    with pytest.raises(ValueError, match="segments"):
+        codec.encoded_size(segments)
+    assert time.perf_counter() - t0 < 0.05
+
+
+def test_rle_masks_refuse_empty_runs_and_too_many_runs_before_any_work():
+    h, w = 480, 640
+    zeros = pb.Mask(encoding=pb.MASK_ENCODING_RLE, width=w, height=h, counts=[h * w] + [0] * 2_000_000)
+    t0 = time.perf_counter()
+    with pytest.raises(InvalidArgument) as e:
+        codec.decode_mask(zeros)
+    assert e.value.violations[0][0] == "mask.counts" and time.perf_counter() - t0 < 0.2
+    inner_zero = pb.Mask(encoding=pb.MASK_ENCODING_RLE, width=2, height=2, counts=[1, 0, 3])
+    with pytest.raises(InvalidArgument, match="is 0"):
+        codec.decode_mask(inner_zero)
+    m = np.zeros((4, 5), bool)
+    m[0, 0] = m[2, 1:4] = True
+    assert np.array_equal(codec.decode_mask(codec.encode_mask(m)), m)  # a leading empty run is still allowed
+
+
+def test_a_camera_wider_than_170_degrees_is_refused_naming_the_focal_length():
+    with pytest.raises(InvalidArgument) as e:
+        codec.decode_intrinsics(pb.CameraIntrinsics(fx=1.0, fy=600.0, cx=-600.0, cy=240.0), size=(480, 640))
+    assert [f for f, _ in e.value.violations] == ["intrinsics.fx"]
+    codec.decode_intrinsics(pb.CameraIntrinsics(fx=300.0, fy=300.0, cx=320.0, cy=240.0), size=(480, 640))
+
+
+def test_a_depth_of_a_few_pixels_is_invalid_argument_not_internal():
+    from anypart.geometry import Intrinsics
+    from anypart.grasp.scene import prepare_scene
+
+    d = np.zeros((480, 640), np.float32)
+    d[200:202, 300:305] = 0.6  # 10 valid pixels, one voxel
+    with pytest.raises(InvalidArgument) as e:
+        prepare_scene(d, Intrinsics(600.0, 600.0, 320.0, 240.0))
+    assert e.value.violations[0][0] == "depth.data"
+
+
+def test_grasp_part_checks_every_header_before_decoding_the_rgb(monkeypatch):
+    """A request whose depth does not match its image is refused before the image is decoded."""
+    from anypart.orchestrator import pipeline
+    from anypart.v1 import anypart_pb2
+
+    decoded = []
+    monkeypatch.setattr(pipeline, "decode_image", lambda *a, **k: decoded.append(1))
+    rgb = codec.encode_image(np.zeros((48, 64, 3), np.uint8), pb.PIXEL_FORMAT_PNG)
+    req = anypart_pb2.GraspPartRequest(rgb=rgb, depth=codec.encode_depth(np.zeros((40, 64), np.float32)),
+                                       intrinsics=pb.CameraIntrinsics(fx=60, fy=60, cx=32, cy=24))
+    req.prompt.object, req.prompt.part = "mug", "handle"
+    with pytest.raises(InvalidArgument) as e:
+        pipeline.decode_job(req)
+    assert e.value.violations[0][0] == "depth" and not decoded
