@@ -84,10 +84,13 @@ models-dir: setup
 	cp "$$($(BIN)/python -c 'from anypart.grasp.backends.contact_graspnet import checkpoint_path; print(checkpoint_path())')" models/contact-graspnet/current.pth
 
 # Build context: the repository root, trimmed by .dockerignore to deploy/, wheelhouse/ and dist/.
+# the tag the Kubernetes manifests pin: the package version
+VERSION = $(shell sed -n 's/^version = "\(.*\)"/\1/p' pyproject.toml)
+
 images: wheelhouse
 	docker build -t anypart/base:latest -f deploy/docker/base.Dockerfile .
 	docker build -t anypart/base-torch:latest -f deploy/docker/base-torch.Dockerfile .
-	for s in orchestrator detector segmenter grasp; do docker build -t anypart/$$s:latest -f deploy/docker/$$s.Dockerfile . || exit 1; done
+	for s in orchestrator detector segmenter grasp; do docker build -t anypart/$$s:latest -t anypart/$$s:$(VERSION) -f deploy/docker/$$s.Dockerfile . || exit 1; done
 
 # The engine for the deployment test (Debian, as root); without it that test skips with the reason.
 docker-deps:

@@ -1,19 +1,28 @@
 """Exit 0 when a server answers SERVING on the gRPC health protocol (container health checks).
 
-    python -m anypart.healthcheck 127.0.0.1:50052 [service]
+    python -m anypart.healthcheck [--tls-ca CERT.pem [--server-name NAME]] 127.0.0.1:50052 [service]
+
+With ``--tls-ca`` the check speaks TLS (the server's certificate, or its CA, as the root), so a server that
+serves TLS only is checked the same way as one in plaintext.
 """
 from __future__ import annotations
 
+import argparse
 import sys
 
 from anypart.services import check_address, default_address
 
 
 def main(argv: list[str]) -> int:
-    addr = argv[1] if len(argv) > 1 else default_address("orchestrator")
-    service = argv[2] if len(argv) > 2 else ""
-    status = check_address(addr, service, timeout=3.0)
-    print(f"{addr}: {status}", file=sys.stdout if status == "SERVING" else sys.stderr)
+    ap = argparse.ArgumentParser(prog="python -m anypart.healthcheck")
+    ap.add_argument("address", nargs="?", default=default_address("orchestrator"))
+    ap.add_argument("service", nargs="?", default="")
+    ap.add_argument("--tls-ca", help="PEM root certificate: check over TLS")
+    ap.add_argument("--server-name", default="localhost", help="with --tls-ca: the name the certificate must carry")
+    a = ap.parse_args(argv[1:])
+    root = open(a.tls_ca, "rb").read() if a.tls_ca else None
+    status = check_address(a.address, a.service, timeout=3.0, tls_root_cert=root, server_name=a.server_name)
+    print(f"{a.address}: {status}", file=sys.stdout if status == "SERVING" else sys.stderr)
     return 0 if status == "SERVING" else 1
 
 

@@ -37,9 +37,16 @@ def health_status(channel: grpc.Channel, service: str = "", timeout: float = 2.0
     return health_pb2.HealthCheckResponse.ServingStatus.Name(r.status)
 
 
-def check_address(address: str, service: str = "", timeout: float = 2.0) -> str:
-    """:func:`health_status` over a fresh channel; the error code's name when the server does not answer."""
-    with grpc.insecure_channel(address) as ch:
+def check_address(address: str, service: str = "", timeout: float = 2.0, tls_root_cert: bytes | None = None,
+                  server_name: str | None = None) -> str:
+    """:func:`health_status` over a fresh channel (TLS with ``tls_root_cert``, the certificate checked for
+    ``server_name``); the error code's name when the server does not answer."""
+    if tls_root_cert is not None:
+        opts = [("grpc.ssl_target_name_override", server_name)] if server_name else []
+        channel = grpc.secure_channel(address, grpc.ssl_channel_credentials(root_certificates=tls_root_cert), opts)
+    else:
+        channel = grpc.insecure_channel(address)
+    with channel as ch:
         try:
             return health_status(ch, service, timeout)
         except grpc.RpcError as e:

@@ -25,12 +25,17 @@ services:
     build: {context: .., dockerfile: deploy/docker/orchestrator.Dockerfile}
     network_mode: host
     command: ["--host", "127.0.0.1", "--port", "${ANYPART_PORT:-50051}"]
+    read_only: true
+    tmpfs: ["/tmp:size=64m"]
+    cap_drop: [ALL]
+    security_opt: ["no-new-privileges:true"]
+    mem_limit: 1g
     environment:
       ANYPART_DETECTOR_ADDR: 127.0.0.1:50052
       ANYPART_SEGMENTER_ADDR: 127.0.0.1:50053
       ANYPART_GRASP_ADDR: 127.0.0.1:50054
-      ANYPART_TOKEN: ${ANYPART_TOKEN:-}
-      ANYPART_INTERNAL_TOKEN: ${ANYPART_INTERNAL_TOKEN:-}
+      ANYPART_TOKEN: ${ANYPART_TOKEN:?set ANYPART_TOKEN - run `anypart tokens` (writes deploy/.env)}
+      ANYPART_INTERNAL_TOKEN: ${ANYPART_INTERNAL_TOKEN:?set ANYPART_INTERNAL_TOKEN - run `anypart tokens`}
     healthcheck:
       test: ["CMD", "python", "-m", "anypart.healthcheck", "127.0.0.1:${ANYPART_PORT:-50051}"]
       interval: 5s

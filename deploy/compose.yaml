@@ -5,7 +5,18 @@
 # affinity) and retries UNAVAILABLE on another one.
 # Weights: ANYPART_MODELS (default ./models) is mounted read-only at /models: the HF cache under
 # /models/hf, Contact-GraspNet at /models/contact-graspnet/current.pth (`make models-dir`).
+# Auth is on by default: compose refuses to start until ANYPART_TOKEN (callers of the public port) and
+# ANYPART_INTERNAL_TOKEN (the orchestrator to the model services) are set; `anypart tokens` writes both,
+# generated, to deploy/.env, which compose reads. The public port is published on 127.0.0.1 unless
+# ANYPART_BIND says otherwise: beyond this machine add compose.tls.yaml (the token must not travel in
+# plaintext). Every container: read-only root filesystem, no capabilities, no privilege escalation.
 version: "3.8"
+
+x-hardened: &hardened
+  read_only: true  # the root filesystem; /tmp is a small tmpfs (shared-memory frames live in /dev/shm)
+  tmpfs: ["/tmp:size=64m"]
+  cap_drop: [ALL]
+  security_opt: ["no-new-privileges:true"]  # seccomp: the engine's default profile applies (never unconfined)
 
 x-model-service: &model-service
   restart: unless-stopped
@@ -14,12 +25,14 @@ x-model-service: &model-service
     HF_HOME: /models/hf
     HF_HUB_OFFLINE: "1"
     ANYPART_MAX_CONCURRENCY: "4"
-    # only the orchestrator holds this token; set ANYPART_INTERNAL_TOKEN (e.g. `openssl rand -hex 16`).
-    # Plaintext is accepted on the compose network, which only these containers share.
-    ANYPART_TOKEN: ${ANYPART_INTERNAL_TOKEN:-}
+    # only the orchestrator holds this token (`anypart tokens`). Plaintext is accepted on the compose
+    # network, which only these containers share.
+    ANYPART_TOKEN: ${ANYPART_INTERNAL_TOKEN:?set ANYPART_INTERNAL_TOKEN - run `anypart tokens` (writes deploy/.env)}
     ANYPART_ALLOW_INSECURE_TOKEN: "1"
   volumes:
     - ${ANYPART_MODELS:-./models}:/models:ro
+  <<: *hardened
+  mem_limit: 6g
 
 services:
   detector:
@@ -67,9 +80,13 @@ services:
       ANYPART_DETECTOR_ADDR: dns:///detector:50052
       ANYPART_SEGMENTER_ADDR: dns:///segmenter:50053
       ANYPART_GRASP_ADDR: dns:///grasp:50054
-      ANYPART_TOKEN: ${ANYPART_TOKEN:-}
-      ANYPART_INTERNAL_TOKEN: ${ANYPART_INTERNAL_TOKEN:-}
-      ANYPART_ALLOW_INSECURE_TOKEN: ${ANYPART_ALLOW_INSECURE_TOKEN:-0}
+      ANYPART_TOKEN: ${ANYPART_TOKEN:?set ANYPART_TOKEN - run `anypart tokens` (writes deploy/.env)}
+      ANYPART_INTERNAL_TOKEN: ${ANYPART_INTERNAL_TOKEN:?set ANYPART_INTERNAL_TOKEN - run `anypart tokens`}
+      # the container listens on its own network; the host publishes it on ANYPART_BIND (127.0.0.1): plaintext
+      # stays on this machine. compose.tls.yaml turns this off and serves TLS.
+      ANYPART_ALLOW_INSECURE_TOKEN: "1"
+    <<: *hardened
+    mem_limit: 1g
     ports:
       - "${ANYPART_BIND:-127.0.0.1}:${ANYPART_PORT:-50051}:50051"
     healthcheck:

@@ -18,3 +18,10 @@ class WeightlessDetector(DetectorBackend):
 
     def load(self):
         raise MissingWeights(self.name, self.model_id, "Run `anypart models download test` (test double).")
+
+
+class CrashingDetector(DetectorBackend):
+    """A detector with a bug: its exception text carries a path and an address that must not reach a caller."""
+
+    def detect(self, image, prompts, depth=None):
+        raise RuntimeError("boom at /opt/secret/weights.bin object at 0x7f00deadbeef")

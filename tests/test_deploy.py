@@ -24,8 +24,38 @@ def _compose(*files):
 @pytest.mark.skipif(shutil.which("docker-compose") is None, reason="docker-compose is not installed")
 @pytest.mark.parametrize("files", [("compose.yaml",), ("compose.yaml", "compose.gpu.yaml"), ("compose.hostnet.yaml",)])
 def test_compose_config_validates(files):
-    r = subprocess.run(_compose(*files) + ["config", "-q"], capture_output=True, text=True, timeout=60)
+    env = {**os.environ, **TOKENS}
+    r = subprocess.run(_compose(*files) + ["config", "-q"], capture_output=True, text=True, timeout=60, env=env)
     assert r.returncode == 0, r.stderr
+
+
+TOKENS = {"ANYPART_TOKEN": "t" * 48, "ANYPART_INTERNAL_TOKEN": "i" * 48}
+
+
+@pytest.mark.skipif(shutil.which("docker-compose") is None, reason="docker-compose is not installed")
+@pytest.mark.parametrize("files", [("compose.yaml",), ("compose.hostnet.yaml",)])
+def test_compose_refuses_to_start_without_tokens(files, tmp_path):
+    """Auth on by default: without ANYPART_TOKEN / ANYPART_INTERNAL_TOKEN compose stops, naming `anypart tokens`."""
+    env = {k: v for k, v in os.environ.items() if k not in TOKENS}
+    env["COMPOSE_PROJECT_NAME"] = "anypart-notokens"
+    (tmp_path / "none.env").write_text("# no tokens (a deploy/.env of this checkout must not count)\n")
+    r = subprocess.run(_compose(*files) + ["--env-file", str(tmp_path / "none.env"), "config", "-q"],
+                       capture_output=True, text=True, timeout=60, env=env)
+    assert r.returncode != 0 and "anypart tokens" in r.stderr, r.stderr
+
+
+def test_every_compose_container_is_hardened_and_tokens_are_generated(tmp_path):
+    from anypart.cli.tokens import write_env
+
+    spec = yaml.safe_load((DEPLOY / "compose.yaml").read_text())["services"]
+    for name, svc in spec.items():
+        assert svc["read_only"] is True and svc["cap_drop"] == ["ALL"], name
+        assert "no-new-privileges:true" in svc["security_opt"] and svc.get("mem_limit"), name
+    env = tmp_path / ".env"
+    a = write_env(env)
+    assert oct(env.stat().st_mode & 0o777) == "0o600" and len(a["ANYPART_TOKEN"]) == 48
+    assert write_env(env) == a and write_env(env, force=True) != a  # kept unless forced
+    assert a["ANYPART_TOKEN"] != a["ANYPART_INTERNAL_TOKEN"]
 
 
 def test_compose_is_scalable_and_healthy_by_construction():
@@ -76,7 +106,21 @@ def test_kubernetes_overlays_render_and_are_consistent(overlay):
         if d["kind"] == "Deployment":
             c = d["spec"]["template"]["spec"]["containers"][0]
             port = c["ports"][0]["containerPort"]
-            assert c["readinessProbe"]["grpc"]["port"] == port and c["livenessProbe"]["grpc"]["port"] == port
+            pod = d["spec"]["template"]["spec"]
+            assert pod["securityContext"]["runAsNonRoot"] and pod["securityContext"]["seccompProfile"]["type"] == "RuntimeDefault"
+            sc = c["securityContext"]
+            assert sc["readOnlyRootFilesystem"] and not sc["allowPrivilegeEscalation"] and sc["capabilities"]["drop"] == ["ALL"]
+            assert not c["image"].endswith(":latest") and ":" in c["image"]
+            assert c["resources"]["limits"]["memory"]
+            env = {e["name"]: e for e in c["env"]}
+            assert "optional" not in str(env["ANYPART_TOKEN"]), "the token secret is required"
+            if d["metadata"]["name"] == "anypart-orchestrator":  # TLS, probed on its loopback port inside the pod
+                assert env["ANYPART_TLS_CERT"]["value"] and env["ANYPART_TLS_KEY"]["value"]
+                lo = env["ANYPART_LOOPBACK_PORT"]["value"]
+                for probe in (c["readinessProbe"], c["livenessProbe"]):
+                    assert probe["exec"]["command"][-1] == f"127.0.0.1:{lo}"
+            else:
+                assert c["readinessProbe"]["grpc"]["port"] == port and c["livenessProbe"]["grpc"]["port"] == port
             gpu = c["resources"].get("limits", {}).get("nvidia.com/gpu")
             model = d["metadata"]["name"] != "anypart-orchestrator"
             assert (gpu == 1) == (overlay == "gpu" and model)
@@ -84,6 +128,18 @@ def test_kubernetes_overlays_render_and_are_consistent(overlay):
             assert d["spec"]["clusterIP"] == "None"  # headless: clients balance across pods
         if d["kind"] == "HorizontalPodAutoscaler":
             assert (("Deployment", d["spec"]["scaleTargetRef"]["name"]) in by)
+    assert not [d for d in docs if d["kind"] == "Secret"], "no token ships in the manifests"
+    components = {d["metadata"]["labels"]["app.kubernetes.io/component"] for d in docs if d["kind"] == "Deployment"}
+    pdbs = {d["spec"]["selector"]["matchLabels"]["app.kubernetes.io/component"] for d in docs
+            if d["kind"] == "PodDisruptionBudget"}
+    assert pdbs == components
+    covered = set()
+    for d in docs:
+        if d["kind"] == "NetworkPolicy" and "Ingress" in d["spec"]["policyTypes"]:
+            sel = d["spec"]["podSelector"]
+            covered |= {sel["matchLabels"]["app.kubernetes.io/component"]} if "matchLabels" in sel else \
+                set(sel["matchExpressions"][0]["values"])
+    assert covered == components
 
 
 # ------------------------------------------------------------------------------------------ real engine
@@ -109,6 +165,7 @@ def test_compose_up_scale_and_failover_on_a_real_engine(tmp_path, mug_scene):
     if reason:
         pytest.skip(reason)
     from anypart.client import AnyPartClient
+    from anypart.errors import Unauthenticated
     from anypart.grasp.backends.contact_graspnet import checkpoint_path
     from anypart.launcher import free_port
 
@@ -135,7 +192,7 @@ def test_compose_up_scale_and_failover_on_a_real_engine(tmp_path, mug_scene):
         shutil.copy(checkpoint_path(), models / "contact-graspnet" / "current.pth")
         subprocess.run(["chmod", "-R", "a+rX", str(tmp_path)], check=True)
         port = free_port()
-        env = {**eng.env, "ANYPART_MODELS": str(models), "ANYPART_PORT": str(port)}
+        env = {**eng.env, **TOKENS, "ANYPART_MODELS": str(models), "ANYPART_PORT": str(port)}
         compose = files + project
 
         def dc(*args, timeout=600):
@@ -146,7 +203,10 @@ def test_compose_up_scale_and_failover_on_a_real_engine(tmp_path, mug_scene):
         _wait(lambda: AnyPartClient(addr).health() == "SERVING", 600, "orchestrator healthy")
         s = mug_scene
         mask = s.mask("handle")
-        with AnyPartClient(addr, timeout_s=120) as c:
+        with AnyPartClient(addr, timeout_s=120) as c:  # no token: refused
+            with pytest.raises(Unauthenticated):
+                c.grasp_part(s.rgb, s.depth, s.K, "mug, handle", mask=mask)
+        with AnyPartClient(addr, timeout_s=120, token=TOKENS["ANYPART_TOKEN"]) as c:
             infos = {b.stage: b for b in c.list_backends()}
             assert all(infos[st].loaded for st in MODEL_SERVICES), infos
             assert infos["grasp"].name == "contact-graspnet"
@@ -159,7 +219,7 @@ def test_compose_up_scale_and_failover_on_a_real_engine(tmp_path, mug_scene):
             return [l.split()[0] for l in out.splitlines() if "(healthy)" in l]
 
         _wait(lambda: len(grasp_containers()) == 2, 600, "two healthy grasp replicas")
-        with AnyPartClient(addr, timeout_s=120) as c:
+        with AnyPartClient(addr, timeout_s=120, token=TOKENS["ANYPART_TOKEN"]) as c:
             for _ in range(3):
                 assert len(c.grasp_part(s.rgb, s.depth, s.K, "mug, handle", mask=mask).grasps) >= 1
             eng.docker("stop", "-t", "5", grasp_containers()[0])
@@ -170,7 +230,8 @@ def test_compose_up_scale_and_failover_on_a_real_engine(tmp_path, mug_scene):
                           "data_root_gib": round(docker_engine.du_bytes(eng.data_root(eng.driver)) / (1 << 30), 2)}))
     finally:
         docker_engine.run(files + project + ["down", "-v", "--remove-orphans"],
-                          env={**eng.env, "ANYPART_MODELS": str(models)}, check=False, timeout=300, cwd=str(ROOT))
+                          env={**eng.env, **TOKENS, "ANYPART_MODELS": str(models)}, check=False, timeout=300,
+                          cwd=str(ROOT))
         eng.docker("container", "prune", "-f", check=False, timeout=120)
         eng.stop()
         eng.trim_cache()

@@ -375,7 +375,8 @@ def test_manifests_admit_only_the_orchestrator_to_the_model_services():
     import yaml
 
     base = pathlib.Path(__file__).resolve().parent.parent / "deploy" / "k8s" / "base"
-    pol = yaml.safe_load((base / "network-policy.yaml").read_text())
+    pol = next(d for d in yaml.safe_load_all((base / "network-policy.yaml").read_text())
+               if d["metadata"]["name"] == "anypart-models-from-orchestrator-only")
     sel = pol["spec"]["podSelector"]["matchExpressions"][0]
     assert set(sel["values"]) == {"detector", "segmenter", "grasp"}
     (rule,) = pol["spec"]["ingress"]
@@ -431,8 +432,8 @@ GRPCURL = os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__)
 
 @pytest.mark.skipif(not os.path.exists(GRPCURL), reason="grpcurl not fetched (make .tools/grpcurl)")
 def test_a_client_nobody_here_wrote_grpcurl(cluster, tmp_path):
-    """grpcurl lists the services by reflection and calls GraspPart from JSON: refused without the token, answered
-    with it."""
+    """grpcurl lists the services by reflection and calls GraspPart from JSON: both refused without the token,
+    answered with it."""
     import json as _json
 
     from google.protobuf.json_format import MessageToJson
@@ -444,7 +445,10 @@ def test_a_client_nobody_here_wrote_grpcurl(cluster, tmp_path):
     ep = Endpoints(cluster["detector"].address, cluster["segmenter"].address, cluster["grasp"].address)
     o = ServerThread(*orch(config(token="s3cret"), endpoints=ep))
     try:
-        listed = subprocess.run([GRPCURL, "-plaintext", o.address, "list"], capture_output=True, text=True, timeout=30)
+        hidden = subprocess.run([GRPCURL, "-plaintext", o.address, "list"], capture_output=True, text=True, timeout=30)
+        assert hidden.returncode != 0 and "Unauthenticated" in hidden.stderr  # reflection needs the token too
+        listed = subprocess.run([GRPCURL, "-plaintext", "-H", "authorization: Bearer s3cret", o.address, "list"],
+                                capture_output=True, text=True, timeout=30)
         assert listed.returncode == 0, listed.stderr
         assert {"anypart.v1.AnyPartService", "grpc.health.v1.Health"} <= set(listed.stdout.split())
         rgb, depth, K, top = _frame()

@@ -41,7 +41,7 @@ def _call(addr, req, timeout=10.0):
     (lambda r: setattr(r.depth, "data", np.full(len(r.depth.data) // 4, -1.0, "<f4").tobytes()), "depth.data"),
     (lambda r: r.intrinsics.CopyFrom(common_pb2.CameraIntrinsics()), "intrinsics.fx"),
     (lambda r: r.prompt.CopyFrom(type(r.prompt)(text="")), "prompt.text"),
-    (lambda r: setattr(r.depth, "width", r.depth.width - 1), "depth.data"),
+    (lambda r: setattr(r.depth, "width", r.depth.width - 1), "depth"),  # its size against rgb, before any decode
 ])
 def test_invalid_requests_name_the_field(cluster, mug_scene, breaker, field):
     req = _request(mug_scene, mask=mug_scene.mask("handle"))

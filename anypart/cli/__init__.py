@@ -3,13 +3,14 @@ inside its commands, so ``anypart --help`` and the cluster commands need no torc
 
     anypart serve | up | grasp | demo       the cluster and a request
     anypart resolve "TEXT"                  an instruction to object, part and task (no cluster)
+    anypart tokens                          the deployments' bearer tokens (deploy/.env)
     anypart models | sim | bench | train    command groups (``anypart GROUP --help``)
 """
 from __future__ import annotations
 
 import typer
 
-from anypart.cli import bench, cluster, grasp, models, resolve, sim, train
+from anypart.cli import bench, cluster, grasp, models, resolve, sim, tokens, train
 
 app = typer.Typer(add_completion=False, no_args_is_help=True,
                   help="AnyPart: open-vocabulary part-based grasping as a gRPC cluster.")
@@ -17,6 +18,7 @@ app.command()(cluster.serve)
 app.command()(cluster.up)
 app.command("grasp")(grasp.grasp_cmd)
 app.command("resolve")(resolve.resolve_cmd)
+app.command("tokens")(tokens.tokens_cmd)
 app.command()(sim.demo)
 app.add_typer(models.app, name="models")
 app.add_typer(sim.app, name="sim")

@@ -22,10 +22,12 @@ class ServerConfig:
     tls_cert: str | None = None  # PEM files: serve TLS when both are set
     tls_key: str | None = None
     metrics_port: int | None = None  # Prometheus /metrics on 127.0.0.1 when set
+    loopback_port: int | None = None  # also plaintext on 127.0.0.1:this, beside TLS (in-pod probes; ANYPART_LOOPBACK_PORT)
     grace_s: float = 5.0  # graceful-shutdown grace period, seconds
     reflection: bool = True  # gRPC server reflection (ANYPART_REFLECTION=0 turns it off)
     reuse_port: bool = False  # SO_REUSEPORT: only for replicas that share a port on purpose (ANYPART_REUSE_PORT=1)
     allow_insecure_token: bool = False  # accept a token over plaintext on a non-loopback address (ANYPART_ALLOW_INSECURE_TOKEN=1)
+    allow_no_auth: bool = False  # serve a non-loopback address without a token (ANYPART_ALLOW_NO_AUTH=1): refused otherwise
     extra_options: list[tuple[str, int]] = field(default_factory=list)
 
     @classmethod
@@ -40,7 +42,11 @@ class ServerConfig:
             reflection=_env("REFLECTION", "1") != "0",
             reuse_port=_env("REUSE_PORT", "0") == "1",
             allow_insecure_token=_env("ALLOW_INSECURE_TOKEN", "0") == "1",
+            allow_no_auth=_env("ALLOW_NO_AUTH", "0") == "1",
         )
+        lp = _env("LOOPBACK_PORT")
+        if lp:
+            cfg.loopback_port = int(lp)
         mp = _env("METRICS_PORT")
         if mp:
             cfg.metrics_port = int(mp)
@@ -59,8 +65,12 @@ class ServerConfig:
         ]
 
     def validate(self) -> "ServerConfig":
-        """Refuse a bearer token sent in plaintext beyond loopback (it would travel readable) unless allowed."""
+        """Refuse to serve beyond loopback without a bearer token, and a token in plaintext beyond loopback (it
+        would travel readable), unless each is allowed explicitly."""
         loopback = self.host in ("127.0.0.1", "localhost", "::1", "[::1]")
+        if not self.token and not loopback and not self.allow_no_auth:
+            raise ValueError(f"serving {self.host} without a token: set ANYPART_TOKEN (e.g. `anypart tokens`), or "
+                             "ANYPART_ALLOW_NO_AUTH=1 to serve an untrusted network without authentication")
         if self.token and not loopback and not (self.tls_cert and self.tls_key) and not self.allow_insecure_token:
             raise ValueError(f"a token on {self.host} needs TLS (--tls-cert/--tls-key); set "
                              "ANYPART_ALLOW_INSECURE_TOKEN=1 to accept plaintext on a trusted network")

@@ -20,7 +20,9 @@ from anypart.serving.logs import REQUEST_ID
 
 log = logging.getLogger(__name__)
 
-_EXEMPT_PREFIXES = ("/grpc.health.v1.", "/grpc.reflection.")
+# Health answers without a token (container and Kubernetes probes); reflection, which lists every method and
+# message, needs one like the services.
+_EXEMPT_PREFIXES = ("/grpc.health.v1.",)
 
 
 class GuardInterceptor(grpc.aio.ServerInterceptor):
@@ -30,12 +32,24 @@ class GuardInterceptor(grpc.aio.ServerInterceptor):
         self.token = token
         self.inflight = 0
 
+    def _authorised(self, metadata: dict) -> bool:
+        got = metadata.get("authorization", "")
+        got = got if isinstance(got, str) else ""
+        return hmac.compare_digest(got.encode(), f"Bearer {self.token}".encode())
+
     async def intercept_service(self, continuation, handler_call_details):
-        handler = await continuation(handler_call_details)
         method_path = handler_call_details.method
-        if handler is None or handler.unary_unary is None or method_path.startswith(_EXEMPT_PREFIXES):
-            return handler
+        if method_path.startswith(_EXEMPT_PREFIXES):
+            return await continuation(handler_call_details)
         metadata = {k: v for k, v in (handler_call_details.invocation_metadata or ())}
+        if self.token is not None and not self._authorised(metadata):
+            # refused from the call's metadata, before any handler runs: the message is never parsed (the
+            # transport may have buffered some of it), no slot is taken, no stream handler starts
+            metrics.RPC_TOTAL.labels(self.service, method_path.rsplit("/", 1)[-1], "UNAUTHENTICATED").inc()
+            return _UNAUTHENTICATED
+        handler = await continuation(handler_call_details)
+        if handler is None or handler.unary_unary is None:
+            return handler
         method = method_path.rsplit("/", 1)[-1]
         inner = handler.unary_unary
         deserialize = handler.request_deserializer
@@ -48,11 +62,6 @@ class GuardInterceptor(grpc.aio.ServerInterceptor):
             code = grpc.StatusCode.OK
             counted = False
             try:
-                if self.token is not None:
-                    got = metadata.get("authorization", "")
-                    got = got if isinstance(got, str) else ""
-                    if not hmac.compare_digest(got.encode(), f"Bearer {self.token}".encode()):
-                        raise Unauthenticated("missing or wrong bearer token (metadata 'authorization: Bearer ...')")
                 try:
                     request = deserialize(raw) if deserialize is not None else raw
                 except Exception as e:  # truncated, garbage, invalid UTF-8 in a string field
@@ -76,10 +85,12 @@ class GuardInterceptor(grpc.aio.ServerInterceptor):
             except grpc.aio.AbortError:
                 code = context.code() or grpc.StatusCode.UNKNOWN  # type: ignore[assignment]
                 raise
-            except Exception as e:  # a bug: answer INTERNAL, keep serving
+            except Exception:  # a bug: answer INTERNAL without its text (paths, addresses), keep serving
                 code = grpc.StatusCode.INTERNAL
-                log.exception("%s failed", method)
-                st = Internal(f"{type(e).__name__}: {e}").to_status()
+                ref = REQUEST_ID.get()
+                log.exception("%s failed (reference %s)", method, ref)
+                st = Internal(f"internal error in {self.service}.{method} (reference {ref}: the details are in "
+                              "the server's log)").to_status()
                 await context.abort(st.code, st.details, st.trailing_metadata)
             finally:
                 if counted:
@@ -91,6 +102,15 @@ class GuardInterceptor(grpc.aio.ServerInterceptor):
 
         return grpc.unary_unary_rpc_method_handler(guarded, request_deserializer=None,
                                                    response_serializer=handler.response_serializer)
+
+
+async def _refuse(request, context: grpc.aio.ServicerContext):
+    st = Unauthenticated("missing or wrong bearer token (metadata 'authorization: Bearer ...')").to_status()
+    await context.abort(st.code, st.details, st.trailing_metadata)
+
+
+# request_deserializer None: the refused call's bytes are never parsed
+_UNAUTHENTICATED = grpc.unary_unary_rpc_method_handler(_refuse)
 
 
 def _valid_id(rid: str) -> bool:

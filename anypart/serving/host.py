@@ -71,6 +71,11 @@ class ServiceHost:
             port = 0
         if port == 0:
             raise RuntimeError(f"could not bind {addr} (in use by another server?)")
+        if self.config.loopback_port:  # plaintext on loopback only: health probes from inside the pod when the
+            # public port is TLS (every other method still needs the token)
+            lo = f"127.0.0.1:{self.config.loopback_port}"
+            if server.add_insecure_port(lo) == 0:
+                raise RuntimeError(f"could not bind {lo}")
         self.port = port
         await self.set_serving(False)
         await server.start()

@@ -58,6 +58,12 @@ async def _image_request(cls, image: np.ndarray, depth: np.ndarray | None, **fie
     return await _copy(image.nbytes + (depth.nbytes if depth is not None else 0), build)
 
 
+# codes that say a model server failed on its side, not that the request was wrong: their text is not relayed
+_SERVER_SIDE = (grpc.StatusCode.INTERNAL, grpc.StatusCode.UNKNOWN, grpc.StatusCode.FAILED_PRECONDITION,
+                grpc.StatusCode.DATA_LOSS, grpc.StatusCode.UNIMPLEMENTED, grpc.StatusCode.UNAUTHENTICATED,
+                grpc.StatusCode.PERMISSION_DENIED)
+
+
 class Deadline:
     """The time a request has left; each downstream call gets at most that (seconds)."""
 
@@ -177,7 +183,14 @@ class GrpcStages:
             return await method(request, timeout=timeout, metadata=(("x-request-id", request_id), *self._auth))
         except grpc.aio.AioRpcError as e:
             err = from_rpc_error(e)
-            if e.code() in (grpc.StatusCode.UNAVAILABLE, grpc.StatusCode.DEADLINE_EXCEEDED):
+            if e.code() in _SERVER_SIDE:
+                # a model server's own failure: its text (paths, exception text) stays in this log; the caller
+                # gets the stage, the code, the reason and a reference to find it
+                log.warning("%s answered %s (reference %s): %s", stage, e.code().name, request_id, err.message)
+                err.message = (f"{stage} service: {e.code().name.lower().replace('_', ' ')} (reference {request_id}: "
+                               "the details are in the orchestrator's log)")
+                err.args = (err.message,)
+            elif e.code() in (grpc.StatusCode.UNAVAILABLE, grpc.StatusCode.DEADLINE_EXCEEDED):
                 err.message = f"{stage}: {err.message}"
             raise err from None
 

@@ -13,10 +13,11 @@ spec:
     metadata:
       labels: {app.kubernetes.io/name: anypart, app.kubernetes.io/component: grasp}
     spec:
-      securityContext: {runAsNonRoot: true, runAsUser: 10001, fsGroup: 10001}
+      securityContext: {runAsNonRoot: true, runAsUser: 10001, fsGroup: 10001, seccompProfile: {type: RuntimeDefault}}
       containers:
         - name: grasp
-          image: anypart/grasp:latest
+          securityContext: {allowPrivilegeEscalation: false, readOnlyRootFilesystem: true, capabilities: {drop: [ALL]}}
+          image: anypart/grasp:0.1.0  # pinned: the release these manifests were written for
           args: ["--host", "0.0.0.0", "--port", "50054", "--backend", "contact-graspnet"]
           ports: [{name: grpc, containerPort: 50054}]
           env:
@@ -41,8 +42,12 @@ spec:
             grpc: {port: 50054}
             failureThreshold: 60
             periodSeconds: 5
-          volumeMounts: [{name: models, mountPath: /models, readOnly: true}]
+          volumeMounts:
+            - {name: models, mountPath: /models, readOnly: true}
+            - {name: tmp, mountPath: /tmp}
       volumes:
+        - name: tmp
+          emptyDir: {medium: Memory, sizeLimit: 64Mi}
         - name: models
           persistentVolumeClaim: {claimName: anypart-models}
 ---
@@ -67,3 +72,12 @@ spec:
   metrics:
     - type: Resource
       resource: {name: cpu, target: {type: Utilization, averageUtilization: 70}}
+---
+apiVersion: policy/v1
+kind: PodDisruptionBudget
+metadata:
+  name: anypart-grasp
+spec:
+  maxUnavailable: 1
+  selector:
+    matchLabels: {app.kubernetes.io/name: anypart, app.kubernetes.io/component: grasp}

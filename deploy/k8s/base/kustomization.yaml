@@ -7,8 +7,5 @@ resources:
   - grasp.yaml
   - orchestrator.yaml
   - network-policy.yaml
-# The internal token the orchestrator sends and the model services require. Replace the literal
-# before deploying (kustomize edit add secret ..., or an overlay's secretGenerator with behavior: replace).
-secretGenerator:
-  - name: anypart-internal
-    literals: [token=change-me-internal-token]
+# No secret ships here (a literal would be the same token in every cluster): create anypart-token,
+# anypart-internal and anypart-tls before applying (orchestrator.yaml's header); pods wait until they exist.

@@ -13,10 +13,11 @@ spec:
     metadata:
       labels: {app.kubernetes.io/name: anypart, app.kubernetes.io/component: segmenter}
     spec:
-      securityContext: {runAsNonRoot: true, runAsUser: 10001, fsGroup: 10001}
+      securityContext: {runAsNonRoot: true, runAsUser: 10001, fsGroup: 10001, seccompProfile: {type: RuntimeDefault}}
       containers:
         - name: segmenter
-          image: anypart/segmenter:latest
+          securityContext: {allowPrivilegeEscalation: false, readOnlyRootFilesystem: true, capabilities: {drop: [ALL]}}
+          image: anypart/segmenter:0.1.0  # pinned: the release these manifests were written for
           args: ["--host", "0.0.0.0", "--port", "50053", "--backend", "clipseg"]
           ports: [{name: grpc, containerPort: 50053}]
           env:
@@ -41,8 +42,12 @@ spec:
             grpc: {port: 50053}
             failureThreshold: 60
             periodSeconds: 5
-          volumeMounts: [{name: models, mountPath: /models, readOnly: true}]
+          volumeMounts:
+            - {name: models, mountPath: /models, readOnly: true}
+            - {name: tmp, mountPath: /tmp}
       volumes:
+        - name: tmp
+          emptyDir: {medium: Memory, sizeLimit: 64Mi}
         - name: models
           persistentVolumeClaim: {claimName: anypart-models}
 ---
@@ -67,3 +72,12 @@ spec:
   metrics:
     - type: Resource
       resource: {name: cpu, target: {type: Utilization, averageUtilization: 70}}
+---
+apiVersion: policy/v1
+kind: PodDisruptionBudget
+metadata:
+  name: anypart-segmenter
+spec:
+  maxUnavailable: 1
+  selector:
+    matchLabels: {app.kubernetes.io/name: anypart, app.kubernetes.io/component: segmenter}
