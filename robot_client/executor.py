@@ -111,13 +111,17 @@ class GraspExecutor:
 
     def choose(self, grasps_base: GraspSet, q_now: np.ndarray) -> PlanResult:
         """The first ranked grasp (paper: the top one only) that passes validation, IK, the limits and the
-        collision check. Nothing the cluster sent is trusted: a pose that is not a finite rigid transform or a
-        width outside [0, the hand's opening] is skipped with the reason."""
+        collision check. Nothing the cluster sent is trusted: a pose that is not a finite rigid transform, a
+        width outside [0, the hand's opening] or a grasp point where the robot observed nothing (outside its
+        world model, or more than 3 cm from any observed surface) is skipped with the reason."""
         out = PlanResult(None)
         n = 1 if self.protocol == "paper" else self.max_candidates
         for i in range(min(len(grasps_base), n)):
             T = grasps_base.poses[i]
             why = invalid_grasp(T, float(grasps_base.widths[i]))
+            world = getattr(self.check, "world", None)  # the robot's own world model, when it checks with one
+            if not why and world is not None:
+                why = world.outside_observed(T[:3, 3])
             if why:
                 out.skipped.append(Skipped(i, False, f"InvalidGrasp: {why}"))
                 continue

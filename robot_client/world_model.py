@@ -206,6 +206,20 @@ class WorldModel:
         lo, vox = np.asarray(self.config.bounds_min_m), self.config.voxel_m
         self.occupied_box = (lo + idx.min(0) * vox, lo + (idx.max(0) + 1) * vox) if len(idx) else None
 
+    def outside_observed(self, point_m: np.ndarray, max_gap_m: float = 0.03) -> str:
+        """Why a grasp point (base frame, metres) is not where the robot has seen anything ("" when it is): outside
+        the world model's grid, or farther than ``max_gap_m`` from every voxel the cameras saw occupied. A grasp
+        the cluster places in space the robot never observed is not one it executes."""
+        p = np.asarray(point_m, dtype=float).reshape(3)
+        idx = self._index(p[None])[0]
+        if not self._inside(idx[None])[0]:
+            return f"grasp point {np.round(p, 3).tolist()} m lies outside the world model's workspace"
+        r = int(np.ceil(max_gap_m / self.config.voxel_m))
+        lo, hi = np.maximum(idx - r, 0), np.minimum(idx + r + 1, self.occupied.shape)
+        if not self.occupied[lo[0]:hi[0], lo[1]:hi[1], lo[2]:hi[2]].any():
+            return f"grasp point {np.round(p, 3).tolist()} m is more than {max_gap_m * 100:.0f} cm from anything observed"
+        return ""
+
     def near_occupied(self, centres: np.ndarray, radius: float) -> np.ndarray:
         """Which spheres (centres (C, 3), one radius) may touch an occupied voxel."""
         if self.occupied_box is None:

@@ -122,3 +122,60 @@ def test_grasp_part_checks_every_header_before_decoding_the_rgb(monkeypatch):
     with pytest.raises(InvalidArgument) as e:
         pipeline.decode_job(req)
     assert e.value.violations[0][0] == "depth" and not decoded
+
+
+def test_a_cancelled_call_waits_for_its_thread_and_cleans_up_what_it_made():
+    """Work cancelled means threads stopped or never started: the cancelled caller is released only when its
+    running thread ends (its slot stays counted), queued work never starts, and a result made for nobody is
+    handed to ``cleanup``."""
+    import asyncio
+    import threading
+
+    from anypart.serving.threads import to_thread_to_end
+
+    ended, cleaned = threading.Event(), []
+
+    def work():
+        time.sleep(0.3)
+        ended.set()
+        return "frame-key"
+
+    async def main():
+        t = asyncio.ensure_future(to_thread_to_end(work, cleanup=cleaned.append))
+        await asyncio.sleep(0.05)
+        t0 = time.perf_counter()
+        t.cancel()
+        with pytest.raises(asyncio.CancelledError):
+            await t
+        return time.perf_counter() - t0
+
+    waited = asyncio.run(main())
+    assert ended.is_set() and waited > 0.2 and cleaned == ["frame-key"]
+
+
+def test_a_shared_memory_frame_written_for_a_cancelled_call_is_removed(tmp_path):
+    import asyncio
+
+    from anypart.orchestrator import stages as st
+    from anypart.serving.shm import SharedFrames
+
+    shm = SharedFrames(str(tmp_path))
+    depth = np.zeros((2048, 2048), np.float32)  # 16 MB: written in a worker thread
+
+    async def main():
+        t = asyncio.ensure_future(st._copy(depth.nbytes, shm.put, depth, cleanup=lambda k: k and shm.drop(k)))
+        await asyncio.sleep(0)
+        t.cancel()
+        with pytest.raises(asyncio.CancelledError):
+            await t
+
+    asyncio.run(main())
+    assert os.listdir(tmp_path) == []
+
+
+def test_a_caller_deadline_is_capped():
+    from anypart.orchestrator.server import MAX_TIMEOUT_S
+    from anypart.orchestrator.stages import Deadline
+
+    assert Deadline(10 * 3600.0, 30.0, MAX_TIMEOUT_S).left("x") <= MAX_TIMEOUT_S
+    assert 29.0 < Deadline(None, 30.0, MAX_TIMEOUT_S).left("x") <= 30.0

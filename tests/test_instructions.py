@@ -179,6 +179,36 @@ def test_the_robot_skips_grasps_it_cannot_trust():
     assert choice.plan is None and [s.reason.split(":")[0] for s in choice.skipped] == ["InvalidGrasp", "InvalidGrasp"]
 
 
+def test_the_robot_skips_grasps_where_it_observed_nothing():
+    """A grasp point outside the robot's world model, or far from anything its cameras saw, is not executed."""
+    from anypart.grasps import GraspSet
+    from anypart.robot.executor import GraspExecutor
+    from anypart.robot.panda import Q_READY, PandaKinematics
+    from anypart.robot.world_model import SupportPlane, WorldModel, WorldModelConfig
+
+    cfg = WorldModelConfig()
+    shape = tuple(int(round((b - a) / cfg.voxel_m)) for a, b in zip(cfg.bounds_min_m, cfg.bounds_max_m))
+    occ = np.zeros(shape, bool)
+    i = ((np.array([0.5, 0.0, 0.05]) - cfg.bounds_min_m) / cfg.voxel_m).astype(int)
+    occ[i[0] - 3:i[0] + 3, i[1] - 3:i[1] + 3, i[2] - 3:i[2] + 3] = True  # one observed object at (0.5, 0, 0.05)
+    wm = WorldModel(cfg, SupportPlane(np.array([0.0, 0.0, 1.0]), 0.0, True), occ)
+    assert wm.outside_observed(np.array([0.5, 0.0, 0.05])) == ""
+    assert "from anything observed" in wm.outside_observed(np.array([0.5, 0.3, 0.05]))
+    assert "outside" in wm.outside_observed(np.array([2.0, 0.0, 0.05]))
+
+    class Checker:  # the executor finds the robot's world model on its checker
+        world = wm
+
+        def __call__(self, *a, **k):
+            pass
+
+    T = np.diag([1.0, -1.0, -1.0, 1.0])
+    T[:3, 3] = [0.5, 0.3, 0.05]
+    gs = GraspSet(T[None], np.array([0.04]), np.array([0.9]), np.zeros((1, 2, 3)))
+    choice = GraspExecutor(PandaKinematics(), Checker(), protocol="robust").choose(gs, Q_READY)
+    assert choice.plan is None and "observed" in choice.skipped[0].reason
+
+
 @pytest.mark.parametrize("field,value", [("top_k", 101), ("box_fallbacks", 5), ("detection_threshold", -0.1),
                                          ("detection_threshold", float("nan")), ("detection_threshold", 2.0)])
 def test_numeric_options_are_bounded_and_named(field, value):

@@ -83,3 +83,27 @@ def compute_threads() -> int:
     """Threads for this process's own parallel work (``workers=`` of a KD-tree query): the budget once applied,
     else every CPU this process may run on."""
     return _compute_threads or available_cpus()
+
+
+async def to_thread_to_end(fn, *args, cleanup=None, **kwargs):
+    """``fn(*args, **kwargs)`` in a worker thread, as ``asyncio.to_thread``, except that a caller cancelled
+    meanwhile (its deadline, its client gone) stays until the work has ended: the call's concurrency slot is
+    held while its thread runs, so short-deadline requests cannot leave uncounted work behind. Work still queued
+    when the call is cancelled never starts. ``cleanup(result)`` runs when a result arrives for a call that
+    was cancelled (a shared-memory frame written for nobody is removed)."""
+    import asyncio
+
+    fut = asyncio.ensure_future(asyncio.to_thread(fn, *args, **kwargs))
+    try:
+        return await asyncio.shield(fut)
+    except asyncio.CancelledError:
+        while not fut.done():
+            try:
+                await asyncio.shield(fut)
+            except asyncio.CancelledError:
+                continue  # cancelled again: still wait for the thread
+            except Exception:
+                break
+        if not fut.cancelled() and fut.exception() is None and cleanup is not None:
+            cleanup(fut.result())
+        raise

@@ -1,11 +1,11 @@
 """``GraspService``: a thin gRPC adapter over :mod:`anypart.grasp.stage` and the scene cache."""
 from __future__ import annotations
 
-import asyncio
 import os
 import time
 
 from anypart.services import SERVICE_NAMES
+from anypart.serving.threads import to_thread_to_end
 from anypart.codec import decode_depth, decode_intrinsics, decode_mask, depth_nbytes
 from anypart.errors import InvalidArgument, NotFound
 from anypart.grasp.registry import GRASP_BACKENDS
@@ -50,7 +50,7 @@ class GraspServicer(grasp_pb2_grpc.GraspServiceServicer, ModelServicer):
             return prepare_scene(depth, decode_intrinsics(k_msg, "intrinsics", size=depth.shape),
                                  normals=self._ranking() == "quality")
 
-        return await asyncio.to_thread(decode_and_prepare)
+        return await to_thread_to_end(decode_and_prepare)  # a cancelled call keeps its slot until it ends
 
     def _ranking(self) -> str:
         return resolve_ranking(self.backend, self.ranking)

@@ -19,6 +19,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from anypart.serving.threads import to_thread_to_end
 from anypart.codec import (decode_depth, decode_image, decode_intrinsics, decode_mask, decode_transform, depth_nbytes,
                            encode_mask, has_mask, image_size)
 from anypart.geometry import Intrinsics
@@ -274,7 +275,7 @@ async def grasp_part(req: anypart_pb2.GraspPartRequest, stages: Stages, deadline
     if req.options.grasp_backend and grasp_backend and req.options.grasp_backend != grasp_backend:
         raise FailedPrecondition(f"this cluster's grasp service runs {grasp_backend!r}, not "
                                  f"{req.options.grasp_backend[:64]!r}")
-    job = await asyncio.to_thread(decode_job, req)
+    job = await to_thread_to_end(decode_job, req)  # a cancelled call keeps its slot until decoding ends
     tm.add("validate", t0)
     seen, grasps, ms = await run_job(job, stages, deadline, overlap, tm)
     ms["total"] += ms["validate"]

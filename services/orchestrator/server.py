@@ -14,6 +14,7 @@ from anypart.v1 import anypart_pb2, anypart_pb2_grpc
 
 SERVICE = SERVICE_NAMES["orchestrator"]
 DEFAULT_TIMEOUT_S = 30.0  # when the caller sets no deadline
+MAX_TIMEOUT_S = 120.0  # a longer caller deadline is cut to this: no request holds a slot longer
 
 
 def endpoints_from_env(detector: str | None = None, segmenter: str | None = None,
@@ -39,7 +40,7 @@ class AnyPartServicer(anypart_pb2_grpc.AnyPartServiceServicer):
         return self._grasp_backend
 
     async def GraspPart(self, request, context):
-        deadline = Deadline(context.time_remaining(), DEFAULT_TIMEOUT_S)
+        deadline = Deadline(context.time_remaining(), DEFAULT_TIMEOUT_S, MAX_TIMEOUT_S)
         backend = await self._grasp_backend_name() if request.options.grasp_backend else None
         return await grasp_part(request, self.stages, deadline, backend, self.overlap)
 

@@ -22,6 +22,7 @@ from anypart.geometry import Intrinsics
 from anypart.detection import Detection
 from anypart.errors import DeadlineExceeded, FailedPrecondition, NotFound, Unavailable, from_rpc_error
 from anypart.grasps import GraspSet, from_proto
+from anypart.serving.threads import to_thread_to_end
 from anypart.serving.config import DEFAULT_MAX_MESSAGE_BYTES, channel_options
 from anypart.serving.shm import SharedFrames
 from anypart.services import DESCRIBE, SERVICE_NAMES
@@ -39,10 +40,11 @@ _SHM_UNREADABLE = ("SHM_NOT_FOUND", "SHM_DISABLED")  # a grasp server that canno
 LOOP_COPY_MAX_BYTES = 4 << 20
 
 
-async def _copy(nbytes: int, fn, *args, **kwargs):
-    """``fn(*args, **kwargs)``: on the loop for a small frame, in a worker thread above LOOP_COPY_MAX_BYTES."""
+async def _copy(nbytes: int, fn, *args, cleanup=None, **kwargs):
+    """``fn(*args, **kwargs)``: on the loop for a small frame, in a worker thread above LOOP_COPY_MAX_BYTES (a
+    cancelled call waits for it to end, and ``cleanup`` gets what it made: :func:`to_thread_to_end`)."""
     if nbytes > LOOP_COPY_MAX_BYTES:
-        return await asyncio.to_thread(fn, *args, **kwargs)
+        return await to_thread_to_end(fn, *args, cleanup=cleanup, **kwargs)
     return fn(*args, **kwargs)
 
 
@@ -67,8 +69,10 @@ _SERVER_SIDE = (grpc.StatusCode.INTERNAL, grpc.StatusCode.UNKNOWN, grpc.StatusCo
 class Deadline:
     """The time a request has left; each downstream call gets at most that (seconds)."""
 
-    def __init__(self, remaining_s: float | None, default_s: float = 30.0):
-        self.t_end = time.monotonic() + (remaining_s if remaining_s is not None else default_s)
+    def __init__(self, remaining_s: float | None, default_s: float = 30.0, max_s: float | None = None):
+        """``remaining_s``: the caller's deadline (None: ``default_s``), at most ``max_s`` when given."""
+        left = remaining_s if remaining_s is not None else default_s
+        self.t_end = time.monotonic() + (min(left, max_s) if max_s is not None else left)
 
     def left(self, stage: str, cap_s: float | None = None) -> float:
         left = self.t_end - time.monotonic()
@@ -201,7 +205,8 @@ class GrpcStages:
         and shared memory stays off from then on."""
         shm, key = self._shm, None
         if shm is not None and depth.dtype == np.dtype("<f4"):
-            key = await _copy(depth.nbytes, shm.put, depth)
+            # a call cancelled mid-write removes the frame it wrote (cleanup), the finally below what it sent
+            key = await _copy(depth.nbytes, shm.put, depth, cleanup=lambda k: k and shm.drop(k))
         if key is None:
             await _copy(depth.nbytes, encode_depth, depth, out=request.depth)
         else:
