@@ -298,6 +298,7 @@ def evaluate(root: str, detector, segmenter, held_out_types=(), absent: bool = T
     from anypart.orchestrator.stages import Deadline
     from anypart.prompt import PartPrompt
     from anypart.robot.objects.families import FAMILIES
+    from anypart.robot.objects.split import HELD_OUT_PART_WORDS
     from anypart.robot.trials import object_type
     from anypart.serving.metrics import StageClock
 
@@ -307,6 +308,7 @@ def evaluate(root: str, detector, segmenter, held_out_types=(), absent: bool = T
     found: dict[str, list[tuple[bool, bool]]] = {"trained types": [], "held-out types": []}
     accepts: dict[str, dict[str, list[bool]]] = {g: {} for g in groups}
     box_ious, t_det, t_seg = [], [], []
+    words: dict[str, list[float]] = {}
     types = list(FAMILIES)
 
     async def run_all():  # one event loop (and one worker thread) for the whole dataset, as a server has
@@ -323,6 +325,8 @@ def evaluate(root: str, detector, segmenter, held_out_types=(), absent: bool = T
             res[split].append(iou(seen.mask, gt))
             group = "held-out types" if object_type(meta["object"]) in held_out_types else "trained types"
             groups[group].append(res[split][-1])
+            word = "held-out part words" if meta["part"] in HELD_OUT_PART_WORDS else "trained part words"
+            words.setdefault(word, []).append(res[split][-1])
             found[group].append((seen.box is not None, bool(seen.mask.any())))
             if not absent:
                 continue
@@ -347,6 +351,7 @@ def evaluate(root: str, detector, segmenter, held_out_types=(), absent: bool = T
                                            for kind, a in sorted(accepts[k].items())}
     return {"miou_single": float(np.mean(res["single"])) if res["single"] else None,
             "by_group": by_group,
+            "by_part_word": {k: {"miou": float(np.mean(v)), "n": len(v)} for k, v in sorted(words.items())},
             "peak_rss_mb": resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0,
             "miou_multi": float(np.mean(res["multi"])) if res["multi"] else None,
             "box_iou_lt_0.8": float(np.mean(np.array(box_ious) < 0.8)) if box_ious else None,

@@ -17,10 +17,10 @@ def train_lite(scenes: int = typer.Option(1500, help="randomised scenes to rende
                threads: int = typer.Option(2, help="torch CPU threads"),
                calibration_scenes: int = typer.Option(200, help="scenes of their own seed on which the NOT_FOUND "
                                                                 "score thresholds are chosen"),
-               out_dir: str = typer.Option(None, help="default: the package's anypart/lite/weights"),
+               out_dir: str = typer.Option("out/lite", help="where the weights go (the shipped ones, "
+                                                            "anypart/lite/weights, only when named here)"),
                quiet: bool = typer.Option(False, "--quiet")):
     """Render a domain-randomised training set from the simulator and train the lite RGB-D perception."""
-    from anypart.lite.model import WEIGHTS_DIR
     from anypart.train.lite import train
 
     with progress(quiet, every=100) as prog:
@@ -28,7 +28,7 @@ def train_lite(scenes: int = typer.Option(1500, help="randomised scenes to rende
             task = prog.add_task(what, total=total)
             return lambda done: prog.update(task, completed=done)
 
-        card = train(out_dir or WEIGHTS_DIR, scenes, steps, seed, threads=threads, say=console.print,
+        card = train(out_dir, scenes, steps, seed, threads=threads, say=console.print,
                      progress_factory=factory, calibration_scenes=calibration_scenes)
     print(json.dumps({k: card[k] for k in ("steps", "render_s", "train_s", "wall_s", "final_loss", "parameters",
                                             "calibration", "command")}))
