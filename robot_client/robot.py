@@ -35,6 +35,8 @@ class Robot(Protocol):
 
     def hold(self, duration_s: float) -> None: ...  # keep the current command for this long, s
 
+    def gripper_width(self) -> float: ...  # the fingers' opening now, m (the hand's own sensor)
+
 
 @dataclass
 class SimRobotConfig:
@@ -82,6 +84,9 @@ class SimRobot:
 
     def hold(self, duration_s: float) -> None:
         self.world.settle(int(round(duration_s * 240)))
+
+    def gripper_width(self) -> float:
+        return self.world.finger_opening()
 
 
 class FrankyRobot:
@@ -135,6 +140,9 @@ class FrankyRobot:
 
     def hold(self, duration_s: float) -> None:
         time.sleep(duration_s)
+
+    def gripper_width(self) -> float:
+        return float(self.gripper.width)  # franky's Gripper.width: the current finger opening, m
 
 
 def make_robot(config: SimRobotConfig | FrankyRobotConfig) -> Robot:

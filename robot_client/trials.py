@@ -33,6 +33,7 @@ from anypart.robot.executor import PROTOCOLS, GraspExecutor
 from anypart.robot.objects import ObjectSpec
 from anypart.robot.objects.split import GROUPS
 from anypart.robot.panda import Q_READY, PandaKinematics
+from anypart.robot.robot import SimRobot
 from anypart.robot.sim import SimWorld
 from anypart.robot.world_model import Capture, PandaBody, WorldModel, WorldModelChecker, WorldModelConfig
 
@@ -63,6 +64,11 @@ INSTRUCTION_TEMPLATES = (
     "please grasp the {o} by the {p}", "get the {p} of the {o}",
 )
 VIEW3D = ("failures", "all", "none")
+
+
+EMPTY_GRIP_M = 0.003  # fingers closed to less than this after the lift: the hand holds nothing (the robot's own signal)
+SLIP_WIDTH_CHANGE_M = 0.003  # the fingers' opening changed more than this between closing and the hold: a slip
+REGRASP_MIN_SHIFT_M = 0.015  # a re-grasp's point lies at least this far from the one that failed, m
 
 
 class TrialConfigError(ValueError):
@@ -106,6 +112,8 @@ class TrialRecord:
     mask_iou: float | None = None  # model perception: predicted part mask vs ground truth
     world_model: dict = field(default_factory=dict)
     images: dict = field(default_factory=dict)
+    first_outcome: str = ""  # with a re-grasp: the first attempt's outcome (``outcome`` is the second's)
+    regrasp: str = ""  # why the robot tried again ("the fingers closed to 1.2 mm after the lift"), or ""
 
 
 def failure_stage(rec: TrialRecord) -> str:
@@ -304,6 +312,7 @@ class TrialConfig:
     timeout_s: float = 60.0  # GraspPart deadline, s
     view3d: str = "failures"  # write a 3D view (HTML, anypart.view3d) of: failures, all trials or none
     instructions: bool = False  # say each (object, part) as an instruction (INSTRUCTION_TEMPLATES) instead of fields
+    regrasp: bool = False  # robust protocol: after a grasp the hand feels empty, re-observe and try once more
 
     def validate(self) -> "TrialConfig":
         if self.protocol not in PROTOCOLS:
@@ -312,6 +321,8 @@ class TrialConfig:
             raise TrialConfigError("at least one observation view is needed")
         if self.view3d not in VIEW3D:
             raise TrialConfigError(f"view3d must be one of {VIEW3D}, got {self.view3d!r}")
+        if self.regrasp and self.protocol != "robust":
+            raise TrialConfigError("a re-grasp belongs to the robust protocol (the paper's tries its top grasp once)")
         self.world.validate()
         return self
 
@@ -473,13 +484,63 @@ class TrialRunner:
         def phase(name: str, w: SimWorld) -> None:
             if name == "close":
                 self._seen["contacts"] = w.finger_contact_points()
+                self._seen["width_closed_m"] = SimRobot(w).gripper_width()  # the hand's own reading
             self.on_phase(name, w)
 
         rec.outcome = execute_and_judge(world, choice.plan, placed, target, spec.part, frame, obs,
                                         self.config.hold_s, phase)
         rec.lift_m = float(obs.lift_m[target.body])
         rec.clearance_m = float(obs.clearance_m.get(target.body, 0.0))
+        if self.config.regrasp and self.config.protocol == "robust":
+            self._maybe_regrasp(world, spec, rec, placed, target, choice.plan, rng)
         return rec
+
+    def _maybe_regrasp(self, world: SimWorld, spec: TrialSpec, rec: TrialRecord, placed: dict, target, tried,
+                       rng: np.random.Generator) -> None:
+        """Once, when the robot's own hand says the grasp failed (the fingers closed to under EMPTY_GRIP_M after
+        the lift and hold, or moved more than SLIP_WIDTH_CHANGE_M since they closed): open, let the scene settle, observe again from the views, ask the cluster again and
+        execute the best feasible grasp that is not the one that failed. The judge's outcome of the first try
+        goes to ``first_outcome``."""
+        robot = SimRobot(world)
+        width, closed = robot.gripper_width(), self._seen.get("width_closed_m")
+        if width < EMPTY_GRIP_M:
+            why = f"the fingers closed to {width * 1000:.1f} mm after the lift"
+        elif closed is not None and abs(width - closed) > SLIP_WIDTH_CHANGE_M:
+            why = f"the fingers moved from {closed * 1000:.1f} to {width * 1000:.1f} mm during the lift"
+        else:
+            return  # the hand holds what it closed on: the robot believes the grasp held
+        rec.first_outcome, rec.regrasp = rec.outcome, why
+        robot.open_gripper()
+        world.settle(240)
+        frames = self.capture_views(world, rng)
+        wm = WorldModel.from_captures([Capture(f["depth"], f["K"], f["T_base_cam"]) for f in frames],
+                                      self.config.world)
+        again = TrialRecord(spec.trial_id, spec.scene, spec.target, spec.part, outcomes.NO_GRASP, rec.perception,
+                            rec.grasp_backend)
+        frame, res, mask = self._perceive(frames, world, target, spec, again)
+        if res is None or len(res.grasps) == 0:
+            rec.outcome = outcomes.NO_GRASP if res is not None else rec.outcome
+            rec.skipped.append(f"re-grasp: {again.error or 'no grasp'}")
+            return
+        pts, _ = backproject(frame["depth"], frame["K"], mask)
+        wm.set_target(transform_points(frame["T_base_cam"], pts))
+        grasps = res.grasps.transformed(frame["T_base_cam"])
+        near = np.linalg.norm(grasps.poses[:, :3, 3] - tried.T_base_tcp[:3, 3], axis=1) < REGRASP_MIN_SHIFT_M
+        grasps = grasps.take(np.nonzero(~near)[0]) if near.any() else grasps
+        executor = GraspExecutor(self.kin, WorldModelChecker(wm, self.body), protocol=self.config.protocol,
+                                 max_candidates=self.config.max_candidates)
+        choice = executor.choose(grasps, world.q())
+        rec.skipped += [f"re-grasp #{s.index}: {s.reason}" for s in choice.skipped]
+        target_links = frozenset(l for l, n in target.links.items() if n == spec.part)
+        obs = outcomes.Observation(produced=True, feasible=choice.plan is not None, target_body=target.body,
+                                   target_links=target_links)
+        if choice.plan is None:
+            rec.outcome = outcomes.classify(obs)
+            return
+        rec.outcome = execute_and_judge(world, choice.plan, placed, target, spec.part, frame, obs,
+                                        self.config.hold_s, lambda name, w: self.on_phase(name, w))
+        rec.lift_m = float(obs.lift_m[target.body])
+        rec.clearance_m = float(obs.clearance_m.get(target.body, 0.0))
 
     def _save_images(self, spec: TrialSpec, frame, res) -> dict:
         import cv2
@@ -520,8 +581,6 @@ def execute_and_judge(world: SimWorld, plan, placed: dict, target, part: str, fr
     ``placed``: every object in the scene by name; ``frame``: the capture the grasp came from (for the
     judge's TCP offsets). Fills ``obs`` (contacts, lifts) and returns the outcome category.
     """
-    from anypart.robot.robot import SimRobot
-
     z0 = {o.body: world.object_height(o) for o in placed.values()}
     closed: set = set()
 
@@ -578,7 +637,13 @@ def _rates(records: list[dict]) -> dict:
     counts = {c: 0 for c in outcomes.CATEGORIES}
     for r in records:
         counts[r["outcome"]] = counts.get(r["outcome"], 0) + 1
-    return {"trials": n, "success_rate": (counts[outcomes.SUCCESS] / n) if n else 0.0, "outcomes": counts}
+    out = {"trials": n, "success_rate": (counts[outcomes.SUCCESS] / n) if n else 0.0, "outcomes": counts}
+    regrasped = [r for r in records if r.get("regrasp")]
+    if regrasped:  # the first attempt's outcome where the robot tried again, the only one elsewhere
+        first = sum(1 for r in records if (r.get("first_outcome") or r["outcome"]) == outcomes.SUCCESS)
+        out.update(success_rate_first_try=first / n, regrasps=len(regrasped),
+                   regrasp_successes=sum(1 for r in regrasped if r["outcome"] == outcomes.SUCCESS))
+    return out
 
 
 def _group(r: dict) -> str:

@@ -127,6 +127,33 @@ def test_simulated_panda_lifts_the_mug_by_its_handle(cluster, yaw_deg):
 
 
 @pytest.mark.slow
+def test_a_hand_that_feels_empty_after_the_lift_observes_again_and_tries_once_more(cluster, monkeypatch):
+    """The re-grasp decision reads the robot's own hand: here it reports closed fingers after the first lift, so
+    the robot opens, re-observes, asks the cluster again and executes a grasp away from the first; both outcomes
+    are recorded. With a hand that reads as holding, nothing is retried."""
+    from anypart.client import AnyPartClient
+    from anypart.robot import robot as robot_mod
+    from anypart.robot.objects import load_library
+    from anypart.robot.trials import TrialConfig, TrialRunner, TrialSpec, summarise
+
+    lib = load_library()
+    spec = TrialSpec("t", "single", [("blue mug", 0.5, 0.0, float(np.radians(30)), 0)], "blue mug", "handle", 0)
+    readings = iter([0.02, 0.0])  # at the close: 20 mm; after the lift: nothing between the fingers
+    monkeypatch.setattr(robot_mod.SimRobot, "gripper_width", lambda self: next(readings, 0.02))
+    with AnyPartClient(cluster["orchestrator"].address) as c:
+        rec = TrialRunner(c, lib, "gt", "antipodal", config=TrialConfig(regrasp=True)).run(spec)
+        assert rec.regrasp.startswith("the fingers closed") and rec.first_outcome == outcomes.SUCCESS
+        assert rec.outcome in outcomes.CATEGORIES and rec.skipped is not None
+        s = summarise([vars(rec)])
+        assert s["regrasps"] == 1 and s["success_rate_first_try"] == 1.0
+        monkeypatch.setattr(robot_mod.SimRobot, "gripper_width", lambda self: 0.02)
+        steady = TrialRunner(c, lib, "gt", "antipodal", config=TrialConfig(regrasp=True)).run(spec)
+    assert steady.regrasp == "" and steady.first_outcome == ""
+    with pytest.raises(ValueError, match="robust"):
+        TrialConfig(regrasp=True, protocol="paper").validate()
+
+
+@pytest.mark.slow
 def test_short_trials_run_end_to_end(cluster, tmp_path):
     import json
 

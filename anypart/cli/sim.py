@@ -74,6 +74,8 @@ def sim_trials(
     distractors: int = typer.Option(1, help="unlabelled distractor objects per cluttered scene (pybullet_data's random objects)"),
     instructions: bool = typer.Option(False, "--instructions", help="say each trial's (object, part) as a random "
                                                                     "instruction (anypart.robot.trials.INSTRUCTION_TEMPLATES)"),
+    regrasp: bool = typer.Option(False, "--regrasp", help="robust protocol: when the hand feels empty after the lift, "
+                                                          "observe again and try once more (first try recorded)"),
     out_dir: str = typer.Option("out/trials"),
     server: Optional[str] = typer.Option(None, help="use a running cluster instead of starting one"),
     as_json: bool = typer.Option(False, "--json", help="last line: one JSON summary"),
@@ -102,6 +104,7 @@ def sim_trials(
             with open(views) as f:
                 view_list = tuple((tuple(map(float, e)), tuple(map(float, t))) for e, t in json.load(f))
         cfg = TrialConfig(protocol=protocol, depth_noise=noise, views=view_list, view3d=view3d, instructions=instructions,
+                          regrasp=regrasp,
                           world=WorldModelConfig(unobserved=unobserved, table_height_m=table_height)).validate()
     except (ValueError, OSError, TypeError) as e:
         raise typer.BadParameter(str(e)) from e
@@ -141,7 +144,7 @@ def sim_trials(
         raise typer.BadParameter(str(e)) from e
     run_options = {"objects": objects_tag, "variants": variants, "variant_seed": variant_seed if variants else None,
                    "seed": seed, "scenes": scenes, "multi_scenes": multi_scenes, "distractors": distractors,
-                   "orientations": orientations, "instructions": instructions,
+                   "orientations": orientations, "instructions": instructions, "regrasp": regrasp,
                    "perception": perception, "protocol": protocol, "depth_noise": noise.name,
                    "unobserved": unobserved, "table_height_m": table_height,
                    "views": [list(map(list, v)) for v in cfg.views], "grasp_ranking": grasp_ranking,
@@ -161,6 +164,7 @@ def sim_trials(
             stage_backends = {b.stage: b.name for b in listed}
             tag = "" if grasp_ranking == "auto" else f"_rank-{grasp_ranking}"
             tag += "_instructions" if instructions else ""
+            tag += "_regrasp" if regrasp else ""
             path = os.path.join(out_dir, f"trials_{backend}{tag}_{perception}_{protocol}_{noise.name}_{objects_tag}"
                                          f"_seed{seed}.jsonl")
             done = load_done(path, {**run_options, "grasp_backend": backend})
