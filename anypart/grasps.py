@@ -14,6 +14,8 @@ import numpy as np
 from anypart.v1 import common_pb2 as pb
 
 
+MIN_MASK_PIXELS = 5  # a part mask needs this many pixels with valid depth: the orchestrator and the grasp stage alike
+
 def grasp_frame(approach: np.ndarray, closing: np.ndarray, center: np.ndarray) -> np.ndarray:
     """A 4x4 TCP pose from an approach vector (z) and a closing vector (y, orthogonalised).
 

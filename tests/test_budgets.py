@@ -179,3 +179,22 @@ def test_a_caller_deadline_is_capped():
 
     assert Deadline(10 * 3600.0, 30.0, MAX_TIMEOUT_S).left("x") <= MAX_TIMEOUT_S
     assert 29.0 < Deadline(None, 30.0, MAX_TIMEOUT_S).left("x") <= 30.0
+
+
+def test_one_minimum_of_valid_mask_pixels_for_the_orchestrator_and_the_grasp_stage():
+    """A mask with 3-4 valid pixels once passed the orchestrator (3) and failed the grasp stage (5) under another
+    field's name; one minimum now, and a model's mask below it is "part not found", not a grasp-stage error."""
+    from anypart.grasps import MIN_MASK_PIXELS
+    from anypart.orchestrator import pipeline
+    from anypart.v1 import anypart_pb2
+
+    depth = np.full((48, 64), 0.6, np.float32)
+    m = np.zeros((48, 64), bool)
+    m[10, 10:10 + MIN_MASK_PIXELS - 1] = True
+    req = anypart_pb2.GraspPartRequest(rgb=codec.encode_image(np.zeros((48, 64, 3), np.uint8)),
+                                       depth=codec.encode_depth(depth), provided_mask=codec.encode_mask(m),
+                                       intrinsics=pb.CameraIntrinsics(fx=60, fy=60, cx=32, cy=24))
+    req.prompt.object, req.prompt.part = "mug", "handle"
+    with pytest.raises(InvalidArgument) as e:
+        pipeline.decode_job(req)
+    assert e.value.violations[0][0] == "provided_mask" and str(MIN_MASK_PIXELS) in e.value.violations[0][1]

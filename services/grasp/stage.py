@@ -17,7 +17,7 @@ from anypart.grasp.base import GraspBackend
 from anypart.grasp.collision import collision_free
 from anypart.geometry import backproject, project
 from anypart.grasp.scene import Scene
-from anypart.grasps import GraspSet
+from anypart.grasps import MIN_MASK_PIXELS, GraspSet
 
 
 class Mode(str, enum.Enum):
@@ -31,8 +31,8 @@ def check_part_mask(scene: Scene, mask: np.ndarray, field: str = "part_mask") ->
                               f"{scene.shape[1]}x{scene.shape[0]}", field=field)
     if not mask.any():
         raise InvalidArgument("part mask is empty: nothing to grasp", field=field)
-    if int((mask & (scene.depth > 0)).sum()) < 5:
-        raise InvalidArgument("part mask covers fewer than 5 pixels with valid depth", field=field)
+    if int((mask & (scene.depth > 0)).sum()) < MIN_MASK_PIXELS:
+        raise InvalidArgument(f"part mask covers fewer than {MIN_MASK_PIXELS} pixels with valid depth", field=field)
 
 
 def _around(mask: np.ndarray, grow: float = 0.5) -> np.ndarray:

@@ -25,7 +25,7 @@ from anypart.codec import (decode_depth, decode_image, decode_intrinsics, decode
 from anypart.geometry import Intrinsics
 from anypart.detection import Detection
 from anypart.errors import FailedPrecondition, InvalidArgument, NotFound
-from anypart.grasps import GraspSet, to_proto
+from anypart.grasps import MIN_MASK_PIXELS, GraspSet, to_proto
 from anypart.orchestrator.stages import Deadline, GraspRequest, Stages
 from anypart.orchestrator.qualifiers import select
 from anypart.prompt import PartPrompt, check_request_id, parse_prompt
@@ -121,8 +121,9 @@ def decode_job(req: anypart_pb2.GraspPartRequest) -> GraspJob:
     provided_mask = decode_mask(req.provided_mask, "provided_mask", shape=(h, w)) if has_mask(req.provided_mask) else None
     if provided_mask is not None and not provided_mask.any():
         raise InvalidArgument("provided mask is empty", field="provided_mask")
-    if provided_mask is not None and int((provided_mask & (depth > 0)).sum()) < 3:
-        raise InvalidArgument("provided mask covers fewer than 3 pixels with valid depth", field="provided_mask")
+    if provided_mask is not None and int((provided_mask & (depth > 0)).sum()) < MIN_MASK_PIXELS:
+        raise InvalidArgument(f"provided mask covers fewer than {MIN_MASK_PIXELS} pixels with valid depth",
+                              field="provided_mask")
     box = None
     if req.HasField("provided_box") and (req.provided_box.x1 > req.provided_box.x0):
         b = req.provided_box
@@ -171,7 +172,9 @@ async def perceive(stages: Stages, deadline: Deadline, request_id: str, prompt: 
             crop_mask, score = await stages.segment(request_id, rgb[y0:y1, x0:x1], part, prompt.object,
                                                     deadline.left("segment"), depth=crop_depth)
             tm.add("segment", t)
-            if crop_mask.any():
+            # a part needs MIN_MASK_PIXELS with valid depth (fewer: not found here, as the grasp stage would refuse it)
+            if crop_mask.any() and (crop_depth is None or
+                                    int((crop_mask & (crop_depth > 0)).sum()) >= MIN_MASK_PIXELS):
                 mask = empty.copy()
                 mask[y0:y1, x0:x1] = crop_mask
                 return Perceived(mask, box, float(score), part, rank + i)
