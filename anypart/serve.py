@@ -9,7 +9,7 @@ from anypart.serving.config import ServerConfig
 from anypart.services import PARENT_PID_ENV
 from anypart.serving.host import run_forever
 from anypart.serving.logs import setup_logging
-from anypart.serving.memory import tune_allocator
+from anypart.serving.memory import allocator_for
 from anypart.serving.threads import ThreadBudget, set_blas_environment
 from anypart.serving.threads import apply as apply_threads
 
@@ -38,7 +38,7 @@ def build(service: str, config: ServerConfig, backend: str | None = None, backen
 async def serve(service: str, config: ServerConfig, backend: str | None = None,
                 backend_options: dict[str, Any] | None = None, endpoints=None, port_file: str | None = None) -> None:
     set_blas_environment()  # before build: no thread may read the environment while it changes
-    allocator = tune_allocator()  # before the model loads: its arrays come from the tuned heap
+    allocator = allocator_for(service)  # before the model loads: its arrays come from the tuned heap
     host, servicer = build(service, config, backend, backend_options, endpoints)
     model = getattr(servicer, "backend", None)
     budget = ThreadBudget.for_service(service, (backend_options or {}).get("threads"),

@@ -45,8 +45,11 @@ def test_each_server_sets_its_thread_budget_and_allocator(local_cluster):
     assert "thread budget: 1 compute, 1 BLAS" in logs["orchestrator"]
     for name in ("detector", "segmenter", "grasp"):  # the synthetic mocks name no preference: every CPU
         assert f"thread budget: {available_cpus()} compute, 1 BLAS" in logs[name], logs[name][-500:]
-    for name, log in logs.items():  # and its allocator settings (anypart.serving.memory)
-        assert "allocator: glibc mmap threshold 32 MiB, trim threshold 256 MiB" in log, (name, log[-500:])
+    for name, log in logs.items():  # and its allocator settings (anypart.serving.memory): the orchestrator
+        # returns frames to the kernel, the model servers keep their arrays
+        want = ("glibc mmap threshold 128 KiB, trim threshold 128 KiB" if name == "orchestrator"
+                else "glibc mmap threshold 32 MiB, trim threshold 256 MiB")
+        assert f"allocator: {want}" in log, (name, log[-500:])
 
 
 def test_depth_reaches_the_grasp_server_through_the_clusters_private_shared_memory(local_cluster, mug_scene):

@@ -4,6 +4,9 @@
   bytes cut and garbled), counted by status code; INTERNAL / UNKNOWN must never occur;
 - load: ``clients`` threads for ``seconds``, half sharing one request id, two different scenes: every
   answer is compared with the reference answer of its own scene;
+- bombs: small requests that once bought large work (a 16-bit RGBA PNG, 8 MB of JPEG fill bytes, 2 million
+  empty RLE runs): status, time and the orchestrator's memory rise beside the frame's decoded size;
+- a storm of 16 heavy requests cancelled by a 50 ms deadline, then a valid request: its time against before;
 - peak RSS (VmHWM) of each server process afterwards.
 """
 from __future__ import annotations
@@ -146,12 +149,117 @@ def load(address: str, clients: int = 8, seconds: float = 60.0) -> dict:
             "p50_ms": float(np.percentile(ms, 50)) if ms else None, "p99_ms": float(np.percentile(ms, 99)) if ms else None}
 
 
+def _rss_mb(pid: int) -> tuple[float, float]:
+    """(VmRSS, VmHWM) of a process, MB."""
+    vals = {}
+    with open(f"/proc/{pid}/status") as f:
+        for line in f:
+            if line.startswith(("VmRSS", "VmHWM")):
+                vals[line.split(":")[0]] = int(line.split()[1]) / 1024.0
+    return vals.get("VmRSS", 0.0), vals.get("VmHWM", 0.0)
+
+
+def _raw_call(address: str, raw: bytes, timeout: float) -> str:
+    with grpc.insecure_channel(address, options=[("grpc.max_send_message_length", 32 << 20)]) as ch:
+        call = ch.unary_unary("/anypart.v1.AnyPartService/GraspPart", request_serializer=None,
+                              response_deserializer=None)
+        try:
+            call(raw, timeout=timeout)
+            return "OK"
+        except grpc.RpcError as e:
+            return e.code().name
+
+
+def bombs(address: str, orchestrator_pid: int) -> dict:
+    """Small requests that once bought large work (issue "Hardening, second round"): each one's status, time and
+    the orchestrator's resident-memory rise (its peak, VmHWM, against its resident memory before; MB) beside
+    the frame's decoded size (RGB + float32 depth, MB)."""
+    import cv2
+
+    from anypart.codec import encode_depth
+    from anypart.v1 import common_pb2 as pb
+
+    rgb, depth, K, top = plane_and_box()
+    base = AnyPartClient.build_request(rgb, depth, K, "box, top", mask=top)
+    cases = {}
+    # 1. a 16-bit RGBA PNG of 1600 x 1200 (a few hundred KB) with a matching depth: decoded within 4x the frame
+    big = np.zeros((1200, 1600, 4), np.uint16)
+    big[::7, ::5] = 40000
+    png = cv2.imencode(".png", big)[1].tobytes()
+    r = anypart_pb2.GraspPartRequest()
+    r.CopyFrom(base)
+    r.rgb.CopyFrom(pb.Image(format=pb.PIXEL_FORMAT_PNG, data=png))
+    encode_depth(np.full((1200, 1600), 0.6, np.float32), pb.DEPTH_ENCODING_UINT16, out=r.depth)
+    r.intrinsics.cx, r.intrinsics.cy = 800.0, 600.0
+    r.ClearField("provided_mask")
+    cases["png16_rgba_1600x1200"] = (r.SerializeToString(), (1200 * 1600 * (3 + 4)) / 1e6)
+    # ... and at the codec's pixel limit (4096 x 3072): refused from its header
+    huge = np.zeros((3072, 4096, 4), np.uint16)
+    r2 = anypart_pb2.GraspPartRequest()
+    r2.CopyFrom(r)
+    r2.rgb.data = cv2.imencode(".png", huge)[1].tobytes()
+    cases["png16_rgba_4096x3072"] = (r2.SerializeToString(), (3072 * 4096 * (3 + 4)) / 1e6)
+    # 2. a JPEG whose header is 8 MB of fill bytes
+    jpg = cv2.imencode(".jpg", rgb)[1].tobytes()
+    r = anypart_pb2.GraspPartRequest()
+    r.CopyFrom(base)
+    r.rgb.CopyFrom(pb.Image(format=pb.PIXEL_FORMAT_JPEG, data=jpg[:2] + b"\xff" * (8 << 20) + jpg[2:]))
+    cases["jpeg_8mb_fill"] = (r.SerializeToString(), rgb.nbytes / 1e6 + depth.nbytes / 1e6)
+    # 3. an RLE mask of 2 million zero runs
+    r = anypart_pb2.GraspPartRequest()
+    r.CopyFrom(base)
+    del r.provided_mask.counts[:]
+    r.provided_mask.counts.extend([480 * 640] + [0] * 2_000_000)
+    cases["rle_2m_zero_runs"] = (r.SerializeToString(), rgb.nbytes / 1e6 + depth.nbytes / 1e6)
+    out = {}
+    for name, (raw, frame_mb) in cases.items():
+        try:  # reset the peak (VmHWM) to the current resident size, so the peak below is this request's
+            with open(f"/proc/{orchestrator_pid}/clear_refs", "w") as f:
+                f.write("5")
+        except OSError:
+            pass
+        rss0, _ = _rss_mb(orchestrator_pid)
+        t0 = time.perf_counter()
+        code = _raw_call(address, raw, 60.0)
+        ms = (time.perf_counter() - t0) * 1000.0
+        _, hwm = _rss_mb(orchestrator_pid)
+        out[name] = {"code": code, "ms": round(ms, 1), "sent_kb": round(len(raw) / 1024, 1),
+                     "decoded_frame_mb": round(frame_mb, 1), "rss_rise_mb": round(max(0.0, hwm - rss0), 1)}
+    return out
+
+
+def cancelled_storm(address: str, n: int = 16, deadline_s: float = 0.05) -> dict:
+    """``n`` heavy requests (1280 x 960 PNG frames) each cancelled by a 50 ms deadline, then a valid request: its
+    time against the same request's median before the storm (target: within 4x)."""
+    from anypart.v1 import common_pb2 as pb
+
+    rgb, depth, K, top = plane_and_box()
+    with AnyPartClient(address) as c:
+        def one():
+            t0 = time.perf_counter()
+            c.grasp_part(rgb, depth, K, "box, top", mask=top, seed=1, timeout=30)
+            return (time.perf_counter() - t0) * 1000.0
+
+        before = float(np.median([one() for _ in range(3)]))
+        hr, hd, hK, htop = plane_and_box(width=1280, height=960)
+        heavy = AnyPartClient.build_request(hr, hd, Intrinsics(1200.0, 1200.0, 640.0, 480.0), "box, top", mask=htop)
+        heavy.rgb.CopyFrom(pb.Image(format=pb.PIXEL_FORMAT_PNG, data=__import__("cv2").imencode(".png", hr)[1].tobytes()))
+        raw = heavy.SerializeToString()
+        with cf.ThreadPoolExecutor(n) as pool:
+            codes = list(pool.map(lambda _: _raw_call(address, raw, deadline_s), range(n)))
+        after = one()
+    return {"storm": n, "storm_codes": {k: codes.count(k) for k in sorted(set(codes))}, "before_ms": round(before, 1),
+            "after_ms": round(after, 1), "ratio": round(after / before, 2)}
+
+
 def run(n_fuzz: int = 10000, clients: int = 8, seconds: float = 60.0, grasp: str = "antipodal", progress=None) -> dict:
     from anypart.launcher import LocalCluster
 
     cluster = LocalCluster(grasp=grasp, port=0, ephemeral=True, env={"HF_HUB_OFFLINE": "1"}).start()
     try:
-        out = {"grasp_backend": grasp, "fuzz": fuzz(cluster.address, n_fuzz, progress=progress),
+        out = {"grasp_backend": grasp, "bombs": bombs(cluster.address, cluster.procs["orchestrator"].popen.pid),
+               "cancelled_storm": cancelled_storm(cluster.address),
+               "fuzz": fuzz(cluster.address, n_fuzz, progress=progress),
                "load": load(cluster.address, clients, seconds)}
         alive = {name: p.popen.poll() is None for name, p in cluster.procs.items()}
         out["servers_alive"] = alive

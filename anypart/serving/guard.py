@@ -6,6 +6,7 @@ Requests are deserialised inside the guarded handler, so malformed wire bytes ar
 before it reaches metadata or logs."""
 from __future__ import annotations
 
+import gc
 import hmac
 import logging
 import time
@@ -23,6 +24,7 @@ log = logging.getLogger(__name__)
 # Health answers without a token (container and Kubernetes probes); reflection, which lists every method and
 # message, needs one like the services.
 _EXEMPT_PREFIXES = ("/grpc.health.v1.",)
+COLLECT_AFTER_FAILED_BYTES = 1 << 20  # a failed call at least this large is followed by a full garbage collection
 
 
 class GuardInterceptor(grpc.aio.ServerInterceptor):
@@ -55,6 +57,7 @@ class GuardInterceptor(grpc.aio.ServerInterceptor):
         deserialize = handler.request_deserializer
 
         async def guarded(raw, context: grpc.aio.ServicerContext):
+            nbytes = len(raw)
             md_rid = metadata.get("x-request-id", "")
             md_rid = md_rid if isinstance(md_rid, str) and md_rid and _valid_id(md_rid) else ""
             ctx_token = REQUEST_ID.set(md_rid or uuid.uuid4().hex[:12])
@@ -64,6 +67,8 @@ class GuardInterceptor(grpc.aio.ServerInterceptor):
             try:
                 try:
                     request = deserialize(raw) if deserialize is not None else raw
+                    if deserialize is not None:
+                        raw = b""  # parsed: the wire bytes need not live as long as the call (size kept)
                 except Exception as e:  # truncated, garbage, invalid UTF-8 in a string field
                     raise InvalidArgument(f"the request is not a valid {method} message ({type(e).__name__})",
                                           field="") from None
@@ -81,6 +86,7 @@ class GuardInterceptor(grpc.aio.ServerInterceptor):
                 code = e.code
                 log.info("%s -> %s: %s", method, e.code.name, e.message)
                 st = e.to_status()
+                _drop_tracebacks(e)  # its frames hold the request's arrays: free them now, not at the next gc
                 await context.abort(st.code, st.details, st.trailing_metadata)
             except grpc.aio.AbortError:
                 code = context.code() or grpc.StatusCode.UNKNOWN  # type: ignore[assignment]
@@ -99,9 +105,24 @@ class GuardInterceptor(grpc.aio.ServerInterceptor):
                 metrics.RPC_TOTAL.labels(self.service, method, code.name).inc()
                 metrics.RPC_SECONDS.labels(self.service, method).observe(time.perf_counter() - t0)
                 REQUEST_ID.reset(ctx_token)
+                if code != grpc.StatusCode.OK and nbytes >= COLLECT_AFTER_FAILED_BYTES:
+                    # a failed call's frames sit in reference cycles (its exception's traceback, the tasks it
+                    # cancelled) until a full collection: collect now, so refused large requests do not pile up
+                    gc.collect()
 
         return grpc.unary_unary_rpc_method_handler(guarded, request_deserializer=None,
                                                    response_serializer=handler.response_serializer)
+
+
+def _drop_tracebacks(e: BaseException | None) -> None:
+    """Cut an answered error (and the errors it chains) from its traceback: the traceback's frames hold their
+    locals (decoded frames of tens of MB) in a reference cycle that only a full garbage collection frees, so
+    a run of refused requests would otherwise keep hundreds of MB alive."""
+    seen = set()
+    while e is not None and id(e) not in seen:
+        seen.add(id(e))
+        e.__traceback__ = None
+        e = e.__cause__ or e.__context__
 
 
 async def _refuse(request, context: grpc.aio.ServicerContext):

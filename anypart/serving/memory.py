@@ -26,6 +26,12 @@ M_MMAP_THRESHOLD = -3
 MMAP_THRESHOLD_BYTES = 32 * 1024 * 1024  # allocations below this come from the heap (glibc's maximum, 64-bit)
 TRIM_THRESHOLD_BYTES = 256 * 1024 * 1024  # freed memory at a heap's top kept up to this much
 _OPERATOR_VARIABLES = ("MALLOC_MMAP_THRESHOLD_", "MALLOC_TRIM_THRESHOLD_", "GLIBC_TUNABLES")
+# The orchestrator does no maths but holds whole frames: every frame-sized buffer is its own mapping, returned to
+# the kernel when freed (a fixed threshold: glibc's dynamic one rises after the first large free, and then each
+# worker thread's arena keeps a frame). Measured ad hoc: eight 1600 x 1200 frames decoded in eight threads left
+# 171 MB resident with glibc's defaults, 85 MB with this (the process idles at 82 MB).
+ORCHESTRATOR_MMAP_THRESHOLD_BYTES = 128 * 1024
+ORCHESTRATOR_TRIM_THRESHOLD_BYTES = 128 * 1024
 
 
 @dataclass(frozen=True)
@@ -51,6 +57,16 @@ def tune_allocator(mmap_threshold_bytes: int = MMAP_THRESHOLD_BYTES,
     mallopt.argtypes, mallopt.restype = (ctypes.c_int, ctypes.c_int), ctypes.c_int
     if not (mallopt(M_MMAP_THRESHOLD, mmap_threshold_bytes) and mallopt(M_TRIM_THRESHOLD, trim_threshold_bytes)):
         return AllocatorSettings(False, "glibc refused the thresholds: allocator unchanged")
-    mib = 1024 * 1024
-    return AllocatorSettings(True, f"glibc mmap threshold {mmap_threshold_bytes // mib} MiB, "
-                                   f"trim threshold {trim_threshold_bytes // mib} MiB")
+    def size(n: int) -> str:
+        return f"{n >> 20} MiB" if n >= 1 << 20 else f"{n >> 10} KiB"
+
+    return AllocatorSettings(True, f"glibc mmap threshold {size(mmap_threshold_bytes)}, "
+                                   f"trim threshold {size(trim_threshold_bytes)}")
+
+
+def allocator_for(service: str) -> AllocatorSettings:
+    """The settings of one server: the orchestrator returns frames to the kernel, the model servers keep their
+    arrays (module docstring)."""
+    if service == "orchestrator":
+        return tune_allocator(ORCHESTRATOR_MMAP_THRESHOLD_BYTES, ORCHESTRATOR_TRIM_THRESHOLD_BYTES)
+    return tune_allocator()

@@ -26,6 +26,7 @@ from anypart.geometry import Intrinsics
 from anypart.detection import Detection
 from anypart.errors import FailedPrecondition, InvalidArgument, NotFound
 from anypart.grasps import MIN_MASK_PIXELS, GraspSet, to_proto
+from anypart.serving.config import DEFAULT_MAX_MESSAGE_BYTES
 from anypart.orchestrator.stages import Deadline, GraspRequest, Stages
 from anypart.orchestrator.qualifiers import select
 from anypart.prompt import PartPrompt, check_request_id, parse_prompt
@@ -38,6 +39,10 @@ BOX_EXPAND = 0.05  # the paper: the selected box's scale grows by 5 % before cro
 MAX_TOP_K = 100  # options.top_k: grasps a request may ask for
 MAX_BOX_FALLBACKS = 4  # options.box_fallbacks: further boxes a request may have segmented
 DEFAULT_DETECTION_THRESHOLD = 0.05
+# A frame's decoded size (RGB 3 B + float32 depth 4 B per pixel) must fit one internal message (the Detect request
+# carries both), so it is bounded before anything is decoded; compressed images cannot smuggle in more.
+FRAME_BYTES_PER_PIXEL = 7
+MAX_FRAME_BYTES = DEFAULT_MAX_MESSAGE_BYTES - (256 << 10)
 
 
 def expand_box(box: tuple[float, float, float, float], scale: float, width: int, height: int) -> tuple[int, int, int, int]:
@@ -110,6 +115,10 @@ def decode_job(req: anypart_pb2.GraspPartRequest) -> GraspJob:
     # every size from the headers first (rgb's header, depth's declared size and byte count, the intrinsics):
     # nothing is decoded for a request that fails any of them
     h, w = image_size(req.rgb)
+    if h * w * FRAME_BYTES_PER_PIXEL > MAX_FRAME_BYTES:  # it could not travel to the model services decoded
+        raise InvalidArgument(f"a {w}x{h} frame decodes to {h * w * FRAME_BYTES_PER_PIXEL / 1e6:.1f} MB (RGB + float32 "
+                              f"depth), more than the {MAX_FRAME_BYTES / 1e6:.1f} MB a request may carry inside the "
+                              "cluster; send at most about 2.3 megapixels (1920x1080 fits)", field="rgb")
     depth_nbytes(req.depth, "depth")
     if (req.depth.height, req.depth.width) != (h, w):
         raise InvalidArgument(f"depth is {req.depth.width}x{req.depth.height} but rgb is {w}x{h}; align them first",
@@ -279,6 +288,8 @@ async def grasp_part(req: anypart_pb2.GraspPartRequest, stages: Stages, deadline
         raise FailedPrecondition(f"this cluster's grasp service runs {grasp_backend!r}, not "
                                  f"{req.options.grasp_backend[:64]!r}")
     job = await to_thread_to_end(decode_job, req)  # a cancelled call keeps its slot until decoding ends
+    for f in ("rgb", "depth", "provided_mask"):  # decoded into the job: the wire copies go now, not at the end
+        req.ClearField(f)
     tm.add("validate", t0)
     seen, grasps, ms = await run_job(job, stages, deadline, overlap, tm)
     ms["total"] += ms["validate"]
