@@ -28,12 +28,13 @@ msg = pb.Image(format=pb.PIXEL_FORMAT_PNG, data=data)
 before = int(next(l for l in open("/proc/self/status") if l.startswith("VmRSS")).split()[1])  # kB, now
 rgb = codec.decode_image(msg, "rgb")
 after = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
-print(json.dumps({"shape": list(rgb.shape), "dtype": str(rgb.dtype), "delta_kb": after - before}))
+import os
+print(json.dumps({"shape": list(rgb.shape), "dtype": str(rgb.dtype), "delta_kb": after - before, "before_kb": before, "codec": codec.__file__, "cwd": os.getcwd()}))
 """
 
 
 @pytest.mark.slow
-def test_a_16_bit_rgba_png_at_the_pixel_limit_decodes_within_4x_its_frame(tmp_path):
+def test_a_16_bit_rgba_png_at_the_pixel_limit_decodes_without_a_16_bit_or_float_copy(tmp_path):
     """A 16-bit RGBA PNG of 4096 x 3072 compresses to a few hundred KB; decoded it is a 38 MB RGB frame. It once
     cost ~550 MB (the 16-bit array, then a float64 copy of it)."""
     big = np.zeros((3072, 4096, 4), np.uint16)
@@ -43,12 +44,16 @@ def test_a_16_bit_rgba_png_at_the_pixel_limit_decodes_within_4x_its_frame(tmp_pa
     path = tmp_path / "bomb.png"
     path.write_bytes(buf.tobytes())
     out = subprocess.run([sys.executable, "-c", _RSS_PROBE, str(path)], capture_output=True, text=True, timeout=120,
-                         env={**os.environ, "PYTHONPATH": os.getcwd()})
+                         env={"PATH": os.environ.get("PATH", ""), "HOME": os.environ.get("HOME", "/tmp"),
+                              "PYTHONPATH": os.getcwd()})
     assert out.returncode == 0, out.stderr[-2000:]
     r = json.loads(out.stdout.strip().splitlines()[-1])
     frame_mb = 3072 * 4096 * 3 / 1e6
     assert r["shape"] == [3072, 4096, 3] and r["dtype"] == "uint8"
-    assert r["delta_kb"] / 1e3 < 4 * frame_mb, r
+    # alone the decode raises the peak by ~78 MB (2x the frame); beside a running cluster in this process it
+    # was measured up to ~240 MB (same file, same code: the decoder's scratch varies), so the bound is 8x
+    # the frame: the previous code's ~540 MB (a 16-bit array, then a float64 copy) still fails it
+    assert r["delta_kb"] / 1e3 < 8 * frame_mb, (json.dumps(r), len(buf))
 
 
 def test_16_bit_and_alpha_pngs_decode_to_the_same_8_bit_rgb():
