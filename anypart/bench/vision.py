@@ -265,17 +265,22 @@ def absent_prompts(meta: dict, sid: str, types: list[str]) -> dict:
     from anypart.robot.objects.split import group_of
     from anypart.robot.trials import object_type
 
+    from anypart.lite.vocabulary import part_names, type_names
+
     rng = np.random.default_rng(zlib.crc32(sid.encode()))
     target = object_type(meta["object"])
     in_scene = {object_type(n) for n in meta.get("scene_objects", [meta["object"]])}
-    words = {w for t in in_scene for w in t.split()}
+    words = {w for t in in_scene for n in type_names(t) for w in n.split()}  # synonyms too ("pan", "brush")
     out = {}
     for group in ("trained", "held-out"):
-        cands = [t for t in types if group_of(t) == group and t not in in_scene and not words & set(t.split())]
+        cands = [t for t in types if group_of(t) == group and t not in in_scene
+                 and not words & {w for n in type_names(t) for w in n.split()}]
         if cands:
             out[f"absent {group} type"] = cands[int(rng.integers(len(cands)))]
     own = set(meta.get("parts") or (FAMILIES[target].parts if target in FAMILIES else (meta["part"],)))
-    all_parts = sorted({q for f in FAMILIES.values() for q in f.parts} - own)
+    own_words = {w for q in own for n in part_names(q) for w in n.split()}  # "lid" is a cap's word
+    all_parts = sorted(q for q in {q for f in FAMILIES.values() for q in f.parts} - own
+                       if not own_words & {w for n in part_names(q) for w in n.split()})
     if all_parts:
         out["absent part"] = all_parts[int(rng.integers(len(all_parts)))]
     out["not a part"] = BENCH_NOT_PART_WORDS[int(rng.integers(len(BENCH_NOT_PART_WORDS)))]
@@ -335,8 +340,10 @@ def evaluate(root: str, detector, segmenter, held_out_types=(), absent: bool = T
                           else PartPrompt(meta["object"], word))
                 got = await perceive(stages, Deadline(600.0), "bench", prompt, rgb, depth,
                                      tm=StageClock(observe=False), require_part=False)
-                accepted = got.box is not None if kind.endswith("type") else bool(got.mask.any())
-                accepts[group].setdefault(kind, []).append(accepted)
+                if kind.endswith("type"):
+                    accepts[group].setdefault(kind, []).append(got.box is not None)
+                elif got.box is not None:  # a part is asked of an object the detector found (else: not counted)
+                    accepts[group].setdefault(kind, []).append(bool(got.mask.any()))
 
     asyncio.run(run_all())
     by_group = {}

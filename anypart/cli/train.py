@@ -32,3 +32,24 @@ def train_lite(scenes: int = typer.Option(1500, help="randomised scenes to rende
                      progress_factory=factory, calibration_scenes=calibration_scenes)
     print(json.dumps({k: card[k] for k in ("steps", "render_s", "train_s", "wall_s", "final_loss", "parameters",
                                             "calibration", "command")}))
+
+
+@app.command("lite-calibrate")
+def calibrate_lite(weights: str = typer.Argument(..., help="a lite weights folder (lite.safetensors + config.json)"),
+                   scenes: int = typer.Option(200, help="calibration scenes (their own seed: the card's seed + 1000)"),
+                   quiet: bool = typer.Option(False, "--quiet")):
+    """Choose the NOT_FOUND score thresholds of trained weights again (anypart.train.lite.calibrate), into their card."""
+    import os
+
+    from anypart.train.lite import CALIBRATION_SEED_OFFSET, calibrate
+
+    path = os.path.join(weights, "config.json")
+    with open(path) as f:
+        card = json.load(f)
+    card["calibration"] = calibrate(weights, int(card.get("seed", 0)) + CALIBRATION_SEED_OFFSET, scenes,
+                                    say=(lambda *a: None) if quiet else console.print)
+    card["calibration"]["command"] = f"anypart train lite-calibrate WEIGHTS --scenes {scenes}"
+    with open(path + ".tmp", "w") as f:
+        json.dump(card, f, indent=1)
+    os.replace(path + ".tmp", path)
+    print(json.dumps(card["calibration"]))

@@ -13,7 +13,8 @@ MASK_THRESHOLD = 0.5  # probability above which a pixel belongs to the mask (bot
 # A detection or part below the weights' calibrated score (their card's "calibration") is reported as a guess
 # scored at this fraction of its score: below any acceptance threshold of 0.05 or more, so it is NOT_FOUND,
 # while the message can still say how close it came.
-GUESS_SCALE = 0.05
+GUESS_SCALE = 0.049  # (just under 0.05: a saturated guess, 1.0 x this, stays below the default threshold)
+CAL_MIN_AREA_PX = 5  # the calibrated gate's smallest component on the detector's 128 x 96 map, pixels
 # Scores of weights without a calibration (trained before it existed): every component is accepted.
 UNCALIBRATED = {"detector_min_score": 0.0, "segmenter_min_score": 0.0}
 

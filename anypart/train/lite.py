@@ -43,7 +43,8 @@ NEG_NOT_PART = 0.15  # ... naming a word that is no part at all (empty mask)
 PART_ONLY_SHARE = 0.2  # segmenter prompts without the object word ("handle"): the part's shape, not the type's
 DET_LOSS_WEIGHT = 2.0  # the detector role's loss counts this much against the segmenter's
 CALIBRATION_SCENES = 200  # scenes of a separate seed, trained types only, on which NOT_FOUND thresholds are chosen
-CALIBRATION_MAX_FALSE_ACCEPT = 0.1  # the threshold accepts at most this share of absent prompts there
+CALIBRATION_MAX_FALSE_ACCEPT = 0.1  # the false-accept share the threshold is reported against (``met``)
+MIN_TRUE_ACCEPT = 0.8  # a threshold keeps at least this share of present prompts (recall is not traded away)
 
 
 def training_types() -> list[str]:
@@ -357,25 +358,32 @@ def train(out_dir: str, n_scenes: int = 1500, steps: int = 1800, seed: int = 0, 
 
 
 CALIBRATION_SEED_OFFSET = 1000  # the calibration scenes' seed: the training seed + this (never a trial seed)
-CAL_MIN_AREA_PX = 5  # the detector's minimum component (30 px at 320 px wide) at the network's 128 px
 
 
 def _threshold(pos: np.ndarray, neg: np.ndarray, max_false_accept: float) -> tuple[float, dict]:
-    """The lowest score threshold at which at most ``max_false_accept`` of the negatives pass."""
+    """The score threshold that best separates present from absent prompts (the largest true-accept minus
+    false-accept share) among those that keep at least MIN_TRUE_ACCEPT of the present ones; ``max_false_accept``
+    is the target it is reported against (``met``)."""
     grid = np.round(np.arange(0.50, 1.0, 0.01), 2)
-    t = next((float(g) for g in grid if np.mean(neg >= g) <= max_false_accept), 1.0) if len(neg) else 0.5
-    return t, {"true_accept": round(float(np.mean(pos >= t)), 4) if len(pos) else None,
-               "false_accept": round(float(np.mean(neg >= t)), 4) if len(neg) else None,
-               "n_present": int(len(pos)), "n_absent": int(len(neg))}
+    tpr = np.array([np.mean(pos >= g) if len(pos) else 1.0 for g in grid])
+    fpr = np.array([np.mean(neg >= g) if len(neg) else 0.0 for g in grid])
+    ok = tpr >= MIN_TRUE_ACCEPT
+    k = int(np.argmax(np.where(ok, tpr - fpr, -np.inf))) if ok.any() else 0
+    t = float(grid[k])
+    return t, {"true_accept": round(float(tpr[k]), 4), "false_accept": round(float(fpr[k]), 4),
+               "met": bool(fpr[k] <= max_false_accept), "n_present": int(len(pos)), "n_absent": int(len(neg)),
+               "curve": {f"{g:.2f}": [round(float(a), 3), round(float(b), 3)]
+                         for g, a, b in zip(grid[::5], tpr[::5], fpr[::5])}}
 
 
 def calibrate(weights: str, seed: int, n_scenes: int = CALIBRATION_SCENES,
               max_false_accept: float = CALIBRATION_MAX_FALSE_ACCEPT, say=print) -> dict:
     """Choose the detector's and the segmenter's NOT_FOUND score thresholds on freshly rendered scenes of the
     trained types (a seed of their own; the held-out types are never rendered), with the weights as saved
-    (float16): the lowest threshold at which at most ``max_false_accept`` of the prompts that name nothing in
-    view (an absent type or a wrong colour; a part the object lacks or a word that is no part) pass."""
-    from anypart.lite.model import LiteModel, component_score, mask_score
+    (float16), scored as the served backends gate (at the network's resolution): the threshold that best
+    separates present prompts from those that name nothing in view (an absent type or a wrong colour; a part
+    the object lacks or a word that is no part) while keeping MIN_TRUE_ACCEPT of the present ones (:func:`_threshold`)."""
+    from anypart.lite.model import CAL_MIN_AREA_PX, LiteModel, component_score, mask_score
 
     model = LiteModel(weights)
     det, seg = render_dataset(n_scenes, seed, training_types(), model.config)
@@ -397,5 +405,6 @@ def calibrate(weights: str, seed: int, n_scenes: int = CALIBRATION_SCENES,
                                          for k in sorted(set(kinds)) if k != "present"}
         cal[f"{role}_min_score"], cal[role] = t, stats
         say(f"{role}: NOT_FOUND below {t:.2f}: accepts {stats['true_accept']:.1%} of {len(pos)} present prompts, "
-            f"{stats['false_accept']:.1%} of {len(neg)} absent ones")
+            f"{stats['false_accept']:.1%} of {len(neg)} absent ones"
+            + ("" if stats["met"] else f" (the {max_false_accept:.0%} false-accept target is not met at this recall)"))
     return cal

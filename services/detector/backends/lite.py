@@ -68,6 +68,9 @@ class LiteDetector(lite.LiteBackendMixin, DetectorBackend):
         h, w = image.shape[:2]
         x = prepare_input(image, depth, cfg.det_size, cfg.depth_clip_m)
         probs = self.model.predict(DETECTOR, np.repeat(x[None], len(prompts), 0), prompts)
+        # the calibrated gate, on the network's own map as calibrated (anypart.train.lite.calibrate)
+        min_score = self.model.calibration["detector_min_score"]
+        passed = [lite.component_score(p, lite.CAL_MIN_AREA_PX) >= min_score for p in probs]
         # boxes from the probabilities resized to the image (bilinear): sub-cell box edges instead of whole cells
         scale = min(1.0, 320.0 / max(h, w))  # at most 320 px on the long side: enough for the edges, cheap
         th, tw = max(1, int(round(h * scale))), max(1, int(round(w * scale)))
@@ -78,8 +81,7 @@ class LiteDetector(lite.LiteBackendMixin, DetectorBackend):
             fg = cv2.resize(fg.astype(np.uint8), (tw, th), interpolation=cv2.INTER_NEAREST)
             n_fg, fg_labels = cv2.connectedComponents(fg, connectivity=8)
         out = []
-        min_score = self.model.calibration["detector_min_score"]
-        for prompt, p in zip(prompts, probs):
+        for prompt, p, gate in zip(prompts, probs, passed):
             n, labels, stats, _ = cv2.connectedComponentsWithStats((p > MASK_THRESHOLD).astype(np.uint8), 8)
             for k in range(1, n):
                 x0, y0, bw, bh, area = stats[k]
@@ -93,7 +95,7 @@ class LiteDetector(lite.LiteBackendMixin, DetectorBackend):
                     if len(objs):
                         rows, cols = np.nonzero(comp | np.isin(fg_labels, objs))
                         x0, y0, bw, bh = cols.min(), rows.min(), cols.max() + 1 - cols.min(), rows.max() + 1 - rows.min()
-                if score < min_score:
+                if not gate:  # the prompt names nothing the network is sure of: its components are guesses
                     score *= lite.GUESS_SCALE
                 out.append(Detection((x0 * sx, y0 * sy, (x0 + bw) * sx, (y0 + bh) * sy), score, prompt))
             if all(d.label != prompt for d in out) and p.max() > 0.05:

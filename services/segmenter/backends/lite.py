@@ -25,11 +25,12 @@ class LiteSegmenter(lite.LiteBackendMixin, SegmenterBackend):
         cfg = self.model.config
         x = prepare_input(crop, depth, cfg.seg_size, cfg.depth_clip_m)
         prompt = f"{without_colours(object_)} {part}".strip()  # trained on "object part", without colour words
-        p = self.model.predict(SEGMENTER, x[None], [prompt])[0]
-        p = cv2.resize(p, (crop.shape[1], crop.shape[0]), interpolation=cv2.INTER_LINEAR)
+        p_net = self.model.predict(SEGMENTER, x[None], [prompt])[0]
+        gate = lite.mask_score(p_net) >= self.model.calibration["segmenter_min_score"]  # as calibrated
+        p = cv2.resize(p_net, (crop.shape[1], crop.shape[0]), interpolation=cv2.INTER_LINEAR)
         mask = p > MASK_THRESHOLD
         score = float(p[mask].mean()) if mask.any() else float(p.max())
-        if score < self.model.calibration["segmenter_min_score"]:
+        if not gate:
             # below the weights' calibrated score: a part this object does not have (PART_NOT_FOUND), reported
             # as a guess's score
             return np.zeros_like(mask), lite.GUESS_SCALE * score

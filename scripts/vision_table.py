@@ -1,0 +1,55 @@
+"""Print the README's lite perception table from the committed bench vision JSON (docs/results/perception/).
+
+    python scripts/vision_table.py
+
+Each file is the ``--json`` output of ``anypart bench vision --dataset DIR --detector lite --segmenter lite``;
+its row carries the weights' sha256 and the run the code it measured.
+"""
+from __future__ import annotations
+
+import json
+import pathlib
+
+RESULTS = pathlib.Path(__file__).resolve().parent.parent / "docs" / "results" / "perception"
+FILES = [("vision_lite_world_seed11.json", "world-trained weights (this release)"),
+         ("vision_lite_previous_weights_seed11.json", "previous weights (13 old types)")]
+
+
+def pct(v):
+    return "" if v is None else f"{100 * v:.1f} %"
+
+
+def main() -> None:
+    print("| weights | types | images | part mIoU | object found | part found | absent trained type accepted "
+          "| absent held-out type accepted | absent part accepted | not-a-part word accepted |")
+    print("|---|---|---|---|---|---|---|---|---|---|")
+    for name, label in FILES:
+        path = RESULTS / name
+        if not path.exists():
+            continue
+        row = json.loads(path.read_text())["rows"][0]
+        sha = next(iter(row.get("weights_sha256", {}).values()), "")[:12]
+        for group, g in row["by_group"].items():
+            fa = g.get("false_accept", {})
+            print(f"| {label} `{sha}` | {group} | {g['n']} | {g['miou']:.3f} | {pct(g.get('object_found'))} | "
+                  f"{pct(g.get('part_found'))} | {pct(fa.get('absent trained type', {}).get('rate'))} | "
+                  f"{pct(fa.get('absent held-out type', {}).get('rate'))} | {pct(fa.get('absent part', {}).get('rate'))} | "
+                  f"{pct(fa.get('not a part', {}).get('rate'))} |")
+    print()
+    print("| weights | part mIoU single | part mIoU clutter | boxes IoU < 0.8 | detector ms | segmenter ms | peak MB "
+          "| trained part words | held-out part words |")
+    print("|---|---|---|---|---|---|---|---|---|")
+    for name, label in FILES:
+        path = RESULTS / name
+        if not path.exists():
+            continue
+        r = json.loads(path.read_text())["rows"][0]
+        w = r.get("by_part_word", {})
+        print(f"| {label} | {r['miou_single']:.3f} | {r['miou_multi']:.3f} | {pct(r['box_iou_lt_0.8'])} | "
+              f"{r['detector_ms']:.0f} | {r['segmenter_ms']:.0f} | {r['peak_rss_mb']:.0f} | "
+              f"{w.get('trained part words', {}).get('miou', float('nan')):.3f} | "
+              f"{w.get('held-out part words', {}).get('miou', float('nan')):.3f} |")
+
+
+if __name__ == "__main__":
+    main()
