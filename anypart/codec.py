@@ -77,6 +77,7 @@ def _imdecode(data: bytes, flags: int, field: str) -> np.ndarray:
     row, never held at its own depth (3 bytes per pixel at most, whatever the file declares)."""
     if flags not in (cv2.IMREAD_COLOR, cv2.IMREAD_GRAYSCALE):
         raise ValueError("decode to 8-bit colour or grey only")
+    flags |= cv2.IMREAD_IGNORE_ORIENTATION  # pixels as stored: an EXIF rotation would misalign them with the depth
     try:
         w, h = encoded_size(data)
     except ValueError as e:

@@ -67,7 +67,6 @@ VIEW3D = ("failures", "all", "none")
 
 
 EMPTY_GRIP_M = 0.003  # fingers closed to less than this after the lift: the hand holds nothing (the robot's own signal)
-SLIP_WIDTH_CHANGE_M = 0.003  # the fingers' opening changed more than this between closing and the hold: a slip
 REGRASP_MIN_SHIFT_M = 0.015  # a re-grasp's point lies at least this far from the one that failed, m
 
 
@@ -484,7 +483,6 @@ class TrialRunner:
         def phase(name: str, w: SimWorld) -> None:
             if name == "close":
                 self._seen["contacts"] = w.finger_contact_points()
-                self._seen["width_closed_m"] = SimRobot(w).gripper_width()  # the hand's own reading
             self.on_phase(name, w)
 
         rec.outcome = execute_and_judge(world, choice.plan, placed, target, spec.part, frame, obs,
@@ -497,19 +495,17 @@ class TrialRunner:
 
     def _maybe_regrasp(self, world: SimWorld, spec: TrialSpec, rec: TrialRecord, placed: dict, target, tried,
                        rng: np.random.Generator) -> None:
-        """Once, when the robot's own hand says the grasp failed (the fingers closed to under EMPTY_GRIP_M after
-        the lift and hold, or moved more than SLIP_WIDTH_CHANGE_M since they closed): open, let the scene settle, observe again from the views, ask the cluster again and
+        """Once, when the robot's own hand says it holds nothing (the fingers closed to under EMPTY_GRIP_M after
+        the lift and hold): open, let the scene settle, observe again from the views, ask the cluster again and
         execute the best feasible grasp that is not the one that failed. The judge's outcome of the first try
         goes to ``first_outcome``."""
         robot = SimRobot(world)
-        width, closed = robot.gripper_width(), self._seen.get("width_closed_m")
-        if width < EMPTY_GRIP_M:
-            why = f"the fingers closed to {width * 1000:.1f} mm after the lift"
-        elif closed is not None and abs(width - closed) > SLIP_WIDTH_CHANGE_M:
-            why = f"the fingers moved from {closed * 1000:.1f} to {width * 1000:.1f} mm during the lift"
-        else:
-            return  # the hand holds what it closed on: the robot believes the grasp held
-        rec.first_outcome, rec.regrasp = rec.outcome, why
+        width = robot.gripper_width()
+        if width >= EMPTY_GRIP_M:
+            # something is between the fingers: the robot believes it holds it (a part that turned in the grip
+            # is not let go of on a guess)
+            return
+        rec.first_outcome, rec.regrasp = rec.outcome, f"the fingers closed to {width * 1000:.1f} mm after the lift"
         robot.open_gripper()
         world.settle(240)
         frames = self.capture_views(world, rng)
@@ -518,8 +514,8 @@ class TrialRunner:
         again = TrialRecord(spec.trial_id, spec.scene, spec.target, spec.part, outcomes.NO_GRASP, rec.perception,
                             rec.grasp_backend)
         frame, res, mask = self._perceive(frames, world, target, spec, again)
-        if res is None or len(res.grasps) == 0:
-            rec.outcome = outcomes.NO_GRASP if res is not None else rec.outcome
+        if res is None or len(res.grasps) == 0:  # nothing to try: the hand is open, the object is not held
+            rec.outcome = outcomes.NO_GRASP
             rec.skipped.append(f"re-grasp: {again.error or 'no grasp'}")
             return
         pts, _ = backproject(frame["depth"], frame["K"], mask)
@@ -531,6 +527,7 @@ class TrialRunner:
                                  max_candidates=self.config.max_candidates)
         choice = executor.choose(grasps, world.q())
         rec.skipped += [f"re-grasp #{s.index}: {s.reason}" for s in choice.skipped]
+        rec.regrasp += f"; re-observed: {len(grasps)} grasps away from the first"
         target_links = frozenset(l for l, n in target.links.items() if n == spec.part)
         obs = outcomes.Observation(produced=True, feasible=choice.plan is not None, target_body=target.body,
                                    target_links=target_links)

@@ -196,6 +196,7 @@ class WorldModel:
     target: np.ndarray = field(default=None)  # (X, Y, Z) bool, the grasped object's voxels
     n_points: int = 0
     others: np.ndarray = field(default=None)  # occupied & ~target, kept with the target
+    observed: np.ndarray = field(default=None)  # (X, Y, Z) bool: voxels holding an observed point (None: occupied)
 
     def __post_init__(self):
         if self.target is None:
@@ -208,15 +209,19 @@ class WorldModel:
 
     def outside_observed(self, point_m: np.ndarray, max_gap_m: float = 0.03) -> str:
         """Why a grasp point (base frame, metres) is not where the robot has seen anything ("" when it is): outside
-        the world model's grid, or farther than ``max_gap_m`` from every voxel the cameras saw occupied. A grasp
+        the world model's grid, or farther than ``max_gap_m`` from every point the cameras saw (the table's surface
+        included: a flat part lies in its band; unseen space never counts, whatever ``unobserved`` says). A grasp
         the cluster places in space the robot never observed is not one it executes."""
         p = np.asarray(point_m, dtype=float).reshape(3)
         idx = self._index(p[None])[0]
         if not self._inside(idx[None])[0]:
             return f"grasp point {np.round(p, 3).tolist()} m lies outside the world model's workspace"
+        seen = self.observed if self.observed is not None else self.occupied
         r = int(np.ceil(max_gap_m / self.config.voxel_m))
-        lo, hi = np.maximum(idx - r, 0), np.minimum(idx + r + 1, self.occupied.shape)
-        if not self.occupied[lo[0]:hi[0], lo[1]:hi[1], lo[2]:hi[2]].any():
+        lo, hi = np.maximum(idx - r, 0), np.minimum(idx + r + 1, seen.shape)
+        near = np.argwhere(seen[lo[0]:hi[0], lo[1]:hi[1], lo[2]:hi[2]]) + lo
+        centres = np.asarray(self.config.bounds_min_m) + (near + 0.5) * self.config.voxel_m
+        if not len(near) or np.linalg.norm(centres - p, axis=1).min() > max_gap_m:  # a ball, not the cube
             return f"grasp point {np.round(p, 3).tolist()} m is more than {max_gap_m * 100:.0f} cm from anything observed"
         return ""
 
@@ -246,9 +251,13 @@ class WorldModel:
         idx = np.floor((above - lo) / vox).astype(np.int64)
         ok = np.all((idx >= 0) & (idx < shape), axis=1)
         occ[tuple(idx[ok].T)] = True
+        seen = np.zeros(shape, bool)  # every surface a camera saw, the table's band included (outside_observed)
+        idx_all = np.floor((cloud - lo) / vox).astype(np.int64)
+        ok_all = np.all((idx_all >= 0) & (idx_all < shape), axis=1)
+        seen[tuple(idx_all[ok_all].T)] = True
         if cfg.unobserved == "occupied":
             occ |= cls._unseen(captures, cfg, shape, plane)
-        return cls(cfg, plane, occ, n_points=len(cloud))
+        return cls(cfg, plane, occ, n_points=len(cloud), observed=seen)
 
     @staticmethod
     def _plane(cloud: np.ndarray, cfg: WorldModelConfig) -> SupportPlane:

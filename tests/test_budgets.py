@@ -203,3 +203,40 @@ def test_one_minimum_of_valid_mask_pixels_for_the_orchestrator_and_the_grasp_sta
     with pytest.raises(InvalidArgument) as e:
         pipeline.decode_job(req)
     assert e.value.violations[0][0] == "provided_mask" and str(MIN_MASK_PIXELS) in e.value.violations[0][1]
+
+
+def test_a_jpeg_with_an_exif_rotation_decodes_as_stored():
+    """EXIF orientation is not applied: the pixels must stay aligned with the depth they came with."""
+    img = np.zeros((40, 60, 3), np.uint8)
+    img[:, :30] = 255
+    jpg = cv2.imencode(".jpg", img)[1].tobytes()
+    # an APP1 Exif segment with Orientation = 6 (rotate 90 degrees), little-endian TIFF
+    tiff = b"II*\x00\x08\x00\x00\x00" + b"\x01\x00" + b"\x12\x01\x03\x00\x01\x00\x00\x00\x06\x00\x00\x00" + b"\x00\x00\x00\x00"
+    app1 = b"Exif\x00\x00" + tiff
+    rotated = jpg[:2] + b"\xff\xe1" + (len(app1) + 2).to_bytes(2, "big") + app1 + jpg[2:]
+    out = codec.decode_image(pb.Image(format=pb.PIXEL_FORMAT_JPEG, data=rotated))
+    assert out.shape == (40, 60, 3) and out[:, :25].mean() > 200 and out[:, 35:].mean() < 50
+
+
+def test_work_still_queued_when_its_call_is_cancelled_never_starts():
+    import asyncio
+    import threading
+
+    from anypart.serving import threads
+
+    release, ran = threading.Event(), []
+
+    async def main():
+        busy = [asyncio.ensure_future(threads.to_thread_to_end(release.wait, 5)) for _ in range(threads.POOL_WORKERS)]
+        await asyncio.sleep(0.05)  # every worker is taken
+        queued = asyncio.ensure_future(threads.to_thread_to_end(ran.append, "ran"))
+        await asyncio.sleep(0.05)
+        queued.cancel()
+        with pytest.raises(asyncio.CancelledError):
+            await queued
+        release.set()
+        await asyncio.gather(*busy)
+        await asyncio.sleep(0.05)
+
+    asyncio.run(main())
+    assert ran == []

@@ -52,10 +52,13 @@ def test_every_compose_container_is_hardened_and_tokens_are_generated(tmp_path):
         assert svc["read_only"] is True and svc["cap_drop"] == ["ALL"], name
         assert "no-new-privileges:true" in svc["security_opt"] and svc.get("mem_limit"), name
     env = tmp_path / ".env"
-    a = write_env(env)
-    assert oct(env.stat().st_mode & 0o777) == "0o600" and len(a["ANYPART_TOKEN"]) == 48
-    assert write_env(env) == a and write_env(env, force=True) != a  # kept unless forced
-    assert a["ANYPART_TOKEN"] != a["ANYPART_INTERNAL_TOKEN"]
+    env.write_text("ANYPART_BIND=0.0.0.0\n")  # the user's own settings stay
+    a, done = write_env(env)
+    assert done == "added" and oct(env.stat().st_mode & 0o777) == "0o600" and len(a["ANYPART_TOKEN"]) == 48
+    assert write_env(env) == (a, "kept")
+    b, done = write_env(env, force=True)
+    assert done == "replaced" and b != a and "ANYPART_BIND=0.0.0.0" in env.read_text()
+    assert env.read_text().count("ANYPART_TOKEN=") == 1 and a["ANYPART_TOKEN"] != a["ANYPART_INTERNAL_TOKEN"]
 
 
 def test_compose_is_scalable_and_healthy_by_construction():

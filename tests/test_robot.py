@@ -138,7 +138,7 @@ def test_a_hand_that_feels_empty_after_the_lift_observes_again_and_tries_once_mo
 
     lib = load_library()
     spec = TrialSpec("t", "single", [("blue mug", 0.5, 0.0, float(np.radians(30)), 0)], "blue mug", "handle", 0)
-    readings = iter([0.02, 0.0])  # at the close: 20 mm; after the lift: nothing between the fingers
+    readings = iter([0.0])  # after the first lift: nothing between the fingers; then 20 mm (held)
     monkeypatch.setattr(robot_mod.SimRobot, "gripper_width", lambda self: next(readings, 0.02))
     with AnyPartClient(cluster["orchestrator"].address) as c:
         rec = TrialRunner(c, lib, "gt", "antipodal", config=TrialConfig(regrasp=True)).run(spec)

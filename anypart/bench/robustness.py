@@ -229,8 +229,9 @@ def bombs(address: str, orchestrator_pid: int) -> dict:
 
 
 def cancelled_storm(address: str, n: int = 16, deadline_s: float = 0.05) -> dict:
-    """``n`` heavy requests (1280 x 960 PNG frames) each cancelled by a 50 ms deadline, then a valid request: its
-    time against the same request's median before the storm (target: within 4x)."""
+    """``n`` heavy requests (1280 x 960 PNG frames) each cancelled by a 50 ms deadline, then a valid request: the
+    time from the storm's end to its answer (waiting out slots still held by the storm's threads included)
+    against the same request's median before the storm (target: within 4x)."""
     from anypart.v1 import common_pb2 as pb
 
     rgb, depth, K, top = plane_and_box()
@@ -247,7 +248,18 @@ def cancelled_storm(address: str, n: int = 16, deadline_s: float = 0.05) -> dict
         raw = heavy.SerializeToString()
         with cf.ThreadPoolExecutor(n) as pool:
             codes = list(pool.map(lambda _: _raw_call(address, raw, deadline_s), range(n)))
-        after = one()
+        t_storm_end = time.perf_counter()
+        from anypart.errors import ResourceExhausted
+
+        while True:  # cancelled calls hold their slots until their threads end: wait for a free one
+            try:
+                after = one()
+                break
+            except ResourceExhausted:
+                if time.perf_counter() - t_storm_end > 30:
+                    raise
+                time.sleep(0.05)
+        after = (time.perf_counter() - t_storm_end) * 1000.0  # from the storm's end to the valid answer
     return {"storm": n, "storm_codes": {k: codes.count(k) for k in sorted(set(codes))}, "before_ms": round(before, 1),
             "after_ms": round(after, 1), "ratio": round(after / before, 2)}
 

@@ -74,7 +74,7 @@ def sim_trials(
     distractors: int = typer.Option(1, help="unlabelled distractor objects per cluttered scene (pybullet_data's random objects)"),
     instructions: bool = typer.Option(False, "--instructions", help="say each trial's (object, part) as a random "
                                                                     "instruction (anypart.robot.trials.INSTRUCTION_TEMPLATES)"),
-    regrasp: bool = typer.Option(False, "--regrasp", help="robust protocol: when the hand feels empty after the lift, "
+    regrasp: bool = typer.Option(False, "--regrasp", help="robust protocol: when the hand reads empty after the lift, "
                                                           "observe again and try once more (first try recorded)"),
     out_dir: str = typer.Option("out/trials"),
     server: Optional[str] = typer.Option(None, help="use a running cluster instead of starting one"),
@@ -193,7 +193,9 @@ def sim_trials(
     summary["code"] = run_options["code"]  # the code the run started with (recorded in its JSONL's first line)
     summary["backends"] = stage_backends
     if perception == "models" and "lite" in (stage_backends.get("detector"), stage_backends.get("segmenter")):
-        summary["lite_weights_sha256"] = _lite_weights_sha()
+        # which weights the cluster ran: its own answer (Describe), else the folder this process would load
+        served = {b.stage: b.weights_sha256 for b in listed if getattr(b, "weights_sha256", "")}
+        summary["lite_weights_sha256"] = served.get("detector") or served.get("segmenter") or _lite_weights_sha()
     for scene, s in summary["by_scene"].items():
         t = Table(title=f"{scene}-object scenes ({backend}, perception {perception}, protocol {protocol}): "
                         f"{s['trials']} trials")

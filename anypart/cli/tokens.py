@@ -12,26 +12,35 @@ import typer
 
 from anypart.cli._common import console
 
-DEFAULT_ENV = pathlib.Path(__file__).resolve().parents[2] / "deploy" / ".env"
+DEFAULT_ENV = pathlib.Path("deploy") / ".env"  # relative to where it runs: the checkout's root (compose's deploy/)
+DEFAULT_TLS = pathlib.Path("deploy") / "tls"  # compose.tls.yaml's default ANYPART_TLS_DIR (./tls beside the compose files)
+CONTAINER_UID = 10001  # the images' user (deploy/docker/base.Dockerfile)
 TOKEN_BYTES = 24  # 192 random bits per token, hex-encoded (48 characters)
 
 
-def write_env(path: pathlib.Path, force: bool = False) -> dict[str, str]:
-    """Write ANYPART_TOKEN and ANYPART_INTERNAL_TOKEN (fresh, random) to a compose env file, readable by its owner
-    only; an existing file is kept unless ``force``. Returns the variables written (or found)."""
-    if path.exists() and not force:
-        found = dict(l.split("=", 1) for l in path.read_text().splitlines() if "=" in l and not l.startswith("#"))
-        if {"ANYPART_TOKEN", "ANYPART_INTERNAL_TOKEN"} <= set(found):
-            return found
-    tokens = {"ANYPART_TOKEN": secrets.token_hex(TOKEN_BYTES), "ANYPART_INTERNAL_TOKEN": secrets.token_hex(TOKEN_BYTES)}
+def write_env(path: pathlib.Path, force: bool = False) -> tuple[dict[str, str], str]:
+    """Give a compose env file ANYPART_TOKEN and ANYPART_INTERNAL_TOKEN (fresh, random), readable by its owner only:
+    tokens already there are kept unless ``force``; every other line of the file is kept. Returns the tokens and
+    what was done ("kept", "added" or "replaced")."""
+    names = ("ANYPART_TOKEN", "ANYPART_INTERNAL_TOKEN")
+    lines = path.read_text().splitlines() if path.exists() else []
+    found = {k: v for k, _, v in (l.partition("=") for l in lines if "=" in l and not l.lstrip().startswith("#"))
+             if k.strip() in names}
+    if set(names) <= set(found) and not force:
+        return {k: found[k] for k in names}, "kept"
+    tokens = {k: secrets.token_hex(TOKEN_BYTES) for k in names}
+    kept = [l for l in lines if l.partition("=")[0].strip() not in names]
+    if not lines:
+        kept = ["# written by `anypart tokens`: callers of the public port send ANYPART_TOKEN as",
+                "# 'authorization: Bearer <token>'; only the orchestrator holds ANYPART_INTERNAL_TOKEN"]
     path.parent.mkdir(parents=True, exist_ok=True)
-    fd = os.open(path, os.O_WRONLY | os.O_CREAT | os.O_TRUNC, 0o600)
+    tmp = path.with_name(path.name + ".tmp")
+    fd = os.open(tmp, os.O_WRONLY | os.O_CREAT | os.O_TRUNC, 0o600)
     with os.fdopen(fd, "w") as f:
-        f.write("# written by `anypart tokens`: callers of the public port send ANYPART_TOKEN as\n"
-                "# 'authorization: Bearer <token>'; only the orchestrator holds ANYPART_INTERNAL_TOKEN\n")
-        f.writelines(f"{k}={v}\n" for k, v in tokens.items())
+        f.write("\n".join(kept + [f"{k}={v}" for k, v in tokens.items()]) + "\n")
+    os.replace(tmp, path)
     os.chmod(path, 0o600)
-    return tokens
+    return tokens, "replaced" if found else "added"
 
 
 def write_tls(directory: pathlib.Path, days: int = 365) -> tuple[pathlib.Path, pathlib.Path]:
@@ -45,20 +54,27 @@ def write_tls(directory: pathlib.Path, days: int = 365) -> tuple[pathlib.Path, p
                     "-subj", "/CN=anypart-orchestrator", "-keyout", str(key), "-out", str(crt),
                     "-addext", "subjectAltName=DNS:localhost,DNS:orchestrator,IP:127.0.0.1"],
                    check=True, capture_output=True, timeout=60)
-    os.chmod(key, 0o640)  # the container's user reads it through the read-only mount
+    # the container's user (uid 10001) must read the key through the read-only mount: give it to that user when
+    # this runs as root, else leave it to the owner (chown 10001 it before `compose up`)
+    os.chmod(key, 0o600)
+    if os.geteuid() == 0:
+        os.chown(key, CONTAINER_UID, -1)
     return crt, key
 
 
-def tokens_cmd(env_file: Optional[str] = typer.Option(None, help=f"default: {DEFAULT_ENV}"),
+def tokens_cmd(env_file: Optional[str] = typer.Option(None, help=f"default: {DEFAULT_ENV} (run from the checkout's root)"),
                force: bool = typer.Option(False, "--force", help="replace tokens already there"),
-               tls: Optional[str] = typer.Option(None, help="also write a self-signed server.crt / server.key here")):
+               tls: bool = typer.Option(False, "--tls", help="also write a self-signed server.crt / server.key"),
+               tls_dir: str = typer.Option(str(DEFAULT_TLS), help="with --tls: where (compose.tls.yaml's default)")):
     """Generate the deployments' bearer tokens into deploy/.env (compose reads it; compose refuses to start
     without them)."""
     path = pathlib.Path(env_file) if env_file else DEFAULT_ENV
-    existed = path.exists()
-    write_env(path, force)
-    console.print(f"{'kept' if existed and not force else 'wrote'} tokens in {path} (mode 600): callers send "
-                  "ANYPART_TOKEN as 'authorization: Bearer <token>' (anypart grasp reads ANYPART_TOKEN)")
+    if env_file is None and not path.parent.is_dir():
+        raise typer.BadParameter(f"no {path.parent}/ here: run from the checkout's root or pass --env-file")
+    _, done = write_env(path, force)
+    console.print(f"{done} tokens in {path} (mode 600): callers send ANYPART_TOKEN as "
+                  "'authorization: Bearer <token>' (anypart grasp reads ANYPART_TOKEN)")
     if tls:
-        crt, key = write_tls(pathlib.Path(tls))
-        console.print(f"wrote a self-signed {crt} and {key}: clients pass the certificate as their root")
+        crt, key = write_tls(pathlib.Path(tls_dir))
+        owner = "" if os.geteuid() == 0 else f" (chown {CONTAINER_UID} {key} so the container can read it)"
+        console.print(f"wrote a self-signed {crt} and {key}{owner}: clients pass the certificate as their root")

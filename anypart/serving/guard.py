@@ -6,6 +6,7 @@ Requests are deserialised inside the guarded handler, so malformed wire bytes ar
 before it reaches metadata or logs."""
 from __future__ import annotations
 
+import asyncio
 import gc
 import hmac
 import logging
@@ -25,6 +26,7 @@ log = logging.getLogger(__name__)
 # message, needs one like the services.
 _EXEMPT_PREFIXES = ("/grpc.health.v1.",)
 COLLECT_AFTER_FAILED_BYTES = 1 << 20  # a failed call at least this large is followed by a full garbage collection
+COLLECT_MIN_INTERVAL_S = 1.0  # ... at most this often
 
 
 class GuardInterceptor(grpc.aio.ServerInterceptor):
@@ -33,6 +35,7 @@ class GuardInterceptor(grpc.aio.ServerInterceptor):
         self.max_concurrency = max_concurrency
         self.token = token
         self.inflight = 0
+        self._last_collect = 0.0
 
     def _authorised(self, metadata: dict) -> bool:
         got = metadata.get("authorization", "")
@@ -44,12 +47,15 @@ class GuardInterceptor(grpc.aio.ServerInterceptor):
         if method_path.startswith(_EXEMPT_PREFIXES):
             return await continuation(handler_call_details)
         metadata = {k: v for k, v in (handler_call_details.invocation_metadata or ())}
+        handler = await continuation(handler_call_details)  # a lookup by name only: nothing is parsed
         if self.token is not None and not self._authorised(metadata):
             # refused from the call's metadata, before any handler runs: the message is never parsed (the
-            # transport may have buffered some of it), no slot is taken, no stream handler starts
-            metrics.RPC_TOTAL.labels(self.service, method_path.rsplit("/", 1)[-1], "UNAUTHENTICATED").inc()
+            # transport may have buffered some of it), no slot is taken, no stream handler starts; metrics
+            # label only methods this server has (a caller's made-up names would each be a new series)
+            known = handler is not None and method_path.startswith("/")
+            metrics.RPC_TOTAL.labels(self.service, method_path.rsplit("/", 1)[-1] if known else "unknown",
+                                     "UNAUTHENTICATED").inc()
             return _UNAUTHENTICATED
-        handler = await continuation(handler_call_details)
         if handler is None or handler.unary_unary is None:
             return handler
         method = method_path.rsplit("/", 1)[-1]
@@ -91,6 +97,9 @@ class GuardInterceptor(grpc.aio.ServerInterceptor):
             except grpc.aio.AbortError:
                 code = context.code() or grpc.StatusCode.UNKNOWN  # type: ignore[assignment]
                 raise
+            except asyncio.CancelledError:  # the caller went away or its deadline passed
+                code = grpc.StatusCode.CANCELLED
+                raise
             except Exception:  # a bug: answer INTERNAL without its text (paths, addresses), keep serving
                 code = grpc.StatusCode.INTERNAL
                 ref = REQUEST_ID.get()
@@ -107,8 +116,12 @@ class GuardInterceptor(grpc.aio.ServerInterceptor):
                 REQUEST_ID.reset(ctx_token)
                 if code != grpc.StatusCode.OK and nbytes >= COLLECT_AFTER_FAILED_BYTES:
                     # a failed call's frames sit in reference cycles (its exception's traceback, the tasks it
-                    # cancelled) until a full collection: collect now, so refused large requests do not pile up
-                    gc.collect()
+                    # cancelled) until a full collection: collect, at most once per COLLECT_MIN_INTERVAL_S, so
+                    # refused large requests do not pile up and a run of them does not stall the loop
+                    now = time.monotonic()
+                    if now - self._last_collect >= COLLECT_MIN_INTERVAL_S:
+                        self._last_collect = now
+                        gc.collect()
 
         return grpc.unary_unary_rpc_method_handler(guarded, request_deserializer=None,
                                                    response_serializer=handler.response_serializer)

@@ -85,6 +85,19 @@ def compute_threads() -> int:
     return _compute_threads or available_cpus()
 
 
+_POOL = None  # the worker threads of to_thread_to_end (created at first use)
+POOL_WORKERS = 4  # frame decoding and copying: bounded work, a few at a time
+
+
+def _pool():
+    global _POOL
+    if _POOL is None:
+        import concurrent.futures as cf
+
+        _POOL = cf.ThreadPoolExecutor(POOL_WORKERS, thread_name_prefix="anypart-frame")
+    return _POOL
+
+
 async def to_thread_to_end(fn, *args, cleanup=None, **kwargs):
     """``fn(*args, **kwargs)`` in a worker thread, as ``asyncio.to_thread``, except that a caller cancelled
     meanwhile (its deadline, its client gone) stays until the work has ended: the call's concurrency slot is
@@ -92,11 +105,17 @@ async def to_thread_to_end(fn, *args, cleanup=None, **kwargs):
     when the call is cancelled never starts. ``cleanup(result)`` runs when a result arrives for a call that
     was cancelled (a shared-memory frame written for nobody is removed)."""
     import asyncio
+    import contextvars
+    import functools
 
-    fut = asyncio.ensure_future(asyncio.to_thread(fn, *args, **kwargs))
+    ctx = contextvars.copy_context()
+    cfut = _pool().submit(ctx.run, functools.partial(fn, *args, **kwargs))
+    fut = asyncio.wrap_future(cfut)
     try:
         return await asyncio.shield(fut)
     except asyncio.CancelledError:
+        if cfut.cancel():  # still queued: it never starts
+            raise
         while not fut.done():
             try:
                 await asyncio.shield(fut)

@@ -12,6 +12,7 @@
 from __future__ import annotations
 
 import asyncio
+import os
 import logging
 import time
 import uuid
@@ -41,8 +42,8 @@ MAX_BOX_FALLBACKS = 4  # options.box_fallbacks: further boxes a request may have
 DEFAULT_DETECTION_THRESHOLD = 0.05
 # A frame's decoded size (RGB 3 B + float32 depth 4 B per pixel) must fit one internal message (the Detect request
 # carries both), so it is bounded before anything is decoded; compressed images cannot smuggle in more.
-FRAME_BYTES_PER_PIXEL = 7
-MAX_FRAME_BYTES = DEFAULT_MAX_MESSAGE_BYTES - (256 << 10)
+FRAME_BYTES_PER_PIXEL = 7  # with a provided mask only the depth travels on: 4
+MAX_FRAME_BYTES = int(os.environ.get("ANYPART_MAX_MESSAGE_BYTES", DEFAULT_MAX_MESSAGE_BYTES)) - (256 << 10)
 
 
 def expand_box(box: tuple[float, float, float, float], scale: float, width: int, height: int) -> tuple[int, int, int, int]:
@@ -115,10 +116,11 @@ def decode_job(req: anypart_pb2.GraspPartRequest) -> GraspJob:
     # every size from the headers first (rgb's header, depth's declared size and byte count, the intrinsics):
     # nothing is decoded for a request that fails any of them
     h, w = image_size(req.rgb)
-    if h * w * FRAME_BYTES_PER_PIXEL > MAX_FRAME_BYTES:  # it could not travel to the model services decoded
-        raise InvalidArgument(f"a {w}x{h} frame decodes to {h * w * FRAME_BYTES_PER_PIXEL / 1e6:.1f} MB (RGB + float32 "
-                              f"depth), more than the {MAX_FRAME_BYTES / 1e6:.1f} MB a request may carry inside the "
-                              "cluster; send at most about 2.3 megapixels (1920x1080 fits)", field="rgb")
+    per_px = 4 if has_mask(req.provided_mask) else FRAME_BYTES_PER_PIXEL  # the Detect request carries RGB + depth
+    if h * w * per_px > MAX_FRAME_BYTES:  # it could not travel to the model services decoded
+        raise InvalidArgument(f"a {w}x{h} frame decodes to {h * w * per_px / 1e6:.1f} MB for the model services, "
+                              f"more than the {MAX_FRAME_BYTES / 1e6:.1f} MB one internal message may carry "
+                              "(ANYPART_MAX_MESSAGE_BYTES); 1920x1080 fits", field="rgb")
     depth_nbytes(req.depth, "depth")
     if (req.depth.height, req.depth.width) != (h, w):
         raise InvalidArgument(f"depth is {req.depth.width}x{req.depth.height} but rgb is {w}x{h}; align them first",

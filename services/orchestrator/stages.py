@@ -20,7 +20,7 @@ import numpy as np
 from anypart.codec import decode_mask, encode_depth, encode_image, encode_intrinsics, encode_mask
 from anypart.geometry import Intrinsics
 from anypart.detection import Detection
-from anypart.errors import DeadlineExceeded, FailedPrecondition, NotFound, Unavailable, from_rpc_error
+from anypart.errors import Internal, DeadlineExceeded, FailedPrecondition, NotFound, Unavailable, from_rpc_error
 from anypart.grasps import GraspSet, from_proto
 from anypart.serving.threads import to_thread_to_end
 from anypart.serving.config import DEFAULT_MAX_MESSAGE_BYTES, channel_options
@@ -191,9 +191,12 @@ class GrpcStages:
                 # a model server's own failure: its text (paths, exception text) stays in this log; the caller
                 # gets the stage, the code, the reason and a reference to find it
                 log.warning("%s answered %s (reference %s): %s", stage, e.code().name, request_id, err.message)
-                err.message = (f"{stage} service: {e.code().name.lower().replace('_', ' ')} (reference {request_id}: "
-                               "the details are in the orchestrator's log)")
-                err.args = (err.message,)
+                msg = (f"{stage} service: {e.code().name.lower().replace('_', ' ')} (reference {request_id}: "
+                       "the details are in the orchestrator's log)")
+                if e.code() in (grpc.StatusCode.UNAUTHENTICATED, grpc.StatusCode.PERMISSION_DENIED):
+                    err = Internal(msg)  # the cluster's internal token, not the caller's: not the caller's fault
+                err.message = msg
+                err.args = (msg,)
             elif e.code() in (grpc.StatusCode.UNAVAILABLE, grpc.StatusCode.DEADLINE_EXCEEDED):
                 err.message = f"{stage}: {err.message}"
             raise err from None
