@@ -20,8 +20,12 @@ def row(s: dict) -> str:
     pct = lambda v: f"{100 * v:.1f} %"  # noqa: E731
     grp = lambda k: f"{pct(g[k]['success_rate'])} ({g[k]['trials']})" if g.get(k, {}).get("trials") else ""  # noqa: E731
     said = " (instructions)" if s.get("run", {}).get("instructions") else ""
+    said += " + re-grasp" if s.get("run", {}).get("regrasp") else ""
+    sha = s.get("lite_weights_sha256", "")
+    said += f" `{sha[:8]}`" if sha and s.get("perception") == "models" else ""
     return (f"| {s.get('code', '')} | {s['grasp_backend']} | {s['perception']}{said} | {s['protocol']} | "
-            f"{s['objects']} | {s['trials']} | **{pct(s['success_rate'])}** | {grp('trained')} | {grp('held-out')} | "
+            f"{s['objects']} | {s['trials']} | **{pct(s['success_rate'])}**"
+            f"{(' (first try ' + pct(s['success_rate_first_try']) + ')') if 'success_rate_first_try' in s else ''} | {grp('trained')} | {grp('held-out')} | "
             f"{pct(sc['single']['success_rate']) if 'single' in sc else ''} | "
             f"{pct(sc['multi']['success_rate']) if 'multi' in sc else ''} | {o['could not produce a grasp']} | "
             f"{o['grippers slipped']} | {o['grasped wrong part'] + o['grasped wrong object']} | "
