@@ -17,6 +17,8 @@ def train_lite(scenes: int = typer.Option(1500, help="randomised scenes to rende
                threads: int = typer.Option(2, help="torch CPU threads"),
                calibration_scenes: int = typer.Option(200, help="scenes of their own seed on which the NOT_FOUND "
                                                                 "score thresholds are chosen"),
+               size: str = typer.Option("small", help="network size: small (ships, CPU) or large (a GPU machine)"),
+               device: str = typer.Option("cpu", help="torch device for training: cpu or cuda"),
                out_dir: str = typer.Option("out/lite", help="where the weights go (the shipped ones, "
                                                             "anypart/lite/weights, only when named here)"),
                quiet: bool = typer.Option(False, "--quiet")):
@@ -29,7 +31,8 @@ def train_lite(scenes: int = typer.Option(1500, help="randomised scenes to rende
             return lambda done: prog.update(task, completed=done)
 
         card = train(out_dir, scenes, steps, seed, threads=threads, say=console.print,
-                     progress_factory=factory, calibration_scenes=calibration_scenes)
+                     progress_factory=factory, calibration_scenes=calibration_scenes,
+                     size=size, device=device)
     print(json.dumps({k: card[k] for k in ("steps", "render_s", "train_s", "wall_s", "final_loss", "parameters",
                                             "calibration", "command")}))
 
