@@ -245,3 +245,20 @@ def test_absent_prompts_name_nothing_in_the_sample_and_are_the_same_each_run():
         for t in (a["absent trained type"], a["absent held-out type"]):
             assert not {"milk", "jug", "mug", "kettle"} & set(t.split())
         assert a["absent part"] not in meta["parts"] and a["not a part"] in BENCH_NOT_PART_WORDS
+
+
+def test_the_large_configuration_for_a_gpu_machine_builds_runs_and_fits_the_weight_budget():
+    """`anypart train lite --size large --device cuda` trains this network with the same code; its fp16 weights
+    stay under the 20 MB budget, and both roles run on its input sizes."""
+    import torch
+
+    from anypart.lite.net import DETECTOR, SEGMENTER, LiteNet, n_parameters
+    from anypart.train.lite import SIZES
+
+    cfg = SIZES["large"]
+    net = LiteNet(cfg).eval()
+    assert n_parameters(net) * 2 < 20 * 1024 * 1024 and n_parameters(net) > 2 * n_parameters(LiteNet(SIZES["small"]))
+    with torch.inference_mode():
+        for role, size in ((DETECTOR, cfg.det_size), (SEGMENTER, cfg.seg_size)):
+            out = net(torch.zeros(1, 5, *size), torch.zeros(1, cfg.text_dim), torch.full((1,), role))
+            assert out.shape == (1, 1, *size)
