@@ -19,15 +19,19 @@ def pct(v):
     return "" if v is None else f"{100 * v:.1f} %"
 
 
+def rows():
+    """(label, the bench's row) of every committed file, in FILES' order."""
+    for name, label in FILES:
+        path = RESULTS / name
+        if path.exists():
+            yield label, json.loads(path.read_text())["rows"][0]
+
+
 def main() -> None:
     print("| weights | types | images | part mIoU | object found | part found | absent trained type accepted "
           "| absent held-out type accepted | absent part accepted | not-a-part word accepted |")
     print("|---|---|---|---|---|---|---|---|---|---|")
-    for name, label in FILES:
-        path = RESULTS / name
-        if not path.exists():
-            continue
-        row = json.loads(path.read_text())["rows"][0]
+    for label, row in rows():
         sha = next(iter(row.get("weights_sha256", {}).values()), "")[:12]
         for group, g in row["by_group"].items():
             fa = g.get("false_accept", {})
@@ -39,11 +43,7 @@ def main() -> None:
     print("| weights | part mIoU single | part mIoU clutter | boxes IoU < 0.8 | detector ms | segmenter ms | peak MB "
           "| trained part words | held-out part words |")
     print("|---|---|---|---|---|---|---|---|---|")
-    for name, label in FILES:
-        path = RESULTS / name
-        if not path.exists():
-            continue
-        r = json.loads(path.read_text())["rows"][0]
+    for label, r in rows():
         w = r.get("by_part_word", {})
         print(f"| {label} | {r['miou_single']:.3f} | {r['miou_multi']:.3f} | {pct(r['box_iou_lt_0.8'])} | "
               f"{r['detector_ms']:.0f} | {r['segmenter_ms']:.0f} | {r['peak_rss_mb']:.0f} | "
