@@ -21,39 +21,45 @@ from anypart.v1 import common_pb2 as pb
 
 _RSS_PROBE = r"""
 import json, resource, sys
+import cv2, numpy as np
 from anypart import codec
 from anypart.v1 import common_pb2 as pb
 data = open(sys.argv[1], "rb").read()
-msg = pb.Image(format=pb.PIXEL_FORMAT_PNG, data=data)
 before = int(next(l for l in open("/proc/self/status") if l.startswith("VmRSS")).split()[1])  # kB, now
-rgb = codec.decode_image(msg, "rgb")
+if sys.argv[2] == "codec":
+    rgb = codec.decode_image(pb.Image(format=pb.PIXEL_FORMAT_PNG, data=data), "rgb")
+else:  # the previous release's decode: the file's own depth, then a float64 division
+    arr = cv2.imdecode(np.frombuffer(data, np.uint8), cv2.IMREAD_UNCHANGED)
+    rgb = cv2.cvtColor((arr / 257).astype(np.uint8), cv2.COLOR_BGRA2RGB)
 after = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
-import os
-print(json.dumps({"shape": list(rgb.shape), "dtype": str(rgb.dtype), "delta_kb": after - before, "before_kb": before, "codec": codec.__file__, "cwd": os.getcwd()}))
+print(json.dumps({"shape": list(rgb.shape), "dtype": str(rgb.dtype), "delta_kb": after - before}))
 """
 
 
 @pytest.mark.slow
 def test_a_16_bit_rgba_png_at_the_pixel_limit_decodes_without_a_16_bit_or_float_copy(tmp_path):
-    """A 16-bit RGBA PNG of 4096 x 3072 compresses to a few hundred KB; decoded it is a 38 MB RGB frame. It once
-    cost ~550 MB (the 16-bit array, then a float64 copy of it)."""
+    """A 16-bit RGBA PNG of 4096 x 3072 compresses to a few MB; decoded it is a 38 MB RGB frame. The previous
+    decode held the file's 16-bit array and a float64 copy of it (~540 MB measured); the codec's must stay
+    under half of the previous one measured in the same conditions (the decoder's
+    scratch memory was seen to vary between runs of one file: ~78 MB alone, up to ~240 MB beside a loaded
+    test process)."""
     big = np.zeros((3072, 4096, 4), np.uint16)
     big[::7, ::5] = 40000
     ok, buf = cv2.imencode(".png", big)
     assert ok and len(buf) < 8 << 20
     path = tmp_path / "bomb.png"
     path.write_bytes(buf.tobytes())
-    out = subprocess.run([sys.executable, "-c", _RSS_PROBE, str(path)], capture_output=True, text=True, timeout=120,
-                         env={"PATH": os.environ.get("PATH", ""), "HOME": os.environ.get("HOME", "/tmp"),
-                              "PYTHONPATH": os.getcwd()})
-    assert out.returncode == 0, out.stderr[-2000:]
-    r = json.loads(out.stdout.strip().splitlines()[-1])
-    frame_mb = 3072 * 4096 * 3 / 1e6
-    assert r["shape"] == [3072, 4096, 3] and r["dtype"] == "uint8"
-    # alone the decode raises the peak by ~78 MB (2x the frame); beside a running cluster in this process it
-    # was measured up to ~240 MB (same file, same code: the decoder's scratch varies), so the bound is 8x
-    # the frame: the previous code's ~540 MB (a 16-bit array, then a float64 copy) still fails it
-    assert r["delta_kb"] / 1e3 < 8 * frame_mb, (json.dumps(r), len(buf))
+    env = {"PATH": os.environ.get("PATH", ""), "HOME": os.environ.get("HOME", "/tmp"), "PYTHONPATH": os.getcwd()}
+
+    def probe(which):
+        out = subprocess.run([sys.executable, "-c", _RSS_PROBE, str(path), which], capture_output=True, text=True,
+                             timeout=120, env=env)
+        assert out.returncode == 0, out.stderr[-2000:]
+        return json.loads(out.stdout.strip().splitlines()[-1])
+
+    new, old = probe("codec"), probe("previous")
+    assert new["shape"] == [3072, 4096, 3] and new["dtype"] == "uint8"
+    assert new["delta_kb"] < 0.5 * old["delta_kb"], (new, old)
 
 
 def test_16_bit_and_alpha_pngs_decode_to_the_same_8_bit_rgb():

@@ -281,17 +281,21 @@ async def run_job(job: GraspJob, stages: Stages, deadline: Deadline, overlap: bo
 
 
 async def grasp_part(req: anypart_pb2.GraspPartRequest, stages: Stages, deadline: Deadline,
-                     grasp_backend: str | None = None, overlap: bool = True) -> anypart_pb2.GraspPartResponse:
+                     grasp_backend: str | None = None, overlap: bool = True,
+                     release_request: bool = False) -> anypart_pb2.GraspPartResponse:
     """The four steps for one request: decode (in a worker thread: the event loop never waits on it), perceive,
-    predict, encode. ``grasp_backend``: the backend this cluster runs, checked against the caller's expectation."""
+    predict, encode. ``grasp_backend``: the backend this cluster runs, checked against the caller's expectation.
+    ``release_request``: clear the request's images once decoded (the server owns its request; a caller that
+    sends the same request again does not)."""
     t0 = time.perf_counter()
     tm = StageClock()
     if req.options.grasp_backend and grasp_backend and req.options.grasp_backend != grasp_backend:
         raise FailedPrecondition(f"this cluster's grasp service runs {grasp_backend!r}, not "
                                  f"{req.options.grasp_backend[:64]!r}")
     job = await to_thread_to_end(decode_job, req)  # a cancelled call keeps its slot until decoding ends
-    for f in ("rgb", "depth", "provided_mask"):  # decoded into the job: the wire copies go now, not at the end
-        req.ClearField(f)
+    if release_request:  # decoded into the job: the wire copies go now, not at the end of the call
+        for f in ("rgb", "depth", "provided_mask"):
+            req.ClearField(f)
     tm.add("validate", t0)
     seen, grasps, ms = await run_job(job, stages, deadline, overlap, tm)
     ms["total"] += ms["validate"]

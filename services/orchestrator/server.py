@@ -42,7 +42,7 @@ class AnyPartServicer(anypart_pb2_grpc.AnyPartServiceServicer):
     async def GraspPart(self, request, context):
         deadline = Deadline(context.time_remaining(), DEFAULT_TIMEOUT_S, MAX_TIMEOUT_S)
         backend = await self._grasp_backend_name() if request.options.grasp_backend else None
-        return await grasp_part(request, self.stages, deadline, backend, self.overlap)
+        return await grasp_part(request, self.stages, deadline, backend, self.overlap, release_request=True)
 
     async def ListBackends(self, request, context):
         remaining = context.time_remaining()
