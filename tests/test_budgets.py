@@ -20,7 +20,7 @@ from anypart.errors import InvalidArgument
 from anypart.v1 import common_pb2 as pb
 
 _RSS_PROBE = r"""
-import json, resource, sys
+import json, sys
 import cv2, numpy as np
 from anypart import codec
 from anypart.v1 import common_pb2 as pb
@@ -31,7 +31,8 @@ if sys.argv[2] == "codec":
 else:  # the previous release's decode: the file's own depth, then a float64 division
     arr = cv2.imdecode(np.frombuffer(data, np.uint8), cv2.IMREAD_UNCHANGED)
     rgb = cv2.cvtColor((arr / 257).astype(np.uint8), cv2.COLOR_BGRA2RGB)
-after = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
+# VmHWM, this process image's own peak (getrusage's maxrss would also count the forked parent's pages before exec)
+after = int(next(l for l in open("/proc/self/status") if l.startswith("VmHWM")).split()[1])
 print(json.dumps({"shape": list(rgb.shape), "dtype": str(rgb.dtype), "delta_kb": after - before}))
 """
 
@@ -40,9 +41,7 @@ print(json.dumps({"shape": list(rgb.shape), "dtype": str(rgb.dtype), "delta_kb":
 def test_a_16_bit_rgba_png_at_the_pixel_limit_decodes_without_a_16_bit_or_float_copy(tmp_path):
     """A 16-bit RGBA PNG of 4096 x 3072 compresses to a few MB; decoded it is a 38 MB RGB frame. The previous
     decode held the file's 16-bit array and a float64 copy of it (~540 MB measured); the codec's must stay
-    under half of the previous one measured in the same conditions (the decoder's
-    scratch memory was seen to vary between runs of one file: ~78 MB alone, up to ~240 MB beside a loaded
-    test process)."""
+    under 4x the frame and under half of the previous one measured in the same way."""
     big = np.zeros((3072, 4096, 4), np.uint16)
     big[::7, ::5] = 40000
     ok, buf = cv2.imencode(".png", big)
@@ -59,7 +58,7 @@ def test_a_16_bit_rgba_png_at_the_pixel_limit_decodes_without_a_16_bit_or_float_
 
     new, old = probe("codec"), probe("previous")
     assert new["shape"] == [3072, 4096, 3] and new["dtype"] == "uint8"
-    assert new["delta_kb"] < 0.5 * old["delta_kb"], (new, old)
+    assert new["delta_kb"] / 1e3 < 4 * 3072 * 4096 * 3 / 1e6 and new["delta_kb"] < 0.5 * old["delta_kb"], (new, old)
 
 
 def test_16_bit_and_alpha_pngs_decode_to_the_same_8_bit_rgb():
