@@ -152,7 +152,7 @@ def test_both_roles_over_grpc_and_not_found_with_the_best_score(lite_cluster, mu
     with AnyPartClient(lite_cluster["orchestrator"].address) as c:
         res = c.grasp_part(f["rgb"], f["depth"], f["K"], "blue mug, handle", timeout=60)
         gt = f["gt_handle"]
-        # the committed weights reach 0.25 on this frame (0.54 in make demo's); random weights give 0
+        # random weights give 0 (the committed weights: 0.38 in make demo's frame)
         assert (res.mask & gt).sum() / max(1, (res.mask | gt).sum()) > 0.2
         with pytest.raises(NotFound) as e:
             # an absent type lite rejects on this frame (it takes the mug for many others: README, known failure modes)
