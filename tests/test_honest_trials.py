@@ -33,6 +33,40 @@ def test_decision_modules_cannot_reach_the_simulator(module):
     assert not {n for n in names if n.startswith("pybullet") or n.endswith(".sim")}
 
 
+# What the trial runner's deciding methods may ask of the simulator, each with the reason (the judge,
+# ``execute_and_judge`` and ``_perception_iou``, reads everything: it decides nothing)
+WORLD_CALLS_ALLOWED = {
+    "capture": "the camera: the robot's sensor",
+    "reset_arm": "the fixed observation views are reached by a reset (issue 'From simulation to a real cell')",
+    "settle": "physics steps",
+    "q": "the arm's joint encoders",
+    "part_mask": "ground-truth perception only (perception='gt' sends the true mask as a provided mask)",
+    "finger_contact_points": "the 3D view of a trial (written after the decision, never read by it)",
+}
+DECIDING = ("_run", "_maybe_regrasp", "capture_views", "_perceive")
+
+
+def test_the_trial_runner_decides_only_from_what_a_robot_has():
+    """trials.py must import the simulator (it steps physics and judges outcomes); its deciding methods may call
+    only WORLD_CALLS_ALLOWED on it (the robot's sensors, physics, ground-truth masks where asked for), and
+    ``part_mask`` only under ``perception == "gt"``."""
+    tree = ast.parse((ROOT / "robot_client" / "trials.py").read_text())
+    runner = next(n for n in tree.body if isinstance(n, ast.ClassDef) and n.name == "TrialRunner")
+    seen = {}
+    for fn in runner.body:
+        if not (isinstance(fn, ast.FunctionDef) and fn.name in DECIDING):
+            continue
+        for node in ast.walk(fn):
+            if isinstance(node, ast.Call) and isinstance(node.func, ast.Attribute) and \
+                    isinstance(node.func.value, ast.Name) and node.func.value.id in ("world", "w"):
+                seen.setdefault(node.func.attr, set()).add(fn.name)
+    assert set(seen) <= set(WORLD_CALLS_ALLOWED), {k: v for k, v in seen.items() if k not in WORLD_CALLS_ALLOWED}
+    assert seen.get("part_mask", set()) <= {"_perceive"}
+    perceive = next(f for f in runner.body if isinstance(f, ast.FunctionDef) and f.name == "_perceive")
+    gt_branch = next(n for n in ast.walk(perceive) if isinstance(n, ast.If) and "gt" in ast.unparse(n.test))
+    assert "part_mask" in ast.unparse(gt_branch.body[0]) and "part_mask" not in ast.unparse(gt_branch.orelse)
+
+
 # ------------------------------------------------------------------------------------ world model
 @pytest.fixture(scope="module")
 def body():

@@ -5,6 +5,7 @@ from __future__ import annotations
 import asyncio
 import logging
 import os
+import re
 
 import numpy as np
 import pytest
@@ -25,7 +26,7 @@ def test_a_frame_is_written_once_read_exactly_and_removed(shm_dir):
     frames = SharedFrames(shm_dir)
     depth = np.random.default_rng(0).uniform(0.2, 2.0, (48, 64)).astype(np.float32)
     key = frames.put(depth)
-    assert len(key) == 32 and int(key, 16) >= 0
+    assert re.fullmatch(r"[0-9a-f]{32}", key), key  # 128 random bits, the only names a server opens
     path = os.path.join(shm_dir, key)
     assert os.stat(path).st_mode & 0o777 == 0o600
     assert bytes(read_frame(shm_dir, key, depth.nbytes, "k")) == depth.tobytes()

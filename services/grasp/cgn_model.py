@@ -15,7 +15,6 @@ used by feature propagation, and the width is clamped to [-w_max, w_max / 2] bef
 """
 from __future__ import annotations
 
-import math
 
 import numpy as np
 import torch
@@ -327,12 +326,8 @@ def build_grasps(contacts, z1, z2, w, gripper_depth: float) -> torch.Tensor:
     return T
 
 
-def first_level_count(n_points: int) -> int:
-    return min(SA_CENTERS[0], n_points) if n_points else 0
-
-
 __all__ = ["ContactGraspNet", "load_checkpoint", "farthest_point_sample", "ball_query", "knn_interpolate", "build_grasps",
-           "NUM_POINTS", "math"]
+           "NUM_POINTS"]
 
 
 # ------------------------------------------------------------------------------- folded inference
