@@ -89,13 +89,17 @@ _POOL = None  # the worker threads of to_thread_to_end (created at first use)
 POOL_WORKERS = 4  # frame decoding and copying: bounded work, a few at a time
 
 
+_POOL_LOCK = __import__("threading").Lock()
+
+
 def _pool():
     global _POOL
-    if _POOL is None:
-        import concurrent.futures as cf
+    with _POOL_LOCK:  # one pool, whichever thread asks first
+        if _POOL is None:
+            import concurrent.futures as cf
 
-        _POOL = cf.ThreadPoolExecutor(POOL_WORKERS, thread_name_prefix="anypart-frame")
-    return _POOL
+            _POOL = cf.ThreadPoolExecutor(POOL_WORKERS, thread_name_prefix="anypart-frame")
+        return _POOL
 
 
 async def to_thread_to_end(fn, *args, cleanup=None, **kwargs):

@@ -15,7 +15,6 @@ used by feature propagation, and the width is clamped to [-w_max, w_max / 2] bef
 """
 from __future__ import annotations
 
-
 import numpy as np
 import torch
 from torch import nn
