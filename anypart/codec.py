@@ -6,6 +6,8 @@ images H x W x 3 uint8 RGB, depth H x W float32 metres (0 = no measurement), mas
 """
 from __future__ import annotations
 
+import re
+
 import cv2
 import numpy as np
 
@@ -34,7 +36,7 @@ def _check_size(width: int, height: int, field: str) -> None:
                               field=field)
 
 
-_JPEG_FILL = __import__("re").compile(rb"\xff+")
+_JPEG_FILL = re.compile(rb"\xff+")
 _JPEG_SOF = {0xC0, 0xC1, 0xC2, 0xC3, 0xC5, 0xC6, 0xC7, 0xC9, 0xCA, 0xCB, 0xCD, 0xCE, 0xCF}
 
 

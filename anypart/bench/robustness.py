@@ -232,6 +232,8 @@ def cancelled_storm(address: str, n: int = 16, deadline_s: float = 0.05) -> dict
     """``n`` heavy requests (1280 x 960 PNG frames) each cancelled by a 50 ms deadline, then a valid request: the
     time from the storm's end to its answer (waiting out slots still held by the storm's threads included)
     against the same request's median before the storm (target: within 4x)."""
+    import cv2
+
     from anypart.v1 import common_pb2 as pb
 
     rgb, depth, K, top = plane_and_box()
@@ -244,7 +246,7 @@ def cancelled_storm(address: str, n: int = 16, deadline_s: float = 0.05) -> dict
         before = float(np.median([one() for _ in range(3)]))
         hr, hd, hK, htop = plane_and_box(width=1280, height=960)
         heavy = AnyPartClient.build_request(hr, hd, Intrinsics(1200.0, 1200.0, 640.0, 480.0), "box, top", mask=htop)
-        heavy.rgb.CopyFrom(pb.Image(format=pb.PIXEL_FORMAT_PNG, data=__import__("cv2").imencode(".png", hr)[1].tobytes()))
+        heavy.rgb.CopyFrom(pb.Image(format=pb.PIXEL_FORMAT_PNG, data=cv2.imencode(".png", hr)[1].tobytes()))
         raw = heavy.SerializeToString()
         with cf.ThreadPoolExecutor(n) as pool:
             codes = list(pool.map(lambda _: _raw_call(address, raw, deadline_s), range(n)))

@@ -19,6 +19,7 @@ not counted: they wait rather than compute.
 from __future__ import annotations
 
 import os
+import threading
 from dataclasses import dataclass
 
 _compute_threads: int | None = None
@@ -89,7 +90,7 @@ _POOL = None  # the worker threads of to_thread_to_end (created at first use)
 POOL_WORKERS = 4  # frame decoding and copying: bounded work, a few at a time
 
 
-_POOL_LOCK = __import__("threading").Lock()
+_POOL_LOCK = threading.Lock()
 
 
 def _pool():
