@@ -1,4 +1,4 @@
-"""The README's performance tables, printed from the benchmarks' saved JSON: python scripts/bench_tables.py
+"""The performance tables of docs/benchmarks.md, printed from the benchmarks' saved JSON: python scripts/bench_tables.py
 
 Each file in docs/results/bench/ is exactly what its command printed (the commands are listed in COMMANDS and
 above each table); re-run a command, save its output there, and run this script to regenerate the tables.

@@ -1,4 +1,4 @@
-"""Regenerate the README's pictures of a 3D view and a trial report: python scripts/docs_pictures.py
+"""Regenerate the docs' pictures of a 3D view and a trial report: python scripts/docs_pictures.py
 
 Runs a short trial set on seed-2 variants (a local cluster, ground-truth masks, every trial viewed),
 then photographs the first trial's 3D view and the report with Debian's headless chromium (network off).

@@ -1,6 +1,6 @@
 """Markdown rows from `anypart sim trials --json` summaries: python scripts/trial_table.py [SUMMARY.json ...]
 
-Without arguments: the README's table, the summaries of docs/results/world/ in the order of its table_order.txt
+Without arguments: docs/simulation.md's table, the summaries of docs/results/world/ in the order of its table_order.txt
 (``--previous``: the previous world's table, docs/results/previous_world/, its 16 families only).
 """
 from __future__ import annotations

@@ -1,4 +1,4 @@
-"""Print the README's lite perception table from the committed bench vision JSON (docs/results/perception/).
+"""Print docs/perception.md's lite perception table from the committed bench vision JSON (docs/results/perception/).
 
     python scripts/vision_table.py
 

@@ -1,4 +1,4 @@
-"""The latency benchmark's synthetic run: every figure the README's latency table reads is present, the
+"""The latency benchmark's synthetic run: every figure docs/benchmarks.md's latency table reads is present, the
 overhead pair is measured, and a --busy-core spinner is gone afterwards."""
 from __future__ import annotations
 

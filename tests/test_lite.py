@@ -155,7 +155,7 @@ def test_both_roles_over_grpc_and_not_found_with_the_best_score(lite_cluster, mu
         # random weights give 0 (the committed weights: 0.38 in make demo's frame)
         assert (res.mask & gt).sum() / max(1, (res.mask | gt).sum()) > 0.2
         with pytest.raises(NotFound) as e:
-            # an absent type lite rejects on this frame (it takes the mug for many others: README, known failure modes)
+            # an absent type lite rejects on this frame (it takes the mug for many others: docs/perception.md)
             c.grasp_part(f["rgb"], f["depth"], f["K"], "bottle, cap", timeout=60)
         assert "best score" in e.value.message or "nothing" in e.value.message
         for bad in ("mug\x00, handle", "mug, " + "h" * 300):

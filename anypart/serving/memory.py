@@ -7,7 +7,7 @@ returned to the kernel at once), so every request page-faults its arrays in agai
 call in a plain process, 11 ms of the difference in the kernel. Keeping freed memory in the process (a fixed
 mmap threshold of 32 MiB, glibc's largest, and a trim threshold of 256 MiB) made the served call equal the plain
 one (153 ms CPU, 178 ms wall). The benchmark's figures, on and off: ``docs/results/bench/latency.json`` and
-``latency_ablation.json`` (the README's latency section).
+``latency_ablation.json`` (docs/benchmarks.md, Latency).
 
 The price: a server's resident memory stays near its peak between requests instead of falling back (the peak
 itself, ``VmHWM`` in the benchmarks' JSON, is what bounds it). The standard glibc variables

@@ -7,7 +7,7 @@ bails, spouts and nozzles, thin wires and teeth, heavy heads far from the grip, 
 held-out part words name parts that no trained type has.
 
 A second rule, for seeds: ``DEVELOPMENT_SEEDS`` are the trial / variant seeds tuning may look at;
-report on any other (``REPORT_SEEDS`` are the ones the README's figures use).
+report on any other (``REPORT_SEEDS`` are the ones the documented figures use).
 """
 from __future__ import annotations
 

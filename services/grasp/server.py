@@ -36,7 +36,7 @@ class GraspServicer(grasp_pb2_grpc.GraspServiceServicer, ModelServicer):
         shm_dir = shm_dir if shm_dir is not None else shm_dir_from_env()
         self.shm_dir = check_directory(shm_dir) if shm_dir else None
         # auto (default): the quality model for backends whose candidates have no common score (hybrid),
-        # each backend's own score otherwise (it measured better for antipodal: see the README); or force one
+        # each backend's own score otherwise (it measured better for antipodal: docs/benchmarks.md); or force one
         self.ranking = ranking or os.environ.get("ANYPART_GRASP_RANKING", "auto")
 
     async def _scene(self, depth_msg, k_msg, shm_key: str = "", data: bytes | None = None):
