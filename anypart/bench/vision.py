@@ -265,16 +265,15 @@ def absent_prompts(meta: dict, sid: str, types: list[str]) -> dict:
     from anypart.robot.objects.split import group_of
     from anypart.robot.trials import object_type
 
-    from anypart.lite.vocabulary import part_names, type_names
+    from anypart.lite.vocabulary import part_names, type_words
 
     rng = np.random.default_rng(zlib.crc32(sid.encode()))
     target = object_type(meta["object"])
     in_scene = {object_type(n) for n in meta.get("scene_objects", [meta["object"]])}
-    words = {w for t in in_scene for n in type_names(t) for w in n.split()}  # synonyms too ("pan", "brush")
+    words = set().union(*(type_words(t) for t in in_scene))  # synonyms too ("pan", "brush")
     out = {}
     for group in ("trained", "held-out"):
-        cands = [t for t in types if group_of(t) == group and t not in in_scene
-                 and not words & {w for n in type_names(t) for w in n.split()}]
+        cands = [t for t in types if group_of(t) == group and t not in in_scene and not words & type_words(t)]
         if cands:
             out[f"absent {group} type"] = cands[int(rng.integers(len(cands)))]
     own = set(meta.get("parts") or (FAMILIES[target].parts if target in FAMILIES else (meta["part"],)))

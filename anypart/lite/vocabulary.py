@@ -41,3 +41,9 @@ def type_names(type_: str) -> list[str]:
 
 def part_names(part: str) -> list[str]:
     return PART_SYNONYMS.get(part, [part])
+
+
+def type_words(type_: str) -> set[str]:
+    """Every word of a type's names ("frying pan", "pan", "skillet" -> {"frying", "pan", "skillet"}): types that
+    share one can be named by the same prompt, so neither is an absent-type negative beside the other."""
+    return {w for n in type_names(type_) for w in n.split()}

@@ -27,7 +27,7 @@ import numpy as np
 
 from anypart.geometry import look_at
 from anypart.lite.net import DETECTOR, SEGMENTER, LiteConfig, prepare_input
-from anypart.lite.vocabulary import NOT_PART_WORDS, part_names, type_names
+from anypart.lite.vocabulary import NOT_PART_WORDS, part_names, type_names, type_words
 from anypart.robot.objects import split as _split
 
 HELD_OUT_TYPES = _split.HELD_OUT_TYPES  # the world's one split (anypart.robot.objects.split): never rendered in training
@@ -140,10 +140,9 @@ def render_scene(rng: np.random.Generator, types: list[str], cfg: LiteConfig, tm
         K = Intrinsics(K0.fx * s, K0.fy * s, (K0.cx + 0.5) * s - 0.5, (K0.cy + 0.5) * s - 0.5)
         exact = rng.random() < EXACT_DEPTH_SHARE  # some scenes without the sensor model (--depth-noise none)
         present = {v.type for _, v in placed}
-        present_words = {w for t in present for n in type_names(t) for w in n.split()}
+        present_words = set().union(*(type_words(t) for t in present))
         # absent types that share no word with a present one ("jug" is no negative beside a milk jug)
-        absent = [t for t in types if t not in present
-                  and not present_words & {w for n in type_names(t) for w in n.split()}]
+        absent = [t for t in types if t not in present and not present_words & type_words(t)]
         for _ in range(int(rng.integers(1, 3))):
             eye = (rng.uniform(0.22, 0.48), rng.uniform(-0.3, 0.3), rng.uniform(0.36, 0.56))
             tgt = (rng.uniform(0.45, 0.6), rng.uniform(-0.1, 0.1), 0.0)
