@@ -92,7 +92,6 @@ class GuardInterceptor(grpc.aio.ServerInterceptor):
                 code = e.code
                 log.info("%s -> %s: %s", method, e.code.name, e.message)
                 st = e.to_status()
-                _drop_tracebacks(e)  # its frames hold the request's arrays: free them now, not at the next gc
                 await context.abort(st.code, st.details, st.trailing_metadata)
             except grpc.aio.AbortError:
                 code = context.code() or grpc.StatusCode.UNKNOWN  # type: ignore[assignment]
@@ -125,17 +124,6 @@ class GuardInterceptor(grpc.aio.ServerInterceptor):
 
         return grpc.unary_unary_rpc_method_handler(guarded, request_deserializer=None,
                                                    response_serializer=handler.response_serializer)
-
-
-def _drop_tracebacks(e: BaseException | None) -> None:
-    """Cut an answered error (and the errors it chains) from its traceback: the traceback's frames hold their
-    locals (decoded frames of tens of MB) in a reference cycle that only a full garbage collection frees, so
-    a run of refused requests would otherwise keep hundreds of MB alive."""
-    seen = set()
-    while e is not None and id(e) not in seen:
-        seen.add(id(e))
-        e.__traceback__ = None
-        e = e.__cause__ or e.__context__
 
 
 async def _refuse(request, context: grpc.aio.ServicerContext):

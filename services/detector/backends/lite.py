@@ -51,10 +51,11 @@ def above_plane(depth: np.ndarray, rng: np.random.Generator | None = None, iters
 
 
 class LiteDetector(lite.LiteBackendMixin, DetectorBackend):
-    """Scores: a component's mean probability (0.5-1) when it reaches the weights' calibrated
-    ``detector_min_score``; a component below it, or a best guess without any, is scored at ``GUESS_SCALE`` of
-    its score (< 0.05), so that the default acceptance threshold finds nothing (NOT_FOUND) for a prompt naming
-    nothing in view, while the message can say how close it came."""
+    """Scores: a component's mean probability (0.5-1) when the prompt's map passes the weights' calibrated gate
+    (its best component on the network's own map reaches ``detector_min_score``); otherwise every component, or
+    a best guess without any, is scored at ``GUESS_SCALE`` of its score (< 0.05), so that the default acceptance
+    threshold finds nothing (NOT_FOUND) for a prompt naming nothing in view, while the message can say how close
+    it came."""
 
     def warmup(self) -> None:
         self.detect(np.zeros((96, 128, 3), np.uint8), ["mug"])
