@@ -14,6 +14,7 @@ import numpy as np
 from anypart.errors import InvalidArgument
 from anypart.geometry import Intrinsics
 from anypart.v1 import common_pb2 as pb
+from anypart.wire import payload, unpack_varints
 
 MAX_SIDE = 8192  # pixels; larger images are rejected before any allocation
 MAX_PIXELS = 4096 * 3072  # width x height of any decoded image or mask (12.6 MP: 38 MB as RGB), read from its header
@@ -93,10 +94,12 @@ def _imdecode(data: bytes, flags: int, field: str) -> np.ndarray:
     return arr
 
 
-def decode_image(msg: pb.Image, field: str = "rgb") -> np.ndarray:
-    """An RGB uint8 H x W x 3 array from an Image message (raw pixels: a read-only view of the message's bytes)."""
+def decode_image(msg: pb.Image, field: str = "rgb", data: bytes | memoryview | None = None) -> np.ndarray:
+    """An RGB uint8 H x W x 3 array from an Image message (raw pixels: a read-only view of the message's bytes).
+    ``data``: the pixels when they were received apart from the message (:func:`anypart.wire.payload`)."""
     fmt = msg.format
-    data = msg.data  # one read: each read of a bytes field copies it
+    if data is None:
+        data = msg.data  # one read: each read of a bytes field copies it
     if not data:
         raise InvalidArgument("image data is empty", field=f"{field}.data")
     if fmt in (pb.PIXEL_FORMAT_PNG, pb.PIXEL_FORMAT_JPEG):
@@ -134,15 +137,16 @@ def encode_image(rgb: np.ndarray, fmt: int = pb.PIXEL_FORMAT_RGB8) -> pb.Image:
     return pb.Image(format=fmt, data=buf.tobytes(), width=w, height=h, channels=3)
 
 
-def image_size(msg: pb.Image, field: str = "rgb") -> tuple[int, int]:
-    """(height, width) of an image message from its header or fields, within the size bounds, without decoding."""
+def image_size(msg: pb.Image, field: str = "rgb", data: bytes | memoryview | None = None) -> tuple[int, int]:
+    """(height, width) of an image message from its header or fields, within the size bounds, without decoding
+    (``data`` as for :func:`decode_image`)."""
     if msg.format in (pb.PIXEL_FORMAT_RGB8, pb.PIXEL_FORMAT_GRAY8):
         _check_size(msg.width, msg.height, field)
         return msg.height, msg.width
     if msg.format not in (pb.PIXEL_FORMAT_PNG, pb.PIXEL_FORMAT_JPEG):
         raise InvalidArgument("format must be set (RGB8, GRAY8, PNG or JPEG)", field=f"{field}.format")
     try:
-        w, h = encoded_size(msg.data)
+        w, h = encoded_size(msg.data if data is None else data)
     except ValueError as e:
         raise InvalidArgument(f"could not read the encoded image's header: {e}", field=f"{field}.data") from None
     _check_size(w, h, field)
@@ -193,9 +197,10 @@ def decode_depth(msg: pb.DepthImage, field: str = "depth", data: bytes | bytearr
 
 
 def decode_image_and_depth(request, wants_depth: bool) -> tuple[np.ndarray, np.ndarray | None]:
-    """A Detect / Segment request's image, and its depth when the backend uses depth and one came (same size)."""
-    image = decode_image(request.image, "image")
-    data = request.depth.data if wants_depth and request.HasField("depth") else b""  # one read (each copies)
+    """A Detect / Segment request's image, and its depth when the backend uses depth and one came (same size);
+    the pixels as received (:func:`anypart.wire.payload`: views of the wire bytes under the servers' guard)."""
+    image = decode_image(request.image, "image", payload(request, "image.data"))
+    data = payload(request, "depth.data") if wants_depth and request.HasField("depth") else b""
     if not data:
         return image, None
     depth = decode_depth(request.depth, "depth", data)
@@ -283,6 +288,23 @@ def encode_transform(T: np.ndarray) -> pb.Transform:
     return pb.Transform(matrix=[float(v) for v in np.asarray(T, dtype=np.float64).reshape(16)])
 
 
+# ---------------------------------------------------------------- headers for frames sent by hand
+def image_header(image: np.ndarray) -> pb.Image:
+    """An RGB8 Image message without its pixels (:func:`anypart.wire.serialize_with` adds them as
+    ``"<field>.data"``)."""
+    h, w = image.shape[:2]
+    if image.ndim != 3 or image.shape[2] != 3 or image.dtype != np.uint8:
+        raise ValueError(f"expected H x W x 3 uint8 RGB, got {image.shape} {image.dtype}")
+    return pb.Image(format=pb.PIXEL_FORMAT_RGB8, width=w, height=h, channels=3)
+
+
+def depth_header(depth_m: np.ndarray) -> tuple[pb.DepthImage, np.ndarray]:
+    """A float32 DepthImage message without its pixels, and the little-endian float32 array to send as them."""
+    arr = np.ascontiguousarray(depth_m, dtype="<f4")
+    h, w = arr.shape
+    return pb.DepthImage(encoding=pb.DEPTH_ENCODING_FLOAT32, width=w, height=h, scale=1.0), arr
+
+
 # ---------------------------------------------------------------- masks
 def rle_encode(mask: np.ndarray) -> list[int]:
     """Row-major run lengths alternating off/on, starting with off."""
@@ -299,10 +321,17 @@ def rle_encode(mask: np.ndarray) -> list[int]:
 
 def rle_decode(counts, height: int, width: int) -> np.ndarray:
     """The mask of run lengths (off first); only the first run may be empty (an encoder never writes another),
-    so a mask has at most H x W + 1 runs, and at most MAX_MASK_RUNS are read."""
+    so a mask has at most H x W + 1 runs, and at most MAX_MASK_RUNS are read. ``counts``: a sequence, or the
+    packed varints as received (a memoryview: :func:`anypart.wire.payload`)."""
+    cap = min(MAX_MASK_RUNS, height * width + 1)
+    if isinstance(counts, memoryview):  # packed varints as received (anypart.wire): counted before decoding
+        try:
+            counts = unpack_varints(counts, cap)
+        except ValueError as e:
+            raise ValueError(f"run lengths: {e} (send such a mask as PNG)") from None
     n = len(counts)
-    if n > min(MAX_MASK_RUNS, height * width + 1):
-        raise ValueError(f"{n} run lengths: more than {min(MAX_MASK_RUNS, height * width + 1)} (send such a mask as PNG)")
+    if n > cap:
+        raise ValueError(f"{n} run lengths: more than {cap} (send such a mask as PNG)")
     runs = np.asarray(counts, dtype=np.int64)
     if n > 1 and not runs[1:].all():
         raise ValueError("a run length after the first is 0")
@@ -325,8 +354,9 @@ def encode_mask(mask: np.ndarray, encoding: int = pb.MASK_ENCODING_RLE) -> pb.Ma
     return pb.Mask(encoding=pb.MASK_ENCODING_RAW, data=mask.astype(np.uint8).tobytes(), width=w, height=h)
 
 
-def decode_mask(msg: pb.Mask, field: str = "mask", shape: tuple[int, int] | None = None) -> np.ndarray:
-    """A boolean H x W mask; ``shape`` (H, W) when it must match an image."""
+def decode_mask(msg: pb.Mask, field: str = "mask", shape: tuple[int, int] | None = None, counts=None) -> np.ndarray:
+    """A boolean H x W mask; ``shape`` (H, W) when it must match an image; ``counts``: the run lengths when they
+    were received apart from the message (:func:`anypart.wire.payload`)."""
     if msg.encoding == pb.MASK_ENCODING_PNG:
         data = msg.data  # one read: each read of a bytes field copies it
         if not data:
@@ -342,7 +372,7 @@ def decode_mask(msg: pb.Mask, field: str = "mask", shape: tuple[int, int] | None
             mask = np.frombuffer(data, np.uint8).reshape(msg.height, msg.width) > 0
         elif msg.encoding == pb.MASK_ENCODING_RLE:
             try:
-                mask = rle_decode(msg.counts, msg.height, msg.width)
+                mask = rle_decode(msg.counts if counts is None else counts, msg.height, msg.width)
             except ValueError as e:
                 raise InvalidArgument(str(e), field=f"{field}.counts") from None
         else:
@@ -353,5 +383,7 @@ def decode_mask(msg: pb.Mask, field: str = "mask", shape: tuple[int, int] | None
     return mask
 
 
-def has_mask(msg: pb.Mask) -> bool:
-    return bool(msg.data) or bool(msg.counts) or msg.encoding != pb.MASK_ENCODING_UNSPECIFIED
+def has_mask(msg: pb.Mask, counts=None) -> bool:
+    """Whether a mask was sent (``counts`` as for :func:`decode_mask`)."""
+    return (bool(msg.data) or bool(len(msg.counts if counts is None else counts))
+            or msg.encoding != pb.MASK_ENCODING_UNSPECIFIED)

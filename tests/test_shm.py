@@ -147,8 +147,7 @@ def test_large_frames_are_copied_off_the_event_loop(shm_dir, monkeypatch, use_sh
             return fn(*args, **kwargs)
         return wrapper
 
-    monkeypatch.setattr(st, "encode_depth", recording("encode_depth", st.encode_depth))
-    monkeypatch.setattr(st, "encode_image", recording("encode_image", st.encode_image))
+    monkeypatch.setattr(st, "serialize_with", recording("serialize_with", st.serialize_with))
     stages = st.GrpcStages(st.Endpoints("127.0.0.1:1", "127.0.0.1:1", "127.0.0.1:1"),
                            shm_dir=shm_dir if use_shm else None)
     if use_shm:
@@ -177,12 +176,13 @@ def test_large_frames_are_copied_off_the_event_loop(shm_dir, monkeypatch, use_sh
             await stages.detect("r", rgb, ["mug"], 5.0, depth=depth)
             big = depth.nbytes > st.LOOP_COPY_MAX_BYTES
             assert threads and all((t != loop_thread) is big for _, t in threads), (h, w, threads)
-            assert {n for n, _ in threads} == ({"shm.put", "encode_image", "encode_depth"} if use_shm
-                                               else {"encode_depth", "encode_image"})
+            assert {n for n, _ in threads} == ({"shm.put", "serialize_with"} if use_shm else {"serialize_with"})
         return loop_thread
 
     asyncio.run(main())
     prepare = sent[-2]
+    if isinstance(prepare, bytes):  # serialized by hand (anypart.wire.serialize_with)
+        prepare = st.grasp_pb2.PrepareSceneRequest.FromString(prepare)
     if use_shm:
         assert prepare.depth_shm_key and not prepare.depth.data
     else:

@@ -170,10 +170,15 @@ def _raw_call(address: str, raw: bytes, timeout: float) -> str:
             return e.code().name
 
 
-def bombs(address: str, orchestrator_pid: int) -> dict:
+def bombs(address: str, pids: dict[str, int]) -> dict:
     """Small requests that once bought large work (issue "Hardening, second round"): each one's status, time and
-    the orchestrator's resident-memory rise (its peak, VmHWM, against its resident memory before; MB) beside
-    the frame's decoded size (RGB + float32 depth, MB)."""
+    every server's resident-memory rise (its peak, VmHWM, against its resident memory before; MB; ``pids``:
+    server name -> process id) beside the frame's decoded size (RGB + float32 depth, MB). ``max_rise_ratio``:
+    the largest rise over the larger of the decoded frame and the bytes sent (target: at most 4); gRPC's
+    transport alone holds a received message about 2.9 times before any handler runs (a 13.4 MB message raised
+    an empty handler's peak by 38.5 MB here), so a request larger than its frame is measured against its bytes.
+    ``valid_640x480`` first: an ordinary request, the yardstick, which also takes each server's first-call
+    allocations out of the bombs' figures."""
     import cv2
 
     from anypart.codec import encode_depth
@@ -181,7 +186,7 @@ def bombs(address: str, orchestrator_pid: int) -> dict:
 
     rgb, depth, K, top = plane_and_box()
     base = AnyPartClient.build_request(rgb, depth, K, "box, top", mask=top)
-    cases = {}
+    cases = {"valid_640x480": (base.SerializeToString(), (rgb.nbytes + depth.nbytes) / 1e6)}
     # 1. a 16-bit RGBA PNG of 1600 x 1200 (a few hundred KB) with a matching depth: decoded within 4x the frame
     big = np.zeros((1200, 1600, 4), np.uint16)
     big[::7, ::5] = 40000
@@ -213,18 +218,22 @@ def bombs(address: str, orchestrator_pid: int) -> dict:
     cases["rle_2m_zero_runs"] = (r.SerializeToString(), rgb.nbytes / 1e6 + depth.nbytes / 1e6)
     out = {}
     for name, (raw, frame_mb) in cases.items():
-        try:  # reset the peak (VmHWM) to the current resident size, so the peak below is this request's
-            with open(f"/proc/{orchestrator_pid}/clear_refs", "w") as f:
-                f.write("5")
-        except OSError:
-            pass
-        rss0, _ = _rss_mb(orchestrator_pid)
+        rss0 = {}
+        for server, pid in pids.items():
+            try:  # reset the peak (VmHWM) to the current resident size, so the peak below is this request's
+                with open(f"/proc/{pid}/clear_refs", "w") as f:
+                    f.write("5")
+            except OSError:
+                pass
+            rss0[server] = _rss_mb(pid)[0]
         t0 = time.perf_counter()
         code = _raw_call(address, raw, 60.0)
         ms = (time.perf_counter() - t0) * 1000.0
-        _, hwm = _rss_mb(orchestrator_pid)
+        rise = {server: round(max(0.0, _rss_mb(pid)[1] - rss0[server]), 1) for server, pid in pids.items()}
         out[name] = {"code": code, "ms": round(ms, 1), "sent_kb": round(len(raw) / 1024, 1),
-                     "decoded_frame_mb": round(frame_mb, 1), "rss_rise_mb": round(max(0.0, hwm - rss0), 1)}
+                     "decoded_frame_mb": round(frame_mb, 1), "rss_rise_mb": rise,
+                     "max_rise_over_frame": round(max(rise.values()) / frame_mb, 2),
+                     "max_rise_ratio": round(max(rise.values()) / max(frame_mb, len(raw) / 1e6), 2)}
     return out
 
 
@@ -271,7 +280,7 @@ def run(n_fuzz: int = 10000, clients: int = 8, seconds: float = 60.0, grasp: str
 
     cluster = LocalCluster(grasp=grasp, port=0, ephemeral=True, env={"HF_HUB_OFFLINE": "1"}).start()
     try:
-        out = {"grasp_backend": grasp, "bombs": bombs(cluster.address, cluster.procs["orchestrator"].popen.pid),
+        out = {"grasp_backend": grasp, "bombs": bombs(cluster.address, {name: p.popen.pid for name, p in cluster.procs.items()}),
                "cancelled_storm": cancelled_storm(cluster.address),
                "fuzz": fuzz(cluster.address, n_fuzz, progress=progress),
                "load": load(cluster.address, clients, seconds)}

@@ -19,6 +19,8 @@ from anypart.errors import AnyPartError, Internal, InvalidArgument, ResourceExha
 from anypart.prompt import check_request_id
 from anypart.serving import metrics
 from anypart.serving.logs import REQUEST_ID
+from anypart.services import LARGE_FIELDS
+from anypart.wire import receiving, split_payloads
 
 log = logging.getLogger(__name__)
 
@@ -61,6 +63,7 @@ class GuardInterceptor(grpc.aio.ServerInterceptor):
         method = method_path.rsplit("/", 1)[-1]
         inner = handler.unary_unary
         deserialize = handler.request_deserializer
+        large = LARGE_FIELDS.get(method_path) if deserialize is not None else None
 
         async def guarded(raw, context: grpc.aio.ServicerContext):
             nbytes = len(raw)
@@ -72,9 +75,13 @@ class GuardInterceptor(grpc.aio.ServerInterceptor):
             counted = False
             try:
                 try:
-                    request = deserialize(raw) if deserialize is not None else raw
+                    payloads = {}
+                    if large is not None:  # its frames stay views of the wire bytes (anypart.wire)
+                        request, payloads = split_payloads(raw, *large)
+                    else:
+                        request = deserialize(raw) if deserialize is not None else raw
                     if deserialize is not None:
-                        raw = b""  # parsed: the wire bytes need not live as long as the call (size kept)
+                        raw = b""  # parsed (or viewed): this frame's reference goes (size kept)
                 except Exception as e:  # truncated, garbage, invalid UTF-8 in a string field
                     raise InvalidArgument(f"the request is not a valid {method} message ({type(e).__name__})",
                                           field="") from None
@@ -87,7 +94,8 @@ class GuardInterceptor(grpc.aio.ServerInterceptor):
                 self.inflight += 1
                 counted = True
                 metrics.RPC_INFLIGHT.labels(self.service).inc()
-                return await inner(request, context)
+                with receiving(request, payloads):
+                    return await inner(request, context)
             except AnyPartError as e:
                 code = e.code
                 log.info("%s -> %s: %s", method, e.code.name, e.message)

@@ -18,6 +18,7 @@ from anypart.serving.metrics import StageClock
 from anypart.serving.model import ModelServicer, model_host
 from anypart.serving.shm import check_directory, read_frame, shm_dir_from_env
 from anypart.v1 import common_pb2, grasp_pb2, grasp_pb2_grpc
+from anypart.wire import payload
 
 SERVICE = SERVICE_NAMES["grasp"]
 
@@ -39,9 +40,9 @@ class GraspServicer(grasp_pb2_grpc.GraspServiceServicer, ModelServicer):
         # each backend's own score otherwise (it measured better for antipodal: docs/benchmarks.md); or force one
         self.ranking = ranking or os.environ.get("ANYPART_GRASP_RANKING", "auto")
 
-    async def _scene(self, depth_msg, k_msg, shm_key: str = "", data: bytes | None = None):
-        """Decode and prepare a scene off the loop; the pixels from shared memory (``shm_key``), or ``data`` when
-        the caller has read the message's bytes already (each read of a bytes field copies it), or the message."""
+    async def _scene(self, depth_msg, k_msg, shm_key: str = "", data: bytes | memoryview | None = None):
+        """Decode and prepare a scene off the loop; the pixels from shared memory (``shm_key``), or ``data`` as
+        received (:func:`anypart.wire.payload`), or the message."""
         def decode_and_prepare():
             pixels = read_frame(self.shm_dir, shm_key, depth_nbytes(depth_msg), "depth_shm_key") if shm_key else data
             depth = decode_depth(depth_msg, "depth", pixels)
@@ -60,7 +61,8 @@ class GraspServicer(grasp_pb2_grpc.GraspServiceServicer, ModelServicer):
         if not request.request_id:
             raise InvalidArgument("request_id is required to key the prepared scene", field="request_id")
         with StageClock().time("prepare_scene"):
-            scene = await self._scene(request.depth, request.intrinsics, request.depth_shm_key)
+            scene = await self._scene(request.depth, request.intrinsics, request.depth_shm_key,
+                                      None if request.depth_shm_key else payload(request, "depth.data"))
         self.cache.put(request.request_id, scene)
         return grasp_pb2.PrepareSceneResponse(num_points=len(scene.points), prepare_ms=scene.prepare_ms)
 
@@ -69,7 +71,7 @@ class GraspServicer(grasp_pb2_grpc.GraspServiceServicer, ModelServicer):
         clock = StageClock()
         t0 = time.perf_counter()
         cached = False
-        inline = request.depth.data if request.HasField("depth") and not request.depth_shm_key else b""
+        inline = payload(request, "depth.data") if request.HasField("depth") and not request.depth_shm_key else b""
         if inline or (request.HasField("depth") and request.depth_shm_key):
             scene = await self._scene(request.depth, request.intrinsics, request.depth_shm_key, inline or None)
         else:

@@ -31,6 +31,7 @@ from anypart.serving.config import DEFAULT_MAX_MESSAGE_BYTES
 from anypart.orchestrator.stages import Deadline, GraspRequest, Stages
 from anypart.orchestrator.qualifiers import select
 from anypart.prompt import PartPrompt, check_request_id, parse_prompt
+from anypart.wire import payload
 from anypart.serving.metrics import StageClock
 from anypart.v1 import anypart_pb2, common_pb2
 
@@ -115,8 +116,12 @@ def decode_job(req: anypart_pb2.GraspPartRequest) -> GraspJob:
                       grasp_backend=o.grasp_backend)
     # every size from the headers first (rgb's header, depth's declared size and byte count, the intrinsics):
     # nothing is decoded for a request that fails any of them
-    h, w = image_size(req.rgb)
-    per_px = 4 if has_mask(req.provided_mask) else FRAME_BYTES_PER_PIXEL  # the Detect request carries RGB + depth
+    # the frames and mask runs as received (anypart.wire: views of the wire bytes under the guard)
+    rgb_data, depth_data = payload(req, "rgb.data"), payload(req, "depth.data")
+    counts = payload(req, "provided_mask.counts")
+    with_mask = has_mask(req.provided_mask, counts)
+    h, w = image_size(req.rgb, "rgb", rgb_data)
+    per_px = 4 if with_mask else FRAME_BYTES_PER_PIXEL  # the Detect request carries RGB + depth
     if h * w * per_px > MAX_FRAME_BYTES:  # it could not travel to the model services decoded
         raise InvalidArgument(f"a {w}x{h} frame decodes to {h * w * per_px / 1e6:.1f} MB for the model services, "
                               f"more than the {MAX_FRAME_BYTES / 1e6:.1f} MB one internal message may carry "
@@ -126,10 +131,10 @@ def decode_job(req: anypart_pb2.GraspPartRequest) -> GraspJob:
         raise InvalidArgument(f"depth is {req.depth.width}x{req.depth.height} but rgb is {w}x{h}; align them first",
                               field="depth")
     K = decode_intrinsics(req.intrinsics, "intrinsics", size=(h, w))
-    depth = decode_depth(req.depth, "depth")
-    rgb = decode_image(req.rgb, "rgb")
+    depth = decode_depth(req.depth, "depth", depth_data)
+    rgb = decode_image(req.rgb, "rgb", rgb_data)
     T_base_cam = decode_transform(req.t_base_cam, "t_base_cam")
-    provided_mask = decode_mask(req.provided_mask, "provided_mask", shape=(h, w)) if has_mask(req.provided_mask) else None
+    provided_mask = decode_mask(req.provided_mask, "provided_mask", shape=(h, w), counts=counts) if with_mask else None
     if provided_mask is not None and not provided_mask.any():
         raise InvalidArgument("provided mask is empty", field="provided_mask")
     if provided_mask is not None and int((provided_mask & (depth > 0)).sum()) < MIN_MASK_PIXELS:

@@ -17,7 +17,7 @@ from typing import Protocol
 import grpc
 import numpy as np
 
-from anypart.codec import decode_mask, encode_depth, encode_image, encode_intrinsics, encode_mask
+from anypart.codec import decode_mask, depth_header, encode_intrinsics, encode_mask, image_header
 from anypart.geometry import Intrinsics
 from anypart.detection import Detection
 from anypart.errors import Internal, DeadlineExceeded, FailedPrecondition, NotFound, Unavailable, from_rpc_error
@@ -25,7 +25,8 @@ from anypart.grasps import GraspSet, from_proto
 from anypart.serving.threads import to_thread_to_end
 from anypart.serving.config import DEFAULT_MAX_MESSAGE_BYTES, channel_options
 from anypart.serving.shm import SharedFrames
-from anypart.services import DESCRIBE, SERVICE_NAMES
+from anypart.services import DESCRIBE, SERVICE_NAMES, WireStub
+from anypart.wire import serialize_with
 from anypart.orchestrator.replicas import ReplicaSet
 from anypart.v1 import common_pb2, detector_pb2, grasp_pb2, segmenter_pb2
 
@@ -48,14 +49,18 @@ async def _copy(nbytes: int, fn, *args, cleanup=None, **kwargs):
     return fn(*args, **kwargs)
 
 
-async def _image_request(cls, image: np.ndarray, depth: np.ndarray | None, **fields):
-    """A Detect / Segment request: ``fields``, the image and, when given, the depth (built off the loop when
-    large, :func:`_copy`)."""
+async def _image_request(cls, image: np.ndarray, depth: np.ndarray | None, **fields) -> bytes:
+    """A Detect / Segment request, serialized: ``fields``, the image and, when given, the depth, each frame
+    copied once, into the wire bytes (:func:`~anypart.wire.serialize_with`; built off the loop when large,
+    :func:`_copy`)."""
     def build():
-        req = cls(image=encode_image(image), **fields)
+        req = cls(image=image_header(image), **fields)
+        payloads = [("image.data", image)]
         if depth is not None:
-            encode_depth(depth, out=req.depth)
-        return req
+            header, arr = depth_header(depth)
+            req.depth.CopyFrom(header)
+            payloads.append(("depth.data", arr))
+        return serialize_with(req, payloads)
 
     return await _copy(image.nbytes + (depth.nbytes if depth is not None else 0), build)
 
@@ -146,11 +151,11 @@ class GrpcStages:
 
         def grasp_stub(addr: str):
             ch = chan(addr, SERVICE_NAMES["grasp"])
-            return DESCRIBE["grasp"][0](ch), ch
+            return WireStub(ch, "grasp"), ch
 
         e = self.endpoints
         self._channels = [chan(e.detector, SERVICE_NAMES["detector"]), chan(e.segmenter, SERVICE_NAMES["segmenter"])]
-        self._detector, self._segmenter = (DESCRIBE[role][0](ch) for role, ch in
+        self._detector, self._segmenter = (WireStub(ch, role) for role, ch in
                                            zip(("detector", "segmenter"), self._channels))
         self._grasps = ReplicaSet(e.grasp, grasp_stub)
 
@@ -207,17 +212,20 @@ class GrpcStages:
         removed when the call returns), else inline; a grasp server that cannot read the frame gets it inline,
         and shared memory stays off from then on."""
         shm, key = self._shm, None
-        if shm is not None and depth.dtype == np.dtype("<f4"):
+        header, arr = depth_header(depth)
+        request.depth.CopyFrom(header)
+
+        async def inline() -> bytes:  # the request with the depth, serialized once (one copy of the frame)
+            return await _copy(arr.nbytes, serialize_with, request, [("depth.data", arr)])
+
+        if shm is not None:
             # a call cancelled mid-write removes the frame it wrote (cleanup), the finally below what it sent
-            key = await _copy(depth.nbytes, shm.put, depth, cleanup=lambda k: k and shm.drop(k))
-        if key is None:
-            await _copy(depth.nbytes, encode_depth, depth, out=request.depth)
-        else:
-            d = request.depth
-            d.encoding, d.height, d.width, d.scale = common_pb2.DEPTH_ENCODING_FLOAT32, *depth.shape, 1.0
+            key = await _copy(arr.nbytes, shm.put, arr, cleanup=lambda k: k and shm.drop(k))
+        if key is not None:
             request.depth_shm_key = key
         try:
-            return await self._grasp_call(method, request, timeout, scene_key, first)
+            return await self._grasp_call(method, request if key is not None else await inline(), timeout, scene_key,
+                                          first)
         except (NotFound, FailedPrecondition) as e:
             if key is None or e.reason not in _SHM_UNREADABLE:
                 raise
@@ -225,8 +233,7 @@ class GrpcStages:
                         e.reason, e.message)
             self._shm = None
             request.ClearField("depth_shm_key")
-            await _copy(depth.nbytes, encode_depth, depth, out=request.depth)
-            return await self._grasp_call(method, request, timeout, scene_key, first)
+            return await self._grasp_call(method, await inline(), timeout, scene_key, first)
         finally:
             if key is not None:
                 shm.drop(key)
