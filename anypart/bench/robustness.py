@@ -177,8 +177,9 @@ def bombs(address: str, pids: dict[str, int]) -> dict:
     the largest rise over the larger of the decoded frame and the bytes sent (target: at most 4); gRPC's
     transport alone holds a received message about 2.9 times before any handler runs (a 13.4 MB message raised
     an empty handler's peak by 38.5 MB here), so a request larger than its frame is measured against its bytes.
-    ``valid_640x480`` first: an ordinary request, the yardstick, which also takes each server's first-call
-    allocations out of the bombs' figures."""
+    Before them ``first_call``, an ordinary request on the fresh cluster (each server's one-time allocations:
+    imports, caches, first buffers; reported, not a case), then ``valid_640x480``, the same request again: the
+    yardstick. ``worst_ratio``: the largest ``max_rise_ratio`` of the cases."""
     import cv2
 
     from anypart.codec import encode_depth
@@ -217,7 +218,8 @@ def bombs(address: str, pids: dict[str, int]) -> dict:
     r.provided_mask.counts.extend([480 * 640] + [0] * 2_000_000)
     cases["rle_2m_zero_runs"] = (r.SerializeToString(), rgb.nbytes / 1e6 + depth.nbytes / 1e6)
     out = {}
-    for name, (raw, frame_mb) in cases.items():
+
+    def measure(name, raw, frame_mb):
         rss0 = {}
         for server, pid in pids.items():
             try:  # reset the peak (VmHWM) to the current resident size, so the peak below is this request's
@@ -234,7 +236,12 @@ def bombs(address: str, pids: dict[str, int]) -> dict:
                      "decoded_frame_mb": round(frame_mb, 1), "rss_rise_mb": rise,
                      "max_rise_over_frame": round(max(rise.values()) / frame_mb, 2),
                      "max_rise_ratio": round(max(rise.values()) / max(frame_mb, len(raw) / 1e6), 2)}
-    return out
+
+    measure("first_call", *cases["valid_640x480"])
+    first = out.pop("first_call")
+    for name, (raw, frame_mb) in cases.items():
+        measure(name, raw, frame_mb)
+    return {"first_call": first, "cases": out, "worst_ratio": max(v["max_rise_ratio"] for v in out.values())}
 
 
 def cancelled_storm(address: str, n: int = 16, deadline_s: float = 0.05) -> dict:

@@ -101,6 +101,7 @@ def bench_robustness(n_fuzz: int = typer.Option(10000, help="fuzzed GraspPart re
     with progress(every=500) as prog:
         task = prog.add_task("fuzzing", total=n_fuzz)
         res = run(n_fuzz, clients, seconds, grasp, progress=lambda i: prog.update(task, completed=i))
+    res.update(command="anypart bench robustness --json", code=_code_version())
     print(json.dumps(res) if as_json else json.dumps(res, indent=1))
 
 
