@@ -97,6 +97,7 @@ def bench_robustness(n_fuzz: int = typer.Option(10000, help="fuzzed GraspPart re
                      grasp: str = typer.Option("antipodal"), as_json: bool = typer.Option(False, "--json")):
     """Fuzz, load with shared request ids (answers checked), peak memory per server, against a local cluster."""
     from anypart.bench.robustness import run
+    from anypart.cli.sim import _code_version
 
     with progress(every=500) as prog:
         task = prog.add_task("fuzzing", total=n_fuzz)
