@@ -26,6 +26,7 @@ import numpy as np
 from anypart.errors import AnyPartError
 from anypart.geometry import backproject, box_iou, iou, look_at, transform_points
 from anypart.robot import outcomes
+from anypart.robot.calibration import mounted_with_error
 from anypart.robot.camera import CameraSpec
 from anypart.robot.depth_sensor import DepthNoise
 from anypart.robot.errors import RobotError
@@ -312,6 +313,12 @@ class TrialConfig:
     view3d: str = "failures"  # write a 3D view (HTML, anypart.view3d) of: failures, all trials or none
     instructions: bool = False  # say each (object, part) as an instruction (INSTRUCTION_TEMPLATES) instead of fields
     regrasp: bool = False  # robust protocol: after a grasp the hand feels empty, re-observe and try once more
+    # the camera's mount on the hand as the robot believes it (a hand-eye calibration,
+    # anypart.robot.calibration.load_hand_eye); None: the nominal mount (camera.default_T_hand_cam)
+    T_hand_cam: np.ndarray | None = None
+    mount_error_mm: float = 0.0  # the simulated camera's true mount: the nominal one moved this far ...
+    mount_error_deg: float = 0.0  # ... and turned this much (directions from mount_seed: calibration.mounted_with_error)
+    mount_seed: int = 0
 
     def validate(self) -> "TrialConfig":
         if self.protocol not in PROTOCOLS:
@@ -322,6 +329,15 @@ class TrialConfig:
             raise TrialConfigError(f"view3d must be one of {VIEW3D}, got {self.view3d!r}")
         if self.regrasp and self.protocol != "robust":
             raise TrialConfigError("a re-grasp belongs to the robust protocol (the paper's tries its top grasp once)")
+        if not (0.0 <= self.mount_error_mm <= 50.0 and 0.0 <= self.mount_error_deg <= 10.0):
+            raise TrialConfigError("mount errors must lie in [0, 50] mm and [0, 10] degrees")
+        if self.T_hand_cam is not None:
+            from anypart.robot.panda import validate_pose
+
+            try:
+                self.T_hand_cam = validate_pose(np.asarray(self.T_hand_cam, np.float64))
+            except ValueError as e:
+                raise TrialConfigError(f"T_hand_cam: {e}") from None
         self.world.validate()
         return self
 
@@ -347,11 +363,15 @@ class TrialRunner:
         self.config = (config or TrialConfig()).validate()
         self.kin = PandaKinematics()
         self.body = PandaBody(self.config.world)
-        T_hand_cam = CameraSpec().T_hand_cam
+        # the robot's own belief about its camera's mount (never the simulator's): aims the views, places frames
+        cfg = self.config
+        self.T_hand_cam = cfg.T_hand_cam if cfg.T_hand_cam is not None else CameraSpec().T_hand_cam
+        # where the simulator mounts the camera (renders from; the robot never reads it)
+        self._true_T_hand_cam = mounted_with_error(cfg.mount_error_mm, cfg.mount_error_deg, cfg.mount_seed)
         self.view_qs = []
         for eye, tgt in self.config.views:
             try:
-                self.view_qs.append(view_q(self.kin, T_hand_cam, eye, tgt))
+                self.view_qs.append(view_q(self.kin, self.T_hand_cam, eye, tgt))
             except RobotError as e:
                 raise TrialConfigError(f"observation view {eye} -> {tgt} is not reachable: {e}") from e
 
@@ -362,7 +382,7 @@ class TrialRunner:
         rec = TrialRecord(spec.trial_id, spec.scene, spec.target, spec.part, outcomes.NO_GRASP, self.perception,
                           self.grasp_backend, protocol=self.config.protocol,
                           depth_noise=self.config.depth_noise.name, group=self.library[spec.target].group)
-        world = SimWorld(seed=spec.seed)
+        world = SimWorld(seed=spec.seed, camera=CameraSpec(T_hand_cam=self._true_T_hand_cam))
         self._seen: dict = {}
         try:
             rec = self._run(world, spec, rec)
@@ -402,6 +422,10 @@ class TrialRunner:
             world.reset_arm(q)
             world.settle(30)
             f = world.capture()
+            # where the camera was: the robot's encoders, its model and its hand-eye calibration (the
+            # simulator's own camera pose stays out of every decision)
+            f["q"] = world.q()  # the arm's joint state at the capture (its encoders)
+            f["T_base_cam"] = self.kin.frame_pose(f["q"], "panda_hand") @ self.T_hand_cam
             f["depth"] = noise.apply(f["depth"], f["K"].fx, f["K"].fy, rng)
             frames.append(f)
         return frames

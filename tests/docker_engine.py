@@ -3,7 +3,7 @@
 No Docker Hub here: the base image is a Debian bookworm rootfs from debootstrap, imported with
 ``docker import``; images are built offline (``--network none``) from a wheelhouse prepared on the host.
 The rootfs, the wheelhouse and the engine's data root are cached under $ANYPART_DOCKER_CACHE (default
-/tmp/anypart-docker-cache/<hash of pyproject.toml>), so a second run only rebuilds what changed.
+/tmp/anypart-docker-cache/<hash of the images' requirements>), so a second run only rebuilds what changed.
 
 Disk: the engine uses overlay2 where the kernel allows it (layers shared, ~4 GB for the whole test) and
 falls back to vfs (every layer and every container a full copy of its image: tens of GB). Caches of other
@@ -39,7 +39,9 @@ def why_not() -> str | None:
 
 
 def cache_dir() -> pathlib.Path:
-    key = hashlib.sha256((ROOT / "pyproject.toml").read_bytes()).hexdigest()[:12]
+    # keyed by what the images install (the base dependencies and the service extras), so an edit elsewhere
+    # in pyproject.toml (a robot-side extra) does not throw the built layers away
+    key = hashlib.sha256(_service_requirements().encode()).hexdigest()[:12]
     d = pathlib.Path(os.environ.get("ANYPART_DOCKER_CACHE", str(CACHE_ROOT / key)))
     if "ANYPART_DOCKER_CACHE" not in os.environ and CACHE_ROOT.is_dir():
         for old in CACHE_ROOT.iterdir():  # caches of an older lock file: never used again

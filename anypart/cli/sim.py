@@ -76,6 +76,11 @@ def sim_trials(
                                                                     "instruction (anypart.robot.trials.INSTRUCTION_TEMPLATES)"),
     regrasp: bool = typer.Option(False, "--regrasp", help="robust protocol: when the hand reads empty after the lift, "
                                                           "observe again and try once more (first try recorded)"),
+    hand_eye: Optional[str] = typer.Option(None, help="the camera mount the robot believes: a JSON file of "
+                                                      "`anypart calibrate hand-eye --out` (default: the nominal mount)"),
+    mount_error_mm: float = typer.Option(0.0, help="the simulated camera's true mount: the nominal one moved this far, mm"),
+    mount_error_deg: float = typer.Option(0.0, help="... and turned this much, degrees (directions: "
+                                                    "anypart.robot.calibration.mounted_with_error, seed 0)"),
     out_dir: str = typer.Option("out/trials"),
     server: Optional[str] = typer.Option(None, help="use a running cluster instead of starting one"),
     as_json: bool = typer.Option(False, "--json", help="last line: one JSON summary"),
@@ -93,6 +98,7 @@ def sim_trials(
     from anypart.robot.trials import (DEFAULT_VIEWS, TrialConfig, TrialConfigError, TrialRunner, append_record,
                                       distractor_library, load_done, multi_object_trials, sankey_png,
                                       single_object_trials, summarise, validate_trials)
+    from anypart.robot.errors import RobotError
     from anypart.robot.world_model import WorldModelConfig
 
     if scenes not in ("single", "multi", "both"):
@@ -103,10 +109,16 @@ def sim_trials(
         if views:
             with open(views) as f:
                 view_list = tuple((tuple(map(float, e)), tuple(map(float, t))) for e, t in json.load(f))
+        T_hand_cam = None
+        if hand_eye:
+            from anypart.robot.calibration import load_hand_eye
+
+            T_hand_cam = load_hand_eye(hand_eye)
         cfg = TrialConfig(protocol=protocol, depth_noise=noise, views=view_list, view3d=view3d, instructions=instructions,
-                          regrasp=regrasp,
+                          regrasp=regrasp, T_hand_cam=T_hand_cam, mount_error_mm=mount_error_mm,
+                          mount_error_deg=mount_error_deg,
                           world=WorldModelConfig(unobserved=unobserved, table_height_m=table_height)).validate()
-    except (ValueError, OSError, TypeError) as e:
+    except (ValueError, OSError, TypeError, RobotError) as e:  # TrialConfigError and CalibrationError among them
         raise typer.BadParameter(str(e)) from e
     objects_tag = "shipped" if not objects else os.path.basename(os.path.normpath(objects))
     variant_seed = seed if variant_seed is None else variant_seed
@@ -149,7 +161,10 @@ def sim_trials(
                    "unobserved": unobserved, "table_height_m": table_height,
                    "views": [list(map(list, v)) for v in cfg.views], "grasp_ranking": grasp_ranking,
                    "top_k": cfg.top_k, "max_candidates": cfg.max_candidates, "hold_s": cfg.hold_s,
-                   "lift_m": LIFT_M, "success_clearance_m": LIFT_SUCCESS_M, "code": _code_version()}
+                   "lift_m": LIFT_M, "success_clearance_m": LIFT_SUCCESS_M,
+                   "mount_error_mm": mount_error_mm, "mount_error_deg": mount_error_deg,
+                   "T_hand_cam": None if T_hand_cam is None else [[round(float(v), 8) for v in row] for row in T_hand_cam],
+                   "code": _code_version()}
     os.makedirs(out_dir, exist_ok=True)
     cluster = None
     if server is None:
