@@ -4,13 +4,13 @@ inside its commands, so ``anypart --help`` and the cluster commands need no torc
     anypart serve | up | grasp | demo       the cluster and a request
     anypart resolve "TEXT"                  an instruction to object, part and task (no cluster)
     anypart tokens                          the deployments' bearer tokens (deploy/.env)
-    anypart models | sim | bench | train | calibrate    command groups (``anypart GROUP --help``)
+    anypart models | sim | bench | train | calibrate | robot    command groups (``anypart GROUP --help``)
 """
 from __future__ import annotations
 
 import typer
 
-from anypart.cli import bench, calibrate, cluster, grasp, models, resolve, sim, tokens, train
+from anypart.cli import bench, calibrate, cluster, grasp, models, resolve, robot, sim, tokens, train
 
 app = typer.Typer(add_completion=False, no_args_is_help=True,
                   help="AnyPart: open-vocabulary part-based grasping as a gRPC cluster.")
@@ -25,6 +25,7 @@ app.add_typer(sim.app, name="sim")
 app.add_typer(bench.app, name="bench")
 app.add_typer(train.app, name="train")
 app.add_typer(calibrate.app, name="calibrate")
+app.add_typer(robot.app, name="robot")
 
 
 def main() -> None:
