@@ -88,13 +88,13 @@ def test_a_dry_run_moves_nothing_and_writes_the_view(lite_cluster, demo_cell, tm
 
 
 def test_a_view_whose_path_crosses_an_observed_object_is_skipped_and_recorded(lite_cluster, demo_cell, tmp_path):
-    """The second view puts the camera inside the mug seen from the first: its path enters what the robot
-    observed, so it is skipped with the reason and the run goes on."""
+    """The second view puts the camera right above the mug seen from the first, its hand in the mug: that path
+    enters what the robot observed, so the view is skipped with the reason and the run goes on."""
     from anypart.client import AnyPartClient
     from anypart.robot.trials import DEFAULT_VIEWS
 
     world, robot, camera = demo_cell
-    inside = ((0.50, 0.0, 0.06), (0.75, 0.0, 0.03))
+    inside = ((0.53, 0.0, 0.19), (0.53, 0.0, 0.0))
     cfg = CellConfig(views=(DEFAULT_VIEWS[0], inside))
     with AnyPartClient(lite_cluster, timeout_s=120) as client:
         rec = Recorder(str(tmp_path / "rec"))
