@@ -361,7 +361,7 @@ def test_internal_services_accept_only_the_orchestrators_token():
             assert len(c.grasp_part(rgb, depth, K, "box, top", mask=top, timeout=30).grasps)
         with grpc.insecure_channel(g.address) as ch:
             with pytest.raises(grpc.RpcError) as e:
-                grasp_pb2_grpc.GraspServiceStub(ch).PredictGrasps(grasp_pb2.PredictGraspsRequest(request_id="x"),
+                grasp_pb2_grpc.GraspServiceStub(ch).PredictGrasps(grasp_pb2.PredictGraspsRequest(scene_key="x"),
                                                                   timeout=10)
         assert e.value.code() == grpc.StatusCode.UNAUTHENTICATED
     finally:

@@ -87,7 +87,7 @@ def test_the_grasp_server_prepares_normals_only_for_the_quality_ranking():
         servicer = GraspServicer(AntipodalBackend(), ranking=ranking, shm_dir="")
         servicer.backend.load()
         servicer.ready = True
-        req = grasp_pb2.PrepareSceneRequest(request_id="r", depth=encode_depth(s.depth),
+        req = grasp_pb2.PrepareSceneRequest(scene_key="r", depth=encode_depth(s.depth),
                                             intrinsics=encode_intrinsics(s.K))
         asyncio.run(servicer.PrepareScene(req, None))
         assert (servicer.cache.get("r")._normals is not None) is has_normals, ranking

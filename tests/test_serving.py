@@ -193,7 +193,7 @@ def test_predict_without_a_prepared_scene_is_not_found_then_inline_works(cluster
         stub = grasp_pb2_grpc.GraspServiceStub(ch)
         from anypart.codec import encode_mask
 
-        req = grasp_pb2.PredictGraspsRequest(request_id="nope", part_mask=encode_mask(s.mask("handle")))
+        req = grasp_pb2.PredictGraspsRequest(scene_key="nope", part_mask=encode_mask(s.mask("handle")))
         with pytest.raises(grpc.RpcError) as e:
             stub.PredictGrasps(req, timeout=10)
         assert e.value.code() == grpc.StatusCode.NOT_FOUND

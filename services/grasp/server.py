@@ -58,12 +58,12 @@ class GraspServicer(grasp_pb2_grpc.GraspServiceServicer, ModelServicer):
 
     async def PrepareScene(self, request, context):
         self.require_ready()
-        if not request.request_id:
-            raise InvalidArgument("request_id is required to key the prepared scene", field="request_id")
+        if not request.scene_key:
+            raise InvalidArgument("scene_key is required to key the prepared scene", field="scene_key")
         with StageClock().time("prepare_scene"):
             scene = await self._scene(request.depth, request.intrinsics, request.depth_shm_key,
                                       None if request.depth_shm_key else payload(request, "depth.data"))
-        self.cache.put(request.request_id, scene)
+        self.cache.put(request.scene_key, scene)
         return grasp_pb2.PrepareSceneResponse(num_points=len(scene.points), prepare_ms=scene.prepare_ms)
 
     async def PredictGrasps(self, request, context):
@@ -75,9 +75,9 @@ class GraspServicer(grasp_pb2_grpc.GraspServiceServicer, ModelServicer):
         if inline or (request.HasField("depth") and request.depth_shm_key):
             scene = await self._scene(request.depth, request.intrinsics, request.depth_shm_key, inline or None)
         else:
-            scene = self.cache.get(request.request_id) if request.request_id else None
+            scene = self.cache.get(request.scene_key) if request.scene_key else None
             if scene is None:
-                raise NotFound(f"no prepared scene for request id {request.request_id!r} on this replica; "
+                raise NotFound(f"no prepared scene for key {request.scene_key!r} on this replica; "
                                "call PrepareScene first or send depth and intrinsics inline",
                                reason="SCENE_NOT_FOUND")
             cached = True

@@ -239,7 +239,7 @@ class GrpcStages:
                 shm.drop(key)
 
     async def prepare_scene(self, scene_key, depth, K, timeout):
-        req = grasp_pb2.PrepareSceneRequest(request_id=scene_key, intrinsics=encode_intrinsics(K))
+        req = grasp_pb2.PrepareSceneRequest(scene_key=scene_key, intrinsics=encode_intrinsics(K))
         addr, _ = await self._grasp_call_with_depth("PrepareScene", req, depth, timeout, scene_key)
         self._prepared_on[scene_key] = addr  # where PredictGrasps must go (its first choice was maybe down)
         while len(self._prepared_on) > 4096:  # requests that never predicted (failed perception): forget the oldest
@@ -257,7 +257,7 @@ class GrpcStages:
         return decode_mask(r.mask, "segmenter.mask", shape=crop.shape[:2]), float(r.score)
 
     async def predict(self, scene_key, mask, request, timeout, depth=None, K=None):
-        req = grasp_pb2.PredictGraspsRequest(request_id=scene_key, part_mask=encode_mask(mask), options=grasp_pb2.GraspOptions(
+        req = grasp_pb2.PredictGraspsRequest(scene_key=scene_key, part_mask=encode_mask(mask), options=grasp_pb2.GraspOptions(
             top_k=request.top_k, mode=request.mode, seed=request.seed))
         prepared_on = self._prepared_on.pop(scene_key, None)
         try:
