@@ -125,9 +125,8 @@ class LiteBackendMixin:
 
     default_model_id = MODEL_ID
     uses_depth = True  # the server passes the request's depth (DetectRequest / SegmentRequest .depth) when present
-    # a 0.57 M-parameter net on 128 x 96: a second torch thread costs more than it gives, and beside the grasp
-    # server's scene preparation it doubled the detect time (measured: 47 ms at 1 thread, 97-159 ms at 2, in the
-    # local cluster's end-to-end benchmark on 2 cores)
+    # a small net on 128 x 96: a second torch thread costs more than it gives, and competes with the grasp
+    # server's scene preparation on a 2-core machine (docs/benchmarks.md, Latency)
     preferred_threads = 1
 
     def weights_present(self) -> bool:

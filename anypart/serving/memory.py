@@ -2,12 +2,10 @@
 
 A grasp request allocates and frees tens of arrays of 1-10 MB (a 640 x 480 frame's points, normals, voxel keys)
 in worker threads. With glibc's defaults each of them is its own ``mmap`` (or the freed top of the heap is
-returned to the kernel at once), so every request page-faults its arrays in again: measured ad hoc on the
-2-core machine, the antipodal planner's served call took 176 ms of CPU (207 ms wall) against 158 ms for the same
-call in a plain process, 11 ms of the difference in the kernel. Keeping freed memory in the process (a fixed
-mmap threshold of 32 MiB, glibc's largest, and a trim threshold of 256 MiB) made the served call equal the plain
-one (153 ms CPU, 178 ms wall). The benchmark's figures, on and off: ``docs/results/bench/latency.json`` and
-``latency_ablation.json`` (docs/benchmarks.md, Latency).
+returned to the kernel at once), so every request page-faults its arrays in again, and a served call costs more
+CPU than the same call in a plain process. Keeping freed memory in the process (a fixed mmap threshold of 32 MiB,
+glibc's largest, and a trim threshold of 256 MiB) removes that difference. The benchmark's figures, on and off:
+``docs/results/bench/latency.json`` and ``latency_ablation.json`` (docs/benchmarks.md, Latency).
 
 The price: a server's resident memory stays near its peak between requests instead of falling back (the peak
 itself, ``VmHWM`` in the benchmarks' JSON, is what bounds it). The standard glibc variables
@@ -28,8 +26,7 @@ TRIM_THRESHOLD_BYTES = 256 * 1024 * 1024  # freed memory at a heap's top kept up
 _OPERATOR_VARIABLES = ("MALLOC_MMAP_THRESHOLD_", "MALLOC_TRIM_THRESHOLD_", "GLIBC_TUNABLES")
 # The orchestrator does no maths but holds whole frames: every frame-sized buffer is its own mapping, returned to
 # the kernel when freed (a fixed threshold: glibc's dynamic one rises after the first large free, and then each
-# worker thread's arena keeps a frame). Measured ad hoc: eight 1600 x 1200 frames decoded in eight threads left
-# 171 MB resident with glibc's defaults, 85 MB with this (the process idles at 82 MB).
+# worker thread's arena keeps a frame, so concurrent large frames would stay resident).
 ORCHESTRATOR_MMAP_THRESHOLD_BYTES = 128 * 1024
 ORCHESTRATOR_TRIM_THRESHOLD_BYTES = 128 * 1024
 

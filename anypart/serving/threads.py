@@ -10,8 +10,7 @@ library taking every core:
   ``anypart serve --threads N`` or ``ANYPART_THREADS`` overrides it.
 - ``blas``: numpy / scipy BLAS (OpenBLAS) threads, always 1: their calls here are small matrices, where a second
   thread costs more than it gives, and a BLAS pool that shares a core with another busy process stalls every
-  call on its slower thread (measured: the antipodal planner's predict 87 ms on an idle machine, 289 ms in the
-  cluster with one core busy at 2 BLAS threads; see docs/benchmarks.md, Latency).
+  call on its slower thread (docs/benchmarks.md, Latency).
 
 gRPC's own threads (the completion-queue poller) and the one model thread per server (``serving.model``) are
 not counted: they wait rather than compute.

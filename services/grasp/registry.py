@@ -15,9 +15,8 @@ GRASP_BACKENDS.register("anygrasp", "anypart.grasp.backends.anygrasp:AnyGraspBac
                         "AnyGrasp SDK (licensed) with the paper's mask post-filter")
 
 
-# The backend that measured best on held-out variants (README, "Grasp backends"): `anypart bench grasp`'s open-loop
-# runs on seed-4 variants, success of the top grasp: antipodal 97.0 %, hybrid 84.8 %, contact-graspnet 78.8 %;
-# antipodal is also the fastest (stage medians there 80 ms vs 295 / 563 ms for contact-graspnet / hybrid).
+# The backend that measured best on held-out variants and is the fastest: `anypart bench grasp --json`
+# (docs/benchmarks.md, "Grasp backends", with its JSON under docs/results).
 DEFAULT_GRASP = "antipodal"
 
 

@@ -33,11 +33,8 @@ from anypart.v1 import common_pb2, detector_pb2, grasp_pb2, segmenter_pb2
 log = logging.getLogger(__name__)
 _SHM_UNREADABLE = ("SHM_NOT_FOUND", "SHM_DISABLED")  # a grasp server that cannot read our frames
 # Frames larger than this are copied into requests (and into shared memory) in a worker thread, not on the event
-# loop every request shares. Measured here: a 640x480 depth encodes in 0.9 ms (0.4 ms into shared memory), where
-# a thread hop would cost more than it saves; a 4096x2048 frame (uint16 depth fits the default 16 MiB message)
-# took 38 ms to encode its depth as float32 and 24 ms for its RGB, the largest the codec admits (12.6 MP, with a
-# raised message limit) 60 ms, 21 ms into shared memory and 42 ms: each would hold every other caller's request
-# on this loop that long.
+# loop every request shares: a 640x480 frame's copy is shorter than a thread hop, the largest frames' copies take
+# tens of milliseconds that would hold every other caller's request on this loop.
 LOOP_COPY_MAX_BYTES = 4 << 20
 
 
