@@ -7,16 +7,18 @@ wire bytes before parsing (:func:`split_payloads`: the rest of the message is pa
 read-only views of those wire bytes for the call (:func:`receiving`); handlers read a frame with
 :func:`payload`, which falls back to the message's field when nothing was split (a direct call, a test).
 
-The split walks only the top-level fields and, inside the named message fields, their fields; a message with
-more than ``MAX_WALK_FIELDS`` fields at either level is parsed the ordinary way instead (C speed, copies), so a
-request of many tiny fields cannot make this walk slow.
+The split walks only the top-level fields and, inside the named message fields, their fields; past
+``MAX_WALK_FIELDS`` fields in all (both levels together) or ``MAX_SPLIT_OCCURRENCES`` occurrences of the named
+message fields the message is parsed the ordinary way instead (C speed, copies), so the walk costs at most a few
+milliseconds whatever the request (a request of many tiny fields cannot make it slow).
 """
 from __future__ import annotations
 
 import contextlib
 import contextvars
 
-MAX_WALK_FIELDS = 4096  # fields walked per level before falling back to the ordinary parse
+MAX_WALK_FIELDS = 4096  # fields walked in all (every level) before falling back to the ordinary parse
+MAX_SPLIT_OCCURRENCES = 8  # occurrences of the named message fields before falling back to the ordinary parse
 
 _RECEIVED: contextvars.ContextVar[tuple[object, dict[str, memoryview]] | None] = contextvars.ContextVar(
     "anypart_received_payloads", default=None)
@@ -49,17 +51,30 @@ def _encode_varint(n: int) -> bytes:
             return bytes(out)
 
 
-def _fields(buf: memoryview):
-    """(field number, wire type, start of the field, end of its key, start of its value, end) for each field of
-    ``buf`` (a length-delimited value starts after its length)."""
-    i, n, count = 0, len(buf), 0
-    while i < n:
-        count += 1
-        if count > MAX_WALK_FIELDS:
+class _Budget:
+    """Fields walked by one split, over every level together (the walk stops at MAX_WALK_FIELDS in all)."""
+
+    def __init__(self, limit: int = MAX_WALK_FIELDS):
+        self.left = limit
+
+    def take(self) -> None:
+        self.left -= 1
+        if self.left < 0:
             raise _Fallback
+
+
+def _fields(buf: memoryview, budget: _Budget):
+    """(field number, wire type, start of the field, end of its key, start of its value, end) for each field of
+    ``buf`` (a length-delimited value starts after its length). Keys and lengths longer than 5 bytes or a length
+    of 2 GiB and more are refused, as protobuf refuses them."""
+    i, n = 0, len(buf)
+    while i < n:
+        budget.take()
         start = i
         key, i = _varint(buf, i)
         key_end = i
+        if key_end - start > 5 or key >> 3 == 0:
+            raise ValueError("a field key longer than 5 bytes or of field number 0")
         number, wire_type = key >> 3, key & 7
         if wire_type == 0:
             _, end = _varint(buf, i)
@@ -68,7 +83,10 @@ def _fields(buf: memoryview):
         elif wire_type == 5:
             end = i + 4
         elif wire_type == 2:
+            at = i
             length, i = _varint(buf, i)
+            if i - at > 5 or length >= 1 << 31:
+                raise ValueError("a length longer than 5 bytes or of 2 GiB and more")
             end = i + length
         else:  # groups: not in our protos; the ordinary parser decides
             raise _Fallback
@@ -93,17 +111,22 @@ def split_payloads(raw: bytes, cls, paths: tuple[str, ...]):
         if inner.is_repeated:
             repeated.add(path)
     buf = memoryview(raw).toreadonly()
+    budget = _Budget()
     try:
         kept: list = []
         found: dict[str, memoryview] = {}
-        for number, wire_type, start, key_end, value, end in _fields(buf):
+        occurrences = 0
+        for number, wire_type, start, key_end, value, end in _fields(buf, budget):
             inner_paths = outer_fields.get(number) if wire_type == 2 else None
             if inner_paths is None:
                 kept.append(buf[start:end])
                 continue
+            occurrences += 1
+            if occurrences > MAX_SPLIT_OCCURRENCES:  # a frame's message field sent again and again: protobuf's parse
+                raise _Fallback
             sub = buf[value:end]
             sub_kept = []
-            for inner, inner_type, s_start, _, s_value, s_end in _fields(sub):
+            for inner, inner_type, s_start, _, s_value, s_end in _fields(sub, budget):
                 if inner in inner_paths:
                     path = inner_paths[inner]
                     # a bytes field or one packed run of a repeated scalar; anything else (unpacked elements,
@@ -145,8 +168,9 @@ def serialize_with(msg, payloads: list[tuple[str, object]]) -> bytes:
 
 
 def unpack_varints(view, max_count: int):
-    """A packed run of unsigned varints (at most 5 bytes each) as uint64, decoded with numpy; ValueError when it
-    holds more than ``max_count`` of them (counted before any is decoded) or is malformed."""
+    """A packed run of uint32 varints as uint64, decoded with numpy; ValueError when it holds more than
+    ``max_count`` of them (counted before any is decoded), a varint longer than 5 bytes or a value of 2^32 or
+    more (protobuf accepts those and truncates them: stricter here), or is malformed."""
     import numpy as np
 
     b = np.frombuffer(view, np.uint8)
@@ -168,6 +192,9 @@ def unpack_varints(view, max_count: int):
         if not m.any():
             break
         out[m] |= (b[starts[m] + k] & 0x7F).astype(np.uint64) << np.uint64(7 * k)
+    if len(out) and int(out.max()) >= 1 << 32:
+        # protobuf would keep the low 32 bits of such a uint32: refused instead (no mask has such a run)
+        raise ValueError("a value of 2^32 or more in a uint32 field")
     return out
 
 

@@ -38,7 +38,7 @@ def _rebuilt(msg, payloads):
         if isinstance(field, bytes):
             setattr(getattr(out, outer), inner, bytes(view))
         else:
-            field.extend(int(v) & 0xFFFFFFFF for v in wire.unpack_varints(view, 1 << 30))
+            field.extend(int(v) for v in wire.unpack_varints(view, 1 << 30))
     return out
 
 
@@ -101,7 +101,7 @@ def test_split_payloads_refuses_what_protobuf_refuses():
     cls, paths = LARGE_FIELDS["/anypart.v1.AnyPartService/GraspPart"]
     raw = _grasp_part(1).SerializeToString()
     rng = np.random.default_rng(0)
-    agreed = 0
+    agreed = stricter = 0
     for k in range(400):
         b = bytearray(raw)
         cut = int(rng.integers(1, len(b)))
@@ -125,7 +125,39 @@ def test_split_payloads_refuses_what_protobuf_refuses():
         elif mine is not None:
             assert mine == ref, k
             agreed += 1
+        else:
+            stricter += 1  # refused here, accepted by protobuf (a mask run of 2^32 or more, which it truncates)
     assert agreed > 50  # the comparison ran on many accepted messages, not only on refusals
+    assert stricter <= 0.05 * (agreed + stricter), (stricter, agreed)
+
+
+def test_overlong_keys_and_lengths_are_refused_as_protobuf_refuses_them():
+    cls, paths = LARGE_FIELDS["/anypart.v1.DetectorService/Detect"]
+    ok = detector_pb2.DetectRequest(request_id="x").SerializeToString()  # field 1 (request_id), length 1, "x"
+    padded_key = bytes([ok[0] | 0x80, 0x80, 0x80, 0x80, 0x80, 0x00]) + ok[1:]  # the same key in 6 bytes
+    padded_len = ok[:1] + bytes([ok[1] | 0x80, 0x80, 0x80, 0x80, 0x80, 0x00]) + ok[2:]
+    for raw in (padded_key, padded_len):
+        with pytest.raises(Exception):
+            cls.FromString(raw)
+        with pytest.raises(ValueError):
+            wire.split_payloads(raw, cls, paths)
+    with pytest.raises(ValueError, match="2\\^32"):
+        wire.unpack_varints(memoryview(bytes([0x85, 0x80, 0x80, 0x80, 0x10])), 4)  # 2^32 + 5
+
+
+def test_the_walk_is_bounded_over_all_levels_whatever_the_request():
+    """About 2,000 occurrences of a frame's message field, each of 4,095 tiny unknown fields (16 MB): the walk
+    stops within its budget and protobuf's own parse answers, in milliseconds rather than seconds."""
+    import time
+
+    cls, paths = LARGE_FIELDS["/anypart.v1.AnyPartService/GraspPart"]
+    unknown = b"\xf8\x07\x01" * 4095  # field 127, varint 1: unknown to the message
+    inner = bytes([0x12]) + wire._encode_varint(len(unknown)) + unknown  # rgb (field 2), a submessage
+    raw = inner * 1300
+    t0 = time.perf_counter()
+    msg, got = wire.split_payloads(raw, cls, paths)
+    assert time.perf_counter() - t0 < 0.5 and got == {}
+    assert msg == cls.FromString(raw)
 
 
 def test_mask_runs_are_counted_before_they_are_decoded():
