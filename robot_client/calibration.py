@@ -30,7 +30,22 @@ HAND_EYE_METHODS = ("TSAI", "PARK", "HORAUD", "ANDREFF", "DANIILIDIS")
 
 
 class CalibrationError(RobotError):
-    """Too few usable views, a board that is never found, or a solution the views disagree with."""
+    """Too few usable views, a board that is never found, or a solution the views disagree with (``result``:
+    the refused solution with its residuals, when there is one)."""
+
+    def __init__(self, message: str, result=None):
+        super().__init__(message)
+        self.result = result
+
+
+@dataclass(frozen=True)
+class AcceptConfig:
+    """When a calibration is refused: the residuals a still, flat, correctly measured board stays within."""
+
+    max_reprojection_px: float = 1.5  # RMS reprojection of every corner through the solution, px
+    max_board_spread_mm: float = 2.0  # RMS of the board's base-frame position across views, mm
+    max_board_spread_deg: float = 0.5  # RMS of its orientation across views, degrees
+    max_refinement_shift_mm: float = 20.0  # the refinement moving the closed form's mount further: a bad start
 
 
 @dataclass(frozen=True)
@@ -247,11 +262,28 @@ def load_hand_eye(path: str) -> np.ndarray:
         raise CalibrationError(f"{path}: not a hand-eye calibration ({e})") from None
 
 
+MAX_CHECK_STEP_RAD = 0.01  # joint motion between two checked samples of a path, rad (about 1 cm at the hand)
+
+
+def check_samples(q: np.ndarray, max_step_rad: float = MAX_CHECK_STEP_RAD) -> list[int]:
+    """Indices of a joint path's samples such that no joint moves more than ``max_step_rad`` between two
+    consecutive ones (the first and the last always)."""
+    out, last = [0], q[0]
+    for k in range(1, len(q)):
+        if np.abs(q[k] - last).max() > max_step_rad:
+            out.append(k - 1 if out[-1] != k - 1 else k)
+            last = q[out[-1]]
+    if out[-1] != len(q) - 1:
+        out.append(len(q) - 1)
+    return out
+
+
 def path_is_clear(kin_body, traj, plane_z_m: float, margin_m: float) -> str:
-    """'' when every sampled configuration of ``traj`` keeps the arm's links (not its base) ``margin_m``
-    above the support plane at height ``plane_z_m`` and free of self-collision; else why not."""
+    """'' when every checked configuration of ``traj`` (no joint moving more than MAX_CHECK_STEP_RAD between
+    two) keeps the arm's links (not its base) ``margin_m`` above the support plane at height ``plane_z_m``
+    and free of self-collision; else why not."""
     body = kin_body
-    for k in sorted(set(range(0, len(traj.q), 24)) | {len(traj.q) - 1}):
+    for k in check_samples(traj.q):
         T = body.placements(traj.q[k])
         for g, pts in enumerate(body.points):
             if g in body.base_idx:
@@ -266,7 +298,8 @@ def path_is_clear(kin_body, traj, plane_z_m: float, margin_m: float) -> str:
 
 
 def calibrate(cell, board: CharucoBoardSpec | None = None, views: ViewPlanConfig | None = None,
-              method: str = "PARK", seed: int = 0, min_views: int = 6, refine: bool = True) -> CalibrationResult:
+              method: str = "PARK", seed: int = 0, min_views: int = 6, refine: bool = True,
+              accept: AcceptConfig = AcceptConfig()) -> CalibrationResult:
     """Eye-in-hand calibration in ``cell`` (:class:`SimCell`, or any object with ``robot`` (a
     :class:`anypart.robot.robot.Robot`), ``camera`` (capture -> a frame with rgb and K), ``board_center_m``,
     ``board_normal`` and ``plane_z_m``, where the operator put the board and the table: base frame, m)."""
@@ -289,12 +322,16 @@ def calibrate(cell, board: CharucoBoardSpec | None = None, views: ViewPlanConfig
             near = np.minimum(q_goal - Q_MIN, Q_MAX - q_goal).min()
             if near < views.joint_margin_rad:
                 raise RobotError(f"its configuration comes within {near:.3f} rad of a joint limit")
-            # straight there, or (when that path is not clear) back through the ready pose
+            # straight there, or (when that path cannot be planned or is not clear) back through the ready pose
             routes = [[q_now, q_goal], [q_now, kin_q_ready(), q_goal]]
             why, trajs = "", []
             for route in routes:
-                trajs = [plan(a, b, views.dynamics_factor) for a, b in zip(route[:-1], route[1:])
-                         if np.abs(b - a).max() > 1e-6]
+                try:
+                    trajs = [plan(a, b, views.dynamics_factor) for a, b in zip(route[:-1], route[1:])
+                             if np.abs(b - a).max() > 1e-6]
+                except RobotError as e:
+                    why = f"{type(e).__name__}: {e}"
+                    continue
                 why = next((w for w in (path_is_clear(body, t, cell.plane_z_m, views.plane_margin_m) for t in trajs)
                             if w), "")
                 if not why:
@@ -325,7 +362,17 @@ def calibrate(cell, board: CharucoBoardSpec | None = None, views: ViewPlanConfig
     residuals["reprojection_rms_px"] = rms if refine else float(np.sqrt(np.mean([o.reprojection_px ** 2 for o in seen])))
     residuals["refinement_shift_mm"] = float(np.linalg.norm(X[:3, 3] - X0[:3, 3]) * 1000.0)
     residuals["refinement_turn_deg"] = rotation_deg(X0[:3, :3].T @ X[:3, :3])
-    return CalibrationResult(X, method + ("+refined" if refine else ""), len(hands), residuals, skipped)
+    result = CalibrationResult(X, method + ("+refined" if refine else ""), len(hands), residuals, skipped)
+    bad = [f"{name} {residuals[key]:.2f} > {limit}" for key, name, limit in (
+        ("reprojection_rms_px", "corner reprojection RMS px", accept.max_reprojection_px),
+        ("board_translation_rms_mm", "board spread RMS mm", accept.max_board_spread_mm),
+        ("board_rotation_rms_deg", "board spread RMS deg", accept.max_board_spread_deg),
+        ("refinement_shift_mm", "refinement shift mm", accept.max_refinement_shift_mm))
+        if not residuals[key] <= limit]  # NaN fails too
+    if not np.isfinite(X).all() or bad:
+        raise CalibrationError("the views disagree with the solution (did the board move, is square_m the "
+                               "printed size?): " + ", ".join(bad or ["a non-finite solution"]), result=result)
+    return result
 
 
 def kin_q_ready() -> np.ndarray:
@@ -353,13 +400,15 @@ class SimCell:
         self.T_hand_cam_true = true  # the simulator renders from here; used only to judge the estimate
         self.world = SimWorld(camera=CameraSpec(T_hand_cam=true), seed=seed)
         self.robot = SimRobot(self.world)
-        self.camera = self.world  # its capture() renders the wrist camera at the true mount
+        from anypart.robot.cameras import SimCamera
+
+        self.camera = SimCamera(self.world)  # renders at the true mount; its frames carry no pose
         w, h = self.board.size_m
         cx, cy, yaw = rng.uniform(0.45, 0.55), rng.uniform(-0.08, 0.08), rng.uniform(-0.5, 0.5)
         self.board_center_m = np.array([cx, cy, 0.0])
         self.board_normal = np.array([0.0, 0.0, 1.0])
         self.plane_z_m = 0.0
-        self.T_base_board = add_board(self.world, self.board, self.board_center_m, yaw)
+        self.T_base_board, self.board_body = add_board(self.world, self.board, self.board_center_m, yaw)
 
     def close(self) -> None:
         self.world.close()
@@ -387,10 +436,10 @@ def perturb(T: np.ndarray, mm: float, deg: float, rng: np.random.Generator) -> n
 
 
 def add_board(world, spec: CharucoBoardSpec, center_m: np.ndarray, yaw_rad: float, cache_dir: str | None = None
-              ) -> np.ndarray:
+              ) -> tuple[np.ndarray, int]:
     """A flat textured quad of the board lying face up on the table (visual only, 1 mm above it); returns
-    T_base_board (OpenCV's board frame: origin at the top-left corner, x along the squares_x side, z into the
-    board, i.e. down)."""
+    (T_base_board, its body): OpenCV's board frame, origin at the top-left corner, x along the squares_x side,
+    z into the board, i.e. down."""
     import tempfile
 
     import cv2
@@ -418,7 +467,7 @@ def add_board(world, spec: CharucoBoardSpec, center_m: np.ndarray, yaw_rad: floa
     body = p.createMultiBody(0, -1, vis, T[:3, 3].tolist(), list(quat_from_matrix(R)), physicsClientId=world.cid)
     tex = p.loadTexture(png, physicsClientId=world.cid)
     p.changeVisualShape(body, -1, textureUniqueId=tex, rgbaColor=[1, 1, 1, 1], physicsClientId=world.cid)
-    return T
+    return T, body
 
 
 def errors_against(T_est: np.ndarray, T_true: np.ndarray) -> dict:

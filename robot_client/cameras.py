@@ -142,9 +142,10 @@ class RealSenseCamera:
                 depth, color = frames.get_depth_frame(), frames.get_color_frame()
                 if depth and color:
                     n = color.get_frame_number()
-                    # a recording may deliver a set twice (its start, replayed from the beginning) or pair frames
-                    # recorded apart: each recorded set once, in order, depth and colour of the same instant
-                    if self._playback is None or (n > self._last_frame and depth.get_frame_number() == n):
+                    # a recording may deliver a set twice (its start, replayed from the beginning): each recorded
+                    # set once, in order, by the colour frame's number (a camera numbers its depth and colour
+                    # frames apart: their pairing is the SDK's)
+                    if self._playback is None or n > self._last_frame:
                         break
             elif self._playback is not None and self._playback.current_status() == rs.playback_status.stopped:
                 raise CameraNotFound(f"the recording {self.config.playback_file!r} has ended")

@@ -161,7 +161,10 @@ class CellRunner:
     def observe(self, result: RunResult, move: bool = True) -> list[dict]:
         """Reach each view by a checked trajectory and capture; frames placed by the robot's own pose. With
         ``move=False`` (a dry run) one frame from where the arm stands, and each view's trajectory planned and
-        checked from there but not executed (``result.views_planned``)."""
+        checked in turn from there but not executed (``result.views_planned``; checked against the support plane
+        and the arm, not against what the views would have seen). The dry run's grasp is planned on that one
+        frame from where the arm stands: a real run plans on all its views from the last one, and may choose
+        another grasp."""
         if not move:
             from anypart.robot.calibration import path_is_clear
             from anypart.geometry import look_at
@@ -169,13 +172,16 @@ class CellRunner:
 
             f = self._capture()
             T_hand_tcp = np.linalg.inv(self.kin.frame_pose(f["q"], "panda_hand")) @ self.kin.fk(f["q"])
-            for i, (eye, target) in enumerate(self.views()):
+            q_from = f["q"]
+            for i, (eye, target) in enumerate(self.views()):  # chained, as a run would move
                 try:
-                    q_goal = self.kin.ik(look_at(eye, target) @ np.linalg.inv(self.T_hand_cam) @ T_hand_tcp, f["q"])
-                    why = path_is_clear(self.body, plan(f["q"], q_goal, self.config.dynamics_factor),
+                    q_goal = self.kin.ik(look_at(eye, target) @ np.linalg.inv(self.T_hand_cam) @ T_hand_tcp, q_from)
+                    why = path_is_clear(self.body, plan(q_from, q_goal, self.config.dynamics_factor),
                                         self._plane_z(), self.config.plane_margin_m)
                 except RobotError as e:
                     why = f"{type(e).__name__}: {e}"
+                if not why:
+                    q_from = q_goal
                 result.views_planned.append({"view": i, "reachable": not why, "why": why})
             result.views_used.append("current")
             if self.recorder:
@@ -271,7 +277,19 @@ class CellRunner:
 
     # ------------------------------------------------------------------ the run
     def run(self, prompt, dry_run: bool = False, view3d: bool | None = None) -> RunResult:
+        """One grasp of ``prompt`` (a "object, part" string, an instruction or an (object, part) pair). A failure
+        on the way (the robot, the camera, the cluster) is recorded, with everything before it, then raised."""
         result = RunResult(str(prompt), "no grasp")
+        if self.recorder:
+            self.recorder.doc["prompt"] = list(prompt) if isinstance(prompt, (tuple, list)) else prompt
+        try:
+            return self._run(prompt, dry_run, view3d, result)
+        except BaseException as e:
+            result.outcome, result.error = "failed", f"{type(e).__name__}: {e}"
+            self._finish(result)
+            raise
+
+    def _run(self, prompt, dry_run: bool, view3d: bool | None, result: RunResult) -> RunResult:
         t0 = time.perf_counter()
         frames = self.observe(result, move=not dry_run)
         result.timings_ms["observe"] = (time.perf_counter() - t0) * 1000.0
@@ -360,15 +378,32 @@ def replay(directory: str, client) -> dict:
                         "workspace_max_m": tuple(doc["config"]["workspace_max_m"]),
                         "views": tuple((tuple(e), tuple(t)) for e, t in doc["config"]["views"])})
     recorded = doc["result"]
+    prompt = doc.get("prompt", recorded["prompt"])
+    prompt = tuple(prompt) if isinstance(prompt, list) else prompt  # as the run was given it
     runner = CellRunner(_ReplayRobot(frames[-1]["q"] if frames else np.zeros(7)), None, client, cfg,
                         np.asarray(doc["T_hand_cam"]))
-    result = RunResult(recorded["prompt"], "no grasp", views_used=list(recorded["views_used"]))
-    frame, res = runner.perceive(frames, recorded["prompt"], result)
+    # planning alone, on the response the run received: a difference here is the planner's, not perception's
+    planned_on_recorded = None
+    resp_path = os.path.join(directory, "response.bin")
+    if os.path.exists(resp_path) and "request" in doc and frames:
+        from anypart.client import result_from_response
+        from anypart.v1 import anypart_pb2
+
+        with open(resp_path, "rb") as fh:
+            recorded_res = result_from_response(anypart_pb2.GraspPartResponse.FromString(fh.read()))
+        view = doc["request"]["view"]
+        k = recorded["views_used"].index(view) if view in recorded["views_used"] else len(frames) - 1
+        _, p = runner.plan(frames, frames[k], recorded_res, RunResult(str(prompt), ""))
+        planned_on_recorded = None if p is None else p.index
+    result = RunResult(str(prompt), "no grasp", views_used=list(recorded["views_used"]))
+    frame, res = runner.perceive(frames, prompt, result)
     plan = None
     if res is not None and len(res.grasps):
         _, plan = runner.plan(frames, frame, res, result)
     chosen = None if plan is None else plan.index
     diffs = []
+    if "request" in doc and planned_on_recorded != recorded["chosen"]:
+        diffs.append(f"planning on the recorded response: recorded #{recorded['chosen']}, now #{planned_on_recorded}")
     if chosen != recorded["chosen"]:
         diffs.append(f"chosen grasp: recorded #{recorded['chosen']}, replayed #{chosen}")
     elif plan is not None and recorded["T_base_tcp"] is not None:
@@ -377,5 +412,5 @@ def replay(directory: str, client) -> dict:
             diffs.append(f"chosen grasp #{chosen} moved {d_mm:.1f} mm")
     return {"recorded": {"chosen": recorded["chosen"], "outcome": recorded["outcome"]},
             "replayed": {"chosen": chosen, "n_grasps": 0 if res is None else len(res.grasps),
-                         "skipped": result.skipped},
+                         "skipped": result.skipped, "planned_on_recorded_response": planned_on_recorded},
             "same_choice": not diffs, "differences": diffs}

@@ -425,6 +425,7 @@ class TrialRunner:
             # where the camera was: the robot's encoders, its model and its hand-eye calibration (the
             # simulator's own camera pose stays out of every decision)
             f["q"] = world.q()  # the arm's joint state at the capture (its encoders)
+            f["T_base_cam_true"] = f["T_base_cam"]  # the simulator's: for the judge only
             f["T_base_cam"] = self.kin.frame_pose(f["q"], "panda_hand") @ self.T_hand_cam
             f["depth"] = noise.apply(f["depth"], f["K"].fx, f["K"].fy, rng)
             frames.append(f)
@@ -640,7 +641,7 @@ def _tcp_offsets(T_base_tcp, frame, mask) -> tuple[float, float]:
     pts, _ = backproject(frame["depth"], frame["K"], mask)
     if len(pts) == 0:
         return 0.0, 1.0
-    pts = transform_points(frame["T_base_cam"], pts)
+    pts = transform_points(frame.get("T_base_cam_true", frame["T_base_cam"]), pts)  # where they truly are
     d = pts - T_base_tcp[:3, 3]
     near = d[np.argmin(np.linalg.norm(d, axis=1))]
     along = float(near @ T_base_tcp[:3, 2])

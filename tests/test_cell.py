@@ -96,6 +96,36 @@ def test_views_are_reached_by_checked_motion_and_an_unsafe_view_is_skipped_and_r
         cell.close()
 
 
+def test_a_board_that_moves_during_calibration_is_refused_with_the_residuals():
+    cell = cal.SimCell(seed=2)
+    p, captured = cell.world.p, []
+    inner = cell.camera.capture
+
+    def capture():
+        captured.append(1)
+        if len(captured) == 5:  # someone nudges the board 1 cm mid-run
+            pos, orn = p.getBasePositionAndOrientation(cell.board_body, physicsClientId=cell.world.cid)
+            p.resetBasePositionAndOrientation(cell.board_body, [pos[0] + 0.01, pos[1], pos[2]], orn,
+                                              physicsClientId=cell.world.cid)
+        return inner()
+
+    cell.camera.capture = capture
+    try:
+        with pytest.raises(cal.CalibrationError, match="disagree") as e:
+            cal.calibrate(cell, seed=2)
+        assert e.value.result is not None and e.value.result.residuals["board_translation_rms_mm"] > 2.0
+    finally:
+        cell.close()
+
+
+def test_paths_are_checked_at_most_a_hundredth_of_a_radian_apart():
+    q = np.linspace(np.zeros(7), np.full(7, 1.3), 500)
+    q[:, 3] = np.linspace(-2.0, -0.5, 500)
+    idx = cal.check_samples(q)
+    assert idx[0] == 0 and idx[-1] == len(q) - 1
+    assert np.abs(np.diff(q[idx], axis=0)).max() <= cal.MAX_CHECK_STEP_RAD + 1e-12
+
+
 def test_a_hand_eye_file_round_trips_and_a_wrong_one_is_refused(tmp_path, calibrated):
     _, result = calibrated
     path = tmp_path / "hand_eye.json"

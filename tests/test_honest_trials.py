@@ -16,7 +16,8 @@ ROOT = pathlib.Path(__file__).resolve().parent.parent
 
 
 # ------------------------------------------------------------------------------------ decisions
-DECISION_MODULES = ["world_model.py", "executor.py", "motion.py", "panda.py", "depth_sensor.py"]
+DECISION_MODULES = ["world_model.py", "executor.py", "motion.py", "panda.py", "depth_sensor.py", "runner.py",
+                    "cameras.py"]
 
 
 @pytest.mark.parametrize("module", DECISION_MODULES)
@@ -65,6 +66,13 @@ def test_the_trial_runner_decides_only_from_what_a_robot_has():
     perceive = next(f for f in runner.body if isinstance(f, ast.FunctionDef) and f.name == "_perceive")
     gt_branch = next(n for n in ast.walk(perceive) if isinstance(n, ast.If) and "gt" in ast.unparse(n.test))
     assert "part_mask" in ast.unparse(gt_branch.body[0]) and "part_mask" not in ast.unparse(gt_branch.orelse)
+    # the simulator's own camera pose is kept beside each frame for the judge; no deciding method reads it
+    for fn in runner.body:
+        if isinstance(fn, ast.FunctionDef) and fn.name in DECIDING:
+            written = {id(n.slice) for n in ast.walk(fn) if isinstance(n, ast.Subscript) and isinstance(n.ctx, ast.Store)}
+            reads = [n for n in ast.walk(fn) if isinstance(n, ast.Constant) and n.value == "T_base_cam_true"
+                     and id(n) not in written]
+            assert not reads, (fn.name, "reads the simulator's camera pose")
 
 
 # ------------------------------------------------------------------------------------ world model

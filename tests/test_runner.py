@@ -69,7 +69,7 @@ def test_the_runner_grasps_in_simulation_and_a_replay_makes_the_same_choice(lite
         assert any(d["what"] == "grasp" and d["chosen"] == result.chosen for d in doc["decisions"])
         out = replay(rec_dir, client)
     assert out["same_choice"], out
-    assert out["replayed"]["chosen"] == result.chosen
+    assert out["replayed"]["chosen"] == result.chosen == out["replayed"]["planned_on_recorded_response"]
 
 
 def test_a_dry_run_moves_nothing_and_writes_the_view(lite_cluster, demo_cell, tmp_path):
@@ -105,6 +105,19 @@ def test_a_view_whose_path_crosses_an_observed_object_is_skipped_and_recorded(li
     assert "observed obstacle" in why, why
     doc = json.loads(open(os.path.join(rec.dir, "run.json")).read())
     assert any(d["what"] == "skip view" and d["view"] == 1 for d in doc["decisions"])
+
+
+def test_a_run_that_fails_midway_is_still_recorded(lite_cluster, demo_cell, tmp_path):
+    from anypart.client import AnyPartClient
+
+    world, robot, camera = demo_cell
+    rec = Recorder(str(tmp_path / "rec"))
+    with AnyPartClient(lite_cluster, timeout_s=120) as client:
+        with pytest.raises(AssertionError, match="robot.execute"):
+            CellRunner(_StandIn(robot), camera, client, CellConfig(), recorder=rec).run(("blue mug", "handle"))
+    doc = json.loads(open(os.path.join(rec.dir, "run.json")).read())
+    assert doc["result"]["outcome"] == "failed" and "robot.execute" in doc["result"]["error"]
+    assert doc["prompt"] == ["blue mug", "handle"]
 
 
 def test_cell_config_refuses_what_it_does_not_know(tmp_path):

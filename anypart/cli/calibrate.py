@@ -24,7 +24,7 @@ def _floats(text: str, n: int, name: str) -> list[float]:
 
 @app.command("hand-eye")
 def hand_eye(sim: bool = typer.Option(False, "--sim", help="calibrate the simulated cell (its true mount judges)"),
-             seeds: int = typer.Option(1, help="with --sim: simulated cells 0..N-1 (board place, views, mount)"),
+             seeds: int = typer.Option(1, help="with --sim: simulated cells 0..N-1 (board place, views, mount direction)"),
              mount_error_mm: float = typer.Option(0.0, help="with --sim: the true mount's offset from the nominal one, mm"),
              mount_error_deg: float = typer.Option(0.0, help="with --sim: ... and its turn, degrees"),
              views: int = typer.Option(16, help="views planned around the board"),
@@ -66,7 +66,8 @@ def hand_eye(sim: bool = typer.Option(False, "--sim", help="calibrate the simula
     runs, first = [], None
     for seed in range(seeds):
         t0 = time.perf_counter()
-        cell = SimCell(seed=seed, mount_error_mm=mount_error_mm, mount_error_deg=mount_error_deg)
+        # each seed its own board place, views and mount direction (seed 0: the trials' --mount-error direction)
+        cell = SimCell(seed=seed, mount_error_mm=mount_error_mm, mount_error_deg=mount_error_deg, mount_seed=seed)
         try:
             result = calibrate(cell, views=vcfg, method=method, seed=seed, refine=refine)
             err = errors_against(result.T_hand_cam, cell.T_hand_cam_true)
@@ -75,7 +76,8 @@ def hand_eye(sim: bool = typer.Option(False, "--sim", help="calibrate the simula
                          "skipped": result.skipped, "seconds": round(time.perf_counter() - t0, 1)})
             first = first or result
         except CalibrationError as e:
-            runs.append({"seed": seed, "error": str(e)})
+            runs.append({"seed": seed, "error": str(e)}
+                        | ({"residuals": e.result.residuals} if getattr(e, "result", None) is not None else {}))
         finally:
             cell.close()
         if not as_json:

@@ -63,11 +63,16 @@ def run_cmd(prompt: str = typer.Argument(..., help='what to grasp: "red mug, han
     if (camera == "sim") != (robot == "sim"):
         raise typer.BadParameter("the simulated camera belongs to the simulated robot: --camera sim --robot sim, "
                                  "or a real camera and robot")
+    from anypart.robot.errors import RobotError
+
     try:
         cfg = CellConfig.load(config)
         T_hand_cam = load_hand_eye(hand_eye) if hand_eye else None
-    except (ValueError, OSError) as e:
+    except (ValueError, OSError, RobotError) as e:  # CalibrationError among them
         raise typer.BadParameter(str(e)) from e
+    if robot != "sim" and cfg.table_height_m is None:
+        raise typer.BadParameter("a real cell's config must give table_height_m (the support plane's height in the "
+                                 "base frame, m): the views' paths are checked against it", param_hint="--config")
     world = None
     if robot == "sim":
         world, rob, cam = _sim_cell(scene, seed)
