@@ -4,6 +4,7 @@ from __future__ import annotations
 import fnmatch
 import json
 import os
+import sys
 from typing import Optional
 
 import typer
@@ -207,6 +208,11 @@ def sim_trials(
     summary["grasp_ranking"] = grasp_ranking
     summary["code"] = run_options["code"]  # the code the run started with (recorded in its JSONL's first line)
     summary["backends"] = stage_backends
+    summary["camera_mount"] = {"mount_error_mm": mount_error_mm, "mount_error_deg": mount_error_deg,
+                               "hand_eye": hand_eye}  # the simulated mount's error; the robot's belief
+    if limit:
+        summary["limit"] = limit  # the first N trials of the set
+    summary["command"] = "anypart sim trials " + " ".join(sys.argv[3:])
     if perception == "models" and "lite" in (stage_backends.get("detector"), stage_backends.get("segmenter")):
         # which weights the cluster ran: its own answer (Describe), else the folder this process would load
         served = {b.stage: b.weights_sha256 for b in listed if getattr(b, "weights_sha256", "")}
