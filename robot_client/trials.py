@@ -319,6 +319,10 @@ class TrialConfig:
     mount_error_mm: float = 0.0  # the simulated camera's true mount: the nominal one moved this far ...
     mount_error_deg: float = 0.0  # ... and turned this much (directions from mount_seed: calibration.mounted_with_error)
     mount_seed: int = 0
+    # how the arm reaches the observation views: "reset" puts it there (a simulator's shortcut; the committed
+    # trial figures used it), "planned" moves it by Ruckig trajectories checked against the support plane, the arm
+    # and what the earlier views saw, as the real runner does (a view that cannot be reached safely is skipped)
+    view_motion: str = "reset"
 
     def validate(self) -> "TrialConfig":
         if self.protocol not in PROTOCOLS:
@@ -329,6 +333,8 @@ class TrialConfig:
             raise TrialConfigError(f"view3d must be one of {VIEW3D}, got {self.view3d!r}")
         if self.regrasp and self.protocol != "robust":
             raise TrialConfigError("a re-grasp belongs to the robust protocol (the paper's tries its top grasp once)")
+        if self.view_motion not in ("reset", "planned"):
+            raise TrialConfigError(f"view_motion must be reset or planned, got {self.view_motion!r}")
         if not (0.0 <= self.mount_error_mm <= 50.0 and 0.0 <= self.mount_error_deg <= 10.0):
             raise TrialConfigError("mount errors must lie in [0, 50] mm and [0, 10] degrees")
         if self.T_hand_cam is not None:
@@ -418,9 +424,16 @@ class TrialRunner:
         """Move to each fixed view and capture; the depth passes through the sensor model."""
         noise = self.config.depth_noise
         frames = []
-        for q in self.view_qs:
-            world.reset_arm(q)
-            world.settle(30)
+        self.views_skipped = []
+        for i, q in enumerate(self.view_qs):
+            if self.config.view_motion == "planned":
+                why = self._move_to_view(world, q, frames)
+                if why:
+                    self.views_skipped.append(f"view {i}: {why}")
+                    continue
+            else:
+                world.reset_arm(q)
+                world.settle(30)
             f = world.capture()
             # where the camera was: the robot's encoders, its model and its hand-eye calibration (the
             # simulator's own camera pose stays out of every decision)
@@ -430,6 +443,26 @@ class TrialRunner:
             f["depth"] = noise.apply(f["depth"], f["K"].fx, f["K"].fy, rng)
             frames.append(f)
         return frames
+
+    def _move_to_view(self, world: SimWorld, q_goal: np.ndarray, frames: list[dict]) -> str:
+        """Reach a view by a checked trajectory from where the arm stands ('' when done, else why not, and
+        nothing moved): the support plane (the world model's once a view has been seen, else the base's own
+        plane), the arm itself and the occupancy the earlier views observed."""
+        from anypart.robot.calibration import path_is_clear
+        from anypart.robot.motion import plan
+
+        try:
+            traj = plan(world.q(), q_goal, 0.2)
+            why = path_is_clear(self.body, traj, 0.0, 0.02) if not frames else ""
+            if frames:
+                wm = WorldModel.from_captures([Capture(f["depth"], f["K"], f["T_base_cam"]) for f in frames],
+                                              self.config.world)
+                WorldModelChecker(wm, self.body)("view", traj)
+        except RobotError as e:
+            why = f"{type(e).__name__}: {e}"
+        if not why:
+            SimRobot(world).execute(traj)
+        return why
 
     def _perceive(self, frames: list[dict], world: SimWorld, target, spec: TrialSpec, rec: TrialRecord):
         """GraspPart on the view that shows the target best: with gt masks, the most part pixels; with models,
@@ -471,6 +504,10 @@ class TrialRunner:
         target = placed[spec.target]
         rng = np.random.default_rng([spec.seed, zlib.crc32(spec.trial_id.encode())])
         frames = self.capture_views(world, rng)
+        rec.skipped += self.views_skipped
+        if not frames:
+            rec.error = "no observation view could be reached safely"
+            return rec
         wm = WorldModel.from_captures([Capture(f["depth"], f["K"], f["T_base_cam"]) for f in frames],
                                       self.config.world)
         frame, res, mask = self._perceive(frames, world, target, spec, rec)
@@ -534,6 +571,10 @@ class TrialRunner:
         robot.open_gripper()
         world.settle(240)
         frames = self.capture_views(world, rng)
+        if not frames:
+            rec.outcome = outcomes.NO_GRASP
+            rec.skipped.append("re-grasp: no observation view could be reached safely")
+            return
         wm = WorldModel.from_captures([Capture(f["depth"], f["K"], f["T_base_cam"]) for f in frames],
                                       self.config.world)
         again = TrialRecord(spec.trial_id, spec.scene, spec.target, spec.part, outcomes.NO_GRASP, rec.perception,

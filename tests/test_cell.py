@@ -205,3 +205,20 @@ def test_trials_place_frames_by_the_robots_belief_not_the_simulators_mount():
         assert np.linalg.norm(frames[-1]["T_base_cam"][:3, 3] - true[:3, 3]) > 1e-3  # ... which the robot never reads
     finally:
         world.close()
+
+
+def test_trial_views_can_be_reached_by_checked_motion_instead_of_a_reset():
+    from anypart.robot.camera import CameraSpec
+    from anypart.robot.sim import SimWorld
+    from anypart.robot.trials import TrialConfig, TrialRunner
+
+    runner = TrialRunner(None, [], config=TrialConfig(view_motion="planned"))
+    world = SimWorld(seed=0, camera=CameraSpec(T_hand_cam=runner._true_T_hand_cam))
+    try:
+        world.reset_arm = lambda *a, **k: (_ for _ in ()).throw(AssertionError("teleported"))
+        frames = runner.capture_views(world, np.random.default_rng(0))
+        assert len(frames) == len(runner.view_qs) and not runner.views_skipped
+        for f, q in zip(frames, runner.view_qs):
+            assert np.abs(f["q"] - q).max() < 0.02  # it went there
+    finally:
+        world.close()

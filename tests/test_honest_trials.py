@@ -38,13 +38,13 @@ def test_decision_modules_cannot_reach_the_simulator(module):
 # ``execute_and_judge`` and ``_perception_iou``, reads everything: it decides nothing)
 WORLD_CALLS_ALLOWED = {
     "capture": "the camera: the robot's sensor",
-    "reset_arm": "the fixed observation views are reached by a reset (issue 'From simulation to a real cell')",
+    "reset_arm": "view_motion='reset' (the committed figures' shortcut); 'planned' moves by checked trajectories",
     "settle": "physics steps",
     "q": "the arm's joint encoders",
     "part_mask": "ground-truth perception only (perception='gt' sends the true mask as a provided mask)",
     "finger_contact_points": "the 3D view of a trial (written after the decision, never read by it)",
 }
-DECIDING = ("_run", "_maybe_regrasp", "capture_views", "_perceive")
+DECIDING = ("_run", "_maybe_regrasp", "capture_views", "_move_to_view", "_perceive")
 
 
 def test_the_trial_runner_decides_only_from_what_a_robot_has():

@@ -79,6 +79,9 @@ def sim_trials(
                                                           "observe again and try once more (first try recorded)"),
     hand_eye: Optional[str] = typer.Option(None, help="the camera mount the robot believes: a JSON file of "
                                                       "`anypart calibrate hand-eye --out` (default: the nominal mount)"),
+    view_motion: str = typer.Option("reset", help="reach the observation views by: reset (the simulator's shortcut, "
+                                                  "as the committed figures) or planned (checked trajectories, as "
+                                                  "`anypart robot run`)"),
     mount_error_mm: float = typer.Option(0.0, help="the simulated camera's true mount: the nominal one moved this far, mm"),
     mount_error_deg: float = typer.Option(0.0, help="... and turned this much, degrees (directions: "
                                                     "anypart.robot.calibration.mounted_with_error, seed 0)"),
@@ -116,7 +119,7 @@ def sim_trials(
 
             T_hand_cam = load_hand_eye(hand_eye)
         cfg = TrialConfig(protocol=protocol, depth_noise=noise, views=view_list, view3d=view3d, instructions=instructions,
-                          regrasp=regrasp, T_hand_cam=T_hand_cam, mount_error_mm=mount_error_mm,
+                          regrasp=regrasp, T_hand_cam=T_hand_cam, mount_error_mm=mount_error_mm, view_motion=view_motion,
                           mount_error_deg=mount_error_deg,
                           world=WorldModelConfig(unobserved=unobserved, table_height_m=table_height)).validate()
     except (ValueError, OSError, TypeError, RobotError) as e:  # TrialConfigError and CalibrationError among them
@@ -163,7 +166,7 @@ def sim_trials(
                    "views": [list(map(list, v)) for v in cfg.views], "grasp_ranking": grasp_ranking,
                    "top_k": cfg.top_k, "max_candidates": cfg.max_candidates, "hold_s": cfg.hold_s,
                    "lift_m": LIFT_M, "success_clearance_m": LIFT_SUCCESS_M,
-                   "mount_error_mm": mount_error_mm, "mount_error_deg": mount_error_deg,
+                   "mount_error_mm": mount_error_mm, "mount_error_deg": mount_error_deg, "view_motion": view_motion,
                    "T_hand_cam": None if T_hand_cam is None else [[round(float(v), 8) for v in row] for row in T_hand_cam],
                    "code": _code_version()}
     os.makedirs(out_dir, exist_ok=True)
