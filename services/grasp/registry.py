@@ -15,8 +15,9 @@ GRASP_BACKENDS.register("anygrasp", "anypart.grasp.backends.anygrasp:AnyGraspBac
                         "AnyGrasp SDK (licensed) with the paper's mask post-filter")
 
 
-# The backend that measured best on held-out variants and is the fastest: `anypart bench grasp --json`
-# (docs/benchmarks.md, "Grasp backends", with its JSON under docs/results).
+# The backend that measured best on held-out types in the world of objects and is the fastest: the first 90
+# seed-11 trials of `anypart sim trials ... --grasp NAME --limit 90` (docs/results/world/planners_seed11_first90_*.json,
+# docs/benchmarks.md, "Grasping in simulation"); open-loop: `anypart bench grasp --json` ("Grasp backends").
 DEFAULT_GRASP = "antipodal"
 
 
