@@ -37,6 +37,25 @@ def cluster(mug_scene):
         t.stop()
 
 
+@pytest.fixture(scope="module")
+def lite_cluster():
+    """lite detector and segmenter, antipodal grasps, the orchestrator: in-process on port 0 (per module)."""
+    from anypart.detector.server import create as det
+    from anypart.grasp.server import create as gr
+    from anypart.orchestrator.server import create as orch
+    from anypart.orchestrator.stages import Endpoints
+    from anypart.segmenter.server import create as seg
+    from tests.helpers import ServerThread, config
+
+    d = ServerThread(*det("lite", config()))
+    s = ServerThread(*seg("lite", config()))
+    g = ServerThread(*gr("antipodal", config()))
+    o = ServerThread(*orch(config(), endpoints=Endpoints(d.address, s.address, g.address)))
+    yield {"detector": d, "segmenter": s, "grasp": g, "orchestrator": o}
+    for t in (o, d, s, g):
+        t.stop()
+
+
 @pytest.fixture
 def rng():
     return np.random.default_rng(0)

@@ -89,24 +89,6 @@ def test_trained_weights_segment_parts_that_random_weights_cannot(renders, rando
 
 
 @pytest.fixture(scope="module")
-def lite_cluster():
-    from anypart.detector.server import create as det
-    from anypart.grasp.server import create as gr
-    from anypart.orchestrator.server import create as orch
-    from anypart.orchestrator.stages import Endpoints
-    from anypart.segmenter.server import create as seg
-    from tests.helpers import ServerThread, config
-
-    d = ServerThread(*det("lite", config()))
-    s = ServerThread(*seg("lite", config()))
-    g = ServerThread(*gr("antipodal", config()))
-    o = ServerThread(*orch(config(), endpoints=Endpoints(d.address, s.address, g.address)))
-    yield {"detector": d, "segmenter": s, "grasp": g, "orchestrator": o}
-    for t in (o, d, s, g):
-        t.stop()
-
-
-@pytest.fixture(scope="module")
 def mug_frame():
     from anypart.robot.depth_sensor import DepthNoise
     from anypart.robot.objects import load_library

@@ -11,25 +11,6 @@ import pytest
 from anypart.robot.runner import CellConfig, CellRunner, Recorder, replay
 
 
-@pytest.fixture(scope="module")
-def lite_cluster():
-    """lite detector and segmenter, antipodal grasps, the orchestrator: in-process on port 0."""
-    from anypart.detector.server import create as det
-    from anypart.grasp.server import create as gr
-    from anypart.orchestrator.server import create as orch
-    from anypart.orchestrator.stages import Endpoints
-    from anypart.segmenter.server import create as seg
-    from tests.helpers import ServerThread, config
-
-    d = ServerThread(*det("lite", config()))
-    s = ServerThread(*seg("lite", config()))
-    g = ServerThread(*gr("antipodal", config()))
-    o = ServerThread(*orch(config(), endpoints=Endpoints(d.address, s.address, g.address)))
-    yield o.address
-    for t in (o, d, s, g):
-        t.stop()
-
-
 @pytest.fixture
 def demo_cell():
     from anypart.cli.robot import _sim_cell
@@ -59,7 +40,7 @@ def test_the_runner_grasps_in_simulation_and_a_replay_makes_the_same_choice(lite
 
     world, robot, camera = demo_cell
     rec_dir = str(tmp_path / "rec")
-    with AnyPartClient(lite_cluster, timeout_s=120) as client:
+    with AnyPartClient(lite_cluster["orchestrator"].address, timeout_s=120) as client:
         result = CellRunner(robot, camera, client, CellConfig(), recorder=Recorder(rec_dir)).run("blue mug, handle")
         assert result.views_used == [0, 1, 2] and not result.views_skipped
         assert result.n_grasps > 0 and result.chosen is not None, result
@@ -77,7 +58,7 @@ def test_a_dry_run_moves_nothing_and_writes_the_view(lite_cluster, demo_cell, tm
 
     world, robot, camera = demo_cell
     q0 = robot.q().copy()
-    with AnyPartClient(lite_cluster, timeout_s=120) as client:
+    with AnyPartClient(lite_cluster["orchestrator"].address, timeout_s=120) as client:
         result = CellRunner(_StandIn(robot), camera, client, CellConfig(), out_dir=str(tmp_path)).run(
             "blue mug, handle", dry_run=True)
     assert result.outcome in ("dry run", "not found", "no safe plan", "no grasp"), result
@@ -96,7 +77,7 @@ def test_a_view_whose_path_crosses_an_observed_object_is_skipped_and_recorded(li
     world, robot, camera = demo_cell
     inside = ((0.53, 0.0, 0.19), (0.53, 0.0, 0.0))
     cfg = CellConfig(views=(DEFAULT_VIEWS[0], inside))
-    with AnyPartClient(lite_cluster, timeout_s=120) as client:
+    with AnyPartClient(lite_cluster["orchestrator"].address, timeout_s=120) as client:
         rec = Recorder(str(tmp_path / "rec"))
         result = CellRunner(robot, camera, client, cfg, recorder=rec).run("blue mug, handle", dry_run=False)
     assert result.views_used == [0]
@@ -112,7 +93,7 @@ def test_a_run_that_fails_midway_is_still_recorded(lite_cluster, demo_cell, tmp_
 
     world, robot, camera = demo_cell
     rec = Recorder(str(tmp_path / "rec"))
-    with AnyPartClient(lite_cluster, timeout_s=120) as client:
+    with AnyPartClient(lite_cluster["orchestrator"].address, timeout_s=120) as client:
         with pytest.raises(AssertionError, match="robot.execute"):
             CellRunner(_StandIn(robot), camera, client, CellConfig(), recorder=rec).run(("blue mug", "handle"))
     doc = json.loads(open(os.path.join(rec.dir, "run.json")).read())
