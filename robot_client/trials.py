@@ -319,10 +319,11 @@ class TrialConfig:
     mount_error_mm: float = 0.0  # the simulated camera's true mount: the nominal one moved this far ...
     mount_error_deg: float = 0.0  # ... and turned this much (directions from mount_seed: calibration.mounted_with_error)
     mount_seed: int = 0
-    # how the arm reaches the observation views: "reset" puts it there (a simulator's shortcut; the committed
-    # trial figures used it), "planned" moves it by Ruckig trajectories checked against the support plane, the arm
-    # and what the earlier views saw, as the real runner does (a view that cannot be reached safely is skipped)
-    view_motion: str = "reset"
+    # how the arm reaches the observation views: "planned" moves it by Ruckig trajectories checked against the
+    # support plane, the arm and what the earlier views saw, as the real runner does (a view that cannot be
+    # reached safely is skipped and recorded); "reset" puts it there, a simulator's shortcut (the trial figures
+    # committed before this option name it in their commands)
+    view_motion: str = "planned"
 
     def validate(self) -> "TrialConfig":
         if self.protocol not in PROTOCOLS:

@@ -38,7 +38,7 @@ def test_decision_modules_cannot_reach_the_simulator(module):
 # ``execute_and_judge`` and ``_perception_iou``, reads everything: it decides nothing)
 WORLD_CALLS_ALLOWED = {
     "capture": "the camera: the robot's sensor",
-    "reset_arm": "view_motion='reset' (the committed figures' shortcut); 'planned' moves by checked trajectories",
+    "reset_arm": "view_motion='reset' (the earlier figures' shortcut); the default 'planned' moves by checked trajectories",
     "settle": "physics steps",
     "q": "the arm's joint encoders",
     "part_mask": "ground-truth perception only (perception='gt' sends the true mask as a provided mask)",

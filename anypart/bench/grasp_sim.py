@@ -87,7 +87,9 @@ def run(backends: tuple[str, ...] = ("antipodal", "contact-graspnet", "hybrid"),
         library, grid = cases(cfg, tmp)
         lib = {o.name: o for o in library}
         runner = TrialRunner(None, library, "gt", "", None, save_images=False,
-                             config=TrialConfig(depth_noise=DepthNoise.named(cfg.depth_noise)))
+                             # open loop: the same three frames for every backend, the views reached by a reset
+                             # (no robot decision here depends on how the arm got there)
+                             config=TrialConfig(depth_noise=DepthNoise.named(cfg.depth_noise), view_motion="reset"))
         stats = {n: {"cases": 0, "top1": 0, "executed": 0, "success": 0, "unreachable": 0, "no_grasp": 0,
                      "outcomes": Counter(), "by_type": {}, "ms": []} for n in loaded}
         for ci, (obj, part, yaw) in enumerate(grid):

@@ -79,9 +79,9 @@ def sim_trials(
                                                           "observe again and try once more (first try recorded)"),
     hand_eye: Optional[str] = typer.Option(None, help="the camera mount the robot believes: a JSON file of "
                                                       "`anypart calibrate hand-eye --out` (default: the nominal mount)"),
-    view_motion: str = typer.Option("reset", help="reach the observation views by: reset (the simulator's shortcut, "
-                                                  "as the committed figures) or planned (checked trajectories, as "
-                                                  "`anypart robot run`)"),
+    view_motion: str = typer.Option("planned", help="reach the observation views by: planned (checked trajectories, "
+                                                    "as `anypart robot run`) or reset (the simulator's shortcut, as "
+                                                    "the figures measured before this option)"),
     mount_error_mm: float = typer.Option(0.0, help="the simulated camera's true mount: the nominal one moved this far, mm"),
     mount_error_deg: float = typer.Option(0.0, help="... and turned this much, degrees (directions: "
                                                     "anypart.robot.calibration.mounted_with_error, seed 0)"),
