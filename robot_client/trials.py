@@ -3,7 +3,8 @@
 Every trial talks to the cluster over gRPC with :class:`anypart.client.AnyPartClient`, exactly as a
 remote robot would, sending its ``T_base_cam`` so grasps come back in the base frame. The robot
 decides from what a real robot has: fixed observation views (``DEFAULT_VIEWS``, chosen without the
-target's position), a D435-like depth sensor model (``anypart.robot.depth_sensor``), its own world
+target's position, reached by checked motion), frames placed by its own encoders, model and hand-eye
+calibration, a D435-like depth sensor model (``anypart.robot.depth_sensor``), its own world
 model (``anypart.robot.world_model``: its URDF, the support plane, an occupancy grid from its depth)
 and the cluster's answers. Success, as the paper defines it: the object lifted at least 10 cm above
 the table (its lowest point, ``outcomes.LIFT_SUCCESS_M``; the robot commands a 15 cm lift) by the
