@@ -271,8 +271,12 @@ def check_samples(q: np.ndarray, max_step_rad: float = MAX_CHECK_STEP_RAD) -> li
     out, last = [0], q[0]
     for k in range(1, len(q)):
         if np.abs(q[k] - last).max() > max_step_rad:
-            out.append(k - 1 if out[-1] != k - 1 else k)
-            last = q[out[-1]]
+            if out[-1] != k - 1:
+                out.append(k - 1)
+                last = q[k - 1]
+            if np.abs(q[k] - last).max() > max_step_rad:  # one step alone is larger: check both its ends
+                out.append(k)
+                last = q[k]
     if out[-1] != len(q) - 1:
         out.append(len(q) - 1)
     return out

@@ -24,6 +24,8 @@ import numpy as np
 from anypart.robot.errors import RobotError
 
 EMPTY_GRIP_M = 0.003  # the fingers closed to less than this after the lift: the hand holds nothing
+VIEW_DYNAMICS_FACTOR = 0.2  # trials' view motions: of the Panda's limits (the runner takes its cell config's)
+VIEW_PLANE_MARGIN_M = 0.02  # trials' view motions: links this far above the support plane (the runner: config)
 RECORD_FORMAT = 1  # the recording's layout (run.json "format")
 
 
@@ -96,12 +98,13 @@ class Recorder:
         os.makedirs(os.path.join(directory, "frames"), exist_ok=True)
         self.doc: dict = {"format": RECORD_FORMAT, "frames": [], "decisions": []}
 
-    def frame(self, i: int, f: dict) -> None:
-        path = os.path.join(self.dir, "frames", f"{i:03d}.npz")
+    def frame(self, view, f: dict) -> None:
+        """One capture: ``view`` is the configured view's index, or "current" (where the arm stood)."""
+        path = os.path.join(self.dir, "frames", f"{len(self.doc['frames']):03d}.npz")
         K = f["K"]
         np.savez_compressed(path, rgb=f["rgb"], depth=f["depth"], K=np.array([K.fx, K.fy, K.cx, K.cy]), q=f["q"],
                             T_base_cam=f["T_base_cam"])
-        self.doc["frames"].append({"view": i, "file": os.path.relpath(path, self.dir),
+        self.doc["frames"].append({"view": view, "file": os.path.relpath(path, self.dir),
                                    "timestamp_s": f.get("timestamp_s")})
 
     def response(self, view: int, request: dict, raw: bytes) -> None:
@@ -113,9 +116,12 @@ class Recorder:
         self.doc["decisions"].append({"what": what, **detail})
 
     def close(self, **top) -> None:
+        """Write run.json whole (a temporary file renamed over it: never half a file)."""
         self.doc.update(top)
-        with open(os.path.join(self.dir, "run.json"), "w") as fh:
+        path = os.path.join(self.dir, "run.json")
+        with open(path + ".tmp", "w") as fh:
             json.dump(self.doc, fh, indent=1, default=_jsonable)
+        os.replace(path + ".tmp", path)
 
 
 def _jsonable(o):
@@ -185,12 +191,10 @@ class CellRunner:
                 result.views_planned.append({"view": i, "reachable": not why, "why": why})
             result.views_used.append("current")
             if self.recorder:
-                self.recorder.frame(0, f)
+                self.recorder.frame("current", f)
             return [f]
         from anypart.geometry import look_at
-        from anypart.robot.calibration import path_is_clear
         from anypart.robot.motion import plan
-        from anypart.robot.world_model import Capture, WorldModel, WorldModelChecker
 
         frames: list[dict] = []
         T_hand_tcp = np.linalg.inv(self.kin.frame_pose(self.robot.q(), "panda_hand")) @ self.kin.fk(self.robot.q())
@@ -199,11 +203,8 @@ class CellRunner:
             try:
                 q_goal = self.kin.ik(look_at(eye, target) @ np.linalg.inv(self.T_hand_cam) @ T_hand_tcp, q_now)
                 traj = plan(q_now, q_goal, self.config.dynamics_factor)
-                why = path_is_clear(self.body, traj, self._plane_z(), self.config.plane_margin_m)
-                if not why and frames:  # and against what it has observed so far
-                    wm = WorldModel.from_captures([Capture(f["depth"], f["K"], f["T_base_cam"]) for f in frames],
-                                                  self.world_config)
-                    WorldModelChecker(wm, self.body)("view", traj)
+                why = view_path_problem(self.body, traj, frames, self.world_config, self._plane_z(),
+                                        self.config.plane_margin_m)
             except RobotError as e:
                 why = f"{type(e).__name__}: {e}"
             if why:
@@ -282,11 +283,16 @@ class CellRunner:
         result = RunResult(str(prompt), "no grasp")
         if self.recorder:
             self.recorder.doc["prompt"] = list(prompt) if isinstance(prompt, (tuple, list)) else prompt
+        self._finished = False
         try:
             return self._run(prompt, dry_run, view3d, result)
         except BaseException as e:
-            result.outcome, result.error = "failed", f"{type(e).__name__}: {e}"
-            self._finish(result)
+            if not self._finished:  # a failure before the record was written: record it, then raise it
+                result.outcome, result.error = "failed", f"{type(e).__name__}: {e}"
+                try:
+                    self._finish(result)
+                except Exception:  # the record cannot be written either: the first failure is the one raised
+                    pass
             raise
 
     def _run(self, prompt, dry_run: bool, view3d: bool | None, result: RunResult) -> RunResult:
@@ -323,6 +329,7 @@ class CellRunner:
         return self._finish(result)
 
     def _finish(self, result: RunResult) -> RunResult:
+        self._finished = True
         if self.recorder:
             self.recorder.close(config=asdict(self.config), T_hand_cam=self.T_hand_cam, result=asdict(result))
         return result
@@ -339,6 +346,23 @@ class CellRunner:
                           box=res.box, grasps=res.grasps, T_base_cam=frame["T_base_cam"],
                           extras=ViewExtras(executed=None if plan is None else plan.index, tcp_path_m=tcp,
                                             notes=["planned, not executed" if plan is not None else "no plan"]))
+
+
+def view_path_problem(body, traj, frames: list[dict], world_config, plane_z_m: float, margin_m: float) -> str:
+    """Why the arm may not follow ``traj`` to an observation view ('' when it may): every checked sample (at most
+    0.01 rad apart) ``margin_m`` above the support plane at ``plane_z_m`` and free of self-collision, and, once
+    views have been captured (``frames``), clear of the world model of what they saw."""
+    from anypart.robot.calibration import path_is_clear
+    from anypart.robot.world_model import Capture, WorldModel, WorldModelChecker
+
+    why = path_is_clear(body, traj, plane_z_m, margin_m)
+    if not why and frames:
+        wm = WorldModel.from_captures([Capture(f["depth"], f["K"], f["T_base_cam"]) for f in frames], world_config)
+        try:
+            WorldModelChecker(wm, body)("view", traj)
+        except RobotError as e:
+            why = f"{type(e).__name__}: {e}"
+    return why
 
 
 # ---------------------------------------------------------------------------------------------- replay
@@ -392,7 +416,10 @@ def replay(directory: str, client) -> dict:
         with open(resp_path, "rb") as fh:
             recorded_res = result_from_response(anypart_pb2.GraspPartResponse.FromString(fh.read()))
         view = doc["request"]["view"]
-        k = recorded["views_used"].index(view) if view in recorded["views_used"] else len(frames) - 1
+        views = [e["view"] for e in doc["frames"]]
+        if view not in views:
+            raise ValueError(f"the recorded response is of view {view!r}, which no recorded frame is")
+        k = views.index(view)
         _, p = runner.plan(frames, frames[k], recorded_res, RunResult(str(prompt), ""))
         planned_on_recorded = None if p is None else p.index
     result = RunResult(str(prompt), "no grasp", views_used=list(recorded["views_used"]))

@@ -437,6 +437,7 @@ class TrialRunner:
                 world.reset_arm(q)
                 world.settle(30)
             f = world.capture()
+            f["view"] = i  # which configured view
             # where the camera was: the robot's encoders, its model and its hand-eye calibration (the
             # simulator's own camera pose stays out of every decision)
             f["q"] = world.q()  # the arm's joint state at the capture (its encoders)
@@ -448,18 +449,14 @@ class TrialRunner:
 
     def _move_to_view(self, world: SimWorld, q_goal: np.ndarray, frames: list[dict]) -> str:
         """Reach a view by a checked trajectory from where the arm stands ('' when done, else why not, and
-        nothing moved): the support plane (the world model's once a view has been seen, else the base's own
-        plane), the arm itself and the occupancy the earlier views observed."""
-        from anypart.robot.calibration import path_is_clear
+        nothing moved): the same checks as the real runner's (:func:`anypart.robot.runner.view_path_problem`)."""
         from anypart.robot.motion import plan
+        from anypart.robot.runner import VIEW_DYNAMICS_FACTOR, VIEW_PLANE_MARGIN_M, view_path_problem
 
         try:
-            traj = plan(world.q(), q_goal, 0.2)
-            why = path_is_clear(self.body, traj, 0.0, 0.02) if not frames else ""
-            if frames:
-                wm = WorldModel.from_captures([Capture(f["depth"], f["K"], f["T_base_cam"]) for f in frames],
-                                              self.config.world)
-                WorldModelChecker(wm, self.body)("view", traj)
+            traj = plan(world.q(), q_goal, VIEW_DYNAMICS_FACTOR)
+            plane = self.config.world.table_height_m or 0.0
+            why = view_path_problem(self.body, traj, frames, self.config.world, plane, VIEW_PLANE_MARGIN_M)
         except RobotError as e:
             why = f"{type(e).__name__}: {e}"
         if not why:
@@ -495,7 +492,7 @@ class TrialRunner:
                 last_error = f"{e.code.name}: {e.message}"
                 continue
             rec.timings_ms = {**res.timings_ms, "client_roundtrip": (time.perf_counter() - t0) * 1000.0}
-            rec.view = v
+            rec.view = f.get("view", v)  # the configured view it was (views may have been skipped)
             mask = res.mask if res.mask.shape == f["depth"].shape else kw.get("mask")
             return f, res, mask
         rec.error = last_error
@@ -534,7 +531,7 @@ class TrialRunner:
         # in the base frame by the robot's own T_base_cam, never the server's pose_base
         choice = executor.choose(res.grasps.transformed(frame["T_base_cam"]), world.q())  # the arm's own joint state
         rec.timings_ms["motion_planning"] = (time.perf_counter() - t1) * 1000.0
-        rec.skipped = [f"#{s.index}{' flipped' if s.flipped else ''}: {s.reason}" for s in choice.skipped]
+        rec.skipped += [f"#{s.index}{' flipped' if s.flipped else ''}: {s.reason}" for s in choice.skipped]
         target_links = frozenset(l for l, n in target.links.items() if n == spec.part)
         obs = outcomes.Observation(produced=True, feasible=choice.plan is not None, target_body=target.body,
                                    target_links=target_links)
@@ -573,6 +570,7 @@ class TrialRunner:
         robot.open_gripper()
         world.settle(240)
         frames = self.capture_views(world, rng)
+        rec.skipped += [f"re-grasp: {s}" for s in self.views_skipped]
         if not frames:
             rec.outcome = outcomes.NO_GRASP
             rec.skipped.append("re-grasp: no observation view could be reached safely")

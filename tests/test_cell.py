@@ -124,6 +124,8 @@ def test_paths_are_checked_at_most_a_hundredth_of_a_radian_apart():
     idx = cal.check_samples(q)
     assert idx[0] == 0 and idx[-1] == len(q) - 1
     assert np.abs(np.diff(q[idx], axis=0)).max() <= cal.MAX_CHECK_STEP_RAD + 1e-12
+    spike = np.array([[0.0], [0.005], [0.1], [0.005], [0.0]])  # out and back in one sample: both ends checked
+    assert cal.check_samples(spike) == [0, 1, 2, 3, 4]
 
 
 def test_a_hand_eye_file_round_trips_and_a_wrong_one_is_refused(tmp_path, calibrated):

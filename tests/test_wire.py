@@ -131,6 +131,8 @@ def test_split_payloads_refuses_what_protobuf_refuses():
     assert stricter <= 0.05 * (agreed + stricter), (stricter, agreed)
 
 
+@pytest.mark.skipif(__import__("google.protobuf.internal.api_implementation", fromlist=["Type"]).Type() != "upb",
+                    reason="upb's refusals (the pure-Python protobuf accepts overlong keys)")
 def test_overlong_keys_and_lengths_are_refused_as_protobuf_refuses_them():
     cls, paths = LARGE_FIELDS["/anypart.v1.DetectorService/Detect"]
     ok = detector_pb2.DetectRequest(request_id="x").SerializeToString()  # field 1 (request_id), length 1, "x"
@@ -146,8 +148,8 @@ def test_overlong_keys_and_lengths_are_refused_as_protobuf_refuses_them():
 
 
 def test_the_walk_is_bounded_over_all_levels_whatever_the_request():
-    """About 2,000 occurrences of a frame's message field, each of 4,095 tiny unknown fields (16 MB): the walk
-    stops within its budget and protobuf's own parse answers, in milliseconds rather than seconds."""
+    """1,300 occurrences of a frame's message field, each of 4,095 tiny unknown fields (16 MB): the walk stops
+    within its budget and protobuf's own parse answers, in milliseconds rather than seconds."""
     import time
 
     cls, paths = LARGE_FIELDS["/anypart.v1.AnyPartService/GraspPart"]
@@ -158,6 +160,15 @@ def test_the_walk_is_bounded_over_all_levels_whatever_the_request():
     msg, got = wire.split_payloads(raw, cls, paths)
     assert time.perf_counter() - t0 < 0.5 and got == {}
     assert msg == cls.FromString(raw)
+
+
+def test_a_frames_field_sent_many_times_is_left_to_protobufs_parse():
+    cls, paths = LARGE_FIELDS["/anypart.v1.DetectorService/Detect"]
+    one = detector_pb2.DetectRequest(image=pb.Image(data=b"px")).SerializeToString()
+    msg, got = wire.split_payloads(one * wire.MAX_SPLIT_OCCURRENCES, cls, paths)
+    assert bytes(got["image.data"]) == b"px"
+    msg, got = wire.split_payloads(one * (wire.MAX_SPLIT_OCCURRENCES + 1), cls, paths)
+    assert got == {} and msg.image.data == b"px"
 
 
 def test_mask_runs_are_counted_before_they_are_decoded():

@@ -56,6 +56,10 @@ def hand_eye(sim: bool = typer.Option(False, "--sim", help="calibrate the simula
         try:
             cell = _RealCell(make_robot(FrankyRobotConfig(host=host)), camera, np.array(_floats(board_center, 3, "--board-center")))
             result = calibrate(cell, views=vcfg, method=method, refine=refine)
+        except CalibrationError as e:  # refused: why, and the residuals when there is a solution
+            print(json.dumps({"error": str(e), "residuals": getattr(e.result, "residuals", None),
+                              "skipped": getattr(e.result, "skipped", None)}))
+            raise typer.Exit(1)
         finally:
             camera.close()
         if out:
