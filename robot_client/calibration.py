@@ -24,6 +24,7 @@ import numpy as np
 
 from anypart.geometry import look_at
 from anypart.robot.errors import RobotError
+from anypart.robot.world_model import MAX_CHECK_STEP_RAD, check_samples, path_is_clear  # noqa: F401 (re-exported)
 
 HAND_FRAME = "panda_hand"  # the frame T_hand_cam is relative to (the Panda's flange-mounted hand)
 HAND_EYE_METHODS = ("TSAI", "PARK", "HORAUD", "ANDREFF", "DANIILIDIS")
@@ -260,45 +261,6 @@ def load_hand_eye(path: str) -> np.ndarray:
         return validate_pose(np.asarray(d["T_hand_cam"], np.float64))
     except (KeyError, ValueError, TypeError, RobotError) as e:  # missing, not numbers, not a rigid transform
         raise CalibrationError(f"{path}: not a hand-eye calibration ({e})") from None
-
-
-MAX_CHECK_STEP_RAD = 0.01  # joint motion between two checked samples of a path, rad (about 1 cm at the hand)
-
-
-def check_samples(q: np.ndarray, max_step_rad: float = MAX_CHECK_STEP_RAD) -> list[int]:
-    """Indices of a joint path's samples such that no joint moves more than ``max_step_rad`` between two
-    consecutive ones (the first and the last always)."""
-    out, last = [0], q[0]
-    for k in range(1, len(q)):
-        if np.abs(q[k] - last).max() > max_step_rad:
-            if out[-1] != k - 1:
-                out.append(k - 1)
-                last = q[k - 1]
-            if np.abs(q[k] - last).max() > max_step_rad:  # one step alone is larger: check both its ends
-                out.append(k)
-                last = q[k]
-    if out[-1] != len(q) - 1:
-        out.append(len(q) - 1)
-    return out
-
-
-def path_is_clear(kin_body, traj, plane_z_m: float, margin_m: float) -> str:
-    """'' when every checked configuration of ``traj`` (no joint moving more than MAX_CHECK_STEP_RAD between
-    two) keeps the arm's links (not its base) ``margin_m`` above the support plane at height ``plane_z_m``
-    and free of self-collision; else why not."""
-    body = kin_body
-    for k in check_samples(traj.q):
-        T = body.placements(traj.q[k])
-        for g, pts in enumerate(body.points):
-            if g in body.base_idx:
-                continue
-            z = (pts @ T[g, :3, :3].T + T[g, :3, 3])[:, 2]
-            if z.min() < plane_z_m + margin_m:
-                return f"{body.names[g]} passes {1000 * (z.min() - plane_z_m):.0f} mm above the support plane"
-        why = body.self_collision(traj.q[k])
-        if why:
-            return why
-    return ""
 
 
 def calibrate(cell, board: CharucoBoardSpec | None = None, views: ViewPlanConfig | None = None,

@@ -24,8 +24,6 @@ import numpy as np
 from anypart.robot.errors import RobotError
 
 EMPTY_GRIP_M = 0.003  # the fingers closed to less than this after the lift: the hand holds nothing
-VIEW_DYNAMICS_FACTOR = 0.2  # trials' view motions: of the Panda's limits (the runner takes its cell config's)
-VIEW_PLANE_MARGIN_M = 0.02  # trials' view motions: links this far above the support plane (the runner: config)
 RECORD_FORMAT = 1  # the recording's layout (run.json "format")
 
 
@@ -172,7 +170,7 @@ class CellRunner:
         frame from where the arm stands: a real run plans on all its views from the last one, and may choose
         another grasp."""
         if not move:
-            from anypart.robot.calibration import path_is_clear
+            from anypart.robot.world_model import path_is_clear
             from anypart.geometry import look_at
             from anypart.robot.motion import plan
 
@@ -195,6 +193,7 @@ class CellRunner:
             return [f]
         from anypart.geometry import look_at
         from anypart.robot.motion import plan
+        from anypart.robot.world_model import view_path_problem
 
         frames: list[dict] = []
         T_hand_tcp = np.linalg.inv(self.kin.frame_pose(self.robot.q(), "panda_hand")) @ self.kin.fk(self.robot.q())
@@ -346,23 +345,6 @@ class CellRunner:
                           box=res.box, grasps=res.grasps, T_base_cam=frame["T_base_cam"],
                           extras=ViewExtras(executed=None if plan is None else plan.index, tcp_path_m=tcp,
                                             notes=["planned, not executed" if plan is not None else "no plan"]))
-
-
-def view_path_problem(body, traj, frames: list[dict], world_config, plane_z_m: float, margin_m: float) -> str:
-    """Why the arm may not follow ``traj`` to an observation view ('' when it may): every checked sample (at most
-    0.01 rad apart) ``margin_m`` above the support plane at ``plane_z_m`` and free of self-collision, and, once
-    views have been captured (``frames``), clear of the world model of what they saw."""
-    from anypart.robot.calibration import path_is_clear
-    from anypart.robot.world_model import Capture, WorldModel, WorldModelChecker
-
-    why = path_is_clear(body, traj, plane_z_m, margin_m)
-    if not why and frames:
-        wm = WorldModel.from_captures([Capture(f["depth"], f["K"], f["T_base_cam"]) for f in frames], world_config)
-        try:
-            WorldModelChecker(wm, body)("view", traj)
-        except RobotError as e:
-            why = f"{type(e).__name__}: {e}"
-    return why
 
 
 # ---------------------------------------------------------------------------------------------- replay

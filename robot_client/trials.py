@@ -449,9 +449,9 @@ class TrialRunner:
 
     def _move_to_view(self, world: SimWorld, q_goal: np.ndarray, frames: list[dict]) -> str:
         """Reach a view by a checked trajectory from where the arm stands ('' when done, else why not, and
-        nothing moved): the same checks as the real runner's (:func:`anypart.robot.runner.view_path_problem`)."""
+        nothing moved): the same checks as the real runner's (:func:`anypart.robot.world_model.view_path_problem`)."""
         from anypart.robot.motion import plan
-        from anypart.robot.runner import VIEW_DYNAMICS_FACTOR, VIEW_PLANE_MARGIN_M, view_path_problem
+        from anypart.robot.world_model import VIEW_DYNAMICS_FACTOR, VIEW_PLANE_MARGIN_M, view_path_problem
 
         try:
             traj = plan(world.q(), q_goal, VIEW_DYNAMICS_FACTOR)

@@ -31,7 +31,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from anypart.geometry import backproject, transform_points
-from anypart.robot.errors import CollisionDetected
+from anypart.robot.errors import CollisionDetected, RobotError
 from anypart.hand import MAX_OPENING_M
 from anypart.robot.panda import Q_READY, urdf_path
 
@@ -384,3 +384,59 @@ class WorldModelChecker:
                 break
         if first < len(ks):
             raise CollisionDetected(f"{name}: {reason} at t={traj.t[ks[first]]:.2f} s")
+
+
+# ---------------------------------------------------------------------------------------------- view paths
+VIEW_DYNAMICS_FACTOR = 0.2  # trials' view motions: of the Panda's limits (the runner takes its cell config's)
+VIEW_PLANE_MARGIN_M = 0.02  # trials' view motions: links this far above the support plane (the runner: config)
+MAX_CHECK_STEP_RAD = 0.01  # joint motion between two checked samples of a path, rad (about 1 cm at the hand)
+
+
+def check_samples(q: np.ndarray, max_step_rad: float = MAX_CHECK_STEP_RAD) -> list[int]:
+    """Indices of a joint path's samples such that no joint moves more than ``max_step_rad`` between two
+    consecutive ones (the first and the last always)."""
+    out, last = [0], q[0]
+    for k in range(1, len(q)):
+        if np.abs(q[k] - last).max() > max_step_rad:
+            if out[-1] != k - 1:
+                out.append(k - 1)
+                last = q[k - 1]
+            if np.abs(q[k] - last).max() > max_step_rad:  # one step alone is larger: check both its ends
+                out.append(k)
+                last = q[k]
+    if out[-1] != len(q) - 1:
+        out.append(len(q) - 1)
+    return out
+
+
+def path_is_clear(kin_body, traj, plane_z_m: float, margin_m: float) -> str:
+    """'' when every checked configuration of ``traj`` (no joint moving more than MAX_CHECK_STEP_RAD between
+    two) keeps the arm's links (not its base) ``margin_m`` above the support plane at height ``plane_z_m``
+    and free of self-collision; else why not."""
+    body = kin_body
+    for k in check_samples(traj.q):
+        T = body.placements(traj.q[k])
+        for g, pts in enumerate(body.points):
+            if g in body.base_idx:
+                continue
+            z = (pts @ T[g, :3, :3].T + T[g, :3, 3])[:, 2]
+            if z.min() < plane_z_m + margin_m:
+                return f"{body.names[g]} passes {1000 * (z.min() - plane_z_m):.0f} mm above the support plane"
+        why = body.self_collision(traj.q[k])
+        if why:
+            return why
+    return ""
+
+
+def view_path_problem(body, traj, frames: list[dict], world_config, plane_z_m: float, margin_m: float) -> str:
+    """Why the arm may not follow ``traj`` to an observation view ('' when it may): every checked sample (at most
+    0.01 rad apart) ``margin_m`` above the support plane at ``plane_z_m`` and free of self-collision, and, once
+    views have been captured (``frames``), clear of the world model of what they saw."""
+    why = path_is_clear(body, traj, plane_z_m, margin_m)
+    if not why and frames:
+        wm = WorldModel.from_captures([Capture(f["depth"], f["K"], f["T_base_cam"]) for f in frames], world_config)
+        try:
+            WorldModelChecker(wm, body)("view", traj)
+        except RobotError as e:
+            why = f"{type(e).__name__}: {e}"
+    return why
