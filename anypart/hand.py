@@ -6,6 +6,7 @@ spans x +-0.0316, y +-0.104 and z -0.131 .. -0.0466 m; each finger x +-0.0105, 0
 its inner face at +-width/2, and z -0.0466 .. +0.0072 m. Metres throughout.
 """
 MAX_OPENING_M = 0.08  # the fingers' largest opening (libfranka: 80 mm)
+EMPTY_GRIP_M = 0.003  # the fingers closed to less than this after a lift: the hand holds nothing (its own signal)
 TCP_FROM_HAND_M = 0.105  # panda_grasptarget along the hand's z from panda_hand
 FINGER_HALF_X = 0.0105  # half the finger's width across the closing axis
 FINGER_THICK_Y = 0.0264  # the finger's thickness along the closing axis, from its inner face outward

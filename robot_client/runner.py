@@ -21,9 +21,9 @@ from dataclasses import asdict, dataclass, field
 
 import numpy as np
 
+from anypart.hand import EMPTY_GRIP_M
 from anypart.robot.errors import RobotError
 
-EMPTY_GRIP_M = 0.003  # the fingers closed to less than this after the lift: the hand holds nothing
 RECORD_FORMAT = 1  # the recording's layout (run.json "format")
 
 

@@ -26,6 +26,7 @@ import numpy as np
 
 from anypart.errors import AnyPartError
 from anypart.geometry import backproject, box_iou, iou, look_at, transform_points
+from anypart.hand import EMPTY_GRIP_M
 from anypart.robot import outcomes
 from anypart.robot.calibration import mounted_with_error
 from anypart.robot.camera import CameraSpec
@@ -68,7 +69,6 @@ INSTRUCTION_TEMPLATES = (
 VIEW3D = ("failures", "all", "none")
 
 
-EMPTY_GRIP_M = 0.003  # fingers closed to less than this after the lift: the hand holds nothing (the robot's own signal)
 REGRASP_MIN_SHIFT_M = 0.015  # a re-grasp's point lies at least this far from the one that failed, m
 
 
