@@ -270,26 +270,25 @@ def calibrate(cell, board: CharucoBoardSpec | None = None, views: ViewPlanConfig
     :class:`anypart.robot.robot.Robot`), ``camera`` (capture -> a frame with rgb and K), ``board_center_m``,
     ``board_normal`` and ``plane_z_m``, where the operator put the board and the table: base frame, m)."""
     from anypart.robot.motion import plan
-    from anypart.robot.panda import Q_MAX, Q_MIN, PandaKinematics
+    from anypart.robot.panda import Q_MAX, Q_MIN, Q_READY, PandaKinematics
     from anypart.robot.world_model import PandaBody
 
     board = board or CharucoBoardSpec()
     views = views or ViewPlanConfig()
     kin, body = PandaKinematics(), PandaBody()
     rng = np.random.default_rng(seed)
-    T_hand_tcp = np.linalg.inv(kin.frame_pose(kin_q_ready(), HAND_FRAME)) @ kin.fk(kin_q_ready())
     targets = plan_views(np.asarray(cell.board_center_m, float), np.asarray(cell.board_normal, float),
                          cell.T_hand_cam_nominal, views, rng)
     hands, seen, skipped = [], [], []
     for i, T_base_cam in enumerate(targets):
         q_now = cell.robot.q()
         try:
-            q_goal = kin.ik(T_base_cam @ np.linalg.inv(cell.T_hand_cam_nominal) @ T_hand_tcp, q_now)
+            q_goal = kin.ik_camera(T_base_cam, cell.T_hand_cam_nominal, q_now)
             near = np.minimum(q_goal - Q_MIN, Q_MAX - q_goal).min()
             if near < views.joint_margin_rad:
                 raise RobotError(f"its configuration comes within {near:.3f} rad of a joint limit")
             # straight there, or (when that path cannot be planned or is not clear) back through the ready pose
-            routes = [[q_now, q_goal], [q_now, kin_q_ready(), q_goal]]
+            routes = [[q_now, q_goal], [q_now, Q_READY, q_goal]]
             why, trajs = "", []
             for route in routes:
                 try:
@@ -339,12 +338,6 @@ def calibrate(cell, board: CharucoBoardSpec | None = None, views: ViewPlanConfig
         raise CalibrationError("the views disagree with the solution (did the board move, is square_m the "
                                "printed size?): " + ", ".join(bad or ["a non-finite solution"]), result=result)
     return result
-
-
-def kin_q_ready() -> np.ndarray:
-    from anypart.robot.panda import Q_READY
-
-    return Q_READY
 
 
 # ---------------------------------------------------------------------------------------------- the simulated cell

@@ -61,6 +61,8 @@ class PandaKinematics:
         self.model = pin.buildReducedModel(full, lock, q_ref)
         self.data = self.model.createData()
         self.fid = self.model.getFrameId(tcp_frame)
+        # the hand frame to the TCP: fixed by the URDF (the wrist camera's mount is given on the hand)
+        self.T_hand_tcp = np.linalg.inv(self.frame_pose(Q_READY, "panda_hand")) @ self.fk(Q_READY)
 
     def frame_pose(self, q: np.ndarray, frame: str) -> np.ndarray:
         if not self.model.existFrame(frame):
@@ -114,3 +116,8 @@ class PandaKinematics:
         if best is None:
             raise NoSolution(f"no IK solution within the joint limits for the target at {np.round(T[:3, 3], 3)} m")
         return best[1]
+
+    def ik_camera(self, T_base_cam: np.ndarray, T_hand_cam: np.ndarray, q_current: np.ndarray) -> np.ndarray:
+        """:meth:`ik` for a wrist camera: the configuration that puts a camera mounted at ``T_hand_cam`` (on
+        ``panda_hand``) at ``T_base_cam``."""
+        return self.ik(np.asarray(T_base_cam) @ np.linalg.inv(T_hand_cam) @ self.T_hand_tcp, q_current)

@@ -175,11 +175,10 @@ class CellRunner:
             from anypart.robot.motion import plan
 
             f = self._capture()
-            T_hand_tcp = np.linalg.inv(self.kin.frame_pose(f["q"], "panda_hand")) @ self.kin.fk(f["q"])
             q_from = f["q"]
             for i, (eye, target) in enumerate(self.views()):  # chained, as a run would move
                 try:
-                    q_goal = self.kin.ik(look_at(eye, target) @ np.linalg.inv(self.T_hand_cam) @ T_hand_tcp, q_from)
+                    q_goal = self.kin.ik_camera(look_at(eye, target), self.T_hand_cam, q_from)
                     why = path_is_clear(self.body, plan(q_from, q_goal, self.config.dynamics_factor),
                                         self._plane_z(), self.config.plane_margin_m)
                 except RobotError as e:
@@ -196,11 +195,10 @@ class CellRunner:
         from anypart.robot.world_model import view_path_problem
 
         frames: list[dict] = []
-        T_hand_tcp = np.linalg.inv(self.kin.frame_pose(self.robot.q(), "panda_hand")) @ self.kin.fk(self.robot.q())
         for i, (eye, target) in enumerate(self.views()):
             q_now = self.robot.q()
             try:
-                q_goal = self.kin.ik(look_at(eye, target) @ np.linalg.inv(self.T_hand_cam) @ T_hand_tcp, q_now)
+                q_goal = self.kin.ik_camera(look_at(eye, target), self.T_hand_cam, q_now)
                 traj = plan(q_now, q_goal, self.config.dynamics_factor)
                 why = view_path_problem(self.body, traj, frames, self.world_config, self._plane_z(),
                                         self.config.plane_margin_m)

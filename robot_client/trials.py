@@ -294,9 +294,7 @@ def multi_object_trials(library: list[ObjectSpec], n_scenes: int = 10, per_scene
 
 def view_q(kin: PandaKinematics, T_hand_cam: np.ndarray, eye, target, q_seed=Q_READY) -> np.ndarray:
     """The arm configuration whose wrist camera sits at ``eye`` looking at ``target`` (base frame, m)."""
-    T_base_cam = look_at(eye, target)
-    T_hand_tcp = np.linalg.inv(kin.frame_pose(Q_READY, "panda_hand")) @ kin.fk(Q_READY)
-    return kin.ik(T_base_cam @ np.linalg.inv(T_hand_cam) @ T_hand_tcp, q_seed)
+    return kin.ik_camera(look_at(eye, target), T_hand_cam, q_seed)
 
 
 @dataclass
