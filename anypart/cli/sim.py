@@ -70,6 +70,8 @@ def sim_trials(
     limit: int = typer.Option(0, help="run at most this many trials (0: all)"),
     only: Optional[str] = typer.Option(None, help="comma-separated shell patterns of trial ids to run, "
                                                   "e.g. 'single/cup*/rim/*,multi/*'"),
+    group: str = typer.Option("all", help="trials whose target is of: trained types, held-out types or all "
+                                          "(anypart.robot.objects.split; develop on trained types only)"),
     multi_scenes: int = typer.Option(10, help="number of cluttered scenes"),
     orientations: int = typer.Option(5, help="single-object trials per part: 1-5 of the paper's five yaws, evenly spread"),
     distractors: int = typer.Option(1, help="unlabelled distractor objects per cluttered scene (pybullet_data's random objects)"),
@@ -147,6 +149,11 @@ def sim_trials(
         raise typer.BadParameter(str(e), param_hint="--objects") from e
     except TrialConfigError as e:
         raise typer.BadParameter(str(e)) from e
+    if group not in ("all", "trained", "held-out"):
+        raise typer.BadParameter("group must be trained, held-out or all", param_hint="--group")
+    if group != "all":
+        by_name = {o.name: o for o in lib}
+        specs = [s for s in specs if by_name[s.target].group == group]
     if only:
         patterns = [p.strip() for p in only.split(",") if p.strip()]
         specs = [s for s in specs if any(fnmatch.fnmatchcase(s.trial_id, p) for p in patterns)]
@@ -159,7 +166,7 @@ def sim_trials(
     except TrialConfigError as e:
         raise typer.BadParameter(str(e)) from e
     run_options = {"objects": objects_tag, "variants": variants, "variant_seed": variant_seed if variants else None,
-                   "seed": seed, "scenes": scenes, "multi_scenes": multi_scenes, "distractors": distractors,
+                   "seed": seed, "group": group, "scenes": scenes, "multi_scenes": multi_scenes, "distractors": distractors,
                    "orientations": orientations, "instructions": instructions, "regrasp": regrasp,
                    "perception": perception, "protocol": protocol, "depth_noise": noise.name,
                    "unobserved": unobserved, "table_height_m": table_height,
