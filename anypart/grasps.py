@@ -77,19 +77,26 @@ def matrix_from_quat(q: np.ndarray) -> np.ndarray:
 
 @dataclass
 class GraspSet:
-    """N grasps in one frame: TCP poses (N, 4, 4), widths (N,) m, scores (N,), contacts (N, 2, 3) m."""
+    """N grasps in one frame: TCP poses (N, 4, 4), widths (N,) m, scores (N,), contacts (N, 2, 3) m, and each one's
+    torque ratio (N,): the object's estimated gravity torque about the closing axis over what the pads hold there
+    (``anypart.grasp.quality.torque_ratio``; 0 where not estimated)."""
 
     poses: np.ndarray = field(default_factory=lambda: np.zeros((0, 4, 4)))
     widths: np.ndarray = field(default_factory=lambda: np.zeros(0))
     scores: np.ndarray = field(default_factory=lambda: np.zeros(0))
     contacts: np.ndarray = field(default_factory=lambda: np.zeros((0, 2, 3)))
+    torque_ratio: np.ndarray | None = None
+
+    def __post_init__(self) -> None:
+        if self.torque_ratio is None or len(self.torque_ratio) != len(self.poses):
+            self.torque_ratio = np.zeros(len(self.poses))
 
     def __len__(self) -> int:
         return int(self.poses.shape[0])
 
     def take(self, idx) -> "GraspSet":
         idx = np.asarray(idx, dtype=np.int64)
-        return GraspSet(self.poses[idx], self.widths[idx], self.scores[idx], self.contacts[idx])
+        return GraspSet(self.poses[idx], self.widths[idx], self.scores[idx], self.contacts[idx], self.torque_ratio[idx])
 
     def sorted(self) -> "GraspSet":
         return self.take(np.argsort(-self.scores, kind="stable"))
@@ -99,13 +106,14 @@ class GraspSet:
         sets = [s for s in sets if len(s)]
         if not sets:
             return GraspSet()
-        return GraspSet(*(np.concatenate([getattr(s, f) for s in sets]) for f in ("poses", "widths", "scores", "contacts")))
+        return GraspSet(*(np.concatenate([getattr(s, f) for s in sets])
+                          for f in ("poses", "widths", "scores", "contacts", "torque_ratio")))
 
     def transformed(self, T: np.ndarray) -> "GraspSet":
         """The same grasps expressed in another frame: ``T`` maps this frame to that one."""
         poses = T[None] @ self.poses
         c = self.contacts @ T[:3, :3].T + T[:3, 3]
-        return GraspSet(poses, self.widths.copy(), self.scores.copy(), c)
+        return GraspSet(poses, self.widths.copy(), self.scores.copy(), c, self.torque_ratio.copy())
 
 
 def _vec(v) -> pb.Vec3:
@@ -128,6 +136,7 @@ def to_proto(grasps: GraspSet, T_base_cam: np.ndarray | None = None) -> list[pb.
             approach_cam=_vec(grasps.poses[i][:3, 2]),
             contact_a_cam=_vec(grasps.contacts[i, 0]),
             contact_b_cam=_vec(grasps.contacts[i, 1]),
+            torque_ratio=float(grasps.torque_ratio[i]),
         )
         if base is not None:
             g.pose_base.CopyFrom(_pose(base.poses[i]))
@@ -155,4 +164,5 @@ def from_proto(grasps: list[pb.Grasp], frame: str = "cam") -> GraspSet:
         poses = np.stack([pose_matrix(g.pose_base) for g in grasps])
         T_base_cam = poses @ np.linalg.inv(poses_cam)  # the same transform for every grasp
         contacts = np.einsum("nij,nkj->nki", T_base_cam[:, :3, :3], contacts) + T_base_cam[:, None, :3, 3]
-    return GraspSet(poses, np.array([g.width for g in grasps]), np.array([g.score for g in grasps]), contacts)
+    return GraspSet(poses, np.array([g.width for g in grasps]), np.array([g.score for g in grasps]), contacts,
+                    np.array([g.torque_ratio for g in grasps]))

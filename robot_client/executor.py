@@ -8,6 +8,10 @@ clearance above the table, ``outcomes.LIFT_SUCCESS_M``), hold. Two protocols:
 - ``robust``: ranked candidates are tried in order until one passes IK, the limits and the collision
   check against the robot's own world model; the others are reported with the reason they were skipped.
 
+In both, a grasp whose ``torque_ratio`` exceeds ``max_torque_ratio`` is declined before it is planned (the
+object would turn in the grip and drop); when that leaves no plan the result says ``cannot_hold``: the robot
+says it cannot hold the part instead of lifting and dropping it.
+
 Nothing moves before a whole plan has passed every check. The collision checker is a callable
 ``check(segment_name, trajectory, opening_m)`` that raises :class:`CollisionDetected`.
 """
@@ -26,6 +30,8 @@ from anypart.robot.panda import PandaKinematics
 PREGRASP_M = 0.10
 LIFT_M = 0.15  # commanded lift, m: above the 10 cm the paper's success rule asks
 PROTOCOLS = ("paper", "robust")
+# grasps whose torque ratio is above this are declined (see the module docstring); inf: none is
+MAX_TORQUE_RATIO = float("inf")
 R_FLIP = np.diag([-1.0, -1.0, 1.0, 1.0])  # 180 degrees about the approach axis: the fingers swap
 
 
@@ -62,12 +68,14 @@ class Skipped:
 class PlanResult:
     plan: GraspPlan | None
     skipped: list[Skipped] = field(default_factory=list)
+    cannot_hold: bool = False  # no plan, and a grasp was declined because the object would turn in the grip
+
 
 
 class GraspExecutor:
     def __init__(self, kinematics: PandaKinematics, collision_checker=None, dynamics_factor: float = 0.2,
                  pregrasp_m: float = PREGRASP_M, lift_m: float = LIFT_M, max_candidates: int = 10,
-                 protocol: str = "robust"):
+                 protocol: str = "robust", max_torque_ratio: float = MAX_TORQUE_RATIO):
         if protocol not in PROTOCOLS:
             raise ValueError(f"protocol must be one of {PROTOCOLS}, got {protocol!r}")
         self.kin = kinematics
@@ -77,6 +85,11 @@ class GraspExecutor:
         self.pregrasp_m = pregrasp_m
         self.lift_m = lift_m
         self.max_candidates = max_candidates
+        # a grasp whose torque ratio (the cluster's estimate of the weight's torque about the closing axis over what
+        # the pads hold) is above this is declined before anything moves: lifted, it would turn and drop
+        if not max_torque_ratio > 0:
+            raise ValueError(f"max_torque_ratio must be > 0, got {max_torque_ratio!r}")
+        self.max_torque_ratio = float(max_torque_ratio)
 
     def plan_one(self, T_grasp: np.ndarray, q_now: np.ndarray, width_m: float = MAX_OPENING_M) -> dict[str, Trajectory]:
         T_pre = T_grasp.copy()
@@ -122,8 +135,16 @@ class GraspExecutor:
             world = getattr(self.check, "world", None)  # the robot's own world model, when it checks with one
             if not why and world is not None:
                 why = world.outside_observed(T[:3, 3])
+            ratio = float(grasps_base.torque_ratio[i])
+            if not why and not (np.isfinite(ratio) and ratio >= 0.0):
+                why = f"torque ratio {ratio!r} is not a finite number >= 0"
             if why:
                 out.skipped.append(Skipped(i, False, f"InvalidGrasp: {why}"))
+                continue
+            if ratio > self.max_torque_ratio:
+                out.skipped.append(Skipped(i, False, f"CannotHold: the weight's torque about the closing axis is "
+                                                     f"{ratio:.2f}x what the pads hold (at most {self.max_torque_ratio:g})"))
+                out.cannot_hold = True
                 continue
             # prefer the symmetry whose closing axis keeps the wrist least rotated from now
             options = [(False, T), (True, T @ R_FLIP)]
@@ -136,5 +157,6 @@ class GraspExecutor:
                     out.skipped.append(Skipped(i, flipped, f"{type(e).__name__}: {e}"))
                     continue
                 out.plan = GraspPlan(i, flipped, Tg, float(grasps_base.widths[i]), segs)
+                out.cannot_hold = False
                 return out
         return out

@@ -11,7 +11,8 @@ WRONG_PART = "grasped wrong part"
 WRONG_OBJECT = "grasped wrong object"
 MISALIGNED = "grasp misaligned"
 KINEMATICS = "kinematics issue"
-CATEGORIES = (SUCCESS, NO_GRASP, DEPTH, SLIPPED, WRONG_PART, WRONG_OBJECT, MISALIGNED, KINEMATICS)
+CANNOT_HOLD = "cannot hold"  # the robot declined: every grasp it had would let the object turn in the grip
+CATEGORIES = (SUCCESS, NO_GRASP, DEPTH, SLIPPED, WRONG_PART, WRONG_OBJECT, MISALIGNED, KINEMATICS, CANNOT_HOLD)
 
 LIFT_SUCCESS_M = 0.10  # the paper's rule: the object's lowest point at least this far above the table, still held
 
@@ -28,13 +29,14 @@ class Observation:
     clearance_m: dict = field(default_factory=dict)  # body -> its lowest point above the table after the hold, m
     tcp_offset_along_m: float = 0.0  # TCP to the target part's nearest point, along the approach
     tcp_offset_lateral_m: float = 1.0  # ... perpendicular to it
+    cannot_hold: bool = False  # no feasible grasp, and the robot declined one for the weight's torque
 
 
 def classify(o: Observation) -> str:
     if not o.produced:
         return NO_GRASP
     if not o.feasible:
-        return KINEMATICS
+        return CANNOT_HOLD if o.cannot_hold else KINEMATICS
     lifted = {b for b, dz in o.clearance_m.items() if dz >= LIFT_SUCCESS_M}
     held_bodies = {b for b, _ in o.contacts_held}
     if o.target_body in lifted and o.target_body in held_bodies:

@@ -16,7 +16,7 @@ from anypart.robot import outcomes
 from anypart.robot.trials import object_type, summarise
 
 FLOW_NODES = ("trials", "perception ok", "perception failed", "grasp found", "no grasp", "executed",
-              "kinematics issue", "held (success)", "slipped", "wrong part / object", "misaligned / depth")
+              "kinematics issue", "cannot hold (declined)", "held (success)", "slipped", "wrong part / object", "misaligned / depth")
 
 
 def outcome_flow(records: list[dict]) -> dict[tuple[str, str], int]:
@@ -37,6 +37,9 @@ def outcome_flow(records: list[dict]) -> dict[tuple[str, str], int]:
         add("perception ok", "grasp found")
         if r["outcome"] == outcomes.KINEMATICS:
             add("grasp found", "kinematics issue")
+            continue
+        if r["outcome"] == outcomes.CANNOT_HOLD:
+            add("grasp found", "cannot hold (declined)")
             continue
         add("grasp found", "executed")
         end = {outcomes.SUCCESS: "held (success)", outcomes.SLIPPED: "slipped",

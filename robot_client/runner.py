@@ -23,6 +23,7 @@ import numpy as np
 
 from anypart.hand import EMPTY_GRIP_M
 from anypart.robot.errors import RobotError
+from anypart.robot.executor import MAX_TORQUE_RATIO
 
 RECORD_FORMAT = 1  # the recording's layout (run.json "format")
 
@@ -39,6 +40,9 @@ class CellConfig:
     plane_margin_m: float = 0.02  # arm links stay this far above the support plane on the way to a view, m
     top_k: int = 10  # grasps asked of the cluster
     max_candidates: int = 10  # grasps tried at most (robust protocol)
+    # grasps whose torque ratio (the cluster's estimate of the weight's torque over what the pads hold) is above this
+    # are declined: "cannot hold" instead of a lift and a drop (anypart.robot.executor.MAX_TORQUE_RATIO)
+    max_torque_ratio: float = MAX_TORQUE_RATIO
     timeout_s: float = 60.0  # GraspPart deadline, s
     hold_s: float = 1.0  # hold after the lift before verifying, s
 
@@ -48,6 +52,8 @@ class CellConfig:
             raise ValueError("workspace_min_m and workspace_max_m are three numbers each, min below max")
         if not 0.0 < self.dynamics_factor <= 1.0:
             raise ValueError("dynamics_factor must lie in (0, 1]")
+        if not self.max_torque_ratio > 0:
+            raise ValueError(f"max_torque_ratio must be > 0, got {self.max_torque_ratio!r}")
         if self.top_k < 1 or self.max_candidates < 1 or self.timeout_s <= 0 or self.hold_s < 0:
             raise ValueError("top_k and max_candidates >= 1, timeout_s > 0, hold_s >= 0")
         return self
@@ -73,7 +79,7 @@ class CellConfig:
 @dataclass
 class RunResult:
     prompt: str
-    outcome: str  # dry run | holding | empty hand | no grasp | not found | no safe plan
+    outcome: str  # dry run | holding | empty hand | no grasp | not found | no safe plan | cannot hold
     views_used: list = field(default_factory=list)  # indices of the views captured ("current": where it stood)
     views_skipped: list = field(default_factory=list)  # [{"view": i, "why": ...}]
     views_planned: list = field(default_factory=list)  # dry run: [{"view": i, "reachable": bool, "why": ...}]
@@ -144,6 +150,7 @@ class CellRunner:
         self.world_config = WorldModelConfig(table_height_m=self.config.table_height_m)
         self.body = PandaBody(self.world_config)
         self.recorder = recorder
+        self._cannot_hold = False
         self.out_dir = out_dir
 
     # ------------------------------------------------------------------ steps
@@ -260,8 +267,10 @@ class CellRunner:
             result.skipped.append(f"#{i}: outside the workspace box")
         keep = np.flatnonzero(inside)
         executor = GraspExecutor(self.kin, WorldModelChecker(wm, self.body), dynamics_factor=self.config.dynamics_factor,
-                                 max_candidates=self.config.max_candidates)
+                                 max_candidates=self.config.max_candidates,
+                                 max_torque_ratio=self.config.max_torque_ratio)
         choice = executor.choose(grasps.take(keep), self.robot.q())
+        self._cannot_hold = choice.cannot_hold
         result.skipped += [f"#{int(keep[s.index])}{' flipped' if s.flipped else ''}: {s.reason}" for s in choice.skipped]
         if choice.plan is not None:
             choice.plan.index = int(keep[choice.plan.index])  # its rank in the response
@@ -281,6 +290,7 @@ class CellRunner:
         if self.recorder:
             self.recorder.doc["prompt"] = list(prompt) if isinstance(prompt, (tuple, list)) else prompt
         self._finished = False
+        self._cannot_hold = False  # set by plan(): a grasp was declined for the weight's torque and none was planned
         try:
             return self._run(prompt, dry_run, view3d, result)
         except BaseException as e:
@@ -316,7 +326,8 @@ class CellRunner:
         if dry_run or view3d:
             result.view3d = self._write_view(frame, res, plan)
         if plan is None:
-            result.outcome = "no safe plan" if len(res.grasps) else "no grasp"
+            result.outcome = "no grasp" if not len(res.grasps) else \
+                "cannot hold" if self._cannot_hold else "no safe plan"
             return self._finish(result)
         if dry_run:
             result.outcome = "dry run"

@@ -32,7 +32,7 @@ from anypart.robot.calibration import mounted_with_error
 from anypart.robot.camera import CameraSpec
 from anypart.robot.depth_sensor import DepthNoise
 from anypart.robot.errors import RobotError
-from anypart.robot.executor import PROTOCOLS, GraspExecutor
+from anypart.robot.executor import MAX_TORQUE_RATIO, PROTOCOLS, GraspExecutor
 from anypart.robot.objects import ObjectSpec
 from anypart.robot.objects.split import GROUPS
 from anypart.robot.panda import Q_READY, PandaKinematics
@@ -113,6 +113,7 @@ class TrialRecord:
     mask_iou: float | None = None  # model perception: predicted part mask vs ground truth
     world_model: dict = field(default_factory=dict)
     images: dict = field(default_factory=dict)
+    torque_ratio: float | None = None  # the executed grasp's torque ratio as the cluster estimated it
     first_outcome: str = ""  # with a re-grasp: the first attempt's outcome (``outcome`` is the second's)
     regrasp: str = ""  # why the robot tried again ("the fingers closed to 1.2 mm after the lift"), or ""
 
@@ -125,7 +126,7 @@ def failure_stage(rec: TrialRecord) -> str:
         return "perception"  # no mask, or the object / part was not found
     if rec.mask_iou is not None and rec.mask_iou < 0.5:
         return "perception"  # grasps on a wrong mask
-    if rec.outcome == outcomes.NO_GRASP:
+    if rec.outcome in (outcomes.NO_GRASP, outcomes.CANNOT_HOLD):
         return "grasp"
     if rec.outcome == outcomes.KINEMATICS:
         return "planning"
@@ -323,6 +324,9 @@ class TrialConfig:
     # reached safely is skipped and recorded); "reset" puts it there, a simulator's shortcut (the trial figures
     # committed before this option name it in their commands)
     view_motion: str = "planned"
+    # decline grasps whose torque ratio (the cluster's estimate) is above this: "cannot hold" instead of a slip
+    # (inf: never decline; the default and how it was chosen: anypart.robot.executor.MAX_TORQUE_RATIO)
+    max_torque_ratio: float = MAX_TORQUE_RATIO
 
     def validate(self) -> "TrialConfig":
         if self.protocol not in PROTOCOLS:
@@ -333,6 +337,8 @@ class TrialConfig:
             raise TrialConfigError(f"view3d must be one of {VIEW3D}, got {self.view3d!r}")
         if self.regrasp and self.protocol != "robust":
             raise TrialConfigError("a re-grasp belongs to the robust protocol (the paper's tries its top grasp once)")
+        if not self.max_torque_ratio > 0:
+            raise TrialConfigError(f"max_torque_ratio must be > 0, got {self.max_torque_ratio!r}")
         if self.view_motion not in ("reset", "planned"):
             raise TrialConfigError(f"view_motion must be reset or planned, got {self.view_motion!r}")
         if not (0.0 <= self.mount_error_mm <= 50.0 and 0.0 <= self.mount_error_deg <= 10.0):
@@ -524,7 +530,8 @@ class TrialRunner:
                            "target_voxels": n_target, "plane_height_m": round(-wm.plane.offset_m, 4),
                            "unobserved": wm.config.unobserved}
         executor = GraspExecutor(self.kin, WorldModelChecker(wm, self.body), protocol=self.config.protocol,
-                                 max_candidates=self.config.max_candidates)
+                                 max_candidates=self.config.max_candidates,
+                                 max_torque_ratio=self.config.max_torque_ratio)
         t1 = time.perf_counter()
         # in the base frame by the robot's own T_base_cam, never the server's pose_base
         choice = executor.choose(res.grasps.transformed(frame["T_base_cam"]), world.q())  # the arm's own joint state
@@ -532,11 +539,12 @@ class TrialRunner:
         rec.skipped += [f"#{s.index}{' flipped' if s.flipped else ''}: {s.reason}" for s in choice.skipped]
         target_links = frozenset(l for l, n in target.links.items() if n == spec.part)
         obs = outcomes.Observation(produced=True, feasible=choice.plan is not None, target_body=target.body,
-                                   target_links=target_links)
+                                   target_links=target_links, cannot_hold=choice.cannot_hold)
         if choice.plan is None:
             rec.outcome = outcomes.classify(obs)
             return rec
         rec.chosen_rank = choice.plan.index
+        rec.torque_ratio = round(float(res.grasps.torque_ratio[choice.plan.index]), 4)
         self._seen["plan"] = choice.plan
 
         def phase(name: str, w: SimWorld) -> None:
@@ -588,13 +596,14 @@ class TrialRunner:
         near = np.linalg.norm(grasps.poses[:, :3, 3] - tried.T_base_tcp[:3, 3], axis=1) < REGRASP_MIN_SHIFT_M
         grasps = grasps.take(np.nonzero(~near)[0]) if near.any() else grasps
         executor = GraspExecutor(self.kin, WorldModelChecker(wm, self.body), protocol=self.config.protocol,
-                                 max_candidates=self.config.max_candidates)
+                                 max_candidates=self.config.max_candidates,
+                                 max_torque_ratio=self.config.max_torque_ratio)
         choice = executor.choose(grasps, world.q())
         rec.skipped += [f"re-grasp #{s.index}: {s.reason}" for s in choice.skipped]
         rec.regrasp += f"; re-observed: {len(grasps)} grasps away from the first"
         target_links = frozenset(l for l, n in target.links.items() if n == spec.part)
         obs = outcomes.Observation(produced=True, feasible=choice.plan is not None, target_body=target.body,
-                                   target_links=target_links)
+                                   target_links=target_links, cannot_hold=choice.cannot_hold)
         if choice.plan is None:
             rec.outcome = outcomes.classify(obs)
             return

@@ -10,7 +10,7 @@ import os
 import sys
 
 HEAD = ("| code | backend | perception | protocol | objects | trials | success | trained types | held-out types "
-        "| single | clutter | no grasp | slipped | wrong part/object | misaligned/depth | kinematics | round trip (median) |")
+        "| single | clutter | no grasp | slipped | wrong part/object | misaligned/depth | kinematics | cannot hold | round trip (median) |")
 
 
 def row(s: dict) -> str:
@@ -29,7 +29,7 @@ def row(s: dict) -> str:
             f"{pct(sc['single']['success_rate']) if 'single' in sc else ''} | "
             f"{pct(sc['multi']['success_rate']) if 'multi' in sc else ''} | {o['could not produce a grasp']} | "
             f"{o['grippers slipped']} | {o['grasped wrong part'] + o['grasped wrong object']} | "
-            f"{o['grasp misaligned'] + o['grasp depth issue']} | {o['kinematics issue']} | "
+            f"{o['grasp misaligned'] + o['grasp depth issue']} | {o['kinematics issue']} | {o.get('cannot hold', '')} | "
             f"{s['roundtrip_ms']['median'] / 1000:.2f} s |")
 
 

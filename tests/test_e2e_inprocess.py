@@ -10,9 +10,13 @@ from anypart.geometry import project
 
 
 def _on_mask(result, mask, K):
-    mid = result.grasps.contacts.mean(axis=1)
-    uv = np.round(project(mid, K)).astype(int)
-    return np.array([mask[max(0, min(v, mask.shape[0] - 1)), max(0, min(u, mask.shape[1] - 1))] for u, v in uv])
+    """The stage's rule: each grasp's contact midpoint, or both its contacts, reproject onto the mask."""
+    def hit(points):
+        uv = np.round(project(points, K)).astype(int)
+        return np.array([mask[max(0, min(v, mask.shape[0] - 1)), max(0, min(u, mask.shape[1] - 1))] for u, v in uv])
+
+    c = result.grasps.contacts
+    return hit(c.mean(axis=1)) | (hit(c[:, 0]) & hit(c[:, 1]))
 
 
 @pytest.mark.parametrize("provided", ["mask", "box", "none"])
@@ -29,7 +33,7 @@ def test_grasp_part_on_the_handle(cluster, mug_scene, provided):
     with AnyPartClient(cluster["orchestrator"].address) as c:
         r = c.grasp_part(s.rgb, s.depth, s.K, "mug, handle", T_base_cam=T_base_cam, top_k=5, **kw)
     assert len(r.grasps) >= 1
-    # every grasp's contacts reproject onto the handle (dilated by 3 px for the mask edge)
+    # every grasp touches the handle: its contacts reproject onto it (dilated by 3 px for the mask edge)
     import cv2
 
     dil = cv2.dilate(handle.astype(np.uint8), np.ones((7, 7), np.uint8)) > 0

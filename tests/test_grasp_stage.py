@@ -90,3 +90,22 @@ def test_hand_height_above_the_table_is_exact_for_the_box_model():
     down = np.diag([1.0, -1.0, -1.0])[None]
     assert gripper.lowest_above_plane(down, np.array([[0, 0, 0.2]]), np.array([0.04]), np.array([0, 0, 1.0]), 0.0)[0] \
         == pytest.approx(0.2 - gripper.FINGER_Z[1])
+
+
+def test_a_grasp_that_spans_a_loop_touches_the_part_by_its_contacts():
+    """on_mask: a grasp whose contacts both reproject onto the part counts though its midpoint (a loop's hole) does
+    not; one with a contact off the part and its midpoint off it does not."""
+    from anypart.geometry import Intrinsics
+    from anypart.grasp.stage import on_mask
+    from anypart.grasps import GraspSet
+
+    K = Intrinsics(500.0, 500.0, 50.0, 50.0)
+    scene = type("S", (), {"K": K})()
+    mask = np.zeros((100, 100), bool)
+    mask[40:60, 20:26] = mask[40:60, 74:80] = True  # the loop's two arms, its hole between
+    z = 0.5
+    at = lambda u, v: [(u - 50) * z / 500, (v - 50) * z / 500, z]  # noqa: E731
+    spans = [at(23, 50), at(77, 50)]
+    half = [at(23, 50), at(50, 90)]
+    g = GraspSet(np.tile(np.eye(4), (2, 1, 1)), np.full(2, 0.05), np.ones(2), np.array([spans, half]))
+    assert on_mask(scene, g, mask).tolist() == [True, False]

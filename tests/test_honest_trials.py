@@ -267,6 +267,30 @@ def test_paper_protocol_executes_only_the_top_grasp(kin):
         GraspExecutor(kin, protocol="hopeful")
 
 
+def test_a_grasp_the_weight_would_turn_is_declined_and_none_left_means_cannot_hold(kin):
+    """The torque gate: grasps above max_torque_ratio are skipped before planning; with none left the result says
+    cannot_hold (the trial's distinct outcome, nothing moved); a ratio that is not a finite number >= 0 is invalid."""
+    from anypart.robot.executor import GraspExecutor
+
+    gs = _grasps(kin)
+    gs.torque_ratio = np.array([3.0, 0.5, 0.2])
+    robust = GraspExecutor(kin, protocol="robust", max_torque_ratio=1.5).choose(gs, Q_READY)
+    assert robust.plan is not None and robust.plan.index == 1 and not robust.cannot_hold
+    assert robust.skipped[0].index == 0 and robust.skipped[0].reason.startswith("CannotHold")
+    paper = GraspExecutor(kin, protocol="paper", max_torque_ratio=1.5).choose(gs, Q_READY)
+    assert paper.plan is None and paper.cannot_hold
+    gs.torque_ratio = np.array([3.0, 2.0, 1.6])
+    none_holds = GraspExecutor(kin, protocol="robust", max_torque_ratio=1.5).choose(gs, Q_READY)
+    assert none_holds.plan is None and none_holds.cannot_hold and len(none_holds.skipped) == 3
+    # without a gate the same grasps are planned as before
+    assert GraspExecutor(kin, protocol="robust").choose(gs, Q_READY).plan.index == 0
+    gs.torque_ratio = np.array([np.nan, -1.0, 0.1])
+    bad = GraspExecutor(kin, protocol="robust", max_torque_ratio=1.5).choose(gs, Q_READY)
+    assert bad.plan.index == 2 and all(s.reason.startswith("InvalidGrasp") for s in bad.skipped)
+    with pytest.raises(ValueError, match="max_torque_ratio"):
+        GraspExecutor(kin, max_torque_ratio=0.0)
+
+
 # ------------------------------------------------------------------------------------ variants
 def test_variants_are_reproducible_and_varied(tmp_path):
     from anypart.robot.objects import load_library

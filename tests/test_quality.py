@@ -93,3 +93,77 @@ def test_hybrid_backend_ranks_both_planners_candidates(mug_scene):
     g = predict_grasps(b, scene, mug_scene.mask("handle"), Mode.MASK, top_k=5, seed=0)
     assert 1 <= len(g) <= 5 and on_mask(scene, g, mug_scene.mask("handle")).all()
     assert np.all(np.diff(g.scores) <= 1e-12) and np.all((g.scores > 0) & (g.scores <= 1))
+
+
+def _box_points(lo, hi, step=0.004):
+    """The visible surface of an axis-aligned box on the z = 0 plane seen from above: its top and four sides."""
+    lo, hi = np.asarray(lo, float), np.asarray(hi, float)
+    xs, ys, zs = (np.arange(lo[i], hi[i] + 1e-9, step) for i in range(3))
+    X, Y = np.meshgrid(xs, ys)
+    top = np.stack([X.ravel(), Y.ravel(), np.full(X.size, hi[2])], 1)
+    sides = []
+    for x in (lo[0], hi[0]):
+        Yy, Z = np.meshgrid(ys, zs)
+        sides.append(np.stack([np.full(Yy.size, x), Yy.ravel(), Z.ravel()], 1))
+    for y in (lo[1], hi[1]):
+        Xx, Z = np.meshgrid(xs, zs)
+        sides.append(np.stack([Xx.ravel(), np.full(Xx.size, y), Z.ravel()], 1))
+    return np.concatenate([top] + sides)
+
+
+def test_the_centre_of_mass_estimate_weighs_volume_not_seen_area():
+    """A hammer-like object: a 6 x 6 x 6 cm head at x = 0 and a 2 x 2 cm bar 20 cm long along +x. Its solid's centroid
+    lies at x = 2.8 cm; the centroid of its seen points (most of them on the long bar) lies far out along the bar."""
+    from anypart.grasp.quality import estimate_object
+
+    head = _box_points((-0.03, -0.03, 0.0), (0.03, 0.03, 0.06))
+    bar = _box_points((0.03, -0.01, 0.0), (0.23, 0.01, 0.02))
+    pts = np.concatenate([head, bar])
+    scene = _scene(pts, np.tile(UP, (len(pts), 1)))
+    est = estimate_object(scene, bar, GripModel())
+    v_head, v_bar = 0.06 ** 3, 0.2 * 0.02 * 0.02
+    true_x = (v_bar * 0.13) / (v_head + v_bar)  # the head's centroid at 0, the bar's at 0.13
+    assert abs(est.com_m[0] - true_x) < 0.006, est.com_m
+    assert pts[:, 0].mean() > true_x + 0.02  # what a point centroid says (2.2 cm out along the bar)
+    assert abs(est.com_m[1]) < 0.004 and 0.01 < est.com_m[2] < 0.04
+    # the mass: the solid's volume at the model's bulk density, within its raster's resolution
+    assert est.mass_kg == pytest.approx(GripModel().density_kg_m3 * (v_head + v_bar), rel=0.25)
+
+
+def test_each_grasp_carries_its_torque_ratio_and_a_stronger_grip_lowers_it():
+    from anypart.grasp.quality import ObjectEstimate, torque_ratio
+
+    obj = ObjectEstimate(np.array([0.0, 0.0, 0.03]), 0.5, 100)
+    near, far = _grasp((0.02, 0, 0.01), (0, 0, -1), (0, 1, 0)), _grasp((0.15, 0, 0.01), (0, 0, -1), (0, 1, 0))
+    g = _set([near, far])
+    ratio, lever = torque_ratio(obj, g.poses[:, :3, :3], g.poses[:, :3, 3], UP, GripModel())
+    np.testing.assert_allclose(lever, [0.02, 0.15], atol=1e-9)
+    cap = GripModel().torque_capacity_nm
+    np.testing.assert_allclose(ratio, 0.5 * 9.81 * lever / cap, rtol=1e-9)
+    strong, _ = torque_ratio(obj, g.poses[:, :3, :3], g.poses[:, :3, 3], UP, GripModel(grip_force_n=140.0))
+    np.testing.assert_allclose(strong, ratio / 2, rtol=1e-9)
+    # a closing axis along the lever (the weight's torque lies across it): no torque about the closing axis
+    along = _grasp((0.15, 0, 0.01), (0, 0, -1), (1, 0, 0))
+    g2 = _set([along])
+    r2, _ = torque_ratio(obj, g2.poses[:, :3, :3], g2.poses[:, :3, 3], UP, GripModel())
+    assert r2[0] == pytest.approx(0.0, abs=1e-9)
+
+
+@pytest.mark.slow
+def test_the_hold_model_s_capacity_is_what_the_simulated_hand_holds_at_the_lowest_friction():
+    """The rig of `anypart bench hand` (a bar with a heavy head, grasped 8 cm from the head's centre of mass) at the
+    world's lowest object friction: a torque 10 % under the model's capacity is held, 40 % over it slips."""
+    from anypart.bench.hand import HANDLE_M, HEAD_M, WOOD_KG_M3, hold_trial
+    from anypart.robot.outcomes import SLIPPED, SUCCESS
+
+    model = GripModel()
+    lever = 0.08
+    bar_kg = np.prod(HANDLE_M) * WOOD_KG_M3
+    bar_torque = 9.81 * bar_kg * (HEAD_M[0] / 2 + HANDLE_M[0] / 2 - lever)  # the bar turns the other way
+
+    def head_kg(torque_nm):
+        return (torque_nm / 9.81 + bar_torque / 9.81) / lever
+
+    cap = model.torque_capacity_nm
+    assert hold_trial(head_kg(0.9 * cap), model.hold_friction, lever) == SUCCESS
+    assert hold_trial(head_kg(1.4 * cap), model.hold_friction, lever) == SLIPPED

@@ -85,6 +85,7 @@ def _obs(closed, held, clearance, along=0.0, lateral=1.0):
 @pytest.mark.parametrize("obs,expected", [
     (outcomes.Observation(produced=False), outcomes.NO_GRASP),
     (outcomes.Observation(produced=True, feasible=False), outcomes.KINEMATICS),
+    (outcomes.Observation(produced=True, feasible=False, cannot_hold=True), outcomes.CANNOT_HOLD),  # declined
     (_obs({(5, 1)}, {(5, 1)}, {5: 0.10}), outcomes.SUCCESS),  # 10 cm above the table by the part, held
     (_obs({(5, 1)}, {(5, 1)}, {5: 0.099}), outcomes.SLIPPED),  # held but 1 mm short of 10 cm: not a success
     (_obs({(5, 1)}, {(5, -1)}, {5: 0.12}), outcomes.WRONG_PART),  # slid onto another part during the hold

@@ -106,6 +106,27 @@ def bench_robustness(n_fuzz: int = typer.Option(10000, help="fuzzed GraspPart re
     print(json.dumps(res) if as_json else json.dumps(res, indent=1))
 
 
+@app.command("hand")
+def bench_hand(frictions: str = typer.Option("0.4,0.6,1.0", help="object frictions to measure"),
+               lever: float = typer.Option(0.08, help="the grasp's lever arm from the head's centre of mass, m"),
+               as_json: bool = typer.Option(False, "--json")):
+    """The torque about its closing axis the simulated Panda hand holds, per object friction (a bar with a heavy head
+    on a test rig, lifted 10 cm and held 2 s); the effective torsion radius the grasp-quality model takes."""
+    from anypart.bench.hand import run
+
+    res = run(tuple(float(f) for f in frictions.split(",") if f.strip()), lever)
+    if as_json:
+        print(json.dumps(res))
+        return
+    t = Table(title=f"torque held about the closing axis (grip {res['grip_force_n']:g} N, lever {lever} m)")
+    for c in ("friction", "held (N m)", "slipped (N m)", "torsion radius (mm)"):
+        t.add_column(c)
+    for r in res["rows"]:
+        t.add_row(f"{r['friction']:g}", f"{r['held_nm']}", f"{r['slipped_nm']}",
+                  f"{1000 * r['torsion_radius_m']:.1f}" if r.get("torsion_radius_m") else "-")
+    Console().print(t)
+
+
 @app.command("grasp")
 def bench_grasp(repeats: int = typer.Option(5), as_json: bool = typer.Option(False, "--json"),
                 no_reference: bool = typer.Option(False, help="skip timing cgn-pytorch's own code"),

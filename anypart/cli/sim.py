@@ -84,6 +84,9 @@ def sim_trials(
     view_motion: str = typer.Option("planned", help="reach the observation views by: planned (checked trajectories, "
                                                     "as `anypart robot run`) or reset (the simulator's shortcut, as "
                                                     "the figures measured before this option)"),
+    max_torque_ratio: Optional[float] = typer.Option(None, help="decline grasps whose estimated torque ratio is above "
+                                                                "this: the outcome 'cannot hold' instead of a lift "
+                                                                "(default: anypart.robot.executor.MAX_TORQUE_RATIO)"),
     mount_error_mm: float = typer.Option(0.0, help="the simulated camera's true mount: the nominal one moved this far, mm"),
     mount_error_deg: float = typer.Option(0.0, help="... and turned this much, degrees (directions: "
                                                     "anypart.robot.calibration.mounted_with_error, seed 0)"),
@@ -123,6 +126,7 @@ def sim_trials(
         cfg = TrialConfig(protocol=protocol, depth_noise=noise, views=view_list, view3d=view3d, instructions=instructions,
                           regrasp=regrasp, T_hand_cam=T_hand_cam, mount_error_mm=mount_error_mm, view_motion=view_motion,
                           mount_error_deg=mount_error_deg,
+                          **({} if max_torque_ratio is None else {"max_torque_ratio": max_torque_ratio}),
                           world=WorldModelConfig(unobserved=unobserved, table_height_m=table_height)).validate()
     except (ValueError, OSError, TypeError, RobotError) as e:  # TrialConfigError and CalibrationError among them
         raise typer.BadParameter(str(e)) from e
@@ -174,6 +178,7 @@ def sim_trials(
                    "top_k": cfg.top_k, "max_candidates": cfg.max_candidates, "hold_s": cfg.hold_s,
                    "lift_m": LIFT_M, "success_clearance_m": LIFT_SUCCESS_M,
                    "mount_error_mm": mount_error_mm, "mount_error_deg": mount_error_deg, "view_motion": view_motion,
+                   "max_torque_ratio": None if cfg.max_torque_ratio == float("inf") else cfg.max_torque_ratio,
                    "T_hand_cam": None if T_hand_cam is None else [[round(float(v), 8) for v in row] for row in T_hand_cam],
                    "code": _code_version()}
     os.makedirs(out_dir, exist_ok=True)

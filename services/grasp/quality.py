@@ -15,9 +15,10 @@ For a grasp (TCP pose, width, contact pair) on a prepared scene and the part's p
   the object's observed points (the support-plane-free cloud component that holds the part), makes a
   torque about the closing axis that only the pads' torsional friction resists; ``hold`` =
   1 / (1 + (tau / tau_max)^2) with tau = |((c - p) x g) . y| m g (c the centre of mass, p the TCP,
-  g the gravity direction, y the closing axis; m from the observed extent and ``density_kg_m3``) and
-  tau_max = 2 mu F r_t. A grasp on a
-  heavy part is thus preferred near the object's centre of mass.
+  g the gravity direction, y the closing axis; c and m from the solid under the observed surface, see
+  :func:`estimate_object`) and tau_max = mu F r_t at the lowest friction (``GripModel``, fitted to the
+  simulated hand by `anypart bench hand`). A grasp on a heavy part is thus preferred near the object's centre
+  of mass; tau / tau_max is each grasp's ``torque_ratio`` on the wire.
 
 score = fc x (0.25 + 0.75 area) x clear x hold. ``GripModel`` holds the parameters (the Panda's 70 N
 continuous grip force; the finger pad friction the simulator models).
@@ -42,17 +43,26 @@ UNSEEN_FACE = 0.5  # force-closure term of a contact whose face the camera did n
 @dataclass(frozen=True)
 class GripModel:
     grip_force_n: float = GRIP_FORCE_N  # Panda gripper, continuous grip force, N (both fingers together)
-    friction: float = 0.6  # pad-object Coulomb friction used for the cone (the simulator: 1.0 x object 0.6-1.0)
-    torsion_radius_m: float = 0.004  # effective radius of each pad's torsional friction patch, m
-    density_kg_m3: float = 600.0  # assumed bulk density for the weight estimate, kg/m^3
-    fill: float = 0.35  # share of the object's observed bounding box that is material
+    friction: float = 0.6  # pad-object Coulomb friction used for the cone (the simulator: 1.0 x object 0.4-1.0)
+    # the torque about the closing axis is judged at the lowest object friction the world has (0.4), not a guess
+    hold_friction: float = 0.4
+    # effective radius of the pads' torsional friction, m: capacity = hold_friction x grip force x this, the torque
+    # below which every lift of `anypart bench hand`'s rig held at the lowest friction (docs/results/hand/hand.json)
+    torsion_radius_m: float = 0.0089
+    # bulk density of the solid under the observed surface, kg/m^3: the median of true mass over that solid's volume
+    # on the trained types' instances of development seed 0 (scripts/mass_estimate.py,
+    # docs/results/hand/mass_estimate_seed0_trained.json); a hollow vessel or a steel head is off by a factor of two
+    # or three either way, so decisions on it keep a margin (anypart.robot.executor.MAX_TORQUE_RATIO)
+    density_kg_m3: float = 960.0
+    column_cell_m: float = 0.006  # the support-plane raster of that solid, m
     full_contact_points: int = 25  # part points between the pads that count as full pad contact
     object_radius_m: float = 0.006  # neighbour distance that joins observed points into one object, m
 
     @property
     def torque_capacity_nm(self) -> float:
-        """The largest torque about the closing axis the two pads hold, N m."""
-        return 2.0 * self.friction * self.grip_force_n * self.torsion_radius_m
+        """The largest torque about the closing axis the two pads hold at ``hold_friction``, N m (two pads, each
+        pressing with half the grip force)."""
+        return self.hold_friction * self.grip_force_n * self.torsion_radius_m
 
 
 @dataclass
@@ -64,10 +74,16 @@ class ObjectEstimate:
 
 def estimate_object(scene: Scene, part_points: np.ndarray, model: GripModel = GripModel(),
                     plane_band_m: float = 0.006) -> ObjectEstimate:
-    """The object that holds the part: the connected component (through ``object_radius_m``) of the coarse scene
-    cloud above the support plane that touches the part's points; its centroid and a mass from its extent."""
+    """The object that holds the part, as a solid under what the camera saw of it: the connected component
+    (through ``object_radius_m``) of the coarse scene cloud above the support plane that touches the part's
+    points, rasterised onto the plane in ``column_cell_m`` cells, each a column from the plane up to the highest
+    point seen there. Its centre of mass is the columns' volume-weighted centroid (a tall head outweighs a low
+    handle, as it does in the world: a point centroid counts seen area, not volume) and its mass is the
+    columns' volume x ``density_kg_m3`` (a bulk figure: a hollow vessel fills its columns partly, a steel head
+    weighs more than its volume's share)."""
     from scipy.sparse import coo_matrix
     from scipy.sparse.csgraph import connected_components
+    from scipy.spatial import cKDTree
 
     pts = scene.coarse_points
     above = (pts @ scene.up + scene.plane_d) > plane_band_m
@@ -76,8 +92,6 @@ def estimate_object(scene: Scene, part_points: np.ndarray, model: GripModel = Gr
         c = part_points.mean(0) if len(part_points) else np.zeros(3)
         return ObjectEstimate(c, 0.0, 0)
     sub = pts[idx]
-    from scipy.spatial import cKDTree
-
     tree = cKDTree(sub)
     pairs = tree.query_pairs(model.object_radius_m + 0.008, output_type="ndarray")  # 8 mm voxels
     n = len(sub)
@@ -86,24 +100,46 @@ def estimate_object(scene: Scene, part_points: np.ndarray, model: GripModel = Gr
     _, labels = connected_components(graph, directed=False)
     _, near = tree.query(part_points[:: max(1, len(part_points) // 200)], k=1)
     obj = sub[np.isin(labels, np.unique(labels[near]))]
-    ext = obj.max(0) - obj.min(0)
-    # the observed extent along the plane is seen; the height above the plane bounds the rest
+    # columns on the support plane: plane coordinates (a, b), the highest observed point per cell
+    up = scene.up / np.linalg.norm(scene.up)
+    a = np.cross(up, [1.0, 0.0, 0.0] if abs(up[0]) < 0.9 else [0.0, 1.0, 0.0])
+    a /= np.linalg.norm(a)
+    b = np.cross(up, a)
     heights = obj @ scene.up + scene.plane_d
-    volume = float(np.prod(np.maximum(ext, 0.01))) * model.fill
-    com = obj.mean(0) - scene.up * 0.25 * float(np.median(heights))  # a visible cloud's centroid sits high
-    return ObjectEstimate(com, model.density_kg_m3 * volume, len(obj))
+    cell = model.column_cell_m
+    ij = np.floor(np.stack([obj @ a, obj @ b], 1) / cell).astype(np.int64)
+    keys, inv = np.unique(ij, axis=0, return_inverse=True)
+    top = np.full(len(keys), -np.inf)
+    np.maximum.at(top, inv.ravel(), heights)
+    top = np.maximum(top, 0.0)
+    vol = top * cell * cell
+    total = float(vol.sum())
+    if total <= 0:
+        return ObjectEstimate(obj.mean(0), 0.0, len(obj))
+    centre_ab = ((keys + 0.5) * cell * vol[:, None]).sum(0) / total
+    h_c = float((vol * top / 2).sum() / total)  # a column's centroid is half its height up
+    foot = -scene.plane_d * up  # the plane's point nearest the camera-frame origin
+    com = foot - (foot @ a) * a - (foot @ b) * b + centre_ab[0] * a + centre_ab[1] * b + h_c * up
+    return ObjectEstimate(com, model.density_kg_m3 * total, len(obj))
 
 
-def gravity_hold(obj: ObjectEstimate, R: np.ndarray, centers: np.ndarray, up: np.ndarray,
-                 model: GripModel = GripModel(), with_lever: bool = False):
-    """The gravity-wrench term (A,) of grasps (rotations R (A, 3, 3), TCPs (A, 3), camera frame): 1 / (1 + (tau /
-    tau_max)^2) with tau the object's weight's torque about each closing axis; with ``with_lever`` also the lever
-    arms (A,), m."""
+def torque_ratio(obj: ObjectEstimate, R: np.ndarray, centers: np.ndarray, up: np.ndarray,
+                 model: GripModel = GripModel()) -> tuple[np.ndarray, np.ndarray]:
+    """Grasps (rotations R (A, 3, 3), TCPs (A, 3), camera frame): the object's weight's torque about each closing
+    axis over the pads' capacity (A,) (above 1 it is expected to turn in the grip), and the lever arms (A,), m."""
     rel = obj.com_m[None] - centers
     down = -up  # gravity, in the camera frame (the support plane's normal points up)
     d_axis = np.abs(np.einsum("nj,nj->n", np.cross(rel, down[None]), R[:, :, 1]))  # lever arm about y
     tau = obj.mass_kg * G_M_S2 * d_axis
-    hold = 1.0 / (1.0 + (tau / model.torque_capacity_nm) ** 2)
+    return tau / model.torque_capacity_nm, d_axis
+
+
+def gravity_hold(obj: ObjectEstimate, R: np.ndarray, centers: np.ndarray, up: np.ndarray,
+                 model: GripModel = GripModel(), with_lever: bool = False):
+    """The gravity-wrench term (A,) of grasps: 1 / (1 + torque_ratio^2); with ``with_lever`` also the lever arms
+    (A,), m."""
+    ratio, d_axis = torque_ratio(obj, R, centers, up, model)
+    hold = 1.0 / (1.0 + ratio ** 2)
     return (hold, d_axis) if with_lever else hold
 
 

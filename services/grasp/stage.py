@@ -45,17 +45,22 @@ def _around(mask: np.ndarray, grow: float = 0.5) -> np.ndarray:
 
 
 def on_mask(scene: Scene, grasps: GraspSet, mask: np.ndarray, dilate_px: int = 3) -> np.ndarray:
-    """Which grasps' contact midpoints reproject onto the (slightly dilated) mask."""
+    """Which grasps touch the part: their contact midpoint, or both of their contacts, reproject onto the
+    (slightly dilated) mask. Both contacts stand in where the midpoint is not the part: a grasp that spans a loop
+    (two arms of a handle, its hole between the pads) or a gap."""
     if len(grasps) == 0:
         return np.zeros(0, dtype=bool)
     m = cv2.dilate(mask.astype(np.uint8), np.ones((2 * dilate_px + 1,) * 2, np.uint8)) > 0
-    mid = grasps.contacts.mean(axis=1)
-    uv = np.round(project(mid, scene.K)).astype(int)
     h, w = mask.shape
-    inside = (uv[:, 0] >= 0) & (uv[:, 0] < w) & (uv[:, 1] >= 0) & (uv[:, 1] < h)
-    ok = np.zeros(len(grasps), dtype=bool)
-    ok[inside] = m[uv[inside, 1], uv[inside, 0]]
-    return ok
+
+    def hits(points: np.ndarray) -> np.ndarray:
+        uv = np.round(project(points, scene.K)).astype(int)
+        inside = (uv[:, 0] >= 0) & (uv[:, 0] < w) & (uv[:, 1] >= 0) & (uv[:, 1] < h)
+        ok = np.zeros(len(points), dtype=bool)
+        ok[inside] = m[uv[inside, 1], uv[inside, 0]]
+        return ok
+
+    return hits(grasps.contacts.mean(axis=1)) | (hits(grasps.contacts[:, 0]) & hits(grasps.contacts[:, 1]))
 
 
 BACKOFF_M = (0.004, 0.008, 0.012)  # how far a colliding grasp may retreat along its approach
@@ -178,4 +183,13 @@ def predict_grasps(backend: GraspBackend, scene: Scene, part_mask: np.ndarray, m
         n += len(chunk)
         if n >= top_k:
             break
-    return GraspSet.concat(out).take(np.arange(min(n, top_k)))
+    final = GraspSet.concat(out).take(np.arange(min(n, top_k)))
+    if len(final):
+        from anypart.grasp.quality import GripModel, estimate_object, torque_ratio
+        from anypart.torch_utils import ieee_denormals
+
+        model = quality_model or GripModel()
+        with ieee_denormals():  # scipy KD-trees (see ieee_denormals)
+            obj = estimate_object(scene, part_points, model)
+        final.torque_ratio = torque_ratio(obj, final.poses[:, :3, :3], final.poses[:, :3, 3], scene.up, model)[0]
+    return final

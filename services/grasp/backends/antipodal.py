@@ -24,7 +24,7 @@ import numpy as np
 
 from anypart.grasp import gripper
 from anypart.grasp.base import GraspBackend
-from anypart.grasp.quality import GripModel, estimate_object, gravity_hold
+from anypart.grasp.quality import GripModel, ObjectEstimate, estimate_object, gravity_hold
 from anypart.geometry import backproject
 from anypart.grasp.scene import Scene, estimate_normals, voxel_downsample
 from anypart.grasp.collision import in_free_space
@@ -46,6 +46,7 @@ FOREIGN_GAP_M = 0.005  # a scene point this far from every part point is not the
 CONTACT_BAND_M = 0.004  # the pads touch the closing region's points this far inward of the part's extremes, m
 WEDGE_LOOK_M = 0.012  # how far past the fingertips to look for the part widening, metres
 WEDGE_MARGIN_M = 0.003  # ... by more than this beyond the contacts, metres
+COM_SEEDS = 8  # seeds on the part points nearest the object's estimated centre of mass
 HOLD_WEIGHT = 0.6  # share of the score scaled by the gravity-wrench term (a heavy part is held near the mass)
 EDGE_BAND_M = 0.004  # the outline's two sample bands lie beyond +-this across the finger width, metres
 EDGE_MIN_COS = 0.8  # outline normal within 37 degrees of the closing axis (the 0.6 friction cone + 6 deg for voxels)
@@ -112,9 +113,16 @@ class AntipodalBackend(GraspBackend):
         if len(pts) > MAX_PART_POINTS:
             pts = pts[rng.choice(len(pts), MAX_PART_POINTS, replace=False)]
         normals = estimate_normals(scene.points, scene.tree, query=pts)
+        with ieee_denormals():  # scipy KD-trees (see ieee_denormals)
+            obj = estimate_object(scene, pts, self.grip)
         # more seeds for larger regions (the post-filter mode sees the scene around the part)
         n_seeds = int(min(len(pts), self.num_seeds * np.clip(len(pts) / 300.0, 1.0, 3.0)))
         seeds = rng.choice(len(pts), size=n_seeds, replace=False)
+        # and the part's points nearest the object's estimated centre of mass across the vertical (where a heavy
+        # object's weight turns least about the pads), wherever the random draw fell
+        rel = pts - obj.com_m
+        across = np.linalg.norm(rel - np.outer(rel @ scene.up, scene.up), axis=1)
+        seeds = np.unique(np.concatenate([seeds, np.argsort(across, kind="stable")[:COM_SEEDS]]))
         R, owner = self.frames(pts[seeds], normals[seeds], scene.up)
         if len(R) == 0:
             return GraspSet()
@@ -125,7 +133,7 @@ class AntipodalBackend(GraspBackend):
         depth = np.tile(self.depths, len(R) // nd)
         centers = seed_pts + R[:, :, 2] * depth[:, None]  # the TCP lies `depth` beyond the surface point
         centers = self._above_table(scene, R, centers)
-        return self._evaluate(scene, pts, normals, R, centers, max_grasps)
+        return self._evaluate(scene, pts, normals, R, centers, max_grasps, obj)
 
     @staticmethod
     def _above_table(scene: Scene, R: np.ndarray, centers: np.ndarray) -> np.ndarray:
@@ -141,7 +149,7 @@ class AntipodalBackend(GraspBackend):
         return centers - R[:, :, 2] * lift[:, None]
 
     def _evaluate(self, scene: Scene, P: np.ndarray, Np: np.ndarray, R: np.ndarray, centers: np.ndarray,
-                  max_grasps: int = 200) -> GraspSet:
+                  max_grasps: int = 200, obj: ObjectEstimate | None = None) -> GraspSet:
         """Geometry of every candidate, then the friction cone on the survivors, then the collision check
         on the best-scored first until ``max_grasps`` are collision-free.
 
@@ -254,7 +262,7 @@ class AntipodalBackend(GraspBackend):
         pads = np.clip(overlap / PAD_FULL_OVERLAP_M, 0.0, 1.0)
         with ieee_denormals():  # scipy KD-trees (see ieee_denormals)
             foreign = self._foreign_share(scene, P, R, centers, width)
-            obj = estimate_object(scene, P, self.grip)
+            obj = obj if obj is not None else estimate_object(scene, P, self.grip)
         hold = gravity_hold(obj, R, centers, scene.up, self.grip)
         score = (0.35 * quality + 0.25 * support + 0.2 * view + 0.2 * pads) * (1.0 - foreign) * \
             (1.0 - HOLD_WEIGHT + HOLD_WEIGHT * hold)

@@ -1,0 +1,89 @@
+"""How well the grasp-quality model's object estimate (anypart.grasp.quality.estimate_object) finds a centre of mass
+and a mass from one observed view, against the simulator's truth (judging the estimator only; nothing decides on it).
+
+    python scripts/mass_estimate.py --seed 0 --group trained --json   # development: the density was set from this
+
+For each object of the group (one generated instance per type, the trials' placement and resting pose of its first
+part, the view with most of that part), the estimate from the part's points and the prepared scene against the
+links' masses and centres of mass. Prints one JSON summary (per-object rows with --rows).
+"""
+from __future__ import annotations
+
+import argparse
+import json
+import subprocess
+import tempfile
+import zlib
+
+import numpy as np
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--seed", type=int, default=0, help="trial and variant seed (0 and 1 are the development seeds)")
+    ap.add_argument("--group", default="trained", choices=("trained", "held-out"))
+    ap.add_argument("--rows", action="store_true", help="include one row per object")
+    ap.add_argument("--json", action="store_true", help="(the output is always JSON)")
+    args = ap.parse_args()
+
+    import pybullet as pb
+
+    from anypart.geometry import backproject
+    from anypart.grasp.quality import GripModel, estimate_object
+    from anypart.grasp.scene import prepare_scene
+    from anypart.robot.objects import load_library
+    from anypart.robot.objects.families import generate_variants
+    from anypart.robot.sim import CameraSpec, SimWorld
+    from anypart.robot.trials import TrialConfig, TrialRunner, place_objects, single_object_trials
+
+    rows = []
+    with tempfile.TemporaryDirectory() as tmp:
+        generate_variants(1, args.seed, tmp)
+        lib = [o for o in load_library(tmp) if o.group == args.group]
+        runner = TrialRunner(None, lib, "gt", "", None, save_images=False, config=TrialConfig(view_motion="reset"))
+        done = set()
+        for spec in single_object_trials(lib, args.seed, orientations=1):
+            if spec.target in done:
+                continue
+            done.add(spec.target)
+            world = SimWorld(seed=spec.seed, camera=CameraSpec())
+            try:
+                placed, _ = place_objects(world, spec, runner.library)
+                t = placed[spec.target]
+                frames = runner.capture_views(world, np.random.default_rng([spec.seed, zlib.crc32(spec.trial_id.encode())]))
+                masks = [world.part_mask(f, t, spec.part) & (f["depth"] > 0) for f in frames]
+                v = int(np.argmax([m.sum() for m in masks]))
+                f, m = frames[v], masks[v]
+                mass, com = 0.0, np.zeros(3)
+                for link in range(-1, pb.getNumJoints(t.body, physicsClientId=world.cid)):
+                    kg = pb.getDynamicsInfo(t.body, link, physicsClientId=world.cid)[0]
+                    pos = pb.getBasePositionAndOrientation(t.body, physicsClientId=world.cid)[0] if link == -1 else \
+                        pb.getLinkState(t.body, link, physicsClientId=world.cid)[0]
+                    mass, com = mass + kg, com + kg * np.asarray(pos)
+                com /= mass
+                scene = prepare_scene(f["depth"], f["K"])
+                est = estimate_object(scene, backproject(f["depth"], f["K"], m)[0], GripModel())
+                T = f["T_base_cam"]
+                c = T[:3, :3] @ est.com_m + T[:3, 3]
+                rows.append({"object": spec.target, "mass_kg": round(mass, 4), "estimated_kg": round(est.mass_kg, 4),
+                             "com_error_across_mm": round(float(np.linalg.norm((c - com)[:2])) * 1000, 1),
+                             "com_error_up_mm": round(float(c[2] - com[2]) * 1000, 1)})
+            finally:
+                world.close()
+    ratio = np.array([r["mass_kg"] / max(r["estimated_kg"], 1e-6) for r in rows])
+    across = np.array([r["com_error_across_mm"] for r in rows])
+    code = subprocess.run(["git", "rev-parse", "--short", "HEAD"], capture_output=True, text=True).stdout.strip()
+    out = {"seed": args.seed, "group": args.group, "objects": len(rows), "code": code,
+           "density_kg_m3": GripModel().density_kg_m3,
+           "true_over_estimated_mass": {"median": round(float(np.median(ratio)), 3),
+                                        "p10": round(float(np.percentile(ratio, 10)), 3),
+                                        "p90": round(float(np.percentile(ratio, 90)), 3)},
+           "com_error_across_mm": {"median": round(float(np.median(across)), 1),
+                                   "p90": round(float(np.percentile(across, 90)), 1)}}
+    if args.rows:
+        out["rows"] = rows
+    print(json.dumps(out))
+
+
+if __name__ == "__main__":
+    main()
