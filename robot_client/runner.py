@@ -79,7 +79,8 @@ class CellConfig:
 @dataclass
 class RunResult:
     prompt: str
-    outcome: str  # dry run | holding | empty hand | no grasp | not found | no safe plan | cannot hold
+    # dry run | holding | empty hand | moved in the grip | no grasp | not found | no safe plan | cannot hold
+    outcome: str
     views_used: list = field(default_factory=list)  # indices of the views captured ("current": where it stood)
     views_skipped: list = field(default_factory=list)  # [{"view": i, "why": ...}]
     views_planned: list = field(default_factory=list)  # dry run: [{"view": i, "reachable": bool, "why": ...}]
@@ -88,6 +89,7 @@ class RunResult:
     T_base_tcp: list | None = None  # its pose, base frame
     skipped: list = field(default_factory=list)  # grasps not taken and why
     gripper_width_m: float | None = None  # the hand's opening after the lift
+    moved_share: float | None = None  # what the wrist camera saw of the object at the close that moved by the hold
     error: str = ""
     view3d: str = ""  # the 3D view written (dry run, or always with view3d)
     timings_ms: dict = field(default_factory=dict)
@@ -276,11 +278,28 @@ class CellRunner:
             choice.plan.index = int(keep[choice.plan.index])  # its rank in the response
         return wm, choice.plan
 
-    def execute(self, plan, result: RunResult) -> None:
+    def execute(self, plan, result: RunResult, wm=None) -> None:
+        """Run the checked plan; the wrist camera captures at the close and after the hold, and the robot's own
+        verdict (:mod:`anypart.robot.hold`: finger opening, what the camera saw move in the grip) is the outcome."""
+        from anypart.robot.hold import moved_share, verdict
         from anypart.robot.trials import execute_plan
 
-        execute_plan(self.robot, plan, self.config.hold_s)
+        wrist: dict = {}
+
+        def phase(name: str) -> None:
+            if name in ("close", "lift + hold"):
+                wrist[name] = self._capture()
+
+        execute_plan(self.robot, plan, self.config.hold_s, phase)
         result.gripper_width_m = float(self.robot.gripper_width())
+        share = None
+        if wm is not None and len(wrist) == 2:
+            a, b = wrist["close"], wrist["lift + hold"]
+            share = moved_share(a["depth"], b["depth"], a["K"], a["T_base_cam"], wm.plane.normal, wm.plane.offset_m)
+        seen = verdict(result.gripper_width_m, share)
+        result.moved_share = share
+        result.outcome = "holding" if seen.holding else \
+            "empty hand" if result.gripper_width_m < EMPTY_GRIP_M else "moved in the grip"
 
     # ------------------------------------------------------------------ the run
     def run(self, prompt, dry_run: bool = False, view3d: bool | None = None) -> RunResult:
@@ -332,8 +351,7 @@ class CellRunner:
         if dry_run:
             result.outcome = "dry run"
             return self._finish(result)
-        self.execute(plan, result)
-        result.outcome = "holding" if result.gripper_width_m >= EMPTY_GRIP_M else "empty hand"
+        self.execute(plan, result, wm)
         return self._finish(result)
 
     def _finish(self, result: RunResult) -> RunResult:

@@ -114,6 +114,8 @@ class TrialRecord:
     world_model: dict = field(default_factory=dict)
     images: dict = field(default_factory=dict)
     torque_ratio: float | None = None  # the executed grasp's torque ratio as the cluster estimated it
+    # what the robot's own signals said after the lift (anypart.robot.hold): holding, why, width_m, moved_share
+    hold: dict = field(default_factory=dict)
     first_outcome: str = ""  # with a re-grasp: the first attempt's outcome (``outcome`` is the second's)
     regrasp: str = ""  # why the robot tried again ("the fingers closed to 1.2 mm after the lift"), or ""
 
@@ -547,34 +549,67 @@ class TrialRunner:
         rec.torque_ratio = round(float(res.grasps.torque_ratio[choice.plan.index]), 4)
         self._seen["plan"] = choice.plan
 
+        wrist: dict = {}
+
         def phase(name: str, w: SimWorld) -> None:
             if name == "close":
                 self._seen["contacts"] = w.finger_contact_points()
+            if name in ("close", "lift + hold"):
+                wrist[name] = self._wrist_depth(w, rng)
             self.on_phase(name, w)
 
         rec.outcome = execute_and_judge(world, choice.plan, placed, target, spec.part, frame, obs,
                                         self.config.hold_s, phase)
         rec.lift_m = float(obs.lift_m[target.body])
         rec.clearance_m = float(obs.clearance_m.get(target.body, 0.0))
-        if self.config.regrasp and self.config.protocol == "robust":
-            self._maybe_regrasp(world, spec, rec, placed, target, choice.plan, rng)
+        seen = self._hold_verdict(world, wrist, wm)
+        rec.hold = {"holding": seen.holding, "why": seen.why, "width_m": round(seen.width_m, 5),
+                    "moved_share": None if seen.moved_share is None else round(seen.moved_share, 4)}
+        if self.config.regrasp and self.config.protocol == "robust" and not seen.holding:
+            self._regrasp(world, spec, rec, placed, target, choice.plan, rng, seen, res.grasps.torque_ratio[choice.plan.index])
         return rec
 
-    def _maybe_regrasp(self, world: SimWorld, spec: TrialSpec, rec: TrialRecord, placed: dict, target, tried,
-                       rng: np.random.Generator) -> None:
-        """Once, when the robot's own hand says it holds nothing (the fingers closed to under EMPTY_GRIP_M after
-        the lift and hold): open, let the scene settle, observe again from the views, ask the cluster again and
-        execute the best feasible grasp that is not the one that failed. The judge's outcome of the first try
-        goes to ``first_outcome``."""
+    def _wrist_depth(self, world: SimWorld, rng: np.random.Generator) -> tuple:
+        """The wrist camera's depth now, through the sensor model, and where the robot believes the camera is."""
+        f = world.capture()
+        T_base_cam = self.kin.frame_pose(world.q(), "panda_hand") @ self.T_hand_cam
+        return self.config.depth_noise.apply(f["depth"], f["K"].fx, f["K"].fy, rng), f["K"], T_base_cam
+
+    def _hold_verdict(self, world: SimWorld, wrist: dict, wm: WorldModel):
+        """The robot's own verdict after the lift: its finger opening and what its wrist camera saw move."""
+        from anypart.robot.hold import moved_share, verdict
+
+        share = None
+        if "close" in wrist and "lift + hold" in wrist:
+            (d0, K, T0), (d1, _, _) = wrist["close"], wrist["lift + hold"]
+            share = moved_share(d0, d1, K, T0, wm.plane.normal, wm.plane.offset_m)
+        return verdict(SimRobot(world).gripper_width(), share)
+
+    def _regrasp(self, world: SimWorld, spec: TrialSpec, rec: TrialRecord, placed: dict, target, tried,
+                 rng: np.random.Generator, seen, tried_ratio: float) -> None:
+        """Once, when the robot's own signals say it does not hold the object (:mod:`anypart.robot.hold`: the fingers
+        closed on nothing, or what the wrist camera saw of the object moved in the grip): put it back down (the lift
+        reversed) and open, let the scene settle, observe again from the views, ask the cluster again and execute the
+        best feasible grasp away from the one that failed (and, after motion in the grip, one whose torque ratio is
+        lower: that torque was too much). The judge's outcome of the first try goes to ``first_outcome``."""
+        from anypart.robot.motion import plan as plan_motion
+
         robot = SimRobot(world)
-        width = robot.gripper_width()
-        if width >= EMPTY_GRIP_M:
-            # something is between the fingers: the robot believes it holds it (a part that turned in the grip
-            # is not let go of on a guess)
-            return
-        rec.first_outcome, rec.regrasp = rec.outcome, f"the fingers closed to {width * 1000:.1f} mm after the lift"
+        rec.first_outcome, rec.regrasp = rec.outcome, seen.why
+        turned = seen.width_m >= EMPTY_GRIP_M  # something is between the fingers: it moved in the grip
+        if turned:
+            try:  # back down the checked lift's own path, then let go
+                robot.execute(plan_motion(world.q(), tried.segments["lift"].q[0], 0.1))
+            except RobotError as e:
+                rec.skipped.append(f"re-grasp: could not put it down: {type(e).__name__}: {e}")
         robot.open_gripper()
         world.settle(240)
+        if turned:
+            try:  # the open hand straight up again, clear of the object
+                robot.execute(plan_motion(world.q(), tried.segments["lift"].q[-1], 0.1))
+            except RobotError as e:
+                rec.skipped.append(f"re-grasp: could not retreat: {type(e).__name__}: {e}")
+            world.settle(120)
         frames = self.capture_views(world, rng)
         rec.skipped += [f"re-grasp: {s}" for s in self.views_skipped]
         if not frames:
@@ -594,7 +629,13 @@ class TrialRunner:
         wm.set_target(transform_points(frame["T_base_cam"], pts))
         grasps = res.grasps.transformed(frame["T_base_cam"])
         near = np.linalg.norm(grasps.poses[:, :3, 3] - tried.T_base_tcp[:3, 3], axis=1) < REGRASP_MIN_SHIFT_M
-        grasps = grasps.take(np.nonzero(~near)[0]) if near.any() else grasps
+        if turned and tried_ratio > 0:
+            near |= grasps.torque_ratio >= tried_ratio
+        grasps = grasps.take(np.nonzero(~near)[0])
+        if len(grasps) == 0:
+            rec.outcome = outcomes.NO_GRASP
+            rec.skipped.append("re-grasp: no grasp away from the first" + (" with a lower torque ratio" if turned else ""))
+            return
         executor = GraspExecutor(self.kin, WorldModelChecker(wm, self.body), protocol=self.config.protocol,
                                  max_candidates=self.config.max_candidates,
                                  max_torque_ratio=self.config.max_torque_ratio)
@@ -746,6 +787,23 @@ def summarise(records: list[dict]) -> dict:
     pl = [r["timings_ms"]["motion_planning"] for r in records if "motion_planning" in r.get("timings_ms", {})]
     out["roundtrip_ms"] = {"median": _stat(rt, 50), "p95": _stat(rt, 95)}
     out["planning_ms"] = {"median": _stat(pl, 50)}
+    checked = [r for r in records if r.get("hold")]
+    if checked:  # the robot's own hold verdict after the first lift against the judge's outcome of that lift
+        judged = lambda r: r.get("first_outcome") or r["outcome"]  # noqa: E731
+        out["hold_check"] = {
+            "lifts": len(checked),
+            "held_and_believed": sum(judged(r) == outcomes.SUCCESS and r["hold"]["holding"] for r in checked),
+            "held_but_doubted": sum(judged(r) == outcomes.SUCCESS and not r["hold"]["holding"] for r in checked),
+            "lost_and_noticed": sum(judged(r) != outcomes.SUCCESS and not r["hold"]["holding"] for r in checked),
+            "lost_unnoticed": sum(judged(r) != outcomes.SUCCESS and r["hold"]["holding"] for r in checked),
+            "camera_could_not_tell": sum(r["hold"].get("moved_share") is None for r in checked)}
+    ratios = [r for r in records if r.get("torque_ratio") is not None]
+    if ratios:  # the executed grasps' torque ratios (the cluster's estimate) by what the judge saw
+        def med(rs):
+            return _stat([r["torque_ratio"] for r in rs], 50)
+        first = lambda r: r.get("first_outcome") or r["outcome"]  # noqa: E731
+        out["torque_ratio"] = {"held_median": med([r for r in ratios if first(r) == outcomes.SUCCESS]),
+                               "slipped_median": med([r for r in ratios if first(r) == outcomes.SLIPPED])}
     if any(r.get("mask_iou") is not None for r in records):
         out["perception_iou"] = {
             "mask_median": _stat([r["mask_iou"] for r in records if r.get("mask_iou") is not None], 50),

@@ -17,7 +17,7 @@ ROOT = pathlib.Path(__file__).resolve().parent.parent
 
 # ------------------------------------------------------------------------------------ decisions
 DECISION_MODULES = ["world_model.py", "executor.py", "motion.py", "panda.py", "depth_sensor.py", "runner.py",
-                    "cameras.py"]
+                    "cameras.py", "hold.py"]
 
 
 @pytest.mark.parametrize("module", DECISION_MODULES)
@@ -44,7 +44,7 @@ WORLD_CALLS_ALLOWED = {
     "part_mask": "ground-truth perception only (perception='gt' sends the true mask as a provided mask)",
     "finger_contact_points": "the 3D view of a trial (written after the decision, never read by it)",
 }
-DECIDING = ("_run", "_maybe_regrasp", "capture_views", "_move_to_view", "_perceive")
+DECIDING = ("_run", "_regrasp", "_wrist_depth", "_hold_verdict", "capture_views", "_move_to_view", "_perceive")
 
 
 def test_the_trial_runner_decides_only_from_what_a_robot_has():
@@ -53,6 +53,8 @@ def test_the_trial_runner_decides_only_from_what_a_robot_has():
     ``part_mask`` only under ``perception == "gt"``."""
     tree = ast.parse((ROOT / "robot_client" / "trials.py").read_text())
     runner = next(n for n in tree.body if isinstance(n, ast.ClassDef) and n.name == "TrialRunner")
+    methods = {fn.name for fn in runner.body if isinstance(fn, ast.FunctionDef)}
+    assert set(DECIDING) <= methods, f"deciding methods renamed or gone: {set(DECIDING) - methods}"
     seen = {}
     for fn in runner.body:
         if not (isinstance(fn, ast.FunctionDef) and fn.name in DECIDING):

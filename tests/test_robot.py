@@ -193,3 +193,60 @@ def test_short_trials_run_end_to_end(cluster, tmp_path):
     r3 = CliRunner().invoke(app, ["sim", "trials", "--server", cluster["orchestrator"].address, "--limit", "3",
                                   "--multi-scenes", "2", "--out-dir", str(tmp_path), "--json"])
     assert r3.exit_code != 0 and "multi_scenes" in r3.output
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("head_kg,slips", [(0.15, False), (0.8, True)])
+def test_a_scripted_slip_is_seen_by_the_wrist_camera_and_a_firm_hold_is_not(head_kg, slips):
+    """The rig of `anypart bench hand` (a bar with a head, grasped 8 cm from the head's centre of mass, friction 0.4):
+    a light head is held, a heavy one turns the bar out of the grip. The robot's verdict (anypart.robot.hold), from
+    its wrist camera's depth at the close and after the hold and its finger opening, agrees with the judge."""
+    from anypart.bench.hand import hold_trial
+    from anypart.robot.camera import CameraSpec
+    from anypart.robot.depth_sensor import DepthNoise
+    from anypart.robot.hold import moved_share, verdict
+
+    kin = PandaKinematics()
+    rng = np.random.default_rng(0)
+    seen = {}
+
+    def phase(name, w):
+        if name in ("close", "lift + hold"):
+            f = w.capture()
+            T = kin.frame_pose(w.q(), "panda_hand") @ CameraSpec().T_hand_cam  # the robot's belief
+            seen[name] = (DepthNoise().apply(f["depth"], f["K"].fx, f["K"].fy, rng), f["K"], T)
+        if name == "lift + hold":
+            seen["width"] = w.finger_opening()
+
+    out = hold_trial(head_kg, 0.4, 0.08, on_phase=phase)
+    assert out == (outcomes.SLIPPED if slips else outcomes.SUCCESS)
+    (d0, K, T0), (d1, _, _) = seen["close"], seen["lift + hold"]
+    share = moved_share(d0, d1, K, T0, np.array([0.0, 0.0, 1.0]), 0.0)  # the table top is z = 0 in the base frame
+    assert share is not None
+    v = verdict(seen["width"], share)
+    assert v.holding is (not slips), (share, v.why)
+    assert (share > 0.5) if slips else (share < 0.05)
+
+
+def test_the_hold_check_counts_only_the_object_near_the_hand_and_says_when_it_cannot_tell():
+    from anypart.geometry import Intrinsics
+    from anypart.robot.hold import moved_share, verdict
+
+    K = Intrinsics(300.0, 300.0, 49.5, 49.5)
+    T = np.diag([1.0, -1.0, -1.0, 1.0])  # looking straight down from z = 0.3 m
+    T[2, 3] = 0.3
+    table = np.full((100, 100), 0.3, np.float32)  # the plane z = 0, 0.3 m below the camera
+    closed = table.copy()
+    closed[40:60, 40:60] = 0.2  # an object 10 cm tall under the hand
+    up, off = np.array([0.0, 0.0, 1.0]), 0.0
+    assert moved_share(closed, closed, K, T, up, off) == 0.0  # held: it moved with the camera
+    lifted_away = table + 0.15  # the hand rose 15 cm and the object stayed: the table and the object fell away
+    lifted_away[40:60, 40:60] = 0.35
+    assert moved_share(closed, lifted_away, K, T, up, off) == 1.0
+    half = closed.copy()
+    half[50:60, 40:60] = 0.0  # half of the object's pixels lost their depth
+    assert moved_share(closed, half, K, T, up, off) == pytest.approx(0.5)
+    assert moved_share(table, table, K, T, up, off) is None  # only the table near the hand: cannot tell
+    assert verdict(0.0005, 0.0).holding is False and "closed to" in verdict(0.0005, 0.0).why
+    assert verdict(0.02, 0.6).holding is False and verdict(0.02, 0.01).holding is True
+    assert verdict(0.02, None).holding is True and "could not tell" in verdict(0.02, None).why

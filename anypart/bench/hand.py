@@ -44,8 +44,9 @@ def rig_urdf(path: str, head_kg: float, friction: float) -> None:
                 + '<joint name="head_joint" type="fixed"><parent link="handle"/><child link="head"/></joint></robot>')
 
 
-def hold_trial(head_kg: float, friction: float, lever_m: float, hold_s: float = 2.0) -> str:
-    """One lift of the rig, grasped across the bar ``lever_m`` from the head's centre of mass: the outcome."""
+def hold_trial(head_kg: float, friction: float, lever_m: float, hold_s: float = 2.0, on_phase=None) -> str:
+    """One lift of the rig, grasped across the bar ``lever_m`` from the head's centre of mass: the outcome.
+    ``on_phase(name, world)`` is called after each executed phase (see ``execute_and_judge``)."""
     from anypart.grasps import GraspSet, stack_poses
     from anypart.robot import outcomes
     from anypart.robot.executor import GraspExecutor
@@ -78,7 +79,8 @@ def hold_trial(head_kg: float, friction: float, lever_m: float, hold_s: float = 
             frame["T_base_cam_true"] = frame["T_base_cam"]
             obs = outcomes.Observation(produced=True, feasible=True, target_body=target.body,
                                        target_links=frozenset(l for l, n in target.links.items() if n == "handle"))
-            return execute_and_judge(world, choice.plan, {"rig": target}, target, "handle", frame, obs, hold_s)
+            return execute_and_judge(world, choice.plan, {"rig": target}, target, "handle", frame, obs, hold_s,
+                                     on_phase)
         finally:
             world.close()
 
