@@ -6,7 +6,8 @@ import time
 
 import numpy as np
 
-from anypart.robot.trials import TrialConfig, TrialRunner, TrialSpec
+from anypart.robot.trials import TrialConfig, TrialRunner
+from anypart.robot.trial_specs import TrialSpec
 
 
 def _external_view(world, width=480, height=360) -> np.ndarray:

@@ -160,3 +160,19 @@ class GraspExecutor:
                 out.cannot_hold = False
                 return out
         return out
+
+
+def execute_plan(robot, plan, hold_s: float = 2.0, on_phase=None) -> None:
+    """Execute a checked plan through a :class:`anypart.robot.robot.Robot`: open, pre-grasp, approach, close,
+    lift, hold. ``on_phase(name)`` is called after each phase."""
+    phase = on_phase or (lambda name: None)
+    robot.open_gripper()
+    robot.execute(plan.segments["pregrasp"])
+    phase("pre-grasp")
+    robot.execute(plan.segments["approach"])
+    phase("approach")
+    robot.close_gripper()
+    phase("close")
+    robot.execute(plan.segments["lift"])
+    robot.hold(hold_s)
+    phase("lift + hold")

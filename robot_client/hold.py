@@ -1,15 +1,18 @@
 """Is the hand still holding what it closed on? Decided from the robot's own signals only.
 
 - The finger opening: below ``anypart.hand.EMPTY_GRIP_M`` after the lift the hand holds nothing.
-- The wrist camera: it moves with the hand, so an object held rigidly stays where it was in the image. A frame
-  captured when the fingers have closed (before the lift) and one after the lift and hold are compared on the
-  pixels that showed something above the support plane near the hand (what the hand closed on and the object
-  around it); the share of them whose depth changed by more than ``changed_m`` (or that lost their depth) is the
-  object's motion in the grip. An object that turned about the pads, hangs or stayed on the table moves most of
-  its pixels; one held moves almost none (the rig of `anypart bench hand`: 0.1-0.9 % held, 95-97 % slipped).
+- The wrist camera: it moves with the hand, so an object that rose with the hand stays near where it was in the
+  image. A frame captured when the fingers have closed (before the lift) and one after the lift and hold are
+  compared on the pixels that showed something above the support plane near the hand (what the hand closed on and
+  the object around it). Two shares of those pixels: ``moved`` (depth changed by more than ``changed_m`` or lost)
+  and ``fell`` (depth grew by more than ``fell_m``: what was there did not rise with the hand). An object held firmly
+  moves few pixels; one that turned in the grip but came up moves many but leaves few behind; one that stayed on the
+  table, dropped or hangs from the pads leaves most behind. The verdict reads ``fell``.
 
-Where the camera sees nothing of the object near the hand (closer than its minimum range, or hidden by the
-fingers) the camera signal is unknown (``None``), never a guess.
+``slipped_share`` was set on development trials only (trained types, seed 0; the lifts the judge counted held left
+at most 35 % behind, most of those it counted slipped 47-99 %; docs/benchmarks.md). Where the camera sees nothing of
+the object near the hand (closer than its minimum range, hidden by the fingers) it cannot tell (``None``), never a
+guess.
 """
 from __future__ import annotations
 
@@ -26,15 +29,24 @@ class HoldCheckConfig:
     above_plane_m: float = 0.01  # a pixel shows the object when its point lies this far above the support plane, m
     within_m: float = 0.35  # ... and this near the camera, m (the hand's surroundings, not the far scene)
     changed_m: float = 0.015  # a depth change beyond this at such a pixel is motion, m (noise is ~1 mm here)
+    fell_m: float = 0.07  # a depth grown by more than this: left behind (the lift is 15 cm), m
     min_pixels: int = 200  # fewer such pixels: the camera cannot tell
-    slipped_share: float = 0.3  # the share of moved pixels above which the object moved in the grip
+    slipped_share: float = 0.45  # the share left behind above which the hand lost the object
 
 
-def moved_share(depth_closed: np.ndarray, depth_after: np.ndarray, K: Intrinsics, T_base_cam: np.ndarray,
-                plane_normal: np.ndarray, plane_offset_m: float, config: HoldCheckConfig = HoldCheckConfig()):
-    """The share (0-1) of the object's pixels at the close that moved by the end of the hold, or None when fewer
-    than ``min_pixels`` showed the object. ``T_base_cam``: the camera at the close as the robot believes it (its
-    joints and hand-eye); the plane: ``normal . p + offset = 0`` in the base frame (the world model's)."""
+@dataclass
+class Motion:
+    moved: float  # share of the object's pixels at the close whose depth changed (or was lost) by the end of the hold
+    fell: float  # ... whose depth grew by more than fell_m
+    pixels: int  # how many pixels showed the object at the close
+
+
+def object_motion(depth_closed: np.ndarray, depth_after: np.ndarray, K: Intrinsics, T_base_cam: np.ndarray,
+                  plane_normal: np.ndarray, plane_offset_m: float,
+                  config: HoldCheckConfig = HoldCheckConfig()) -> Motion | None:
+    """How what the wrist camera saw of the object at the close moved by the end of the hold, or None when fewer than
+    ``min_pixels`` showed it. ``T_base_cam``: the camera at the close as the robot believes it (its joints and
+    hand-eye); the plane: ``normal . p + offset = 0`` in the base frame (the world model's)."""
     d0 = np.asarray(depth_closed, np.float32)
     d1 = np.asarray(depth_after, np.float32)
     if d0.shape != d1.shape:
@@ -51,7 +63,8 @@ def moved_share(depth_closed: np.ndarray, depth_after: np.ndarray, K: Intrinsics
     if n < config.min_pixels:
         return None
     moved = obj & ((d1 <= 0) | (np.abs(d1 - d0) > config.changed_m))
-    return float(moved.sum()) / n
+    fell = obj & (d1 > d0 + config.fell_m)
+    return Motion(float(moved.sum()) / n, float(fell.sum()) / n, n)
 
 
 @dataclass
@@ -59,14 +72,14 @@ class HoldVerdict:
     holding: bool  # the robot believes it holds the object
     why: str  # the signal that decided
     width_m: float
-    moved_share: float | None
+    motion: Motion | None
 
 
-def verdict(width_m: float, share: float | None, config: HoldCheckConfig = HoldCheckConfig()) -> HoldVerdict:
-    """Empty hand first (the fingers closed on nothing), then the camera's motion in the grip."""
+def verdict(width_m: float, motion: Motion | None, config: HoldCheckConfig = HoldCheckConfig()) -> HoldVerdict:
+    """Empty hand first (the fingers closed on nothing), then what the camera saw left behind."""
     if width_m < EMPTY_GRIP_M:
-        return HoldVerdict(False, f"the fingers closed to {width_m * 1000:.1f} mm after the lift", width_m, share)
-    if share is not None and share > config.slipped_share:
-        return HoldVerdict(False, f"{100 * share:.0f} % of what the wrist camera saw of the object at the close "
-                                  "moved in the grip", width_m, share)
-    return HoldVerdict(True, "holding" if share is not None else "holding (the camera could not tell)", width_m, share)
+        return HoldVerdict(False, f"the fingers closed to {width_m * 1000:.1f} mm after the lift", width_m, motion)
+    if motion is not None and motion.fell > config.slipped_share:
+        return HoldVerdict(False, f"{100 * motion.fell:.0f} % of what the wrist camera saw of the object at the close "
+                                  "did not rise with the hand", width_m, motion)
+    return HoldVerdict(True, "holding" if motion is not None else "holding (the camera could not tell)", width_m, motion)

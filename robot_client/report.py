@@ -13,7 +13,8 @@ import os
 import numpy as np
 
 from anypart.robot import outcomes
-from anypart.robot.trials import object_type, summarise
+from anypart.robot.trial_records import summarise
+from anypart.robot.trial_specs import object_type
 
 FLOW_NODES = ("trials", "perception ok", "perception failed", "grasp found", "no grasp", "executed",
               "kinematics issue", "cannot hold (declined)", "held (success)", "slipped", "wrong part / object", "misaligned / depth")
@@ -123,3 +124,31 @@ def write_report(records: list[dict], out_dir: str, title: str = "AnyPart trials
     with open(path, "w") as f:
         f.write(page)
     return path
+
+
+def sankey_png(records_by_backend: dict[str, list[dict]], path: str) -> None:
+    """A Sankey diagram of trial outcomes per grasp backend (matplotlib)."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    from matplotlib.sankey import Sankey
+
+    n = max(1, len(records_by_backend))
+    fig, axes = plt.subplots(1, n, figsize=(7 * n, 5), squeeze=False)
+    for ax, (backend, recs) in zip(axes[0], records_by_backend.items()):
+        s = summarise(recs)
+        cats = [(c, v) for c, v in s["outcomes"].items() if v]
+        total = max(1, s["trials"])
+        flows = [1.0] + [-v / total for _, v in cats]
+        labels = [f"{s['trials']} trials"] + [f"{c} ({v})" for c, v in cats]
+        orient = [0] + [(-1 if i % 2 else 1) if c != outcomes.SUCCESS else 0 for i, (c, _) in enumerate(cats)]
+        # stagger the branch lengths so that the labels of small neighbouring flows do not overlap
+        lengths = [0.4] + [0.25 + 0.3 * (i // 2) for i in range(len(cats))]
+        Sankey(ax=ax, scale=1.0, offset=0.3, head_angle=120, format="", unit="").add(
+            flows=flows, labels=labels, orientations=orient, pathlengths=lengths, facecolor="#4C72B0").finish()
+        ax.set_title(f"{backend}: {100 * s['success_rate']:.1f}% success")
+        ax.axis("off")
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)

@@ -79,7 +79,7 @@ class CellConfig:
 @dataclass
 class RunResult:
     prompt: str
-    # dry run | holding | empty hand | moved in the grip | no grasp | not found | no safe plan | cannot hold
+    # dry run | holding | empty hand | left behind | no grasp | not found | no safe plan | cannot hold
     outcome: str
     views_used: list = field(default_factory=list)  # indices of the views captured ("current": where it stood)
     views_skipped: list = field(default_factory=list)  # [{"view": i, "why": ...}]
@@ -89,7 +89,7 @@ class RunResult:
     T_base_tcp: list | None = None  # its pose, base frame
     skipped: list = field(default_factory=list)  # grasps not taken and why
     gripper_width_m: float | None = None  # the hand's opening after the lift
-    moved_share: float | None = None  # what the wrist camera saw of the object at the close that moved by the hold
+    fell_share: float | None = None  # what the wrist camera saw of the object at the close that did not rise with it
     error: str = ""
     view3d: str = ""  # the 3D view written (dry run, or always with view3d)
     timings_ms: dict = field(default_factory=dict)
@@ -281,8 +281,8 @@ class CellRunner:
     def execute(self, plan, result: RunResult, wm=None) -> None:
         """Run the checked plan; the wrist camera captures at the close and after the hold, and the robot's own
         verdict (:mod:`anypart.robot.hold`: finger opening, what the camera saw move in the grip) is the outcome."""
-        from anypart.robot.hold import moved_share, verdict
-        from anypart.robot.trials import execute_plan
+        from anypart.robot.hold import object_motion, verdict
+        from anypart.robot.executor import execute_plan
 
         wrist: dict = {}
 
@@ -292,14 +292,14 @@ class CellRunner:
 
         execute_plan(self.robot, plan, self.config.hold_s, phase)
         result.gripper_width_m = float(self.robot.gripper_width())
-        share = None
+        motion = None
         if wm is not None and len(wrist) == 2:
             a, b = wrist["close"], wrist["lift + hold"]
-            share = moved_share(a["depth"], b["depth"], a["K"], a["T_base_cam"], wm.plane.normal, wm.plane.offset_m)
-        seen = verdict(result.gripper_width_m, share)
-        result.moved_share = share
+            motion = object_motion(a["depth"], b["depth"], a["K"], a["T_base_cam"], wm.plane.normal, wm.plane.offset_m)
+        seen = verdict(result.gripper_width_m, motion)
+        result.fell_share = None if motion is None else motion.fell
         result.outcome = "holding" if seen.holding else \
-            "empty hand" if result.gripper_width_m < EMPTY_GRIP_M else "moved in the grip"
+            "empty hand" if result.gripper_width_m < EMPTY_GRIP_M else "left behind"
 
     # ------------------------------------------------------------------ the run
     def run(self, prompt, dry_run: bool = False, view3d: bool | None = None) -> RunResult:

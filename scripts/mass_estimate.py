@@ -34,7 +34,8 @@ def main() -> None:
     from anypart.robot.objects import load_library
     from anypart.robot.objects.families import generate_variants
     from anypart.robot.sim import CameraSpec, SimWorld
-    from anypart.robot.trials import TrialConfig, TrialRunner, place_objects, single_object_trials
+    from anypart.robot.trials import TrialConfig, TrialRunner
+    from anypart.robot.trial_specs import place_objects, single_object_trials
 
     rows = []
     with tempfile.TemporaryDirectory() as tmp:

@@ -319,7 +319,7 @@ def test_variants_are_reproducible_and_varied(tmp_path):
 
 def test_bad_trial_sets_are_refused_before_any_trial(tmp_path):
     from anypart.robot.objects import load_library, read_object
-    from anypart.robot.trials import TrialConfigError, TrialSpec, validate_trials
+    from anypart.robot.trial_specs import TrialConfigError, TrialSpec, validate_trials
 
     lib = load_library()
     ok = TrialSpec("ok", "single", [("blue mug", 0.5, 0.0, 0.0)], "blue mug", "handle", 0)
@@ -339,7 +339,8 @@ def test_bad_trial_sets_are_refused_before_any_trial(tmp_path):
 # ------------------------------------------------------------------------------------ summary
 def test_summary_schema():
     from anypart.robot import outcomes
-    from anypart.robot.trials import STAGES, summarise
+    from anypart.robot.trial_records import summarise
+    from anypart.robot.trial_specs import STAGES
 
     recs = [{"trial_id": f"t{i}", "scene": "single" if i < 3 else "multi", "target": "red mug" if i % 2 else "black knife",
              "part": "handle", "outcome": outcomes.SUCCESS if i < 2 else outcomes.SLIPPED, "stage": "none" if i < 2 else "execution",

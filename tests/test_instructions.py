@@ -232,7 +232,8 @@ def test_a_request_id_ending_in_a_newline_is_refused():
 
 
 def test_a_torn_last_record_is_cut_and_its_trial_runs_again(tmp_path):
-    from anypart.robot.trials import TrialConfigError, load_done
+    from anypart.robot.trial_records import load_done
+    from anypart.robot.trial_specs import TrialConfigError
 
     path = tmp_path / "t.jsonl"
     head = json.dumps({"run": {"seed": 1}})

@@ -117,7 +117,8 @@ def test_simulated_panda_lifts_the_mug_by_its_handle(cluster, yaw_deg):
     """Through the real servers: capture, GraspPart (ground-truth mask), IK, Ruckig, execute, lift 15 cm."""
     from anypart.client import AnyPartClient
     from anypart.robot.objects import load_library
-    from anypart.robot.trials import TrialRunner, TrialSpec
+    from anypart.robot.trials import TrialRunner
+    from anypart.robot.trial_specs import TrialSpec
 
     lib = load_library()
     spec = TrialSpec("t", "single", [("blue mug", 0.5, 0.0, float(np.radians(yaw_deg)), 0)], "blue mug", "handle", 0)
@@ -135,7 +136,9 @@ def test_a_hand_that_feels_empty_after_the_lift_observes_again_and_tries_once_mo
     from anypart.client import AnyPartClient
     from anypart.robot import robot as robot_mod
     from anypart.robot.objects import load_library
-    from anypart.robot.trials import TrialConfig, TrialRunner, TrialSpec, summarise
+    from anypart.robot.trials import TrialConfig, TrialRunner
+    from anypart.robot.trial_records import summarise
+    from anypart.robot.trial_specs import TrialSpec
 
     lib = load_library()
     spec = TrialSpec("t", "single", [("blue mug", 0.5, 0.0, float(np.radians(30)), 0)], "blue mug", "handle", 0)
@@ -204,7 +207,7 @@ def test_a_scripted_slip_is_seen_by_the_wrist_camera_and_a_firm_hold_is_not(head
     from anypart.bench.hand import hold_trial
     from anypart.robot.camera import CameraSpec
     from anypart.robot.depth_sensor import DepthNoise
-    from anypart.robot.hold import moved_share, verdict
+    from anypart.robot.hold import object_motion, verdict
 
     kin = PandaKinematics()
     rng = np.random.default_rng(0)
@@ -221,16 +224,16 @@ def test_a_scripted_slip_is_seen_by_the_wrist_camera_and_a_firm_hold_is_not(head
     out = hold_trial(head_kg, 0.4, 0.08, on_phase=phase)
     assert out == (outcomes.SLIPPED if slips else outcomes.SUCCESS)
     (d0, K, T0), (d1, _, _) = seen["close"], seen["lift + hold"]
-    share = moved_share(d0, d1, K, T0, np.array([0.0, 0.0, 1.0]), 0.0)  # the table top is z = 0 in the base frame
-    assert share is not None
-    v = verdict(seen["width"], share)
-    assert v.holding is (not slips), (share, v.why)
-    assert (share > 0.5) if slips else (share < 0.05)
+    m = object_motion(d0, d1, K, T0, np.array([0.0, 0.0, 1.0]), 0.0)  # the table top is z = 0 in the base frame
+    assert m is not None
+    v = verdict(seen["width"], m)
+    assert v.holding is (not slips), (m, v.why)
+    assert (m.fell > 0.5) if slips else (m.moved < 0.05 and m.fell < 0.05)
 
 
 def test_the_hold_check_counts_only_the_object_near_the_hand_and_says_when_it_cannot_tell():
     from anypart.geometry import Intrinsics
-    from anypart.robot.hold import moved_share, verdict
+    from anypart.robot.hold import Motion, object_motion, verdict
 
     K = Intrinsics(300.0, 300.0, 49.5, 49.5)
     T = np.diag([1.0, -1.0, -1.0, 1.0])  # looking straight down from z = 0.3 m
@@ -239,14 +242,18 @@ def test_the_hold_check_counts_only_the_object_near_the_hand_and_says_when_it_ca
     closed = table.copy()
     closed[40:60, 40:60] = 0.2  # an object 10 cm tall under the hand
     up, off = np.array([0.0, 0.0, 1.0]), 0.0
-    assert moved_share(closed, closed, K, T, up, off) == 0.0  # held: it moved with the camera
-    lifted_away = table + 0.15  # the hand rose 15 cm and the object stayed: the table and the object fell away
-    lifted_away[40:60, 40:60] = 0.35
-    assert moved_share(closed, lifted_away, K, T, up, off) == 1.0
-    half = closed.copy()
-    half[50:60, 40:60] = 0.0  # half of the object's pixels lost their depth
-    assert moved_share(closed, half, K, T, up, off) == pytest.approx(0.5)
-    assert moved_share(table, table, K, T, up, off) is None  # only the table near the hand: cannot tell
-    assert verdict(0.0005, 0.0).holding is False and "closed to" in verdict(0.0005, 0.0).why
-    assert verdict(0.02, 0.6).holding is False and verdict(0.02, 0.01).holding is True
+    held = object_motion(closed, closed, K, T, up, off)
+    assert (held.moved, held.fell, held.pixels) == (0.0, 0.0, 400)  # it rose with the camera
+    left = table + 0.15  # the hand rose 15 cm and the object stayed: the table and the object fell away
+    left[40:60, 40:60] = 0.35
+    m = object_motion(closed, left, K, T, up, off)
+    assert m.moved == 1.0 and m.fell == 1.0
+    turned = closed.copy()
+    turned[40:60, 40:50] = 0.23  # half of it turned 3 cm away from the camera: moved, not left behind
+    m = object_motion(closed, turned, K, T, up, off)
+    assert m.moved == pytest.approx(0.5) and m.fell == 0.0
+    assert object_motion(table, table, K, T, up, off) is None  # only the table near the hand: cannot tell
+    assert verdict(0.0005, held).holding is False and "closed to" in verdict(0.0005, held).why
+    assert verdict(0.02, Motion(1.0, 0.9, 400)).holding is False
+    assert verdict(0.02, Motion(0.9, 0.1, 400)).holding is True  # turned in the grip but came up
     assert verdict(0.02, None).holding is True and "could not tell" in verdict(0.02, None).why

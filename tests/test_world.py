@@ -156,7 +156,7 @@ def small_lib(tmp_path_factory):
 
 
 def test_the_trial_seed_draws_placements_poses_and_clutter(small_lib):
-    from anypart.robot.trials import SINGLE_X_M, SINGLE_Y_M, distractor_library, multi_object_trials, single_object_trials
+    from anypart.robot.trial_specs import SINGLE_X_M, SINGLE_Y_M, distractor_library, multi_object_trials, single_object_trials
 
     a, b, c = (single_object_trials(small_lib, s) for s in (5, 5, 6))
     assert [t.objects for t in a] == [t.objects for t in b]
@@ -177,7 +177,8 @@ def test_the_trial_seed_draws_placements_poses_and_clutter(small_lib):
 
 
 def test_a_resumed_run_with_another_option_is_refused(tmp_path):
-    from anypart.robot.trials import TrialConfigError, TrialRecord, append_record, load_done
+    from anypart.robot.trial_records import append_record, load_done
+    from anypart.robot.trial_specs import TrialConfigError, TrialRecord
 
     path = str(tmp_path / "t.jsonl")
     opts = {"seed": 3, "views": [[[0.3, 0, 0.5], [0.5, 0, 0]]], "unobserved": "free", "multi_scenes": 10}
@@ -195,7 +196,7 @@ def test_a_resumed_run_with_another_option_is_refused(tmp_path):
 
 
 def test_summaries_report_trained_and_held_out_types_apart():
-    from anypart.robot.trials import summarise
+    from anypart.robot.trial_records import summarise
 
     recs = [{"trial_id": f"t{k}", "scene": "single", "target": name, "part": "handle", "outcome": out, "stage": "none"}
             for k, (name, out) in enumerate([("red mug", "success"), ("red mug", "grippers slipped"),

@@ -35,7 +35,7 @@ class OpenLoopConfig:
 def cases(cfg: OpenLoopConfig, out_dir: str) -> tuple[list, list[tuple[str, str, float]]]:
     from anypart.robot.objects import load_library
     from anypart.robot.objects.families import generate_variants
-    from anypart.robot.trials import object_type
+    from anypart.robot.trial_specs import object_type
 
     generate_variants(1, cfg.variant_seed, out_dir)
     lib = load_library(out_dir)
@@ -58,7 +58,7 @@ def _by_group(by_type: dict) -> dict:
 
 def _place(lib: dict, name: str, yaw_deg: float, seed: int):
     from anypart.robot.sim import SimWorld
-    from anypart.robot.trials import OBJECT_XY
+    from anypart.robot.trial_specs import OBJECT_XY
 
     world = SimWorld(seed=seed)
     target = world.add_object(lib[name], OBJECT_XY, float(np.radians(yaw_deg)))
@@ -77,7 +77,9 @@ def run(backends: tuple[str, ...] = ("antipodal", "contact-graspnet", "hybrid"),
     from anypart.robot.errors import RobotError
     from anypart.robot.executor import GraspExecutor
     from anypart.robot.panda import Q_READY
-    from anypart.robot.trials import TrialConfig, TrialRunner, execute_and_judge, object_type
+    from anypart.robot.trials import TrialConfig, TrialRunner
+    from anypart.robot.trial_judge import execute_and_judge
+    from anypart.robot.trial_specs import object_type
 
     t_start = time.perf_counter()
     loaded, missing = ready_backends(backends)

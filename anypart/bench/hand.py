@@ -53,7 +53,8 @@ def hold_trial(head_kg: float, friction: float, lever_m: float, hold_s: float = 
     from anypart.robot.objects import ObjectSpec
     from anypart.robot.panda import Q_READY, PandaKinematics
     from anypart.robot.sim import SimWorld
-    from anypart.robot.trials import OBJECT_XY, execute_and_judge
+    from anypart.robot.trial_judge import execute_and_judge
+    from anypart.robot.trial_specs import OBJECT_XY
 
     with tempfile.TemporaryDirectory() as tmp:
         path = os.path.join(tmp, "rig.urdf")

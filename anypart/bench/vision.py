@@ -263,7 +263,7 @@ def absent_prompts(meta: dict, sid: str, types: list[str]) -> dict:
 
     from anypart.robot.objects.families import FAMILIES
     from anypart.robot.objects.split import group_of
-    from anypart.robot.trials import object_type
+    from anypart.robot.trial_specs import object_type
 
     from anypart.lite.vocabulary import part_names, type_words
 
@@ -303,7 +303,7 @@ def evaluate(root: str, detector, segmenter, held_out_types=(), absent: bool = T
     from anypart.prompt import PartPrompt
     from anypart.robot.objects.families import FAMILIES
     from anypart.robot.objects.split import HELD_OUT_PART_WORDS
-    from anypart.robot.trials import object_type
+    from anypart.robot.trial_specs import object_type
     from anypart.serving.metrics import StageClock
 
     stages = InProcessStages(detector, segmenter)
@@ -402,7 +402,8 @@ def generate(root: str, n_single: int = 6, n_multi: int = 3, seed: int = 0,
     from anypart.robot.panda import PandaKinematics
     from anypart.robot.sim import SimWorld
     from anypart.robot.errors import RobotError
-    from anypart.robot.trials import multi_object_trials, place_objects, single_object_trials, view_q
+    from anypart.robot.trials import view_q
+    from anypart.robot.trial_specs import multi_object_trials, place_objects, single_object_trials
 
     lib = load_library(objects)
     kin = PandaKinematics()

@@ -22,7 +22,7 @@ def _sim_cell(scene: str, seed: int):
     from anypart.robot.objects import load_library
     from anypart.robot.robot import SimRobot
     from anypart.robot.sim import SimWorld
-    from anypart.robot.trials import TrialSpec, place_objects
+    from anypart.robot.trial_specs import TrialSpec, place_objects
 
     if scene not in SCENES:
         raise typer.BadParameter(f"unknown scene {scene!r} (known: {', '.join(SCENES)})", param_hint="--scene")

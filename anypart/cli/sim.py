@@ -104,9 +104,10 @@ def sim_trials(
     from anypart.robot.executor import LIFT_M
     from anypart.robot.outcomes import LIFT_SUCCESS_M
     from anypart.robot.sim import ObjectRestError
-    from anypart.robot.trials import (DEFAULT_VIEWS, TrialConfig, TrialConfigError, TrialRunner, append_record,
-                                      distractor_library, load_done, multi_object_trials, sankey_png,
-                                      single_object_trials, summarise, validate_trials)
+    from anypart.robot.trials import DEFAULT_VIEWS, TrialConfig, TrialRunner
+    from anypart.robot.report import sankey_png
+    from anypart.robot.trial_records import append_record, load_done, summarise
+    from anypart.robot.trial_specs import TrialConfigError, distractor_library, multi_object_trials, single_object_trials, validate_trials
     from anypart.robot.errors import RobotError
     from anypart.robot.world_model import WorldModelConfig
 

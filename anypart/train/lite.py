@@ -216,7 +216,7 @@ N_DISTRACTORS = 12  # unlabelled objects the scenes draw from (pybullet_data's r
 
 def render_dataset(n_scenes: int, seed: int, types: list[str], cfg: LiteConfig, progress=None, noise=True,
                    distractors: bool = True):
-    from anypart.robot.trials import distractor_library
+    from anypart.robot.trial_specs import distractor_library
 
     rng = np.random.default_rng(seed)
     pool = distractor_library(N_DISTRACTORS, seed) if distractors else None
