@@ -30,8 +30,10 @@ from anypart.robot.panda import PandaKinematics
 PREGRASP_M = 0.10
 LIFT_M = 0.15  # commanded lift, m: above the 10 cm the paper's success rule asks
 PROTOCOLS = ("paper", "robust")
-# grasps whose torque ratio is above this are declined (see the module docstring); inf: none is
-MAX_TORQUE_RATIO = float("inf")
+# grasps whose torque ratio is above this are declined (see the module docstring). Set on development trials only
+# (trained types, seed 0, ground-truth masks, 172 trials): of the executed grasps above 1.5, 10 of 12 slipped; below
+# it 14 of 131 did (docs/benchmarks.md, "Holding against the weight")
+MAX_TORQUE_RATIO = 1.5
 R_FLIP = np.diag([-1.0, -1.0, 1.0, 1.0])  # 180 degrees about the approach axis: the fingers swap
 
 
