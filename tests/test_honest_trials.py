@@ -284,8 +284,11 @@ def test_a_grasp_the_weight_would_turn_is_declined_and_none_left_means_cannot_ho
     gs.torque_ratio = np.array([3.0, 2.0, 1.6])
     none_holds = GraspExecutor(kin, protocol="robust", max_torque_ratio=1.5).choose(gs, Q_READY)
     assert none_holds.plan is None and none_holds.cannot_hold and len(none_holds.skipped) == 3
-    # without a gate the same grasps are planned as before
-    assert GraspExecutor(kin, protocol="robust").choose(gs, Q_READY).plan.index == 0
+    # without a gate the same grasps are planned as before; the default gate (MAX_TORQUE_RATIO) declines them all
+    assert GraspExecutor(kin, protocol="robust", max_torque_ratio=float("inf")).choose(gs, Q_READY).plan.index == 0
+    from anypart.robot.executor import MAX_TORQUE_RATIO
+
+    assert MAX_TORQUE_RATIO < 1.6 and GraspExecutor(kin, protocol="robust").choose(gs, Q_READY).cannot_hold
     gs.torque_ratio = np.array([np.nan, -1.0, 0.1])
     bad = GraspExecutor(kin, protocol="robust", max_torque_ratio=1.5).choose(gs, Q_READY)
     assert bad.plan.index == 2 and all(s.reason.startswith("InvalidGrasp") for s in bad.skipped)
