@@ -257,3 +257,26 @@ def test_the_hold_check_counts_only_the_object_near_the_hand_and_says_when_it_ca
     assert verdict(0.02, Motion(1.0, 0.9, 400)).holding is False
     assert verdict(0.02, Motion(0.9, 0.1, 400)).holding is True  # turned in the grip but came up
     assert verdict(0.02, None).holding is True and "could not tell" in verdict(0.02, None).why
+
+
+@pytest.mark.slow
+def test_a_torque_no_grasp_on_the_part_can_hold_is_the_distinct_outcome_and_nothing_is_lifted(cluster, tmp_path):
+    """A 12 x 12 x 10 cm block of 2 kg with a 15 cm bar: the prompt names the bar. Every grasp on it lies 7 cm or more
+    from the block's centre, so the cluster's torque ratio (its mass and centre of mass from the observed block) is
+    far above MAX_TORQUE_RATIO: the robot declines every one before anything moves ('cannot hold', not a slip)."""
+    from anypart.bench.hand import rig_urdf
+    from anypart.client import AnyPartClient
+    from anypart.robot.objects import ObjectSpec
+    from anypart.robot.trial_specs import TrialSpec
+    from anypart.robot.trials import TrialConfig, TrialRunner
+
+    path = str(tmp_path / "rig.urdf")
+    rig_urdf(path, 2.0, 0.6, handle_m=(0.15, 0.024, 0.024), head_m=(0.12, 0.12, 0.10))
+    lib = [ObjectSpec("grey rig", ("handle", "head"), path)]
+    spec = TrialSpec("t", "single", [("grey rig", 0.52, 0.0, float(np.radians(90)), 0)], "grey rig", "handle", 0)
+    with AnyPartClient(cluster["orchestrator"].address) as c:
+        rec = TrialRunner(c, lib, "gt", "antipodal", config=TrialConfig(view3d="none")).run(spec)
+    assert rec.n_grasps > 0, rec.error
+    assert rec.outcome == outcomes.CANNOT_HOLD, (rec.outcome, rec.skipped, rec.torque_ratio)
+    assert rec.skipped and all("CannotHold" in s for s in rec.skipped), rec.skipped
+    assert rec.lift_m == 0.0 and rec.chosen_rank is None  # nothing moved

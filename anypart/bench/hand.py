@@ -22,9 +22,10 @@ HEAD_M = (0.04, 0.06, 0.05)  # head extent (x, y, z), m; the bar starts at its +
 WOOD_KG_M3 = 600.0  # the bar's density
 
 
-def rig_urdf(path: str, head_kg: float, friction: float) -> None:
-    L, w, h = HANDLE_M
-    hx, hy, hz = HEAD_M
+def rig_urdf(path: str, head_kg: float, friction: float, handle_m=HANDLE_M, head_m=HEAD_M) -> None:
+    """The rig as a URDF: links "handle" (a bar from x = 0 along +x, on the table) and "head" (a box at x < 0)."""
+    L, w, h = handle_m
+    hx, hy, hz = head_m
     bar_kg = L * w * h * WOOD_KG_M3
 
     def link(name, size, xyz, kg):
@@ -39,8 +40,8 @@ def rig_urdf(path: str, head_kg: float, friction: float) -> None:
                 f'iyz="0" izz="{iz:.3e}"/></inertial><visual>{o}{g}</visual><collision>{o}{g}</collision></link>')
 
     with open(path, "w") as f:
-        f.write('<robot name="rig">' + link("handle", HANDLE_M, (L / 2, 0, h / 2), bar_kg)
-                + link("head", HEAD_M, (-hx / 2, 0, hz / 2), head_kg)
+        f.write('<robot name="rig">' + link("handle", handle_m, (L / 2, 0, h / 2), bar_kg)
+                + link("head", head_m, (-hx / 2, 0, hz / 2), head_kg)
                 + '<joint name="head_joint" type="fixed"><parent link="handle"/><child link="head"/></joint></robot>')
 
 

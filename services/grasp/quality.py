@@ -74,10 +74,9 @@ class ObjectEstimate:
 
 def estimate_object(scene: Scene, part_points: np.ndarray, model: GripModel = GripModel(),
                     plane_band_m: float = 0.006) -> ObjectEstimate:
-    """The object that holds the part, as a solid under what the camera saw of it: the connected component
-    (through ``object_radius_m``) of the coarse scene cloud above the support plane that touches the part's
-    points, rasterised onto the plane in ``column_cell_m`` cells, each a column from the plane up to the highest
-    point seen there. Its centre of mass is the columns' volume-weighted centroid (a tall head outweighs a low
+    """The object that holds the part, as a solid under what the camera saw of it: the coarse scene cloud above the
+    support plane whose footprint joins the part's (through ``object_radius_m``), rasterised onto the plane in
+    ``column_cell_m`` cells, each a column from the plane up to the highest point seen there. Its centre of mass is the columns' volume-weighted centroid (a tall head outweighs a low
     handle, as it does in the world: a point centroid counts seen area, not volume) and its mass is the
     columns' volume x ``density_kg_m3`` (a bulk figure: a hollow vessel fills its columns partly, a steel head
     weighs more than its volume's share)."""
@@ -92,19 +91,24 @@ def estimate_object(scene: Scene, part_points: np.ndarray, model: GripModel = Gr
         c = part_points.mean(0) if len(part_points) else np.zeros(3)
         return ObjectEstimate(c, 0.0, 0)
     sub = pts[idx]
-    tree = cKDTree(sub)
-    pairs = tree.query_pairs(model.object_radius_m + 0.008, output_type="ndarray")  # 8 mm voxels
-    n = len(sub)
-    graph = coo_matrix((np.ones(len(pairs)), (pairs[:, 0], pairs[:, 1])), shape=(n, n)) if len(pairs) else \
-        coo_matrix((n, n))
-    _, labels = connected_components(graph, directed=False)
-    _, near = tree.query(part_points[:: max(1, len(part_points) // 200)], k=1)
-    obj = sub[np.isin(labels, np.unique(labels[near]))]
-    # columns on the support plane: plane coordinates (a, b), the highest observed point per cell
+    # one object: the points whose footprints on the support plane join within ``object_radius_m`` of each other
+    # (the footprint, not the 3D cloud: a head's side face that the camera does not see would cut the cloud of a
+    # hammer in two, its footprint stays whole)
     up = scene.up / np.linalg.norm(scene.up)
     a = np.cross(up, [1.0, 0.0, 0.0] if abs(up[0]) < 0.9 else [0.0, 1.0, 0.0])
     a /= np.linalg.norm(a)
     b = np.cross(up, a)
+    foot = np.stack([sub @ a, sub @ b], 1)
+    tree = cKDTree(foot)
+    pairs = tree.query_pairs(model.object_radius_m + 0.006, output_type="ndarray")  # 8 mm voxels: diagonals join
+    n = len(sub)
+    graph = coo_matrix((np.ones(len(pairs)), (pairs[:, 0], pairs[:, 1])), shape=(n, n)) if len(pairs) else \
+        coo_matrix((n, n))
+    _, labels = connected_components(graph, directed=False)
+    part_foot = np.stack([part_points @ a, part_points @ b], 1)
+    _, near = tree.query(part_foot[:: max(1, len(part_points) // 200)], k=1)
+    obj = sub[np.isin(labels, np.unique(labels[near]))]
+    # columns on the support plane: plane coordinates (a, b), the highest observed point per cell
     heights = obj @ scene.up + scene.plane_d
     cell = model.column_cell_m
     ij = np.floor(np.stack([obj @ a, obj @ b], 1) / cell).astype(np.int64)
@@ -118,8 +122,8 @@ def estimate_object(scene: Scene, part_points: np.ndarray, model: GripModel = Gr
         return ObjectEstimate(obj.mean(0), 0.0, len(obj))
     centre_ab = ((keys + 0.5) * cell * vol[:, None]).sum(0) / total
     h_c = float((vol * top / 2).sum() / total)  # a column's centroid is half its height up
-    foot = -scene.plane_d * up  # the plane's point nearest the camera-frame origin
-    com = foot - (foot @ a) * a - (foot @ b) * b + centre_ab[0] * a + centre_ab[1] * b + h_c * up
+    origin = -scene.plane_d * up  # the plane's point nearest the camera-frame origin (it lies along up)
+    com = origin + centre_ab[0] * a + centre_ab[1] * b + h_c * up
     return ObjectEstimate(com, model.density_kg_m3 * total, len(obj))
 
 
