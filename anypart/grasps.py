@@ -88,8 +88,10 @@ class GraspSet:
     torque_ratio: np.ndarray | None = None
 
     def __post_init__(self) -> None:
-        if self.torque_ratio is None or len(self.torque_ratio) != len(self.poses):
+        if self.torque_ratio is None:
             self.torque_ratio = np.zeros(len(self.poses))
+        elif len(self.torque_ratio) != len(self.poses):
+            raise ValueError(f"{len(self.torque_ratio)} torque ratios for {len(self.poses)} grasps")
 
     def __len__(self) -> int:
         return int(self.poses.shape[0])

@@ -8,9 +8,10 @@ clearance above the table, ``outcomes.LIFT_SUCCESS_M``), hold. Two protocols:
 - ``robust``: ranked candidates are tried in order until one passes IK, the limits and the collision
   check against the robot's own world model; the others are reported with the reason they were skipped.
 
-In both, a grasp whose ``torque_ratio`` exceeds ``max_torque_ratio`` is declined before it is planned (the
-object would turn in the grip and drop); when that leaves no plan the result says ``cannot_hold``: the robot
-says it cannot hold the part instead of lifting and dropping it.
+In both, a grasp whose ``torque_ratio`` exceeds ``max_torque_ratio`` is declined (the object would turn in the
+grip and drop) once its plan has passed every check; when no plan is left and a reachable grasp was declined
+for its torque the result says ``cannot_hold``: the robot says it cannot hold the part instead of lifting and
+dropping it (a grasp it could not reach anyway stays a kinematics issue).
 
 Nothing moves before a whole plan has passed every check. The collision checker is a callable
 ``check(segment_name, trajectory, opening_m)`` that raises :class:`CollisionDetected`.
@@ -32,7 +33,8 @@ LIFT_M = 0.15  # commanded lift, m: above the 10 cm the paper's success rule ask
 PROTOCOLS = ("paper", "robust")
 # grasps whose torque ratio is above this are declined (see the module docstring). Set on development trials only
 # (trained types, seed 0, ground-truth masks, 172 trials): of the executed grasps above 1.5, 10 of 12 slipped; below
-# it 14 of 131 did (docs/benchmarks.md, "Holding against the weight")
+# it 14 of 131 did (docs/benchmarks.md, "Holding against the weight"; measured with 46c2b4f's estimate, whose object
+# was the 3D cloud's component: the footprint's since db58ef7, the same in aggregate on those trials)
 MAX_TORQUE_RATIO = 1.5
 R_FLIP = np.diag([-1.0, -1.0, 1.0, 1.0])  # 180 degrees about the approach axis: the fingers swap
 
@@ -70,7 +72,7 @@ class Skipped:
 class PlanResult:
     plan: GraspPlan | None
     skipped: list[Skipped] = field(default_factory=list)
-    cannot_hold: bool = False  # no plan, and a grasp was declined because the object would turn in the grip
+    cannot_hold: bool = False  # no plan, and a reachable grasp was declined because the object would turn in the grip
 
 
 
@@ -143,11 +145,7 @@ class GraspExecutor:
             if why:
                 out.skipped.append(Skipped(i, False, f"InvalidGrasp: {why}"))
                 continue
-            if ratio > self.max_torque_ratio:
-                out.skipped.append(Skipped(i, False, f"CannotHold: the weight's torque about the closing axis is "
-                                                     f"{ratio:.2f}x what the pads hold (at most {self.max_torque_ratio:g})"))
-                out.cannot_hold = True
-                continue
+            too_heavy = ratio > self.max_torque_ratio
             # prefer the symmetry whose closing axis keeps the wrist least rotated from now
             options = [(False, T), (True, T @ R_FLIP)]
             T_now = self.kin.fk(q_now)
@@ -158,6 +156,12 @@ class GraspExecutor:
                 except RobotError as e:
                     out.skipped.append(Skipped(i, flipped, f"{type(e).__name__}: {e}"))
                     continue
+                if too_heavy:  # reachable, but the object would turn in the grip: declined, nothing moves
+                    out.skipped.append(Skipped(i, flipped, f"CannotHold: the weight's torque about the closing axis "
+                                                           f"is {ratio:.2f}x what the pads hold (at most "
+                                                           f"{self.max_torque_ratio:g})"))
+                    out.cannot_hold = True
+                    break
                 out.plan = GraspPlan(i, flipped, Tg, float(grasps_base.widths[i]), segs)
                 out.cannot_hold = False
                 return out

@@ -11,7 +11,7 @@ WRONG_PART = "grasped wrong part"
 WRONG_OBJECT = "grasped wrong object"
 MISALIGNED = "grasp misaligned"
 KINEMATICS = "kinematics issue"
-CANNOT_HOLD = "cannot hold"  # the robot declined: every grasp it had would let the object turn in the grip
+CANNOT_HOLD = "cannot hold"  # the robot declined: every grasp it could reach would let the object turn in the grip
 CATEGORIES = (SUCCESS, NO_GRASP, DEPTH, SLIPPED, WRONG_PART, WRONG_OBJECT, MISALIGNED, KINEMATICS, CANNOT_HOLD)
 
 LIFT_SUCCESS_M = 0.10  # the paper's rule: the object's lowest point at least this far above the table, still held
@@ -29,7 +29,7 @@ class Observation:
     clearance_m: dict = field(default_factory=dict)  # body -> its lowest point above the table after the hold, m
     tcp_offset_along_m: float = 0.0  # TCP to the target part's nearest point, along the approach
     tcp_offset_lateral_m: float = 1.0  # ... perpendicular to it
-    cannot_hold: bool = False  # no feasible grasp, and the robot declined one for the weight's torque
+    cannot_hold: bool = False  # no feasible grasp, and the robot declined a reachable one for the weight's torque
 
 
 def classify(o: Observation) -> str:

@@ -8,8 +8,9 @@ Every decision is the robot's own: views reached by Ruckig trajectories checked 
 arm itself and what it has observed so far (a view that cannot be reached safely is skipped and recorded);
 frames placed by its encoders, its model and its hand-eye calibration; grasps validated (finite rigid poses,
 widths within the hand, points inside the workspace box and where it observed something) and planned and
-checked by :class:`anypart.robot.executor.GraspExecutor` against its world model; the outcome verified by its
-hand's own opening. With a :class:`Recorder` every frame, joint state, request, response and decision is kept;
+checked by :class:`anypart.robot.executor.GraspExecutor` against its world model (a grasp the object's weight
+would turn is declined: "cannot hold"); the outcome verified by its hand's opening and what its wrist camera saw
+of the object rise with the hand (:mod:`anypart.robot.hold`). With a :class:`Recorder` every frame, joint state, request, response and decision is kept;
 :func:`replay` re-runs perception and planning on a recording and reports where the decisions differ.
 """
 from __future__ import annotations
@@ -79,7 +80,8 @@ class CellConfig:
 @dataclass
 class RunResult:
     prompt: str
-    # dry run | holding | empty hand | left behind | no grasp | not found | no safe plan | cannot hold
+    # dry run | holding | empty hand | left behind | no view | no grasp | not found | no safe plan | cannot hold |
+    # failed
     outcome: str
     views_used: list = field(default_factory=list)  # indices of the views captured ("current": where it stood)
     views_skipped: list = field(default_factory=list)  # [{"view": i, "why": ...}]
@@ -97,21 +99,24 @@ class RunResult:
 
 class Recorder:
     """Keeps a run: run.json (config, prompt, T_hand_cam, decisions, result), frames/NNN.npz (rgb, depth, K,
-    q, T_base_cam), response.bin (the GraspPart response as received) and request.json (its options)."""
+    q, T_base_cam), frames/wrist_NNN.npz (the hold check's captures at the close and after the hold),
+    response.bin (the GraspPart response as received) and request.json (its options)."""
 
     def __init__(self, directory: str):
         self.dir = directory
         os.makedirs(os.path.join(directory, "frames"), exist_ok=True)
         self.doc: dict = {"format": RECORD_FORMAT, "frames": [], "decisions": []}
 
-    def frame(self, view, f: dict) -> None:
-        """One capture: ``view`` is the configured view's index, or "current" (where the arm stood)."""
-        path = os.path.join(self.dir, "frames", f"{len(self.doc['frames']):03d}.npz")
+    def frame(self, view, f: dict, key: str = "frames") -> None:
+        """One capture: ``view`` is the configured view's index, or "current" (where the arm stood); ``key``
+        "wrist_frames" keeps the hold check's captures ("close", "lift + hold") apart from the observation."""
+        self.doc.setdefault(key, [])
+        n = len(self.doc[key])
+        path = os.path.join(self.dir, "frames", f"{n:03d}.npz" if key == "frames" else f"wrist_{n:03d}.npz")
         K = f["K"]
         np.savez_compressed(path, rgb=f["rgb"], depth=f["depth"], K=np.array([K.fx, K.fy, K.cx, K.cy]), q=f["q"],
                             T_base_cam=f["T_base_cam"])
-        self.doc["frames"].append({"view": view, "file": os.path.relpath(path, self.dir),
-                                   "timestamp_s": f.get("timestamp_s")})
+        self.doc[key].append({"view": view, "file": os.path.relpath(path, self.dir), "timestamp_s": f.get("timestamp_s")})
 
     def response(self, view: int, request: dict, raw: bytes) -> None:
         with open(os.path.join(self.dir, "response.bin"), "wb") as fh:
@@ -288,14 +293,24 @@ class CellRunner:
 
         def phase(name: str) -> None:
             if name in ("close", "lift + hold"):
-                wrist[name] = self._capture()
+                try:  # the camera's verdict is a second opinion: a failed capture must not stop the grasp
+                    wrist[name] = self._capture()
+                except Exception as e:  # noqa: BLE001 (any camera failure: recorded, the finger opening decides)
+                    result.skipped.append(f"wrist capture at {name!r} failed: {type(e).__name__}: {e}")
+                    return
+                if self.recorder:
+                    self.recorder.frame(name, wrist[name], key="wrist_frames")
 
         execute_plan(self.robot, plan, self.config.hold_s, phase)
         result.gripper_width_m = float(self.robot.gripper_width())
         motion = None
         if wm is not None and len(wrist) == 2:
             a, b = wrist["close"], wrist["lift + hold"]
-            motion = object_motion(a["depth"], b["depth"], a["K"], a["T_base_cam"], wm.plane.normal, wm.plane.offset_m)
+            try:
+                motion = object_motion(a["depth"], b["depth"], a["K"], a["T_base_cam"], wm.plane.normal,
+                                       wm.plane.offset_m)
+            except ValueError as e:  # frames of different sizes: the camera cannot tell
+                result.skipped.append(f"hold check: {e}")
         seen = verdict(result.gripper_width_m, motion)
         result.fell_share = None if motion is None else motion.fell
         result.outcome = "holding" if seen.holding else \

@@ -57,22 +57,32 @@ def summarise(records: list[dict]) -> dict:
     out["roundtrip_ms"] = {"median": _stat(rt, 50), "p95": _stat(rt, 95)}
     out["planning_ms"] = {"median": _stat(pl, 50)}
     checked = [r for r in records if r.get("hold")]
-    if checked:  # the robot's own hold verdict after the first lift against the judge's outcome of that lift
-        judged = lambda r: r.get("first_outcome") or r["outcome"]  # noqa: E731
+    if checked:  # the robot's own hold verdict after the first lift against what the judge saw of that lift: the
+        # hand held something up (success, or a wrong part / object: a re-grasp would not mend perception) or lost
+        # it (slipped: let go or hanging under the paper's 10 cm; misaligned / depth: closed on nothing)
+        def held(r):
+            return (r.get("first_outcome") or r["outcome"]) in (outcomes.SUCCESS, outcomes.WRONG_PART,
+                                                                  outcomes.WRONG_OBJECT)
         out["hold_check"] = {
             "lifts": len(checked),
-            "held_and_believed": sum(judged(r) == outcomes.SUCCESS and r["hold"]["holding"] for r in checked),
-            "held_but_doubted": sum(judged(r) == outcomes.SUCCESS and not r["hold"]["holding"] for r in checked),
-            "lost_and_noticed": sum(judged(r) != outcomes.SUCCESS and not r["hold"]["holding"] for r in checked),
-            "lost_unnoticed": sum(judged(r) != outcomes.SUCCESS and r["hold"]["holding"] for r in checked),
+            "held_and_believed": sum(held(r) and r["hold"]["holding"] for r in checked),
+            "held_but_doubted": sum(held(r) and not r["hold"]["holding"] for r in checked),
+            "lost_and_noticed": sum(not held(r) and not r["hold"]["holding"] for r in checked),
+            "lost_unnoticed": sum(not held(r) and r["hold"]["holding"] for r in checked),
             "camera_could_not_tell": sum(r["hold"].get("fell_share") is None for r in checked)}
-    ratios = [r for r in records if r.get("torque_ratio") is not None]
-    if ratios:  # the executed grasps' torque ratios (the cluster's estimate) by what the judge saw
+
+    def first_ratio(r):  # the first try's executed grasp (a re-grasp's record keeps it in first_try)
+        return (r.get("first_try") or {}).get("torque_ratio", r.get("torque_ratio"))
+
+    ratios = [r for r in records if first_ratio(r) is not None]
+    if ratios:  # the first executed grasps' torque ratios (the cluster's estimate) by what the judge saw of them
         def med(rs):
-            return _stat([r["torque_ratio"] for r in rs], 50)
+            return _stat([first_ratio(r) for r in rs], 50)
         first = lambda r: r.get("first_outcome") or r["outcome"]  # noqa: E731
         out["torque_ratio"] = {"held_median": med([r for r in ratios if first(r) == outcomes.SUCCESS]),
-                               "slipped_median": med([r for r in ratios if first(r) == outcomes.SLIPPED])}
+                               "slipped_median": med([r for r in ratios if first(r) == outcomes.SLIPPED]),
+                               "slipped_above_1": sum(first(r) == outcomes.SLIPPED and first_ratio(r) > 1 for r in ratios),
+                               "held_above_1": sum(first(r) == outcomes.SUCCESS and first_ratio(r) > 1 for r in ratios)}
     if any(r.get("mask_iou") is not None for r in records):
         out["perception_iou"] = {
             "mask_median": _stat([r["mask_iou"] for r in records if r.get("mask_iou") is not None], 50),

@@ -79,6 +79,7 @@ class TrialRecord:
     # what the robot's own signals said after the lift (anypart.robot.hold): holding, why, width_m, fell_share, moved_share
     hold: dict = field(default_factory=dict)
     first_outcome: str = ""  # with a re-grasp: the first attempt's outcome (``outcome`` is the second's)
+    first_try: dict = field(default_factory=dict)  # ... and its chosen_rank, torque_ratio and hold verdict
     regrasp: str = ""  # why the robot tried again ("the fingers closed to 1.2 mm after the lift"), or ""
 
 

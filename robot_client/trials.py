@@ -359,7 +359,10 @@ class TrialRunner:
         closed on nothing, or what the wrist camera saw of the object moved in the grip): put it back down (the lift
         reversed) and open, let the scene settle, observe again from the views, ask the cluster again and execute the
         best feasible grasp away from the one that failed (and, after motion in the grip, one whose torque ratio is
-        lower: that torque was too much). The judge's outcome of the first try goes to ``first_outcome``."""
+        lower: that torque was too much). The judge's outcome of the first try goes to ``first_outcome``, its rank,
+        torque ratio and verdict to ``first_try``. Putting it down retraces the checked lift's own configurations
+        (the swept volume checked before the lift) with the hand closed, then with it open: the object hanging
+        from the pads is not in the robot's world model, as it was not during the lift."""
         from anypart.robot.motion import plan as plan_motion
 
         robot = SimRobot(world)
@@ -399,7 +402,8 @@ class TrialRunner:
         near = np.linalg.norm(grasps.poses[:, :3, 3] - tried.T_base_tcp[:3, 3], axis=1) < REGRASP_MIN_SHIFT_M
         if turned and tried_ratio > 0:
             near |= grasps.torque_ratio >= tried_ratio
-        grasps = grasps.take(np.nonzero(~near)[0])
+        kept = np.nonzero(~near)[0]  # the re-grasp's candidates by their rank in the cluster's new answer
+        grasps = grasps.take(kept)
         if len(grasps) == 0:
             rec.outcome = outcomes.NO_GRASP
             rec.skipped.append("re-grasp: no grasp away from the first" + (" with a lower torque ratio" if turned else ""))
@@ -408,7 +412,7 @@ class TrialRunner:
                                  max_candidates=self.config.max_candidates,
                                  max_torque_ratio=self.config.max_torque_ratio)
         choice = executor.choose(grasps, world.q())
-        rec.skipped += [f"re-grasp #{s.index}: {s.reason}" for s in choice.skipped]
+        rec.skipped += [f"re-grasp #{int(kept[s.index])}: {s.reason}" for s in choice.skipped]
         rec.regrasp += f"; re-observed: {len(grasps)} grasps away from the first"
         target_links = frozenset(l for l, n in target.links.items() if n == spec.part)
         obs = outcomes.Observation(produced=True, feasible=choice.plan is not None, target_body=target.body,
@@ -416,8 +420,20 @@ class TrialRunner:
         if choice.plan is None:
             rec.outcome = outcomes.classify(obs)
             return
+        # from here the record describes the second try (the first's rank, ratio and verdict stay in first_try)
+        rec.first_try = {"chosen_rank": rec.chosen_rank, "torque_ratio": rec.torque_ratio, "hold": rec.hold}
+        rec.chosen_rank = int(kept[choice.plan.index])
+        rec.torque_ratio = round(float(grasps.torque_ratio[choice.plan.index]), 4)
+        choice.plan.index = rec.chosen_rank
+        self._seen.update(frame=frame, res=res, plan=choice.plan)  # the 3D view shows the try that was judged last
+
+        def phase(name: str, w: SimWorld) -> None:
+            if name == "close":
+                self._seen["contacts"] = w.finger_contact_points()
+            self.on_phase(name, w)
+
         rec.outcome = execute_and_judge(world, choice.plan, placed, target, spec.part, frame, obs,
-                                        self.config.hold_s, lambda name, w: self.on_phase(name, w))
+                                        self.config.hold_s, phase)
         rec.lift_m = float(obs.lift_m[target.body])
         rec.clearance_m = float(obs.clearance_m.get(target.body, 0.0))
 

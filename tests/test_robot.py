@@ -278,5 +278,6 @@ def test_a_torque_no_grasp_on_the_part_can_hold_is_the_distinct_outcome_and_noth
         rec = TrialRunner(c, lib, "gt", "antipodal", config=TrialConfig(view3d="none")).run(spec)
     assert rec.n_grasps > 0, rec.error
     assert rec.outcome == outcomes.CANNOT_HOLD, (rec.outcome, rec.skipped, rec.torque_ratio)
-    assert rec.skipped and all("CannotHold" in s for s in rec.skipped), rec.skipped
+    grasp_skips = [s for s in rec.skipped if s.startswith("#")]  # (a skipped view would be listed too)
+    assert grasp_skips and all("CannotHold" in s for s in grasp_skips), rec.skipped
     assert rec.lift_m == 0.0 and rec.chosen_rank is None  # nothing moved

@@ -62,7 +62,7 @@ def test_a_dry_run_moves_nothing_and_writes_the_view(lite_cluster, demo_cell, tm
     with AnyPartClient(lite_cluster["orchestrator"].address, timeout_s=120) as client:
         result = CellRunner(_StandIn(robot), camera, client, CellConfig(), out_dir=str(tmp_path)).run(
             "blue mug, handle", dry_run=True)
-    assert result.outcome in ("dry run", "not found", "no safe plan", "no grasp"), result
+    assert result.outcome in ("dry run", "not found", "no safe plan", "no grasp", "cannot hold"), result
     assert result.views_used == ["current"] and len(result.views_planned) == 3
     assert np.abs(robot.q() - q0).max() < 1e-6
     if result.outcome == "dry run":

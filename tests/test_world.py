@@ -268,3 +268,28 @@ def test_object_types_are_read_from_names():
     assert ObjectSpec("grey toaster", ("body",), "").type == "toaster"
     assert ObjectSpec("grey toaster", ("body",), "").group == "held-out"
     assert ObjectSpec("red mug", ("body",), "").group == "trained"
+
+
+def test_the_summary_sets_the_robots_hold_verdict_against_the_judge_and_reports_torque_ratios():
+    from anypart.robot import outcomes
+    from anypart.robot.trial_records import summarise
+
+    def rec(i, outcome, holding, ratio, first=None, first_try=None):
+        r = {"trial_id": f"t{i}", "scene": "single", "target": "blue mug", "part": "handle", "outcome": outcome,
+             "stage": "", "timings_ms": {}, "torque_ratio": ratio,
+             "hold": {"holding": holding, "fell_share": None if holding is None else 0.1}}
+        if first:
+            r.update(first_outcome=first, regrasp="left behind", first_try=first_try or {})
+        return r
+
+    rs = [rec(0, outcomes.SUCCESS, True, 0.2), rec(1, outcomes.SLIPPED, True, 2.5),
+          rec(2, outcomes.WRONG_PART, True, 0.3),  # held something up: a held lift, believed
+          rec(3, outcomes.SUCCESS, False, 0.4, first=outcomes.SLIPPED, first_try={"torque_ratio": 1.8}),
+          rec(4, outcomes.SLIPPED, False, 0.5, first=outcomes.SUCCESS, first_try={"torque_ratio": 0.6})]
+    s = summarise(rs)
+    h = s["hold_check"]
+    assert (h["lifts"], h["held_and_believed"], h["held_but_doubted"], h["lost_and_noticed"], h["lost_unnoticed"]) == \
+        (5, 2, 1, 1, 1), h
+    t = s["torque_ratio"]  # the first tries' ratios: held 0.2 and 0.6, slipped 2.5 and 1.8
+    assert t["held_median"] == pytest.approx(0.4) and t["slipped_median"] == pytest.approx(2.15)
+    assert (t["slipped_above_1"], t["held_above_1"]) == (2, 0)

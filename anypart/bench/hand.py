@@ -2,7 +2,8 @@
 
 A test rig, as one would measure a real gripper: a bar (the handle, 24 x 24 mm, 20 cm) with a head at one end
 whose mass is varied, lying on the table; a top-down grasp closes across the bar at a fixed lever arm from the
-head's centre of mass, lifts 10 cm and holds 2 s, judged by the trials' categories. The head's weight times the
+head's centre of mass, lifts 15 cm (the executor's lift) and holds 2 s, judged by the trials' categories (held: 10 cm
+clear of the table, by the bar, after the hold). A lift that could not be planned counts neither way. The head's weight times the
 lever is the torque about the closing axis that only the pads' torsional friction resists. For each object
 friction a grid of torques is lifted: the largest torque below which every lift held and the smallest that slipped
 bracket the capacity; ``torsion_radius_m`` is the effective radius r in capacity = friction x grip force x r (two
@@ -98,12 +99,14 @@ def capacity(friction: float, lever_m: float = 0.08, torques_nm=tuple(np.round(n
     bar_kg = float(np.prod(HANDLE_M)) * WOOD_KG_M3
     bar_lever = (HEAD_M[0] / 2 + HANDLE_M[0] / 2) - lever_m  # the bar's own weight turns the other way
 
+    from anypart.robot.outcomes import KINEMATICS
+
     runs = []
     for tau in torques_nm:
         head_kg = (tau / g + bar_kg * bar_lever) / lever_m
         runs.append({"torque_nm": float(tau), "head_kg": round(head_kg, 4),
                      "outcome": hold_trial(head_kg, friction, lever_m)})
-    slips = [r["torque_nm"] for r in runs if r["outcome"] != SUCCESS]
+    slips = [r["torque_nm"] for r in runs if r["outcome"] not in (SUCCESS, KINEMATICS)]
     first_slip = min(slips) if slips else None
     held = max([r["torque_nm"] for r in runs if r["outcome"] == SUCCESS and (first_slip is None or r["torque_nm"] < first_slip)],
                default=None)

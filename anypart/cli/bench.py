@@ -111,7 +111,7 @@ def bench_hand(frictions: str = typer.Option("0.4,0.6,1.0", help="object frictio
                lever: float = typer.Option(0.08, help="the grasp's lever arm from the head's centre of mass, m"),
                as_json: bool = typer.Option(False, "--json")):
     """The torque about its closing axis the simulated Panda hand holds, per object friction (a bar with a heavy head
-    on a test rig, lifted 10 cm and held 2 s); the effective torsion radius the grasp-quality model takes."""
+    on a test rig, lifted 15 cm and held 2 s); the effective torsion radius the grasp-quality model takes."""
     from anypart.bench.hand import run
 
     res = run(tuple(float(f) for f in frictions.split(",") if f.strip()), lever)

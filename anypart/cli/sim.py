@@ -159,6 +159,8 @@ def sim_trials(
     if group != "all":
         by_name = {o.name: o for o in lib}
         specs = [s for s in specs if by_name[s.target].group == group]
+        if not specs:
+            raise typer.BadParameter(f"no trial's target is of the {group} types", param_hint="--group")
     if only:
         patterns = [p.strip() for p in only.split(",") if p.strip()]
         specs = [s for s in specs if any(fnmatch.fnmatchcase(s.trial_id, p) for p in patterns)]
