@@ -14,6 +14,13 @@ from anypart.cli._common import console, progress
 app = typer.Typer(no_args_is_help=True, help="Benchmarks.")
 
 
+def _table(title: str, columns) -> Table:
+    t = Table(title=title)
+    for c in columns:
+        t.add_column(c)
+    return t
+
+
 @app.command("latency")
 def bench_latency(n: int = typer.Option(10, help="requests per configuration"),
                   perception: Optional[str] = typer.Option(None, help="lite: the whole round trip with this trained "
@@ -115,15 +122,15 @@ def bench_hand(frictions: str = typer.Option("0.4,0.6,1.0", help="object frictio
     from anypart.bench.hand import run
 
     res = run(tuple(float(f) for f in frictions.split(",") if f.strip()), lever)
+    rows = [(f"{r['friction']:g}", f"{r['held_nm']}", f"{r['slipped_nm']}",
+             f"{1000 * r['torsion_radius_m']:.1f}" if r.get("torsion_radius_m") else "-") for r in res["rows"]]
     if as_json:
         print(json.dumps(res))
         return
-    t = Table(title=f"torque held about the closing axis (grip {res['grip_force_n']:g} N, lever {lever} m)")
-    for c in ("friction", "held (N m)", "slipped (N m)", "torsion radius (mm)"):
-        t.add_column(c)
-    for r in res["rows"]:
-        t.add_row(f"{r['friction']:g}", f"{r['held_nm']}", f"{r['slipped_nm']}",
-                  f"{1000 * r['torsion_radius_m']:.1f}" if r.get("torsion_radius_m") else "-")
+    t = _table(f"torque held about the closing axis (grip {res['grip_force_n']:g} N, lever {lever} m)",
+               ("friction", "held (N m)", "slipped (N m)", "torsion radius (mm)"))
+    for row in rows:
+        t.add_row(*row)
     Console().print(t)
 
 
@@ -158,9 +165,8 @@ def bench_grasp(repeats: int = typer.Option(5), as_json: bool = typer.Option(Fal
     if as_json:
         print(json.dumps(res))
         return
-    t = Table(title=f"grasp backends ({res['device']}, {res['threads']} threads)")
-    for c in ("backend", "median ms", "p95 ms", "grasps/call"):
-        t.add_column(c)
+    t = _table(f"grasp backends ({res['device']}, {res['threads']} threads)",
+               ("backend", "median ms", "p95 ms", "grasps/call"))
     for k, v in res["backends"].items():
         if "error" in v:
             t.add_row(k, v["error"], "", "")
