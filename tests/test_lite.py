@@ -151,7 +151,11 @@ def test_end_to_end_latency_with_lite_perception_reports_stages_and_memory():
 
     res = run_perception(n=1, grasps=("antipodal",))
     row = res["configs"]["lite perception + antipodal"]
-    assert row["median_ms"] > 0 and {"detect", "segment", "prepare_scene", "predict_grasps"} <= set(row["stages_ms"])
+    assert {"detect", "segment", "prepare_scene", "predict_grasps"} <= set(row["stages_ms"])
+    # one request (n=1): its round trip holds its sequential stages, detection, segmentation and the grasps (PrepareScene
+    # overlaps perception, so it is not added)
+    st = row["stages_ms"]
+    assert row["median_ms"] >= st["detect"] + st["segment"] + st["predict_grasps"]
     assert set(row["peak_rss_mb"]) == {"detector", "segmenter", "grasp", "orchestrator"}
 
 

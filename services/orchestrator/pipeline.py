@@ -62,7 +62,7 @@ class JobOptions:
     """The request's options, decoded (``anypart.v1.GraspOptions`` / ``GraspPartOptions``)."""
 
     top_k: int = 10  # grasps returned
-    mode: int = 0  # grasp_pb2.GraspMode: mask (0) or post-filter
+    mode: int = 0  # common_pb2.ConditioningMode: 0 (unspecified) and 1 mask, 2 post-filter
     seed: int = 0  # the grasp backend's sampling seed
     detection_threshold: float = DEFAULT_DETECTION_THRESHOLD  # boxes below this score are not used
     box_fallbacks: int = 0  # further boxes tried when the part is empty in the first

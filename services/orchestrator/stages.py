@@ -88,7 +88,7 @@ class GraspRequest:
     """What the grasp stage is asked for besides the mask."""
 
     top_k: int = 10
-    mode: int = 0  # grasp_pb2.GraspMode
+    mode: int = 0  # common_pb2.ConditioningMode: 0 (unspecified) and 1 mask, 2 post-filter
     seed: int = 0
 
 
