@@ -49,6 +49,16 @@ def transform_points(T_a_b: np.ndarray, points_b: np.ndarray) -> np.ndarray:
     return np.asarray(points_b) @ T_a_b[:3, :3].T + T_a_b[:3, 3]
 
 
+def perpendicular(a: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Two unit vectors completing each row of the unit vectors ``a`` (N, 3) to a right-handed orthonormal basis
+    (u, v, a): a plane's two axes from its normal, a grasp's closing axes about its approach."""
+    a = np.asarray(a, dtype=np.float64)
+    helper = np.where((np.abs(a[:, 0]) < 0.9)[:, None], [[1.0, 0, 0]], [[0, 1.0, 0]])
+    u = np.cross(a, helper)
+    u /= np.linalg.norm(u, axis=-1, keepdims=True)
+    return u, np.cross(a, u)
+
+
 def look_at(eye, target, up=(0, 0, 1)) -> np.ndarray:
     """T_world_cam for an OpenCV camera at ``eye`` looking at ``target``."""
     eye, target, up = (np.asarray(v, dtype=np.float64) for v in (eye, target, up))

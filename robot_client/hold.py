@@ -20,7 +20,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from anypart.geometry import Intrinsics, backproject
+from anypart.geometry import Intrinsics, backproject, transform_points
 from anypart.hand import EMPTY_GRIP_M
 
 
@@ -55,7 +55,7 @@ def object_motion(depth_closed: np.ndarray, depth_after: np.ndarray, K: Intrinsi
     if int(valid.sum()) < config.min_pixels:
         return None
     pts, _ = backproject(d0, K, valid)
-    pb = pts @ T_base_cam[:3, :3].T + T_base_cam[:3, 3]
+    pb = transform_points(T_base_cam, pts)
     above = pb @ np.asarray(plane_normal, float) + plane_offset_m > config.above_plane_m
     obj = np.zeros_like(valid)
     obj[valid] = above

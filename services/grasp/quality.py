@@ -29,6 +29,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from anypart.geometry import perpendicular
 from anypart.grasp import gripper
 from anypart.grasp.scene import Scene
 from anypart.grasps import GraspSet
@@ -95,9 +96,7 @@ def estimate_object(scene: Scene, part_points: np.ndarray, model: GripModel = Gr
     # (the footprint, not the 3D cloud: a head's side face that the camera does not see would cut the cloud of a
     # hammer in two, its footprint stays whole)
     up = scene.up / np.linalg.norm(scene.up)
-    a = np.cross(up, [1.0, 0.0, 0.0] if abs(up[0]) < 0.9 else [0.0, 1.0, 0.0])
-    a /= np.linalg.norm(a)
-    b = np.cross(up, a)
+    a, b = (w[0] for w in perpendicular(up[None]))  # the plane's two axes
     foot = np.stack([sub @ a, sub @ b], 1)
     tree = cKDTree(foot)
     pairs = tree.query_pairs(model.object_radius_m + 0.006, output_type="ndarray")  # 8 mm voxels: diagonals join

@@ -25,7 +25,7 @@ import numpy as np
 from anypart.grasp import gripper
 from anypart.grasp.base import GraspBackend
 from anypart.grasp.quality import GripModel, ObjectEstimate, estimate_object, gravity_hold
-from anypart.geometry import backproject
+from anypart.geometry import backproject, perpendicular
 from anypart.grasp.scene import Scene, estimate_normals, voxel_downsample
 from anypart.grasp.collision import in_free_space
 from anypart.grasps import GraspSet, stack_poses
@@ -54,13 +54,6 @@ EDGE_MIN_COS = 0.8  # outline normal within 37 degrees of the closing axis (the 
 
 def _unit(v: np.ndarray) -> np.ndarray:
     return v / np.linalg.norm(v, axis=-1, keepdims=True)
-
-
-def _perpendicular(a: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Two unit vectors completing each row of ``a`` (N, 3) to an orthonormal basis."""
-    helper = np.where((np.abs(a[:, 0]) < 0.9)[:, None], [[1.0, 0, 0]], [[0, 1.0, 0]])
-    u = _unit(np.cross(a, helper))
-    return u, np.cross(a, u)
 
 
 class AntipodalBackend(GraspBackend):
@@ -92,7 +85,7 @@ class AntipodalBackend(GraspBackend):
             if len(idx) == 0:
                 continue
             z = a[idx]
-            u, v = _perpendicular(z)
+            u, v = perpendicular(z)
             y = np.cos(th)[None, :, None] * u[:, None] + np.sin(th)[None, :, None] * v[:, None]  # (s, n, 3)
             zz = np.broadcast_to(z[:, None], y.shape)
             x = np.cross(y, zz)
