@@ -316,16 +316,8 @@ class TrialRunner:
         self._seen["plan"] = choice.plan
 
         wrist: dict = {}
-
-        def phase(name: str, w: SimWorld) -> None:
-            if name == "close":
-                self._seen["contacts"] = w.finger_contact_points()
-            if name in ("close", "lift + hold"):
-                wrist[name] = self._wrist_depth(w, rng)
-            self.on_phase(name, w)
-
         rec.outcome = execute_and_judge(world, choice.plan, placed, target, spec.part, frame, obs,
-                                        self.config.hold_s, phase)
+                                        self.config.hold_s, self._phase_hook(rng, wrist))
         rec.lift_m = float(obs.lift_m[target.body])
         rec.clearance_m = float(obs.clearance_m.get(target.body, 0.0))
         seen = self._hold_verdict(world, wrist, wm)
@@ -336,6 +328,18 @@ class TrialRunner:
         if self.config.regrasp and self.config.protocol == "robust" and not seen.holding:
             self._regrasp(world, spec, rec, placed, target, choice.plan, rng, seen, res.grasps.torque_ratio[choice.plan.index])
         return rec
+
+    def _phase_hook(self, rng: np.random.Generator, wrist: dict | None = None):
+        """What runs after each executed phase: the finger contacts for the 3D view, the wrist camera's depth at the
+        close and after the hold into ``wrist`` (when given: the hold verdict's frames), then :meth:`on_phase`."""
+        def phase(name: str, w: SimWorld) -> None:
+            if name == "close":
+                self._seen["contacts"] = w.finger_contact_points()
+            if wrist is not None and name in ("close", "lift + hold"):
+                wrist[name] = self._wrist_depth(w, rng)
+            self.on_phase(name, w)
+
+        return phase
 
     def _wrist_depth(self, world: SimWorld, rng: np.random.Generator) -> tuple:
         """The wrist camera's depth now, through the sensor model, and where the robot believes the camera is."""
@@ -426,14 +430,8 @@ class TrialRunner:
         rec.torque_ratio = round(float(grasps.torque_ratio[choice.plan.index]), 4)
         choice.plan.index = rec.chosen_rank
         self._seen.update(frame=frame, res=res, plan=choice.plan)  # the 3D view shows the try that was judged last
-
-        def phase(name: str, w: SimWorld) -> None:
-            if name == "close":
-                self._seen["contacts"] = w.finger_contact_points()
-            self.on_phase(name, w)
-
         rec.outcome = execute_and_judge(world, choice.plan, placed, target, spec.part, frame, obs,
-                                        self.config.hold_s, phase)
+                                        self.config.hold_s, self._phase_hook(rng))
         rec.lift_m = float(obs.lift_m[target.body])
         rec.clearance_m = float(obs.clearance_m.get(target.body, 0.0))
 

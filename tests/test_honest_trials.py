@@ -44,7 +44,8 @@ WORLD_CALLS_ALLOWED = {
     "part_mask": "ground-truth perception only (perception='gt' sends the true mask as a provided mask)",
     "finger_contact_points": "the 3D view of a trial (written after the decision, never read by it)",
 }
-DECIDING = ("_run", "_regrasp", "_wrist_depth", "_hold_verdict", "capture_views", "_move_to_view", "_perceive")
+DECIDING = ("_run", "_regrasp", "_phase_hook", "_wrist_depth", "_hold_verdict", "capture_views", "_move_to_view",
+            "_perceive")
 
 
 def test_the_trial_runner_decides_only_from_what_a_robot_has():
