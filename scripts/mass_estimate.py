@@ -11,7 +11,6 @@ from __future__ import annotations
 
 import argparse
 import json
-import subprocess
 import tempfile
 import zlib
 
@@ -73,7 +72,9 @@ def main() -> None:
                 world.close()
     ratio = np.array([r["mass_kg"] / max(r["estimated_kg"], 1e-6) for r in rows])
     across = np.array([r["com_error_across_mm"] for r in rows])
-    code = subprocess.run(["git", "rev-parse", "--short", "HEAD"], capture_output=True, text=True).stdout.strip()
+    from anypart.cli.sim import _code_version
+
+    code = _code_version()
     out = {"seed": args.seed, "group": args.group, "objects": len(rows), "code": code,
            "density_kg_m3": GripModel().density_kg_m3,
            "true_over_estimated_mass": {"median": round(float(np.median(ratio)), 3),

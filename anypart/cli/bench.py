@@ -120,8 +120,10 @@ def bench_hand(frictions: str = typer.Option("0.4,0.6,1.0", help="object frictio
     """The torque about its closing axis the simulated Panda hand holds, per object friction (a bar with a heavy head
     on a test rig, lifted 15 cm and held 2 s); the effective torsion radius the grasp-quality model takes."""
     from anypart.bench.hand import run
+    from anypart.cli.sim import _code_version
 
     res = run(tuple(float(f) for f in frictions.split(",") if f.strip()), lever)
+    res.update(command=f"anypart bench hand --frictions {frictions} --lever {lever} --json", code=_code_version())
     rows = [(f"{r['friction']:g}", f"{r['held_nm']}", f"{r['slipped_nm']}",
              f"{1000 * r['torsion_radius_m']:.1f}" if r.get("torsion_radius_m") else "-") for r in res["rows"]]
     if as_json:

@@ -17,7 +17,8 @@ app = typer.Typer(no_args_is_help=True, help="The simulated Panda.")
 
 
 def _code_version() -> str:
-    """The commit of the source tree the package runs from (a git checkout), else the package version."""
+    """The commit of the source tree the package runs from (a git checkout; "-dirty" when tracked files differ from
+    it: a figure of code no commit holds), else the package version."""
     import subprocess
 
     import anypart
@@ -26,6 +27,9 @@ def _code_version() -> str:
     try:
         sha = subprocess.run(["git", "-C", here, "rev-parse", "--short", "HEAD"], capture_output=True, text=True,
                              timeout=5).stdout.strip()
+        if sha and subprocess.run(["git", "-C", here, "status", "--porcelain", "--untracked-files=no"],
+                                  capture_output=True, text=True, timeout=5).stdout.strip():
+            sha += "-dirty"
     except (OSError, subprocess.SubprocessError):
         sha = ""
     return sha or anypart.__version__
