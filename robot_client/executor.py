@@ -75,7 +75,6 @@ class PlanResult:
     cannot_hold: bool = False  # no plan, and a reachable grasp was declined because the object would turn in the grip
 
 
-
 class GraspExecutor:
     def __init__(self, kinematics: PandaKinematics, collision_checker=None, dynamics_factor: float = 0.2,
                  pregrasp_m: float = PREGRASP_M, lift_m: float = LIFT_M, max_candidates: int = 10,

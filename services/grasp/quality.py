@@ -77,10 +77,10 @@ def estimate_object(scene: Scene, part_points: np.ndarray, model: GripModel = Gr
                     plane_band_m: float = 0.006) -> ObjectEstimate:
     """The object that holds the part, as a solid under what the camera saw of it: the coarse scene cloud above the
     support plane whose footprint joins the part's (through ``object_radius_m``), rasterised onto the plane in
-    ``column_cell_m`` cells, each a column from the plane up to the highest point seen there. Its centre of mass is the columns' volume-weighted centroid (a tall head outweighs a low
-    handle, as it does in the world: a point centroid counts seen area, not volume) and its mass is the
-    columns' volume x ``density_kg_m3`` (a bulk figure: a hollow vessel fills its columns partly, a steel head
-    weighs more than its volume's share)."""
+    ``column_cell_m`` cells, each a column from the plane up to the highest point seen there. Its centre of mass
+    is the columns' volume-weighted centroid (a tall head outweighs a low handle, as it does in the world: a point
+    centroid counts seen area, not volume) and its mass is the columns' volume x ``density_kg_m3`` (a bulk figure:
+    a hollow vessel fills its columns partly, a steel head weighs more than its volume's share)."""
     from scipy.sparse import coo_matrix
     from scipy.sparse.csgraph import connected_components
     from scipy.spatial import cKDTree
