@@ -246,8 +246,8 @@ def bench_vision(arch_only: bool = typer.Option(False, "--arch-only", help="full
                 d, s = DETECTOR_BACKENDS.create(dn, threads=threads), SEGMENTER_BACKENDS.create(sn, threads=threads)
                 d.load()
                 s.load()
-                r = vision.evaluate(dataset, d, s, held_out_types=HELD_OUT_TYPES if "lite" in (dn, sn) else (),
-                                    absent=absent)
+                ours = any(n.startswith("lite") for n in (dn, sn))  # trained here: held-out types reported apart
+                r = vision.evaluate(dataset, d, s, held_out_types=HELD_OUT_TYPES if ours else (), absent=absent)
                 sha = {role: b.describe().get("weights_sha256", "") for role, b in (("detector", d), ("segmenter", s))}
                 rows.append({"detector": dn, "segmenter": sn, "peak_mb": r["peak_rss_mb"], "note": "", **r,
                              "weights_sha256": {k: v for k, v in sha.items() if v}})

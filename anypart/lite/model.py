@@ -50,7 +50,7 @@ class LiteModel:
         from safetensors.torch import load_file
 
         from anypart.lite.net import LiteConfig, LiteNet
-        from anypart.lite.text import TextEncoder
+        from anypart.lite.text import shared_encoder
         from anypart.torch_utils import setup_torch
 
         d = weights_dir(directory)
@@ -74,7 +74,7 @@ class LiteModel:
         self.calibration = {**UNCALIBRATED, **self.card.get("calibration", {})}
         self.sha256 = weights_sha256(d)
         self.net.eval()
-        self.text = TextEncoder()
+        self.text = shared_encoder()
         self.torch = torch
         self.lock = threading.Lock()
 

@@ -72,3 +72,15 @@ class TextEncoder:
             while len(self._cache) > MAX_CACHE:
                 self._cache.popitem(last=False)
         return np.stack([found[k] for k in keys])
+
+
+_SHARED: dict[str, TextEncoder] = {}
+_SHARED_LOCK = threading.Lock()
+
+
+def shared_encoder() -> TextEncoder:
+    """One text encoder per process: the lite network and the region head share it (about 90 MB each)."""
+    with _SHARED_LOCK:
+        if "enc" not in _SHARED:
+            _SHARED["enc"] = TextEncoder()
+        return _SHARED["enc"]

@@ -95,11 +95,13 @@ def _random_quat(rng) -> tuple[float, float, float, float]:
 
 
 def render_scene(rng: np.random.Generator, types: list[str], cfg: LiteConfig, tmp: str, noise=True,
-                 distractors: list | None = None):
+                 distractors: list | None = None, crops: list | None = None):
     """One randomised scene of the world rendered from 1-2 views: (detector samples, segmenter samples).
 
     1-4 objects of ``types`` (fresh variants: dimensions, colours, textures, materials), upright or dropped in
-    any orientation and left to come to rest, 0-2 unlabelled distractors, random table colour and light."""
+    any orientation and left to come to rest, 0-2 unlabelled distractors, random table colour and light.
+    ``crops``: when given, each segmenter crop is also appended to it as (RGB, depth in metres, {part: mask},
+    type), at the crop's own resolution (the region segmenter's training data, :mod:`anypart.train.parts`)."""
     import cv2
 
     from anypart.geometry import Intrinsics
@@ -187,12 +189,16 @@ def render_scene(rng: np.random.Generator, types: list[str], cfg: LiteConfig, tm
                                    cfg.depth_clip_m).astype(np.float16)
                 empty_seg = np.zeros(cfg.seg_size, bool)
                 own = v_parts(obj)
+                kept = {}
                 for part in own:
                     pm = world.part_mask(f, obj, part)[r0:r1, c0:c1]
                     if pm.sum() < 8:
                         continue
+                    kept[part] = pm
                     pm = cv2.resize(pm.astype(np.uint8), cfg.seg_size[::-1], interpolation=cv2.INTER_NEAREST) > 0
                     seg.append((xc, pm, part_prompt(rng, v.type, part), "present"))
+                if crops is not None:
+                    crops.append((f["rgb"][r0:r1, c0:c1], depth[r0:r1, c0:c1], kept, v.type))
                 own_words = {w for q in own for w in part_names(q)}
                 foreign = [q for q in trained_part_words() if q not in own
                            and not own_words & set(part_names(q))]  # "lid" is no negative for a cap

@@ -24,6 +24,9 @@ SEGMENTER_BACKENDS.register("grounded-sam2", "anypart.segmenter.backends.grounde
                             "facebook/sam2.1-hiera-tiny", "open-vocabulary detector box on the crop prompting SAM 2.1")
 SEGMENTER_BACKENDS.register("lite", "anypart.segmenter.backends.lite:LiteSegmenter", "anypart/lite",
                             "our RGB-D model trained on this project's simulator (weights in the package)")
+SEGMENTER_BACKENDS.register("lite-regions", "anypart.segmenter.backends.lite_regions:LiteRegionsSegmenter",
+                            "anypart/lite-regions", "class-agnostic regions of the crop (depth, colour) scored by a "
+                            "text-conditioned head trained here (weights in the package)")
 SEGMENTER_BACKENDS.register("synthetic", "anypart.segmenter.backends.synthetic:SyntheticSegmenter",
                             "anypart/synthetic", "mock: masks the parts of anypart.synthetic scenes by colour",
                             mock=True)

@@ -1,0 +1,164 @@
+"""The region segmenter's head: scores an object's class-agnostic regions against a part prompt.
+
+Input: the regions' features (:mod:`anypart.lite.regions`, R x N_FEATURES, padded to MAX_REGIONS) and the
+prompt's 384-d sentence embedding. Each region is encoded alone, then told about its object (the mean and
+max of every region's code: one round of set pooling), then scored against the prompt (its projection and
+its product with the region's code). Output: one logit per region (padding ignored by the caller).
+"""
+from __future__ import annotations
+
+from dataclasses import asdict, dataclass
+
+import torch
+from torch import nn
+
+MAX_REGIONS = 48  # regions scored per crop (the largest kept when a crop has more)
+
+
+@dataclass(frozen=True)
+class PartNetConfig:
+    n_features: int = 30  # region features (anypart.lite.regions.N_FEATURES)
+    text_dim: int = 384  # the sentence encoder's embedding size
+    hidden: int = 96  # width of the region code and the text projection
+
+    def to_dict(self) -> dict:
+        return asdict(self)
+
+    @classmethod
+    def from_dict(cls, d: dict) -> "PartNetConfig":
+        return cls(**d)
+
+
+class PartNet(nn.Module):
+    def __init__(self, config: PartNetConfig | None = None):
+        super().__init__()
+        self.config = cfg = config or PartNetConfig()
+        h = cfg.hidden
+        self.norm = nn.LayerNorm(cfg.n_features)
+        self.enc = nn.Sequential(nn.Linear(cfg.n_features, h), nn.ReLU(), nn.Linear(h, h), nn.ReLU())
+        self.ctx = nn.Sequential(nn.Linear(3 * h, h), nn.ReLU())
+        self.text = nn.Sequential(nn.Linear(cfg.text_dim, h), nn.ReLU(), nn.Linear(h, h))
+        self.head = nn.Sequential(nn.Linear(3 * h, h), nn.ReLU(), nn.Linear(h, 1))
+
+    def forward(self, feats: torch.Tensor, valid: torch.Tensor, text: torch.Tensor) -> torch.Tensor:
+        """feats (B, R, F), valid (B, R) bool, text (B, 384) -> (B, R) logits."""
+        z = self.enc(self.norm(feats))
+        v = valid[..., None].to(z.dtype)
+        n = v.sum(1).clamp(min=1.0)
+        mean = (z * v).sum(1) / n
+        mx = torch.where(valid[..., None], z, torch.full_like(z, -1e4)).max(1).values
+        mx = torch.where(valid.any(1, keepdim=True), mx, torch.zeros_like(mx))
+        z = self.ctx(torch.cat([z, mean[:, None].expand_as(z), mx[:, None].expand_as(z)], -1))
+        t = self.text(text)[:, None].expand_as(z)
+        return self.head(torch.cat([z, t, z * t], -1))[..., 0]
+
+
+# ------------------------------------------------------------------------------------------ serving
+WEIGHTS_FILE, CARD_FILE = "partnet.safetensors", "partnet.json"
+MODEL_ID = "anypart/lite-regions"
+# Which regions form the part, once the prompt passed the calibrated gate (its best region's probability):
+# every region at or above ACCEPT_PROB, or within ACCEPT_REL of the best one when that is lower (a small
+# part the head is less sure of still gets its best regions). Set on development seed 5, trained types only.
+ACCEPT_PROB, ACCEPT_REL = 0.4, 0.7
+
+
+def weights_present(directory: str | None = None) -> bool:
+    import os
+
+    from anypart.lite.model import weights_dir
+
+    d = weights_dir(directory)
+    return os.path.isfile(os.path.join(d, WEIGHTS_FILE)) and os.path.isfile(os.path.join(d, CARD_FILE))
+
+
+def weights_sha256(directory: str | None = None) -> str:
+    import hashlib
+    import os
+
+    from anypart.lite.model import weights_dir
+
+    h = hashlib.sha256()
+    with open(os.path.join(weights_dir(directory), WEIGHTS_FILE), "rb") as f:
+        for chunk in iter(lambda: f.read(1 << 20), b""):
+            h.update(chunk)
+    return h.hexdigest()
+
+
+def load_state(net: nn.Module, path: str, what: str) -> None:
+    """Load a float16/float32 safetensors file into ``net`` strictly: a missing, unexpected or mis-shaped tensor
+    is a FailedPrecondition naming the first of them."""
+    from safetensors.torch import load_file
+
+    from anypart.errors import FailedPrecondition
+
+    state = {k: v.float() if v.dtype.is_floating_point else v for k, v in load_file(path).items()}
+    own = net.state_dict()
+    missing, unexpected = sorted(set(own) - set(state)), sorted(set(state) - set(own))
+    bad = sorted(k for k in set(own) & set(state) if own[k].shape != state[k].shape)
+    if missing or unexpected or bad:
+        raise FailedPrecondition(f"{what} weights {path} do not match the network: missing {missing[:3]}, "
+                                 f"unexpected {unexpected[:3]}, wrong shape {bad[:3]}", reason="WEIGHTS_MISMATCH")
+    net.load_state_dict(state, strict=True)
+
+
+class PartModel:
+    """The trained head with its card; ``segment(crop, depth, prompt)`` -> (mask at the crop's size, score, gate)."""
+
+    def __init__(self, directory: str | None = None, threads: int | None = None):
+        import json
+        import os
+        import threading
+
+        from anypart.errors import MissingWeights
+        from anypart.lite.model import weights_dir
+        from anypart.lite.text import shared_encoder
+        from anypart.torch_utils import setup_torch
+
+        d = weights_dir(directory)
+        if not weights_present(d):
+            raise MissingWeights("lite-regions", MODEL_ID, f"the weights ship in the package ({d}); retrain with "
+                                 "`anypart train parts` or set ANYPART_LITE_DIR")
+        setup_torch(threads)
+        with open(os.path.join(d, CARD_FILE)) as f:
+            self.card = json.load(f)
+        self.net = PartNet(PartNetConfig.from_dict(self.card["config"]))
+        load_state(self.net, os.path.join(d, WEIGHTS_FILE), "lite-regions")
+        self.net.eval()
+        self.min_score = float(self.card.get("calibration", {}).get("segmenter_min_score", 0.0))
+        self.sha256 = weights_sha256(d)
+        self.text = shared_encoder()
+        self.lock = threading.Lock()
+
+    def score_regions(self, features, prompt: str):
+        """Probabilities (R,) of one crop's regions (features (R, F)) for a prompt; at most MAX_REGIONS scored,
+        the rest 0."""
+        import numpy as np
+
+        r = len(features)
+        k = min(r, MAX_REGIONS)
+        out = np.zeros(r, np.float32)
+        if k == 0:
+            return out
+        f = torch.zeros(1, MAX_REGIONS, features.shape[1])
+        f[0, :k] = torch.from_numpy(np.asarray(features[:k], np.float32))
+        valid = torch.zeros(1, MAX_REGIONS, dtype=torch.bool)
+        valid[0, :k] = True
+        t = torch.from_numpy(self.text.encode([prompt]))
+        with self.lock, torch.inference_mode():
+            out[:k] = torch.sigmoid(self.net(f, valid, t))[0, :k].numpy()
+        return out
+
+    def segment(self, crop, depth, prompt: str, seed: int = 0):
+        """The prompted part on an object crop: (mask (H, W) bool, score, passed the calibrated gate)."""
+        import numpy as np
+
+        from anypart.lite.regions import paste, propose
+
+        reg = propose(crop, depth, seed=seed)
+        p = self.score_regions(reg.features, prompt)
+        best = float(p.max()) if len(p) else 0.0
+        if best < self.min_score or best <= 0.0:
+            return np.zeros(crop.shape[:2], bool), best, False
+        accept = p >= min(ACCEPT_PROB, ACCEPT_REL * best)
+        mask = paste(reg, accept, crop.shape[:2])
+        return mask, float(p[accept].mean()), True

@@ -1,0 +1,262 @@
+"""Class-agnostic part proposals on an object crop, from geometry and colour, and the features that describe them.
+
+A part is proposed as a *region*: the crop's object pixels (those standing above the support plane fitted
+to the crop's border ring) clustered by image position, depth and colour (k-means). Each region is
+described by features that name no object type: where it lies along the object's own principal axes
+(scale-free), how wide the object is there against its widest, how high it stands against the object's
+depth range, how its colour and depth differ from the object's, how thin it is (distance to the object's
+outline). A text-conditioned head (:mod:`anypart.lite.partnet`) scores every region against the part
+prompt; the part's mask is the union of the regions it accepts. The idea: "handle" is learned as the
+shape of a handle across many types, not per type.
+
+Everything here works on a crop resized to ``WORK_SIZE``; depth in metres (0 = no reading).
+"""
+from __future__ import annotations
+
+import threading
+from dataclasses import dataclass
+
+import numpy as np
+
+WORK_SIZE = 96  # the crop is analysed at WORK_SIZE x WORK_SIZE pixels
+PLANE_TOL_M = 0.006  # a pixel nearer than the border ring's plane by more than this belongs to the object
+RING_PX = 4  # width of the crop's border ring whose depth the support plane is fitted to, pixels
+N_REGIONS = 20  # k-means clusters per object (fewer for a small object: one per MIN_REGION_PX pixels)
+MIN_REGION_PX = 24  # a region holds at least about this many pixels on average
+KMEANS_ITERS = 8
+# k-means feature weights: image position (per crop side), depth (per metre), colour (Lab, per unit)
+W_POS, W_DEPTH, W_COLOUR = 1.0, 6.0, 0.6
+N_FEATURES = 30  # region features (see :func:`region_features`)
+
+
+@dataclass
+class Regions:
+    """The object's regions on the WORK_SIZE crop."""
+    labels: np.ndarray  # (S, S) int: region index, -1 for pixels not on the object
+    features: np.ndarray  # (R, N_FEATURES) float32
+    object_mask: np.ndarray  # (S, S) bool: the pixels taken for the object
+
+    @property
+    def n(self) -> int:
+        return len(self.features)
+
+
+def _resize(rgb: np.ndarray, depth: np.ndarray | None):
+    import cv2
+
+    s = WORK_SIZE
+    r = cv2.resize(np.ascontiguousarray(rgb), (s, s), interpolation=cv2.INTER_AREA)
+    d = (np.zeros((s, s), np.float32) if depth is None else
+         cv2.resize(np.asarray(depth, np.float32), (s, s), interpolation=cv2.INTER_NEAREST))
+    return r, d
+
+
+def object_mask(d: np.ndarray, rng: np.random.Generator | None = None, iters: int = 40) -> np.ndarray:
+    """Pixels standing above the plane fitted (RANSAC on 1/depth, linear in pixel coordinates for any plane)
+    to the crop's border ring, the component nearest the centre kept with every component overlapping the
+    crop's middle half; all valid pixels when no plane fits (the object fills the crop)."""
+    import cv2
+
+    s = d.shape[0]
+    valid = d > 0
+    if valid.sum() < 20:
+        return np.ones_like(valid)
+    ring = np.zeros_like(valid)
+    ring[:RING_PX], ring[-RING_PX:], ring[:, :RING_PX], ring[:, -RING_PX:] = True, True, True, True
+    rows, cols = np.nonzero(ring & valid)
+    fg = valid.copy()
+    if len(rows) >= 12:
+        rng = rng or np.random.default_rng(0)
+        inv = 1.0 / d[rows, cols]
+        A = np.stack([cols, rows, np.ones_like(cols)], 1).astype(np.float64)
+        best, best_n = None, -1
+        for _ in range(iters):
+            pick = rng.choice(len(inv), 3, replace=False)
+            try:
+                coef = np.linalg.solve(A[pick], inv[pick])
+            except np.linalg.LinAlgError:
+                continue
+            n = int((np.abs(1.0 / np.maximum(A @ coef, 1e-6) - d[rows, cols]) < PLANE_TOL_M / 2).sum())
+            if n > best_n:
+                best, best_n = coef, n
+        if best is not None and best_n >= 0.4 * len(inv):
+            cc, rr = np.meshgrid(np.arange(s), np.arange(s))
+            z_plane = 1.0 / np.maximum(best[0] * cc + best[1] * rr + best[2], 1e-6)
+            fg = valid & (d < z_plane - PLANE_TOL_M)
+    n, lab, stats, _ = cv2.connectedComponentsWithStats(fg.astype(np.uint8), connectivity=8)
+    if n <= 1:
+        return valid if valid.any() else np.ones_like(valid)
+    q0, q1 = s // 4, s - s // 4
+    mid = set(np.unique(lab[q0:q1, q0:q1])) - {0}
+    keep = [k for k in mid if stats[k][4] >= 8] or [1 + int(np.argmax(stats[1:, 4]))]
+    return np.isin(lab, keep)
+
+
+_KMEANS_LOCK = threading.Lock()  # OpenCV's k-means draws from its process-wide RNG: seeded per call, under a lock
+
+
+def _kmeans(X: np.ndarray, k: int, iters: int, seed: int) -> np.ndarray:
+    """Labels of a k-means (k-means++ seeding, OpenCV) of the rows of X, deterministic for a seed."""
+    import cv2
+
+    crit = (cv2.TERM_CRITERIA_MAX_ITER + cv2.TERM_CRITERIA_EPS, iters, 1e-3)
+    with _KMEANS_LOCK:
+        cv2.setRNGSeed(seed)
+        _, lab, _ = cv2.kmeans(np.ascontiguousarray(X, np.float32), k, None, crit, 1, cv2.KMEANS_PP_CENTERS)
+    return lab.ravel()
+
+
+def propose(rgb: np.ndarray, depth: np.ndarray | None, seed: int = 0) -> Regions:
+    """The object's regions and their features on a crop (uint8 RGB, depth in metres or None)."""
+    import cv2
+
+    rgb_s, d = _resize(rgb, depth)
+    rng = np.random.default_rng(seed)
+    obj = object_mask(d, rng)
+    s = WORK_SIZE
+    rows, cols = np.nonzero(obj)
+    lab_img = cv2.cvtColor(rgb_s, cv2.COLOR_RGB2LAB).astype(np.float32) / 255.0 * np.array([1.0, 1.0, 1.0])
+    dv = d[rows, cols]
+    has_d = dv > 0
+    med = float(np.median(dv[has_d])) if has_d.any() else 0.0
+    drel = np.where(has_d, dv - med, 0.0)
+    X = np.concatenate([np.stack([cols / s, rows / s], 1) * W_POS, (drel * W_DEPTH)[:, None],
+                        lab_img[rows, cols] * W_COLOUR], 1).astype(np.float32)
+    k = int(max(1, min(N_REGIONS, len(rows) // MIN_REGION_PX)))
+    lab = _kmeans(X, k, KMEANS_ITERS, seed) if k > 1 else np.zeros(len(rows), int)
+    # split clusters that fall apart in the image into connected pieces (a cluster spanning both handles)
+    labels = -np.ones((s, s), int)
+    nxt = 0
+    for j in range(k):
+        m = np.zeros((s, s), np.uint8)
+        sel = lab == j
+        if not sel.any():
+            continue
+        m[rows[sel], cols[sel]] = 1
+        nc, cl = cv2.connectedComponents(m, connectivity=8)
+        for c in range(1, nc):
+            piece = cl == c
+            if piece.sum() >= 3:
+                labels[piece] = nxt
+                nxt += 1
+    labels[obj & (labels < 0)] = -1
+    feats = region_features(labels, obj, d, lab_img, nxt)
+    return Regions(labels, feats, obj)
+
+
+def region_features(labels: np.ndarray, obj: np.ndarray, d: np.ndarray, lab_img: np.ndarray, n: int) -> np.ndarray:
+    """(n, N_FEATURES) per region, each scale-free or in metres relative to the object:
+
+    0-1 centroid along the object's major / minor principal axis (image plane), in units of the object's
+    half extent there, the major axis signed towards the object's heavier (more pixels) end; 2-3 their
+    absolute values; 4 the region's share of the object's pixels; 5 the object's width across the major axis
+    at the region's centroid over the object's largest width; 6 the region's spread along / 7 across the
+    major axis over the object's; 8 mean distance to the object's outline over its largest such distance;
+    9 depth relative to the object's median, metres (clipped to +-0.3); 10 the same over the object's depth
+    spread; 11 depth spread inside the region, metres; 12 share of its pixels without depth; 13-15 Lab colour
+    minus the object's mean; 16 colour distance to the object's mean; 17 share of the object with a colour
+    near this region's; 18 distance of the centroid to the object's centre, in half major extents; 19 the
+    object's elongation (minor over major extent); 20 the object's share of the crop; 21 fraction of the
+    region's outline on the object's outline; 22 fraction of the object's pixels nearer the camera than the
+    region's mean; 23-24 the region's mean depth gradient across x / y, metres per pixel x 100; 25 how
+    convex the object is around the region (share of its convex-hull deficit near the region); 26-29 against
+    its neighbours (regions it shares an outline with, weighted by the length shared): depth minus theirs,
+    metres (clipped to +-0.1), colour distance to theirs, its pixel count over theirs (log), the number of
+    neighbours over 8."""
+    import cv2
+
+    s = labels.shape[0]
+    out = np.zeros((n, N_FEATURES), np.float32)
+    rows, cols = np.nonzero(obj)
+    if n == 0 or len(rows) < 3:
+        return out
+    P = np.stack([cols, rows], 1).astype(np.float64)
+    c = P.mean(0)
+    cov = np.cov((P - c).T) + 1e-6 * np.eye(2)
+    w, V = np.linalg.eigh(cov)
+    major, minor = V[:, 1], V[:, 0]
+    a = (P - c) @ major
+    b = (P - c) @ minor
+    if (a > 0).sum() < (a < 0).sum():  # the heavier end on +major
+        major, a = -major, -a
+    ha, hb = max(np.abs(a).max(), 1.0), max(np.abs(b).max(), 1.0)
+    # width profile across the major axis
+    nb = 16
+    bins = np.clip(((a / ha + 1) / 2 * nb).astype(int), 0, nb - 1)
+    wid = np.zeros(nb)
+    for k in range(nb):
+        m = bins == k
+        if m.any():
+            wid[k] = b[m].max() - b[m].min() + 1
+    wmax = max(wid.max(), 1.0)
+    dist = cv2.distanceTransform(np.pad(obj, 1).astype(np.uint8), cv2.DIST_L2, 3)[1:-1, 1:-1]
+    dmax = max(float(dist.max()), 1.0)
+    dv = d[obj]
+    has = dv > 0
+    med = float(np.median(dv[has])) if has.any() else 0.0
+    spread = float(np.percentile(dv[has], 90) - np.percentile(dv[has], 10)) if has.sum() > 4 else 0.0
+    col = lab_img[obj]
+    cmean = col.mean(0)
+    edge = obj & ~cv2.erode(obj.astype(np.uint8), np.ones((3, 3), np.uint8)).astype(bool)
+    gx = cv2.Sobel(d, cv2.CV_32F, 1, 0, ksize=3) / 8.0
+    gy = cv2.Sobel(d, cv2.CV_32F, 0, 1, ksize=3) / 8.0
+    hull = cv2.convexHull(np.stack([cols, rows], 1).astype(np.int32))
+    hull_m = np.zeros((s, s), np.uint8)
+    cv2.fillConvexPoly(hull_m, hull, 1)
+    deficit = hull_m.astype(bool) & ~obj
+    deficit_near = cv2.dilate(deficit.astype(np.uint8), np.ones((7, 7), np.uint8)).astype(bool)
+    lab_obj = labels[obj]
+    # adjacency: 4-neighbour pixel pairs with two different regions
+    adj = np.zeros((n, n), np.float64)
+    for u, v in ((labels[:, :-1], labels[:, 1:]), (labels[:-1, :], labels[1:, :])):
+        m = (u >= 0) & (v >= 0) & (u != v)
+        np.add.at(adj, (u[m], v[m]), 1.0)
+    adj = adj + adj.T
+    means = np.zeros((n, 5))
+    for j in range(n):
+        mj = labels == j
+        if mj.any():
+            dj = d[mj]
+            means[j] = [float(dj[dj > 0].mean()) if (dj > 0).any() else med, *lab_img[mj].mean(0), mj.sum()]
+    for j in range(n):
+        mj = labels == j
+        sel = lab_obj == j
+        if not sel.any():
+            continue
+        aj, bj = a[sel], b[sel]
+        ca, cb = aj.mean(), bj.mean()
+        dj = d[mj]
+        hj = dj > 0
+        mdj = float(dj[hj].mean()) if hj.any() else med
+        cj = lab_img[mj].mean(0)
+        k = int(np.clip((ca / ha + 1) / 2 * nb, 0, nb - 1))
+        out[j] = [ca / ha, cb / hb, abs(ca) / ha, abs(cb) / hb, sel.mean(), wid[k] / wmax,
+                  (aj.max() - aj.min() + 1) / (2 * ha), (bj.max() - bj.min() + 1) / (2 * hb),
+                  float(dist[mj].mean()) / dmax,
+                  np.clip(mdj - med, -0.3, 0.3), (mdj - med) / max(spread, 1e-3) if spread > 0 else 0.0,
+                  float(dj[hj].std()) if hj.sum() > 1 else 0.0, 1.0 - hj.mean(),
+                  *(cj - cmean), float(np.linalg.norm(cj - cmean)),
+                  float((np.linalg.norm(col - cj, axis=1) < 0.06).mean()),
+                  float(np.hypot(ca / ha, cb / ha)), hb / ha, obj.mean(),
+                  float(edge[mj].mean()) if mj.any() else 0.0,
+                  float((dv[has] < mdj).mean()) if has.any() else 0.5,
+                  float(gx[mj].mean()) * 100.0, float(gy[mj].mean()) * 100.0,
+                  float(deficit_near[mj].mean()), 0.0, 0.0, 0.0, 0.0]
+        wn = adj[j]
+        if wn.sum() > 0:
+            wn = wn / wn.sum()
+            out[j, 26] = np.clip(means[j, 0] - float(wn @ means[:, 0]), -0.1, 0.1)
+            out[j, 27] = float(np.linalg.norm(means[j, 1:4] - wn @ means[:, 1:4]))
+            out[j, 28] = float(np.log(max(means[j, 4], 1.0) / max(float(wn @ means[:, 4]), 1.0)))
+            out[j, 29] = float((adj[j] > 0).sum()) / 8.0
+    out[:, 10] = np.clip(out[:, 10], -3, 3)
+    return out
+
+
+def paste(regions: Regions, accept: np.ndarray, shape: tuple[int, int]) -> np.ndarray:
+    """The union of the accepted regions as a boolean mask at the crop's own (H, W)."""
+    import cv2
+
+    idx = np.nonzero(accept)[0]
+    m = np.isin(regions.labels, idx) & (regions.labels >= 0)
+    return cv2.resize(m.astype(np.uint8), (shape[1], shape[0]), interpolation=cv2.INTER_NEAREST) > 0

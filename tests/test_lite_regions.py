@@ -1,0 +1,208 @@
+"""The region segmenter (lite-regions): class-agnostic regions, the text-conditioned head, its committed weights."""
+from __future__ import annotations
+
+import json
+import os
+import shutil
+
+import numpy as np
+import pytest
+
+from anypart.lite import model as lite
+from anypart.lite import regions as R
+
+
+def _crop(handle_colour=(40, 60, 200)):
+    """A 96 x 96 RGB-D crop: a table at 0.60 m, a red body standing 8 cm above it and a thin handle beside it."""
+    d = np.full((96, 96), 0.60, np.float32)
+    rgb = np.full((96, 96, 3), 150, np.uint8)
+    d[25:75, 15:60], rgb[25:75, 15:60] = 0.52, (200, 40, 40)
+    d[40:60, 60:72], rgb[40:60, 60:72] = 0.55, handle_colour
+    d[45:55, 60:66], rgb[45:55, 60:66] = 0.60, 150  # the handle's hole shows the table
+    return rgb, d
+
+
+def test_regions_cover_the_object_not_the_table_and_are_deterministic():
+    rgb, d = _crop()
+    a, b = R.propose(rgb, d, seed=3), R.propose(rgb, d, seed=3)
+    assert np.array_equal(a.labels, b.labels) and np.allclose(a.features, b.features)
+    on_object = d < 0.59
+    assert (a.object_mask == on_object).mean() > 0.97  # the border ring's plane is the table
+    assert np.all(a.labels[~a.object_mask] == -1) and np.all(a.labels[a.object_mask] >= 0)
+    assert a.features.shape == (a.n, R.N_FEATURES) and np.isfinite(a.features).all()
+    # the handle's regions (blue) and the body's (red) are never one region
+    handle = (rgb[..., 2] == 200)
+    body = (rgb[..., 0] == 200)
+    for j in range(a.n):
+        m = a.labels == j
+        assert not (handle[m].mean() > 0.2 and body[m].mean() > 0.2)
+    # the thin handle is narrower and nearer the outline than the body's middle
+    hj = np.bincount(a.labels[handle], minlength=a.n).argmax()
+    bj = np.bincount(a.labels[body & (np.abs(np.arange(96) - 37)[None, :] < 6)], minlength=a.n).argmax()
+    assert a.features[hj, 5] < a.features[bj, 5] and a.features[hj, 8] < a.features[bj, 8]
+
+
+def test_without_depth_or_plane_the_whole_crop_is_the_object():
+    rgb, _ = _crop()
+    r = R.propose(rgb, None)
+    assert r.object_mask.all() and r.n >= 1
+    flat = R.propose(rgb, np.full((96, 96), 0.5, np.float32))  # a plane only: nothing stands above it
+    assert flat.n >= 0 and np.isfinite(flat.features).all()
+
+
+def test_paste_returns_the_union_of_accepted_regions_at_the_crop_size():
+    rgb, d = _crop()
+    r = R.propose(rgb, d)
+    acc = np.zeros(r.n, bool)
+    acc[0] = True
+    m = R.paste(r, acc, (48, 200))
+    assert m.shape == (48, 200) and m.any()
+    assert not R.paste(r, np.zeros(r.n, bool), (48, 200)).any()
+
+
+def test_the_head_scores_each_region_and_ignores_padding():
+    import torch
+
+    from anypart.lite.partnet import PartNet, PartNetConfig
+
+    torch.manual_seed(0)
+    net = PartNet(PartNetConfig(n_features=R.N_FEATURES, hidden=16))
+    f = torch.randn(2, 6, R.N_FEATURES)
+    valid = torch.tensor([[True] * 6, [True] * 3 + [False] * 3])
+    t = torch.randn(2, 384)
+    out = net(f, valid, t)
+    f2 = f.clone()
+    f2[1, 3:] = 1e3  # padding changes nothing for the valid regions
+    assert torch.allclose(out[1, :3], net(f2, valid, t)[1, :3], atol=1e-5)
+    assert out.shape == (2, 6)
+
+
+# ------------------------------------------------------------------------------------------ committed weights
+from anypart.lite import partnet  # noqa: E402
+
+weights = pytest.mark.skipif(not partnet.weights_present(), reason="lite-regions weights are not in the package")
+
+
+@weights
+def test_committed_weights_are_small_load_strictly_and_match_the_recorded_hash(tmp_path):
+    from safetensors.torch import load_file, save_file
+
+    from anypart.errors import FailedPrecondition
+
+    path = os.path.join(lite.WEIGHTS_DIR, partnet.WEIGHTS_FILE)
+    assert os.path.getsize(path) <= 20 * 1024 * 1024
+    card = json.load(open(os.path.join(lite.WEIGHTS_DIR, partnet.CARD_FILE)))
+    assert card["command"].startswith("anypart train parts") and len(card["held_out_types"]) >= 3
+    assert 0.5 <= card["calibration"]["segmenter_min_score"] < 1.0
+    m = partnet.PartModel()
+    assert not m.net.training and m.sha256 == partnet.weights_sha256()
+    # the vision figures in the README were measured with these weights (their JSON records the hash)
+    rec = json.load(open(os.path.join(os.path.dirname(__file__), "..", "docs", "results", "perception",
+                                      "vision_lite_regions_seed11.json")))
+    assert {r["weights_sha256"].get("segmenter") for r in rec["rows"] if r["segmenter"] == "lite-regions"} == {m.sha256}
+    state = load_file(path)
+    del state[sorted(state)[0]]
+    save_file(state, str(tmp_path / partnet.WEIGHTS_FILE))
+    shutil.copy(os.path.join(lite.WEIGHTS_DIR, partnet.CARD_FILE), tmp_path / partnet.CARD_FILE)
+    with pytest.raises(FailedPrecondition, match="missing"):
+        partnet.PartModel(str(tmp_path))
+
+
+@pytest.fixture(scope="module")
+def held_out_renders(tmp_path_factory):
+    """Scenes of held-out types rendered now (variants of seed 11, a render seed of their own), dataset layout."""
+    from anypart.bench import vision
+    from anypart.robot.objects.families import generate_variants
+
+    root = tmp_path_factory.mktemp("regions-renders")
+    generate_variants(1, 11, root / "objects", types=["kettle", "axe", "watering can", "thermos", "hair dryer",
+                                                       "drill"])
+    vision.generate(str(root / "data"), n_single=8, n_multi=0, seed=4, rotations=(0,), flips=(False,),
+                    objects=str(root / "objects"))
+    return str(root / "data")
+
+
+def _gt_box_miou(root, model) -> float:
+    """Part IoU with the true object box (+5 %) as the crop: the segmenter alone."""
+    from anypart.bench.vision import iou, read_dataset
+    from anypart.lite.text import without_colours
+
+    out = []
+    for _, _, rgb, gt, meta in read_dataset(root):
+        H, W = gt.shape
+        x0, y0, x1, y1 = meta["object_box"]
+        cx, cy, bw, bh = (x0 + x1) / 2, (y0 + y1) / 2, (x1 - x0) * 1.05, (y1 - y0) * 1.05
+        c0, r0 = int(max(0, cx - bw / 2)), int(max(0, cy - bh / 2))
+        c1, r1 = int(min(W, np.ceil(cx + bw / 2))), int(min(H, np.ceil(cy + bh / 2)))
+        m, _, _ = model.segment(rgb[r0:r1, c0:c1], meta["depth_m"][r0:r1, c0:c1],
+                                f"{without_colours(meta['object'])} {meta['part']}")
+        full = np.zeros((H, W), bool)
+        full[r0:r1, c0:c1] = m
+        out.append(iou(full, gt))
+    return float(np.mean(out))
+
+
+@weights
+@pytest.mark.slow
+def test_trained_head_beats_random_heads_on_held_out_types(held_out_renders, tmp_path):
+    """On held-out types (never rendered in training), the trained head against three random heads with the same
+    card and calibration: random regions accepted at random cannot reach the trained head's part IoU."""
+    import torch
+    from safetensors.torch import save_file
+
+    trained = _gt_box_miou(held_out_renders, partnet.PartModel())
+    randoms = []
+    for seed in range(3):
+        d = tmp_path / f"random{seed}"
+        d.mkdir()
+        shutil.copy(os.path.join(lite.WEIGHTS_DIR, partnet.CARD_FILE), d / partnet.CARD_FILE)
+        card = json.load(open(d / partnet.CARD_FILE))
+        torch.manual_seed(seed)
+        net = partnet.PartNet(partnet.PartNetConfig.from_dict(card["config"]))
+        save_file({k: v.contiguous() for k, v in net.state_dict().items()}, str(d / partnet.WEIGHTS_FILE))
+        randoms.append(_gt_box_miou(held_out_renders, partnet.PartModel(str(d))))
+    assert trained > max(randoms) + 0.15, (trained, randoms)
+
+
+@weights
+def test_absent_parts_and_words_that_are_no_part_are_not_found_with_their_best_score(mug_frame_regions):
+    from anypart.segmenter.registry import SEGMENTER_BACKENDS
+
+    s = SEGMENTER_BACKENDS.create("lite-regions")
+    s.load()
+    rgb, depth, gt = mug_frame_regions
+    mask, score = s.segment(rgb, "handle", "blue mug", depth)
+    assert mask.any() and score >= 0.5
+    inter = (mask & gt).sum() / max((mask | gt).sum(), 1)
+    assert inter > 0.3, inter
+    for word in ("piano", "sunset", "bristles"):  # no part at all; a part a mug does not have
+        m, sc = s.segment(rgb, word, "blue mug", depth)
+        assert not m.any() and 0.0 <= sc < 0.05, (word, sc)
+    assert s.describe()["weights_sha256"] == partnet.weights_sha256()
+
+
+@pytest.fixture(scope="module")
+def mug_frame_regions():
+    """The blue mug seen by the wrist camera through the sensor model, cropped to its true box (+5 %)."""
+    from anypart.robot.depth_sensor import DepthNoise
+    from anypart.robot.objects import load_library
+    from anypart.robot.panda import PandaKinematics
+    from anypart.robot.sim import SimWorld
+    from anypart.robot.trials import DEFAULT_VIEWS, view_q
+
+    lib = {o.name: o for o in load_library()}
+    w = SimWorld()
+    try:
+        obj = w.add_object(lib["blue mug"], (0.5, 0.0), 0.6)
+        w.settle(240)
+        w.reset_arm(view_q(PandaKinematics(), w.camera.T_hand_cam, *DEFAULT_VIEWS[0]))
+        f = w.capture()
+        depth = DepthNoise().apply(f["depth"], f["K"].fx, f["K"].fy, np.random.default_rng(0))
+        gt = w.part_mask(f, obj, "handle")
+        rows, cols = np.nonzero(f["body"] == obj.body)
+        pad_r, pad_c = int(0.025 * (rows.ptp() + 1)) + 1, int(0.025 * (cols.ptp() + 1)) + 1
+        r0, r1 = max(0, rows.min() - pad_r), rows.max() + 1 + pad_r
+        c0, c1 = max(0, cols.min() - pad_c), cols.max() + 1 + pad_c
+        return f["rgb"][r0:r1, c0:c1], depth[r0:r1, c0:c1], gt[r0:r1, c0:c1]
+    finally:
+        w.close()
