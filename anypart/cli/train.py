@@ -60,7 +60,8 @@ def calibrate_lite(weights: str = typer.Argument(..., help="a lite weights folde
 
 @app.command("parts")
 def train_parts(scenes: int = typer.Option(3200, help="randomised scenes whose object crops train the head"),
-                steps: int = typer.Option(4000, help="optimiser steps (batches of 256 crop-prompt samples)"),
+                steps: int = typer.Option(6000, help="optimiser steps (batches of 256 crop-prompt samples)"),
+                hidden: int = typer.Option(128, help="the head's width"),
                 seed: int = typer.Option(0, help="renders, regions, initialisation and batches follow from it"),
                 threads: int = typer.Option(2, help="torch CPU threads"),
                 calibration_scenes: int = typer.Option(250, help="scenes of their own seed (seed + 1000) on which "
@@ -71,6 +72,31 @@ def train_parts(scenes: int = typer.Option(3200, help="randomised scenes whose o
     """Train the region segmenter (lite-regions): class-agnostic regions of object crops scored by a
     text-conditioned head."""
     from anypart.train.parts import train
+
+    with progress(quiet, every=100) as prog:
+        def factory(what, total):
+            task = prog.add_task(what, total=total)
+            return lambda done: prog.update(task, completed=done)
+
+        card = train(out_dir, scenes, steps, seed, threads=threads, calibration_scenes=calibration_scenes,
+                     say=console.print, progress_factory=factory, hidden=hidden)
+    print(json.dumps({k: card[k] for k in ("steps", "samples", "render_s", "train_s", "wall_s", "final_loss",
+                                            "parameters", "calibration", "command")}))
+
+
+@app.command("objects")
+def train_objects(scenes: int = typer.Option(1600, help="randomised scenes whose frames train the head"),
+                  steps: int = typer.Option(4000, help="optimiser steps (batches of 256 frame-prompt samples)"),
+                  seed: int = typer.Option(0, help="renders, initialisation and batches follow from it"),
+                  threads: int = typer.Option(2, help="torch CPU threads"),
+                  calibration_scenes: int = typer.Option(200, help="scenes of their own seed (seed + 1000) on which "
+                                                                   "the NOT_FOUND threshold is chosen"),
+                  out_dir: str = typer.Option("out/lite", help="where objnet.safetensors and objnet.json go (the "
+                                                               "shipped ones, anypart/lite/weights, only when named)"),
+                  quiet: bool = typer.Option(False, "--quiet")):
+    """Train the region detector (lite-regions): above-plane object proposals scored by a text-conditioned head,
+    with every other object in view and wrong colours as hard negatives."""
+    from anypart.train.objects import train
 
     with progress(quiet, every=100) as prog:
         def factory(what, total):

@@ -54,7 +54,8 @@ class PartNet(nn.Module):
 
 
 # ------------------------------------------------------------------------------------------ serving
-WEIGHTS_FILE, CARD_FILE = "partnet.safetensors", "partnet.json"
+WEIGHTS_FILE, CARD_FILE = "partnet.safetensors", "partnet.json"  # the part head (lite-regions segmenter)
+OBJECT_WEIGHTS_FILE, OBJECT_CARD_FILE = "objnet.safetensors", "objnet.json"  # the object head (its detector)
 MODEL_ID = "anypart/lite-regions"
 # Which regions form the part, once the prompt passed the calibrated gate (its best region's probability):
 # every region at or above ACCEPT_PROB, or within ACCEPT_REL of the best one when that is lower (a small
@@ -62,23 +63,24 @@ MODEL_ID = "anypart/lite-regions"
 ACCEPT_PROB, ACCEPT_REL = 0.4, 0.7
 
 
-def weights_present(directory: str | None = None) -> bool:
+def weights_present(directory: str | None = None, files: tuple[str, str] = (WEIGHTS_FILE, CARD_FILE)) -> bool:
     import os
 
     from anypart.lite.model import weights_dir
 
     d = weights_dir(directory)
-    return os.path.isfile(os.path.join(d, WEIGHTS_FILE)) and os.path.isfile(os.path.join(d, CARD_FILE))
+    return all(os.path.isfile(os.path.join(d, f)) for f in files)
 
 
-def weights_sha256(directory: str | None = None) -> str:
+def weights_sha256(directory: str | None = None, name: str = WEIGHTS_FILE) -> str:
+    """The SHA-256 (hex) of a head's safetensors file in a weights folder."""
     import hashlib
     import os
 
     from anypart.lite.model import weights_dir
 
     h = hashlib.sha256()
-    with open(os.path.join(weights_dir(directory), WEIGHTS_FILE), "rb") as f:
+    with open(os.path.join(weights_dir(directory), name), "rb") as f:
         for chunk in iter(lambda: f.read(1 << 20), b""):
             h.update(chunk)
     return h.hexdigest()
@@ -101,8 +103,12 @@ def load_state(net: nn.Module, path: str, what: str) -> None:
     net.load_state_dict(state, strict=True)
 
 
-class PartModel:
-    """The trained head with its card; ``segment(crop, depth, prompt)`` -> (mask at the crop's size, score, gate)."""
+class HeadModel:
+    """A trained head with its card (strict load, sha256, calibrated ``min_score``); ``score(features, prompt)``."""
+
+    files = (WEIGHTS_FILE, CARD_FILE)
+    role = "segmenter"  # the card's calibration key: "<role>_min_score"
+    retrain = "anypart train parts"
 
     def __init__(self, directory: str | None = None, threads: int | None = None):
         import json
@@ -115,50 +121,69 @@ class PartModel:
         from anypart.torch_utils import setup_torch
 
         d = weights_dir(directory)
-        if not weights_present(d):
-            raise MissingWeights("lite-regions", MODEL_ID, f"the weights ship in the package ({d}); retrain with "
-                                 "`anypart train parts` or set ANYPART_LITE_DIR")
+        if not weights_present(d, self.files):
+            raise MissingWeights("lite-regions", MODEL_ID, f"{self.files[0]} ships in the package ({d}); retrain "
+                                 f"with `{self.retrain}` or set ANYPART_LITE_DIR")
         setup_torch(threads)
-        with open(os.path.join(d, CARD_FILE)) as f:
+        with open(os.path.join(d, self.files[1])) as f:
             self.card = json.load(f)
         self.net = PartNet(PartNetConfig.from_dict(self.card["config"]))
-        load_state(self.net, os.path.join(d, WEIGHTS_FILE), "lite-regions")
+        load_state(self.net, os.path.join(d, self.files[0]), "lite-regions")
         self.net.eval()
-        self.min_score = float(self.card.get("calibration", {}).get("segmenter_min_score", 0.0))
-        self.sha256 = weights_sha256(d)
+        self.min_score = float(self.card.get("calibration", {}).get(f"{self.role}_min_score", 0.0))
+        self.sha256 = weights_sha256(d, self.files[0])
         self.text = shared_encoder()
         self.lock = threading.Lock()
 
-    def score_regions(self, features, prompt: str):
-        """Probabilities (R,) of one crop's regions (features (R, F)) for a prompt; at most MAX_REGIONS scored,
-        the rest 0."""
+    def score(self, features, prompt: str, limit: int = MAX_REGIONS):
+        """Probabilities (R,) of one input's regions or proposals (features (R, F)) for a prompt; at most
+        ``limit`` scored, the rest 0."""
         import numpy as np
 
         r = len(features)
-        k = min(r, MAX_REGIONS)
+        k = min(r, limit)
         out = np.zeros(r, np.float32)
         if k == 0:
             return out
-        f = torch.zeros(1, MAX_REGIONS, features.shape[1])
-        f[0, :k] = torch.from_numpy(np.asarray(features[:k], np.float32))
-        valid = torch.zeros(1, MAX_REGIONS, dtype=torch.bool)
-        valid[0, :k] = True
+        f = torch.zeros(1, k, features.shape[1])
+        f[0] = torch.from_numpy(np.asarray(features[:k], np.float32))
+        valid = torch.ones(1, k, dtype=torch.bool)
         t = torch.from_numpy(self.text.encode([prompt]))
         with self.lock, torch.inference_mode():
-            out[:k] = torch.sigmoid(self.net(f, valid, t))[0, :k].numpy()
+            out[:k] = torch.sigmoid(self.net(f, valid, t))[0].numpy()
         return out
 
+
+class PartModel(HeadModel):
+    """The part head; ``segment(crop, depth, prompt)`` -> (mask at the crop's size, score, passed the gate)."""
+
     def segment(self, crop, depth, prompt: str, seed: int = 0):
-        """The prompted part on an object crop: (mask (H, W) bool, score, passed the calibrated gate)."""
         import numpy as np
 
         from anypart.lite.regions import paste, propose
 
         reg = propose(crop, depth, seed=seed)
-        p = self.score_regions(reg.features, prompt)
+        p = self.score(reg.features, prompt)
         best = float(p.max()) if len(p) else 0.0
         if best < self.min_score or best <= 0.0:
             return np.zeros(crop.shape[:2], bool), best, False
         accept = p >= min(ACCEPT_PROB, ACCEPT_REL * best)
         mask = paste(reg, accept, crop.shape[:2])
         return mask, float(p[accept].mean()), True
+
+
+class ObjectModel(HeadModel):
+    """The object head; ``detect(rgb, depth, prompt)`` -> [(box, probability)] per above-plane proposal and
+    whether the best passed the calibrated gate."""
+
+    files = (OBJECT_WEIGHTS_FILE, OBJECT_CARD_FILE)
+    role = "detector"
+    retrain = "anypart train objects"
+
+    def detect(self, proposals, prompt: str):
+        from anypart.lite.proposals import MAX_PROPOSALS, prompt_features
+
+        p = self.score(prompt_features(proposals, prompt), prompt, limit=MAX_PROPOSALS)
+        best = float(p.max()) if len(p) else 0.0
+        return [(tuple(float(v) for v in proposals.boxes[i]), float(p[i])) for i in range(proposals.n)], \
+            bool(best >= self.min_score and best > 0.0)

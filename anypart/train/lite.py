@@ -95,13 +95,15 @@ def _random_quat(rng) -> tuple[float, float, float, float]:
 
 
 def render_scene(rng: np.random.Generator, types: list[str], cfg: LiteConfig, tmp: str, noise=True,
-                 distractors: list | None = None, crops: list | None = None):
+                 distractors: list | None = None, crops: list | None = None, frames: list | None = None):
     """One randomised scene of the world rendered from 1-2 views: (detector samples, segmenter samples).
 
     1-4 objects of ``types`` (fresh variants: dimensions, colours, textures, materials), upright or dropped in
     any orientation and left to come to rest, 0-2 unlabelled distractors, random table colour and light.
     ``crops``: when given, each segmenter crop is also appended to it as (RGB, depth in metres, {part: mask},
-    type), at the crop's own resolution (the region segmenter's training data, :mod:`anypart.train.parts`)."""
+    type), at the crop's own resolution (the region segmenter's training data, :mod:`anypart.train.parts`);
+    ``frames``: each view as (RGB, depth in metres, [(object mask, type, colours)], absent types) (the object
+    head's, :mod:`anypart.train.objects`)."""
     import cv2
 
     from anypart.geometry import Intrinsics
@@ -159,6 +161,9 @@ def render_scene(rng: np.random.Generator, types: list[str], cfg: LiteConfig, tm
             depth = DepthNoise().apply(f["depth"], K.fx, K.fy, rng) if noise and not exact else f["depth"]
             x_full = prepare_input(f["rgb"], depth, cfg.det_size, cfg.depth_clip_m).astype(np.float16)
             empty_det = np.zeros(cfg.det_size, bool)
+            if frames is not None:
+                frames.append((f["rgb"], depth, [(f["body"] == obj.body, v.type, list(v.colours)) for obj, v in placed],
+                               list(absent)))
             for obj, v in placed:
                 m = f["body"] == obj.body
                 if m.sum() < 40:

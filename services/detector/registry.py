@@ -27,6 +27,9 @@ DETECTOR_BACKENDS.register("omdet-turbo", "anypart.detector.backends.omdet:OmDet
                            "omlab/omdet-turbo-swin-tiny-hf", "OmDet-Turbo Swin-T")
 DETECTOR_BACKENDS.register("lite", "anypart.detector.backends.lite:LiteDetector", "anypart/lite",
                            "our RGB-D model trained on this project's simulator (weights in the package)")
+DETECTOR_BACKENDS.register("lite-regions", "anypart.detector.backends.lite_regions:LiteRegionsDetector",
+                           "anypart/lite-regions", "above-plane object proposals scored by a text-conditioned head "
+                           "trained here (weights in the package; needs depth)")
 DETECTOR_BACKENDS.register("synthetic", "anypart.detector.backends.synthetic:SyntheticDetector", "anypart/synthetic",
                            "mock: boxes the objects of anypart.synthetic scenes by colour (tests, benchmarks)",
                            mock=True)

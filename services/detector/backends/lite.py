@@ -11,43 +11,10 @@ import numpy as np
 
 from anypart.detection import Detection, DetectorBackend
 from anypart.lite import model as lite
+from anypart.lite.proposals import above_plane  # the support plane, shared with lite-regions
 
 MASK_THRESHOLD = lite.MASK_THRESHOLD  # probability above which a pixel belongs to the object
 MIN_AREA_PX = 30  # components smaller than this (at the resized probability map's resolution) are noise
-
-
-PLANE_TOL_M = 0.008  # pixels nearer than the fitted plane by more than this stand above it
-FG_SIZE = (120, 160)  # (H, W) resolution of the above-plane analysis
-
-
-def above_plane(depth: np.ndarray, rng: np.random.Generator | None = None, iters: int = 60) -> np.ndarray | None:
-    """FG_SIZE boolean map of pixels standing above the dominant plane of the depth image (None: no plane)."""
-    import cv2
-
-    d = cv2.resize(np.asarray(depth, np.float32), FG_SIZE[::-1], interpolation=cv2.INTER_NEAREST)
-    valid = d > 0
-    if valid.sum() < 50:
-        return None
-    rng = rng or np.random.default_rng(0)
-    rows, cols = np.nonzero(valid)
-    inv = 1.0 / d[rows, cols]
-    A = np.stack([cols, rows, np.ones_like(cols)], 1).astype(np.float64)
-    best, best_n = None, -1
-    for _ in range(iters):
-        pick = rng.choice(len(inv), 3, replace=False)
-        try:
-            coef = np.linalg.solve(A[pick], inv[pick])
-        except np.linalg.LinAlgError:
-            continue
-        z_pred = 1.0 / np.maximum(A @ coef, 1e-6)
-        n = int((np.abs(z_pred - d[rows, cols]) < PLANE_TOL_M / 2).sum())
-        if n > best_n:
-            best, best_n = coef, n
-    if best is None or best_n < 0.2 * len(inv):
-        return None
-    cc, rr = np.meshgrid(np.arange(FG_SIZE[1]), np.arange(FG_SIZE[0]))
-    z_plane = 1.0 / np.maximum(best[0] * cc + best[1] * rr + best[2], 1e-6)
-    return valid & (d < z_plane - PLANE_TOL_M)
 
 
 class LiteDetector(lite.LiteBackendMixin, DetectorBackend):

@@ -1,0 +1,179 @@
+"""Class-agnostic object proposals on an RGB-D frame and the features a text-conditioned head scores them by.
+
+A proposal is a connected group of pixels standing above the support plane (RANSAC on 1/depth, which is
+linear in the pixel coordinates for any plane): what a tabletop robot can find without knowing any type.
+Which proposal a prompt names is the head's question (:class:`anypart.lite.partnet.PartNet` over these
+features, trained by :mod:`anypart.train.objects`): its colour against the prompt's colour words (a
+colour-name table, not the simulator's palette), its colour statistics, its image shape and its size in
+metres where depth gives it. No feature names an object type.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+PLANE_TOL_M = 0.008  # pixels nearer than the fitted plane by more than this stand above it
+FG_SIZE = (120, 160)  # (H, W) resolution of the above-plane analysis
+MIN_PROPOSAL_PX = 12  # components smaller than this (at FG_SIZE) are noise
+MAX_PROPOSALS = 16  # the largest kept
+N_OBJECT_FEATURES = 34  # per proposal and prompt (see :func:`features`)
+
+# Colour names and a typical sRGB of each (focal colours of the names, rounded; not the simulator's palette):
+# the words a prompt may carry.
+COLOUR_RGB = {"red": (210, 30, 30), "blue": (30, 60, 200), "green": (30, 150, 50), "yellow": (240, 220, 30),
+              "black": (20, 20, 20), "white": (240, 240, 240), "orange": (245, 130, 20), "purple": (130, 40, 160),
+              "grey": (128, 128, 128), "gray": (128, 128, 128), "brown": (130, 80, 40), "pink": (240, 150, 180),
+              "silver": (192, 192, 195), "gold": (212, 175, 55), "beige": (225, 210, 170), "cyan": (0, 200, 220),
+              "magenta": (220, 0, 170), "teal": (0, 128, 128), "navy": (20, 30, 110), "maroon": (120, 20, 30),
+              "olive": (120, 120, 20)}
+
+
+def _lab(rgb: np.ndarray) -> np.ndarray:
+    """OpenCV's 8-bit Lab of uint8 RGB pixels (..., 3), as float in [0, 1]."""
+    import cv2
+
+    a = np.asarray(rgb, np.uint8).reshape(-1, 1, 3)
+    return cv2.cvtColor(a, cv2.COLOR_RGB2LAB).reshape(np.shape(rgb)).astype(np.float32) / 255.0
+
+
+_NAMES = sorted(set(COLOUR_RGB) - {"gray"})
+_NAME_LAB = _lab(np.array([COLOUR_RGB[n] for n in _NAMES], np.uint8))
+
+
+def colour_words(prompt: str) -> list[str]:
+    return ["grey" if w == "gray" else w for w in prompt.lower().split() if w in COLOUR_RGB]
+
+
+def above_plane(depth: np.ndarray, rng: np.random.Generator | None = None, iters: int = 60) -> np.ndarray | None:
+    """FG_SIZE boolean map of pixels standing above the dominant plane of the depth image (None: no plane)."""
+    import cv2
+
+    d = cv2.resize(np.asarray(depth, np.float32), FG_SIZE[::-1], interpolation=cv2.INTER_NEAREST)
+    valid = d > 0
+    if valid.sum() < 50:
+        return None
+    rng = rng or np.random.default_rng(0)
+    rows, cols = np.nonzero(valid)
+    inv = 1.0 / d[rows, cols]
+    A = np.stack([cols, rows, np.ones_like(cols)], 1).astype(np.float64)
+    best, best_n = None, -1
+    for _ in range(iters):
+        pick = rng.choice(len(inv), 3, replace=False)
+        try:
+            coef = np.linalg.solve(A[pick], inv[pick])
+        except np.linalg.LinAlgError:
+            continue
+        z_pred = 1.0 / np.maximum(A @ coef, 1e-6)
+        n = int((np.abs(z_pred - d[rows, cols]) < PLANE_TOL_M / 2).sum())
+        if n > best_n:
+            best, best_n = coef, n
+    if best is None or best_n < 0.2 * len(inv):
+        return None
+    cc, rr = np.meshgrid(np.arange(FG_SIZE[1]), np.arange(FG_SIZE[0]))
+    z_plane = 1.0 / np.maximum(best[0] * cc + best[1] * rr + best[2], 1e-6)
+    return valid & (d < z_plane - PLANE_TOL_M)
+
+
+@dataclass
+class Proposals:
+    labels: np.ndarray  # FG_SIZE int: proposal index, -1 elsewhere
+    base: np.ndarray  # (P, N_OBJECT_FEATURES - 3) prompt-independent features
+    boxes: np.ndarray  # (P, 4) x0, y0, x1, y1 in the frame's pixels
+    rgb_small: np.ndarray  # the frame at FG_SIZE (colour matching per prompt)
+    depth_small: np.ndarray
+
+    @property
+    def n(self) -> int:
+        return len(self.base)
+
+
+def propose(rgb: np.ndarray, depth: np.ndarray) -> Proposals:
+    """Above-plane components of the frame (the largest MAX_PROPOSALS, each at least MIN_PROPOSAL_PX)."""
+    import cv2
+
+    H, W = rgb.shape[:2]
+    small = cv2.resize(np.ascontiguousarray(rgb), FG_SIZE[::-1], interpolation=cv2.INTER_AREA)
+    d = cv2.resize(np.asarray(depth, np.float32), FG_SIZE[::-1], interpolation=cv2.INTER_NEAREST)
+    fg = above_plane(depth)
+    labels = -np.ones(FG_SIZE, int)
+    if fg is None:
+        return Proposals(labels, np.zeros((0, N_OBJECT_FEATURES - 3), np.float32), np.zeros((0, 4)), small, d)
+    n, lab, stats, _ = cv2.connectedComponentsWithStats(fg.astype(np.uint8), connectivity=8)
+    keep = [k for k in range(1, n) if stats[k][4] >= MIN_PROPOSAL_PX]
+    keep = sorted(keep, key=lambda k: -stats[k][4])[:MAX_PROPOSALS]
+    sy, sx = H / FG_SIZE[0], W / FG_SIZE[1]
+    boxes, base = [], []
+    lab_img = _lab(small)
+    for i, k in enumerate(keep):
+        m = lab == k
+        labels[m] = i
+        x0, y0, bw, bh = stats[k][:4]
+        boxes.append((x0 * sx, y0 * sy, (x0 + bw) * sx, (y0 + bh) * sy))
+        base.append(_base_features(m, lab_img, d))
+    return Proposals(labels, np.array(base, np.float32).reshape(-1, N_OBJECT_FEATURES - 3),
+                     np.array(boxes, np.float64).reshape(-1, 4), small, d)
+
+
+def _base_features(m: np.ndarray, lab_img: np.ndarray, d: np.ndarray) -> list[float]:
+    """0-2 Lab mean, 3-5 Lab spread; 6-13 hue histogram (8 bins, chroma-weighted); 14 mean chroma; 15 share of
+    dark, 16 of bright low-chroma pixels; 17-18 the two dominant colours' lightness, 19 the second's share;
+    20 area share of the frame; 21 bounding-box aspect (short over long side); 22 fill of its box; 23 elongation
+    (minor over major spread); 24 solidity (area over convex hull); 25 median depth, metres; 26 depth spread
+    (p90 - p10), metres; 27-28 major / minor extent x median depth over the frame width (a size in metres up to
+    the camera's focal length over its width); 29-30 the centroid in the frame (x, y over width, height)."""
+    import cv2
+
+    rows, cols = np.nonzero(m)
+    col = lab_img[m]
+    L, A, B = col[:, 0], col[:, 1] - 128 / 255, col[:, 2] - 128 / 255
+    chroma = np.hypot(A, B)
+    hue = (np.arctan2(B, A) + np.pi) / (2 * np.pi)
+    hist = np.bincount(np.clip((hue * 8).astype(int), 0, 7), weights=chroma, minlength=8)
+    hist = hist / max(hist.sum(), 1e-6)
+    order = np.argsort(L)
+    lo, hi = L[order[: len(L) // 2]].mean(), L[order[len(L) // 2:]].mean()
+    second = float((np.abs(L - hi) < np.abs(L - lo)).mean())
+    P = np.stack([cols, rows], 1).astype(np.float64)
+    if len(P) > 2:
+        ev = np.linalg.eigvalsh(np.cov(P.T) + 1e-6 * np.eye(2))
+        elong = float(np.sqrt(ev[0] / ev[1]))
+        V = np.linalg.eigh(np.cov(P.T) + 1e-6 * np.eye(2))[1]
+        a, b = (P - P.mean(0)) @ V[:, 1], (P - P.mean(0)) @ V[:, 0]
+        ext_a, ext_b = a.max() - a.min() + 1, b.max() - b.min() + 1
+    else:
+        elong, ext_a, ext_b = 1.0, 1.0, 1.0
+    hull = cv2.convexHull(P.astype(np.int32))
+    solidity = float(len(P) / max(cv2.contourArea(hull), 1.0))
+    bw, bh = cols.max() - cols.min() + 1, rows.max() - rows.min() + 1
+    dv = d[m]
+    dv = dv[dv > 0]
+    med = float(np.median(dv)) if len(dv) else 0.0
+    spread = float(np.percentile(dv, 90) - np.percentile(dv, 10)) if len(dv) > 4 else 0.0
+    H, W = m.shape
+    return [*col.mean(0), *col.std(0), *hist, float(chroma.mean()), float((L < 0.25).mean()),
+            float(((L > 0.75) & (chroma < 0.06)).mean()), float(lo), float(hi), second,
+            float(m.mean()), float(min(bw, bh) / max(bw, bh)), float(len(P) / (bw * bh)), elong,
+            min(solidity, 1.0), med, spread, float(ext_a * med / W), float(ext_b * med / W),
+            float(cols.mean() / W), float(rows.mean() / H)]
+
+
+def prompt_features(p: Proposals, prompt: str) -> np.ndarray:
+    """(P, N_OBJECT_FEATURES): the base features and, per proposal, how well its pixels match the prompt's colour
+    words: 31 whether the prompt has one, 32 the share of its pixels whose nearest named colour is the prompt's
+    (the best of its colour words), 33 the Lab distance of its closest quarter of pixels to that colour."""
+    words = colour_words(prompt)
+    extra = np.zeros((p.n, 3), np.float32)
+    if words and p.n:
+        lab_img = _lab(p.rgb_small)
+        for i in range(p.n):
+            col = lab_img[p.labels == i]
+            dist = np.linalg.norm(col[:, None, :] - _NAME_LAB[None], axis=2)
+            nearest = np.argmin(dist, 1)
+            share, close = 0.0, 1.0
+            for w in words:
+                j = _NAMES.index(w)
+                share = max(share, float((nearest == j).mean()))
+                close = min(close, float(np.percentile(dist[:, j], 25)))
+            extra[i] = (1.0, share, close)
+    return np.concatenate([p.base, extra], 1) if p.n else np.zeros((0, N_OBJECT_FEATURES), np.float32)

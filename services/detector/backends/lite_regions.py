@@ -1,0 +1,78 @@
+"""``lite-regions`` as the detector: class-agnostic object proposals (the above-plane components of the RGB-D
+frame) scored against each prompt by a small text-conditioned head (:mod:`anypart.lite.proposals`,
+:class:`anypart.lite.partnet.ObjectModel`).
+
+Where the prompt's best proposal passes the weights' calibrated score, every proposal keeps its probability
+(the pipeline takes the best; two above the gate for one prompt are two candidates); otherwise the best one
+is returned as a guess scored at ``GUESS_SCALE`` of its probability (< 0.05: NOT_FOUND at the default
+threshold, with how close it came). It needs depth: proposals are what stands above the support plane.
+"""
+from __future__ import annotations
+
+import threading
+
+import numpy as np
+
+from anypart.detection import Detection, DetectorBackend
+from anypart.errors import InvalidArgument
+from anypart.lite import model as lite
+
+_SHARED: dict = {}
+_SHARED_LOCK = threading.Lock()
+
+
+def shared_object_model(directory: str | None = None, threads: int | None = None):
+    from anypart.lite.partnet import ObjectModel
+
+    d = lite.weights_dir(directory)
+    with _SHARED_LOCK:
+        if d not in _SHARED:
+            _SHARED[d] = ObjectModel(d, threads)
+        return _SHARED[d]
+
+
+class LiteRegionsDetector(DetectorBackend):
+    default_model_id = "anypart/lite-regions"
+    uses_depth = True  # proposals stand on the depth; a request without it is INVALID_ARGUMENT (field "depth")
+    preferred_threads = 1
+
+    def weights_present(self) -> bool:
+        from anypart.lite.partnet import OBJECT_CARD_FILE, OBJECT_WEIGHTS_FILE, weights_present
+
+        return weights_present(self.options.get("local_dir"), (OBJECT_WEIGHTS_FILE, OBJECT_CARD_FILE))
+
+    def load(self) -> None:
+        self.model = shared_object_model(self.options.get("local_dir"), self.threads)
+        self.loaded = True
+
+    def warmup(self) -> None:
+        d = np.full((96, 128), 0.6, np.float32)
+        d[30:60, 40:80] = 0.5
+        self.detect(np.zeros((96, 128, 3), np.uint8), ["mug"], d)
+
+    def detect(self, image: np.ndarray, prompts: list[str], depth: np.ndarray | None = None) -> list[Detection]:
+        from anypart.lite.proposals import propose
+
+        if depth is None:
+            raise InvalidArgument([("depth", "the lite-regions detector finds objects on the frame's depth: "
+                                             "send DetectRequest.depth")])
+        props = propose(image, depth)
+        out = []
+        for prompt in prompts:
+            scored, passed = self.model.detect(props, prompt)
+            if passed:
+                out += [Detection(box, p, prompt) for box, p in scored if p >= self.model.min_score]
+            elif scored:
+                box, p = max(scored, key=lambda bp: bp[1])
+                out.append(Detection(box, lite.GUESS_SCALE * p, prompt))
+        return out
+
+    def describe(self) -> dict:
+        from anypart.lite.partnet import OBJECT_WEIGHTS_FILE, weights_sha256
+
+        d = super().describe()
+        if self.loaded:
+            d["weights_sha256"] = self.model.sha256
+        elif self.weights_present():
+            d["weights_sha256"] = weights_sha256(self.options.get("local_dir"), OBJECT_WEIGHTS_FILE)
+        return d
