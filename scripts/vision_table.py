@@ -2,8 +2,8 @@
 
     python scripts/vision_table.py
 
-Each file is the ``--json`` output of ``anypart bench vision --dataset DIR --detector lite --segmenter lite``;
-its row carries the weights' sha256 and the run the code it measured.
+Each file is the ``--json`` output of ``anypart bench vision --dataset DIR --detector NAME --segmenter NAME``
+on the same seed-11 dataset; its row carries the weights' sha256 and the run the code it measured.
 """
 from __future__ import annotations
 
@@ -11,8 +11,10 @@ import json
 import pathlib
 
 RESULTS = pathlib.Path(__file__).resolve().parent.parent / "docs" / "results" / "perception"
-FILES = [("vision_lite_world_seed11.json", "world-trained weights (this release)"),
-         ("vision_lite_previous_weights_seed11.json", "previous weights (13 old types)")]
+FILES = [("vision_lite_regions_seed11.json", "lite-regions (this release)"),
+         ("vision_lite_regions_dense_detector_seed11.json", "lite detector + lite-regions segmenter"),
+         ("vision_lite_world_seed11.json", "lite (dense, world-trained)"),
+         ("vision_lite_previous_weights_seed11.json", "lite, previous weights (13 old types)")]
 
 
 def pct(v):
@@ -28,19 +30,20 @@ def rows():
 
 
 def main() -> None:
-    print("| weights | types | images | part mIoU | object found | part found | absent trained type accepted "
-          "| absent held-out type accepted | absent part accepted | not-a-part word accepted |")
-    print("|---|---|---|---|---|---|---|---|---|---|")
+    print("| perception | types | images | part mIoU | object found | part found | absent trained type accepted "
+          "| absent held-out type accepted | wrong colour accepted | absent part accepted | not-a-part word accepted |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|")
     for label, row in rows():
-        sha = next(iter(row.get("weights_sha256", {}).values()), "")[:12]
+        sha = " / ".join(dict.fromkeys(v[:12] for v in row.get("weights_sha256", {}).values()))
         for group, g in row["by_group"].items():
             fa = g.get("false_accept", {})
             print(f"| {label} `{sha}` | {group} | {g['n']} | {g['miou']:.3f} | {pct(g.get('object_found'))} | "
                   f"{pct(g.get('part_found'))} | {pct(fa.get('absent trained type', {}).get('rate'))} | "
-                  f"{pct(fa.get('absent held-out type', {}).get('rate'))} | {pct(fa.get('absent part', {}).get('rate'))} | "
+                  f"{pct(fa.get('absent held-out type', {}).get('rate'))} | {pct(fa.get('wrong colour', {}).get('rate'))} | "
+                  f"{pct(fa.get('absent part', {}).get('rate'))} | "
                   f"{pct(fa.get('not a part', {}).get('rate'))} |")
     print()
-    print("| weights | part mIoU single | part mIoU clutter | boxes IoU < 0.8 | detector ms | segmenter ms | peak MB "
+    print("| perception | part mIoU single | part mIoU clutter | boxes IoU < 0.8 | detector ms | segmenter ms | peak MB "
           "| trained part words | held-out part words |")
     print("|---|---|---|---|---|---|---|---|---|")
     for label, r in rows():

@@ -231,6 +231,8 @@ def test_absent_prompts_name_nothing_in_the_sample_and_are_the_same_each_run():
         for t in (a["absent trained type"], a["absent held-out type"]):
             assert not {"milk", "jug", "mug", "kettle"} & set(t.split())
         assert a["absent part"] not in meta["parts"] and a["not a part"] in BENCH_NOT_PART_WORDS
+        colour, _, type_ = a["wrong colour"].partition(" ")
+        assert type_ == "milk jug" and colour not in {"red", "blue", "green"}
 
 
 def test_the_large_configuration_for_a_gpu_machine_builds_runs_and_fits_the_weight_budget():

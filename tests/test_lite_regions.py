@@ -206,3 +206,70 @@ def mug_frame_regions():
         return f["rgb"][r0:r1, c0:c1], depth[r0:r1, c0:c1], gt[r0:r1, c0:c1]
     finally:
         w.close()
+
+
+# ------------------------------------------------------------------------------------------ object proposals
+def _frame():
+    """A 480 x 640 RGB-D frame: a table at 0.60 m, a red block and a blue block standing on it."""
+    d = np.full((480, 640), 0.60, np.float32)
+    rgb = np.full((480, 640, 3), 150, np.uint8)
+    d[100:200, 100:250], rgb[100:200, 100:250] = 0.50, (200, 30, 30)
+    d[300:380, 400:460], rgb[300:380, 400:460] = 0.52, (30, 40, 200)
+    return rgb, d
+
+
+def test_proposals_are_the_objects_above_the_table_with_their_boxes():
+    from anypart.lite import proposals as P
+
+    rgb, d = _frame()
+    p = P.propose(rgb, d)
+    assert p.n == 2 and p.base.shape == (2, P.N_BASE_FEATURES) and np.isfinite(p.base).all()
+    boxes = sorted(map(tuple, np.round(p.boxes)))
+    assert boxes[0] == pytest.approx((100, 100, 252, 200), abs=5) and boxes[1] == pytest.approx((400, 300, 460, 380), abs=5)
+    assert P.propose(rgb, np.zeros_like(d)).n == 0  # no depth, no plane: nothing proposed
+
+
+def test_colour_words_match_the_proposal_of_that_colour():
+    from anypart.lite import proposals as P
+
+    rgb, d = _frame()
+    p = P.propose(rgb, d)
+    red = int(np.argmin(p.boxes[:, 0]))
+    f_red, f_blue, f_none = (P.prompt_features(p, q) for q in ("red mug", "blue mug", "mug"))
+    assert f_red.shape == (2, P.N_OBJECT_FEATURES)
+    c = P.N_BASE_FEATURES  # 31 has colour, 32 share of the colour, 33 distance to it
+    assert f_red[red, c + 1] > 0.8 and f_red[1 - red, c + 1] < 0.1 and f_red[red, c + 2] < f_red[1 - red, c + 2]
+    assert f_blue[1 - red, c + 1] > 0.8 and f_blue[red, c + 1] < 0.1
+    assert np.all(f_none[:, c:] == 0) and P.colour_words("Gray bowl") == ["grey"]
+    dense = np.zeros((96, 128), np.float32)
+    dense[20:40, 20:50] = 0.9  # the dense map on the red block
+    f = P.prompt_features(p, "mug", dense)
+    assert f[red, c + 3] > 0.5 and f[1 - red, c + 3] < 0.01 and f[red, c + 5] > 0.9
+
+
+def test_the_region_detector_needs_depth_and_gates_on_its_calibrated_score():
+    from anypart.detector.registry import DETECTOR_BACKENDS
+    from anypart.errors import InvalidArgument
+
+    class Stub:  # the head answers fixed probabilities: the red block 0.9, the blue one 0.3
+        def __init__(self, min_score):
+            self.min_score = min_score
+
+        def detect(self, props, prompt, dense=None):
+            red = int(np.argmin(props.boxes[:, 0]))
+            p = [0.9 if i == red else 0.3 for i in range(props.n)]
+            return [(tuple(props.boxes[i]), p[i]) for i in range(props.n)], max(p) >= self.min_score
+
+    rgb, d = _frame()
+    det = DETECTOR_BACKENDS.create("lite-regions")
+    with pytest.raises(InvalidArgument) as e:
+        det.detect(rgb, ["red mug"])
+    assert e.value.violations[0][0] == "depth"
+    det.dense = type("Dense", (), {"config": type("C", (), {"det_size": (48, 64), "depth_clip_m": 0.5})(),
+                                   "predict": lambda self, role, x, prompts: np.zeros((len(prompts), 48, 64))})()
+    det.model = Stub(0.6)
+    (box,) = det.detect(rgb, ["red mug"], d)  # the blue block stays below the gate
+    assert box.score == pytest.approx(0.9) and box.box[0] == pytest.approx(100, abs=5)
+    det.model = Stub(0.95)
+    (guess,) = det.detect(rgb, ["red mug"], d)  # nothing passes: the best as a guess, NOT_FOUND at 0.05
+    assert guess.score < 0.05 and guess.box[0] == pytest.approx(100, abs=5)

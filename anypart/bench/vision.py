@@ -255,10 +255,15 @@ def read_dataset(root: str):
 BENCH_NOT_PART_WORDS = ("piano", "mountain", "letter", "garden", "sunset", "pocket")
 
 
+BENCH_COLOURS = ("red", "blue", "green", "yellow", "black", "white", "orange", "purple", "grey", "brown", "pink",
+                 "silver")  # the colours a wrong-colour prompt is drawn from
+
+
 def absent_prompts(meta: dict, sid: str, types: list[str]) -> dict:
     """The prompts that name nothing in a sample, drawn from its id (the same every run): an absent type of each
     group (sharing no word with an object in the scene), a part the target object does not have (sharing no
-    word with one it has) and a word that is no part. ``types``: the library's types."""
+    word with one it has), a word that is no part, and the target's type in a colour nothing in view is named
+    by. ``types``: the library's types."""
     import zlib
 
     from anypart.robot.objects.families import FAMILIES
@@ -283,6 +288,11 @@ def absent_prompts(meta: dict, sid: str, types: list[str]) -> dict:
     if all_parts:
         out["absent part"] = all_parts[int(rng.integers(len(all_parts)))]
     out["not a part"] = BENCH_NOT_PART_WORDS[int(rng.integers(len(BENCH_NOT_PART_WORDS)))]
+    # drawn last (the earlier draws stay those of earlier runs): the target's type in a colour no object in view
+    # is named by (a two-tone object's second colour is not in the dataset, so a rare negative may name it)
+    worn = {n.split()[0] for n in meta.get("scene_objects", [meta["object"]])}
+    colours = [c for c in BENCH_COLOURS if c not in worn]
+    out["wrong colour"] = f"{colours[int(rng.integers(len(colours)))]} {target}"
     return out
 
 
@@ -335,11 +345,11 @@ def evaluate(root: str, detector, segmenter, held_out_types=(), absent: bool = T
             if not absent:
                 continue
             for kind, word in absent_prompts(meta, f"{split}/{sid}", types).items():
-                prompt = (PartPrompt(word, meta["part"]) if kind.endswith("type")
-                          else PartPrompt(meta["object"], word))
+                is_object = kind.endswith("type") or kind == "wrong colour"
+                prompt = PartPrompt(word, meta["part"]) if is_object else PartPrompt(meta["object"], word)
                 got = await perceive(stages, Deadline(600.0), "bench", prompt, rgb, depth,
                                      tm=StageClock(observe=False), require_part=False)
-                if kind.endswith("type"):
+                if is_object:
                     accepts[group].setdefault(kind, []).append(got.box is not None)
                 elif got.box is not None:  # a part is asked of an object the detector found (else: not counted)
                     accepts[group].setdefault(kind, []).append(bool(got.mask.any()))

@@ -180,10 +180,11 @@ class ObjectModel(HeadModel):
     role = "detector"
     retrain = "anypart train objects"
 
-    def detect(self, proposals, prompt: str):
+    def detect(self, proposals, prompt: str, dense=None):
+        """``dense``: the dense lite network's detector map for the prompt (a feature; None: zeros)."""
         from anypart.lite.proposals import MAX_PROPOSALS, prompt_features
 
-        p = self.score(prompt_features(proposals, prompt), prompt, limit=MAX_PROPOSALS)
+        p = self.score(prompt_features(proposals, prompt, dense), prompt, limit=MAX_PROPOSALS)
         best = float(p.max()) if len(p) else 0.0
         return [(tuple(float(v) for v in proposals.boxes[i]), float(p[i])) for i in range(proposals.n)], \
             bool(best >= self.min_score and best > 0.0)

@@ -17,7 +17,8 @@ PLANE_TOL_M = 0.008  # pixels nearer than the fitted plane by more than this sta
 FG_SIZE = (120, 160)  # (H, W) resolution of the above-plane analysis
 MIN_PROPOSAL_PX = 12  # components smaller than this (at FG_SIZE) are noise
 MAX_PROPOSALS = 16  # the largest kept
-N_OBJECT_FEATURES = 34  # per proposal and prompt (see :func:`features`)
+N_BASE_FEATURES = 31  # per proposal, whatever the prompt (see :func:`_base_features`)
+N_OBJECT_FEATURES = 37  # per proposal and prompt (see :func:`prompt_features`)
 
 # Colour names and a typical sRGB of each (focal colours of the names, rounded; not the simulator's palette):
 # the words a prompt may carry.
@@ -78,7 +79,7 @@ def above_plane(depth: np.ndarray, rng: np.random.Generator | None = None, iters
 @dataclass
 class Proposals:
     labels: np.ndarray  # FG_SIZE int: proposal index, -1 elsewhere
-    base: np.ndarray  # (P, N_OBJECT_FEATURES - 3) prompt-independent features
+    base: np.ndarray  # (P, N_BASE_FEATURES) prompt-independent features
     boxes: np.ndarray  # (P, 4) x0, y0, x1, y1 in the frame's pixels
     rgb_small: np.ndarray  # the frame at FG_SIZE (colour matching per prompt)
     depth_small: np.ndarray
@@ -98,7 +99,7 @@ def propose(rgb: np.ndarray, depth: np.ndarray) -> Proposals:
     fg = above_plane(depth)
     labels = -np.ones(FG_SIZE, int)
     if fg is None:
-        return Proposals(labels, np.zeros((0, N_OBJECT_FEATURES - 3), np.float32), np.zeros((0, 4)), small, d)
+        return Proposals(labels, np.zeros((0, N_BASE_FEATURES), np.float32), np.zeros((0, 4)), small, d)
     n, lab, stats, _ = cv2.connectedComponentsWithStats(fg.astype(np.uint8), connectivity=8)
     keep = [k for k in range(1, n) if stats[k][4] >= MIN_PROPOSAL_PX]
     keep = sorted(keep, key=lambda k: -stats[k][4])[:MAX_PROPOSALS]
@@ -111,7 +112,7 @@ def propose(rgb: np.ndarray, depth: np.ndarray) -> Proposals:
         x0, y0, bw, bh = stats[k][:4]
         boxes.append((x0 * sx, y0 * sy, (x0 + bw) * sx, (y0 + bh) * sy))
         base.append(_base_features(m, lab_img, d))
-    return Proposals(labels, np.array(base, np.float32).reshape(-1, N_OBJECT_FEATURES - 3),
+    return Proposals(labels, np.array(base, np.float32).reshape(-1, N_BASE_FEATURES),
                      np.array(boxes, np.float64).reshape(-1, 4), small, d)
 
 
@@ -158,16 +159,28 @@ def _base_features(m: np.ndarray, lab_img: np.ndarray, d: np.ndarray) -> list[fl
             float(cols.mean() / W), float(rows.mean() / H)]
 
 
-def prompt_features(p: Proposals, prompt: str) -> np.ndarray:
+def prompt_features(p: Proposals, prompt: str, dense: np.ndarray | None = None) -> np.ndarray:
     """(P, N_OBJECT_FEATURES): the base features and, per proposal, how well its pixels match the prompt's colour
     words: 31 whether the prompt has one, 32 the share of its pixels whose nearest named colour is the prompt's
-    (the best of its colour words), 33 the Lab distance of its closest quarter of pixels to that colour."""
+    (the best of its colour words), 33 the Lab distance of its closest quarter of pixels to that colour; and what
+    the dense lite network says of the prompt there (``dense``: its probability map for the prompt, any size;
+    None: zeros): 34 its mean probability on the proposal, 35 its 90th percentile, 36 the share of the map's
+    confident pixels (> 0.5) that lie on the proposal."""
+    import cv2
+
+    if not p.n:
+        return np.zeros((0, N_OBJECT_FEATURES), np.float32)
     words = colour_words(prompt)
-    extra = np.zeros((p.n, 3), np.float32)
-    if words and p.n:
-        lab_img = _lab(p.rgb_small)
-        for i in range(p.n):
-            col = lab_img[p.labels == i]
+    extra = np.zeros((p.n, 6), np.float32)
+    lab_img = _lab(p.rgb_small) if words else None
+    if dense is not None:
+        dm = cv2.resize(np.asarray(dense, np.float32), FG_SIZE[::-1], interpolation=cv2.INTER_LINEAR)
+        conf = dm > 0.5
+        n_conf = max(int(conf.sum()), 1)
+    for i in range(p.n):
+        m = p.labels == i
+        if words:
+            col = lab_img[m]
             dist = np.linalg.norm(col[:, None, :] - _NAME_LAB[None], axis=2)
             nearest = np.argmin(dist, 1)
             share, close = 0.0, 1.0
@@ -175,5 +188,8 @@ def prompt_features(p: Proposals, prompt: str) -> np.ndarray:
                 j = _NAMES.index(w)
                 share = max(share, float((nearest == j).mean()))
                 close = min(close, float(np.percentile(dist[:, j], 25)))
-            extra[i] = (1.0, share, close)
-    return np.concatenate([p.base, extra], 1) if p.n else np.zeros((0, N_OBJECT_FEATURES), np.float32)
+            extra[i, :3] = (1.0, share, close)
+        if dense is not None:
+            v = dm[m]
+            extra[i, 3:] = (float(v.mean()), float(np.percentile(v, 90)), float(conf[m].sum()) / n_conf)
+    return np.concatenate([p.base, extra], 1)

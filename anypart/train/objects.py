@@ -1,9 +1,10 @@
 """``anypart train objects``: the object head that tells which above-plane proposal a prompt names.
 
-Frames are the lite trainer's renders (:func:`anypart.train.lite.render_scene`: trained types only, 1-4
+Frames are the lite trainer's renders on a seed of their own (:func:`anypart.train.lite.render_scene`: trained types only, 1-4
 objects and 0-2 unlabelled distractors, light and sensor noise). Every frame is cut into class-agnostic
 proposals (:mod:`anypart.lite.proposals`); a sample is (the frame's proposals, a prompt) with each proposal's
-target the share of its pixels on the object(s) the prompt names. Prompts name an object in view (a synonym,
+target the share of its pixels on the object(s) the prompt names. Beside each proposal's colour, shape and
+size, the head reads what the dense lite network's detector map says of the prompt there. Prompts name an object in view (a synonym,
 with or without its colour), and hard negatives name nothing in view: a type that is absent (sharing no word
 with one in view) or a type in view in a colour none of its objects has. Every object in view is named in
 turn, so each one's prompt is the others' negative.
@@ -21,6 +22,9 @@ from anypart.lite import proposals as P
 from anypart.lite.vocabulary import type_names
 
 CALIBRATION_SEED_OFFSET = 1000  # calibration frames: the training seed + this (never a trial seed)
+# Training frames: the training seed + this, scenes the dense lite network (trained on the seed's own scenes,
+# one of the head's inputs) never saw, so that the head learns how far to trust it on new frames
+FRAME_SEED_OFFSET = 2000
 PROMPTS_PER_OBJECT = 2  # present prompts per object in view
 NEG_ABSENT = 1.0  # per object in view: an absent-type prompt
 NEG_COLOUR = 0.5  # ... its type in a colour no object of that type in view has
@@ -56,6 +60,10 @@ def build_samples(frames: list[tuple], seed: int) -> dict:
 
     from anypart.robot.objects.families import PALETTE
 
+    from anypart.lite.model import shared_model
+    from anypart.lite.net import DETECTOR, prepare_input
+
+    dense_model = shared_model()  # the committed dense lite network: its map is one of the features
     rng = np.random.default_rng(seed)
     feats, counts, prompts, targets, kinds = [], [], [], [], []
     mp = P.MAX_PROPOSALS
@@ -67,9 +75,11 @@ def build_samples(frames: list[tuple], seed: int) -> dict:
         small = [(cv2.resize(m.astype(np.uint8), P.FG_SIZE[::-1], interpolation=cv2.INTER_NEAREST) > 0, t, c)
                  for m, t, c in objects]
 
+        x = prepare_input(rgb, depth, dense_model.config.det_size, dense_model.config.depth_clip_m)
+
         def add(prompt, names_mask, kind):
             f = np.zeros((mp, P.N_OBJECT_FEATURES), np.float32)
-            f[:pr.n] = P.prompt_features(pr, prompt)
+            f[:pr.n] = P.prompt_features(pr, prompt, dense_model.predict(DETECTOR, x[None], [prompt])[0])
             y = np.zeros(mp, np.float32)
             if names_mask is not None:
                 y[:pr.n] = np.bincount(pr.labels[names_mask & (pr.labels >= 0)], minlength=pr.n) / np.maximum(cnt, 1)
@@ -111,7 +121,7 @@ def train(out_dir: str, n_scenes: int = 1600, steps: int = 4000, seed: int = 0, 
 
     t0 = time.perf_counter()
     prog = progress_factory("rendering frames", n_scenes) if progress_factory else None
-    samples = build_samples(render_frames(n_scenes, seed, progress=prog), seed)
+    samples = build_samples(render_frames(n_scenes, seed + FRAME_SEED_OFFSET, progress=prog), seed)
     render_s = time.perf_counter() - t0
     say(f"{n_scenes} scenes -> {len(samples['prompts'])} samples in {render_s:.0f} s")
     t1 = time.perf_counter()

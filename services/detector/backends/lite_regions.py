@@ -1,5 +1,6 @@
 """``lite-regions`` as the detector: class-agnostic object proposals (the above-plane components of the RGB-D
-frame) scored against each prompt by a small text-conditioned head (:mod:`anypart.lite.proposals`,
+frame) scored against each prompt by a small text-conditioned head (their colour against the prompt's colour words,
+their shape and size, and the dense lite network's map for the prompt on them) (:mod:`anypart.lite.proposals`,
 :class:`anypart.lite.partnet.ObjectModel`).
 
 Where the prompt's best proposal passes the weights' calibrated score, every proposal keeps its probability
@@ -43,6 +44,7 @@ class LiteRegionsDetector(DetectorBackend):
 
     def load(self) -> None:
         self.model = shared_object_model(self.options.get("local_dir"), self.threads)
+        self.dense = lite.shared_model(self.options.get("local_dir"), self.threads)  # one of the head's inputs
         self.loaded = True
 
     def warmup(self) -> None:
@@ -56,10 +58,16 @@ class LiteRegionsDetector(DetectorBackend):
         if depth is None:
             raise InvalidArgument([("depth", "the lite-regions detector finds objects on the frame's depth: "
                                              "send DetectRequest.depth")])
+        from anypart.lite.net import DETECTOR, prepare_input
+
         props = propose(image, depth)
+        cfg = self.dense.config
+        x = prepare_input(image, depth, cfg.det_size, cfg.depth_clip_m)
+        maps = (self.dense.predict(DETECTOR, np.repeat(x[None], len(prompts), 0), prompts) if props.n
+                else [None] * len(prompts))
         out = []
-        for prompt in prompts:
-            scored, passed = self.model.detect(props, prompt)
+        for prompt, dense in zip(prompts, maps):
+            scored, passed = self.model.detect(props, prompt, dense)
             if passed:
                 out += [Detection(box, p, prompt) for box, p in scored if p >= self.model.min_score]
             elif scored:
