@@ -47,7 +47,7 @@ def test_without_depth_or_plane_the_whole_crop_is_the_object():
     r = R.propose(rgb, None)
     assert r.object_mask.all() and r.n >= 1
     flat = R.propose(rgb, np.full((96, 96), 0.5, np.float32))  # a plane only: nothing stands above it
-    assert flat.n >= 0 and np.isfinite(flat.features).all()
+    assert flat.n == 0 and not flat.object_mask.any() and flat.features.shape == (0, R.N_FEATURES)
 
 
 def test_paste_returns_the_union_of_accepted_regions_at_the_crop_size():
@@ -80,7 +80,8 @@ def test_the_head_scores_each_region_and_ignores_padding():
 # ------------------------------------------------------------------------------------------ committed weights
 from anypart.lite import partnet  # noqa: E402
 
-weights = pytest.mark.skipif(not partnet.weights_present(), reason="lite-regions weights are not in the package")
+weights = pytest.mark.skipif(not (partnet.weights_present() and partnet.weights_present(
+    files=(partnet.OBJECT_WEIGHTS_FILE, partnet.OBJECT_CARD_FILE))), reason="lite-regions weights are not in the package")
 
 
 @weights
@@ -96,16 +97,26 @@ def test_committed_weights_are_small_load_strictly_and_match_the_recorded_hash(t
     assert 0.5 <= card["calibration"]["segmenter_min_score"] < 1.0
     m = partnet.PartModel()
     assert not m.net.training and m.sha256 == partnet.weights_sha256()
+    o = partnet.ObjectModel()
+    ocard = json.load(open(os.path.join(lite.WEIGHTS_DIR, partnet.OBJECT_CARD_FILE)))
+    assert ocard["command"].startswith("anypart train objects") and 0.5 <= o.min_score < 1.0
+    assert ocard["dense_weights_sha256"] == lite.weights_sha256()  # the dense map it reads is the shipped one
+    assert os.path.getsize(os.path.join(lite.WEIGHTS_DIR, partnet.OBJECT_WEIGHTS_FILE)) <= 20 * 1024 * 1024
     # the vision figures in the README were measured with these weights (their JSON records the hash)
     rec = json.load(open(os.path.join(os.path.dirname(__file__), "..", "docs", "results", "perception",
                                       "vision_lite_regions_seed11.json")))
-    assert {r["weights_sha256"].get("segmenter") for r in rec["rows"] if r["segmenter"] == "lite-regions"} == {m.sha256}
-    state = load_file(path)
-    del state[sorted(state)[0]]
-    save_file(state, str(tmp_path / partnet.WEIGHTS_FILE))
-    shutil.copy(os.path.join(lite.WEIGHTS_DIR, partnet.CARD_FILE), tmp_path / partnet.CARD_FILE)
-    with pytest.raises(FailedPrecondition, match="missing"):
-        partnet.PartModel(str(tmp_path))
+    row = rec["rows"][0]
+    assert (row["detector"], row["segmenter"]) == ("lite-regions", "lite-regions")
+    assert row["weights_sha256"] == {"detector": o.sha256, "segmenter": m.sha256}
+    for model, (wf, cf) in ((partnet.PartModel, (partnet.WEIGHTS_FILE, partnet.CARD_FILE)),
+                            (partnet.ObjectModel, (partnet.OBJECT_WEIGHTS_FILE, partnet.OBJECT_CARD_FILE))):
+        state = load_file(os.path.join(lite.WEIGHTS_DIR, wf))
+        dropped = sorted(state)[0]
+        del state[dropped]
+        save_file(state, str(tmp_path / wf))
+        shutil.copy(os.path.join(lite.WEIGHTS_DIR, cf), tmp_path / cf)
+        with pytest.raises(FailedPrecondition, match=f"missing \\['{dropped}'\\]"):
+            model(str(tmp_path))
 
 
 @pytest.fixture(scope="module")
@@ -200,7 +211,7 @@ def mug_frame_regions():
         depth = DepthNoise().apply(f["depth"], f["K"].fx, f["K"].fy, np.random.default_rng(0))
         gt = w.part_mask(f, obj, "handle")
         rows, cols = np.nonzero(f["body"] == obj.body)
-        pad_r, pad_c = int(0.025 * (rows.ptp() + 1)) + 1, int(0.025 * (cols.ptp() + 1)) + 1
+        pad_r, pad_c = int(0.025 * (np.ptp(rows) + 1)) + 1, int(0.025 * (np.ptp(cols) + 1)) + 1
         r0, r1 = max(0, rows.min() - pad_r), rows.max() + 1 + pad_r
         c0, c1 = max(0, cols.min() - pad_c), cols.max() + 1 + pad_c
         return f["rgb"][r0:r1, c0:c1], depth[r0:r1, c0:c1], gt[r0:r1, c0:c1]
@@ -273,3 +284,20 @@ def test_the_region_detector_needs_depth_and_gates_on_its_calibrated_score():
     det.model = Stub(0.95)
     (guess,) = det.detect(rgb, ["red mug"], d)  # nothing passes: the best as a guess, NOT_FOUND at 0.05
     assert guess.score < 0.05 and guess.box[0] == pytest.approx(100, abs=5)
+
+
+@pytest.mark.slow
+def test_both_trainers_write_weights_and_cards_the_backends_load(tmp_path):
+    """A tiny run of each trainer (2 scenes, a few steps): files, card, calibration; the served models load them."""
+    from anypart.train import objects, parts
+
+    pc = parts.train(str(tmp_path), n_scenes=3, steps=3, calibration_scenes=2, say=lambda *a: None, hidden=16)
+    oc = objects.train(str(tmp_path), n_scenes=2, steps=3, calibration_scenes=2, say=lambda *a: None)
+    assert pc["command"].startswith("anypart train parts") and oc["command"].startswith("anypart train objects")
+    assert "segmenter_min_score" in pc["calibration"] and "detector_min_score" in oc["calibration"]
+    assert set(pc["training_types"]).isdisjoint(pc["held_out_types"])
+    pm, om = partnet.PartModel(str(tmp_path)), partnet.ObjectModel(str(tmp_path))
+    assert pm.sha256 != om.sha256 and pm.net.config.hidden == 16
+    rgb, d = _crop()
+    mask, score, passed = pm.segment(rgb, d, "mug handle")
+    assert mask.shape == (96, 96) and 0.0 <= score <= 1.0

@@ -68,6 +68,9 @@ def sim_trials(
     table_height: Optional[float] = typer.Option(None, help="known table height in the base frame, m (default: estimated)"),
     views: Optional[str] = typer.Option(None, help="a JSON file of observation views [[[eye x,y,z],[look-at x,y,z]], ...]"),
     grasp: Optional[str] = typer.Option(None, help="grasp backend"),
+    detector: Optional[str] = typer.Option(None, help="with --perception models: the detector backend (default: "
+                                                      "the detector server's default)"),
+    segmenter: Optional[str] = typer.Option(None, help="with --perception models: the part segmenter backend"),
     grasp_ranking: str = typer.Option("auto", help="auto (quality for hybrid, else the backend's own score), quality or backend"),
     seed: int = typer.Option(0, help="the trial seed: placements, yaws, resting poses, clutter layouts "
                                       "(and the instances, unless --variant-seed); see anypart.robot.objects.split"),
@@ -187,12 +190,12 @@ def sim_trials(
                    "mount_error_mm": mount_error_mm, "mount_error_deg": mount_error_deg, "view_motion": view_motion,
                    "max_torque_ratio": None if cfg.max_torque_ratio == float("inf") else cfg.max_torque_ratio,
                    "T_hand_cam": None if T_hand_cam is None else [[round(float(v), 8) for v in row] for row in T_hand_cam],
-                   "code": _code_version()}
+                   "detector": detector, "segmenter": segmenter, "code": _code_version()}
     os.makedirs(out_dir, exist_ok=True)
     cluster = None
     if server is None:
         console.print("starting the local cluster ...")
-        cluster = LocalCluster(grasp=grasp, port=0, ephemeral=True,
+        cluster = LocalCluster(grasp=grasp, detector=detector, segmenter=segmenter, port=0, ephemeral=True,
                                env={"HF_HUB_OFFLINE": "1", "ANYPART_GRASP_RANKING": grasp_ranking}).start()
         server = cluster.address
     try:
@@ -200,9 +203,14 @@ def sim_trials(
             listed = client.list_backends()
             backend = next((b.name for b in listed if b.stage == "grasp"), grasp or "")
             stage_backends = {b.stage: b.name for b in listed}
+            for stage, want in (("detector", detector), ("segmenter", segmenter)):
+                if want and stage_backends.get(stage) != want:  # a --server cluster runs its own backends
+                    raise typer.BadParameter(f"the cluster's {stage} is {stage_backends.get(stage)!r}, not {want!r}",
+                                             param_hint=f"--{stage}")
             tag = "" if grasp_ranking == "auto" else f"_rank-{grasp_ranking}"
             tag += "_instructions" if instructions else ""
             tag += "_regrasp" if regrasp else ""
+            tag += "".join(f"_{k}-{v}" for k, v in (("det", detector), ("seg", segmenter)) if v)
             path = os.path.join(out_dir, f"trials_{backend}{tag}_{perception}_{protocol}_{noise.name}_{objects_tag}"
                                          f"_seed{seed}.jsonl")
             done = load_done(path, {**run_options, "grasp_backend": backend})
@@ -235,10 +243,12 @@ def sim_trials(
     if limit:
         summary["limit"] = limit  # the first N trials of the set
     summary["command"] = "anypart sim trials " + " ".join(sys.argv[3:])
-    if perception == "models" and "lite" in (stage_backends.get("detector"), stage_backends.get("segmenter")):
+    ours = any(str(stage_backends.get(k, "")).startswith("lite") for k in ("detector", "segmenter"))
+    if perception == "models" and ours:
         # which weights the cluster ran: its own answer (Describe), else the folder this process would load
         served = {b.stage: b.weights_sha256 for b in listed if getattr(b, "weights_sha256", "")}
         summary["lite_weights_sha256"] = served.get("detector") or served.get("segmenter") or _lite_weights_sha()
+        summary["weights_sha256"] = served  # each stage's own weights (lite-regions: a head file per stage)
     for scene, s in summary["by_scene"].items():
         t = Table(title=f"{scene}-object scenes ({backend}, perception {perception}, protocol {protocol}): "
                         f"{s['trials']} trials")

@@ -107,3 +107,25 @@ def train_objects(scenes: int = typer.Option(1600, help="randomised scenes whose
                      say=console.print, progress_factory=factory)
     print(json.dumps({k: card[k] for k in ("steps", "samples", "render_s", "train_s", "wall_s", "final_loss",
                                             "parameters", "calibration", "command")}))
+
+
+@app.command("regions-calibrate")
+def calibrate_regions(weights: str = typer.Argument(..., help="a weights folder with partnet.* and/or objnet.*"),
+                      part_scenes: int = typer.Option(250, help="calibration scenes of the part head"),
+                      object_scenes: int = typer.Option(200, help="calibration scenes of the object head"),
+                      quiet: bool = typer.Option(False, "--quiet")):
+    """Choose the lite-regions heads' NOT_FOUND thresholds again, on the saved weights, into their cards."""
+    import os
+
+    from anypart.lite.partnet import CARD_FILE, OBJECT_CARD_FILE
+    from anypart.train import objects, parts
+
+    say = (lambda *a: None) if quiet else console.print
+    out = {}
+    if os.path.exists(os.path.join(weights, CARD_FILE)):
+        out["parts"] = parts.recalibrate(weights, part_scenes, say=say)["calibration"]
+    if os.path.exists(os.path.join(weights, OBJECT_CARD_FILE)):
+        out["objects"] = objects.recalibrate(weights, object_scenes, say=say)["calibration"]
+    if not out:
+        raise typer.BadParameter(f"no {CARD_FILE} or {OBJECT_CARD_FILE} in {weights}", param_hint="WEIGHTS")
+    print(json.dumps(out))

@@ -12,7 +12,7 @@ from dataclasses import asdict, dataclass
 import torch
 from torch import nn
 
-MAX_REGIONS = 48  # regions scored per crop (the largest kept when a crop has more)
+MAX_REGIONS = 48  # regions scored per crop (the first in label order when a crop has more; the rest score 0)
 
 
 @dataclass(frozen=True)
@@ -173,12 +173,23 @@ class PartModel(HeadModel):
 
 
 class ObjectModel(HeadModel):
-    """The object head; ``detect(rgb, depth, prompt)`` -> [(box, probability)] per above-plane proposal and
-    whether the best passed the calibrated gate."""
+    """The object head; ``detect(proposals, prompt, dense)`` -> [(box, probability)] per above-plane proposal
+    and whether the best passed the calibrated gate. Its card names the dense lite weights it was trained to
+    read (``dense_weights_sha256``); :meth:`check_dense` refuses others."""
 
     files = (OBJECT_WEIGHTS_FILE, OBJECT_CARD_FILE)
     role = "detector"
     retrain = "anypart train objects"
+
+    def check_dense(self, sha256: str) -> None:
+        """FailedPrecondition unless ``sha256`` is the dense lite weights' hash the head was trained on."""
+        from anypart.errors import FailedPrecondition
+
+        want = self.card.get("dense_weights_sha256")
+        if want and want != sha256:
+            raise FailedPrecondition(f"the lite-regions object head was trained on dense lite weights {want[:12]}, "
+                                     f"these are {sha256[:12]}: retrain with `anypart train objects`",
+                                     reason="WEIGHTS_MISMATCH")
 
     def detect(self, proposals, prompt: str, dense=None):
         """``dense``: the dense lite network's detector map for the prompt (a feature; None: zeros)."""

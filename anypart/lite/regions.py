@@ -53,8 +53,9 @@ def _resize(rgb: np.ndarray, depth: np.ndarray | None):
 
 def object_mask(d: np.ndarray, rng: np.random.Generator | None = None, iters: int = 40) -> np.ndarray:
     """Pixels standing above the plane fitted (RANSAC on 1/depth, linear in pixel coordinates for any plane)
-    to the crop's border ring, the component nearest the centre kept with every component overlapping the
-    crop's middle half; all valid pixels when no plane fits (the object fills the crop)."""
+    to the crop's border ring: every component overlapping the crop's middle half (at least 8 pixels), else the
+    largest; all valid pixels when no plane fits (the object fills the crop); none when a plane fits and
+    nothing stands above it."""
     import cv2
 
     s = d.shape[0]
@@ -85,7 +86,7 @@ def object_mask(d: np.ndarray, rng: np.random.Generator | None = None, iters: in
             fg = valid & (d < z_plane - PLANE_TOL_M)
     n, lab, stats, _ = cv2.connectedComponentsWithStats(fg.astype(np.uint8), connectivity=8)
     if n <= 1:
-        return valid if valid.any() else np.ones_like(valid)
+        return fg  # a plane and nothing on it: no object (no regions, the part is not found)
     q0, q1 = s // 4, s - s // 4
     mid = set(np.unique(lab[q0:q1, q0:q1])) - {0}
     keep = [k for k in mid if stats[k][4] >= 8] or [1 + int(np.argmax(stats[1:, 4]))]
@@ -124,7 +125,8 @@ def propose(rgb: np.ndarray, depth: np.ndarray | None, seed: int = 0) -> Regions
                         lab_img[rows, cols] * W_COLOUR], 1).astype(np.float32)
     k = int(max(1, min(N_REGIONS, len(rows) // MIN_REGION_PX)))
     lab = _kmeans(X, k, KMEANS_ITERS, seed) if k > 1 else np.zeros(len(rows), int)
-    # split clusters that fall apart in the image into connected pieces (a cluster spanning both handles)
+    # split clusters that fall apart in the image into connected pieces (a cluster spanning both handles);
+    # pieces under 3 pixels stay unlabelled (-1: never pasted)
     labels = -np.ones((s, s), int)
     nxt = 0
     for j in range(k):
@@ -139,7 +141,6 @@ def propose(rgb: np.ndarray, depth: np.ndarray | None, seed: int = 0) -> Regions
             if piece.sum() >= 3:
                 labels[piece] = nxt
                 nxt += 1
-    labels[obj & (labels < 0)] = -1
     feats = region_features(labels, obj, d, lab_img, nxt)
     return Regions(labels, feats, obj)
 
@@ -156,10 +157,10 @@ def region_features(labels: np.ndarray, obj: np.ndarray, d: np.ndarray, lab_img:
     spread; 11 depth spread inside the region, metres; 12 share of its pixels without depth; 13-15 Lab colour
     minus the object's mean; 16 colour distance to the object's mean; 17 share of the object with a colour
     near this region's; 18 distance of the centroid to the object's centre, in half major extents; 19 the
-    object's elongation (minor over major extent); 20 the object's share of the crop; 21 fraction of the
-    region's outline on the object's outline; 22 fraction of the object's pixels nearer the camera than the
-    region's mean; 23-24 the region's mean depth gradient across x / y, metres per pixel x 100; 25 how
-    convex the object is around the region (share of its convex-hull deficit near the region); 26-29 against
+    object's elongation (minor over major extent); 20 the object's share of the crop; 21 share of the region's
+    pixels on the object's outline; 22 fraction of the object's pixels nearer the camera than the region's
+    mean; 23-24 the region's mean depth gradient across x / y, metres per pixel x 100 (raw depth: holes and
+    edges included); 25 share of the region's pixels near the object's convex-hull deficit; 26-29 against
     its neighbours (regions it shares an outline with, weighted by the length shared): depth minus theirs,
     metres (clipped to +-0.1), colour distance to theirs, its pixel count over theirs (log), the number of
     neighbours over 8."""

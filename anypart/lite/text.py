@@ -47,6 +47,7 @@ class TextEncoder:
         self.torch = torch
         self._cache: OrderedDict[str, np.ndarray] = OrderedDict()
         self._lock = threading.Lock()
+        self._model_lock = threading.Lock()  # one tokenizer and model call at a time (shared by every head)
 
     def _embed(self, texts: list[str]) -> np.ndarray:
         torch = self.torch
@@ -64,7 +65,8 @@ class TextEncoder:
             found = {k: self._cache[k] for k in keys if k in self._cache}
         missing = sorted(set(keys) - set(found))
         if missing:
-            found.update(zip(missing, self._embed(missing)))
+            with self._model_lock:
+                found.update(zip(missing, self._embed(missing)))
         with self._lock:  # most recently used last; the oldest leave beyond MAX_CACHE
             for k in dict.fromkeys(keys):
                 self._cache[k] = found[k]

@@ -40,11 +40,13 @@ class LiteRegionsDetector(DetectorBackend):
     def weights_present(self) -> bool:
         from anypart.lite.partnet import OBJECT_CARD_FILE, OBJECT_WEIGHTS_FILE, weights_present
 
-        return weights_present(self.options.get("local_dir"), (OBJECT_WEIGHTS_FILE, OBJECT_CARD_FILE))
+        return (weights_present(self.options.get("local_dir"), (OBJECT_WEIGHTS_FILE, OBJECT_CARD_FILE))
+                and lite.weights_present(self.options.get("local_dir")))
 
     def load(self) -> None:
         self.model = shared_object_model(self.options.get("local_dir"), self.threads)
         self.dense = lite.shared_model(self.options.get("local_dir"), self.threads)  # one of the head's inputs
+        self.model.check_dense(self.dense.sha256)
         self.loaded = True
 
     def warmup(self) -> None:
@@ -80,7 +82,7 @@ class LiteRegionsDetector(DetectorBackend):
 
         d = super().describe()
         if self.loaded:
-            d["weights_sha256"] = self.model.sha256
+            d["weights_sha256"] = self.model.sha256  # the object head's (its card names the dense weights')
         elif self.weights_present():
             d["weights_sha256"] = weights_sha256(self.options.get("local_dir"), OBJECT_WEIGHTS_FILE)
         return d
