@@ -258,9 +258,8 @@ def test_colour_words_match_the_proposal_of_that_colour():
     assert f[red, c + 3] > 0.5 and f[1 - red, c + 3] < 0.01 and f[red, c + 5] > 0.9
 
 
-def test_the_region_detector_needs_depth_and_gates_on_its_calibrated_score():
+def test_the_region_detector_gates_on_its_calibrated_score_and_needs_depth_for_proposals():
     from anypart.detector.registry import DETECTOR_BACKENDS
-    from anypart.errors import InvalidArgument
 
     class Stub:  # the head answers fixed probabilities: the red block 0.9, the blue one 0.3
         def __init__(self, min_score):
@@ -273,11 +272,19 @@ def test_the_region_detector_needs_depth_and_gates_on_its_calibrated_score():
 
     rgb, d = _frame()
     det = DETECTOR_BACKENDS.create("lite-regions")
-    with pytest.raises(InvalidArgument) as e:
-        det.detect(rgb, ["red mug"])
-    assert e.value.violations[0][0] == "depth"
-    det.dense = type("Dense", (), {"config": type("C", (), {"det_size": (48, 64), "depth_clip_m": 0.5})(),
-                                   "predict": lambda self, role, x, prompts: np.zeros((len(prompts), 48, 64))})()
+
+    class Dense:  # the dense network: a confident blob on the blue block only
+        config = type("C", (), {"det_size": (48, 64), "depth_clip_m": 0.5})()
+        calibration = {"detector_min_score": 0.5, "segmenter_min_score": 0.5}
+
+        def predict(self, role, x, prompts):
+            p = np.zeros((len(prompts), 48, 64), np.float32)
+            p[:, 31:38, 41:45] = 0.9
+            return p
+
+    det.dense = Dense()
+    (dense_box,) = det.detect(rgb, ["red mug"])  # without depth: the dense network's box alone
+    assert dense_box.box[0] == pytest.approx(410, abs=15) and 0.5 < dense_box.score <= 0.9  # not a guess
     det.model = Stub(0.6)
     (box,) = det.detect(rgb, ["red mug"], d)  # the blue block stays below the gate
     assert box.score == pytest.approx(0.9) and box.box[0] == pytest.approx(100, abs=5)
@@ -301,3 +308,51 @@ def test_both_trainers_write_weights_and_cards_the_backends_load(tmp_path):
     rgb, d = _crop()
     mask, score, passed = pm.segment(rgb, d, "mug handle")
     assert mask.shape == (96, 96) and 0.0 <= score <= 1.0
+
+
+@pytest.fixture(scope="module")
+def two_object_frame():
+    """A blue mug and a green spatula on the table, seen by the wrist camera through the sensor model."""
+    from anypart.robot.depth_sensor import DepthNoise
+    from anypart.robot.objects import load_library
+    from anypart.robot.panda import PandaKinematics
+    from anypart.robot.sim import SimWorld
+    from anypart.robot.trials import DEFAULT_VIEWS, view_q
+
+    lib = {o.name: o for o in load_library()}
+    w = SimWorld()
+    try:
+        mug = w.add_object(lib["blue mug"], (0.52, 0.10), 0.6)
+        spatula = w.add_object(lib["green spatula"], (0.50, -0.12), 1.2)
+        w.settle(240)
+        w.reset_arm(view_q(PandaKinematics(), w.camera.T_hand_cam, *DEFAULT_VIEWS[0]))
+        f = w.capture()
+        f["depth"] = DepthNoise().apply(f["depth"], f["K"].fx, f["K"].fy, np.random.default_rng(0))
+        boxes = {}
+        for name, obj in (("mug", mug), ("spatula", spatula)):
+            rows, cols = np.nonzero(f["body"] == obj.body)
+            boxes[name] = (cols.min(), rows.min(), cols.max() + 1, rows.max() + 1)
+        f["boxes"] = boxes
+        return f
+    finally:
+        w.close()
+
+
+@weights
+@pytest.mark.slow
+def test_the_detector_returns_the_object_the_prompt_names_and_not_found_for_an_absent_one(two_object_frame):
+    from anypart.bench.vision import box_iou
+    from anypart.detection import detect
+    from anypart.detector.registry import DETECTOR_BACKENDS
+
+    d = DETECTOR_BACKENDS.create("lite-regions")
+    d.load()
+    f = two_object_frame
+    assert f["boxes"]["mug"] and f["boxes"]["spatula"]
+    for prompt, right, wrong in (("blue mug", "mug", "spatula"), ("spatula", "spatula", "mug"),
+                                 ("green spatula", "spatula", "mug")):
+        top = detect(d, f["rgb"], [prompt], 0.05, 0, f["depth"])[0]
+        assert box_iou(top.box, f["boxes"][right]) > 0.5 and box_iou(top.box, f["boxes"][wrong]) < 0.1, prompt
+    for absent in ("yellow screwdriver", "red mug"):  # an absent type; the right type in a wrong colour
+        got = detect(d, f["rgb"], [absent], 0.0, 0, f["depth"])
+        assert got and max(g.score for g in got) < 0.05, (absent, [g.score for g in got])

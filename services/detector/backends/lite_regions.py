@@ -6,7 +6,8 @@ their shape and size, and the dense lite network's map for the prompt on them) (
 Where the prompt's best proposal passes the weights' calibrated score, every proposal keeps its probability
 (the pipeline takes the best; two above the gate for one prompt are two candidates); otherwise the best one
 is returned as a guess scored at ``GUESS_SCALE`` of its probability (< 0.05: NOT_FOUND at the default
-threshold, with how close it came). It needs depth: proposals are what stands above the support plane.
+threshold, with how close it came). Proposals are what stands above the support plane: without depth the
+dense lite network answers alone (``lite``'s boxes).
 """
 from __future__ import annotations
 
@@ -15,7 +16,6 @@ import threading
 import numpy as np
 
 from anypart.detection import Detection, DetectorBackend
-from anypart.errors import InvalidArgument
 from anypart.lite import model as lite
 
 _SHARED: dict = {}
@@ -34,7 +34,7 @@ def shared_object_model(directory: str | None = None, threads: int | None = None
 
 class LiteRegionsDetector(DetectorBackend):
     default_model_id = "anypart/lite-regions"
-    uses_depth = True  # proposals stand on the depth; a request without it is INVALID_ARGUMENT (field "depth")
+    uses_depth = True  # proposals stand on the depth; a request without it gets the dense lite network's boxes
     preferred_threads = 1
 
     def weights_present(self) -> bool:
@@ -58,8 +58,7 @@ class LiteRegionsDetector(DetectorBackend):
         from anypart.lite.proposals import propose
 
         if depth is None:
-            raise InvalidArgument([("depth", "the lite-regions detector finds objects on the frame's depth: "
-                                             "send DetectRequest.depth")])
+            return self._dense_only(image, prompts)
         from anypart.lite.net import DETECTOR, prepare_input
 
         props = propose(image, depth)
@@ -76,6 +75,13 @@ class LiteRegionsDetector(DetectorBackend):
                 box, p = max(scored, key=lambda bp: bp[1])
                 out.append(Detection(box, lite.GUESS_SCALE * p, prompt))
         return out
+
+    def _dense_only(self, image: np.ndarray, prompts: list[str]) -> list[Detection]:
+        from anypart.detector.backends.lite import LiteDetector
+
+        d = LiteDetector(self.name, self.model_id, **self.options)
+        d.model, d.loaded = self.dense, True
+        return d.detect(image, prompts)
 
     def describe(self) -> dict:
         from anypart.lite.partnet import OBJECT_WEIGHTS_FILE, weights_sha256
