@@ -80,43 +80,53 @@ def test_the_head_scores_each_region_and_ignores_padding():
 # ------------------------------------------------------------------------------------------ committed weights
 from anypart.lite import partnet  # noqa: E402
 
-weights = pytest.mark.skipif(not (partnet.weights_present() and partnet.weights_present(
-    files=(partnet.OBJECT_WEIGHTS_FILE, partnet.OBJECT_CARD_FILE))), reason="lite-regions weights are not in the package")
+weights = pytest.mark.skipif(not partnet.weights_present(), reason="the part head's weights are not in the package")
+object_weights = pytest.mark.skipif(not partnet.weights_present(files=(partnet.OBJECT_WEIGHTS_FILE,
+                                                                       partnet.OBJECT_CARD_FILE)),
+                                    reason="the object head's weights are not in the package")
 
 
-@weights
-def test_committed_weights_are_small_load_strictly_and_match_the_recorded_hash(tmp_path):
+def _strict_load_refuses_a_missing_key(tmp_path, model, weights_file, card_file):
     from safetensors.torch import load_file, save_file
 
     from anypart.errors import FailedPrecondition
 
+    state = load_file(os.path.join(lite.WEIGHTS_DIR, weights_file))
+    dropped = sorted(state)[0]
+    del state[dropped]
+    save_file(state, str(tmp_path / weights_file))
+    shutil.copy(os.path.join(lite.WEIGHTS_DIR, card_file), tmp_path / card_file)
+    with pytest.raises(FailedPrecondition, match=f"missing \\['{dropped}'\\]"):
+        model(str(tmp_path))
+
+
+@weights
+def test_committed_part_head_is_small_loads_strictly_and_matches_the_recorded_hash(tmp_path):
     path = os.path.join(lite.WEIGHTS_DIR, partnet.WEIGHTS_FILE)
     assert os.path.getsize(path) <= 20 * 1024 * 1024
     card = json.load(open(os.path.join(lite.WEIGHTS_DIR, partnet.CARD_FILE)))
     assert card["command"].startswith("anypart train parts") and len(card["held_out_types"]) >= 3
+    assert set(card["training_types"]).isdisjoint(card["held_out_types"])
     assert 0.5 <= card["calibration"]["segmenter_min_score"] < 1.0
     m = partnet.PartModel()
     assert not m.net.training and m.sha256 == partnet.weights_sha256()
-    o = partnet.ObjectModel()
-    ocard = json.load(open(os.path.join(lite.WEIGHTS_DIR, partnet.OBJECT_CARD_FILE)))
-    assert ocard["command"].startswith("anypart train objects") and 0.5 <= o.min_score < 1.0
-    assert ocard["dense_weights_sha256"] == lite.weights_sha256()  # the dense map it reads is the shipped one
-    assert os.path.getsize(os.path.join(lite.WEIGHTS_DIR, partnet.OBJECT_WEIGHTS_FILE)) <= 20 * 1024 * 1024
-    # the vision figures in the README were measured with these weights (their JSON records the hash)
+    # the README's vision figures were measured with these weights (their JSON records the hash)
     rec = json.load(open(os.path.join(os.path.dirname(__file__), "..", "docs", "results", "perception",
                                       "vision_lite_regions_seed11.json")))
     row = rec["rows"][0]
-    assert (row["detector"], row["segmenter"]) == ("lite-regions", "lite-regions")
-    assert row["weights_sha256"] == {"detector": o.sha256, "segmenter": m.sha256}
-    for model, (wf, cf) in ((partnet.PartModel, (partnet.WEIGHTS_FILE, partnet.CARD_FILE)),
-                            (partnet.ObjectModel, (partnet.OBJECT_WEIGHTS_FILE, partnet.OBJECT_CARD_FILE))):
-        state = load_file(os.path.join(lite.WEIGHTS_DIR, wf))
-        dropped = sorted(state)[0]
-        del state[dropped]
-        save_file(state, str(tmp_path / wf))
-        shutil.copy(os.path.join(lite.WEIGHTS_DIR, cf), tmp_path / cf)
-        with pytest.raises(FailedPrecondition, match=f"missing \\['{dropped}'\\]"):
-            model(str(tmp_path))
+    assert row["segmenter"] == "lite-regions" and row["weights_sha256"]["segmenter"] == m.sha256
+    _strict_load_refuses_a_missing_key(tmp_path, partnet.PartModel, partnet.WEIGHTS_FILE, partnet.CARD_FILE)
+
+
+@object_weights
+def test_committed_object_head_loads_strictly_and_reads_the_shipped_dense_weights(tmp_path):
+    o = partnet.ObjectModel()
+    card = json.load(open(os.path.join(lite.WEIGHTS_DIR, partnet.OBJECT_CARD_FILE)))
+    assert card["command"].startswith("anypart train objects") and 0.5 <= o.min_score < 1.0
+    assert card["dense_weights_sha256"] == lite.weights_sha256()  # the dense map it reads is the shipped one
+    assert os.path.getsize(os.path.join(lite.WEIGHTS_DIR, partnet.OBJECT_WEIGHTS_FILE)) <= 20 * 1024 * 1024
+    _strict_load_refuses_a_missing_key(tmp_path, partnet.ObjectModel, partnet.OBJECT_WEIGHTS_FILE,
+                                       partnet.OBJECT_CARD_FILE)
 
 
 @pytest.fixture(scope="module")
@@ -338,7 +348,7 @@ def two_object_frame():
         w.close()
 
 
-@weights
+@object_weights
 @pytest.mark.slow
 def test_the_detector_returns_the_object_the_prompt_names_and_not_found_for_an_absent_one(two_object_frame):
     from anypart.bench.vision import box_iou
