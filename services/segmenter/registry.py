@@ -33,7 +33,11 @@ SEGMENTER_BACKENDS.register("synthetic", "anypart.segmenter.backends.synthetic:S
 
 
 def default_segmenter() -> str:
-    """clipseg when its weights are found offline, else lite (whose weights ship in the package)."""
+    """clipseg when its weights are found offline, else lite-regions (whose weights ship in the package; chosen
+    over lite by the seed-11 vision benchmark, held-out types included: docs/perception.md), else lite."""
+    from anypart.lite.partnet import weights_present
     from anypart.weights import resolve
 
-    return DEFAULT_SEGMENTER if resolve(DEFAULT_SEGMENTER, "CIDAS/clipseg-rd64-refined") is not None else "lite"
+    if resolve(DEFAULT_SEGMENTER, "CIDAS/clipseg-rd64-refined") is not None:
+        return DEFAULT_SEGMENTER
+    return "lite-regions" if weights_present() else "lite"
