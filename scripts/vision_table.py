@@ -11,8 +11,7 @@ import json
 import pathlib
 
 RESULTS = pathlib.Path(__file__).resolve().parent.parent / "docs" / "results" / "perception"
-FILES = [("vision_lite_regions_seed11.json", "lite-regions (this release)"),
-         ("vision_lite_regions_dense_detector_seed11.json", "lite detector + lite-regions segmenter"),
+FILES = [("vision_lite_regions_seed11.json", "lite detector + lite-regions part head (this release's default)"),
          ("vision_lite_dense_seed11_wrong_colour.json", "lite (dense, world-trained)"),
          ("vision_lite_previous_weights_seed11.json", "lite, previous weights (13 old types)")]
 
