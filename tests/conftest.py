@@ -59,3 +59,27 @@ def lite_cluster():
 @pytest.fixture
 def rng():
     return np.random.default_rng(0)
+
+
+@pytest.fixture(scope="module")
+def mug_frame():
+    """The blue mug seen by the wrist camera from the first default view, depth through the sensor model."""
+    from anypart.robot.depth_sensor import DepthNoise
+    from anypart.robot.objects import load_library
+    from anypart.robot.panda import PandaKinematics
+    from anypart.robot.sim import SimWorld
+    from anypart.robot.trials import DEFAULT_VIEWS, view_q
+
+    lib = {o.name: o for o in load_library()}
+    w = SimWorld()
+    try:
+        obj = w.add_object(lib["blue mug"], (0.5, 0.0), 0.6)
+        w.settle(240)
+        w.reset_arm(view_q(PandaKinematics(), w.camera.T_hand_cam, *DEFAULT_VIEWS[0]))
+        f = w.capture()
+        f["depth"] = DepthNoise().apply(f["depth"], f["K"].fx, f["K"].fy, np.random.default_rng(0))  # the sensor
+        f["gt_handle"] = w.part_mask(f, obj, "handle")
+        f["gt_mug"] = f["body"] == obj.body
+        return f
+    finally:
+        w.close()

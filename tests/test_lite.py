@@ -88,28 +88,6 @@ def test_trained_weights_segment_parts_that_random_weights_cannot(renders, rando
     assert bad_boxes < 0.7 and bad_random > 0.9
 
 
-@pytest.fixture(scope="module")
-def mug_frame():
-    from anypart.robot.depth_sensor import DepthNoise
-    from anypart.robot.objects import load_library
-    from anypart.robot.panda import PandaKinematics
-    from anypart.robot.sim import SimWorld
-    from anypart.robot.trials import DEFAULT_VIEWS, view_q
-
-    lib = {o.name: o for o in load_library()}
-    w = SimWorld()
-    try:
-        obj = w.add_object(lib["blue mug"], (0.5, 0.0), 0.6)
-        w.settle(240)
-        w.reset_arm(view_q(PandaKinematics(), w.camera.T_hand_cam, *DEFAULT_VIEWS[0]))
-        f = w.capture()
-        f["depth"] = DepthNoise().apply(f["depth"], f["K"].fx, f["K"].fy, np.random.default_rng(0))  # the sensor
-        f["gt_handle"] = w.part_mask(f, obj, "handle")
-        return f
-    finally:
-        w.close()
-
-
 @pytest.mark.slow
 def test_both_roles_over_grpc_and_not_found_with_the_best_score(lite_cluster, mug_frame):
     import grpc

@@ -203,30 +203,14 @@ def test_absent_parts_and_words_that_are_no_part_are_not_found_with_their_best_s
 
 
 @pytest.fixture(scope="module")
-def mug_frame_regions():
-    """The blue mug seen by the wrist camera through the sensor model, cropped to its true box (+5 %)."""
-    from anypart.robot.depth_sensor import DepthNoise
-    from anypart.robot.objects import load_library
-    from anypart.robot.panda import PandaKinematics
-    from anypart.robot.sim import SimWorld
-    from anypart.robot.trials import DEFAULT_VIEWS, view_q
-
-    lib = {o.name: o for o in load_library()}
-    w = SimWorld()
-    try:
-        obj = w.add_object(lib["blue mug"], (0.5, 0.0), 0.6)
-        w.settle(240)
-        w.reset_arm(view_q(PandaKinematics(), w.camera.T_hand_cam, *DEFAULT_VIEWS[0]))
-        f = w.capture()
-        depth = DepthNoise().apply(f["depth"], f["K"].fx, f["K"].fy, np.random.default_rng(0))
-        gt = w.part_mask(f, obj, "handle")
-        rows, cols = np.nonzero(f["body"] == obj.body)
-        pad_r, pad_c = int(0.025 * (np.ptp(rows) + 1)) + 1, int(0.025 * (np.ptp(cols) + 1)) + 1
-        r0, r1 = max(0, rows.min() - pad_r), rows.max() + 1 + pad_r
-        c0, c1 = max(0, cols.min() - pad_c), cols.max() + 1 + pad_c
-        return f["rgb"][r0:r1, c0:c1], depth[r0:r1, c0:c1], gt[r0:r1, c0:c1]
-    finally:
-        w.close()
+def mug_frame_regions(mug_frame):
+    """The blue mug's frame (conftest) cropped to its true box (+5 %)."""
+    f = mug_frame
+    rows, cols = np.nonzero(f["gt_mug"])
+    pad_r, pad_c = int(0.025 * (np.ptp(rows) + 1)) + 1, int(0.025 * (np.ptp(cols) + 1)) + 1
+    r0, r1 = max(0, rows.min() - pad_r), rows.max() + 1 + pad_r
+    c0, c1 = max(0, cols.min() - pad_c), cols.max() + 1 + pad_c
+    return f["rgb"][r0:r1, c0:c1], f["depth"][r0:r1, c0:c1], f["gt_handle"][r0:r1, c0:c1]
 
 
 # ------------------------------------------------------------------------------------------ object proposals

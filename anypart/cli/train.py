@@ -10,6 +10,14 @@ from anypart.cli._common import console, progress
 app = typer.Typer(no_args_is_help=True, help="Train the models that run here.")
 
 
+def _task_factory(prog):
+    """progress_factory for the trainers: one task per phase (rendering, training) on the rich progress bar."""
+    def factory(what, total):
+        task = prog.add_task(what, total=total)
+        return lambda done: prog.update(task, completed=done)
+    return factory
+
+
 @app.command("lite")
 def train_lite(scenes: int = typer.Option(1500, help="randomised scenes to render (1-2 views each)"),
                steps: int = typer.Option(1800, help="optimiser steps (about 1.2 s each on 2 CPU cores)"),
@@ -26,10 +34,7 @@ def train_lite(scenes: int = typer.Option(1500, help="randomised scenes to rende
     from anypart.train.lite import train
 
     with progress(quiet, every=100) as prog:
-        def factory(what, total):
-            task = prog.add_task(what, total=total)
-            return lambda done: prog.update(task, completed=done)
-
+        factory = _task_factory(prog)
         card = train(out_dir, scenes, steps, seed, threads=threads, say=console.print,
                      progress_factory=factory, calibration_scenes=calibration_scenes,
                      size=size, device=device)
@@ -74,10 +79,7 @@ def train_parts(scenes: int = typer.Option(3200, help="randomised scenes whose o
     from anypart.train.parts import train
 
     with progress(quiet, every=100) as prog:
-        def factory(what, total):
-            task = prog.add_task(what, total=total)
-            return lambda done: prog.update(task, completed=done)
-
+        factory = _task_factory(prog)
         card = train(out_dir, scenes, steps, seed, threads=threads, calibration_scenes=calibration_scenes,
                      say=console.print, progress_factory=factory, hidden=hidden)
     print(json.dumps({k: card[k] for k in ("steps", "samples", "render_s", "train_s", "wall_s", "final_loss",
@@ -99,10 +101,7 @@ def train_objects(scenes: int = typer.Option(1600, help="randomised scenes whose
     from anypart.train.objects import train
 
     with progress(quiet, every=100) as prog:
-        def factory(what, total):
-            task = prog.add_task(what, total=total)
-            return lambda done: prog.update(task, completed=done)
-
+        factory = _task_factory(prog)
         card = train(out_dir, scenes, steps, seed, threads=threads, calibration_scenes=calibration_scenes,
                      say=console.print, progress_factory=factory)
     print(json.dumps({k: card[k] for k in ("steps", "samples", "render_s", "train_s", "wall_s", "final_loss",

@@ -46,16 +46,11 @@ def colour_words(prompt: str) -> list[str]:
     return ["grey" if w == "gray" else w for w in prompt.lower().split() if w in COLOUR_RGB]
 
 
-def above_plane(depth: np.ndarray, rng: np.random.Generator | None = None, iters: int = 60) -> np.ndarray | None:
-    """FG_SIZE boolean map of pixels standing above the dominant plane of the depth image (None: no plane)."""
-    import cv2
-
-    d = cv2.resize(np.asarray(depth, np.float32), FG_SIZE[::-1], interpolation=cv2.INTER_NEAREST)
-    valid = d > 0
-    if valid.sum() < 50:
-        return None
-    rng = rng or np.random.default_rng(0)
-    rows, cols = np.nonzero(valid)
+def fit_inverse_depth_plane(d: np.ndarray, rows: np.ndarray, cols: np.ndarray, tol_m: float,
+                            rng: np.random.Generator, iters: int):
+    """RANSAC of a plane to the depth at (rows, cols): 1/depth is linear in the pixel coordinates for any plane,
+    so no intrinsics are needed. Returns (coefficients of 1/z = a col + b row + c, inliers within tol_m / 2) or
+    (None, -1)."""
     inv = 1.0 / d[rows, cols]
     A = np.stack([cols, rows, np.ones_like(cols)], 1).astype(np.float64)
     best, best_n = None, -1
@@ -66,10 +61,23 @@ def above_plane(depth: np.ndarray, rng: np.random.Generator | None = None, iters
         except np.linalg.LinAlgError:
             continue
         z_pred = 1.0 / np.maximum(A @ coef, 1e-6)
-        n = int((np.abs(z_pred - d[rows, cols]) < PLANE_TOL_M / 2).sum())
+        n = int((np.abs(z_pred - d[rows, cols]) < tol_m / 2).sum())
         if n > best_n:
             best, best_n = coef, n
-    if best is None or best_n < 0.2 * len(inv):
+    return best, best_n
+
+
+def above_plane(depth: np.ndarray, rng: np.random.Generator | None = None, iters: int = 60) -> np.ndarray | None:
+    """FG_SIZE boolean map of pixels standing above the dominant plane of the depth image (None: no plane)."""
+    import cv2
+
+    d = cv2.resize(np.asarray(depth, np.float32), FG_SIZE[::-1], interpolation=cv2.INTER_NEAREST)
+    valid = d > 0
+    if valid.sum() < 50:
+        return None
+    rows, cols = np.nonzero(valid)
+    best, best_n = fit_inverse_depth_plane(d, rows, cols, PLANE_TOL_M, rng or np.random.default_rng(0), iters)
+    if best is None or best_n < 0.2 * len(rows):
         return None
     cc, rr = np.meshgrid(np.arange(FG_SIZE[1]), np.arange(FG_SIZE[0]))
     z_plane = 1.0 / np.maximum(best[0] * cc + best[1] * rr + best[2], 1e-6)

@@ -67,20 +67,10 @@ def object_mask(d: np.ndarray, rng: np.random.Generator | None = None, iters: in
     rows, cols = np.nonzero(ring & valid)
     fg = valid.copy()
     if len(rows) >= 12:
-        rng = rng or np.random.default_rng(0)
-        inv = 1.0 / d[rows, cols]
-        A = np.stack([cols, rows, np.ones_like(cols)], 1).astype(np.float64)
-        best, best_n = None, -1
-        for _ in range(iters):
-            pick = rng.choice(len(inv), 3, replace=False)
-            try:
-                coef = np.linalg.solve(A[pick], inv[pick])
-            except np.linalg.LinAlgError:
-                continue
-            n = int((np.abs(1.0 / np.maximum(A @ coef, 1e-6) - d[rows, cols]) < PLANE_TOL_M / 2).sum())
-            if n > best_n:
-                best, best_n = coef, n
-        if best is not None and best_n >= 0.4 * len(inv):
+        from anypart.lite.proposals import fit_inverse_depth_plane
+
+        best, best_n = fit_inverse_depth_plane(d, rows, cols, PLANE_TOL_M, rng or np.random.default_rng(0), iters)
+        if best is not None and best_n >= 0.4 * len(rows):
             cc, rr = np.meshgrid(np.arange(s), np.arange(s))
             z_plane = 1.0 / np.maximum(best[0] * cc + best[1] * rr + best[2], 1e-6)
             fg = valid & (d < z_plane - PLANE_TOL_M)

@@ -11,8 +11,6 @@ turn, so each one's prompt is the others' negative.
 """
 from __future__ import annotations
 
-import json
-import os
 import tempfile
 import time
 
@@ -158,17 +156,9 @@ def train(out_dir: str, n_scenes: int = 1600, steps: int = 4000, seed: int = 0, 
 def recalibrate(out_dir: str, calibration_scenes: int = 200, say=print) -> dict:
     """Choose the object head's NOT_FOUND threshold on frames of its card's seed + CALIBRATION_SEED_OFFSET, with the
     weights as saved (float16) and served; the card (returned) gets it, and the dense weights' hash it reads."""
-    from anypart.lite.model import weights_sha256 as dense_sha256
     from anypart.lite.partnet import OBJECT_CARD_FILE, ObjectModel
-    from anypart.train.parts import calibrate
+    from anypart.train.parts import recalibrate_head
 
-    model = ObjectModel(out_dir)
-    cal_seed = int(model.card.get("seed", 0)) + CALIBRATION_SEED_OFFSET
-    cal = calibrate(model.net, build_samples(render_frames(calibration_scenes, cal_seed), cal_seed), say=say,
-                    role="detector")
-    cal.update({"seed": cal_seed, "scenes": calibration_scenes})
-    card = {**model.card, "calibration": cal}
-    card.setdefault("dense_weights_sha256", dense_sha256())
-    with open(os.path.join(out_dir, OBJECT_CARD_FILE), "w") as f:
-        json.dump(card, f, indent=1)
-    return card
+    return recalibrate_head(out_dir, ObjectModel, OBJECT_CARD_FILE,
+                            lambda n, sd: build_samples(render_frames(n, sd), sd), calibration_scenes, "detector",
+                            CALIBRATION_SEED_OFFSET, say)

@@ -54,20 +54,11 @@ def render_crops(n_scenes: int, seed: int, types: list[str] | None = None, progr
     return out
 
 
-def _prompt(rng, type_: str, part: str, part_only: float = 0.2) -> str:
-    syn = part_names(part)
-    word = syn[int(rng.integers(len(syn)))]
-    if rng.random() < part_only:
-        return word
-    names = type_names(type_)
-    return f"{names[int(rng.integers(len(names)))]} {word}"
-
-
 def build_samples(crops: list[tuple], seed: int) -> dict:
     """Regions of every crop and the prompt samples on them (arrays padded to MAX_REGIONS)."""
     from anypart.lite.partnet import MAX_REGIONS
     from anypart.robot.objects.families import FAMILIES
-    from anypart.train.lite import trained_part_words
+    from anypart.train.lite import part_prompt, trained_part_words
 
     rng = np.random.default_rng(seed)
     n = len(crops)
@@ -85,14 +76,14 @@ def build_samples(crops: list[tuple], seed: int) -> dict:
             t = np.zeros(MAX_REGIONS, np.float32)
             t[:k] = [m[reg.labels == j].mean() if cnt[j] else 0.0 for j in range(k)]
             for _ in range(PROMPTS_PER_PART):
-                crop_of.append(i), prompts.append(_prompt(rng, type_, part)), targets.append(t), kinds.append("present")
+                crop_of.append(i), prompts.append(part_prompt(rng, type_, part)), targets.append(t), kinds.append("present")
         own = set(FAMILIES[type_].parts)
         own_words = {w for q in own for w in part_names(q)}
         foreign = [q for q in words if q not in own and not own_words & set(part_names(q))]
         zero = np.zeros(MAX_REGIONS, np.float32)
         if foreign and rng.random() < NEG_PART:
             q = foreign[int(rng.integers(len(foreign)))]
-            crop_of.append(i), prompts.append(_prompt(rng, type_, q)), targets.append(zero), kinds.append("absent part")
+            crop_of.append(i), prompts.append(part_prompt(rng, type_, q)), targets.append(zero), kinds.append("absent part")
         if rng.random() < NEG_NOT_PART:
             w = NOT_PART_WORDS[int(rng.integers(len(NOT_PART_WORDS)))]
             crop_of.append(i), prompts.append(f"{type_names(type_)[0]} {w}"), targets.append(zero)
@@ -242,11 +233,19 @@ def recalibrate(out_dir: str, calibration_scenes: int = 250, say=print) -> dict:
     weights as saved (float16) and served; the card (returned) gets it."""
     from anypart.lite.partnet import CARD_FILE, PartModel
 
-    model = PartModel(out_dir)
-    cal_seed = int(model.card.get("seed", 0)) + CALIBRATION_SEED_OFFSET
-    cal = calibrate(model.net, build_samples(render_crops(calibration_scenes, cal_seed), cal_seed), say=say)
-    cal.update({"seed": cal_seed, "scenes": calibration_scenes})
+    return recalibrate_head(out_dir, PartModel, CARD_FILE, lambda n, sd: build_samples(render_crops(n, sd), sd),
+                            calibration_scenes, "segmenter", CALIBRATION_SEED_OFFSET, say)
+
+
+def recalibrate_head(out_dir: str, model_cls, card_file: str, samples_of, scenes: int, role: str, offset: int,
+                     say=print) -> dict:
+    """A head's NOT_FOUND threshold chosen on ``samples_of(scenes, card seed + offset)`` with its saved weights
+    (as served), written into its card; returns the card."""
+    model = model_cls(out_dir)
+    cal_seed = int(model.card.get("seed", 0)) + offset
+    cal = calibrate(model.net, samples_of(scenes, cal_seed), say=say, role=role)
+    cal.update({"seed": cal_seed, "scenes": scenes})
     card = {**model.card, "calibration": cal}
-    with open(os.path.join(out_dir, CARD_FILE), "w") as f:
+    with open(os.path.join(out_dir, card_file), "w") as f:
         json.dump(card, f, indent=1)
     return card
