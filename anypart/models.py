@@ -33,6 +33,11 @@ def download(name: str, local_dir: str | None = None) -> str:
             if entry.mock:
                 return f"{name!r} is a mock: it runs no model and needs no download"
             if entry.model_id.startswith("anypart/"):
+                missing = [r.stage for r in (DETECTOR_BACKENDS, SEGMENTER_BACKENDS)
+                           if name in r.names() and not r.create(name).weights_present()]
+                if missing:  # trained here, never downloaded: say how to train it
+                    return (f"{name!r}: its {' and '.join(missing)} weights are trained here, not downloaded, and are "
+                            f"not in this package yet (anypart train objects / parts --out-dir anypart/lite/weights)")
                 return f"{name!r}: its weights ship inside the anypart package; nothing to download"
             model_id = entry.model_id
             if "/" not in model_id or name.startswith("vlpart"):
