@@ -43,6 +43,10 @@ ARCHS = {
     "sam2.1-hiera-t": ("segmenter", ["grounded-sam2"]),
     "lite-detector": ("detector", ["lite"]),  # ours: the network with its committed config, both roles
     "lite-segmenter": ("segmenter", ["lite"]),
+    # ours: the regions or proposals of a synthetic RGB-D input and the head (the object head also reads the lite
+    # detector's map: its row adds lite-detector's time)
+    "lite-regions-segmenter": ("segmenter", ["lite-regions"]),
+    "lite-regions-detector": ("detector", ["lite-regions"]),
 }
 # grounded-sam* run a detector on the crop before SAM: its time is added to theirs (its default detector)
 SEGMENTER_DETECTOR = {"grounded-sam": "owlv2-b16", "grounded-sam2": "owlv2-b16"}
@@ -110,6 +114,8 @@ def _build(arch: str):
         m = SamModel(SamConfig()) if arch == "sam-vit-b" else Sam2Model(Sam2Config())
         return m, {"pixel_values": torch.rand(1, 3, 1024, 1024),
                    "input_boxes": torch.tensor([[[200.0, 300.0, 600.0, 700.0]]]), "multimask_output": False}
+    if arch.startswith("lite-regions-"):
+        return _regions_model(arch == "lite-regions-detector")
     if arch.startswith("lite-"):  # the text embedding is computed once per prompt and cached: not timed
         import json as _json
 
@@ -123,6 +129,38 @@ def _build(arch: str):
         return LiteNet(cfg).eval(), {"x": torch.rand(1, 5, h, w), "text": torch.rand(1, cfg.text_dim),
                                      "role": torch.tensor([DETECTOR if det else SEGMENTER])}
     raise KeyError(arch)
+
+
+def _regions_model(detector: bool):
+    """lite-regions as one timed call: proposals (or regions) of a synthetic RGB-D input, then the head with the
+    committed card's config (random weights); the prompt embedding is cached in service and not timed."""
+    import torch
+
+    from anypart.lite import proposals, regions
+    from anypart.lite.partnet import PartNet, PartNetConfig
+
+    class Timed(torch.nn.Module):
+        def __init__(self):
+            super().__init__()
+            n = proposals.N_OBJECT_FEATURES if detector else regions.N_FEATURES
+            self.head = PartNet(PartNetConfig(n_features=n, hidden=128))
+
+        def forward(self, rgb, depth, text):
+            if detector:
+                p = proposals.propose(rgb, depth)
+                f = proposals.prompt_features(p, "red mug", None)
+            else:
+                f = regions.propose(rgb, depth).features
+            x = torch.from_numpy(f)[None]
+            return self.head(x, torch.ones(x.shape[:2], dtype=torch.bool), text)
+
+    size = (480, 640) if detector else (160, 200)
+    d = np.full(size, 0.6, np.float32)
+    rgb = np.full(size + (3,), 150, np.uint8)
+    h, w = size
+    d[h // 4:3 * h // 4, w // 4:w // 2], rgb[h // 4:3 * h // 4, w // 4:w // 2] = 0.5, (200, 30, 30)
+    d[h // 3:2 * h // 3, w // 2:w // 2 + w // 10], rgb[h // 3:2 * h // 3, w // 2:w // 2 + w // 10] = 0.52, (30, 40, 200)
+    return Timed().eval(), {"rgb": rgb, "depth": d, "text": torch.rand(1, 384)}
 
 
 def measure(arch: str, repeats: int = 3, threads: int = 2) -> dict:
