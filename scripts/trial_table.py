@@ -22,7 +22,11 @@ def row(s: dict) -> str:
     said = " (instructions)" if s.get("run", {}).get("instructions") else ""
     said += " + re-grasp" if s.get("run", {}).get("regrasp") else ""
     sha = s.get("lite_weights_sha256", "")
-    said += f" `{sha[:8]}`" if sha and s.get("perception") == "models" else ""
+    seg = s.get("backends", {}).get("segmenter", "")
+    if s.get("perception") == "models" and seg and seg != "lite":  # a segmenter other than the dense lite: named
+        said += f" `{sha[:8]}` + {seg} `{s.get('weights_sha256', {}).get('segmenter', '')[:8]}`"
+    else:
+        said += f" `{sha[:8]}`" if sha and s.get("perception") == "models" else ""
     return (f"| {s.get('code', '')} | {s['grasp_backend']} | {s['perception']}{said} | {s['protocol']} | "
             f"{s['objects']} | {s['trials']} | **{pct(s['success_rate'])}**"
             f"{(' (first try ' + pct(s['success_rate_first_try']) + ')') if 'success_rate_first_try' in s else ''} | {grp('trained')} | {grp('held-out')} | "
