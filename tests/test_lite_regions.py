@@ -50,6 +50,14 @@ def test_without_depth_or_plane_the_whole_crop_is_the_object():
     assert flat.n == 0 and not flat.object_mask.any() and flat.features.shape == (0, R.N_FEATURES)
 
 
+def test_a_crop_of_noise_costs_a_bounded_number_of_regions():
+    rng = np.random.default_rng(0)
+    rgb = rng.integers(0, 255, (300, 300, 3)).astype(np.uint8)  # any size: analysed at WORK_SIZE
+    d = (0.5 + 0.1 * rng.random((300, 300))).astype(np.float32)
+    r = R.propose(rgb, d)
+    assert 0 < r.n <= R.MAX_PIECES and r.labels.max() == r.n - 1 and np.isfinite(r.features).all()
+
+
 def test_paste_returns_the_union_of_accepted_regions_at_the_crop_size():
     rgb, d = _crop()
     r = R.propose(rgb, d)

@@ -23,6 +23,9 @@ PLANE_TOL_M = 0.006  # a pixel nearer than the border ring's plane by more than 
 RING_PX = 4  # width of the crop's border ring whose depth the support plane is fitted to, pixels
 N_REGIONS = 20  # k-means clusters per object (fewer for a small object: one per MIN_REGION_PX pixels)
 MIN_REGION_PX = 24  # a region holds at least about this many pixels on average
+# at most this many connected pieces are kept (the largest, in their order): a noisy or hostile crop falls apart
+# into hundreds of pieces and each costs feature work; the development crops had at most 57
+MAX_PIECES = 64
 KMEANS_ITERS = 8
 # k-means feature weights: image position (per crop side), depth (per metre), colour (Lab, per unit)
 W_POS, W_DEPTH, W_COLOUR = 1.0, 6.0, 0.6
@@ -131,6 +134,13 @@ def propose(rgb: np.ndarray, depth: np.ndarray | None, seed: int = 0) -> Regions
             if piece.sum() >= 3:
                 labels[piece] = nxt
                 nxt += 1
+    if nxt > MAX_PIECES:  # the largest pieces keep their order; the rest are unlabelled
+        sizes = np.bincount(labels[labels >= 0], minlength=nxt)
+        keep = np.zeros(nxt, bool)
+        keep[np.argsort(-sizes, kind="stable")[:MAX_PIECES]] = True
+        new = np.where(keep, np.cumsum(keep) - 1, -1)
+        labels = np.where(labels >= 0, new[np.maximum(labels, 0)], -1)
+        nxt = MAX_PIECES
     feats = region_features(labels, obj, d, lab_img, nxt)
     return Regions(labels, feats, obj)
 
