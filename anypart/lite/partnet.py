@@ -7,6 +7,7 @@ its product with the region's code). Output: one logit per region (padding ignor
 """
 from __future__ import annotations
 
+import threading
 from dataclasses import asdict, dataclass
 
 import torch
@@ -199,3 +200,18 @@ class ObjectModel(HeadModel):
         best = float(p.max()) if len(p) else 0.0
         return [(tuple(float(v) for v in proposals.boxes[i]), float(p[i])) for i in range(proposals.n)], \
             bool(best >= self.min_score and best > 0.0)
+
+
+_SHARED: dict = {}
+_SHARED_LOCK = threading.Lock()
+
+
+def shared_head(model_cls, directory: str | None = None, threads: int | None = None):
+    """One loaded head of a kind (PartModel, ObjectModel) per weights folder and process."""
+    from anypart.lite.model import weights_dir
+
+    key = (model_cls.__name__, weights_dir(directory))
+    with _SHARED_LOCK:
+        if key not in _SHARED:
+            _SHARED[key] = model_cls(key[1], threads)
+        return _SHARED[key]

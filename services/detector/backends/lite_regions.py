@@ -11,26 +11,10 @@ dense lite network answers alone (``lite``'s boxes).
 """
 from __future__ import annotations
 
-import threading
-
 import numpy as np
 
 from anypart.detection import Detection, DetectorBackend
 from anypart.lite import model as lite
-
-_SHARED: dict = {}
-_SHARED_LOCK = threading.Lock()
-
-
-def shared_object_model(directory: str | None = None, threads: int | None = None):
-    from anypart.lite.partnet import ObjectModel
-
-    d = lite.weights_dir(directory)
-    with _SHARED_LOCK:
-        if d not in _SHARED:
-            _SHARED[d] = ObjectModel(d, threads)
-        return _SHARED[d]
-
 
 class LiteRegionsDetector(DetectorBackend):
     default_model_id = "anypart/lite-regions"
@@ -44,7 +28,9 @@ class LiteRegionsDetector(DetectorBackend):
                 and lite.weights_present(self.options.get("local_dir")))
 
     def load(self) -> None:
-        self.model = shared_object_model(self.options.get("local_dir"), self.threads)
+        from anypart.lite.partnet import ObjectModel, shared_head
+
+        self.model = shared_head(ObjectModel, self.options.get("local_dir"), self.threads)
         self.dense = lite.shared_model(self.options.get("local_dir"), self.threads)  # one of the head's inputs
         self.model.check_dense(self.dense.sha256)
         self.loaded = True

@@ -6,28 +6,11 @@ score; below it the mask is empty (PART_NOT_FOUND) and the score a guess's (< 0.
 """
 from __future__ import annotations
 
-import threading
-
 import numpy as np
 
 from anypart.lite import model as lite
 from anypart.lite.text import without_colours
 from anypart.segmenter.base import SegmenterBackend
-
-_SHARED: dict = {}
-_SHARED_LOCK = threading.Lock()
-
-
-def shared_part_model(directory: str | None = None, threads: int | None = None):
-    """One PartModel per weights folder and process."""
-    from anypart.lite.partnet import PartModel
-
-    d = lite.weights_dir(directory)
-    with _SHARED_LOCK:
-        if d not in _SHARED:
-            _SHARED[d] = PartModel(d, threads)
-        return _SHARED[d]
-
 
 class LiteRegionsSegmenter(SegmenterBackend):
     default_model_id = "anypart/lite-regions"
@@ -40,7 +23,9 @@ class LiteRegionsSegmenter(SegmenterBackend):
         return weights_present(self.options.get("local_dir"))
 
     def load(self) -> None:
-        self.model = shared_part_model(self.options.get("local_dir"), self.threads)
+        from anypart.lite.partnet import PartModel, shared_head
+
+        self.model = shared_head(PartModel, self.options.get("local_dir"), self.threads)
         self.loaded = True
 
     def warmup(self) -> None:
