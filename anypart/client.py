@@ -20,6 +20,7 @@ from anypart.codec import decode_mask, encode_depth, encode_image, encode_intrin
 from anypart.geometry import Intrinsics
 from anypart.errors import from_rpc_error
 from anypart.grasps import GraspSet, from_proto
+from anypart.options import DEFAULT_TOP_K, GraspOptions
 from anypart.serving.config import DEFAULT_MAX_MESSAGE_BYTES, channel_options
 from anypart.services import SERVICE_NAMES, health_status
 from anypart.v1 import anypart_pb2, anypart_pb2_grpc, common_pb2
@@ -97,7 +98,7 @@ class AnyPartClient:
     @staticmethod
     def build_request(rgb: np.ndarray, depth_m: np.ndarray, intrinsics: Intrinsics | Sequence[float],
                       prompt: str | tuple[str, str], *, T_base_cam: np.ndarray | None = None,
-                      mask: np.ndarray | None = None, box: Sequence[float] | None = None, top_k: int = 10,
+                      mask: np.ndarray | None = None, box: Sequence[float] | None = None, top_k: int = DEFAULT_TOP_K,
                       mode: str = "mask", request_id: str = "", box_fallbacks: int = 0, seed: int = 0,
                       rgb_format: int = common_pb2.PIXEL_FORMAT_RGB8,
                       depth_encoding: int = common_pb2.DEPTH_ENCODING_FLOAT32) -> anypart_pb2.GraspPartRequest:
@@ -109,8 +110,7 @@ class AnyPartClient:
         req = anypart_pb2.GraspPartRequest(
             request_id=request_id, rgb=encode_image(rgb, rgb_format), depth=encode_depth(depth_m, depth_encoding),
             intrinsics=encode_intrinsics(K), prompt=p,
-            options=anypart_pb2.GraspPartOptions(top_k=top_k, mode=MODES[mode], box_fallbacks=box_fallbacks,
-                                                 seed=seed))
+            options=GraspOptions(top_k=top_k, mode=MODES[mode], box_fallbacks=box_fallbacks, seed=seed).part_proto())
         if T_base_cam is not None:
             req.t_base_cam.CopyFrom(encode_transform(T_base_cam))
         if mask is not None:

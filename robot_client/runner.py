@@ -25,6 +25,7 @@ import numpy as np
 from anypart.hand import EMPTY_GRIP_M
 from anypart.robot.errors import RobotError
 from anypart.robot.executor import MAX_TORQUE_RATIO
+from anypart.options import DEFAULT_TOP_K
 
 RECORD_FORMAT = 1  # the recording's layout (run.json "format")
 
@@ -39,7 +40,7 @@ class CellConfig:
     views: tuple = ()  # observation views [[eye], [look-at]]; () = anypart.robot.trials.DEFAULT_VIEWS
     table_height_m: float | None = None  # the support plane's height when known (else estimated from depth)
     plane_margin_m: float = 0.02  # arm links stay this far above the support plane on the way to a view, m
-    top_k: int = 10  # grasps asked of the cluster
+    top_k: int = DEFAULT_TOP_K  # grasps asked of the cluster
     max_candidates: int = 10  # grasps tried at most (robust protocol)
     # grasps whose torque ratio (the cluster's estimate of the weight's torque over what the pads hold) is above this
     # are declined: "cannot hold" instead of a lift and a drop (anypart.robot.executor.MAX_TORQUE_RATIO)

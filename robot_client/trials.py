@@ -41,6 +41,7 @@ from anypart.robot.world_model import Capture, PandaBody, WorldModel, WorldModel
 # (trial_records), its report and plot (report); this module runs trials
 from anypart.robot.trial_judge import _perception_iou, execute_and_judge
 from anypart.robot.trial_specs import TrialConfigError, TrialRecord, TrialSpec, failure_stage, place_objects
+from anypart.options import DEFAULT_TOP_K
 
 # Fixed observation views over the workspace: (camera position, look-at point), base frame, m.
 # They cover x 0.3-0.75 m, y -0.3-0.3 m of the table; none depends on where the target is.
@@ -76,7 +77,7 @@ class TrialConfig:
     world: WorldModelConfig = field(default_factory=WorldModelConfig)  # the robot's own world model
     max_candidates: int = 10  # robust protocol: grasps tried at most (each with both finger symmetries)
     hold_s: float = 2.0  # hold after the lift before judging, s
-    top_k: int = 10  # grasps asked of the cluster
+    top_k: int = DEFAULT_TOP_K  # grasps asked of the cluster
     timeout_s: float = 60.0  # GraspPart deadline, s
     view3d: str = "failures"  # write a 3D view (HTML, anypart.view3d) of: failures, all trials or none
     instructions: bool = False  # say each (object, part) as an instruction (INSTRUCTION_TEMPLATES) instead of fields

@@ -210,7 +210,8 @@ def test_the_robot_skips_grasps_where_it_observed_nothing():
 
 
 @pytest.mark.parametrize("field,value", [("top_k", 101), ("box_fallbacks", 5), ("detection_threshold", -0.1),
-                                         ("detection_threshold", float("nan")), ("detection_threshold", 2.0)])
+                                         ("detection_threshold", float("nan")), ("detection_threshold", 2.0),
+                                         ("mode", 7), ("mask_encoding", 9)])
 def test_numeric_options_are_bounded_and_named(field, value):
     from anypart.orchestrator.pipeline import decode_job
     from anypart.v1 import anypart_pb2

@@ -9,7 +9,8 @@ import numpy as np
 import pytest
 
 from anypart.orchestrator.replicas import ReplicaSet, rendezvous_order, resolve, static_addresses
-from anypart.orchestrator.stages import Endpoints, GraspRequest, GrpcStages
+from anypart.options import GraspOptions
+from anypart.orchestrator.stages import Endpoints, GrpcStages
 from tests.helpers import ServerThread, config
 
 
@@ -50,12 +51,12 @@ def test_a_scene_is_predicted_where_it_was_prepared_and_survives_a_replica_going
         for i in range(12):  # with round-robin about half of these would miss their scene
             key = f"scene-{i}"
             await stages.prepare_scene(key, s.depth, s.K, 30)
-            hits += (await stages.predict(key, mask, GraspRequest(top_k=3), 30)) is not None
+            hits += (await stages.predict(key, mask, GraspOptions(top_k=3), 30)) is not None
         reps[0].stop()  # one replica gone: every key still gets grasps (prepared on the survivor)
         for i in range(6):
             key = f"after-{i}"
             await stages.prepare_scene(key, s.depth, s.K, 30)
-            g = await stages.predict(key, mask, GraspRequest(top_k=3), 30)
+            g = await stages.predict(key, mask, GraspOptions(top_k=3), 30)
             assert g is not None and len(g) > 0
         await stages.close()
         return hits
@@ -113,7 +114,7 @@ def test_a_call_in_flight_on_a_replica_that_leaves_the_set_finishes(mug_scene, m
         stages._open()
         stages._grasps.resolve_every_s = 0.0
         key = next(f"k{i}" for i in range(100) if replicas.rendezvous_order(f"k{i}", answers[0])[0] == reps[0].address)
-        call = asyncio.create_task(stages.predict(key, mask, GraspRequest(top_k=3), 30, depth=s.depth, K=s.K))
+        call = asyncio.create_task(stages.predict(key, mask, GraspOptions(top_k=3), 30, depth=s.depth, K=s.K))
         await asyncio.sleep(0.05)  # the call is on replica 0 now
         answers.append([reps[1].address])  # replica 0 leaves the set
         order = await stages._grasp_order("other")

@@ -200,6 +200,10 @@ def test_predict_without_a_prepared_scene_is_not_found_then_inline_works(cluster
         req.depth.CopyFrom(encode_depth(s.depth))
         req.intrinsics.CopyFrom(encode_intrinsics(s.K))
         assert len(stub.PredictGrasps(req, timeout=30).grasps) >= 1
+        req.options.top_k = 10**6  # the grasp service bounds its own work: the options' limits, before decoding
+        with pytest.raises(grpc.RpcError) as e:
+            stub.PredictGrasps(req, timeout=10)
+        assert e.value.code() == grpc.StatusCode.INVALID_ARGUMENT and "options.top_k" in e.value.details()
 
 
 def test_metrics_count_rpcs(cluster, mug_scene):

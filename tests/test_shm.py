@@ -76,7 +76,8 @@ def _grasp_server(monkeypatch, directory: str | None):
 
 
 def test_stages_send_depth_through_shared_memory_with_the_same_grasps(monkeypatch, shm_dir, mug_scene):
-    from anypart.orchestrator.stages import Endpoints, GrpcStages, GraspRequest
+    from anypart.options import GraspOptions
+    from anypart.orchestrator.stages import Endpoints, GrpcStages
 
     server = _grasp_server(monkeypatch, shm_dir)
     s, mask = mug_scene, mug_scene.mask("handle")
@@ -87,10 +88,10 @@ def test_stages_send_depth_through_shared_memory_with_the_same_grasps(monkeypatc
     via_shm._shm.put = lambda a: puts.append(put(a)) or puts[-1]
 
     async def go():
-        a = await via_shm.predict("k1", mask, GraspRequest(top_k=3, seed=1), 30, depth=s.depth, K=s.K)
-        b = await inline.predict("k2", mask, GraspRequest(top_k=3, seed=1), 30, depth=s.depth, K=s.K)
+        a = await via_shm.predict("k1", mask, GraspOptions(top_k=3, seed=1), 30, depth=s.depth, K=s.K)
+        b = await inline.predict("k2", mask, GraspOptions(top_k=3, seed=1), 30, depth=s.depth, K=s.K)
         await via_shm.prepare_scene("k3", s.depth, s.K, 30)  # PrepareScene too, then a prediction on it
-        c = await via_shm.predict("k3", mask, GraspRequest(top_k=3, seed=1), 30)
+        c = await via_shm.predict("k3", mask, GraspOptions(top_k=3, seed=1), 30)
         await via_shm.close()
         await inline.close()
         return a, b, c
@@ -105,16 +106,17 @@ def test_stages_send_depth_through_shared_memory_with_the_same_grasps(monkeypatc
 
 
 def test_a_grasp_server_without_the_directory_gets_depth_inline(monkeypatch, shm_dir, mug_scene, caplog):
-    from anypart.orchestrator.stages import Endpoints, GrpcStages, GraspRequest
+    from anypart.options import GraspOptions
+    from anypart.orchestrator.stages import Endpoints, GrpcStages
 
     server = _grasp_server(monkeypatch, None)  # another host, in effect
     stages = GrpcStages(Endpoints("127.0.0.1:1", "127.0.0.1:1", server.address), shm_dir=shm_dir)
     s, mask = mug_scene, mug_scene.mask("handle")
 
     async def go():
-        first = await stages.predict("k1", mask, GraspRequest(top_k=3), 30, depth=s.depth, K=s.K)
+        first = await stages.predict("k1", mask, GraspOptions(top_k=3), 30, depth=s.depth, K=s.K)
         off = stages._shm
-        second = await stages.predict("k2", mask, GraspRequest(top_k=3), 30, depth=s.depth, K=s.K)
+        second = await stages.predict("k2", mask, GraspOptions(top_k=3), 30, depth=s.depth, K=s.K)
         await stages.close()
         return first, off, second
 

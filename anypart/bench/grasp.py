@@ -64,6 +64,7 @@ def run(repeats: int = 5, backends: tuple[str, ...] = ("antipodal", "contact-gra
 
     from anypart.grasp.scene import prepare_scene
     from anypart.grasp.stage import Mode, predict_grasps, resolve_ranking
+    from anypart.options import DEFAULT_TOP_K
 
     from anypart.serving.threads import ThreadBudget, apply
 
@@ -80,7 +81,7 @@ def run(repeats: int = 5, backends: tuple[str, ...] = ("antipodal", "contact-gra
             per = []
             for r in range(repeats):
                 t = time.perf_counter()
-                g = predict_grasps(b, scene, mask, Mode.MASK, top_k=10, seed=r, ranking=resolve_ranking(b))
+                g = predict_grasps(b, scene, mask, Mode.MASK, top_k=DEFAULT_TOP_K, seed=r, ranking=resolve_ranking(b))
                 per.append(time.perf_counter() - t)
                 counts.append(len(g))
             ts += per

@@ -12,6 +12,7 @@ from anypart.grasp.registry import GRASP_BACKENDS
 from anypart.grasp.scene import SceneCache, prepare_scene
 from anypart.grasp.stage import Mode, predict_grasps, resolve_ranking
 from anypart.grasps import to_proto
+from anypart.options import GraspOptions
 from anypart.serving.config import ServerConfig
 from anypart.serving.host import ServiceHost
 from anypart.serving.metrics import StageClock
@@ -68,6 +69,7 @@ class GraspServicer(grasp_pb2_grpc.GraspServiceServicer, ModelServicer):
 
     async def PredictGrasps(self, request, context):
         self.require_ready()
+        opts = GraspOptions.from_proto(request.options)  # the work's bounds, before any decoding
         clock = StageClock()
         t0 = time.perf_counter()
         cached = False
@@ -82,10 +84,9 @@ class GraspServicer(grasp_pb2_grpc.GraspServiceServicer, ModelServicer):
                                reason="SCENE_NOT_FOUND")
             cached = True
         mask = decode_mask(request.part_mask, "part_mask", shape=scene.shape)
-        opts = request.options
         with clock.time("predict_grasps"):
             grasps = await self.run(predict_grasps, self.backend, scene, mask, mode_from_proto(opts.mode),
-                                    int(opts.top_k or 10), int(opts.seed), None, self._ranking())
+                                    opts.top_k, opts.seed, None, self._ranking())
         clock.add("predict_call", t0)  # the whole call: the stage, scene lookup (or inline preparation), mask decode
         return grasp_pb2.PredictGraspsResponse(grasps=to_proto(grasps), scene_cached=cached,
                                                predict_ms=clock.ms["predict_call"])

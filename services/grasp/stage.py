@@ -18,6 +18,7 @@ from anypart.grasp.collision import collision_free
 from anypart.geometry import backproject, project
 from anypart.grasp.scene import Scene
 from anypart.grasps import MIN_MASK_PIXELS, GraspSet
+from anypart.options import DEFAULT_TOP_K
 
 
 class Mode(str, enum.Enum):
@@ -156,7 +157,7 @@ def resolve_ranking(backend: GraspBackend, ranking: str = "auto") -> str:
 
 
 def predict_grasps(backend: GraspBackend, scene: Scene, part_mask: np.ndarray, mode: Mode = Mode.MASK,
-                   top_k: int = 10, seed: int = 0, quality_model: "GripModel | None" = None,
+                   top_k: int = DEFAULT_TOP_K, seed: int = 0, quality_model: "GripModel | None" = None,
                    ranking: str = "quality") -> GraspSet:
     """Ranked grasps on the part, best first, in the camera frame (TCP convention)."""
     if ranking not in RANKINGS:

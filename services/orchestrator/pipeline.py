@@ -27,8 +27,9 @@ from anypart.geometry import Intrinsics
 from anypart.detection import Detection
 from anypart.errors import FailedPrecondition, InvalidArgument, NotFound
 from anypart.grasps import MIN_MASK_PIXELS, GraspSet, to_proto
+from anypart.options import GraspOptions
 from anypart.serving.config import DEFAULT_MAX_MESSAGE_BYTES
-from anypart.orchestrator.stages import Deadline, GraspRequest, Stages
+from anypart.orchestrator.stages import Deadline, Stages
 from anypart.orchestrator.qualifiers import select
 from anypart.prompt import PartPrompt, check_request_id, parse_prompt
 from anypart.wire import payload
@@ -38,9 +39,6 @@ from anypart.v1 import anypart_pb2, common_pb2
 log = logging.getLogger(__name__)
 
 BOX_EXPAND = 0.05  # the paper: the selected box's scale grows by 5 % before cropping
-MAX_TOP_K = 100  # options.top_k: grasps a request may ask for
-MAX_BOX_FALLBACKS = 4  # options.box_fallbacks: further boxes a request may have segmented
-DEFAULT_DETECTION_THRESHOLD = 0.05
 # A frame's decoded size (RGB 3 B + float32 depth 4 B per pixel) must fit one internal message (the Detect request
 # carries both), so it is bounded before anything is decoded; compressed images cannot smuggle in more.
 FRAME_BYTES_PER_PIXEL = 7  # with a provided mask only the depth travels on: 4
@@ -57,19 +55,6 @@ def expand_box(box: tuple[float, float, float, float], scale: float, width: int,
     return ix0, iy0, max(ix1, ix0 + 1), max(iy1, iy0 + 1)
 
 
-@dataclass(frozen=True)
-class JobOptions:
-    """The request's options, decoded (``anypart.v1.GraspOptions`` / ``GraspPartOptions``)."""
-
-    top_k: int = 10  # grasps returned
-    mode: int = 0  # common_pb2.ConditioningMode: 0 (unspecified) and 1 mask, 2 post-filter
-    seed: int = 0  # the grasp backend's sampling seed
-    detection_threshold: float = DEFAULT_DETECTION_THRESHOLD  # boxes below this score are not used
-    box_fallbacks: int = 0  # further boxes tried when the part is empty in the first
-    mask_encoding: int = common_pb2.MASK_ENCODING_RLE  # how the response's mask is encoded
-    grasp_backend: str = ""  # the caller's expected grasp backend ("" = any)
-
-
 @dataclass
 class GraspJob:
     """One GraspPart request as typed values: what every later step reads."""
@@ -82,7 +67,7 @@ class GraspJob:
     T_base_cam: np.ndarray | None  # 4 x 4, when the caller wants base-frame grasps too
     provided_mask: np.ndarray | None  # H x W bool: skips detection and segmentation
     provided_box: tuple[float, float, float, float] | None  # x0, y0, x1, y1 pixels: skips detection
-    options: JobOptions
+    options: GraspOptions
 
 
 @dataclass
@@ -99,21 +84,7 @@ def decode_job(req: anypart_pb2.GraspPartRequest) -> GraspJob:
     rid = check_request_id(req.request_id) or uuid.uuid4().hex[:12]
     prompt = parse_prompt(req.prompt.object, req.prompt.part, req.prompt.text)
     # the options bound the work, so they are checked before any image is decoded
-    o = req.options
-    bad = []
-    if o.top_k > MAX_TOP_K:
-        bad.append(("options.top_k", f"at most {MAX_TOP_K} grasps (0: 10), got {o.top_k}"))
-    if o.box_fallbacks > MAX_BOX_FALLBACKS:
-        bad.append(("options.box_fallbacks", f"at most {MAX_BOX_FALLBACKS} further boxes, got {o.box_fallbacks}"))
-    if not (0.0 <= o.detection_threshold <= 1.0):  # NaN fails this too
-        bad.append(("options.detection_threshold", f"must be in [0, 1] (0: {DEFAULT_DETECTION_THRESHOLD}), "
-                                                   f"got {o.detection_threshold!r}"))
-    if bad:
-        raise InvalidArgument(bad)
-    opts = JobOptions(top_k=int(o.top_k or 10), mode=int(o.mode), seed=int(o.seed),
-                      detection_threshold=float(o.detection_threshold or DEFAULT_DETECTION_THRESHOLD),
-                      box_fallbacks=int(o.box_fallbacks), mask_encoding=int(o.mask_encoding or common_pb2.MASK_ENCODING_RLE),
-                      grasp_backend=o.grasp_backend)
+    opts = GraspOptions.from_proto(req.options)
     # every size from the headers first (rgb's header, depth's declared size and byte count, the intrinsics):
     # nothing is decoded for a request that fails any of them
     # the frames and mask runs as received (anypart.wire: views of the wire bytes under the guard)
@@ -151,7 +122,7 @@ def decode_job(req: anypart_pb2.GraspPartRequest) -> GraspJob:
 
 
 async def perceive(stages: Stages, deadline: Deadline, request_id: str, prompt: PartPrompt, rgb: np.ndarray,
-                   depth: np.ndarray | None, options: JobOptions = JobOptions(),
+                   depth: np.ndarray | None, options: GraspOptions = GraspOptions(),
                    provided_box: tuple[float, float, float, float] | None = None, tm: StageClock | None = None,
                    require_part: bool = True) -> Perceived:
     """Step 2: detect the object (RGB and depth), crop the top box expanded by 5 %, segment the part on the crop,
@@ -207,12 +178,11 @@ async def predict(job: GraspJob, scene_key: str, prepared: bool, mask: np.ndarra
     """Step 3: grasps on the part from the prepared scene; when it is not there (it was not prepared, or lives on
     another replica, or expired), the same call with the depth inline."""
     o = job.options
-    g_opts = GraspRequest(top_k=o.top_k, mode=o.mode, seed=o.seed)
     if prepared:
-        grasps = await stages.predict(scene_key, mask, g_opts, deadline.left("predict_grasps"))
+        grasps = await stages.predict(scene_key, mask, o, deadline.left("predict_grasps"))
         if grasps is not None:
             return grasps
-    return await stages.predict(scene_key, mask, g_opts, deadline.left("predict_grasps"), depth=job.depth, K=job.K)
+    return await stages.predict(scene_key, mask, o, deadline.left("predict_grasps"), depth=job.depth, K=job.K)
 
 
 def encode_response(job: GraspJob, seen: Perceived, grasps: GraspSet, timings: dict[str, float]

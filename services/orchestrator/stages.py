@@ -22,6 +22,7 @@ from anypart.geometry import Intrinsics
 from anypart.detection import Detection
 from anypart.errors import Internal, DeadlineExceeded, FailedPrecondition, NotFound, Unavailable, from_rpc_error
 from anypart.grasps import GraspSet, from_proto
+from anypart.options import GraspOptions
 from anypart.serving.threads import to_thread_to_end
 from anypart.serving.config import DEFAULT_MAX_MESSAGE_BYTES, channel_options
 from anypart.serving.shm import SharedFrames
@@ -83,15 +84,6 @@ class Deadline:
         return min(left, cap_s) if cap_s else left
 
 
-@dataclass(frozen=True)
-class GraspRequest:
-    """What the grasp stage is asked for besides the mask."""
-
-    top_k: int = 10
-    mode: int = 0  # common_pb2.ConditioningMode: 0 (unspecified) and 1 mask, 2 post-filter
-    seed: int = 0
-
-
 class Stages(Protocol):
     """The model stages as the pipeline sees them: arrays in, arrays out (the gRPC side does all proto work)."""
 
@@ -103,7 +95,7 @@ class Stages(Protocol):
     async def segment(self, request_id: str, crop: np.ndarray, part: str, object_: str, timeout: float,
                       depth: np.ndarray | None = None) -> tuple[np.ndarray, float]: ...
 
-    async def predict(self, scene_key: str, mask: np.ndarray, request: GraspRequest, timeout: float,
+    async def predict(self, scene_key: str, mask: np.ndarray, request: GraspOptions, timeout: float,
                       depth: np.ndarray | None = None, K: Intrinsics | None = None) -> GraspSet | None:
         """Grasps (camera frame) on the prepared scene, or with ``depth`` and ``K`` inline; None when the
         prepared scene is not where the call landed (another replica, or expired)."""
@@ -254,8 +246,7 @@ class GrpcStages:
         return decode_mask(r.mask, "segmenter.mask", shape=crop.shape[:2]), float(r.score)
 
     async def predict(self, scene_key, mask, request, timeout, depth=None, K=None):
-        req = grasp_pb2.PredictGraspsRequest(scene_key=scene_key, part_mask=encode_mask(mask), options=grasp_pb2.GraspOptions(
-            top_k=request.top_k, mode=request.mode, seed=request.seed))
+        req = grasp_pb2.PredictGraspsRequest(scene_key=scene_key, part_mask=encode_mask(mask), options=request.grasp_proto())
         prepared_on = self._prepared_on.pop(scene_key, None)
         try:
             if depth is None:
