@@ -210,6 +210,31 @@ def test_absent_parts_and_words_that_are_no_part_are_not_found_with_their_best_s
     assert s.describe()["weights_sha256"] == partnet.weights_sha256()
 
 
+def test_prompt_readings_follow_the_mode_and_reject_an_unknown_one():
+    from anypart.segmenter.backends.lite_regions import prompt_readings
+
+    assert prompt_readings("handle", "blue kettle", "object-part") == ["kettle handle"]
+    assert prompt_readings("handle", "blue kettle", "part") == ["handle"]
+    assert prompt_readings("handle", "blue kettle", "both") == ["kettle handle", "handle"]
+    assert prompt_readings("handle", "", "both") == ["handle"]
+    with pytest.raises(ValueError, match="prompt_words"):
+        prompt_readings("handle", "mug", "parts")
+
+
+@weights
+def test_several_readings_average_their_region_probabilities(mug_frame_regions):
+    rgb, depth, _ = mug_frame_regions
+    m = partnet.shared_head(partnet.PartModel)
+    reg = R.propose(rgb, depth, seed=0)
+    a, b = m.score(reg.features, "mug handle"), m.score(reg.features, "handle")
+    assert not np.allclose(a, b)  # the object word moves the scores
+    _, score, passed = m.segment(rgb, depth, ["mug handle", "handle"])
+    mean = (a + b) / 2
+    accept = mean >= min(partnet.ACCEPT_PROB, partnet.ACCEPT_REL * mean.max())
+    assert passed == (mean.max() >= m.min_score)
+    assert score == pytest.approx(float(mean[accept].mean()), rel=1e-5)
+
+
 @pytest.fixture(scope="module")
 def mug_frame_regions(mug_frame):
     """The blue mug's frame (conftest) cropped to its true box (+5 %)."""

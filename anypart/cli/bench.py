@@ -214,6 +214,10 @@ def bench_vision(arch_only: bool = typer.Option(False, "--arch-only", help="full
                  n_multi: int = typer.Option(3, help="with --generate: cluttered scenes"),
                  detector: list[str] = typer.Option([], help="detector backends to evaluate (with --dataset)"),
                  segmenter: list[str] = typer.Option([], help="segmenter backends to evaluate (with --dataset)"),
+                 detector_option: list[str] = typer.Option([], help="KEY=VALUE for every detector backend, as "
+                                                                    "`anypart serve --option`"),
+                 segmenter_option: list[str] = typer.Option([], help="KEY=VALUE for every segmenter backend "
+                                                                     "(lite-regions: prompt_words=part)"),
                  absent: bool = typer.Option(True, help="with --dataset: also ask each sample for absent objects and "
                                                         "parts (false-accept rates)"),
                  repeats: int = typer.Option(3), threads: int = typer.Option(2),
@@ -240,16 +244,21 @@ def bench_vision(arch_only: bool = typer.Option(False, "--arch-only", help="full
         from anypart.segmenter.registry import SEGMENTER_BACKENDS, default_segmenter
         from anypart.train.lite import HELD_OUT_TYPES
 
+        from anypart.cli.cluster import parse_options
+
+        d_opts, s_opts = parse_options(detector_option), parse_options(segmenter_option)
         rows = []
         for dn in detector or [default_detector()]:
             for sn in segmenter or [default_segmenter()]:
-                d, s = DETECTOR_BACKENDS.create(dn, threads=threads), SEGMENTER_BACKENDS.create(sn, threads=threads)
+                d = DETECTOR_BACKENDS.create(dn, threads=threads, **d_opts)
+                s = SEGMENTER_BACKENDS.create(sn, threads=threads, **s_opts)
                 d.load()
                 s.load()
                 ours = any(n.startswith("lite") for n in (dn, sn))  # trained here: held-out types reported apart
                 r = vision.evaluate(dataset, d, s, held_out_types=HELD_OUT_TYPES if ours else (), absent=absent)
                 sha = {role: b.describe().get("weights_sha256", "") for role, b in (("detector", d), ("segmenter", s))}
                 rows.append({"detector": dn, "segmenter": sn, "peak_mb": r["peak_rss_mb"], "note": "", **r,
+                             **({"options": {"detector": d_opts, "segmenter": s_opts}} if d_opts or s_opts else {}),
                              "weights_sha256": {k: v for k, v in sha.items() if v}})
         results = {"code": _code_version(), "dataset": os.path.abspath(dataset)}
     else:

@@ -158,13 +158,17 @@ class HeadModel:
 class PartModel(HeadModel):
     """The part head; ``segment(crop, depth, prompt)`` -> (mask at the crop's size, score, passed the gate)."""
 
-    def segment(self, crop, depth, prompt: str, seed: int = 0):
+    def segment(self, crop, depth, prompt: str | list[str], seed: int = 0):
+        """``prompt``: one prompt, or several readings of one request ("kettle handle", "handle") whose region
+        probabilities are averaged before the gate."""
         import numpy as np
 
         from anypart.lite.regions import paste, propose
 
         reg = propose(crop, depth, seed=seed)
-        p = self.score(reg.features, prompt)
+        texts = [prompt] if isinstance(prompt, str) else list(prompt)
+        p = np.mean([self.score(reg.features, t) for t in texts], axis=0) if len(reg.features) \
+            else np.zeros(0, np.float32)
         best = float(p.max()) if len(p) else 0.0
         if best < self.min_score or best <= 0.0:
             return np.zeros(crop.shape[:2], bool), best, False

@@ -12,10 +12,32 @@ from anypart.lite import model as lite
 from anypart.lite.text import without_colours
 from anypart.segmenter.base import SegmenterBackend
 
+# How a request is read by the head (trained on "object part" prompts and on the part word alone, without colour
+# words): "object-part" reads "kettle handle", "part" reads "handle" alone (an object word the head never saw
+# cannot move the answer), "both" averages the two readings' region probabilities.
+PROMPT_WORDS = ("object-part", "part", "both")
+
+
+def prompt_readings(part: str, object_: str, mode: str) -> list[str]:
+    """The prompts one request is scored with (``mode``: one of PROMPT_WORDS)."""
+    full = f"{without_colours(object_)} {part}".strip()
+    if mode == "object-part":
+        return [full]
+    if mode == "part":
+        return [part]
+    if mode == "both":
+        return [full] if full == part else [full, part]
+    raise ValueError(f"prompt_words must be one of {PROMPT_WORDS}, not {mode!r}")
+
+
 class LiteRegionsSegmenter(SegmenterBackend):
     default_model_id = "anypart/lite-regions"
     uses_depth = True  # the regions stand on the crop's depth; without it the whole crop is one object
     preferred_threads = 1  # a head of ~60 k parameters: one torch thread
+
+    @property
+    def prompt_words(self) -> str:
+        return self.options.get("prompt_words") or "object-part"
 
     def weights_present(self) -> bool:
         from anypart.lite.partnet import weights_present
@@ -25,6 +47,12 @@ class LiteRegionsSegmenter(SegmenterBackend):
     def load(self) -> None:
         from anypart.lite.partnet import PartModel, shared_head
 
+        if self.prompt_words not in PROMPT_WORDS:
+            from anypart.errors import InvalidArgument
+
+            raise InvalidArgument(f"prompt_words must be one of {', '.join(PROMPT_WORDS)}, not {self.prompt_words!r}",
+                                  field="prompt_words")
+
         self.model = shared_head(PartModel, self.options.get("local_dir"), self.threads)
         self.loaded = True
 
@@ -32,8 +60,7 @@ class LiteRegionsSegmenter(SegmenterBackend):
         self.segment(np.zeros((64, 64, 3), np.uint8), "handle", "mug", np.full((64, 64), 0.5, np.float32))
 
     def segment(self, crop: np.ndarray, part: str, object_: str = "", depth: np.ndarray | None = None):
-        prompt = f"{without_colours(object_)} {part}".strip()  # trained on "object part", without colour words
-        mask, score, passed = self.model.segment(crop, depth, prompt)
+        mask, score, passed = self.model.segment(crop, depth, prompt_readings(part, object_, self.prompt_words))
         if not passed:
             return mask, lite.GUESS_SCALE * score
         return mask, score
