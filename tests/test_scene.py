@@ -91,3 +91,26 @@ def test_the_grasp_server_prepares_normals_only_for_the_quality_ranking():
                                             intrinsics=encode_intrinsics(s.K))
         asyncio.run(servicer.PrepareScene(req, None))
         assert (servicer.cache.get("r")._normals is not None) is has_normals, ranking
+
+
+def test_a_part_is_back_projected_once_per_scene_and_mask_for_the_planner_and_the_stage(monkeypatch):
+    import anypart.grasp.scene as scene_mod
+    from anypart.geometry import backproject
+    from anypart.grasp.registry import GRASP_BACKENDS
+    from anypart.grasp.stage import predict_grasps
+
+    s = render([Box((0.0, 0.0, 0.03), (0.05, 0.12, 0.06), 0.4)], look_at((0.0, -0.35, 0.45), (0.0, 0.0, 0.04)))
+    scene = prepare_scene(s.depth, s.K)
+    pts, rc = backproject(s.depth, s.K)
+    z_world = pts @ s.T_world_cam[2, :3] + s.T_world_cam[2, 3]
+    mask = np.zeros(s.depth.shape, bool)
+    mask[rc[z_world > 0.01, 0], rc[z_world > 0.01, 1]] = True  # the box, above the table
+    calls = []
+    monkeypatch.setattr(scene_mod, "backproject", lambda *a: calls.append(a) or backproject(*a))
+    b = GRASP_BACKENDS.create("antipodal")
+    b.load()
+    assert len(predict_grasps(b, scene, mask, top_k=3)) >= 1
+    assert len(calls) == 1 and calls[0][2] is mask  # the planner's and the stage's part points: one back-projection
+    pts = scene.region_points(mask)
+    assert not pts.flags.writeable and np.array_equal(pts, backproject(s.depth, s.K, mask)[0])
+    assert np.array_equal(scene.frame_points, backproject(s.depth, s.K)[0]) and scene.frame_points is scene.frame_points

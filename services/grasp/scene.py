@@ -125,6 +125,9 @@ def support_plane(points: np.ndarray, rng: np.random.Generator, iters: int = 64,
     return n, d, max(count, 0) / len(sub)
 
 
+REGION_CACHE = 2  # masks whose points a scene keeps: the part, and the region around it (post-filter mode)
+
+
 @dataclass
 class Scene:
     depth: np.ndarray  # H x W, metres
@@ -139,6 +142,35 @@ class Scene:
     prepare_ms: float = 0.0
     created: float = field(default_factory=time.monotonic)
     _lock: threading.Lock = field(default_factory=threading.Lock, repr=False, compare=False)
+    # back-projections made once per scene and mask (region_points, frame_points): the stage and every backend
+    # read the same arrays instead of back-projecting the part again
+    _regions: list = field(default_factory=list, repr=False, compare=False)
+    _frame_points: np.ndarray | None = field(default=None, repr=False, compare=False)
+
+    def region_points(self, mask: np.ndarray) -> np.ndarray:
+        """(P, 3) camera-frame points of the mask's pixels with valid depth (``anypart.geometry.backproject``),
+        back-projected once per mask object: the part mask's points are shared by the planner and the stage.
+        The arrays are shared: read them, do not write."""
+        with self._lock:
+            for m, pts in self._regions:
+                if m is mask:
+                    return pts
+        pts, _ = backproject(self.depth, self.K, mask)
+        pts.flags.writeable = False
+        with self._lock:
+            self._regions = [(mask, pts), *self._regions[:REGION_CACHE - 1]]
+        return pts
+
+    @property
+    def frame_points(self) -> np.ndarray:
+        """(N, 3) every valid pixel of the frame back-projected (not strided or voxelised, unlike ``points``),
+        once per scene; read-only."""
+        if self._frame_points is None:
+            pts, _ = backproject(self.depth, self.K)
+            pts.flags.writeable = False
+            with self._lock:
+                self._frame_points = pts
+        return self._frame_points
 
     @property
     def shape(self) -> tuple[int, int]:

@@ -15,7 +15,7 @@ from anypart.errors import InvalidArgument
 from anypart.grasp import gripper
 from anypart.grasp.base import GraspBackend
 from anypart.grasp.collision import collision_free
-from anypart.geometry import backproject, project
+from anypart.geometry import project
 from anypart.grasp.scene import Scene
 from anypart.grasps import MIN_MASK_PIXELS, GraspSet
 from anypart.options import DEFAULT_TOP_K
@@ -170,7 +170,7 @@ def predict_grasps(backend: GraspBackend, scene: Scene, part_mask: np.ndarray, m
         return cands
     cands = cands.take(np.nonzero(on_mask(scene, cands, part_mask))[0])
     cands.widths = np.clip(cands.widths, 0.0, gripper.MAX_WIDTH_M)
-    part_points, _ = backproject(scene.depth, scene.K, part_mask)
+    part_points = scene.region_points(part_mask)
     cands = rank_by_quality(scene, cands, part_points, quality_model) if ranking == "quality" else cands.sorted()
     cands = suppress_duplicates(cands)
     cands = cands.take(np.arange(min(len(cands), max(top_k * 6, 60))))  # bounded final-check work

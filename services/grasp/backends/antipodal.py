@@ -26,7 +26,7 @@ import numpy as np
 from anypart.grasp import gripper
 from anypart.grasp.base import GraspBackend
 from anypart.grasp.quality import GripModel, ObjectEstimate, estimate_object, gravity_hold
-from anypart.geometry import backproject, perpendicular
+from anypart.geometry import perpendicular
 from anypart.grasp.scene import Scene, estimate_normals, voxel_downsample
 from anypart.grasp.collision import in_free_space
 from anypart.grasps import GraspSet, stack_poses
@@ -97,8 +97,7 @@ class AntipodalBackend(GraspBackend):
         return np.concatenate(Rs), np.concatenate(owners)
 
     def predict(self, scene: Scene, region: np.ndarray, rng: np.random.Generator, max_grasps: int) -> GraspSet:
-        pts, _ = backproject(scene.depth, scene.K, region)
-        pts = voxel_downsample(pts, PART_VOXEL_M)
+        pts = voxel_downsample(scene.region_points(region), PART_VOXEL_M)
         off_plane = np.abs(pts @ scene.up + scene.plane_d) > 0.006  # the table itself is not a grasp target
         if off_plane.sum() >= 5:
             pts = pts[off_plane]

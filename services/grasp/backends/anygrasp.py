@@ -12,7 +12,6 @@ import numpy as np
 
 from anypart.errors import FailedPrecondition
 from anypart.grasp.base import GraspBackend
-from anypart.geometry import backproject
 from anypart.grasp.scene import Scene
 from anypart.grasps import GraspSet, stack_poses
 from anypart.hand import MAX_OPENING_M
@@ -74,7 +73,7 @@ class AnyGraspBackend(GraspBackend):
         self.loaded = True
 
     def predict(self, scene: Scene, region: np.ndarray, rng: np.random.Generator, max_grasps: int) -> GraspSet:
-        pts, _ = backproject(scene.depth, scene.K, region)
+        pts = scene.region_points(region)
         lims = [*(pts.min(0) - 0.05), *(pts.max(0) + 0.05)]
         lims = [lims[0], lims[3], lims[1], lims[4], lims[2], lims[5]]
         gg, _ = self.net.get_grasp(scene.points.astype(np.float32), np.zeros_like(scene.points, np.float32),

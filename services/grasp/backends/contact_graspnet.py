@@ -24,7 +24,6 @@ import numpy as np
 
 from anypart.errors import MissingWeights
 from anypart.grasp.base import GraspBackend
-from anypart.geometry import backproject
 from anypart.grasp.scene import Scene
 from anypart.grasps import GraspSet, stack_poses
 from anypart.hand import MAX_OPENING_M
@@ -138,12 +137,12 @@ class ContactGraspNetBackend(GraspBackend):
     def predict(self, scene: Scene, region: np.ndarray, rng: np.random.Generator, max_grasps: int) -> GraspSet:
         from scipy.spatial import cKDTree
 
-        part, _ = backproject(scene.depth, scene.K, region)
+        part = scene.region_points(region)
         if len(part) < 5:
             return GraspSet()
         center = part.mean(axis=0)
         side = float(np.clip(2 * np.ptp(part, axis=0).max(), 0.2, 0.6))
-        cloud, _ = backproject(scene.depth, scene.K)
+        cloud = scene.frame_points
         cloud = cloud[np.all(np.abs(cloud - center) <= side / 2, axis=1)]
         T = plane_frame(scene, center)
         R, o = T[:3, :3], T[:3, 3]
