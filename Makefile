@@ -5,7 +5,7 @@ BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 BUF := .tools/node_modules/.bin/buf
 
-.PHONY: setup proto lint-proto test test-fast demo up bench clean wheelhouse compose-config models-dir images docker-deps browser
+.PHONY: setup proto lint-proto test test-fast demo up bench clean wheelhouse compose-config models-dir images docker-deps browser realsense-deps
 
 setup: $(STAMP) anypart/v1/__init__.py
 
@@ -50,9 +50,15 @@ browser:
 		|| (apt-get update -q >/dev/null 2>&1 && apt-get install -y -q chromium >/dev/null 2>&1)) \
 		|| echo "chromium could not be installed; the 3D view's browser test will skip"
 
+# libusb-1.0, the system library pyrealsense2 links (its recording-playback test skips with the reason without it)
+realsense-deps:
+	ldconfig -p | grep -q 'libusb-1.0.so.0' || (apt-get install -y -q libusb-1.0-0 >/dev/null 2>&1 \
+		|| (apt-get update -q >/dev/null 2>&1 && apt-get install -y -q libusb-1.0-0 >/dev/null 2>&1)) \
+		|| echo "libusb-1.0 could not be installed; the RealSense playback test will skip"
+
 # The whole test suite, slow checks included (well inside CI's budget on 2 cores); docker-deps lets
 # the real-engine deployment test run (it skips with the reason when the engine cannot start).
-test: setup lint-proto docker-deps browser $(GRPCURL)
+test: setup lint-proto docker-deps browser realsense-deps $(GRPCURL)
 	$(BIN)/python -m pytest -q -ra
 
 # Without the slow marker, for quick iterations.

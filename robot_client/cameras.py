@@ -85,18 +85,20 @@ class RealSenseCamera:
     filters. With ``playback_file`` the same pipeline reads a recording (not in real time: every frame)."""
 
     def __init__(self, config: RealSenseCameraConfig):
+        import os
+
+        self.config = config.validate()
+        if config.playback_file and not os.path.isfile(config.playback_file):  # before the SDK: nothing to play
+            raise CameraNotFound(f"no RealSense recording at {config.playback_file!r}")
         try:
             import pyrealsense2 as rs
-        except ImportError as e:
+        except ModuleNotFoundError as e:
             raise CameraNotFound("pyrealsense2 is not installed (pip install anypart[realsense])") from e
-        self.config = config.validate()
+        except ImportError as e:  # installed, but a system library it links is missing (libusb-1.0)
+            raise CameraNotFound(f"pyrealsense2 does not load: {e}") from e
         self.rs = rs
         cfg = rs.config()
         if config.playback_file:
-            import os
-
-            if not os.path.isfile(config.playback_file):
-                raise CameraNotFound(f"no RealSense recording at {config.playback_file!r}")
             cfg.enable_device_from_file(config.playback_file, repeat_playback=False)
         else:
             devices = [d.get_info(rs.camera_info.serial_number) for d in rs.context().query_devices()]

@@ -13,7 +13,7 @@ that imports each robot's library only when that robot is made.
 from __future__ import annotations
 
 import time
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from typing import Any, Callable, Protocol
 
 import numpy as np
@@ -53,7 +53,6 @@ class FrankyRobotConfig:
     dynamics_factor: float = 0.2  # franky's relative dynamics factor (velocity, acceleration, jerk), 0-1
     waypoint_dt_s: float = 0.05  # spacing of the streamed waypoints along a checked trajectory, s
     gripper_speed_m_s: float = 0.05  # finger speed for open and close, m/s
-    extra: dict = field(default_factory=dict)  # reserved for robot-specific options
 
 
 class SimRobot:

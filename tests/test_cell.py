@@ -150,7 +150,7 @@ def test_calibrate_cli_prints_the_error_against_the_true_mount():
 
 
 def test_no_realsense_is_a_clear_error_naming_what_was_looked_for(tmp_path):
-    with pytest.raises(CameraNotFound, match="no RealSense camera is connected|pyrealsense2 is not installed"):
+    with pytest.raises(CameraNotFound, match="no RealSense camera is connected|pyrealsense2 is not installed|pyrealsense2 does not load"):
         RealSenseCamera(RealSenseCameraConfig())
     with pytest.raises(CameraNotFound, match="no RealSense recording"):
         make_camera(RealSenseCameraConfig(playback_file=str(tmp_path / "missing.db3")))
@@ -159,7 +159,7 @@ def test_no_realsense_is_a_clear_error_naming_what_was_looked_for(tmp_path):
 def test_a_recording_plays_back_through_the_realsense_pipeline(tmp_path):
     """Frames written as a librealsense recording by a software device come back through the same pipeline a
     connected camera uses (device, align to colour, intrinsics and depth scale from the streams)."""
-    pytest.importorskip("pyrealsense2")
+    pytest.importorskip("pyrealsense2", exc_type=ImportError)  # `make test` installs libusb-1.0, which it links
     from anypart.robot.cameras import record_frames_for_playback
 
     K = Intrinsics(60.0, 61.0, 31.5, 23.0)
