@@ -86,6 +86,24 @@ def train_parts(scenes: int = typer.Option(3200, help="randomised scenes whose o
                                             "parameters", "calibration", "command")}))
 
 
+@app.command("parts-folds")
+def train_parts_folds(scenes: int = typer.Option(1500, help="randomised scenes of the trained types, split by type"),
+                      steps: int = typer.Option(1500, help="optimiser steps of each fold's head"),
+                      folds: int = typer.Option(2, help="folds of the trained types (a head per fold)"),
+                      hidden: int = typer.Option(128, help="the heads' width"),
+                      seed: int = typer.Option(0, help="the folds, renders (seed + 3000) and heads follow from it"),
+                      threads: int = typer.Option(2, help="torch CPU threads"),
+                      quiet: bool = typer.Option(False, "--quiet")):
+    """How the part head's gate behaves on types it never saw, without the held-out types: a head per fold of the
+    trained types, scored on the fold it did not train on (JSON on stdout; `regions-calibrate --gate-from`)."""
+    from anypart.train.folds import fold_gate
+
+    with progress(quiet, every=100) as prog:
+        out = fold_gate(scenes, steps, seed, folds, hidden=hidden, threads=threads, say=console.print,
+                        progress_factory=_task_factory(prog))
+    print(json.dumps(out))
+
+
 @app.command("objects")
 def train_objects(scenes: int = typer.Option(1600, help="randomised scenes whose frames train the head"),
                   steps: int = typer.Option(4000, help="optimiser steps (batches of 256 frame-prompt samples)"),

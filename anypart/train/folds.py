@@ -1,0 +1,118 @@
+"""``anypart train parts-folds``: how the part head's NOT_FOUND gate behaves on object types it never saw, measured
+without the held-out types.
+
+The gate of ``anypart train parts`` is calibrated on fresh crops of the *trained* types, so it says how far to
+trust the head on shapes it learned. A held-out type is a shape it did not learn, and its best region scores
+lower. This measures that shift on the trained types alone: they are split into folds (by a seeded permutation),
+a head is trained on the other folds' crops and scored on this fold's, and the pooled scores of every fold give
+the gate's curve on unseen types (present prompts kept, absent parts and words that are no part accepted, a
+part-IoU proxy), and the threshold that best separates them there. ``anypart train regions-calibrate DIR
+--gate-from FOLDS.json`` writes that threshold into a head's card.
+"""
+from __future__ import annotations
+
+import time
+
+import numpy as np
+
+FOLD_SEED_OFFSET = 3000  # the folds' crops: the seed + this (neither a training, calibration nor trial seed)
+GRID = np.round(np.arange(0.05, 0.96, 0.05), 2)  # gate thresholds the curve is read at
+
+
+def _subset(samples: dict, keep: np.ndarray) -> dict:
+    """The samples whose crop is in ``keep`` (a bool per crop); features stay indexed by crop."""
+    rows = np.nonzero(keep[samples["crop"]])[0]
+    return {"features": samples["features"], "counts": samples["counts"], "crop": samples["crop"][rows],
+            "prompts": [samples["prompts"][i] for i in rows], "targets": samples["targets"][rows],
+            "kinds": [samples["kinds"][i] for i in rows]}
+
+
+def _probabilities(net, samples: dict) -> np.ndarray:
+    """(S, MAX_REGIONS) region probabilities of every sample (0 on padding)."""
+    import torch
+
+    from anypart.lite.text import shared_encoder
+
+    keys = sorted(set(samples["prompts"]))
+    E = dict(zip(keys, shared_encoder().encode(keys)))
+    out = []
+    with torch.inference_mode():
+        for i in range(0, len(samples["prompts"]), 512):
+            c = torch.from_numpy(samples["crop"][i:i + 512]).long()
+            valid = torch.from_numpy(samples["counts"])[c] > 0
+            t = torch.from_numpy(np.stack([E[p] for p in samples["prompts"][i:i + 512]]))
+            p = torch.sigmoid(net(torch.from_numpy(samples["features"])[c], valid, t))
+            out.append(torch.where(valid, p, torch.zeros_like(p)).numpy())
+    return np.concatenate(out) if out else np.zeros((0, samples["counts"].shape[1]), np.float32)
+
+
+def gate_curve(prob: np.ndarray, counts: np.ndarray, targets: np.ndarray, kinds: list[str]) -> dict:
+    """For each threshold of GRID: present prompts kept, absent ones accepted, and the mean part IoU over present
+    prompts (0 where the gate refuses; regions accepted as the served head does, their pixels weighted by the
+    share of each on the part)."""
+    from anypart.lite.partnet import ACCEPT_PROB, ACCEPT_REL
+
+    best = prob.max(1)
+    present = np.array([k == "present" for k in kinds])
+    acc = prob >= np.minimum(ACCEPT_PROB, ACCEPT_REL * best)[:, None]
+    acc &= counts > 0
+    inter = (counts * targets * acc).sum(1)
+    union = (counts * np.maximum(targets, acc)).sum(1)
+    iou = np.where(union > 0, inter / np.maximum(union, 1e-9), 0.0)
+    curve = {}
+    for g in GRID:
+        passed = best >= g
+        curve[f"{g:.2f}"] = {"kept": round(float(passed[present].mean()), 4) if present.any() else None,
+                             "false_accept": round(float(passed[~present].mean()), 4) if (~present).any() else None,
+                             "part_iou": round(float(np.where(passed[present], iou[present], 0.0).mean()), 4)
+                             if present.any() else None}
+    return curve
+
+
+def fold_gate(n_scenes: int = 1500, steps: int = 1500, seed: int = 0, folds: int = 2, hidden: int = 128,
+              threads: int = 2, say=print, progress_factory=None) -> dict:
+    """Train a head per fold on the other folds' trained types, score this fold's crops; the pooled curve and the
+    threshold with the largest kept minus false-accept share on types each head never saw."""
+    from anypart.train.lite import training_types
+    from anypart.train.parts import build_samples, render_crops, train_head
+
+    if folds < 2:
+        raise ValueError("at least 2 folds")
+    t0 = time.perf_counter()
+    types = training_types()
+    perm = [str(t) for t in np.random.default_rng(seed).permutation(types)]
+    fold_of = {t: i % folds for i, t in enumerate(perm)}
+    prog = progress_factory("rendering crops", n_scenes) if progress_factory else None
+    crops = render_crops(n_scenes, seed + FOLD_SEED_OFFSET, types, progress=prog)
+    samples = build_samples(crops, seed)
+    crop_fold = np.array([fold_of[c[3]] for c in crops])
+    del crops
+    render_s = time.perf_counter() - t0
+    say(f"{n_scenes} scenes -> {len(crop_fold)} crops, {len(samples['prompts'])} samples in {render_s:.0f} s")
+    probs, counts, targets, kinds, seen = [], [], [], [], []
+    per_fold = []
+    for f in range(folds):
+        train = _subset(samples, crop_fold != f)
+        test = _subset(samples, crop_fold == f)
+        prog = progress_factory(f"fold {f + 1}/{folds}", steps) if progress_factory else None
+        net, _, losses = train_head(train, steps=steps, seed=seed + f, threads=threads, progress=prog, hidden=hidden)
+        p = _probabilities(net, test)
+        probs.append(p), counts.append(test["counts"][test["crop"]]), targets.append(test["targets"])
+        kinds += test["kinds"]
+        # the same head on a sample of crops of the types it trained on (seen; their crops were trained on too)
+        back = _subset(train, np.isin(np.arange(len(crop_fold)), np.nonzero(crop_fold != f)[0][::4]))
+        seen.append((_probabilities(net, back), back["counts"][back["crop"]], back["targets"], back["kinds"]))
+        per_fold.append({"unseen_types": sorted(t for t in types if fold_of[t] == f), "train_samples": len(train["prompts"]),
+                         "test_samples": len(test["prompts"]), "final_loss": float(np.mean(losses[-50:]))})
+    unseen = gate_curve(np.concatenate(probs), np.concatenate(counts), np.concatenate(targets), kinds)
+    seen_curve = gate_curve(np.concatenate([s[0] for s in seen]), np.concatenate([s[1] for s in seen]),
+                            np.concatenate([s[2] for s in seen]), [k for s in seen for k in s[3]])
+    best = max(unseen, key=lambda g: (unseen[g]["kept"] or 0) - (unseen[g]["false_accept"] or 0))
+    out = {"command": f"anypart train parts-folds --scenes {n_scenes} --steps {steps} --seed {seed} --folds {folds} "
+                      f"--hidden {hidden}",
+           "seed": seed, "scenes": n_scenes, "steps": steps, "folds": per_fold, "render_s": round(render_s, 1),
+           "wall_s": round(time.perf_counter() - t0, 1), "unseen_types": unseen, "seen_types": seen_curve,
+           "gate": float(best), "gate_rule": "the largest kept minus false-accept share on the folds' unseen types"}
+    say(f"gate on unseen types: {best} (kept {unseen[best]['kept']:.1%}, absent accepted "
+        f"{unseen[best]['false_accept']:.1%}, part IoU {unseen[best]['part_iou']:.3f}); wall {out['wall_s']:.0f} s")
+    return out
