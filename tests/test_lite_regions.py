@@ -383,3 +383,45 @@ def test_the_detector_returns_the_object_the_prompt_names_and_not_found_for_an_a
     for absent in ("yellow screwdriver", "red mug"):  # an absent type; the right type in a wrong colour
         got = detect(d, f["rgb"], [absent], 0.0, 0, f["depth"])
         assert got and max(g.score for g in got) < 0.05, (absent, [g.score for g in got])
+
+
+def test_the_gate_curve_counts_kept_and_false_accepted_prompts_and_the_part_iou():
+    from anypart.train.folds import gate_curve
+
+    # two regions of 10 px each; prompt 0 names region 0 (scored 0.9), prompt 1 an absent part (best 0.3)
+    prob = np.array([[0.9, 0.1], [0.3, 0.2]], np.float32)
+    counts = np.full((2, 2), 10.0, np.float32)
+    targets = np.array([[1.0, 0.0], [0.0, 0.0]], np.float32)
+    c = gate_curve(prob, counts, targets, ["present", "absent part"])
+    assert c["0.25"] == {"kept": 1.0, "false_accept": 1.0, "part_iou": 1.0}
+    assert c["0.50"] == {"kept": 1.0, "false_accept": 0.0, "part_iou": 1.0}
+    assert c["0.95"] == {"kept": 0.0, "false_accept": 0.0, "part_iou": 0.0}
+
+
+def test_a_fold_gate_is_written_into_the_card_beside_the_trained_types_calibration(tmp_path):
+    from anypart.train.folds import apply_gate
+
+    shutil.copy(os.path.join(lite.WEIGHTS_DIR, partnet.CARD_FILE), tmp_path / partnet.CARD_FILE)
+    shutil.copy(os.path.join(lite.WEIGHTS_DIR, partnet.WEIGHTS_FILE), tmp_path / partnet.WEIGHTS_FILE)
+    before = json.load(open(tmp_path / partnet.CARD_FILE))["calibration"]["segmenter_min_score"]
+    folds = {"gate": 0.35, "command": "anypart train parts-folds ...", "gate_rule": "r",
+             "unseen_types": {"0.35": {"kept": 0.6, "false_accept": 0.04, "part_iou": 0.3}}, "seen_types": {}}
+    apply_gate(str(tmp_path), folds, "f.json")
+    m = partnet.PartModel(str(tmp_path))
+    assert m.min_score == 0.35 and m.card["calibration"]["trained_types_min_score"] == before
+    assert m.card["calibration"]["gate_from_folds"]["unseen_types_at_gate"]["false_accept"] == 0.04
+    with pytest.raises(ValueError, match="gate"):
+        apply_gate(str(tmp_path), {**folds, "gate": 1.5})
+
+
+@pytest.mark.slow
+def test_fold_gate_trains_a_head_per_fold_and_never_renders_a_held_out_type():
+    from anypart.robot.objects.split import HELD_OUT_TYPES
+    from anypart.train.folds import GRID, fold_gate
+
+    out = fold_gate(n_scenes=8, steps=3, seed=0, folds=2, hidden=16, say=lambda *a: None)
+    unseen = [t for f in out["folds"] for t in f["unseen_types"]]
+    assert len(out["folds"]) == 2 and not set(unseen) & set(HELD_OUT_TYPES) and len(set(unseen)) == len(unseen)
+    assert set(out["unseen_types"]) == {f"{g:.2f}" for g in GRID} and f"{out['gate']:.2f}" in out["unseen_types"]
+    kept = [out["unseen_types"][f"{g:.2f}"]["kept"] for g in GRID]
+    assert all(a >= b for a, b in zip(kept, kept[1:]))  # a higher gate never keeps more

@@ -2,6 +2,7 @@
 from __future__ import annotations
 
 import json
+from typing import Optional
 
 import typer
 
@@ -130,6 +131,8 @@ def train_objects(scenes: int = typer.Option(1600, help="randomised scenes whose
 def calibrate_regions(weights: str = typer.Argument(..., help="a weights folder with partnet.* and/or objnet.*"),
                       part_scenes: int = typer.Option(250, help="calibration scenes of the part head"),
                       object_scenes: int = typer.Option(200, help="calibration scenes of the object head"),
+                      gate_from: Optional[str] = typer.Option(None, help="a `parts-folds` JSON: the part head's gate "
+                                                                         "becomes its threshold on unseen types"),
                       quiet: bool = typer.Option(False, "--quiet")):
     """Choose the lite-regions heads' NOT_FOUND thresholds again, on the saved weights, into their cards."""
     import os
@@ -138,6 +141,12 @@ def calibrate_regions(weights: str = typer.Argument(..., help="a weights folder 
     from anypart.train import objects, parts
 
     say = (lambda *a: None) if quiet else console.print
+    if gate_from:
+        from anypart.train.folds import apply_gate
+
+        with open(gate_from) as f:
+            print(json.dumps(apply_gate(weights, json.load(f), source=os.path.basename(gate_from))["calibration"]))
+        return
     out = {}
     if os.path.exists(os.path.join(weights, CARD_FILE)):
         out["parts"] = parts.recalibrate(weights, part_scenes, say=say)["calibration"]

@@ -116,3 +116,30 @@ def fold_gate(n_scenes: int = 1500, steps: int = 1500, seed: int = 0, folds: int
     say(f"gate on unseen types: {best} (kept {unseen[best]['kept']:.1%}, absent accepted "
         f"{unseen[best]['false_accept']:.1%}, part IoU {unseen[best]['part_iou']:.3f}); wall {out['wall_s']:.0f} s")
     return out
+
+
+def apply_gate(weights_dir: str, folds: dict, source: str = "") -> dict:
+    """Write a ``fold_gate`` result's threshold into the part head's card (``calibration.segmenter_min_score``),
+    keeping the trained-type calibration beside it; returns the card."""
+    import json
+    import os
+
+    from anypart.lite.partnet import CARD_FILE
+
+    gate = float(folds["gate"])
+    if not 0.0 < gate < 1.0:
+        raise ValueError(f"a gate in (0, 1), got {gate}")
+    path = os.path.join(weights_dir, CARD_FILE)
+    with open(path) as f:
+        card = json.load(f)
+    cal = dict(card.get("calibration", {}))
+    cal.setdefault("trained_types_min_score", cal.get("segmenter_min_score"))
+    cal["segmenter_min_score"] = gate
+    at = folds["unseen_types"][f"{gate:.2f}"]
+    cal["gate_from_folds"] = {"file": source, "command": folds.get("command", ""), "gate": gate,
+                              "rule": folds.get("gate_rule", ""), "unseen_types_at_gate": at,
+                              "seen_types_at_gate": folds.get("seen_types", {}).get(f"{gate:.2f}")}
+    card["calibration"] = cal
+    with open(path, "w") as f:
+        json.dump(card, f, indent=1)
+    return card
