@@ -37,7 +37,7 @@ services:
       ANYPART_TOKEN: ${ANYPART_TOKEN:?set ANYPART_TOKEN - run `anypart tokens` (writes deploy/.env)}
       ANYPART_INTERNAL_TOKEN: ${ANYPART_INTERNAL_TOKEN:?set ANYPART_INTERNAL_TOKEN - run `anypart tokens`}
     healthcheck:
-      test: ["CMD", "python", "-m", "anypart.healthcheck", "127.0.0.1:${ANYPART_PORT:-50051}"]
+      test: ["CMD", "python", "-m", "anypart.cluster.healthcheck", "127.0.0.1:${ANYPART_PORT:-50051}"]
       interval: 5s
       timeout: 4s
       retries: 12

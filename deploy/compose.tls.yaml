@@ -13,5 +13,5 @@ services:
     volumes:
       - ${ANYPART_TLS_DIR:-./tls}:/tls:ro
     healthcheck:
-      test: ["CMD", "python", "-m", "anypart.healthcheck", "--tls-ca", "/tls/server.crt", "--server-name",
+      test: ["CMD", "python", "-m", "anypart.cluster.healthcheck", "--tls-ca", "/tls/server.crt", "--server-name",
              "${ANYPART_TLS_NAME:-localhost}", "127.0.0.1:50051"]

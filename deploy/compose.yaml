@@ -41,7 +41,7 @@ services:
     build: {context: .., dockerfile: deploy/docker/detector.Dockerfile}
     command: ["--host", "0.0.0.0", "--port", "50052", "--backend", "${ANYPART_DETECTOR:-owlv2-b16-ensemble}"]
     healthcheck:
-      test: ["CMD", "python", "-m", "anypart.healthcheck", "127.0.0.1:50052"]
+      test: ["CMD", "python", "-m", "anypart.cluster.healthcheck", "127.0.0.1:50052"]
       interval: 5s
       timeout: 4s
       retries: 60
@@ -53,7 +53,7 @@ services:
     build: {context: .., dockerfile: deploy/docker/segmenter.Dockerfile}
     command: ["--host", "0.0.0.0", "--port", "50053", "--backend", "${ANYPART_SEGMENTER:-clipseg}"]
     healthcheck:
-      test: ["CMD", "python", "-m", "anypart.healthcheck", "127.0.0.1:50053"]
+      test: ["CMD", "python", "-m", "anypart.cluster.healthcheck", "127.0.0.1:50053"]
       interval: 5s
       timeout: 4s
       retries: 60
@@ -65,7 +65,7 @@ services:
     build: {context: .., dockerfile: deploy/docker/grasp.Dockerfile}
     command: ["--host", "0.0.0.0", "--port", "50054", "--backend", "${ANYPART_GRASP:-contact-graspnet}"]
     healthcheck:
-      test: ["CMD", "python", "-m", "anypart.healthcheck", "127.0.0.1:50054"]
+      test: ["CMD", "python", "-m", "anypart.cluster.healthcheck", "127.0.0.1:50054"]
       interval: 5s
       timeout: 4s
       retries: 60
@@ -90,7 +90,7 @@ services:
     ports:
       - "${ANYPART_BIND:-127.0.0.1}:${ANYPART_PORT:-50051}:50051"
     healthcheck:
-      test: ["CMD", "python", "-m", "anypart.healthcheck", "127.0.0.1:50051"]
+      test: ["CMD", "python", "-m", "anypart.cluster.healthcheck", "127.0.0.1:50051"]
       interval: 5s
       timeout: 4s
       retries: 12

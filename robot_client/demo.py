@@ -55,7 +55,7 @@ def motion_strip(frames, path: str) -> None:
 def run_demo(out_dir: str = "out/demo", grasp: str | None = None, detector: str | None = None,
              segmenter: str | None = None, yaw_deg: float = 30.0, console=None) -> dict:
     from anypart.client import AnyPartClient
-    from anypart.launcher import LocalCluster
+    from anypart.cluster.launcher import LocalCluster
     from anypart.robot.objects import load_library
 
     say = console.print if console else print

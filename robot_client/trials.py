@@ -439,7 +439,7 @@ class TrialRunner:
     def _save_images(self, spec: TrialSpec, frame, res) -> dict:
         import cv2
 
-        from anypart.overlay import draw_overlay, save_rgb
+        from anypart.bench.overlay import draw_overlay, save_rgb
 
         d = os.path.join(self.out_dir, "images")
         os.makedirs(d, exist_ok=True)

@@ -11,7 +11,7 @@ from __future__ import annotations
 import json
 import sys
 
-import anypart.launcher as launcher
+import anypart.cluster.launcher as launcher
 from anypart.bench.throughput import run
 
 

@@ -13,9 +13,12 @@ from collections import defaultdict
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 SERVICES = ("anypart.detector", "anypart.segmenter", "anypart.grasp", "anypart.orchestrator")
-# applications: the robot client, the command line, benchmarks, training, the launcher and the drawing helpers
-APPS = ("anypart.__main__", "anypart.robot", "anypart.cli", "anypart.bench", "anypart.train", "anypart.launcher", "anypart.serve",
-        "anypart.models", "anypart.overlay", "anypart.healthcheck")
+# applications: the robot client, the command line, benchmarks, training, running the cluster
+APPS = ("anypart.__main__", "anypart.robot", "anypart.cli", "anypart.bench", "anypart.train", "anypart.cluster")
+# the folder that holds each layer's files: the floor in anypart/, services in services/, applications in apps/
+# and robot_client/; the one exception is anypart/__main__.py, the `python -m anypart` entry (a call to the CLI)
+FOLDERS = {"floor": ("anypart",), "service": ("services",), "app": ("apps", "robot_client")}
+ENTRY_POINTS = ("anypart.__main__",)
 
 
 def _modules() -> dict[str, str]:
@@ -118,3 +121,13 @@ def test_no_import_cycles():
         if v not in index:
             visit(v)
     assert not cycles
+
+
+def test_a_files_folder_tells_its_layer():
+    wrong = {}
+    for m, path in _modules().items():
+        top = os.path.relpath(path, ROOT).split(os.sep)[0]
+        if m not in ENTRY_POINTS and top not in FOLDERS[_layer(m)]:
+            wrong[m] = (top, _layer(m))
+    assert not wrong, wrong
+    assert _layer("anypart.cluster.launcher") == "app" and _layer("anypart.lite.partnet") == "floor"

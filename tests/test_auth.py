@@ -106,8 +106,8 @@ def test_tls_port_with_a_plaintext_loopback_port_for_probes(tmp_path):
         pytest.skip("openssl is not installed")
     from anypart.cli.tokens import write_tls
     from anypart.detector.server import create
-    from anypart.healthcheck import main as healthcheck
-    from anypart.launcher import free_port
+    from anypart.cluster.healthcheck import main as healthcheck
+    from anypart.cluster.launcher import free_port
 
     crt, key = write_tls(tmp_path)
     lo = free_port()

@@ -68,7 +68,7 @@ def test_compose_is_scalable_and_healthy_by_construction():
     for name in MODEL_SERVICES:
         s = services[name]
         assert "ports" not in s and "container_name" not in s, f"{name} must scale: no fixed host ports or names"
-        assert "anypart.healthcheck" in " ".join(s["healthcheck"]["test"])
+        assert "anypart.cluster.healthcheck" in " ".join(s["healthcheck"]["test"])
         assert any(v.endswith(":/models:ro") for v in s["volumes"]), "weights are mounted, read-only"
     orch = services["orchestrator"]
     assert len(orch["ports"]) == 1
@@ -170,7 +170,7 @@ def test_compose_up_scale_and_failover_on_a_real_engine(tmp_path, mug_scene):
     from anypart.client import AnyPartClient
     from anypart.errors import Unauthenticated
     from anypart.grasp.backends.contact_graspnet import checkpoint_path
-    from anypart.launcher import free_port
+    from anypart.cluster.launcher import free_port
 
     eng = docker_engine.Engine()
     try:

@@ -10,7 +10,7 @@ import cv2
 import numpy as np
 import pytest
 
-from anypart.launcher import LocalCluster
+from anypart.cluster.launcher import LocalCluster
 
 
 @pytest.fixture(scope="module")
@@ -135,7 +135,7 @@ def test_models_list_never_cuts_a_name_in_a_narrow_pipe():
 
 
 def test_orchestrator_never_imports_torch():
-    code = ("import sys; import anypart.orchestrator.server, anypart.client, anypart.launcher, anypart.cli; "
+    code = ("import sys; import anypart.orchestrator.server, anypart.client, anypart.cluster.launcher, anypart.cli; "
             "assert 'torch' not in sys.modules, 'torch imported'; print('ok')")
     r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=60)
     assert r.returncode == 0 and "ok" in r.stdout, r.stderr
@@ -167,7 +167,7 @@ def test_backend_options_reach_the_server_and_the_mock_needs_no_download(mug_sce
 
     from anypart.cli.cluster import parse_options
     from anypart.client import AnyPartClient
-    from anypart.models import download
+    from anypart.cli.catalogue import download
 
     assert parse_options(["delay_s=0.25", "name=x", "flag=true"]) == {"delay_s": 0.25, "name": "x", "flag": True}
     with pytest.raises(typer.BadParameter):
@@ -191,13 +191,13 @@ def test_backend_options_reach_the_server_and_the_mock_needs_no_download(mug_sce
 
 def test_servers_end_when_their_launcher_is_killed():
     """SIGKILL leaves the launcher no time to stop its servers: each server ends itself (PR_SET_PDEATHSIG set by
-    the server at start; the launcher spawns without a preexec_fn, see anypart.launcher)."""
+    the server at start; the launcher spawns without a preexec_fn, see anypart.cluster.launcher)."""
     import signal
     import time
 
-    from anypart.launcher import remove_orphaned_shm_dirs
+    from anypart.cluster.launcher import remove_orphaned_shm_dirs
 
-    code = ("import json, time\nfrom anypart.launcher import LocalCluster\n"
+    code = ("import json, time\nfrom anypart.cluster.launcher import LocalCluster\n"
             "c = LocalCluster('synthetic', 'synthetic', None, port=0, ephemeral=True).start(timeout_s=120)\n"
             "print(json.dumps([p.popen.pid for p in c.procs.values()] + [c.shm_dir]), flush=True)\n"
             "time.sleep(600)\n")

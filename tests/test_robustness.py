@@ -305,7 +305,7 @@ def test_anypart_up_restarts_a_dead_server_and_stops_everything_on_sigterm(tmp_p
     import os
     import signal
 
-    from anypart.launcher import free_port
+    from anypart.cluster.launcher import free_port
 
     port = free_port()
     env = {**os.environ, "HF_HUB_OFFLINE": "1"}

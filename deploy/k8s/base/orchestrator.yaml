@@ -39,11 +39,11 @@ spec:
             requests: {cpu: 250m, memory: 256Mi}
             limits: {memory: 1Gi}
           readinessProbe:
-            exec: {command: ["python", "-m", "anypart.healthcheck", "127.0.0.1:50061"]}
+            exec: {command: ["python", "-m", "anypart.cluster.healthcheck", "127.0.0.1:50061"]}
             periodSeconds: 5
             timeoutSeconds: 4
           livenessProbe:
-            exec: {command: ["python", "-m", "anypart.healthcheck", "127.0.0.1:50061"]}
+            exec: {command: ["python", "-m", "anypart.cluster.healthcheck", "127.0.0.1:50061"]}
             periodSeconds: 20
             timeoutSeconds: 4
           volumeMounts:

@@ -104,7 +104,7 @@ def sim_trials(
 ):
     """The paper's trial protocol in simulation, decided only from the robot's own sensing; resumes from its JSONL."""
     from anypart.client import AnyPartClient
-    from anypart.launcher import LocalCluster
+    from anypart.cluster.launcher import LocalCluster
     from anypart.robot.depth_sensor import DepthNoise
     from anypart.robot.objects import load_library
     from anypart.robot.objects.families import generate_variants

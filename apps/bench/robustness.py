@@ -283,7 +283,7 @@ def cancelled_storm(address: str, n: int = 16, deadline_s: float = 0.05) -> dict
 
 
 def run(n_fuzz: int = 10000, clients: int = 8, seconds: float = 60.0, grasp: str = "antipodal", progress=None) -> dict:
-    from anypart.launcher import LocalCluster
+    from anypart.cluster.launcher import LocalCluster
 
     cluster = LocalCluster(grasp=grasp, port=0, ephemeral=True, env={"HF_HUB_OFFLINE": "1"}).start()
     try:

@@ -1,6 +1,6 @@
 """``anypart bench instructions``: the resolver against instructions written for it, by split and phrasing kind.
 
-Two sets in ``anypart/bench/instructions/``: ``dev.tsv`` (the rules were written against it) and
+Two sets in ``apps/bench/instructions/``: ``dev.tsv`` (the rules were written against it) and
 ``heldout.tsv`` (written before the rules, never used to tune them). Kinds: ``explicit`` (the part is
 named), ``task`` (a task names it: "pour from the jug") and ``ambiguous`` (several objects in view fit:
 correct only as an AmbiguousInstruction naming exactly them).

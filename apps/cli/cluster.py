@@ -38,7 +38,7 @@ def serve(
     log_level: str = typer.Option("INFO"),
 ):
     """Run one server of the cluster in the foreground (ANYPART_REUSE_PORT=1 lets replicas share a port)."""
-    from anypart.serve import main
+    from anypart.cluster.serve import main
     from anypart.serving.config import ServerConfig
 
     cfg = ServerConfig.from_env(host=host, port=port, max_message_bytes=int(max_message_mb * 1024 * 1024),
@@ -86,7 +86,7 @@ def up(
     port: int = typer.Option(DEFAULT_PORTS["orchestrator"], help="public orchestrator port"),
 ):
     """Start the four servers on loopback, wait until healthy, stay in the foreground; Ctrl-C stops them."""
-    from anypart.launcher import LocalCluster
+    from anypart.cluster.launcher import LocalCluster
 
     import signal
 

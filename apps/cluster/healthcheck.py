@@ -1,6 +1,6 @@
 """Exit 0 when a server answers SERVING on the gRPC health protocol (container health checks).
 
-    python -m anypart.healthcheck [--tls-ca CERT.pem [--server-name NAME]] 127.0.0.1:50052 [service]
+    python -m anypart.cluster.healthcheck [--tls-ca CERT.pem [--server-name NAME]] 127.0.0.1:50052 [service]
 
 With ``--tls-ca`` the check speaks TLS (the server's certificate, or its CA, as the root), so a server that
 serves TLS only is checked the same way as one in plaintext.
@@ -14,7 +14,7 @@ from anypart.services import check_address, default_address
 
 
 def main(argv: list[str]) -> int:
-    ap = argparse.ArgumentParser(prog="python -m anypart.healthcheck")
+    ap = argparse.ArgumentParser(prog="python -m anypart.cluster.healthcheck")
     ap.add_argument("address", nargs="?", default=default_address("orchestrator"))
     ap.add_argument("service", nargs="?", default="")
     ap.add_argument("--tls-ca", help="PEM root certificate: check over TLS")

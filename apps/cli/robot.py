@@ -87,7 +87,7 @@ def run_cmd(prompt: str = typer.Argument(..., help='what to grasp: "red mug, han
     cluster = None
     try:
         if server is None:
-            from anypart.launcher import LocalCluster
+            from anypart.cluster.launcher import LocalCluster
 
             console.print("starting the local cluster ...")
             cluster = LocalCluster(port=0, ephemeral=True, env={"HF_HUB_OFFLINE": "1"}).start()
@@ -127,7 +127,7 @@ def replay_cmd(directory: str = typer.Argument(..., help="a folder `anypart robo
     cluster = None
     try:
         if server is None:
-            from anypart.launcher import LocalCluster
+            from anypart.cluster.launcher import LocalCluster
 
             cluster = LocalCluster(port=0, ephemeral=True, env={"HF_HUB_OFFLINE": "1"}).start()
             server = cluster.address

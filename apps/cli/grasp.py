@@ -77,7 +77,7 @@ def grasp_cmd(
         console.print(f"[red]{e.code.name}[/]: {e.message}")
         raise typer.Exit(2)
     if out:
-        from anypart.overlay import draw_overlay, save_rgb
+        from anypart.bench.overlay import draw_overlay, save_rgb
 
         save_rgb(out, draw_overlay(image, K, res.mask if res.mask.size else None, res.box, res.grasps,
                                    label=prompt))

@@ -16,7 +16,7 @@ app = typer.Typer(no_args_is_help=True, help="Model backends and their weights."
 @app.command("list")
 def models_list(as_json: bool = typer.Option(False, "--json")):
     """Every backend, its model id, and whether its weights are present here."""
-    from anypart.models import catalogue
+    from anypart.cli.catalogue import catalogue
 
     rows = catalogue()
     if as_json:
@@ -38,7 +38,7 @@ def models_list(as_json: bool = typer.Option(False, "--json")):
 @app.command("download")
 def models_download(name: str, local_dir: Optional[str] = typer.Option(None)):
     """Fetch a backend's weights from its public source (needs internet)."""
-    from anypart.models import download
+    from anypart.cli.catalogue import download
 
     try:
         print(download(name, local_dir))

@@ -107,7 +107,7 @@ def _bare_roundtrip_ms(payload: bytes, n: int) -> float:
 def run(n: int = 10, shared_memory: bool = True) -> dict:
     from anypart.client import AnyPartClient
     from anypart.synthetic import default_scene
-    from anypart.launcher import LocalCluster
+    from anypart.cluster.launcher import LocalCluster
     from anypart.orchestrator.pipeline import grasp_part
     from anypart.orchestrator.stages import Deadline
 
@@ -225,7 +225,7 @@ def run_perception(n: int = 10, perception: str = "lite", grasps: tuple[str, ...
     frame ("blue mug, handle"), per grasp backend: median / p95 ms, the per-stage medians and each server's peak
     memory."""
     from anypart.client import AnyPartClient
-    from anypart.launcher import LocalCluster
+    from anypart.cluster.launcher import LocalCluster
 
     f = _simulated_frame()
     req = AnyPartClient.build_request(f["rgb"], f["depth"], f["K"], "blue mug, handle", top_k=5)

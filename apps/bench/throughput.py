@@ -18,7 +18,7 @@ def run(replicas: tuple[int, ...] = (1, 2), concurrency: int = 4, seconds: float
     """``env``: extra environment for the cluster's servers (e.g. PYTHONPATH to measure another build)."""
     from anypart.client import AnyPartClient
     from anypart.synthetic import default_scene
-    from anypart.launcher import LocalCluster
+    from anypart.cluster.launcher import LocalCluster
 
     s = default_scene("mug", yaw=0.3)
     req = AnyPartClient.build_request(s.rgb, s.depth, s.K, "mug, handle", top_k=5,

@@ -135,7 +135,7 @@ class LocalCluster:
         # a session of its own (signals to the terminal's group do not reach it twice); no preexec_fn: Python code
         # between fork and exec, with this process's gRPC fork handlers active, crashed a child before its exec
         # (gRPC's poller restarted on an fd that close_fds had closed: grpc/grpc#43055). The server arranges to
-        # end with this process itself (PARENT_PID_ENV, anypart.serve.die_with_parent).
+        # end with this process itself (PARENT_PID_ENV, anypart.cluster.serve.die_with_parent).
         env[PARENT_PID_ENV] = str(os.getpid())
         if port == 0 and os.path.exists(stem + ".port"):
             os.unlink(stem + ".port")
