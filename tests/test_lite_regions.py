@@ -404,14 +404,16 @@ def test_a_fold_gate_is_written_into_the_card_beside_the_trained_types_calibrati
     shutil.copy(os.path.join(lite.WEIGHTS_DIR, partnet.CARD_FILE), tmp_path / partnet.CARD_FILE)
     shutil.copy(os.path.join(lite.WEIGHTS_DIR, partnet.WEIGHTS_FILE), tmp_path / partnet.WEIGHTS_FILE)
     before = json.load(open(tmp_path / partnet.CARD_FILE))["calibration"]["segmenter_min_score"]
-    folds = {"gate": 0.35, "command": "anypart train parts-folds ...", "gate_rule": "r",
-             "unseen_types": {"0.35": {"kept": 0.6, "false_accept": 0.04, "part_iou": 0.3}}, "seen_types": {}}
+    curve = {"0.25": {"kept": 0.8, "false_accept": 0.12, "part_iou": 0.35},  # best kept - accepted, but > 5 %
+             "0.35": {"kept": 0.6, "false_accept": 0.04, "part_iou": 0.3},
+             "0.45": {"kept": 0.5, "false_accept": 0.01, "part_iou": 0.28}}
+    folds = {"gate": 0.25, "command": "anypart train parts-folds ...", "unseen_types": curve, "seen_types": {}}
     apply_gate(str(tmp_path), folds, "f.json")
     m = partnet.PartModel(str(tmp_path))
     assert m.min_score == 0.35 and m.card["calibration"]["trained_types_min_score"] == before
     assert m.card["calibration"]["gate_from_folds"]["unseen_types_at_gate"]["false_accept"] == 0.04
     with pytest.raises(ValueError, match="gate"):
-        apply_gate(str(tmp_path), {**folds, "gate": 1.5})
+        apply_gate(str(tmp_path), {**folds, "unseen_types": {"1.50": {"kept": 1, "false_accept": 0, "part_iou": 1}}})
 
 
 @pytest.mark.slow

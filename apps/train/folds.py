@@ -17,6 +17,17 @@ import numpy as np
 
 FOLD_SEED_OFFSET = 3000  # the folds' crops: the seed + this (neither a training, calibration nor trial seed)
 GRID = np.round(np.arange(0.05, 0.96, 0.05), 2)  # gate thresholds the curve is read at
+MAX_FALSE_ACCEPT = 0.05  # the issue's false-accept target: the gate may accept at most this share of absent prompts
+GATE_RULE = (f"the largest kept minus false-accept share on the folds' unseen types among thresholds accepting at "
+             f"most {MAX_FALSE_ACCEPT:.0%} of absent prompts (none: the one accepting fewest)")
+
+
+def choose_gate(curve: dict, max_false_accept: float = MAX_FALSE_ACCEPT) -> float:
+    """The threshold of a ``gate_curve`` by GATE_RULE."""
+    ok = [g for g, v in curve.items() if (v["false_accept"] or 0.0) <= max_false_accept]
+    if not ok:
+        return float(min(curve, key=lambda g: (curve[g]["false_accept"] or 0.0, -float(g))))
+    return float(max(ok, key=lambda g: ((curve[g]["kept"] or 0.0) - (curve[g]["false_accept"] or 0.0), -float(g))))
 
 
 def _subset(samples: dict, keep: np.ndarray) -> dict:
@@ -107,26 +118,26 @@ def fold_gate(n_scenes: int = 1500, steps: int = 1500, seed: int = 0, folds: int
     unseen = gate_curve(np.concatenate(probs), np.concatenate(counts), np.concatenate(targets), kinds)
     seen_curve = gate_curve(np.concatenate([s[0] for s in seen]), np.concatenate([s[1] for s in seen]),
                             np.concatenate([s[2] for s in seen]), [k for s in seen for k in s[3]])
-    best = max(unseen, key=lambda g: (unseen[g]["kept"] or 0) - (unseen[g]["false_accept"] or 0))
+    best = f"{choose_gate(unseen):.2f}"
     out = {"command": f"anypart train parts-folds --scenes {n_scenes} --steps {steps} --seed {seed} --folds {folds} "
                       f"--hidden {hidden}",
            "seed": seed, "scenes": n_scenes, "steps": steps, "folds": per_fold, "render_s": round(render_s, 1),
            "wall_s": round(time.perf_counter() - t0, 1), "unseen_types": unseen, "seen_types": seen_curve,
-           "gate": float(best), "gate_rule": "the largest kept minus false-accept share on the folds' unseen types"}
+           "gate": float(best), "gate_rule": GATE_RULE}
     say(f"gate on unseen types: {best} (kept {unseen[best]['kept']:.1%}, absent accepted "
         f"{unseen[best]['false_accept']:.1%}, part IoU {unseen[best]['part_iou']:.3f}); wall {out['wall_s']:.0f} s")
     return out
 
 
 def apply_gate(weights_dir: str, folds: dict, source: str = "") -> dict:
-    """Write a ``fold_gate`` result's threshold into the part head's card (``calibration.segmenter_min_score``),
-    keeping the trained-type calibration beside it; returns the card."""
+    """Write the threshold GATE_RULE picks from a ``fold_gate`` result's unseen-type curve into the part head's card
+    (``calibration.segmenter_min_score``), keeping the trained-type calibration beside it; returns the card."""
     import json
     import os
 
     from anypart.lite.partnet import CARD_FILE
 
-    gate = float(folds["gate"])
+    gate = choose_gate(folds["unseen_types"])
     if not 0.0 < gate < 1.0:
         raise ValueError(f"a gate in (0, 1), got {gate}")
     path = os.path.join(weights_dir, CARD_FILE)
@@ -137,7 +148,7 @@ def apply_gate(weights_dir: str, folds: dict, source: str = "") -> dict:
     cal["segmenter_min_score"] = gate
     at = folds["unseen_types"][f"{gate:.2f}"]
     cal["gate_from_folds"] = {"file": source, "command": folds.get("command", ""), "gate": gate,
-                              "rule": folds.get("gate_rule", ""), "unseen_types_at_gate": at,
+                              "rule": GATE_RULE, "unseen_types_at_gate": at,
                               "seen_types_at_gate": folds.get("seen_types", {}).get(f"{gate:.2f}")}
     card["calibration"] = cal
     with open(path, "w") as f:
