@@ -15,7 +15,7 @@ DEFAULT_TOP_K = 10  # grasps returned when a request says 0
 MAX_TOP_K = 100  # the most grasps a request may ask for (more is INVALID_ARGUMENT)
 MAX_BOX_FALLBACKS = 4  # the most further boxes a request may have segmented when the first one's part is empty
 DEFAULT_DETECTION_THRESHOLD = 0.05  # detections scoring below this are not used (a request's 0 means this)
-MAX_SEED = 2**63 - 1  # the sampling seed's range (a uint64 on the wire; numpy seeds take it)
+MAX_SEED = 2**64 - 1  # the sampling seed's range: any uint64 (numpy's generators take it)
 MODES = (common_pb2.CONDITIONING_MODE_UNSPECIFIED, common_pb2.CONDITIONING_MODE_MASK,
          common_pb2.CONDITIONING_MODE_POST_FILTER)  # the ConditioningMode values a request may carry
 
@@ -26,7 +26,7 @@ class GraspOptions:
 
     top_k: int = DEFAULT_TOP_K  # grasps returned, 1 .. MAX_TOP_K
     mode: int = common_pb2.CONDITIONING_MODE_UNSPECIFIED  # ConditioningMode: unspecified (= mask), mask, post-filter
-    seed: int = 0  # the grasp sampler's seed: the same request and seed give the same grasps
+    seed: int = 0  # the grasp sampler's seed (a uint64): the same request and seed give the same grasps
     detection_threshold: float = DEFAULT_DETECTION_THRESHOLD  # boxes scoring below this are dropped, in [0, 1]
     box_fallbacks: int = 0  # further boxes tried when the part is empty on the first, 0 .. MAX_BOX_FALLBACKS
     mask_encoding: int = common_pb2.MASK_ENCODING_RLE  # how a response's part mask is encoded
@@ -40,7 +40,7 @@ class GraspOptions:
         if self.mode not in MODES:
             bad.append((f"{prefix}.mode", f"not a ConditioningMode: {self.mode}"))
         if not 0 <= self.seed <= MAX_SEED:
-            bad.append((f"{prefix}.seed", f"must lie in [0, 2^63), got {self.seed}"))
+            bad.append((f"{prefix}.seed", f"must lie in [0, 2^64), got {self.seed}"))
         if not (math.isfinite(self.detection_threshold) and 0.0 <= self.detection_threshold <= 1.0):
             bad.append((f"{prefix}.detection_threshold", f"must be in [0, 1] (0: {DEFAULT_DETECTION_THRESHOLD}), "
                                                          f"got {self.detection_threshold!r}"))
@@ -78,8 +78,10 @@ class GraspOptions:
 
     def part_proto(self) -> anypart_pb2.GraspPartOptions:
         """The options as a GraspPart request carries them."""
-        return anypart_pb2.GraspPartOptions(top_k=self.top_k, mode=self.mode, seed=self.seed,
-                                            detection_threshold=self.detection_threshold,
+        # the default threshold travels as 0 (a float32 0.05 would arrive as 0.0500000007, and a server's own
+        # default applies)
+        thr = 0.0 if self.detection_threshold == DEFAULT_DETECTION_THRESHOLD else self.detection_threshold
+        return anypart_pb2.GraspPartOptions(top_k=self.top_k, mode=self.mode, seed=self.seed, detection_threshold=thr,
                                             box_fallbacks=self.box_fallbacks, mask_encoding=self.mask_encoding,
                                             grasp_backend=self.grasp_backend)
 

@@ -61,6 +61,16 @@ def test_every_compose_container_is_hardened_and_tokens_are_generated(tmp_path):
     assert env.read_text().count("ANYPART_TOKEN=") == 1 and a["ANYPART_TOKEN"] != a["ANYPART_INTERNAL_TOKEN"]
 
 
+def test_every_health_check_names_a_module_that_exists():
+    import importlib.util
+    import re
+
+    files = [*DEPLOY.glob("*.yaml"), *DEPLOY.glob("docker/*.Dockerfile"), *DEPLOY.glob("k8s/**/*.yaml")]
+    named = {m for f in files for m in re.findall(r"-m\W+(anypart[\w.]*)", f.read_text())}
+    assert "anypart.cluster.healthcheck" in named
+    assert all(importlib.util.find_spec(m) is not None for m in named), named
+
+
 def test_compose_is_scalable_and_healthy_by_construction():
     spec = yaml.safe_load((DEPLOY / "compose.yaml").read_text())
     services = spec["services"]

@@ -54,8 +54,11 @@ class InProcessStages:
             prepare_scene, depth, K, normals=self._scene_normals())
         if scene is None:
             return None
-        return await asyncio.to_thread(predict_grasps, self.grasp, scene, mask, top_k=int(request.top_k),
-                                       seed=int(request.seed), ranking=resolve_ranking(self.grasp))
+        from anypart.grasp.server import mode_from_proto
+
+        return await asyncio.to_thread(predict_grasps, self.grasp, scene, mask, mode_from_proto(request.mode),
+                                       top_k=int(request.top_k), seed=int(request.seed),
+                                       ranking=resolve_ranking(self.grasp))
 
     async def describe(self, timeout):
         return []

@@ -9,6 +9,6 @@ USER anypart
 ENV ANYPART_MODELS_DIR=/models HF_HOME=/models/hf
 EXPOSE 50054
 HEALTHCHECK --interval=5s --timeout=4s --start-period=120s --retries=5 \
-    CMD ["python", "-m", "anypart.healthcheck", "127.0.0.1:50054"]
+    CMD ["python", "-m", "anypart.cluster.healthcheck", "127.0.0.1:50054"]
 ENTRYPOINT ["anypart", "serve", "grasp"]
 CMD ["--host", "0.0.0.0", "--port", "50054"]

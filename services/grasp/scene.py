@@ -163,10 +163,13 @@ class Scene:
 
     @property
     def frame_points(self) -> np.ndarray:
-        """(N, 3) every valid pixel of the frame back-projected (not strided or voxelised, unlike ``points``),
-        once per scene; read-only."""
+        """(N, 3) the frame's valid pixels back-projected (not voxelised, unlike ``points``; strided as
+        ``prepare_scene`` strides beyond MAX_SCENE_POINTS, so a scene keeps at most that many), once per scene;
+        read-only."""
         if self._frame_points is None:
-            pts, _ = backproject(self.depth, self.K)
+            n_valid = int(np.count_nonzero((self.depth > 0) & (self.depth < MAX_RANGE_M)))
+            stride = max(1, int(np.ceil(np.sqrt(n_valid / MAX_SCENE_POINTS))))
+            pts, _ = backproject(self.depth if stride == 1 else _strided(self.depth, stride), self.K)
             pts.flags.writeable = False
             with self._lock:
                 self._frame_points = pts
@@ -187,6 +190,13 @@ class Scene:
         return self._normals
 
 
+def _strided(depth: np.ndarray, stride: int) -> np.ndarray:
+    """The depth image with every pixel off the ``stride`` grid set to 0 (no reading)."""
+    sub = np.zeros_like(depth)
+    sub[::stride, ::stride] = depth[::stride, ::stride]
+    return sub
+
+
 def prepare_scene(depth: np.ndarray, K: Intrinsics, voxel: float = VOXEL_M, normals: bool = True) -> Scene:
     """Back-project (at most MAX_SCENE_POINTS points: a pixel stride beyond that), voxelise, KD-tree, support
     plane, and the normals unless ``normals=False`` (then ``Scene.normals`` estimates them at first use: about
@@ -197,12 +207,8 @@ def prepare_scene(depth: np.ndarray, K: Intrinsics, voxel: float = VOXEL_M, norm
     if n_valid < 10:
         raise InvalidArgument(f"depth has fewer than 10 valid pixels ({n_valid})", field="depth.data")
     stride = int(np.ceil(np.sqrt(n_valid / MAX_SCENE_POINTS)))
-    if stride > 1:  # bounded memory and time for any image size the codec admits
-        sub = np.zeros_like(depth)
-        sub[::stride, ::stride] = depth[::stride, ::stride]
-        depth_for_points = sub
-    else:
-        depth_for_points = depth
+    # bounded memory and time for any image size the codec admits
+    depth_for_points = _strided(depth, stride) if stride > 1 else depth
     pts, _ = backproject(depth_for_points, K)
     far = np.abs(pts[:, :2]).max(axis=1) > MAX_LATERAL_M  # (codec's field-of-view bound keeps these few)
     if far.any():
