@@ -109,3 +109,30 @@ def test_a_grasp_that_spans_a_loop_touches_the_part_by_its_contacts():
     half = [at(23, 50), at(50, 90)]
     g = GraspSet(np.tile(np.eye(4), (2, 1, 1)), np.full(2, 0.05), np.ones(2), np.array([spans, half]))
     assert on_mask(scene, g, mask).tolist() == [True, False]
+
+
+def test_the_fingers_taper_as_their_collision_mesh_does():
+    """A point 18 mm outside a finger's inner face is inside the finger near the palm and free beside its tip
+    (the mesh: 26.4 mm thick at the root, 14.3 mm at the tip)."""
+    import os
+
+    import pybullet_data
+    import trimesh
+
+    from anypart.grasp import gripper
+    from anypart.hand import FINGER_Z, finger_thickness_y
+
+    w = np.array([0.03])
+    root, tip = FINGER_Z[0] + 0.005, FINGER_Z[1] - 0.002
+    y = w[0] / 2 + 0.018
+    x = np.zeros((1, 2))
+    assert list(gripper.collision_counts_xyz(x[:, :1], np.full((1, 1), y), np.full((1, 1), root), w)) == [1]
+    assert list(gripper.collision_counts_xyz(x[:, :1], np.full((1, 1), y), np.full((1, 1), tip), w)) == [0]
+    # the model against the mesh's own sections (finger frame: z from the root, y outward from the pad)
+    mesh = trimesh.load(os.path.join(pybullet_data.getDataPath(), "franka_panda/meshes/collision/finger.obj"),
+                        force="mesh")
+    for z_local in (0.01, 0.03, 0.05):
+        outer = mesh.section(plane_origin=[0, 0, z_local], plane_normal=[0, 0, 1]).vertices[:, 1].max()
+        assert abs(finger_thickness_y(FINGER_Z[0] + z_local) - outer) < 1.5e-3, (z_local, outer)
+    s = gripper.finger_samples(w, n_y=3)
+    assert np.all(np.abs(s[..., 1]) <= w[0] / 2 + finger_thickness_y(s[..., 2]) + 1e-12)

@@ -1,11 +1,12 @@
 """Judging grasps against the true primitives of a synthetic scene, independently of the planner's own filters
-(which check observed points): the hand stays out of every true body and above the table, and the part
-lies between the fingers."""
+(which check observed points): the hand (its palm box and its tapered fingers, as the collision mesh) stays out of
+every true body and above the table, and the part lies between the fingers."""
 from __future__ import annotations
 
 import numpy as np
 
 from anypart.grasp import gripper
+from anypart.hand import finger_thickness_y
 from anypart.synthetic import Box
 
 
@@ -33,7 +34,9 @@ def check_grasps(scene, grasps, part: str, part_prims=None) -> None:
     for T_cam, w in zip(grasps.poses, grasps.widths):
         T = scene.T_world_cam @ T_cam
         boxes = gripper.boxes(w)
-        hand = np.concatenate([_grid(*boxes[k]) for k in ("palm", "finger_pos", "finger_neg")]) @ T[:3, :3].T + T[:3, 3]
+        fingers = np.concatenate([_grid(*boxes[k]) for k in ("finger_pos", "finger_neg")])
+        fingers = fingers[np.abs(fingers[:, 1]) - w / 2 <= finger_thickness_y(fingers[:, 2]) + 1e-9]  # the taper
+        hand = np.concatenate([_grid(*boxes["palm"]), fingers]) @ T[:3, :3].T + T[:3, 3]
         assert hand[:, 2].min() > -0.002, f"the hand goes {-hand[:, 2].min() * 1000:.1f} mm below the table"
         for prim in scene.primitives:
             assert not inside(hand, prim).any(), f"the hand enters the {prim.label} (grasp at {np.round(T[:3, 3], 3)})"

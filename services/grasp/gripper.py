@@ -1,11 +1,13 @@
 """The Panda hand as boxes in the TCP frame (``panda_grasptarget``): the dimensions of :mod:`anypart.hand`
-turned into the boxes, lowest points and point samples that the planners and the stage check."""
+turned into the boxes, lowest points and point samples that the planners and the stage check. The collision
+counts and samples follow the fingers' taper; ``boxes`` and ``lowest_above_plane`` keep the full-thickness box
+(an outer bound)."""
 from __future__ import annotations
 
 import numpy as np
 
 from anypart.hand import (FINGER_HALF_X, FINGER_THICK_Y, FINGER_Z, PALM_HALF_X, PALM_HALF_Y,  # noqa: F401
-                          PALM_Z, MAX_OPENING_M as MAX_WIDTH_M)
+                          PALM_Z, MAX_OPENING_M as MAX_WIDTH_M, finger_thickness_y)
 
 # distance from the TCP to the farthest point of the hand, for neighbourhood queries
 REACH_M = float(np.linalg.norm([PALM_HALF_X, PALM_HALF_Y, PALM_Z[0]]))
@@ -69,16 +71,17 @@ def collision_counts_xyz(x: np.ndarray, y: np.ndarray, z: np.ndarray, widths: np
            (z >= PALM_Z[0] - margin) & (z <= PALM_Z[1])
     fz = (z >= FINGER_Z[0]) & (z <= FINGER_Z[1] + margin) & (np.abs(x) <= FINGER_HALF_X + margin)
     ay = np.abs(y)
-    fingers = fz & (ay >= h) & (ay <= h + FINGER_THICK_Y + margin)
+    fingers = fz & (ay >= h) & (ay <= h + finger_thickness_y(z) + margin)  # the tapered outer face
     return (palm | fingers).sum(axis=-1)
 
 
 def finger_samples(widths: np.ndarray, n_x: int = 2, n_y: int = 2, n_z: int = 4) -> np.ndarray:
-    """Points sampled in both finger boxes, (A, 2 * n_x * n_y * n_z, 3), TCP frame, for free-space checks."""
+    """Points sampled in both fingers (tapered), (A, 2 * n_x * n_y * n_z, 3), TCP frame, for free-space checks."""
     xs = np.linspace(-FINGER_HALF_X, FINGER_HALF_X, n_x)
-    ys = np.linspace(0.0, FINGER_THICK_Y, n_y)
+    ys = np.linspace(0.0, 1.0, n_y)  # a share of the thickness at each height
     zs = np.linspace(FINGER_Z[0], FINGER_Z[1], n_z)
     g = np.array(np.meshgrid(xs, ys, zs, indexing="ij")).reshape(3, -1).T  # (m, 3), inner face at y = 0
+    g[:, 1] *= finger_thickness_y(g[:, 2])
     h = (np.asarray(widths) / 2.0)[:, None]
     pos = np.broadcast_to(g, (len(h),) + g.shape).copy()
     pos[..., 1] += h
