@@ -417,11 +417,13 @@ def test_a_fold_gate_is_written_into_the_card_beside_the_trained_types_calibrati
 
 
 @pytest.mark.slow
-def test_fold_gate_trains_a_head_per_fold_and_never_renders_a_held_out_type():
+def test_fold_gate_trains_a_head_per_fold_and_never_renders_a_held_out_type(tmp_path):
     from anypart.robot.objects.split import HELD_OUT_TYPES
     from anypart.train.folds import GRID, fold_gate
 
-    out = fold_gate(n_scenes=8, steps=3, seed=0, folds=2, hidden=16, say=lambda *a: None)
+    out = fold_gate(n_scenes=8, steps=3, seed=0, folds=2, hidden=16, say=lambda *a: None, cache=str(tmp_path / "s.npz"))
+    again = fold_gate(n_scenes=8, steps=3, seed=0, folds=2, hidden=16, say=lambda *a: None, cache=str(tmp_path / "s.npz"))
+    assert again["unseen_types"] == out["unseen_types"] and again["render_s"] < out["render_s"]
     unseen = [t for f in out["folds"] for t in f["unseen_types"]]
     assert len(out["folds"]) == 2 and not set(unseen) & set(HELD_OUT_TYPES) and len(set(unseen)) == len(unseen)
     assert set(out["unseen_types"]) == {f"{g:.2f}" for g in GRID} and f"{out['gate']:.2f}" in out["unseen_types"]

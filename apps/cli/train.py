@@ -94,6 +94,8 @@ def train_parts_folds(scenes: int = typer.Option(1500, help="randomised scenes o
                       hidden: int = typer.Option(128, help="the heads' width"),
                       seed: int = typer.Option(0, help="the folds, renders (seed + 3000) and heads follow from it"),
                       threads: int = typer.Option(2, help="torch CPU threads"),
+                      cache: Optional[str] = typer.Option(None, help="an .npz of the rendered samples: written the "
+                                                                     "first time, read back after"),
                       quiet: bool = typer.Option(False, "--quiet")):
     """How the part head's gate behaves on types it never saw, without the held-out types: a head per fold of the
     trained types, scored on the fold it did not train on (JSON on stdout; `regions-calibrate --gate-from`)."""
@@ -101,7 +103,7 @@ def train_parts_folds(scenes: int = typer.Option(1500, help="randomised scenes o
 
     with progress(quiet, every=100) as prog:
         out = fold_gate(scenes, steps, seed, folds, hidden=hidden, threads=threads, say=console.print,
-                        progress_factory=_task_factory(prog))
+                        progress_factory=_task_factory(prog), cache=cache)
     print(json.dumps(out))
 
 

@@ -80,12 +80,47 @@ def gate_curve(prob: np.ndarray, counts: np.ndarray, targets: np.ndarray, kinds:
     return curve
 
 
+def _exclusive_absent_parts(samples: dict, types_of_fold: list[str], other_types: list[str]) -> np.ndarray:
+    """Which samples are absent-part negatives naming a part word only the fold's types have (a head trained on
+    the other folds must not have read those words: real held-out part words never appear in training)."""
+    from anypart.robot.objects.families import FAMILIES
+    from anypart.lite.vocabulary import part_names
+
+    seen = {w for t in other_types for q in FAMILIES[t].parts for w in part_names(q)}
+    only = {w for t in types_of_fold for q in FAMILIES[t].parts for w in part_names(q)} - seen
+    return np.array([k == "absent part" and any(p == w or p.endswith(" " + w) for w in only)
+                     for p, k in zip(samples["prompts"], samples["kinds"])], bool)
+
+
+def _samples(n_scenes: int, seed: int, types: list[str], cache: str | None, progress) -> tuple[dict, list[str]]:
+    """The folds' samples and each crop's type, rendered or read back from ``cache`` (an .npz written the first
+    time, keyed by scenes and seed)."""
+    import os
+
+    from anypart.train.parts import build_samples, render_crops
+
+    if cache and os.path.exists(cache):
+        z = np.load(cache, allow_pickle=False)
+        if int(z["scenes"]) == n_scenes and int(z["seed"]) == seed:
+            return ({"features": z["features"], "counts": z["counts"], "crop": z["crop"],
+                     "prompts": [str(p) for p in z["prompts"]], "targets": z["targets"],
+                     "kinds": [str(k) for k in z["kinds"]]}, [str(t) for t in z["crop_types"]])
+    crops = render_crops(n_scenes, seed + FOLD_SEED_OFFSET, types, progress=progress)
+    samples = build_samples(crops, seed)
+    crop_types = [c[3] for c in crops]
+    if cache:
+        np.savez_compressed(cache, scenes=n_scenes, seed=seed, features=samples["features"],
+                            counts=samples["counts"], crop=samples["crop"], prompts=np.array(samples["prompts"]),
+                            targets=samples["targets"], kinds=np.array(samples["kinds"]), crop_types=np.array(crop_types))
+    return samples, crop_types
+
+
 def fold_gate(n_scenes: int = 1500, steps: int = 1500, seed: int = 0, folds: int = 2, hidden: int = 128,
-              threads: int = 2, say=print, progress_factory=None) -> dict:
+              threads: int = 2, say=print, progress_factory=None, cache: str | None = None) -> dict:
     """Train a head per fold on the other folds' trained types, score this fold's crops; the pooled curve and the
-    threshold with the largest kept minus false-accept share on types each head never saw."""
+    threshold GATE_RULE picks on types each head never saw (``cache``: an .npz of the rendered samples)."""
     from anypart.train.lite import training_types
-    from anypart.train.parts import build_samples, render_crops, train_head
+    from anypart.train.parts import train_head
 
     if folds < 2:
         raise ValueError("at least 2 folds")
@@ -94,16 +129,19 @@ def fold_gate(n_scenes: int = 1500, steps: int = 1500, seed: int = 0, folds: int
     perm = [str(t) for t in np.random.default_rng(seed).permutation(types)]
     fold_of = {t: i % folds for i, t in enumerate(perm)}
     prog = progress_factory("rendering crops", n_scenes) if progress_factory else None
-    crops = render_crops(n_scenes, seed + FOLD_SEED_OFFSET, types, progress=prog)
-    samples = build_samples(crops, seed)
-    crop_fold = np.array([fold_of[c[3]] for c in crops])
-    del crops
+    samples, crop_types = _samples(n_scenes, seed, types, cache, prog)
+    crop_fold = np.array([fold_of[t] for t in crop_types])
     render_s = time.perf_counter() - t0
     say(f"{n_scenes} scenes -> {len(crop_fold)} crops, {len(samples['prompts'])} samples in {render_s:.0f} s")
     probs, counts, targets, kinds, seen = [], [], [], [], []
     per_fold = []
     for f in range(folds):
         train = _subset(samples, crop_fold != f)
+        mine = [t for t in types if fold_of[t] == f]
+        drop = _exclusive_absent_parts(train, mine, [t for t in types if fold_of[t] != f])
+        train = {**train, "crop": train["crop"][~drop], "targets": train["targets"][~drop],
+                 "prompts": [p for p, d in zip(train["prompts"], drop) if not d],
+                 "kinds": [k for k, d in zip(train["kinds"], drop) if not d]}
         test = _subset(samples, crop_fold == f)
         prog = progress_factory(f"fold {f + 1}/{folds}", steps) if progress_factory else None
         net, _, losses = train_head(train, steps=steps, seed=seed + f, threads=threads, progress=prog, hidden=hidden)
@@ -113,14 +151,15 @@ def fold_gate(n_scenes: int = 1500, steps: int = 1500, seed: int = 0, folds: int
         # the same head on a sample of crops of the types it trained on (seen; their crops were trained on too)
         back = _subset(train, np.isin(np.arange(len(crop_fold)), np.nonzero(crop_fold != f)[0][::4]))
         seen.append((_probabilities(net, back), back["counts"][back["crop"]], back["targets"], back["kinds"]))
-        per_fold.append({"unseen_types": sorted(t for t in types if fold_of[t] == f), "train_samples": len(train["prompts"]),
+        per_fold.append({"unseen_types": sorted(mine), "train_samples": len(train["prompts"]),
+                         "dropped_absent_part_samples": int(drop.sum()),
                          "test_samples": len(test["prompts"]), "final_loss": float(np.mean(losses[-50:]))})
     unseen = gate_curve(np.concatenate(probs), np.concatenate(counts), np.concatenate(targets), kinds)
     seen_curve = gate_curve(np.concatenate([s[0] for s in seen]), np.concatenate([s[1] for s in seen]),
                             np.concatenate([s[2] for s in seen]), [k for s in seen for k in s[3]])
     best = f"{choose_gate(unseen):.2f}"
     out = {"command": f"anypart train parts-folds --scenes {n_scenes} --steps {steps} --seed {seed} --folds {folds} "
-                      f"--hidden {hidden}",
+                      f"--hidden {hidden}", "hidden": hidden,
            "seed": seed, "scenes": n_scenes, "steps": steps, "folds": per_fold, "render_s": round(render_s, 1),
            "wall_s": round(time.perf_counter() - t0, 1), "unseen_types": unseen, "seen_types": seen_curve,
            "gate": float(best), "gate_rule": GATE_RULE}
