@@ -96,6 +96,8 @@ def train_parts_folds(scenes: int = typer.Option(1500, help="randomised scenes o
                       threads: int = typer.Option(2, help="torch CPU threads"),
                       cache: Optional[str] = typer.Option(None, help="an .npz of the rendered samples: written the "
                                                                      "first time, read back after"),
+                      drop_features: str = typer.Option("", help="comma-separated region feature columns set "
+                                                                 "to 0 (an ablation; anypart.lite.regions)"),
                       quiet: bool = typer.Option(False, "--quiet")):
     """How the part head's gate behaves on types it never saw, without the held-out types: a head per fold of the
     trained types, scored on the fold it did not train on (JSON on stdout; `regions-calibrate --gate-from`)."""
@@ -103,7 +105,8 @@ def train_parts_folds(scenes: int = typer.Option(1500, help="randomised scenes o
 
     with progress(quiet, every=100) as prog:
         out = fold_gate(scenes, steps, seed, folds, hidden=hidden, threads=threads, say=console.print,
-                        progress_factory=_task_factory(prog), cache=cache)
+                        progress_factory=_task_factory(prog), cache=cache,
+                        drop_features=tuple(int(v) for v in drop_features.split(",") if v.strip()))
     print(json.dumps(out))
 
 

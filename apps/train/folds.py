@@ -116,9 +116,11 @@ def _samples(n_scenes: int, seed: int, types: list[str], cache: str | None, prog
 
 
 def fold_gate(n_scenes: int = 1500, steps: int = 1500, seed: int = 0, folds: int = 2, hidden: int = 128,
-              threads: int = 2, say=print, progress_factory=None, cache: str | None = None) -> dict:
+              threads: int = 2, say=print, progress_factory=None, cache: str | None = None,
+              drop_features: tuple[int, ...] = ()) -> dict:
     """Train a head per fold on the other folds' trained types, score this fold's crops; the pooled curve and the
-    threshold GATE_RULE picks on types each head never saw (``cache``: an .npz of the rendered samples)."""
+    threshold GATE_RULE picks on types each head never saw (``cache``: an .npz of the rendered samples;
+    ``drop_features``: region feature columns set to 0 everywhere, an ablation)."""
     from anypart.train.lite import training_types
     from anypart.train.parts import train_head
 
@@ -131,6 +133,13 @@ def fold_gate(n_scenes: int = 1500, steps: int = 1500, seed: int = 0, folds: int
     prog = progress_factory("rendering crops", n_scenes) if progress_factory else None
     samples, crop_types = _samples(n_scenes, seed, types, cache, prog)
     crop_fold = np.array([fold_of[t] for t in crop_types])
+    if drop_features:
+        from anypart.lite.regions import N_FEATURES
+
+        if not all(0 <= i < N_FEATURES for i in drop_features):
+            raise ValueError(f"feature columns are 0 .. {N_FEATURES - 1}")
+        samples = {**samples, "features": samples["features"].copy()}
+        samples["features"][..., list(drop_features)] = 0.0
     render_s = time.perf_counter() - t0
     say(f"{n_scenes} scenes -> {len(crop_fold)} crops, {len(samples['prompts'])} samples in {render_s:.0f} s")
     probs, counts, targets, kinds, seen = [], [], [], [], []
@@ -159,7 +168,9 @@ def fold_gate(n_scenes: int = 1500, steps: int = 1500, seed: int = 0, folds: int
                             np.concatenate([s[2] for s in seen]), [k for s in seen for k in s[3]])
     best = f"{choose_gate(unseen):.2f}"
     out = {"command": f"anypart train parts-folds --scenes {n_scenes} --steps {steps} --seed {seed} --folds {folds} "
-                      f"--hidden {hidden}", "hidden": hidden,
+                      f"--hidden {hidden}" + (f" --drop-features {','.join(map(str, drop_features))}"
+                                              if drop_features else ""),
+           "hidden": hidden, "drop_features": list(drop_features),
            "seed": seed, "scenes": n_scenes, "steps": steps, "folds": per_fold, "render_s": round(render_s, 1),
            "wall_s": round(time.perf_counter() - t0, 1), "unseen_types": unseen, "seen_types": seen_curve,
            "gate": float(best), "gate_rule": GATE_RULE}
