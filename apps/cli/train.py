@@ -107,7 +107,9 @@ def train_parts_folds(scenes: int = typer.Option(1500, help="randomised scenes o
         out = fold_gate(scenes, steps, seed, folds, hidden=hidden, threads=threads, say=console.print,
                         progress_factory=_task_factory(prog), cache=cache,
                         drop_features=tuple(int(v) for v in drop_features.split(",") if v.strip()))
-    print(json.dumps(out))
+    from anypart.cli.sim import _code_version
+
+    print(json.dumps({**out, "code": _code_version()}))
 
 
 @app.command("objects")
