@@ -30,31 +30,16 @@ def choose_gate(curve: dict, max_false_accept: float = MAX_FALSE_ACCEPT) -> floa
     return float(max(ok, key=lambda g: ((curve[g]["kept"] or 0.0) - (curve[g]["false_accept"] or 0.0), -float(g))))
 
 
-def _subset(samples: dict, keep: np.ndarray) -> dict:
-    """The samples whose crop is in ``keep`` (a bool per crop); features stay indexed by crop."""
-    rows = np.nonzero(keep[samples["crop"]])[0]
+def _take(samples: dict, rows: np.ndarray) -> dict:
+    """The samples at ``rows`` (indices); features stay indexed by crop."""
     return {"features": samples["features"], "counts": samples["counts"], "crop": samples["crop"][rows],
             "prompts": [samples["prompts"][i] for i in rows], "targets": samples["targets"][rows],
             "kinds": [samples["kinds"][i] for i in rows]}
 
 
-def _probabilities(net, samples: dict) -> np.ndarray:
-    """(S, MAX_REGIONS) region probabilities of every sample (0 on padding)."""
-    import torch
-
-    from anypart.lite.text import shared_encoder
-
-    keys = sorted(set(samples["prompts"]))
-    E = dict(zip(keys, shared_encoder().encode(keys)))
-    out = []
-    with torch.inference_mode():
-        for i in range(0, len(samples["prompts"]), 512):
-            c = torch.from_numpy(samples["crop"][i:i + 512]).long()
-            valid = torch.from_numpy(samples["counts"])[c] > 0
-            t = torch.from_numpy(np.stack([E[p] for p in samples["prompts"][i:i + 512]]))
-            p = torch.sigmoid(net(torch.from_numpy(samples["features"])[c], valid, t))
-            out.append(torch.where(valid, p, torch.zeros_like(p)).numpy())
-    return np.concatenate(out) if out else np.zeros((0, samples["counts"].shape[1]), np.float32)
+def _subset(samples: dict, keep: np.ndarray) -> dict:
+    """The samples whose crop is in ``keep`` (a bool per crop)."""
+    return _take(samples, np.nonzero(keep[samples["crop"]])[0])
 
 
 def gate_curve(prob: np.ndarray, counts: np.ndarray, targets: np.ndarray, kinds: list[str]) -> dict:
@@ -122,7 +107,7 @@ def fold_gate(n_scenes: int = 1500, steps: int = 1500, seed: int = 0, folds: int
     threshold GATE_RULE picks on types each head never saw (``cache``: an .npz of the rendered samples;
     ``drop_features``: region feature columns set to 0 everywhere, an ablation)."""
     from anypart.train.lite import training_types
-    from anypart.train.parts import train_head
+    from anypart.train.parts import region_probabilities, train_head
 
     if folds < 2:
         raise ValueError("at least 2 folds")
@@ -148,18 +133,16 @@ def fold_gate(n_scenes: int = 1500, steps: int = 1500, seed: int = 0, folds: int
         train = _subset(samples, crop_fold != f)
         mine = [t for t in types if fold_of[t] == f]
         drop = _exclusive_absent_parts(train, mine, [t for t in types if fold_of[t] != f])
-        train = {**train, "crop": train["crop"][~drop], "targets": train["targets"][~drop],
-                 "prompts": [p for p, d in zip(train["prompts"], drop) if not d],
-                 "kinds": [k for k, d in zip(train["kinds"], drop) if not d]}
+        train = _take(train, np.nonzero(~drop)[0])
         test = _subset(samples, crop_fold == f)
         prog = progress_factory(f"fold {f + 1}/{folds}", steps) if progress_factory else None
         net, _, losses = train_head(train, steps=steps, seed=seed + f, threads=threads, progress=prog, hidden=hidden)
-        p = _probabilities(net, test)
+        p = region_probabilities(net, test)
         probs.append(p), counts.append(test["counts"][test["crop"]]), targets.append(test["targets"])
         kinds += test["kinds"]
         # the same head on a sample of crops of the types it trained on (seen; their crops were trained on too)
         back = _subset(train, np.isin(np.arange(len(crop_fold)), np.nonzero(crop_fold != f)[0][::4]))
-        seen.append((_probabilities(net, back), back["counts"][back["crop"]], back["targets"], back["kinds"]))
+        seen.append((region_probabilities(net, back), back["counts"][back["crop"]], back["targets"], back["kinds"]))
         per_fold.append({"unseen_types": sorted(mine), "train_samples": len(train["prompts"]),
                          "dropped_absent_part_samples": int(drop.sum()),
                          "test_samples": len(test["prompts"]), "final_loss": float(np.mean(losses[-50:]))})

@@ -143,20 +143,31 @@ def train_head(samples: dict, steps: int = 3000, batch: int = 256, seed: int = 0
     return net, E, losses
 
 
-def _best_scores(net, E: dict, samples: dict) -> np.ndarray:
-    """Each sample's gate score: its best region's probability (as :class:`anypart.lite.partnet.PartModel`)."""
+def region_probabilities(net, samples: dict, E: dict | None = None) -> np.ndarray:
+    """(S, MAX_REGIONS) every sample's region probabilities (0 on padding); ``E``: the prompts' embeddings by
+    prompt (None: encoded here)."""
     import torch
 
+    if E is None:
+        from anypart.lite.text import shared_encoder
+
+        keys = sorted(set(samples["prompts"]))
+        E = dict(zip(keys, shared_encoder().encode(keys)))
     out = []
     with torch.inference_mode():
         for i in range(0, len(samples["prompts"]), 512):
             c = torch.from_numpy(samples["crop"][i:i + 512]).long()
             f = torch.from_numpy(samples["features"])[c]
             valid = torch.from_numpy(samples["counts"])[c] > 0
-            t = torch.from_numpy(np.stack([E[p] if p in E else None for p in samples["prompts"][i:i + 512]]))
+            t = torch.from_numpy(np.stack([E[p] for p in samples["prompts"][i:i + 512]]))
             p = torch.sigmoid(net(f, valid, t))
-            out.append(torch.where(valid, p, torch.zeros_like(p)).max(1).values.numpy())
-    return np.concatenate(out) if out else np.zeros(0)
+            out.append(torch.where(valid, p, torch.zeros_like(p)).numpy())
+    return np.concatenate(out) if out else np.zeros((0, samples["counts"].shape[1]), np.float32)
+
+
+def _best_scores(net, E: dict, samples: dict) -> np.ndarray:
+    """Each sample's gate score: its best region's probability (as :class:`anypart.lite.partnet.PartModel`)."""
+    return region_probabilities(net, samples, E).max(1)
 
 
 def calibrate(net, samples: dict, say=print, role: str = "segmenter") -> dict:
