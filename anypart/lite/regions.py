@@ -30,6 +30,9 @@ KMEANS_ITERS = 8
 # k-means feature weights: image position (per crop side), depth (per metre), colour (Lab, per unit)
 W_POS, W_DEPTH, W_COLOUR = 1.0, 6.0, 0.6
 N_FEATURES = 30  # region features (see :func:`region_features`)
+# names the regions and their features: a cache of computed features (``anypart train parts-folds --cache``) is
+# read back only when written by the same version (change it with the proposals or the features)
+REGIONS_VERSION = "1"
 
 
 @dataclass

@@ -77,24 +77,28 @@ def _exclusive_absent_parts(samples: dict, types_of_fold: list[str], other_types
                      for p, k in zip(samples["prompts"], samples["kinds"])], bool)
 
 
-def _samples(n_scenes: int, seed: int, types: list[str], cache: str | None, progress) -> tuple[dict, list[str]]:
-    """The folds' samples and each crop's type, rendered or read back from ``cache`` (an .npz written the first
-    time, keyed by scenes and seed)."""
+def _samples(n_scenes: int, seed: int, types: list[str], cache: str | None, progress,
+             crops_cache: str | None = None) -> tuple[dict, list[str]]:
+    """The folds' samples and each crop's type, rendered or read back from ``cache`` (an .npz of the samples
+    written the first time, keyed by scenes, seed and the regions' version); ``crops_cache``: the crops
+    themselves (``render_crops``), so that a change of the regions is measured on the same crops."""
     import os
 
+    from anypart.lite.regions import REGIONS_VERSION
     from anypart.train.parts import build_samples, render_crops
 
     if cache and os.path.exists(cache):
         z = np.load(cache, allow_pickle=False)
-        if int(z["scenes"]) == n_scenes and int(z["seed"]) == seed:
+        version = str(z["regions"]) if "regions" in z.files else ""
+        if int(z["scenes"]) == n_scenes and int(z["seed"]) == seed and version == REGIONS_VERSION:
             return ({"features": z["features"], "counts": z["counts"], "crop": z["crop"],
                      "prompts": [str(p) for p in z["prompts"]], "targets": z["targets"],
                      "kinds": [str(k) for k in z["kinds"]]}, [str(t) for t in z["crop_types"]])
-    crops = render_crops(n_scenes, seed + FOLD_SEED_OFFSET, types, progress=progress)
+    crops = render_crops(n_scenes, seed + FOLD_SEED_OFFSET, types, progress=progress, cache=crops_cache)
     samples = build_samples(crops, seed)
     crop_types = [c[3] for c in crops]
     if cache:
-        np.savez_compressed(cache, scenes=n_scenes, seed=seed, features=samples["features"],
+        np.savez_compressed(cache, scenes=n_scenes, seed=seed, regions=REGIONS_VERSION, features=samples["features"],
                             counts=samples["counts"], crop=samples["crop"], prompts=np.array(samples["prompts"]),
                             targets=samples["targets"], kinds=np.array(samples["kinds"]), crop_types=np.array(crop_types))
     return samples, crop_types
@@ -102,7 +106,7 @@ def _samples(n_scenes: int, seed: int, types: list[str], cache: str | None, prog
 
 def fold_gate(n_scenes: int = 1500, steps: int = 1500, seed: int = 0, folds: int = 2, hidden: int = 128,
               threads: int = 2, say=print, progress_factory=None, cache: str | None = None,
-              drop_features: tuple[int, ...] = ()) -> dict:
+              drop_features: tuple[int, ...] = (), crops_cache: str | None = None) -> dict:
     """Train a head per fold on the other folds' trained types, score this fold's crops; the pooled curve and the
     threshold GATE_RULE picks on types each head never saw (``cache``: an .npz of the rendered samples;
     ``drop_features``: region feature columns set to 0 everywhere, an ablation)."""
@@ -116,7 +120,7 @@ def fold_gate(n_scenes: int = 1500, steps: int = 1500, seed: int = 0, folds: int
     perm = [str(t) for t in np.random.default_rng(seed).permutation(types)]
     fold_of = {t: i % folds for i, t in enumerate(perm)}
     prog = progress_factory("rendering crops", n_scenes) if progress_factory else None
-    samples, crop_types = _samples(n_scenes, seed, types, cache, prog)
+    samples, crop_types = _samples(n_scenes, seed, types, cache, prog, crops_cache)
     crop_fold = np.array([fold_of[t] for t in crop_types])
     if drop_features:
         from anypart.lite.regions import N_FEATURES

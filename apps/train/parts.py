@@ -26,14 +26,63 @@ NEG_PART = 0.7  # per crop: a prompt naming a part this object does not have (ev
 NEG_NOT_PART = 0.3  # ... naming a word that is no part at all
 
 
-def render_crops(n_scenes: int, seed: int, types: list[str] | None = None, progress=None) -> list[tuple]:
-    """Object crops of ``n_scenes`` randomised scenes, each (rgb, depth_m, {part: mask}, type) at WORK_SIZE."""
+def render_crops(n_scenes: int, seed: int, types: list[str] | None = None, progress=None,
+                 cache: str | None = None) -> list[tuple]:
+    """Object crops of ``n_scenes`` randomised scenes, each (rgb, depth_m, {part: mask}, type) at WORK_SIZE.
+
+    ``cache``: an .npz of the crops, written after rendering and read back instead when its scenes, seed, types
+    and work size match (a region or head change is then measured on the very same crops, without the render)."""
+    from anypart.train.lite import training_types
+
+    types = types or training_types()
+    key = {"scenes": n_scenes, "seed": seed, "types": ",".join(types), "work_size": R.WORK_SIZE}
+    if cache and os.path.exists(cache):
+        got = load_crops(cache, key)
+        if got is not None:
+            return got
+    out = _render_crops(n_scenes, seed, types, progress)
+    if cache:
+        save_crops(cache, out, key)
+    return out
+
+
+def save_crops(path: str, crops: list[tuple], key: dict) -> None:
+    """``render_crops`` output into an .npz (written to a temporary name, then moved into place)."""
+    s = R.WORK_SIZE
+    masks = [m for c in crops for m in c[2].values()]
+    tmp = path + ".tmp.npz"
+    np.savez_compressed(
+        tmp, key=json.dumps(key, sort_keys=True),
+        rgb=np.stack([c[0] for c in crops]) if crops else np.zeros((0, s, s, 3), np.uint8),
+        depth=np.stack([c[1] for c in crops]) if crops else np.zeros((0, s, s), np.float32),
+        types=np.array([c[3] for c in crops], dtype=str),
+        masks=np.packbits(np.stack(masks).reshape(len(masks), -1), axis=1) if masks else np.zeros((0, 0), np.uint8),
+        mask_crop=np.array([i for i, c in enumerate(crops) for _ in c[2]], int),
+        mask_part=np.array([q for c in crops for q in c[2]], dtype=str))
+    os.replace(tmp, path)
+
+
+def load_crops(path: str, key: dict) -> list[tuple] | None:
+    """The crops ``save_crops`` wrote, or None when the file was written for another key."""
+    s = R.WORK_SIZE
+    z = np.load(path, allow_pickle=False)
+    if json.loads(str(z["key"])) != json.loads(json.dumps(key, sort_keys=True)):
+        return None
+    n = len(z["types"])
+    bits = np.unpackbits(z["masks"], axis=1, count=s * s).reshape(-1, s, s).astype(bool) if len(z["masks"]) \
+        else np.zeros((0, s, s), bool)
+    parts: list[dict] = [{} for _ in range(n)]
+    for m, i, q in zip(bits, z["mask_crop"], z["mask_part"]):
+        parts[int(i)][str(q)] = m
+    return [(z["rgb"][i], z["depth"][i], parts[i], str(z["types"][i])) for i in range(n)]
+
+
+def _render_crops(n_scenes: int, seed: int, types: list[str], progress=None) -> list[tuple]:
     import cv2
 
     from anypart.robot.trial_specs import distractor_library
-    from anypart.train.lite import N_DISTRACTORS, SIZES, render_scene, training_types
+    from anypart.train.lite import N_DISTRACTORS, SIZES, render_scene
 
-    types = types or training_types()
     rng = np.random.default_rng(seed)
     pool = distractor_library(N_DISTRACTORS, seed)
     s = R.WORK_SIZE
@@ -191,15 +240,16 @@ def calibrate(net, samples: dict, say=print, role: str = "segmenter") -> dict:
 
 
 def train(out_dir: str, n_scenes: int = 3200, steps: int = 6000, seed: int = 0, threads: int = 2,
-          calibration_scenes: int = 250, say=print, progress_factory=None, hidden: int = 128) -> dict:
+          calibration_scenes: int = 250, say=print, progress_factory=None, hidden: int = 128,
+          crops_cache: str | None = None) -> dict:
     """Render crops, cut them into regions, train the head, calibrate its gate on crops of a seed of their own,
-    save ``partnet.safetensors`` (float16) and its card ``partnet.json``."""
+    save ``partnet.safetensors`` (float16) and its card ``partnet.json`` (``crops_cache``: see ``render_crops``)."""
     from anypart.lite.partnet import CARD_FILE, MAX_REGIONS, WEIGHTS_FILE
     from anypart.train.lite import HELD_OUT_TYPES, training_types
 
     t0 = time.perf_counter()
     prog = progress_factory("rendering crops", n_scenes) if progress_factory else None
-    crops = render_crops(n_scenes, seed, progress=prog)
+    crops = render_crops(n_scenes, seed, progress=prog, cache=crops_cache)
     samples = build_samples(crops, seed)
     render_s = time.perf_counter() - t0
     say(f"{n_scenes} scenes -> {len(crops)} crops, {len(samples['prompts'])} samples in {render_s:.0f} s")
