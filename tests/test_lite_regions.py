@@ -42,6 +42,25 @@ def test_regions_cover_the_object_not_the_table_and_are_deterministic():
     assert a.features[hj, 5] < a.features[bj, 5] and a.features[hj, 8] < a.features[bj, 8]
 
 
+def test_shape_class_features_tell_a_loop_handle_from_the_body():
+    rgb, d = _crop()
+    a = R.propose(rgb, d, seed=3)
+    handle, body = (rgb[..., 2] == 200), (rgb[..., 0] == 200)
+    hj = np.bincount(a.labels[handle], minlength=a.n).argmax()
+    bj = np.bincount(a.labels[body & (np.abs(np.arange(96) - 37)[None, :] < 6)], minlength=a.n).argmax()
+    fh, fb = a.features[hj], a.features[bj]
+    assert fh[37] > 0.2 and fb[37] == 0.0  # beside the opening the table shows through: a loop
+    assert abs(fh[30] - 5 / 8) < 0.1 and abs(fb[30] - 1.0) < 0.05  # 5 and 8 cm above the table, of 8
+    assert fh[32] > fb[32]  # the handle is farther from the body's thick middle, inside the object
+    assert fh[38] > 0.5 and fb[38] == 0.0  # in front of the opening; the body's middle has no occluding edge
+    assert fb[39] < 0.05  # the body's top is flat
+    # a pixel-step geodesic on an L: the far end of the arm is as far as the path, not the straight line
+    L = np.zeros((20, 20), bool)
+    L[2:18, 2:5], L[15:18, 2:18] = True, True
+    g = R.geodesic(L, (2, 3))
+    assert g[16, 17] >= 22 and g[0, 0] == -1  # 14 steps as the crow flies (8-connected), 25 round the corner
+
+
 def test_without_depth_or_plane_the_whole_crop_is_the_object():
     rgb, _ = _crop()
     r = R.propose(rgb, None)

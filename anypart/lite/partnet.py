@@ -143,6 +143,7 @@ class HeadModel:
 
         r = len(features)
         k = min(r, limit)
+        features = np.asarray(features)[:, :self.net.config.n_features]  # a head reads its card's features
         out = np.zeros(r, np.float32)
         if k == 0:
             return out

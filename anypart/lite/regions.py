@@ -29,10 +29,12 @@ MAX_PIECES = 64
 KMEANS_ITERS = 8
 # k-means feature weights: image position (per crop side), depth (per metre), colour (Lab, per unit)
 W_POS, W_DEPTH, W_COLOUR = 1.0, 6.0, 0.6
-N_FEATURES = 30  # region features (see :func:`region_features`)
+N_FEATURES = 40  # region features (see :func:`region_features`); a head reads the first ``n_features`` of its card
 # names the regions and their features: a cache of computed features (``anypart train parts-folds --cache``) is
 # read back only when written by the same version (change it with the proposals or the features)
-REGIONS_VERSION = "1"
+REGIONS_VERSION = "2"
+FRONT_EDGE_M = 0.015  # a pixel whose neighbour 2 px away reads this much farther is on a front (occluding) edge
+GEODESIC_MAX_STEPS = 300  # geodesic distances are grown at most this many pixel steps (farther: the maximum)
 
 
 @dataclass
@@ -62,12 +64,19 @@ def object_mask(d: np.ndarray, rng: np.random.Generator | None = None, iters: in
     to the crop's border ring: every component overlapping the crop's middle half (at least 8 pixels), else the
     largest; all valid pixels when no plane fits (the object fills the crop); none when a plane fits and
     nothing stands above it."""
+    return object_and_plane(d, rng, iters)[0]
+
+
+def object_and_plane(d: np.ndarray, rng: np.random.Generator | None = None,
+                     iters: int = 40) -> tuple[np.ndarray, np.ndarray | None]:
+    """:func:`object_mask` and the support plane's depth at every pixel, metres (None when no plane fits)."""
     import cv2
 
     s = d.shape[0]
     valid = d > 0
+    z_plane = None
     if valid.sum() < 20:
-        return np.ones_like(valid)
+        return np.ones_like(valid), None
     ring = np.zeros_like(valid)
     ring[:RING_PX], ring[-RING_PX:], ring[:, :RING_PX], ring[:, -RING_PX:] = True, True, True, True
     rows, cols = np.nonzero(ring & valid)
@@ -82,11 +91,11 @@ def object_mask(d: np.ndarray, rng: np.random.Generator | None = None, iters: in
             fg = valid & (d < z_plane - PLANE_TOL_M)
     n, lab, stats, _ = cv2.connectedComponentsWithStats(fg.astype(np.uint8), connectivity=8)
     if n <= 1:
-        return fg  # a plane and nothing on it: no object (no regions, the part is not found)
+        return fg, z_plane  # a plane and nothing on it: no object (no regions, the part is not found)
     q0, q1 = s // 4, s - s // 4
     mid = set(np.unique(lab[q0:q1, q0:q1])) - {0}
     keep = [k for k in mid if stats[k][4] >= 8] or [1 + int(np.argmax(stats[1:, 4]))]
-    return np.isin(lab, keep)
+    return np.isin(lab, keep), z_plane
 
 
 _KMEANS_LOCK = threading.Lock()  # OpenCV's k-means draws from its process-wide RNG: seeded per call, under a lock
@@ -109,7 +118,7 @@ def propose(rgb: np.ndarray, depth: np.ndarray | None, seed: int = 0) -> Regions
 
     rgb_s, d = _resize(rgb, depth)
     rng = np.random.default_rng(seed)
-    obj = object_mask(d, rng)
+    obj, z_plane = object_and_plane(d, rng)
     s = WORK_SIZE
     rows, cols = np.nonzero(obj)
     lab_img = cv2.cvtColor(rgb_s, cv2.COLOR_RGB2LAB).astype(np.float32) / 255.0
@@ -144,11 +153,62 @@ def propose(rgb: np.ndarray, depth: np.ndarray | None, seed: int = 0) -> Regions
         new = np.where(keep, np.cumsum(keep) - 1, -1)
         labels = np.where(labels >= 0, new[np.maximum(labels, 0)], -1)
         nxt = MAX_PIECES
-    feats = region_features(labels, obj, d, lab_img, nxt)
+    feats = region_features(labels, obj, d, lab_img, nxt, z_plane)
     return Regions(labels, feats, obj)
 
 
-def region_features(labels: np.ndarray, obj: np.ndarray, d: np.ndarray, lab_img: np.ndarray, n: int) -> np.ndarray:
+def geodesic(obj: np.ndarray, seed: tuple[int, int], max_steps: int = GEODESIC_MAX_STEPS) -> np.ndarray:
+    """Steps (8-connected) from ``seed`` (row, col) to every pixel of ``obj`` inside it; pixels not reached within
+    ``max_steps`` (or in another piece) get the largest distance reached + 1."""
+    import cv2
+
+    dist = np.full(obj.shape, -1, np.int32)
+    front = np.zeros(obj.shape, np.uint8)
+    front[seed] = 1
+    reached = front.astype(bool) & obj
+    dist[reached] = 0
+    m = obj.astype(np.uint8)
+    k = np.ones((3, 3), np.uint8)
+    for step in range(1, max_steps + 1):
+        grown = cv2.dilate(reached.astype(np.uint8), k) & m
+        new = grown.astype(bool) & ~reached
+        if not new.any():
+            break
+        dist[new] = step
+        reached |= new
+    top = int(dist.max()) if (dist >= 0).any() else 0
+    dist[obj & (dist < 0)] = top + 1
+    return dist
+
+
+def _holes(obj: np.ndarray, d: np.ndarray) -> np.ndarray:
+    """Pixels seen through the object: pieces of valid-depth background that do not touch the crop's border
+    (a loop's opening), at least 4 pixels."""
+    import cv2
+
+    bg = ((d > 0) & ~obj).astype(np.uint8)
+    n, lab, stats, _ = cv2.connectedComponentsWithStats(bg, connectivity=4)
+    out = np.zeros(obj.shape, bool)
+    s = obj.shape[0]
+    for k in range(1, n):
+        x, y, w, h, area = stats[k]
+        if area >= 4 and x > 0 and y > 0 and x + w < s and y + h < s:
+            out |= lab == k
+    return out
+
+
+def _front_edges(d: np.ndarray) -> np.ndarray:
+    """Pixels with depth whose neighbour two pixels away (either axis, either side) reads FRONT_EDGE_M farther
+    or has no object in front of the background: the near side of an occluding edge."""
+    out = np.zeros(d.shape, bool)
+    for dy, dx in ((0, 2), (0, -2), (2, 0), (-2, 0)):
+        sh = np.roll(d, (dy, dx), (0, 1))
+        out |= (d > 0) & (sh > 0) & (sh - d > FRONT_EDGE_M)
+    return out
+
+
+def region_features(labels: np.ndarray, obj: np.ndarray, d: np.ndarray, lab_img: np.ndarray, n: int,
+                    z_plane: np.ndarray | None = None) -> np.ndarray:
     """(n, N_FEATURES) per region, each scale-free or in metres relative to the object:
 
     0-1 centroid along the object's major / minor principal axis (image plane), in units of the object's
@@ -166,7 +226,17 @@ def region_features(labels: np.ndarray, obj: np.ndarray, d: np.ndarray, lab_img:
     edges included); 25 share of the region's pixels near the object's convex-hull deficit; 26-29 against
     its neighbours (regions it shares an outline with, weighted by the length shared): depth minus theirs,
     metres (clipped to +-0.1), colour distance to theirs, its pixel count over theirs (log), the number of
-    neighbours over 8."""
+    neighbours over 8.
+
+    Shape classes, scale-free (a handle, a loop, a rim or a flat plate reads the same on any object):
+    30-31 height above the support plane along the ray (its mean, its range inside the region) over the object's
+    largest (0 without a plane); 32-33 geodesic distance (inside the object, from its thickest pixel) of the
+    region's mean, and its range, over the object's largest (the far end of a thin arm scores 1); 34 the
+    object's largest inner distance inside the region over the object's largest (how thick the object is
+    here); 35 the region's own elongation (minor over major spread) and 36 |cos| between its axis and the
+    object's major axis; 37 share of its pixels beside an opening seen through the object (a loop); 38 share of
+    its pixels on the near side of an occluding edge; 39 its depth's residual to a plane fitted over it (u, v ->
+    depth) over the object's depth spread (flat plate 0, curved wall more)."""
     import cv2
 
     s = labels.shape[0]
@@ -210,6 +280,15 @@ def region_features(labels: np.ndarray, obj: np.ndarray, d: np.ndarray, lab_img:
     deficit = hull_m.astype(bool) & ~obj
     deficit_near = cv2.dilate(deficit.astype(np.uint8), np.ones((7, 7), np.uint8)).astype(bool)
     lab_obj = labels[obj]
+    # shape classes: height above the plane, geodesic distance from the thickest pixel, openings, front edges
+    h_m = np.where(obj & (d > 0), np.maximum(z_plane - d, 0.0), 0.0) if z_plane is not None else np.zeros_like(d)
+    hmax = max(float(h_m.max()), 1e-3)
+    r0, c0 = np.unravel_index(int(np.argmax(np.where(obj, dist, -1.0))), dist.shape)
+    geo = geodesic(obj, (int(r0), int(c0))).astype(np.float64)
+    gmax = max(float(geo[obj].max()), 1.0)
+    near_hole = cv2.dilate(_holes(obj, d).astype(np.uint8), np.ones((5, 5), np.uint8)).astype(bool)
+    front = _front_edges(d)
+    uu, vv = np.meshgrid(np.arange(s, dtype=np.float64), np.arange(s, dtype=np.float64))
     # adjacency: 4-neighbour pixel pairs with two different regions
     adj = np.zeros((n, n), np.float64)
     for u, v in ((labels[:, :-1], labels[:, 1:]), (labels[:-1, :], labels[1:, :])):
@@ -245,7 +324,9 @@ def region_features(labels: np.ndarray, obj: np.ndarray, d: np.ndarray, lab_img:
                   float(edge[mj].mean()) if mj.any() else 0.0,
                   float((dv[has] < mdj).mean()) if has.any() else 0.5,
                   float(gx[mj].mean()) * 100.0, float(gy[mj].mean()) * 100.0,
-                  float(deficit_near[mj].mean()), 0.0, 0.0, 0.0, 0.0]
+                  float(deficit_near[mj].mean()), 0.0, 0.0, 0.0, 0.0, *_shape_class(
+                      mj, hj, h_m, hmax, geo, gmax, dist, dmax, P[sel] - c, major, near_hole, front, d, uu, vv,
+                      spread)]
         wn = adj[j]
         if wn.sum() > 0:
             wn = wn / wn.sum()
@@ -255,6 +336,28 @@ def region_features(labels: np.ndarray, obj: np.ndarray, d: np.ndarray, lab_img:
             out[j, 29] = float((adj[j] > 0).sum()) / 8.0
     out[:, 10] = np.clip(out[:, 10], -3, 3)
     return out
+
+
+def _shape_class(mj, hj, h_m, hmax, geo, gmax, dist, dmax, pts, major, near_hole, front, d, uu, vv, spread):
+    """Features 30-39 of one region (see :func:`region_features`)."""
+    hv = h_m[mj][hj[...]] if hj.any() else np.zeros(1)
+    gv = geo[mj]
+    if len(pts) >= 3:
+        cov = np.cov(pts.T) + 1e-6 * np.eye(2)
+        w, V = np.linalg.eigh(cov)
+        elong = float(np.sqrt(max(w[0], 0.0) / max(w[1], 1e-9)))
+        align = float(abs(V[:, 1] @ major))
+    else:
+        elong, align = 1.0, 0.0
+    resid = 0.0
+    if hj.sum() >= 6 and spread > 0:
+        A = np.stack([uu[mj][hj], vv[mj][hj], np.ones(int(hj.sum()))], 1)
+        z = d[mj][hj].astype(np.float64)
+        coef, *_ = np.linalg.lstsq(A, z, rcond=None)
+        resid = float(np.clip(np.std(z - A @ coef) / max(spread, 1e-3), 0.0, 3.0))
+    return [float(hv.mean()) / hmax, float(hv.max() - hv.min()) / hmax, float(gv.mean()) / gmax,
+            float(gv.max() - gv.min()) / gmax, float(dist[mj].max()) / dmax, elong, align,
+            float(near_hole[mj].mean()), float(front[mj].mean()), resid]
 
 
 def paste(regions: Regions, accept: np.ndarray, shape: tuple[int, int]) -> np.ndarray:

@@ -76,6 +76,10 @@ def train_parts(scenes: int = typer.Option(3200, help="randomised scenes whose o
                                                              "shipped ones, anypart/lite/weights, only when named)"),
                 crops_cache: Optional[str] = typer.Option(None, help="an .npz of the rendered crops: written the first "
                                                                      "time, read back after (same scenes and seed)"),
+                features: Optional[int] = typer.Option(None, help="train on the first N region features only "
+                                                                  "(anypart.lite.regions; default: all)"),
+                text_noise: float = typer.Option(0.0, help="noise per dimension on the unit prompt embedding in "
+                                                           "training (0: none)"),
                 quiet: bool = typer.Option(False, "--quiet")):
     """Train the region segmenter (lite-regions): class-agnostic regions of object crops scored by a
     text-conditioned head."""
@@ -84,7 +88,8 @@ def train_parts(scenes: int = typer.Option(3200, help="randomised scenes whose o
     with progress(quiet, every=100) as prog:
         factory = _task_factory(prog)
         card = train(out_dir, scenes, steps, seed, threads=threads, calibration_scenes=calibration_scenes,
-                     say=console.print, progress_factory=factory, hidden=hidden, crops_cache=crops_cache)
+                     say=console.print, progress_factory=factory, hidden=hidden, crops_cache=crops_cache,
+                     n_features=features, text_noise=text_noise)
     print(json.dumps({k: card[k] for k in ("steps", "samples", "render_s", "train_s", "wall_s", "final_loss",
                                             "parameters", "calibration", "command")}))
 
@@ -100,6 +105,10 @@ def train_parts_folds(scenes: int = typer.Option(1500, help="randomised scenes o
                                                                      "first time, read back after"),
                       crops_cache: Optional[str] = typer.Option(None, help="an .npz of the rendered crops (regions "
                                                                            "and features recomputed from them)"),
+                      features: Optional[int] = typer.Option(None, help="train on the first N region features only "
+                                                                  "(anypart.lite.regions; default: all)"),
+                      text_noise: float = typer.Option(0.0, help="noise per dimension on the unit prompt embedding in "
+                                                           "training (0: none)"),
                       drop_features: str = typer.Option("", help="comma-separated region feature columns set "
                                                                  "to 0 (an ablation; anypart.lite.regions)"),
                       quiet: bool = typer.Option(False, "--quiet")):
@@ -110,6 +119,7 @@ def train_parts_folds(scenes: int = typer.Option(1500, help="randomised scenes o
     with progress(quiet, every=100) as prog:
         out = fold_gate(scenes, steps, seed, folds, hidden=hidden, threads=threads, say=console.print,
                         progress_factory=_task_factory(prog), cache=cache, crops_cache=crops_cache,
+                        n_features=features, text_noise=text_noise,
                         drop_features=tuple(int(v) for v in drop_features.split(",") if v.strip()))
     from anypart.cli.sim import _code_version
 

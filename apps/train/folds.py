@@ -106,12 +106,13 @@ def _samples(n_scenes: int, seed: int, types: list[str], cache: str | None, prog
 
 def fold_gate(n_scenes: int = 1500, steps: int = 1500, seed: int = 0, folds: int = 2, hidden: int = 128,
               threads: int = 2, say=print, progress_factory=None, cache: str | None = None,
-              drop_features: tuple[int, ...] = (), crops_cache: str | None = None) -> dict:
+              drop_features: tuple[int, ...] = (), crops_cache: str | None = None, n_features: int | None = None,
+              text_noise: float = 0.0) -> dict:
     """Train a head per fold on the other folds' trained types, score this fold's crops; the pooled curve and the
     threshold GATE_RULE picks on types each head never saw (``cache``: an .npz of the rendered samples;
     ``drop_features``: region feature columns set to 0 everywhere, an ablation)."""
     from anypart.train.lite import training_types
-    from anypart.train.parts import region_probabilities, train_head
+    from anypart.train.parts import first_features, region_probabilities, train_head
 
     if folds < 2:
         raise ValueError("at least 2 folds")
@@ -121,6 +122,7 @@ def fold_gate(n_scenes: int = 1500, steps: int = 1500, seed: int = 0, folds: int
     fold_of = {t: i % folds for i, t in enumerate(perm)}
     prog = progress_factory("rendering crops", n_scenes) if progress_factory else None
     samples, crop_types = _samples(n_scenes, seed, types, cache, prog, crops_cache)
+    samples = first_features(samples, n_features)
     crop_fold = np.array([fold_of[t] for t in crop_types])
     if drop_features:
         from anypart.lite.regions import N_FEATURES
@@ -140,7 +142,8 @@ def fold_gate(n_scenes: int = 1500, steps: int = 1500, seed: int = 0, folds: int
         train = _take(train, np.nonzero(~drop)[0])
         test = _subset(samples, crop_fold == f)
         prog = progress_factory(f"fold {f + 1}/{folds}", steps) if progress_factory else None
-        net, _, losses = train_head(train, steps=steps, seed=seed + f, threads=threads, progress=prog, hidden=hidden)
+        net, _, losses = train_head(train, steps=steps, seed=seed + f, threads=threads, progress=prog, hidden=hidden,
+                                    text_noise=text_noise)
         p = region_probabilities(net, test)
         probs.append(p), counts.append(test["counts"][test["crop"]]), targets.append(test["targets"])
         kinds += test["kinds"]
@@ -156,8 +159,11 @@ def fold_gate(n_scenes: int = 1500, steps: int = 1500, seed: int = 0, folds: int
     best = f"{choose_gate(unseen):.2f}"
     out = {"command": f"anypart train parts-folds --scenes {n_scenes} --steps {steps} --seed {seed} --folds {folds} "
                       f"--hidden {hidden}" + (f" --drop-features {','.join(map(str, drop_features))}"
-                                              if drop_features else ""),
-           "hidden": hidden, "drop_features": list(drop_features),
+                                              if drop_features else "")
+                      + (f" --features {n_features}" if n_features else "")
+                      + (f" --text-noise {text_noise}" if text_noise else ""),
+           "hidden": hidden, "drop_features": list(drop_features), "n_features": int(samples["features"].shape[-1]),
+           "text_noise": text_noise,
            "seed": seed, "scenes": n_scenes, "steps": steps, "folds": per_fold, "render_s": round(render_s, 1),
            "wall_s": round(time.perf_counter() - t0, 1), "unseen_types": unseen, "seen_types": seen_curve,
            "gate": float(best), "gate_rule": GATE_RULE}
