@@ -288,7 +288,6 @@ def region_features(labels: np.ndarray, obj: np.ndarray, d: np.ndarray, lab_img:
     gmax = max(float(geo[obj].max()), 1.0)
     near_hole = cv2.dilate(_holes(obj, d).astype(np.uint8), np.ones((5, 5), np.uint8)).astype(bool)
     front = _front_edges(d)
-    uu, vv = np.meshgrid(np.arange(s, dtype=np.float64), np.arange(s, dtype=np.float64))
     # adjacency: 4-neighbour pixel pairs with two different regions
     adj = np.zeros((n, n), np.float64)
     for u, v in ((labels[:, :-1], labels[:, 1:]), (labels[:-1, :], labels[1:, :])):
@@ -324,9 +323,7 @@ def region_features(labels: np.ndarray, obj: np.ndarray, d: np.ndarray, lab_img:
                   float(edge[mj].mean()) if mj.any() else 0.0,
                   float((dv[has] < mdj).mean()) if has.any() else 0.5,
                   float(gx[mj].mean()) * 100.0, float(gy[mj].mean()) * 100.0,
-                  float(deficit_near[mj].mean()), 0.0, 0.0, 0.0, 0.0, *_shape_class(
-                      mj, hj, h_m, hmax, geo, gmax, dist, dmax, P[sel] - c, major, near_hole, front, d, uu, vv,
-                      spread)]
+                  float(deficit_near[mj].mean()), 0.0, 0.0, 0.0, 0.0, *([0.0] * 10)]
         wn = adj[j]
         if wn.sum() > 0:
             wn = wn / wn.sum()
@@ -335,29 +332,71 @@ def region_features(labels: np.ndarray, obj: np.ndarray, d: np.ndarray, lab_img:
             out[j, 28] = float(np.log(max(means[j, 4], 1.0) / max(float(wn @ means[:, 4]), 1.0)))
             out[j, 29] = float((adj[j] > 0).sum()) / 8.0
     out[:, 10] = np.clip(out[:, 10], -3, 3)
+    out[:, 30:40] = _shape_class(labels, n, d, h_m, hmax, geo, gmax, dist, dmax, major, near_hole, front, spread)
     return out
 
 
-def _shape_class(mj, hj, h_m, hmax, geo, gmax, dist, dmax, pts, major, near_hole, front, d, uu, vv, spread):
-    """Features 30-39 of one region (see :func:`region_features`)."""
-    hv = h_m[mj][hj[...]] if hj.any() else np.zeros(1)
-    gv = geo[mj]
-    if len(pts) >= 3:
-        cov = np.cov(pts.T) + 1e-6 * np.eye(2)
-        w, V = np.linalg.eigh(cov)
-        elong = float(np.sqrt(max(w[0], 0.0) / max(w[1], 1e-9)))
-        align = float(abs(V[:, 1] @ major))
-    else:
-        elong, align = 1.0, 0.0
-    resid = 0.0
-    if hj.sum() >= 6 and spread > 0:
-        A = np.stack([uu[mj][hj], vv[mj][hj], np.ones(int(hj.sum()))], 1)
-        z = d[mj][hj].astype(np.float64)
-        coef, *_ = np.linalg.lstsq(A, z, rcond=None)
-        resid = float(np.clip(np.std(z - A @ coef) / max(spread, 1e-3), 0.0, 3.0))
-    return [float(hv.mean()) / hmax, float(hv.max() - hv.min()) / hmax, float(gv.mean()) / gmax,
-            float(gv.max() - gv.min()) / gmax, float(dist[mj].max()) / dmax, elong, align,
-            float(near_hole[mj].mean()), float(front[mj].mean()), resid]
+def _shape_class(labels, n, d, h_m, hmax, geo, gmax, dist, dmax, major, near_hole, front, spread) -> np.ndarray:
+    """Features 30-39 of every region (see :func:`region_features`), from per-region sums (one pass each)."""
+    out = np.zeros((n, 10), np.float64)
+    on = labels >= 0
+    lab = labels[on]
+    rows, cols = np.nonzero(on)
+    u, v = cols.astype(np.float64), rows.astype(np.float64)
+    z = d[on].astype(np.float64)
+    has = z > 0
+
+    def count(w=None, m=None):
+        sel = np.ones(len(lab), bool) if m is None else m
+        return np.bincount(lab[sel], weights=None if w is None else w[sel], minlength=n)[:n]
+
+    def extrema(x, m):
+        hi, lo = np.full(n, -np.inf), np.full(n, np.inf)
+        np.maximum.at(hi, lab[m], x[m]), np.minimum.at(lo, lab[m], x[m])
+        return hi, lo
+
+    npx, nd = count(), count(m=has)
+    hv = h_m[on]
+    hi, lo = extrema(hv, has)
+    ok = nd > 0
+    out[ok, 0] = count(hv, has)[ok] / nd[ok] / hmax
+    out[ok, 1] = (hi - lo)[ok] / hmax
+    gv = geo[on]
+    hi, lo = extrema(gv, np.ones(len(lab), bool))
+    big = npx > 0
+    out[big, 2] = count(gv)[big] / npx[big] / gmax
+    out[big, 3] = (hi - lo)[big] / gmax
+    hi, _ = extrema(dist[on].astype(np.float64), np.ones(len(lab), bool))
+    out[big, 4] = hi[big] / dmax
+    # each region's own axes: its pixel covariance in closed form
+    m1 = np.maximum(npx, 1)
+    mu, mv = count(u) / m1, count(v) / m1
+    cuu, cvv, cuv = count(u * u) / m1 - mu ** 2, count(v * v) / m1 - mv ** 2, count(u * v) / m1 - mu * mv
+    tr, det = cuu + cvv, cuu * cvv - cuv ** 2
+    disc = np.sqrt(np.maximum(tr ** 2 / 4 - det, 0.0))
+    l1, l2 = tr / 2 + disc, np.maximum(tr / 2 - disc, 0.0)
+    ax = np.stack([l1 - cvv, cuv], 1)  # eigenvector of the larger eigenvalue
+    ax = np.where((np.abs(ax).sum(1) > 1e-12)[:, None], ax, np.stack([cuv, l1 - cuu], 1))
+    norm = np.linalg.norm(ax, axis=1)
+    three = npx >= 3
+    out[:, 5] = np.where(three, np.sqrt(l2 / np.maximum(l1, 1e-9)), 1.0)
+    out[:, 6] = np.where(three & (norm > 1e-12), np.abs(ax @ major) / np.maximum(norm, 1e-12), 0.0)
+    out[big, 7] = count(near_hole[on].astype(np.float64))[big] / npx[big]
+    out[big, 8] = count(front[on].astype(np.float64))[big] / npx[big]
+    # plate residual: least squares depth = a u + b v + c over each region's pixels with depth
+    if spread > 0:
+        w = has.astype(np.float64)
+        S = {k: count(x * w) for k, x in (("1", np.ones_like(u)), ("u", u), ("v", v), ("z", z), ("uu", u * u),
+                                           ("uv", u * v), ("vv", v * v), ("uz", u * z), ("vz", v * z), ("zz", z * z))}
+        A = np.stack([np.stack([S["uu"], S["uv"], S["u"]], -1), np.stack([S["uv"], S["vv"], S["v"]], -1),
+                      np.stack([S["u"], S["v"], S["1"]], -1)], 1)
+        b = np.stack([S["uz"], S["vz"], S["z"]], -1)
+        fit = S["1"] >= 6
+        if fit.any():
+            c = np.linalg.solve(A[fit] + 1e-9 * np.eye(3), b[fit][..., None])[..., 0]
+            sse = S["zz"][fit] - 2 * (c * b[fit]).sum(1) + np.einsum("ri,rij,rj->r", c, A[fit], c)
+            out[fit, 9] = np.clip(np.sqrt(np.maximum(sse, 0.0) / S["1"][fit]) / max(spread, 1e-3), 0.0, 3.0)
+    return out.astype(np.float32)
 
 
 def paste(regions: Regions, accept: np.ndarray, shape: tuple[int, int]) -> np.ndarray:
