@@ -448,3 +448,22 @@ def test_fold_gate_trains_a_head_per_fold_and_never_renders_a_held_out_type(tmp_
     assert set(out["unseen_types"]) == {f"{g:.2f}" for g in GRID} and f"{out['gate']:.2f}" in out["unseen_types"]
     kept = [out["unseen_types"][f"{g:.2f}"]["kept"] for g in GRID]
     assert all(a >= b for a, b in zip(kept, kept[1:]))  # a higher gate never keeps more
+
+
+def test_the_crop_cache_reads_back_the_crops_it_wrote_and_only_for_its_key(tmp_path):
+    from anypart.train.parts import load_crops, save_crops
+
+    rng = np.random.default_rng(0)
+    crops = [(rng.integers(0, 255, (96, 96, 3)).astype(np.uint8), rng.random((96, 96)).astype(np.float32),
+              {"handle": rng.random((96, 96)) > 0.5, "body": rng.random((96, 96)) > 0.7}, "mug"),
+             (rng.integers(0, 255, (96, 96, 3)).astype(np.uint8), rng.random((96, 96)).astype(np.float32), {},
+              "bowl")]
+    key = {"scenes": 2, "seed": 7, "types": "bowl,mug", "work_size": R.WORK_SIZE}
+    path = str(tmp_path / "crops.npz")
+    save_crops(path, crops, key)
+    back = load_crops(path, dict(key))
+    assert len(back) == 2 and [c[3] for c in back] == ["mug", "bowl"] and back[1][2] == {}
+    for a, b in zip(crops, back):
+        assert np.array_equal(a[0], b[0]) and np.array_equal(a[1], b[1]) and set(a[2]) == set(b[2])
+        assert all(np.array_equal(a[2][q], b[2][q]) for q in a[2])
+    assert load_crops(path, {**key, "seed": 8}) is None  # another render: not these crops

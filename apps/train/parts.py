@@ -74,7 +74,8 @@ def load_crops(path: str, key: dict) -> list[tuple] | None:
     parts: list[dict] = [{} for _ in range(n)]
     for m, i, q in zip(bits, z["mask_crop"], z["mask_part"]):
         parts[int(i)][str(q)] = m
-    return [(z["rgb"][i], z["depth"][i], parts[i], str(z["types"][i])) for i in range(n)]
+    rgb, depth, types = z["rgb"], z["depth"], z["types"]  # each z[...] reads the whole array: once
+    return [(rgb[i], depth[i], parts[i], str(types[i])) for i in range(n)]
 
 
 def _render_crops(n_scenes: int, seed: int, types: list[str], progress=None) -> list[tuple]:
