@@ -1,15 +1,14 @@
-"""Open-vocabulary detection as a typed stage: what every detector model implements and the stage function.
+"""Detection's shared vocabulary: the ``Detection`` record, the HF zero-shot detectors by name, and the box
+hygiene every detection run ends with.
 
-On the floor because two services run detection models: the detector service, and the segmenter's
-grounded-SAM backend, which detects the part inside the object's crop before SAM masks it.
+On the floor because several layers use them: the orchestrator reads ``Detection`` (and never imports torch),
+and two services run detection models: the detector service (its backend base and stage function are in
+``anypart.detector.base`` / ``anypart.detector.stage``), and the segmenter's grounded-SAM backend, which runs a
+zero-shot detector (``anypart.hf_detection``) inside the object's crop before SAM masks the part.
 """
 from __future__ import annotations
 
 from dataclasses import dataclass
-
-import numpy as np
-
-from anypart.backend import Backend
 
 # The HF zero-shot detectors by name (the paper's variants): hub id and a note. The detector service
 # registers them; grounded-SAM resolves its detector's hub id here.
@@ -32,20 +31,13 @@ class Detection:
     label: str  # the prompt that matched
 
 
-class DetectorBackend(Backend):
-    stage = "detector"
+def clip_and_rank(found, image_shape, score_threshold: float = 0.0, max_boxes: int = 0) -> list[Detection]:
+    """A model's raw boxes made clean: clipped to the image (``image_shape``: H, W, ...), boxes under a pixel
+    and scores under the threshold dropped, best first, at most ``max_boxes`` (0: all).
 
-    def detect(self, image: np.ndarray, prompts: list[str]) -> list[Detection]:
-        """Boxes for the prompts on an RGB uint8 H x W x 3 image, in original pixels (any order)."""
-        raise NotImplementedError
-
-
-def detect(backend: DetectorBackend, image: np.ndarray, prompts: list[str], score_threshold: float = 0.0,
-           max_boxes: int = 0, depth: np.ndarray | None = None) -> list[Detection]:
-    """The detection stage: boxes clipped to the image, best first, thresholded (depth for backends that use it)."""
-    h, w = image.shape[:2]
+    The detector stage (``anypart.detector.stage.detect``) and grounded-SAM both end with it."""
+    h, w = image_shape[:2]
     dets = []
-    found = backend.detect(image, prompts, depth=depth) if depth is not None else backend.detect(image, prompts)
     for d in found:
         x0, y0, x1, y1 = (float(v) for v in d.box)
         x0, x1 = max(0.0, min(x0, x1)), min(float(w), max(x0, x1))
@@ -55,11 +47,3 @@ def detect(backend: DetectorBackend, image: np.ndarray, prompts: list[str], scor
         dets.append(Detection((x0, y0, x1, y1), float(d.score), d.label))
     dets.sort(key=lambda b: -b.score)
     return dets[:max_boxes] if max_boxes else dets
-
-
-def to_proto(dets: list[Detection]) -> list:
-    """The wire form (``anypart.v1.Box``) of detections."""
-    from anypart.v1 import common_pb2
-
-    return [common_pb2.Box(x0=d.box[0], y0=d.box[1], x1=d.box[2], y1=d.box[3], score=d.score, label=d.label)
-            for d in dets]

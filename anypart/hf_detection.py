@@ -9,13 +9,18 @@ Text embeddings are cached per prompt list: for OWLv2 / OWL-ViT the text tower r
 and each request runs only the image tower and the heads (the model's own ``image_embedder``,
 ``class_predictor`` and ``box_predictor``: the same computation as its ``forward``, tested). Grounding
 DINO fuses text and image inside its encoder, so only its tokens are cached.
+
+On the floor because two services run it: the detector service serves it (``anypart.detector.backends.hf``,
+this class under the detector's backend contract) and the segmenter's grounded-SAM runs it inside the
+object's crop. It is a ``Backend`` (the lifecycle) whose ``detect`` answers as a detector backend does.
 """
 from __future__ import annotations
 
 import numpy as np
 
 from anypart import weights
-from anypart.detection import Detection, DetectorBackend
+from anypart.backend import Backend
+from anypart.detection import Detection
 from anypart.errors import FailedPrecondition
 
 SUPPORTED = ("owlv2", "owlvit", "grounding-dino")
@@ -24,7 +29,9 @@ UNSUPPORTED = {"omdet-turbo": "OmDet-Turbo checkpoints are served by the omdet-t
                               "`anypart serve detector --backend omdet-turbo --model-dir DIR`"}
 
 
-class HFZeroShotDetector(DetectorBackend):
+class HFZeroShotDetector(Backend):
+    stage = "detector"
+
     def __init__(self, name: str, model_id: str | None = None, device: str | None = None,
                  local_dir: str | None = None, threads: int | None = None, box_threshold: float = 0.0, **options):
         super().__init__(name, model_id or name, device, **options)
@@ -130,6 +137,7 @@ class HFZeroShotDetector(DetectorBackend):
         return ModelOutput(logits=logits, pred_boxes=boxes)
 
     def detect(self, image: np.ndarray, prompts: list[str]) -> list[Detection]:
+        """Boxes for the prompts on an RGB uint8 H x W x 3 image, in original pixels (any order, not clipped)."""
         import torch
         from PIL import Image
 

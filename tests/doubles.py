@@ -6,7 +6,7 @@ Servers load these doubles as ``--backend tests.doubles:WeightlessDetector``.
 """
 from __future__ import annotations
 
-from anypart.detection import DetectorBackend
+from anypart.detector.base import DetectorBackend
 from anypart.errors import MissingWeights
 
 

@@ -388,7 +388,7 @@ def two_object_frame():
 @pytest.mark.slow
 def test_the_detector_returns_the_object_the_prompt_names_and_not_found_for_an_absent_one(two_object_frame):
     from anypart.bench.vision import box_iou
-    from anypart.detection import detect
+    from anypart.detector.stage import detect
     from anypart.detector.registry import DETECTOR_BACKENDS
 
     d = DETECTOR_BACKENDS.create("lite-regions")

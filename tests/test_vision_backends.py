@@ -33,7 +33,7 @@ def test_real_clip_tokenisation_offline():
 @pytest.mark.parametrize("family", ["owlv2", "owlvit", "grounding-dino"])
 def test_detector_families_load_and_detect(model_dirs, family):
     from anypart.hf_detection import HFZeroShotDetector
-    from anypart.detection import detect
+    from anypart.detector.stage import detect
 
     b = HFZeroShotDetector(f"tiny-{family}", local_dir=model_dirs[family])
     assert b.weights_present()
@@ -151,7 +151,7 @@ def test_any_hub_id_or_directory_is_a_backend(model_dirs):
 
 
 def test_vlpart_without_detectron2_is_not_serving_with_a_clear_message():
-    from anypart.detection import detect  # noqa: F401  (module import must not need detectron2)
+    from anypart.detector.stage import detect  # noqa: F401  (module import must not need detectron2)
     from anypart.errors import FailedPrecondition
     from anypart.segmenter.registry import SEGMENTER_BACKENDS
 
@@ -162,14 +162,14 @@ def test_vlpart_without_detectron2_is_not_serving_with_a_clear_message():
 
 def test_detector_and_segmenter_serve_tiny_models_over_grpc(model_dirs):
     from anypart.codec import decode_mask, encode_image
-    from anypart.hf_detection import HFZeroShotDetector
+    from anypart.detector.backends.hf import HFDetector
     from anypart.detector.server import create as det
     from anypart.segmenter.backends.clipseg import CLIPSegBackend
     from anypart.segmenter.server import create as seg
     from anypart.v1 import detector_pb2, detector_pb2_grpc, segmenter_pb2, segmenter_pb2_grpc
     from tests.helpers import ServerThread, config
 
-    d = ServerThread(*det(config=config(), backend=HFZeroShotDetector("tiny", local_dir=model_dirs["owlv2"])))
+    d = ServerThread(*det(config=config(), backend=HFDetector("tiny", local_dir=model_dirs["owlv2"])))
     s = ServerThread(*seg(config=config(), backend=CLIPSegBackend(local_dir=model_dirs["clipseg"])))
     try:
         with grpc.insecure_channel(d.address) as ch:
@@ -320,7 +320,7 @@ def test_omdet_turbo_loads_a_timm_backbone_checkpoint_and_detects(omdet_dir):
     import json
 
     from anypart.detector.registry import DETECTOR_BACKENDS
-    from anypart.detection import detect
+    from anypart.detector.stage import detect
 
     assert json.load(open(f"{omdet_dir}/config.json"))["backbone_config"]["model_type"] == "timm_backbone"
     b = DETECTOR_BACKENDS.create("omdet-turbo", local_dir=omdet_dir)

@@ -35,7 +35,7 @@ class InProcessStages:
         self.cache.put(key, await asyncio.to_thread(prepare_scene, depth, K, normals=self._scene_normals()))
 
     async def detect(self, rid, rgb, prompts, timeout, depth=None):
-        from anypart.detection import detect
+        from anypart.detector.stage import detect
 
         d = depth if getattr(self.det, "uses_depth", False) else None
         return await asyncio.to_thread(detect, self.det, rgb, prompts, 0.0, 0, d)

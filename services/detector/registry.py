@@ -9,7 +9,7 @@ import os
 from anypart.backend import Entry, Registry
 from anypart.detection import DEFAULT_HF_DETECTOR, HF_DETECTORS
 
-HF = "anypart.hf_detection:HFZeroShotDetector"
+HF = "anypart.detector.backends.hf:HFDetector"
 DEFAULT_DETECTOR = DEFAULT_HF_DETECTOR  # the paper's best, when its weights are on this machine
 
 

@@ -1,4 +1,4 @@
-"""``DetectorService``: a thin gRPC adapter over a detector backend."""
+"""``DetectorService``: a thin gRPC adapter over :mod:`anypart.detector.stage` and a detector backend."""
 from __future__ import annotations
 
 import asyncio
@@ -6,7 +6,7 @@ import asyncio
 
 from anypart.services import SERVICE_NAMES
 from anypart.codec import decode_image_and_depth
-from anypart.detection import detect, to_proto
+from anypart.detector.stage import detect, to_proto
 from anypart.errors import InvalidArgument
 from anypart.prompt import MAX_PROMPTS, check_text
 from anypart.serving.config import ServerConfig

@@ -13,7 +13,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from anypart.detection import Detection, DetectorBackend
+from anypart.detection import Detection
+from anypart.detector.base import DetectorBackend
 from anypart.lite import model as lite
 
 class LiteRegionsDetector(DetectorBackend):

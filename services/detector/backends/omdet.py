@@ -22,8 +22,8 @@ import os
 
 import numpy as np
 
-from anypart.hf_detection import HFZeroShotDetector
 from anypart.detection import Detection
+from anypart.detector.backends.hf import HFDetector
 from anypart.errors import FailedPrecondition
 
 
@@ -150,7 +150,7 @@ def load_state_dict(path: str) -> dict:
     return sd
 
 
-class OmDetTurboDetector(HFZeroShotDetector):
+class OmDetTurboDetector(HFDetector):
     """Weights lookup, device set-up, warm-up and the prompt cache are the HF detectors'; loading,
     text encoding and post-processing are OmDet-Turbo's own."""
 

@@ -12,7 +12,8 @@ import time
 
 import numpy as np
 
-from anypart.detection import Detection, DetectorBackend
+from anypart.detection import Detection
+from anypart.detector.base import DetectorBackend
 from anypart.synthetic import OBJECTS, TABLE_RGB, delay_option
 
 

@@ -9,13 +9,17 @@ torch: a resize to the processor's square size (1024 x 1024, aspect not kept) wi
 interpolation on uint8 (the kernel torchvision's resize calls on the CPU), rescale by 1/255, ImageNet
 normalisation; boxes scale by (1024 / w, 1024 / h) as ``Sam2Processor`` does, and the 256 x 256
 low-resolution mask is upsampled bilinearly to the crop and thresholded at 0, as its ``post_process_masks``.
+
+The detector is the floor's HF zero-shot model (``anypart.hf_detection``, the one the detector service serves),
+run here on the crop; its boxes are cleaned as the detector stage cleans them (``anypart.detection.clip_and_rank``):
+a segmenter never calls the detector service's code.
 """
 from __future__ import annotations
 
 import numpy as np
 
 from anypart import weights
-from anypart.detection import HF_DETECTORS, detect
+from anypart.detection import HF_DETECTORS, clip_and_rank
 from anypart.hf_detection import HFZeroShotDetector
 from anypart.segmenter.base import SegmenterBackend
 
@@ -135,7 +139,7 @@ class GroundedSamBackend(SegmenterBackend):
 
     def segment(self, crop: np.ndarray, part: str, object_: str = "") -> tuple[np.ndarray, float]:
         prompt = f"{object_} {part}".strip() if object_ else part
-        boxes = detect(self.detector, crop, [prompt], score_threshold=self.box_threshold, max_boxes=1)
+        boxes = clip_and_rank(self.detector.detect(crop, [prompt]), crop.shape, self.box_threshold, max_boxes=1)
         if not boxes:
             return np.zeros(crop.shape[:2], bool), 0.0
         b = boxes[0]
