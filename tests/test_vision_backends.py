@@ -116,7 +116,7 @@ def test_clipseg_preprocessing_matches_the_reference_processor():
 
 def test_clipseg_masks_at_crop_resolution(model_dirs):
     from anypart.segmenter.backends.clipseg import CLIPSegBackend
-    from anypart.segmenter.server import segment
+    from anypart.segmenter.stage import segment
 
     b = CLIPSegBackend(local_dir=model_dirs["clipseg"], threshold=0.5)
     b.load()
@@ -188,7 +188,7 @@ def test_detector_and_segmenter_serve_tiny_models_over_grpc(model_dirs):
 def test_grounded_sam_detects_the_part_then_masks_it(model_dirs, monkeypatch):
     from anypart.detection import Detection
     from anypart.segmenter.backends.grounded_sam import GroundedSamBackend
-    from anypart.segmenter.server import segment
+    from anypart.segmenter.stage import segment
 
     b = GroundedSamBackend(local_dir=model_dirs["sam"], detector_dir=model_dirs["owlv2"])
     assert b.weights_present()
@@ -212,7 +212,7 @@ def test_grounded_sam_detects_the_part_then_masks_it(model_dirs, monkeypatch):
 def test_grounded_sam2_masks_the_detected_box_at_crop_resolution(model_dirs, monkeypatch):
     from anypart.detection import Detection
     from anypart.segmenter.registry import SEGMENTER_BACKENDS
-    from anypart.segmenter.server import segment
+    from anypart.segmenter.stage import segment
 
     assert SEGMENTER_BACKENDS.entry("grounded-sam2").model_id == "facebook/sam2.1-hiera-tiny"
     b = SEGMENTER_BACKENDS.create("grounded-sam2", local_dir=model_dirs["sam2"], detector_dir=model_dirs["owlv2"])

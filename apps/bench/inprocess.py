@@ -41,7 +41,7 @@ class InProcessStages:
         return await asyncio.to_thread(detect, self.det, rgb, prompts, 0.0, 0, d)
 
     async def segment(self, rid, crop, part, obj, timeout, depth=None):
-        from anypart.segmenter.server import segment
+        from anypart.segmenter.stage import segment
 
         d = depth if getattr(self.seg, "uses_depth", False) else None
         return await asyncio.to_thread(segment, self.seg, crop, part, obj, d)

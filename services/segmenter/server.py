@@ -1,16 +1,14 @@
-"""``PartSegmenterService``: a thin gRPC adapter over a part-segmenter backend."""
+"""``PartSegmenterService``: a thin gRPC adapter over :mod:`anypart.segmenter.stage` and a part-segmenter backend."""
 from __future__ import annotations
 
 import asyncio
 
 
-import cv2
-import numpy as np
-
 from anypart.services import SERVICE_NAMES
 from anypart.codec import decode_image_and_depth, encode_mask
 from anypart.errors import InvalidArgument
 from anypart.prompt import check_text
+from anypart.segmenter.stage import segment
 from anypart.serving.config import ServerConfig
 from anypart.serving.host import ServiceHost
 from anypart.serving.metrics import StageClock
@@ -18,16 +16,6 @@ from anypart.serving.model import ModelServicer, model_host
 from anypart.v1 import segmenter_pb2, segmenter_pb2_grpc
 
 SERVICE = SERVICE_NAMES["segmenter"]
-
-
-def segment(backend, crop: np.ndarray, part: str, object_: str = "", depth=None) -> tuple[np.ndarray, float]:
-    """The segmentation stage: a boolean mask at the crop's resolution (resized when a backend differs)."""
-    mask, score = backend.segment(crop, part, object_, depth=depth) if depth is not None else \
-        backend.segment(crop, part, object_)
-    mask = np.asarray(mask)
-    if mask.shape != crop.shape[:2]:
-        mask = cv2.resize(mask.astype(np.uint8), (crop.shape[1], crop.shape[0]), interpolation=cv2.INTER_NEAREST)
-    return mask.astype(bool), float(score)
 
 
 class SegmenterServicer(segmenter_pb2_grpc.PartSegmenterServiceServicer, ModelServicer):
