@@ -87,7 +87,7 @@ wheelhouse: setup
 # The folder compose mounts at /models: the Contact-GraspNet checkpoint (HF models go under models/hf).
 models-dir: setup
 	mkdir -p models/contact-graspnet models/hf
-	cp "$$($(BIN)/python -c 'from anypart.grasp.backends.contact_graspnet import checkpoint_path; print(checkpoint_path())')" models/contact-graspnet/current.pth
+	cp "$$($(BIN)/python -c 'from anypart.grasp.backends.contact_graspnet.backend import checkpoint_path; print(checkpoint_path())')" models/contact-graspnet/current.pth
 
 # Build context: the repository root, trimmed by .dockerignore to deploy/, wheelhouse/ and dist/.
 # the tag the Kubernetes manifests pin: the package version

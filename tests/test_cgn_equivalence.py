@@ -35,13 +35,14 @@ def reference():
 
 @pytest.fixture(scope="module")
 def ours():
-    from anypart.grasp.cgn_model import load_checkpoint
+    from anypart.grasp.backends.contact_graspnet.model import load_checkpoint
 
     return load_checkpoint(PKG / "checkpoints" / "current.pth")  # strict: same keys and shapes
 
 
 def test_graph_ops_match_brute_force():
-    from anypart.grasp.cgn_model import ball_query_multi, farthest_point_sample, knn_interpolate
+    from anypart.grasp.backends.contact_graspnet.model import (ball_query_multi, farthest_point_sample,
+                                                               knn_interpolate)
 
     g = torch.Generator().manual_seed(0)
     pos = torch.rand(3000, 3, generator=g) * 0.3
@@ -64,7 +65,7 @@ def test_graph_ops_match_brute_force():
 @pytest.mark.slow
 @pytest.mark.parametrize("scene", SCENES, ids=[s.stem for s in SCENES])
 def test_same_contacts_scores_and_grasps_as_the_reference(reference, ours, scene):
-    from anypart.grasp.cgn_model import FoldedContactGraspNet
+    from anypart.grasp.backends.contact_graspnet.model import FoldedContactGraspNet
 
     pts = torch.from_numpy(np.load(scene, allow_pickle=True)["arr_0"][0]).float()
     idx0 = ref_fps(pts, ratio=2048 / pts.shape[0])

@@ -1,4 +1,5 @@
-"""The compiled graph kernels (``anypart.grasp.kernels``, numba) against the numpy / scipy versions they replace.
+"""The compiled graph kernels (``anypart.grasp.backends.contact_graspnet.kernels``, numba) against the numpy /
+scipy versions they replace.
 
 The ball query must return the same first-k-by-index neighbours as the KD-tree path (which
 ``test_cgn_equivalence`` ties to torch-cluster's semantics), and FPS the same indices as the numpy loop, on
@@ -12,7 +13,7 @@ import pytest
 torch = pytest.importorskip("torch")
 pytest.importorskip("scipy")
 
-from anypart.grasp import cgn_model, kernels  # noqa: E402
+from anypart.grasp.backends.contact_graspnet import kernels, model as cgn_model  # noqa: E402
 from anypart.torch_utils import ieee_denormals  # noqa: E402
 
 
@@ -74,7 +75,7 @@ def test_a_server_without_numba_says_so_and_the_message_survives_loading(monkeyp
     cleared when it becomes ready."""
     import asyncio
 
-    from anypart.grasp.backends.contact_graspnet import ContactGraspNetBackend, checkpoint_path
+    from anypart.grasp.backends.contact_graspnet.backend import ContactGraspNetBackend, checkpoint_path
     from anypart.serving.model import ModelServicer
 
     if checkpoint_path() is None:

@@ -179,7 +179,7 @@ def test_compose_up_scale_and_failover_on_a_real_engine(tmp_path, mug_scene):
         pytest.skip(reason)
     from anypart.client import AnyPartClient
     from anypart.errors import Unauthenticated
-    from anypart.grasp.backends.contact_graspnet import checkpoint_path
+    from anypart.grasp.backends.contact_graspnet.backend import checkpoint_path
     from anypart.cluster.launcher import free_port
 
     eng = docker_engine.Engine()

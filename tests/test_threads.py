@@ -31,7 +31,7 @@ def test_defaults_per_service_and_the_override(monkeypatch):
 
 def test_lite_prefers_one_thread_and_the_server_passes_the_budget_to_torch():
     from anypart.detector.backends.lite import LiteDetector
-    from anypart.grasp.backends.contact_graspnet import ContactGraspNetBackend
+    from anypart.grasp.backends.contact_graspnet.backend import ContactGraspNetBackend
 
     assert LiteDetector.preferred_threads == 1 and ContactGraspNetBackend.preferred_threads is None
 

@@ -93,7 +93,8 @@ def run(repeats: int = 5, backends: tuple[str, ...] = ("antipodal", "contact-gra
 
     pkg = package_dir()
     if pkg is not None and "contact-graspnet" in backends:
-        from anypart.grasp.cgn_model import FoldedContactGraspNet, farthest_point_sample, load_checkpoint
+        from anypart.grasp.backends.contact_graspnet.model import (FoldedContactGraspNet, farthest_point_sample,
+                                                                   load_checkpoint)
 
         ours = load_checkpoint(pkg / "checkpoints" / "current.pth")
         served = FoldedContactGraspNet(ours)

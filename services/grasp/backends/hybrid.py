@@ -17,7 +17,7 @@ class HybridBackend(GraspBackend):
     def __init__(self, name="hybrid", model_id=None, device=None, **options):
         super().__init__(name, model_id, device, **options)
         from anypart.grasp.backends.antipodal import AntipodalBackend
-        from anypart.grasp.backends.contact_graspnet import ContactGraspNetBackend, checkpoint_path
+        from anypart.grasp.backends.contact_graspnet.backend import ContactGraspNetBackend, checkpoint_path
 
         self.parts: list[GraspBackend] = [AntipodalBackend("antipodal")]
         if checkpoint_path() is not None:

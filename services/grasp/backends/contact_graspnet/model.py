@@ -44,7 +44,7 @@ def mlp(channels) -> nn.Sequential:
 def farthest_point_sample(pos: torch.Tensor, n: int, start: int = 0) -> torch.Tensor:
     """Indices of n points chosen greedily, each the farthest from those chosen before (ties: lowest index)."""
     if pos.device.type == "cpu":
-        from anypart.grasp import kernels
+        import anypart.grasp.backends.contact_graspnet.kernels as kernels
 
         fn = kernels.farthest_point_sample if kernels.available() else _fps_numpy
         return torch.from_numpy(fn(pos.detach().numpy(), n, start))
@@ -93,11 +93,11 @@ def _fps_numpy(pos, n: int, start: int = 0):
 
 def ball_query_multi(src: torch.Tensor, centers: torch.Tensor, radii, k: int = MAX_NEIGHBOURS):
     """ball_query for several radii at once; on the CPU by a compiled loop that stops at the k-th hit
-    (``anypart.grasp.kernels``, numba) or, without numba, through a KD-tree (scipy); on a GPU by brute force."""
+    (``kernels.py`` beside this file, numba) or, without numba, through a KD-tree (scipy); on a GPU by brute force."""
     if src.device.type != "cpu":
         d2 = torch.cdist(centers, src, compute_mode="donot_use_mm_for_euclid_dist").pow_(2)
         return [ball_query(src, centers, r, k, d2=d2) for r in radii]
-    from anypart.grasp import kernels
+    import anypart.grasp.backends.contact_graspnet.kernels as kernels
     from anypart.torch_utils import ieee_denormals
 
     if kernels.available():
