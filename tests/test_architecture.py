@@ -3,6 +3,8 @@ import the floor only (never another service), applications on top, and no impor
 
 The graph is read from the source (every ``import`` / ``from ... import`` at any depth, lazy ones inside
 functions included), mapped through the package-dir table of pyproject.toml as the installed package is.
+The model services share one shape (base, stage, server, registry, backends), and every backend their
+registries name derives from its service's contract.
 """
 from __future__ import annotations
 
@@ -19,6 +21,11 @@ APPS = ("anypart.__main__", "anypart.robot", "anypart.cli", "anypart.bench", "an
 # and robot_client/; the one exception is anypart/__main__.py, the `python -m anypart` entry (a call to the CLI)
 FOLDERS = {"floor": ("anypart",), "service": ("services",), "app": ("apps", "robot_client")}
 ENTRY_POINTS = ("anypart.__main__",)
+# the model services, each in one shape: the contract its backends implement (base.py, the class named here), the
+# stage as a function (stage.py), a thin gRPC adapter over the stage (server.py), the backends by name
+# (registry.py) and the backends, a backend's own files together in backends/ (a module, or a package)
+MODEL_SERVICES = {"detector": "DetectorBackend", "segmenter": "SegmenterBackend", "grasp": "GraspBackend"}
+SHAPE = ("base.py", "stage.py", "server.py", "registry.py", os.path.join("backends", "__init__.py"))
 
 
 def _modules() -> dict[str, str]:
@@ -131,3 +138,25 @@ def test_a_files_folder_tells_its_layer():
             wrong[m] = (top, _layer(m))
     assert not wrong, wrong
     assert _layer("anypart.cluster.launcher") == "app" and _layer("anypart.lite.partnet") == "floor"
+
+
+def test_every_model_service_has_the_same_shape():
+    g = _graph()
+    missing = {svc: [f for f in SHAPE if not os.path.isfile(os.path.join(ROOT, "services", svc, f))]
+               for svc in MODEL_SERVICES}
+    assert not {svc: fs for svc, fs in missing.items() if fs}
+    assert all(f"anypart.{svc}.stage" in g[f"anypart.{svc}.server"] for svc in MODEL_SERVICES)  # the adapter's stage
+
+
+def test_every_registered_backend_implements_its_services_contract():
+    import importlib
+
+    wrong = {}
+    for svc, base in MODEL_SERVICES.items():
+        reg = getattr(importlib.import_module(f"anypart.{svc}.registry"), f"{svc.upper()}_BACKENDS")
+        contract = getattr(importlib.import_module(f"anypart.{svc}.base"), base)
+        for e in reg.entries():
+            cls = reg.resolve_class(e.name)  # imports the backend's module (its model loads only at load())
+            if not issubclass(cls, contract):
+                wrong[f"{svc}:{e.name}"] = f"{cls.__module__}.{cls.__qualname__}"
+    assert not wrong, wrong
