@@ -13,7 +13,7 @@ import pytest
 torch = pytest.importorskip("torch")
 pytest.importorskip("scipy")
 
-from anypart.grasp.backends.contact_graspnet import kernels, model as cgn_model  # noqa: E402
+from anypart.grasp.backends.contact_graspnet import kernels, model as cgn  # noqa: E402
 from anypart.torch_utils import ieee_denormals  # noqa: E402
 
 
@@ -35,10 +35,10 @@ def test_the_kernels_are_available_where_the_grasp_extra_is_installed():
 @pytest.mark.parametrize("workers", [1, 2])
 def test_ball_query_equals_the_kdtree_path(name, workers):
     S = _clouds()[name]
-    C = S[cgn_model._fps_numpy(S, min(512, len(S)))]
+    C = S[cgn._fps_numpy(S, min(512, len(S)))]
     radii = (0.01, 0.02, 0.04, 0.08)
     with ieee_denormals():
-        ref = cgn_model._ball_query_kdtree(S, C, radii, 64)
+        ref = cgn._ball_query_kdtree(S, C, radii, 64)
     for r, (idx_ref, valid_ref) in zip(radii, ref):
         idx, count = kernels.ball_query(S, C, r, 64, workers=workers)
         valid = np.arange(64)[None] < count[:, None]
@@ -54,9 +54,9 @@ def test_ball_query_equals_the_kdtree_path(name, workers):
 def test_ball_query_multi_is_the_same_with_and_without_the_kernels(monkeypatch):
     S = torch.from_numpy(_clouds()["dense"])
     C = S[:300]
-    fast = cgn_model.ball_query_multi(S, C, (0.02, 0.04))
+    fast = cgn.ball_query_multi(S, C, (0.02, 0.04))
     monkeypatch.setattr(kernels, "available", lambda: False)
-    slow = cgn_model.ball_query_multi(S, C, (0.02, 0.04))
+    slow = cgn.ball_query_multi(S, C, (0.02, 0.04))
     for (a, va), (b, vb) in zip(fast, slow):
         assert torch.equal(va, vb)
         assert torch.equal(torch.where(va, a, -1), torch.where(vb, b, -1))
@@ -66,7 +66,7 @@ def test_ball_query_multi_is_the_same_with_and_without_the_kernels(monkeypatch):
 def test_fps_equals_the_numpy_loop(name):
     S = _clouds()[name]
     for n, start in ((min(2048, len(S)), 0), (min(100, len(S)), 7)):
-        assert np.array_equal(kernels.farthest_point_sample(S, n, start), cgn_model._fps_numpy(S, n, start))
+        assert np.array_equal(kernels.farthest_point_sample(S, n, start), cgn._fps_numpy(S, n, start))
     assert kernels.farthest_point_sample(S, 0).shape == (0,)
 
 
@@ -110,7 +110,7 @@ def test_a_numba_that_cannot_compile_leaves_the_scipy_path_on(monkeypatch, caplo
             assert not kernels.available()
         assert "could not compile" in caplog.text and "no LLVM target" in caplog.text
         S = torch.from_numpy(_clouds()["few"])
-        (nb, valid), = cgn_model.ball_query_multi(S, S[:5], (0.02,))  # the KD-tree path answers
+        (nb, valid), = cgn.ball_query_multi(S, S[:5], (0.02,))  # the KD-tree path answers
         assert valid.any(dim=1).all()  # each centre finds itself
     finally:
         monkeypatch.undo()
