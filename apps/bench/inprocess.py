@@ -35,13 +35,13 @@ class InProcessStages:
         self.cache.put(key, await asyncio.to_thread(prepare_scene, depth, K, normals=self._scene_normals()))
 
     async def detect(self, rid, rgb, prompts, timeout, depth=None):
-        from anypart.detection import detect
+        from anypart.detector.stage import detect
 
         d = depth if getattr(self.det, "uses_depth", False) else None
         return await asyncio.to_thread(detect, self.det, rgb, prompts, 0.0, 0, d)
 
     async def segment(self, rid, crop, part, obj, timeout, depth=None):
-        from anypart.segmenter.server import segment
+        from anypart.segmenter.stage import segment
 
         d = depth if getattr(self.seg, "uses_depth", False) else None
         return await asyncio.to_thread(segment, self.seg, crop, part, obj, d)
