@@ -448,6 +448,10 @@ def test_fold_gate_trains_a_head_per_fold_and_never_renders_a_held_out_type(tmp_
     assert set(out["unseen_types"]) == {f"{g:.2f}" for g in GRID} and f"{out['gate']:.2f}" in out["unseen_types"]
     kept = [out["unseen_types"][f"{g:.2f}"]["kept"] for g in GRID]
     assert all(a >= b for a, b in zip(kept, kept[1:]))  # a higher gate never keeps more
+    by_word = out["unseen_types_by_part_word"]
+    assert set(by_word) == {"trained part word", "untrained part word"}
+    assert sum(v["present_prompts"] for v in by_word.values()) + out["absent_test_samples"] == \
+        sum(f["test_samples"] for f in out["folds"]) > 0
 
 
 def test_the_crop_cache_reads_back_the_crops_it_wrote_and_only_for_its_key(tmp_path):

@@ -68,13 +68,21 @@ def gate_curve(prob: np.ndarray, counts: np.ndarray, targets: np.ndarray, kinds:
 def _exclusive_absent_parts(samples: dict, types_of_fold: list[str], other_types: list[str]) -> np.ndarray:
     """Which samples are absent-part negatives naming a part word only the fold's types have (a head trained on
     the other folds must not have read those words: real held-out part words never appear in training)."""
+    only = _trained_part_words(types_of_fold) - _trained_part_words(other_types)
+    return np.array([k == "absent part" for k in samples["kinds"]], bool) & _names_a_word(samples["prompts"], only)
+
+
+def _trained_part_words(types: list[str]) -> set[str]:
+    """Every word the vocabulary has for the parts of ``types``."""
     from anypart.robot.objects.families import FAMILIES
     from anypart.lite.vocabulary import part_names
 
-    seen = {w for t in other_types for q in FAMILIES[t].parts for w in part_names(q)}
-    only = {w for t in types_of_fold for q in FAMILIES[t].parts for w in part_names(q)} - seen
-    return np.array([k == "absent part" and any(p == w or p.endswith(" " + w) for w in only)
-                     for p, k in zip(samples["prompts"], samples["kinds"])], bool)
+    return {w for t in types for q in FAMILIES[t].parts for w in part_names(q)}
+
+
+def _names_a_word(prompts: list[str], words: set[str]) -> np.ndarray:
+    """Which prompts end in one of ``words`` (a part word, alone or after the object's name)."""
+    return np.array([any(p == w or p.endswith(" " + w) for w in words) for p in prompts], bool)
 
 
 def _samples(n_scenes: int, seed: int, types: list[str], cache: str | None, progress,
@@ -133,7 +141,7 @@ def fold_gate(n_scenes: int = 1500, steps: int = 1500, seed: int = 0, folds: int
         samples["features"][..., list(drop_features)] = 0.0
     render_s = time.perf_counter() - t0
     say(f"{n_scenes} scenes -> {len(crop_fold)} crops, {len(samples['prompts'])} samples in {render_s:.0f} s")
-    probs, counts, targets, kinds, seen = [], [], [], [], []
+    probs, counts, targets, kinds, seen, word_seen = [], [], [], [], [], []
     per_fold = []
     for f in range(folds):
         train = _subset(samples, crop_fold != f)
@@ -147,6 +155,7 @@ def fold_gate(n_scenes: int = 1500, steps: int = 1500, seed: int = 0, folds: int
         p = region_probabilities(net, test)
         probs.append(p), counts.append(test["counts"][test["crop"]]), targets.append(test["targets"])
         kinds += test["kinds"]
+        word_seen.append(_names_a_word(test["prompts"], _trained_part_words([t for t in types if fold_of[t] != f])))
         # the same head on a sample of crops of the types it trained on (seen; their crops were trained on too)
         back = _subset(train, np.isin(np.arange(len(crop_fold)), np.nonzero(crop_fold != f)[0][::4]))
         seen.append((region_probabilities(net, back), back["counts"][back["crop"]], back["targets"], back["kinds"]))
@@ -154,6 +163,17 @@ def fold_gate(n_scenes: int = 1500, steps: int = 1500, seed: int = 0, folds: int
                          "dropped_absent_part_samples": int(drop.sum()),
                          "test_samples": len(test["prompts"]), "final_loss": float(np.mean(losses[-50:]))})
     unseen = gate_curve(np.concatenate(probs), np.concatenate(counts), np.concatenate(targets), kinds)
+    # the unseen types' present prompts apart by whether their part word was in the head's training prompts
+    # (a shape it never saw named by a word it read, or by a word it never read either)
+    ws, present = np.concatenate(word_seen), np.array([k == "present" for k in kinds])
+    by_word = {}
+    for name, m in (("trained part word", ws & present), ("untrained part word", ~ws & present)):
+        sel = np.nonzero(m)[0]
+        c = gate_curve(np.concatenate(probs)[sel], np.concatenate(counts)[sel], np.concatenate(targets)[sel],
+                       [kinds[i] for i in sel]) if len(sel) else {}
+        by_word[name] = {"present_prompts": int(len(sel)),
+                         "at_0.50": c.get("0.50"), "best_part_iou": max((v["part_iou"] or 0.0 for v in c.values()),
+                                                                       default=None)}
     seen_curve = gate_curve(np.concatenate([s[0] for s in seen]), np.concatenate([s[1] for s in seen]),
                             np.concatenate([s[2] for s in seen]), [k for s in seen for k in s[3]])
     best = f"{choose_gate(unseen):.2f}"
@@ -166,6 +186,7 @@ def fold_gate(n_scenes: int = 1500, steps: int = 1500, seed: int = 0, folds: int
            "text_noise": text_noise,
            "seed": seed, "scenes": n_scenes, "steps": steps, "folds": per_fold, "render_s": round(render_s, 1),
            "wall_s": round(time.perf_counter() - t0, 1), "unseen_types": unseen, "seen_types": seen_curve,
+           "unseen_types_by_part_word": by_word, "absent_test_samples": int((~present).sum()),
            "gate": float(best), "gate_rule": GATE_RULE}
     say(f"gate on unseen types: {best} (kept {unseen[best]['kept']:.1%}, absent accepted "
         f"{unseen[best]['false_accept']:.1%}, part IoU {unseen[best]['part_iou']:.3f}); wall {out['wall_s']:.0f} s")
