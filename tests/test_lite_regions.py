@@ -471,3 +471,28 @@ def test_the_crop_cache_reads_back_the_crops_it_wrote_and_only_for_its_key(tmp_p
         assert np.array_equal(a[0], b[0]) and np.array_equal(a[1], b[1]) and set(a[2]) == set(b[2])
         assert all(np.array_equal(a[2][q], b[2][q]) for q in a[2])
     assert load_crops(path, {**key, "seed": 8}) is None  # another render: not these crops
+
+
+def test_a_head_reads_the_first_features_of_its_card_from_regions_of_a_later_version(tmp_path):
+    """Features are only ever appended: a head trained on the first 30 scores today's 40-column regions on those 30
+    (the same probabilities as the 30 columns alone), and a head of all of them reads all."""
+    import torch
+
+    from anypart.lite.partnet import PartNet, PartNetConfig
+    from anypart.train.parts import save_head
+
+    torch.manual_seed(0)
+    rgb, d = _crop()
+    feats = R.propose(rgb, d, seed=3).features
+    assert feats.shape[1] == R.N_FEATURES > 30
+    for n in (30, R.N_FEATURES):
+        net = PartNet(PartNetConfig(n_features=n, hidden=16))
+        save_head(net, {"config": net.config.to_dict(), "calibration": {"segmenter_min_score": 0.1}}, str(tmp_path / str(n)),
+                  partnet.WEIGHTS_FILE, partnet.CARD_FILE)
+        m = partnet.PartModel(str(tmp_path / str(n)))
+        p = m.score(feats, "mug handle")
+        assert p.shape == (len(feats),) and np.allclose(p, m.score(feats[:, :n].copy(), "mug handle"))
+        if n == 30:  # what the last columns say does not reach a head that never read them
+            other = feats.copy()
+            other[:, 30:] = 7.0
+            assert np.allclose(m.score(other, "mug handle"), p)
