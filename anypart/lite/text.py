@@ -86,3 +86,21 @@ def shared_encoder() -> TextEncoder:
         if "enc" not in _SHARED:
             _SHARED["enc"] = TextEncoder()
         return _SHARED["enc"]
+
+
+def snap(queries: np.ndarray, vocabulary: np.ndarray, k: int = 8, tau: float = 0.05) -> np.ndarray:
+    """Each query embedding (Q, D) replaced by the softmax(cosine / tau)-weighted mean of its ``k`` nearest rows of
+    ``vocabulary`` (V, D; unit vectors, e.g. the prompts a head was trained on), renormalised: a word the head never
+    read is read as the trained words it is nearest to, and a trained prompt stays (nearly) itself."""
+    q = np.asarray(queries, np.float32)
+    v = np.asarray(vocabulary, np.float32)
+    if len(v) == 0:
+        return q
+    k = max(1, min(int(k), len(v)))
+    cos = q @ v.T
+    top = np.argpartition(-cos, k - 1, axis=1)[:, :k]
+    c = np.take_along_axis(cos, top, 1)
+    w = np.exp((c - c.max(1, keepdims=True)) / max(float(tau), 1e-6))
+    w /= w.sum(1, keepdims=True)
+    out = np.einsum("qk,qkd->qd", w, v[top])
+    return (out / np.maximum(np.linalg.norm(out, axis=1, keepdims=True), 1e-9)).astype(np.float32)

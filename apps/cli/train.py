@@ -109,6 +109,9 @@ def train_parts_folds(scenes: int = typer.Option(1500, help="randomised scenes o
                                                                   "(anypart.lite.regions; default: all)"),
                       text_noise: float = typer.Option(0.0, help="noise per dimension on the unit prompt embedding in "
                                                            "training (0: none)"),
+                      snap: list[str] = typer.Option([], help="K:TAU: also score each fold's test prompts read "
+                                                              "through its training prompts (anypart.lite.text.snap); "
+                                                              "repeatable"),
                       drop_features: str = typer.Option("", help="comma-separated region feature columns set "
                                                                  "to 0 (an ablation; anypart.lite.regions)"),
                       quiet: bool = typer.Option(False, "--quiet")):
@@ -120,6 +123,7 @@ def train_parts_folds(scenes: int = typer.Option(1500, help="randomised scenes o
         out = fold_gate(scenes, steps, seed, folds, hidden=hidden, threads=threads, say=console.print,
                         progress_factory=_task_factory(prog), cache=cache, crops_cache=crops_cache,
                         n_features=features, text_noise=text_noise,
+                        snaps=tuple((int(v.split(":")[0]), float(v.split(":")[1])) for v in snap),
                         drop_features=tuple(int(v) for v in drop_features.split(",") if v.strip()))
     from anypart.cli.sim import _code_version
 

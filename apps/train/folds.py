@@ -115,7 +115,7 @@ def _samples(n_scenes: int, seed: int, types: list[str], cache: str | None, prog
 def fold_gate(n_scenes: int = 1500, steps: int = 1500, seed: int = 0, folds: int = 2, hidden: int = 128,
               threads: int = 2, say=print, progress_factory=None, cache: str | None = None,
               drop_features: tuple[int, ...] = (), crops_cache: str | None = None, n_features: int | None = None,
-              text_noise: float = 0.0) -> dict:
+              text_noise: float = 0.0, snaps: tuple[tuple[int, float], ...] = ()) -> dict:
     """Train a head per fold on the other folds' trained types, score this fold's crops; the pooled curve and the
     threshold GATE_RULE picks on types each head never saw (``cache``: an .npz of the rendered samples;
     ``drop_features``: region feature columns set to 0 everywhere, an ablation)."""
@@ -142,6 +142,7 @@ def fold_gate(n_scenes: int = 1500, steps: int = 1500, seed: int = 0, folds: int
     render_s = time.perf_counter() - t0
     say(f"{n_scenes} scenes -> {len(crop_fold)} crops, {len(samples['prompts'])} samples in {render_s:.0f} s")
     probs, counts, targets, kinds, seen, word_seen = [], [], [], [], [], []
+    snapped: list[list] = [[] for _ in snaps]
     per_fold = []
     for f in range(folds):
         train = _subset(samples, crop_fold != f)
@@ -153,6 +154,16 @@ def fold_gate(n_scenes: int = 1500, steps: int = 1500, seed: int = 0, folds: int
         net, _, losses = train_head(train, steps=steps, seed=seed + f, threads=threads, progress=prog, hidden=hidden,
                                     text_noise=text_noise)
         p = region_probabilities(net, test)
+        if snaps:  # the same head, the test prompts read through the training prompts (anypart.lite.text.snap)
+            from anypart.lite.text import shared_encoder, snap
+
+            enc = shared_encoder()
+            vocab = enc.encode(sorted(set(train["prompts"])))
+            keys = sorted(set(test["prompts"]))
+            raw = enc.encode(keys)
+            for j, (k, tau) in enumerate(snaps):
+                E = dict(zip(keys, snap(raw, vocab, k, tau)))
+                snapped[j].append(region_probabilities(net, test, E))
         probs.append(p), counts.append(test["counts"][test["crop"]]), targets.append(test["targets"])
         kinds += test["kinds"]
         word_seen.append(_names_a_word(test["prompts"], _trained_part_words([t for t in types if fold_of[t] != f])))
@@ -166,14 +177,23 @@ def fold_gate(n_scenes: int = 1500, steps: int = 1500, seed: int = 0, folds: int
     # the unseen types' present prompts apart by whether their part word was in the head's training prompts
     # (a shape it never saw named by a word it read, or by a word it never read either)
     ws, present = np.concatenate(word_seen), np.array([k == "present" for k in kinds])
-    by_word = {}
-    for name, m in (("trained part word", ws & present), ("untrained part word", ~ws & present)):
-        sel = np.nonzero(m)[0]
-        c = gate_curve(np.concatenate(probs)[sel], np.concatenate(counts)[sel], np.concatenate(targets)[sel],
-                       [kinds[i] for i in sel]) if len(sel) else {}
-        by_word[name] = {"present_prompts": int(len(sel)),
-                         "at_0.50": c.get("0.50"), "best_part_iou": max((v["part_iou"] or 0.0 for v in c.values()),
-                                                                       default=None)}
+
+    def by_part_word(P):
+        out = {}
+        for name, m in (("trained part word", ws & present), ("untrained part word", ~ws & present)):
+            sel = np.nonzero(m)[0]
+            c = gate_curve(P[sel], np.concatenate(counts)[sel], np.concatenate(targets)[sel],
+                           [kinds[i] for i in sel]) if len(sel) else {}
+            out[name] = {"present_prompts": int(len(sel)), "at_0.50": c.get("0.50"),
+                         "best_part_iou": max((v["part_iou"] or 0.0 for v in c.values()), default=None)}
+        return out
+
+    by_word = by_part_word(np.concatenate(probs))
+    snap_out = []
+    for (k, tau), ps in zip(snaps, snapped):
+        P = np.concatenate(ps)
+        c = gate_curve(P, np.concatenate(counts), np.concatenate(targets), kinds)
+        snap_out.append({"k": k, "tau": tau, "unseen_types": c, "unseen_types_by_part_word": by_part_word(P)})
     seen_curve = gate_curve(np.concatenate([s[0] for s in seen]), np.concatenate([s[1] for s in seen]),
                             np.concatenate([s[2] for s in seen]), [k for s in seen for k in s[3]])
     best = f"{choose_gate(unseen):.2f}"
@@ -181,12 +201,14 @@ def fold_gate(n_scenes: int = 1500, steps: int = 1500, seed: int = 0, folds: int
                       f"--hidden {hidden}" + (f" --drop-features {','.join(map(str, drop_features))}"
                                               if drop_features else "")
                       + (f" --features {n_features}" if n_features else "")
-                      + (f" --text-noise {text_noise}" if text_noise else ""),
+                      + (f" --text-noise {text_noise}" if text_noise else "")
+                      + "".join(f" --snap {k}:{tau}" for k, tau in snaps),
            "hidden": hidden, "drop_features": list(drop_features), "n_features": int(samples["features"].shape[-1]),
            "text_noise": text_noise,
            "seed": seed, "scenes": n_scenes, "steps": steps, "folds": per_fold, "render_s": round(render_s, 1),
            "wall_s": round(time.perf_counter() - t0, 1), "unseen_types": unseen, "seen_types": seen_curve,
            "unseen_types_by_part_word": by_word, "absent_test_samples": int((~present).sum()),
+           "snapped_readings": snap_out,
            "gate": float(best), "gate_rule": GATE_RULE}
     say(f"gate on unseen types: {best} (kept {unseen[best]['kept']:.1%}, absent accepted "
         f"{unseen[best]['false_accept']:.1%}, part IoU {unseen[best]['part_iou']:.3f}); wall {out['wall_s']:.0f} s")
