@@ -496,3 +496,19 @@ def test_a_head_reads_the_first_features_of_its_card_from_regions_of_a_later_ver
             other = feats.copy()
             other[:, 30:] = 7.0
             assert np.allclose(m.score(other, "mug handle"), p)
+
+
+def test_snap_reads_a_prompt_through_its_nearest_vocabulary_rows():
+    from anypart.lite.text import snap
+
+    rng = np.random.default_rng(0)
+    V = rng.normal(size=(20, 16)).astype(np.float32)
+    V /= np.linalg.norm(V, axis=1, keepdims=True)
+    assert np.allclose(snap(V[:3], V, k=5, tau=0.01), V[:3], atol=1e-3)  # a vocabulary row stays itself
+    q = V[4] + V[7]
+    q = (q / np.linalg.norm(q))[None]
+    s = snap(q, V, k=2, tau=10.0)  # the two nearest rows, nearly equal weights: their mean direction
+    m = (V[4] + V[7]) / np.linalg.norm(V[4] + V[7])
+    assert np.allclose(s[0], m, atol=1e-2) and np.isclose(np.linalg.norm(s[0]), 1.0)
+    assert snap(q, V, k=100).shape == (1, 16)  # k beyond the vocabulary: all of it
+    assert np.array_equal(snap(q, np.zeros((0, 16), np.float32)), q.astype(np.float32))
