@@ -512,3 +512,32 @@ def test_snap_reads_a_prompt_through_its_nearest_vocabulary_rows():
     assert np.allclose(s[0], m, atol=1e-2) and np.isclose(np.linalg.norm(s[0]), 1.0)
     assert snap(q, V, k=100).shape == (1, 16)  # k beyond the vocabulary: all of it
     assert np.array_equal(snap(q, np.zeros((0, 16), np.float32)), q.astype(np.float32))
+
+
+def test_prompt_snap_reads_a_prompt_through_the_cards_training_prompts(tmp_path):
+    import torch
+
+    from anypart.errors import FailedPrecondition, InvalidArgument
+    from anypart.lite.partnet import PartNet, PartNetConfig
+    from anypart.segmenter.backends.lite_regions import LiteRegionsSegmenter
+    from anypart.train.parts import save_head
+
+    torch.manual_seed(0)
+    net = PartNet(PartNetConfig(n_features=R.N_FEATURES, hidden=16))
+    card = {"config": net.config.to_dict(), "calibration": {"segmenter_min_score": 0.0}}
+    save_head(net, card, str(tmp_path / "bare"), partnet.WEIGHTS_FILE, partnet.CARD_FILE)
+    save_head(net, {**card, "prompts": ["mug handle", "knife blade", "pot lid"]}, str(tmp_path / "vocab"),
+              partnet.WEIGHTS_FILE, partnet.CARD_FILE)
+    for bad in ("16", "x:0.1", "0:0.1", "8:0"):
+        with pytest.raises(InvalidArgument) as e:
+            LiteRegionsSegmenter("lite-regions", local_dir=str(tmp_path / "vocab"), prompt_snap=bad).load()
+        assert e.value.violations[0][0] == "prompt_snap"
+    with pytest.raises(FailedPrecondition, match="training prompts"):  # nothing to snap to: refused at load
+        LiteRegionsSegmenter("lite-regions", local_dir=str(tmp_path / "bare"), prompt_snap="2:0.05").load()
+    m = partnet.PartModel(str(tmp_path / "vocab"))
+    feats = R.propose(*_crop(), seed=3).features
+    # a training prompt reads as itself; k = 1 reads any prompt as its nearest training prompt
+    assert np.abs(m.score(feats, "mug handle", snap=(3, 0.001)) - m.score(feats, "mug handle")).max() < 1e-6
+    near = m.score(feats, "mug handle")
+    assert np.abs(m.score(feats, "cup grip", snap=(1, 0.05)) - near).max() < 1e-6
+    assert np.abs(m.score(feats, "cup grip") - near).max() > 1e-5  # as written it reads otherwise

@@ -136,9 +136,22 @@ class HeadModel:
         self.text = shared_encoder()
         self.lock = threading.Lock()
 
-    def score(self, features, prompt: str, limit: int = MAX_REGIONS):
+    def vocabulary(self):
+        """The embeddings of every prompt the head trained on (its card's ``prompts``), encoded once."""
+        from anypart.errors import FailedPrecondition
+
+        if getattr(self, "_vocabulary", None) is None:
+            prompts = self.card.get("prompts")
+            if not prompts:
+                raise FailedPrecondition(f"these {MODEL_ID} weights' card lists no training prompts, so a prompt cannot "
+                                         f"be snapped to them: retrain with `{self.retrain}`", reason="NO_VOCABULARY")
+            self._vocabulary = self.text.encode_many(list(prompts))
+        return self._vocabulary
+
+    def score(self, features, prompt: str, limit: int = MAX_REGIONS, snap: tuple[int, float] | None = None):
         """Probabilities (R,) of one input's regions or proposals (features (R, F)) for a prompt; at most
-        ``limit`` scored, the rest 0."""
+        ``limit`` scored, the rest 0. ``snap`` (k, tau): the prompt read through its k nearest training prompts
+        (:func:`anypart.lite.text.snap`)."""
         import numpy as np
 
         r = len(features)
@@ -150,7 +163,12 @@ class HeadModel:
         f = torch.zeros(1, k, features.shape[1])
         f[0] = torch.from_numpy(np.asarray(features[:k], np.float32))
         valid = torch.ones(1, k, dtype=torch.bool)
-        t = torch.from_numpy(self.text.encode([prompt]))
+        e = self.text.encode([prompt])
+        if snap is not None:
+            from anypart.lite.text import snap as snap_to
+
+            e = snap_to(e, self.vocabulary(), *snap)
+        t = torch.from_numpy(e)
         with self.lock, torch.inference_mode():
             out[:k] = torch.sigmoid(self.net(f, valid, t))[0].numpy()
         return out
@@ -159,16 +177,16 @@ class HeadModel:
 class PartModel(HeadModel):
     """The part head; ``segment(crop, depth, prompt)`` -> (mask at the crop's size, score, passed the gate)."""
 
-    def segment(self, crop, depth, prompt: str | list[str], seed: int = 0):
+    def segment(self, crop, depth, prompt: str | list[str], seed: int = 0, snap: tuple[int, float] | None = None):
         """``prompt``: one prompt, or several readings of one request ("kettle handle", "handle") whose region
-        probabilities are averaged before the gate."""
+        probabilities are averaged before the gate; ``snap``: see :meth:`score`."""
         import numpy as np
 
         from anypart.lite.regions import paste, propose
 
         reg = propose(crop, depth, seed=seed)
         texts = [prompt] if isinstance(prompt, str) else list(prompt)
-        p = np.mean([self.score(reg.features, t) for t in texts], axis=0) if len(reg.features) \
+        p = np.mean([self.score(reg.features, t, snap=snap) for t in texts], axis=0) if len(reg.features) \
             else np.zeros(0, np.float32)
         best = float(p.max()) if len(p) else 0.0
         if best < self.min_score or best <= 0.0:

@@ -59,6 +59,13 @@ class TextEncoder:
             emb = torch.nn.functional.normalize(emb, dim=-1)
         return emb.numpy().astype(np.float32)
 
+    def encode_many(self, texts: list[str], batch: int = 256) -> np.ndarray:
+        """Embeddings of many texts (a vocabulary), in batches, outside the prompt cache."""
+        if not texts:
+            return np.zeros((0, DIM), np.float32)
+        with self._model_lock:
+            return np.concatenate([self._embed(list(texts[i:i + batch])) for i in range(0, len(texts), batch)])
+
     def encode(self, texts: list[str]) -> np.ndarray:
         keys = [" ".join(t.lower().split()) for t in texts]
         with self._lock:

@@ -39,6 +39,25 @@ class LiteRegionsSegmenter(SegmenterBackend):
     def prompt_words(self) -> str:
         return self.options.get("prompt_words") or "object-part"
 
+    @property
+    def prompt_snap(self) -> tuple[int, float] | None:
+        """Option ``prompt_snap=K:TAU``: each reading snapped to its K nearest training prompts (softmax over cosine
+        / TAU; ``anypart.lite.text.snap``), so that a word the head never read is read as the ones nearest it;
+        unset: the prompt as written."""
+        from anypart.errors import InvalidArgument
+
+        v = self.options.get("prompt_snap")
+        if not v:
+            return None
+        try:
+            k, tau = str(v).split(":")
+            k, tau = int(k), float(tau)
+        except ValueError:
+            raise InvalidArgument(f"prompt_snap is K:TAU (e.g. 16:0.05), not {v!r}", field="prompt_snap") from None
+        if not (1 <= k <= 4096 and 0.0 < tau <= 10.0):
+            raise InvalidArgument(f"prompt_snap needs 1 <= K <= 4096 and 0 < TAU <= 10, not {v!r}", field="prompt_snap")
+        return k, tau
+
     def weights_present(self) -> bool:
         from anypart.lite.partnet import weights_present
 
@@ -53,14 +72,18 @@ class LiteRegionsSegmenter(SegmenterBackend):
             raise InvalidArgument(f"prompt_words must be one of {', '.join(PROMPT_WORDS)}, not {self.prompt_words!r}",
                                   field="prompt_words")
 
+        snap = self.prompt_snap
         self.model = shared_head(PartModel, self.options.get("local_dir"), self.threads)
+        if snap is not None:
+            self.model.vocabulary()  # a card without its training prompts fails here, before serving
         self.loaded = True
 
     def warmup(self) -> None:
         self.segment(np.zeros((64, 64, 3), np.uint8), "handle", "mug", np.full((64, 64), 0.5, np.float32))
 
     def segment(self, crop: np.ndarray, part: str, object_: str = "", depth: np.ndarray | None = None):
-        mask, score, passed = self.model.segment(crop, depth, prompt_readings(part, object_, self.prompt_words))
+        mask, score, passed = self.model.segment(crop, depth, prompt_readings(part, object_, self.prompt_words),
+                                                 snap=self.prompt_snap)
         if not passed:
             return mask, lite.GUESS_SCALE * score
         return mask, score
