@@ -14,6 +14,7 @@ RESULTS = pathlib.Path(__file__).resolve().parent.parent / "docs" / "results" / 
 FILES = [("vision_lite_regions_seed11.json", "lite detector + lite-regions part head (this release's default)"),
          ("vision_lite_regions_objhead_seed11.json", "lite-regions object head (not shipped) + lite-regions"),
          ("vision_lite_regions_both_seed11.json", "lite + lite-regions, prompt_words=both (the part word alone beside)"),
+         ("vision_lite_regions_v2_seed11.json", "lite + a part head on 40 region features (not shipped)"),
          ("vision_lite_dense_seed11_wrong_colour.json", "lite (dense, world-trained)"),
          ("vision_lite_previous_weights_seed11.json", "lite, previous weights (13 old types)")]
 
