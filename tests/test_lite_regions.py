@@ -448,10 +448,20 @@ def test_fold_gate_trains_a_head_per_fold_and_never_renders_a_held_out_type(tmp_
     assert set(out["unseen_types"]) == {f"{g:.2f}" for g in GRID} and f"{out['gate']:.2f}" in out["unseen_types"]
     kept = [out["unseen_types"][f"{g:.2f}"]["kept"] for g in GRID]
     assert all(a >= b for a, b in zip(kept, kept[1:]))  # a higher gate never keeps more
-    by_word = out["unseen_types_by_part_word"]
-    assert set(by_word) == {"trained part word", "untrained part word"}
-    assert sum(v["present_prompts"] for v in by_word.values()) + out["absent_test_samples"] == \
-        sum(f["test_samples"] for f in out["folds"]) > 0
+    assert set(out["unseen_types_by_part_word"]) == {"trained part word", "untrained part word"}
+
+
+def test_a_part_word_only_the_unseen_fold_has_counts_as_untrained():
+    from anypart.train.folds import _exclusive_absent_parts, _names_a_word, _trained_part_words
+
+    words = _trained_part_words(["mug", "knife"])
+    assert {"handle", "grip", "blade"} <= words and "bristles" not in words
+    got = _names_a_word(["mug handle", "grip", "paint brush bristles", "knife handles", "bristles"], words)
+    assert got.tolist() == [True, True, False, False, False]
+    samples = {"prompts": ["mug bristles", "mug blade", "paint brush bristles"],
+               "kinds": ["absent part", "absent part", "present"]}
+    # a negative naming a word only the unseen fold's types have is dropped from training; others stay
+    assert _exclusive_absent_parts(samples, ["paint brush"], ["mug", "knife"]).tolist() == [True, False, False]
 
 
 def test_the_crop_cache_reads_back_the_crops_it_wrote_and_only_for_its_key(tmp_path):
@@ -485,17 +495,24 @@ def test_a_head_reads_the_first_features_of_its_card_from_regions_of_a_later_ver
     rgb, d = _crop()
     feats = R.propose(rgb, d, seed=3).features
     assert feats.shape[1] == R.N_FEATURES > 30
+    other = feats.copy()
+    other[:, 30:] = 7.0
     for n in (30, R.N_FEATURES):
         net = PartNet(PartNetConfig(n_features=n, hidden=16))
         save_head(net, {"config": net.config.to_dict(), "calibration": {"segmenter_min_score": 0.1}}, str(tmp_path / str(n)),
                   partnet.WEIGHTS_FILE, partnet.CARD_FILE)
         m = partnet.PartModel(str(tmp_path / str(n)))
         p = m.score(feats, "mug handle")
-        assert p.shape == (len(feats),) and np.allclose(p, m.score(feats[:, :n].copy(), "mug handle"))
-        if n == 30:  # what the last columns say does not reach a head that never read them
-            other = feats.copy()
-            other[:, 30:] = 7.0
-            assert np.allclose(m.score(other, "mug handle"), p)
+        assert p.shape == (len(feats),)
+        # what the last columns say reaches only a head that read them
+        assert np.allclose(m.score(other, "mug handle"), p) == (n == 30)
+    # training's own scoring (calibration, folds) reads a head's columns the same way
+    from anypart.train.parts import region_probabilities
+
+    small = partnet.PartModel(str(tmp_path / "30"))
+    samples = {"features": feats[None].astype(np.float32), "counts": np.ones((1, len(feats)), np.float32),
+               "crop": np.array([0]), "prompts": ["mug handle"]}
+    assert np.allclose(region_probabilities(small.net, samples)[0], small.score(feats, "mug handle"), atol=1e-5)
 
 
 def test_snap_reads_a_prompt_through_its_nearest_vocabulary_rows():

@@ -32,7 +32,7 @@ W_POS, W_DEPTH, W_COLOUR = 1.0, 6.0, 0.6
 N_FEATURES = 40  # region features (see :func:`region_features`); a head reads the first ``n_features`` of its card
 # names the regions and their features: a cache of computed features (``anypart train parts-folds --cache``) is
 # read back only when written by the same version (change it with the proposals or the features)
-REGIONS_VERSION = "2"
+REGIONS_VERSION = "3"  # 2: features 30-39 (1a1c625); 3: occluding edges without wrap-around, openings past shadows
 FRONT_EDGE_M = 0.015  # a pixel whose neighbour 2 px away reads this much farther is on a front (occluding) edge
 GEODESIC_MAX_STEPS = 300  # geodesic distances are grown at most this many pixel steps (farther: the maximum)
 
@@ -182,28 +182,33 @@ def geodesic(obj: np.ndarray, seed: tuple[int, int], max_steps: int = GEODESIC_M
 
 
 def _holes(obj: np.ndarray, d: np.ndarray) -> np.ndarray:
-    """Pixels seen through the object: pieces of valid-depth background that do not touch the crop's border
-    (a loop's opening), at least 4 pixels."""
+    """Pixels seen through the object: the valid-depth pixels (at least 4) of pieces of everything that is not the
+    object (missing readings included, so a shadow does not cut the background off the border) that do not touch
+    the crop's border (a loop's opening)."""
     import cv2
 
-    bg = ((d > 0) & ~obj).astype(np.uint8)
-    n, lab, stats, _ = cv2.connectedComponentsWithStats(bg, connectivity=4)
+    n, lab, stats, _ = cv2.connectedComponentsWithStats((~obj).astype(np.uint8), connectivity=4)
     out = np.zeros(obj.shape, bool)
-    s = obj.shape[0]
+    hh, ww = obj.shape
     for k in range(1, n):
-        x, y, w, h, area = stats[k]
-        if area >= 4 and x > 0 and y > 0 and x + w < s and y + h < s:
-            out |= lab == k
+        x, y, w, h, _ = stats[k]
+        if x > 0 and y > 0 and x + w < ww and y + h < hh:
+            seen = (lab == k) & (d > 0)
+            if seen.sum() >= 4:
+                out |= seen
     return out
 
 
 def _front_edges(d: np.ndarray) -> np.ndarray:
-    """Pixels with depth whose neighbour two pixels away (either axis, either side) reads FRONT_EDGE_M farther
-    or has no object in front of the background: the near side of an occluding edge."""
+    """Pixels with depth whose neighbour two pixels away (either axis, either side; none beyond the crop's edge)
+    has depth and reads FRONT_EDGE_M farther: the near side of an occluding edge."""
     out = np.zeros(d.shape, bool)
-    for dy, dx in ((0, 2), (0, -2), (2, 0), (-2, 0)):
-        sh = np.roll(d, (dy, dx), (0, 1))
-        out |= (d > 0) & (sh > 0) & (sh - d > FRONT_EDGE_M)
+    here, there = d[:, :-2], d[:, 2:]
+    out[:, :-2] |= (here > 0) & (there > 0) & (there - here > FRONT_EDGE_M)
+    out[:, 2:] |= (there > 0) & (here > 0) & (here - there > FRONT_EDGE_M)
+    here, there = d[:-2], d[2:]
+    out[:-2] |= (here > 0) & (there > 0) & (there - here > FRONT_EDGE_M)
+    out[2:] |= (there > 0) & (here > 0) & (here - there > FRONT_EDGE_M)
     return out
 
 

@@ -63,6 +63,7 @@ class TextEncoder:
         """Embeddings of many texts (a vocabulary), in batches, outside the prompt cache."""
         if not texts:
             return np.zeros((0, DIM), np.float32)
+        texts = [" ".join(t.lower().split()) for t in texts]  # as ``encode`` keys them
         with self._model_lock:
             return np.concatenate([self._embed(list(texts[i:i + batch])) for i in range(0, len(texts), batch)])
 

@@ -117,13 +117,14 @@ def train_parts_folds(scenes: int = typer.Option(1500, help="randomised scenes o
                       quiet: bool = typer.Option(False, "--quiet")):
     """How the part head's gate behaves on types it never saw, without the held-out types: a head per fold of the
     trained types, scored on the fold it did not train on (JSON on stdout; `regions-calibrate --gate-from`)."""
+    from anypart.segmenter.backends.lite_regions import parse_snap
     from anypart.train.folds import fold_gate
 
     with progress(quiet, every=100) as prog:
         out = fold_gate(scenes, steps, seed, folds, hidden=hidden, threads=threads, say=console.print,
                         progress_factory=_task_factory(prog), cache=cache, crops_cache=crops_cache,
                         n_features=features, text_noise=text_noise,
-                        snaps=tuple((int(v.split(":")[0]), float(v.split(":")[1])) for v in snap),
+                        snaps=tuple(parse_snap(v, "--snap") for v in snap),
                         drop_features=tuple(int(v) for v in drop_features.split(",") if v.strip()))
     from anypart.cli.sim import _code_version
 

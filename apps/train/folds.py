@@ -133,10 +133,9 @@ def fold_gate(n_scenes: int = 1500, steps: int = 1500, seed: int = 0, folds: int
     samples = first_features(samples, n_features)
     crop_fold = np.array([fold_of[t] for t in crop_types])
     if drop_features:
-        from anypart.lite.regions import N_FEATURES
-
-        if not all(0 <= i < N_FEATURES for i in drop_features):
-            raise ValueError(f"feature columns are 0 .. {N_FEATURES - 1}")
+        width = samples["features"].shape[-1]
+        if not all(0 <= i < width for i in drop_features):
+            raise ValueError(f"feature columns are 0 .. {width - 1}")
         samples = {**samples, "features": samples["features"].copy()}
         samples["features"][..., list(drop_features)] = 0.0
     render_s = time.perf_counter() - t0
@@ -158,7 +157,7 @@ def fold_gate(n_scenes: int = 1500, steps: int = 1500, seed: int = 0, folds: int
             from anypart.lite.text import shared_encoder, snap
 
             enc = shared_encoder()
-            vocab = enc.encode(sorted(set(train["prompts"])))
+            vocab = enc.encode_many(sorted(set(train["prompts"])))  # as the served head's vocabulary()
             keys = sorted(set(test["prompts"]))
             raw = enc.encode(keys)
             for j, (k, tau) in enumerate(snaps):

@@ -32,6 +32,9 @@ from anypart.robot.objects import split as _split
 
 HELD_OUT_TYPES = _split.HELD_OUT_TYPES  # the world's one split (anypart.robot.objects.split): never rendered in training
 RENDER_SIZE = (320, 240)  # (W, H) of training renders, pixels (the D435 intrinsics halved)
+# names how training scenes are rendered: a crop cache (``anypart train parts --crops-cache``) is read back only when
+# written by the same version (change it with render_scene, its randomisation or its sensor model)
+RENDER_VERSION = "1"
 EXACT_DEPTH_SHARE = 0.25  # scenes rendered with exact depth (the rest through the D435-like sensor model)
 OWN_POSE_SHARE = 0.5  # objects placed in their file's upright orientation; the rest dropped in any orientation
 SETTLE_STEPS = 240  # physics steps for dropped objects to come to rest (1 s)

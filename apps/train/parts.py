@@ -35,7 +35,10 @@ def render_crops(n_scenes: int, seed: int, types: list[str] | None = None, progr
     from anypart.train.lite import training_types
 
     types = types or training_types()
-    key = {"scenes": n_scenes, "seed": seed, "types": ",".join(types), "work_size": R.WORK_SIZE}
+    from anypart.train.lite import N_DISTRACTORS, RENDER_SIZE, RENDER_VERSION
+
+    key = {"scenes": n_scenes, "seed": seed, "types": ",".join(types), "work_size": R.WORK_SIZE,
+           "render": RENDER_VERSION, "render_size": list(RENDER_SIZE), "distractors": N_DISTRACTORS}
     if cache and os.path.exists(cache):
         got = load_crops(cache, key)
         if got is not None:
@@ -65,16 +68,21 @@ def save_crops(path: str, crops: list[tuple], key: dict) -> None:
 def load_crops(path: str, key: dict) -> list[tuple] | None:
     """The crops ``save_crops`` wrote, or None when the file was written for another key."""
     s = R.WORK_SIZE
-    z = np.load(path, allow_pickle=False)
-    if json.loads(str(z["key"])) != json.loads(json.dumps(key, sort_keys=True)):
-        return None
-    n = len(z["types"])
-    bits = np.unpackbits(z["masks"], axis=1, count=s * s).reshape(-1, s, s).astype(bool) if len(z["masks"]) \
+    try:
+        with np.load(path, allow_pickle=False) as z:
+            if json.loads(str(z["key"])) != json.loads(json.dumps(key, sort_keys=True)):
+                return None
+            # each z[...] reads (and decompresses) the whole array: once each
+            rgb, depth, types, packed = z["rgb"], z["depth"], z["types"], z["masks"]
+            mask_crop, mask_part = z["mask_crop"], z["mask_part"]
+    except (OSError, KeyError, ValueError):
+        return None  # not a crop cache of this layout: rendered again
+    n = len(types)
+    bits = np.unpackbits(packed, axis=1, count=s * s).reshape(-1, s, s).astype(bool) if len(packed) \
         else np.zeros((0, s, s), bool)
     parts: list[dict] = [{} for _ in range(n)]
-    for m, i, q in zip(bits, z["mask_crop"], z["mask_part"]):
+    for m, i, q in zip(bits, mask_crop, mask_part):
         parts[int(i)][str(q)] = m
-    rgb, depth, types = z["rgb"], z["depth"], z["types"]  # each z[...] reads the whole array: once
     return [(rgb[i], depth[i], parts[i], str(types[i])) for i in range(n)]
 
 
@@ -237,7 +245,7 @@ def region_probabilities(net, samples: dict, E: dict | None = None) -> np.ndarra
     with torch.inference_mode():
         for i in range(0, len(samples["prompts"]), 512):
             c = torch.from_numpy(samples["crop"][i:i + 512]).long()
-            f = torch.from_numpy(samples["features"])[c]
+            f = torch.from_numpy(samples["features"][..., :net.config.n_features])[c]  # the head's own columns
             valid = torch.from_numpy(samples["counts"])[c] > 0
             t = torch.from_numpy(np.stack([E[p] for p in samples["prompts"][i:i + 512]]))
             p = torch.sigmoid(net(f, valid, t))

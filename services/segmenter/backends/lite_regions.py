@@ -30,6 +30,23 @@ def prompt_readings(part: str, object_: str, mode: str) -> list[str]:
     raise ValueError(f"prompt_words must be one of {PROMPT_WORDS}, not {mode!r}")
 
 
+def parse_snap(value, field: str = "prompt_snap") -> tuple[int, float] | None:
+    """``"K:TAU"`` -> (K, TAU) with 1 <= K <= 4096 and 0 < TAU <= 10; empty -> None; else INVALID_ARGUMENT naming
+    ``field``."""
+    from anypart.errors import InvalidArgument
+
+    if not value:
+        return None
+    try:
+        k, tau = str(value).split(":")
+        k, tau = int(k), float(tau)
+    except ValueError:
+        raise InvalidArgument(f"{field} is K:TAU (e.g. 16:0.05), not {value!r}", field=field) from None
+    if not (1 <= k <= 4096 and 0.0 < tau <= 10.0):
+        raise InvalidArgument(f"{field} needs 1 <= K <= 4096 and 0 < TAU <= 10, not {value!r}", field=field)
+    return k, tau
+
+
 class LiteRegionsSegmenter(SegmenterBackend):
     default_model_id = "anypart/lite-regions"
     uses_depth = True  # the regions stand on the crop's depth; without it the whole crop is one object
@@ -43,20 +60,11 @@ class LiteRegionsSegmenter(SegmenterBackend):
     def prompt_snap(self) -> tuple[int, float] | None:
         """Option ``prompt_snap=K:TAU``: each reading snapped to its K nearest training prompts (softmax over cosine
         / TAU; ``anypart.lite.text.snap``), so that a word the head never read is read as the ones nearest it;
-        unset: the prompt as written."""
-        from anypart.errors import InvalidArgument
-
-        v = self.options.get("prompt_snap")
-        if not v:
-            return None
-        try:
-            k, tau = str(v).split(":")
-            k, tau = int(k), float(tau)
-        except ValueError:
-            raise InvalidArgument(f"prompt_snap is K:TAU (e.g. 16:0.05), not {v!r}", field="prompt_snap") from None
-        if not (1 <= k <= 4096 and 0.0 < tau <= 10.0):
-            raise InvalidArgument(f"prompt_snap needs 1 <= K <= 4096 and 0 < TAU <= 10, not {v!r}", field="prompt_snap")
-        return k, tau
+        unset: the prompt as written. Needs a card that lists its training prompts (heads trained from 0.1.x's
+        `anypart train parts` on; the shipped head's card does not)."""
+        if "_snap" not in self.__dict__:
+            self._snap = parse_snap(self.options.get("prompt_snap"))
+        return self._snap
 
     def weights_present(self) -> bool:
         from anypart.lite.partnet import weights_present
