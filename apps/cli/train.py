@@ -64,6 +64,19 @@ def calibrate_lite(weights: str = typer.Argument(..., help="a lite weights folde
     print(json.dumps(card["calibration"]))
 
 
+def _crops_cache_option():
+    return typer.Option(None, help="an .npz of the rendered crops: written the first time, read back after (same "
+                                   "scenes, seed and render); regions and features are recomputed from it")
+
+
+def _features_option():
+    return typer.Option(None, help="train on the first N region features only (anypart.lite.regions; default: all)")
+
+
+def _text_noise_option():
+    return typer.Option(0.0, help="noise per dimension on the unit prompt embedding in training (0: none)")
+
+
 @app.command("parts")
 def train_parts(scenes: int = typer.Option(3200, help="randomised scenes whose object crops train the head"),
                 steps: int = typer.Option(6000, help="optimiser steps (batches of 256 crop-prompt samples)"),
@@ -74,12 +87,9 @@ def train_parts(scenes: int = typer.Option(3200, help="randomised scenes whose o
                                                                  "the NOT_FOUND threshold is chosen"),
                 out_dir: str = typer.Option("out/lite", help="where partnet.safetensors and partnet.json go (the "
                                                              "shipped ones, anypart/lite/weights, only when named)"),
-                crops_cache: Optional[str] = typer.Option(None, help="an .npz of the rendered crops: written the first "
-                                                                     "time, read back after (same scenes and seed)"),
-                features: Optional[int] = typer.Option(None, help="train on the first N region features only "
-                                                                  "(anypart.lite.regions; default: all)"),
-                text_noise: float = typer.Option(0.0, help="noise per dimension on the unit prompt embedding in "
-                                                           "training (0: none)"),
+                crops_cache: Optional[str] = _crops_cache_option(),
+                features: Optional[int] = _features_option(),
+                text_noise: float = _text_noise_option(),
                 quiet: bool = typer.Option(False, "--quiet")):
     """Train the region segmenter (lite-regions): class-agnostic regions of object crops scored by a
     text-conditioned head."""
@@ -103,12 +113,9 @@ def train_parts_folds(scenes: int = typer.Option(1500, help="randomised scenes o
                       threads: int = typer.Option(2, help="torch CPU threads"),
                       cache: Optional[str] = typer.Option(None, help="an .npz of the rendered samples: written the "
                                                                      "first time, read back after"),
-                      crops_cache: Optional[str] = typer.Option(None, help="an .npz of the rendered crops (regions "
-                                                                           "and features recomputed from them)"),
-                      features: Optional[int] = typer.Option(None, help="train on the first N region features only "
-                                                                  "(anypart.lite.regions; default: all)"),
-                      text_noise: float = typer.Option(0.0, help="noise per dimension on the unit prompt embedding in "
-                                                           "training (0: none)"),
+                      crops_cache: Optional[str] = _crops_cache_option(),
+                      features: Optional[int] = _features_option(),
+                      text_noise: float = _text_noise_option(),
                       snap: list[str] = typer.Option([], help="K:TAU: also score each fold's test prompts read "
                                                               "through its training prompts (anypart.lite.text.snap); "
                                                               "repeatable"),
