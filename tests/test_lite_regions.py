@@ -54,6 +54,9 @@ def test_shape_class_features_tell_a_loop_handle_from_the_body():
     assert fh[32] > fb[32]  # the handle is farther from the body's thick middle, inside the object
     assert fh[38] > 0.5 and fb[38] == 0.0  # in front of the opening; the body's middle has no occluding edge
     assert fb[39] < 0.05  # the body's top is flat
+    # a reader of the first 30 features gets the same 30, and no shape-class work is done for it
+    b = R.propose(rgb, d, seed=3, n_features=30)
+    assert np.array_equal(b.features[:, :30], a.features[:, :30]) and not b.features[:, 30:].any()
     # a pixel-step geodesic on an L: the far end of the arm is as far as the path, not the straight line
     L = np.zeros((20, 20), bool)
     L[2:18, 2:5], L[15:18, 2:18] = True, True

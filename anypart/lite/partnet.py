@@ -184,7 +184,7 @@ class PartModel(HeadModel):
 
         from anypart.lite.regions import paste, propose
 
-        reg = propose(crop, depth, seed=seed)
+        reg = propose(crop, depth, seed=seed, n_features=self.net.config.n_features)
         texts = [prompt] if isinstance(prompt, str) else list(prompt)
         p = np.mean([self.score(reg.features, t, snap=snap) for t in texts], axis=0) if len(reg.features) \
             else np.zeros(0, np.float32)

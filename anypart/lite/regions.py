@@ -112,8 +112,10 @@ def _kmeans(X: np.ndarray, k: int, iters: int, seed: int) -> np.ndarray:
     return lab.ravel()
 
 
-def propose(rgb: np.ndarray, depth: np.ndarray | None, seed: int = 0) -> Regions:
-    """The object's regions and their features on a crop (uint8 RGB, depth in metres or None)."""
+def propose(rgb: np.ndarray, depth: np.ndarray | None, seed: int = 0, n_features: int = N_FEATURES) -> Regions:
+    """The object's regions and their features on a crop (uint8 RGB, depth in metres or None). ``n_features``: the
+    columns a reader needs (a head reads its card's first ones): the shape-class features (30-39) are computed only
+    when it needs them, and are 0 otherwise."""
     import cv2
 
     rgb_s, d = _resize(rgb, depth)
@@ -153,7 +155,7 @@ def propose(rgb: np.ndarray, depth: np.ndarray | None, seed: int = 0) -> Regions
         new = np.where(keep, np.cumsum(keep) - 1, -1)
         labels = np.where(labels >= 0, new[np.maximum(labels, 0)], -1)
         nxt = MAX_PIECES
-    feats = region_features(labels, obj, d, lab_img, nxt, z_plane)
+    feats = region_features(labels, obj, d, lab_img, nxt, z_plane, shape_classes=n_features > 30)
     return Regions(labels, feats, obj)
 
 
@@ -213,7 +215,7 @@ def _front_edges(d: np.ndarray) -> np.ndarray:
 
 
 def region_features(labels: np.ndarray, obj: np.ndarray, d: np.ndarray, lab_img: np.ndarray, n: int,
-                    z_plane: np.ndarray | None = None) -> np.ndarray:
+                    z_plane: np.ndarray | None = None, shape_classes: bool = True) -> np.ndarray:
     """(n, N_FEATURES) per region, each scale-free or in metres relative to the object:
 
     0-1 centroid along the object's major / minor principal axis (image plane), in units of the object's
@@ -285,14 +287,6 @@ def region_features(labels: np.ndarray, obj: np.ndarray, d: np.ndarray, lab_img:
     deficit = hull_m.astype(bool) & ~obj
     deficit_near = cv2.dilate(deficit.astype(np.uint8), np.ones((7, 7), np.uint8)).astype(bool)
     lab_obj = labels[obj]
-    # shape classes: height above the plane, geodesic distance from the thickest pixel, openings, front edges
-    h_m = np.where(obj & (d > 0), np.maximum(z_plane - d, 0.0), 0.0) if z_plane is not None else np.zeros_like(d)
-    hmax = max(float(h_m.max()), 1e-3)
-    r0, c0 = np.unravel_index(int(np.argmax(np.where(obj, dist, -1.0))), dist.shape)
-    geo = geodesic(obj, (int(r0), int(c0))).astype(np.float64)
-    gmax = max(float(geo[obj].max()), 1.0)
-    near_hole = cv2.dilate(_holes(obj, d).astype(np.uint8), np.ones((5, 5), np.uint8)).astype(bool)
-    front = _front_edges(d)
     # adjacency: 4-neighbour pixel pairs with two different regions
     adj = np.zeros((n, n), np.float64)
     for u, v in ((labels[:, :-1], labels[:, 1:]), (labels[:-1, :], labels[1:, :])):
@@ -337,7 +331,16 @@ def region_features(labels: np.ndarray, obj: np.ndarray, d: np.ndarray, lab_img:
             out[j, 28] = float(np.log(max(means[j, 4], 1.0) / max(float(wn @ means[:, 4]), 1.0)))
             out[j, 29] = float((adj[j] > 0).sum()) / 8.0
     out[:, 10] = np.clip(out[:, 10], -3, 3)
-    out[:, 30:40] = _shape_class(labels, n, d, h_m, hmax, geo, gmax, dist, dmax, major, near_hole, front, spread)
+    if shape_classes:
+        # height above the plane, geodesic distance from the thickest pixel, openings, front edges
+        h_m = np.where(obj & (d > 0), np.maximum(z_plane - d, 0.0), 0.0) if z_plane is not None else np.zeros_like(d)
+        hmax = max(float(h_m.max()), 1e-3)
+        r0, c0 = np.unravel_index(int(np.argmax(np.where(obj, dist, -1.0))), dist.shape)
+        geo = geodesic(obj, (int(r0), int(c0))).astype(np.float64)
+        gmax = max(float(geo[obj].max()), 1.0)
+        near_hole = cv2.dilate(_holes(obj, d).astype(np.uint8), np.ones((5, 5), np.uint8)).astype(bool)
+        out[:, 30:40] = _shape_class(labels, n, d, h_m, hmax, geo, gmax, dist, dmax, major, near_hole,
+                                     _front_edges(d), spread)
     return out
 
 

@@ -131,6 +131,22 @@ def _build(arch: str):
     raise KeyError(arch)
 
 
+def _card_features() -> int:
+    """The region features the committed part head reads (its card), all of today's without one."""
+    import json
+    import os
+
+    from anypart.lite import regions
+    from anypart.lite.model import weights_dir
+    from anypart.lite.partnet import CARD_FILE
+
+    path = os.path.join(weights_dir(None), CARD_FILE)
+    if not os.path.isfile(path):
+        return regions.N_FEATURES
+    with open(path) as f:
+        return int(json.load(f).get("config", {}).get("n_features", regions.N_FEATURES))
+
+
 def _regions_model(detector: bool):
     """lite-regions as one timed call: proposals (or regions) of a synthetic RGB-D input, then the head with the
     committed card's config (random weights); the prompt embedding is cached in service and not timed."""
@@ -142,7 +158,8 @@ def _regions_model(detector: bool):
     class Timed(torch.nn.Module):
         def __init__(self):
             super().__init__()
-            n = proposals.N_OBJECT_FEATURES if detector else regions.N_FEATURES
+            n = proposals.N_OBJECT_FEATURES if detector else _card_features()
+            self.n = n
             self.head = PartNet(PartNetConfig(n_features=n, hidden=128))
 
         def forward(self, rgb, depth, text):
@@ -150,7 +167,7 @@ def _regions_model(detector: bool):
                 p = proposals.propose(rgb, depth)
                 f = proposals.prompt_features(p, "red mug", None)
             else:
-                f = regions.propose(rgb, depth).features
+                f = regions.propose(rgb, depth, n_features=self.n).features[:, :self.n]
             x = torch.from_numpy(f)[None]
             return self.head(x, torch.ones(x.shape[:2], dtype=torch.bool), text)
 
