@@ -59,17 +59,14 @@ def _resize(rgb: np.ndarray, depth: np.ndarray | None):
     return r, d
 
 
-def object_mask(d: np.ndarray, rng: np.random.Generator | None = None, iters: int = 40) -> np.ndarray:
-    """Pixels standing above the plane fitted (RANSAC on 1/depth, linear in pixel coordinates for any plane)
-    to the crop's border ring: every component overlapping the crop's middle half (at least 8 pixels), else the
-    largest; all valid pixels when no plane fits (the object fills the crop); none when a plane fits and
-    nothing stands above it."""
-    return object_and_plane(d, rng, iters)[0]
-
-
 def object_and_plane(d: np.ndarray, rng: np.random.Generator | None = None,
                      iters: int = 40) -> tuple[np.ndarray, np.ndarray | None]:
-    """:func:`object_mask` and the support plane's depth at every pixel, metres (None when no plane fits)."""
+    """The object's pixels and the support plane's depth at every pixel, metres (None when no plane fits).
+
+    The object: pixels standing above the plane fitted (RANSAC on 1/depth, linear in pixel coordinates for any
+    plane) to the crop's border ring: every component overlapping the crop's middle half (at least 8 pixels), else
+    the largest; all valid pixels when no plane fits (the object fills the crop); none when a plane fits and
+    nothing stands above it."""
     import cv2
 
     s = d.shape[0]

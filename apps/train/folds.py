@@ -96,12 +96,12 @@ def _samples(n_scenes: int, seed: int, types: list[str], cache: str | None, prog
     from anypart.train.parts import build_samples, render_crops
 
     if cache and os.path.exists(cache):
-        z = np.load(cache, allow_pickle=False)
-        version = str(z["regions"]) if "regions" in z.files else ""
-        if int(z["scenes"]) == n_scenes and int(z["seed"]) == seed and version == REGIONS_VERSION:
-            return ({"features": z["features"], "counts": z["counts"], "crop": z["crop"],
-                     "prompts": [str(p) for p in z["prompts"]], "targets": z["targets"],
-                     "kinds": [str(k) for k in z["kinds"]]}, [str(t) for t in z["crop_types"]])
+        with np.load(cache, allow_pickle=False) as z:
+            version = str(z["regions"]) if "regions" in z.files else ""
+            if int(z["scenes"]) == n_scenes and int(z["seed"]) == seed and version == REGIONS_VERSION:
+                return ({"features": z["features"], "counts": z["counts"], "crop": z["crop"],
+                         "prompts": [str(p) for p in z["prompts"]], "targets": z["targets"],
+                         "kinds": [str(k) for k in z["kinds"]]}, [str(t) for t in z["crop_types"]])
     crops = render_crops(n_scenes, seed + FOLD_SEED_OFFSET, types, progress=progress, cache=crops_cache)
     samples = build_samples(crops, seed)
     crop_types = [c[3] for c in crops]
@@ -172,7 +172,8 @@ def fold_gate(n_scenes: int = 1500, steps: int = 1500, seed: int = 0, folds: int
         per_fold.append({"unseen_types": sorted(mine), "train_samples": len(train["prompts"]),
                          "dropped_absent_part_samples": int(drop.sum()),
                          "test_samples": len(test["prompts"]), "final_loss": float(np.mean(losses[-50:]))})
-    unseen = gate_curve(np.concatenate(probs), np.concatenate(counts), np.concatenate(targets), kinds)
+    C, Y = np.concatenate(counts), np.concatenate(targets)  # the unseen types' samples, every reading alike
+    unseen = gate_curve(np.concatenate(probs), C, Y, kinds)
     # the unseen types' present prompts apart by whether their part word was in the head's training prompts
     # (a shape it never saw named by a word it read, or by a word it never read either)
     ws, present = np.concatenate(word_seen), np.array([k == "present" for k in kinds])
@@ -181,8 +182,7 @@ def fold_gate(n_scenes: int = 1500, steps: int = 1500, seed: int = 0, folds: int
         out = {}
         for name, m in (("trained part word", ws & present), ("untrained part word", ~ws & present)):
             sel = np.nonzero(m)[0]
-            c = gate_curve(P[sel], np.concatenate(counts)[sel], np.concatenate(targets)[sel],
-                           [kinds[i] for i in sel]) if len(sel) else {}
+            c = gate_curve(P[sel], C[sel], Y[sel], [kinds[i] for i in sel]) if len(sel) else {}
             out[name] = {"present_prompts": int(len(sel)), "at_0.50": c.get("0.50"),
                          "best_part_iou": max((v["part_iou"] or 0.0 for v in c.values()), default=None)}
         return out
@@ -191,7 +191,7 @@ def fold_gate(n_scenes: int = 1500, steps: int = 1500, seed: int = 0, folds: int
     snap_out = []
     for (k, tau), ps in zip(snaps, snapped):
         P = np.concatenate(ps)
-        c = gate_curve(P, np.concatenate(counts), np.concatenate(targets), kinds)
+        c = gate_curve(P, C, Y, kinds)
         snap_out.append({"k": k, "tau": tau, "unseen_types": c, "unseen_types_by_part_word": by_part_word(P)})
     seen_curve = gate_curve(np.concatenate([s[0] for s in seen]), np.concatenate([s[1] for s in seen]),
                             np.concatenate([s[2] for s in seen]), [k for s in seen for k in s[3]])

@@ -30,13 +30,12 @@ def render_crops(n_scenes: int, seed: int, types: list[str] | None = None, progr
                  cache: str | None = None) -> list[tuple]:
     """Object crops of ``n_scenes`` randomised scenes, each (rgb, depth_m, {part: mask}, type) at WORK_SIZE.
 
-    ``cache``: an .npz of the crops, written after rendering and read back instead when its scenes, seed, types
-    and work size match (a region or head change is then measured on the very same crops, without the render)."""
-    from anypart.train.lite import training_types
+    ``cache``: an .npz of the crops, written after rendering and read back instead when its scenes, seed, types,
+    work size and render (version, size, distractors) match (a region or head change is then measured on the very
+    same crops, without the render)."""
+    from anypart.train.lite import N_DISTRACTORS, RENDER_SIZE, RENDER_VERSION, training_types
 
     types = types or training_types()
-    from anypart.train.lite import N_DISTRACTORS, RENDER_SIZE, RENDER_VERSION
-
     key = {"scenes": n_scenes, "seed": seed, "types": ",".join(types), "work_size": R.WORK_SIZE,
            "render": RENDER_VERSION, "render_size": list(RENDER_SIZE), "distractors": N_DISTRACTORS}
     if cache and os.path.exists(cache):
@@ -145,7 +144,7 @@ def build_samples(crops: list[tuple], seed: int) -> dict:
     F = np.zeros((n, MAX_REGIONS, R.N_FEATURES), np.float32)
     A = np.zeros((n, MAX_REGIONS), np.float32)  # region pixel counts (0 = padding)
     share: list[dict] = []  # per crop: each part's share of every region's pixels
-    for i, (rgb, depth, parts, type_) in enumerate(crops):
+    for i, (rgb, depth, parts, _) in enumerate(crops):
         reg = R.propose(rgb, depth, seed=i)
         k = min(reg.n, MAX_REGIONS)
         F[i, :k] = reg.features[:k]

@@ -60,8 +60,8 @@ class LiteRegionsSegmenter(SegmenterBackend):
     def prompt_snap(self) -> tuple[int, float] | None:
         """Option ``prompt_snap=K:TAU``: each reading snapped to its K nearest training prompts (softmax over cosine
         / TAU; ``anypart.lite.text.snap``), so that a word the head never read is read as the ones nearest it;
-        unset: the prompt as written. Needs a card that lists its training prompts (heads trained from 0.1.x's
-        `anypart train parts` on; the shipped head's card does not)."""
+        unset: the prompt as written. Needs a card that lists its training prompts (`anypart train parts` writes
+        them since this option exists; the shipped head's card predates it and does not)."""
         if "_snap" not in self.__dict__:
             self._snap = parse_snap(self.options.get("prompt_snap"))
         return self._snap
