@@ -149,6 +149,8 @@ def test_training_prompts_never_read_a_held_out_word():
     held = set(HELD_OUT_TYPES) | set(HELD_OUT_PART_WORDS)
     assert not set(voc.TYPE_SYNONYMS) & set(HELD_OUT_TYPES)
     assert not {w for ws in voc.PART_SYNONYMS.values() for w in ws} & set(HELD_OUT_PART_WORDS)
+    described = {w for ds in voc.PART_DESCRIPTIONS.values() for d in ds for w in d.replace("-", " ").split()}
+    assert not described & {w for t in held for w in t.split()}  # descriptions read no held-out word either
     world_parts = {q for f in FAMILIES.values() for q in f.parts}
     assert not set(voc.NOT_PART_WORDS) & (world_parts | held)
     assert set(tr.trained_part_words()) <= world_parts - set(HELD_OUT_PART_WORDS)

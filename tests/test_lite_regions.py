@@ -467,6 +467,38 @@ def test_a_part_word_only_the_unseen_fold_has_counts_as_untrained():
     assert _exclusive_absent_parts(samples, ["paint brush"], ["mug", "knife"]).tolist() == [True, False, False]
 
 
+def test_descriptions_copy_part_samples_with_their_targets_and_name_no_part():
+    from anypart.lite.vocabulary import PART_DESCRIPTIONS, part_descriptions
+    from anypart.robot.objects.families import FAMILIES
+    from anypart.train.lite import trained_part_words
+    from anypart.train.parts import prompt_part, with_descriptions
+
+    # every trained part has descriptions, and none of them holds a word that is a part of the world: a part word
+    # a fold never trained on is not read through another part's description
+    world_parts = {q for f in FAMILIES.values() for q in f.parts}
+    assert set(trained_part_words()) <= set(PART_DESCRIPTIONS)
+    assert not {w for ds in PART_DESCRIPTIONS.values() for d in ds for w in d.replace("-", " ").split()} & world_parts
+    # the part a prompt names: by the type's own parts when present, among the others when absent
+    assert prompt_part("bottle lid", "bottle", "present") == "cap" and prompt_part("lid", "pot", "present") == "lid"
+    assert prompt_part("mug cover", "mug", "absent part") == "lid" and prompt_part("mug", "mug", "present") is None
+    assert prompt_part("mug cover", "mug", "absent part", words={"handle", "cap"}) is None
+    t = np.eye(4, dtype=np.float32)
+    samples = {"features": np.zeros((2, 4, 3), np.float32), "counts": np.ones((2, 4), np.float32),
+               "crop": np.array([0, 0, 1, 1]), "prompts": ["mug handle", "mug banana", "knife blade", "knife spout"],
+               "kinds": ["present", "not a part", "present", "absent part"], "targets": t}
+    assert with_descriptions(samples, ["mug", "knife"], 0.0, 0) is samples
+    out = with_descriptions(samples, ["mug", "knife"], 1.0, 0)
+    assert out["prompts"][:4] == samples["prompts"] and len(out["prompts"]) == 7  # "not a part" is never described
+    for prompt, row, part, type_ in zip(out["prompts"][4:], out["targets"][4:], ("handle", "blade", "spout"),
+                                        ("mug", "knife", "knife")):
+        assert any(prompt == d or prompt == f"{n} {d}" for d in part_descriptions(part)
+                   for n in ("mug", "coffee mug", "knife", "kitchen knife")), prompt
+    np.testing.assert_array_equal(out["targets"][4:], t[[0, 2, 3]])
+    assert out["kinds"][4:] == ["present", "present", "absent part"] and out["crop"][4:].tolist() == [0, 1, 1]
+    with pytest.raises(ValueError, match="descriptions"):
+        with_descriptions(samples, ["mug", "knife"], 1.5, 0)
+
+
 def test_the_crop_cache_reads_back_the_crops_it_wrote_and_only_for_its_key(tmp_path):
     from anypart.train.parts import load_crops, save_crops
 

@@ -77,6 +77,11 @@ def _text_noise_option():
     return typer.Option(0.0, help="noise per dimension on the unit prompt embedding in training (0: none)")
 
 
+def _descriptions_option():
+    return typer.Option(0.0, help="share of part prompts also trained as one of the part's descriptions "
+                                  "(anypart.lite.vocabulary.PART_DESCRIPTIONS; 0: names only)")
+
+
 @app.command("parts")
 def train_parts(scenes: int = typer.Option(3200, help="randomised scenes whose object crops train the head"),
                 steps: int = typer.Option(6000, help="optimiser steps (batches of 256 crop-prompt samples)"),
@@ -90,6 +95,7 @@ def train_parts(scenes: int = typer.Option(3200, help="randomised scenes whose o
                 crops_cache: Optional[str] = _crops_cache_option(),
                 features: Optional[int] = _features_option(),
                 text_noise: float = _text_noise_option(),
+                descriptions: float = _descriptions_option(),
                 quiet: bool = typer.Option(False, "--quiet")):
     """Train the region segmenter (lite-regions): class-agnostic regions of object crops scored by a
     text-conditioned head."""
@@ -99,7 +105,7 @@ def train_parts(scenes: int = typer.Option(3200, help="randomised scenes whose o
         factory = _task_factory(prog)
         card = train(out_dir, scenes, steps, seed, threads=threads, calibration_scenes=calibration_scenes,
                      say=console.print, progress_factory=factory, hidden=hidden, crops_cache=crops_cache,
-                     n_features=features, text_noise=text_noise)
+                     n_features=features, text_noise=text_noise, descriptions=descriptions)
     print(json.dumps({k: card[k] for k in ("steps", "samples", "render_s", "train_s", "wall_s", "final_loss",
                                             "parameters", "calibration", "command")}))
 
@@ -116,6 +122,7 @@ def train_parts_folds(scenes: int = typer.Option(1500, help="randomised scenes o
                       crops_cache: Optional[str] = _crops_cache_option(),
                       features: Optional[int] = _features_option(),
                       text_noise: float = _text_noise_option(),
+                      descriptions: float = _descriptions_option(),
                       snap: list[str] = typer.Option([], help="K:TAU: also score each fold's test prompts read "
                                                               "through its training prompts (anypart.lite.text.snap); "
                                                               "repeatable"),
@@ -130,7 +137,7 @@ def train_parts_folds(scenes: int = typer.Option(1500, help="randomised scenes o
     with progress(quiet, every=100) as prog:
         out = fold_gate(scenes, steps, seed, folds, hidden=hidden, threads=threads, say=console.print,
                         progress_factory=_task_factory(prog), cache=cache, crops_cache=crops_cache,
-                        n_features=features, text_noise=text_noise,
+                        n_features=features, text_noise=text_noise, descriptions=descriptions,
                         snaps=tuple(parse_snap(v, "--snap") for v in snap),
                         drop_features=tuple(int(v) for v in drop_features.split(",") if v.strip()))
     from anypart.cli.sim import _code_version

@@ -115,12 +115,13 @@ def _samples(n_scenes: int, seed: int, types: list[str], cache: str | None, prog
 def fold_gate(n_scenes: int = 1500, steps: int = 1500, seed: int = 0, folds: int = 2, hidden: int = 128,
               threads: int = 2, say=print, progress_factory=None, cache: str | None = None,
               drop_features: tuple[int, ...] = (), crops_cache: str | None = None, n_features: int | None = None,
-              text_noise: float = 0.0, snaps: tuple[tuple[int, float], ...] = ()) -> dict:
+              text_noise: float = 0.0, snaps: tuple[tuple[int, float], ...] = (), descriptions: float = 0.0) -> dict:
     """Train a head per fold on the other folds' trained types, score this fold's crops; the pooled curve and the
     threshold GATE_RULE picks on types each head never saw (``cache``: an .npz of the rendered samples;
     ``drop_features``: region feature columns set to 0 everywhere, an ablation)."""
     from anypart.train.lite import training_types
-    from anypart.train.parts import first_features, region_probabilities, train_head
+    from anypart.robot.objects.families import FAMILIES
+    from anypart.train.parts import first_features, region_probabilities, train_head, with_descriptions
 
     if folds < 2:
         raise ValueError("at least 2 folds")
@@ -148,6 +149,9 @@ def fold_gate(n_scenes: int = 1500, steps: int = 1500, seed: int = 0, folds: int
         mine = [t for t in types if fold_of[t] == f]
         drop = _exclusive_absent_parts(train, mine, [t for t in types if fold_of[t] != f])
         train = _take(train, np.nonzero(~drop)[0])
+        # descriptions of the parts this fold trains on only (the test prompts stay the cached names)
+        train = with_descriptions(train, crop_types, descriptions, seed + f,
+                                  {q for t in types if fold_of[t] != f for q in FAMILIES[t].parts})
         test = _subset(samples, crop_fold == f)
         prog = progress_factory(f"fold {f + 1}/{folds}", steps) if progress_factory else None
         net, _, losses = train_head(train, steps=steps, seed=seed + f, threads=threads, progress=prog, hidden=hidden,
@@ -201,9 +205,10 @@ def fold_gate(n_scenes: int = 1500, steps: int = 1500, seed: int = 0, folds: int
                                               if drop_features else "")
                       + (f" --features {n_features}" if n_features else "")
                       + (f" --text-noise {text_noise}" if text_noise else "")
+                      + (f" --descriptions {descriptions}" if descriptions else "")
                       + "".join(f" --snap {k}:{tau}" for k, tau in snaps),
            "hidden": hidden, "drop_features": list(drop_features), "n_features": int(samples["features"].shape[-1]),
-           "text_noise": text_noise,
+           "text_noise": text_noise, "descriptions": descriptions,
            "seed": seed, "scenes": n_scenes, "steps": steps, "folds": per_fold, "render_s": round(render_s, 1),
            "wall_s": round(time.perf_counter() - t0, 1), "unseen_types": unseen, "seen_types": seen_curve,
            "unseen_types_by_part_word": by_word, "absent_test_samples": int((~present).sum()),
