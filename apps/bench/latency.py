@@ -14,8 +14,8 @@ import numpy as np
 
 DETECT_DELAY_S = float(os.environ.get("ANYPART_BENCH_DETECT_S", "0.15"))
 SEGMENT_DELAY_S = float(os.environ.get("ANYPART_BENCH_SEGMENT_S", "0.15"))
-# the overhead is a few ms between two ~190 ms times whose pair-to-pair spread is tens of ms on this 2-core
-# machine: 9n interleaved pairs (90 at the default n); 30 pairs put five runs' paired medians 4-10.5 ms apart
+# the overhead is a few ms between two much larger times whose pair-to-pair spread is larger still: many interleaved
+# pairs per run, 9n (90 at the default n); docs/benchmarks.md ("Cluster overhead") has the runs that set it
 OVERHEAD_PAIRS_PER_N = 9
 
 
@@ -59,7 +59,7 @@ def _timed_ms(f) -> float:
     return (time.perf_counter() - t) * 1000
 
 
-WARMUP_ROUNDS = 3  # the first rounds after a cluster starts ran 10-30 % slower on both sides (caches, lazy set-up)
+WARMUP_ROUNDS = 3  # the first rounds after a cluster starts run slower on both sides (caches, lazy set-up): not timed
 
 
 def _interleaved(a, b, n: int) -> tuple[list[float], list[float]]:
@@ -119,7 +119,7 @@ def run(n: int = 10, shared_memory: bool = True) -> dict:
                                                             "segment": SEGMENT_DELAY_S * 1000}}
     local = _local_stages()
     # one event loop for every in-process call, as in a program that runs the pipeline (a fresh loop per call,
-    # asyncio.run, adds its set-up and new worker threads: 0.5 ms more per call, measured)
+    # asyncio.run, would add its set-up and new worker threads to every in-process time)
     loop = asyncio.new_event_loop()
 
     def inproc_once(req):

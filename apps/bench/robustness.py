@@ -175,8 +175,8 @@ def bombs(address: str, pids: dict[str, int]) -> dict:
     every server's resident-memory rise (its peak, VmHWM, against its resident memory before; MB; ``pids``:
     server name -> process id) beside the frame's decoded size (RGB + float32 depth, MB). ``max_rise_ratio``:
     the largest rise over the larger of the decoded frame and the bytes sent (target: at most 4); gRPC's
-    transport alone holds a received message about 2.9 times before any handler runs (a 13.4 MB message raised
-    an empty handler's peak by 38.5 MB here), so a request larger than its frame is measured against its bytes.
+    transport alone holds a received message several times over before any handler runs (measured in docs/api.md),
+    so a request larger than its frame is measured against its bytes.
     Before them ``first_call``, an ordinary request on the fresh cluster (each server's one-time allocations:
     imports, caches, first buffers; reported, not a case), then ``valid_640x480``, the same request again: the
     yardstick. ``worst_ratio``: the largest ``max_rise_ratio`` of the cases."""

@@ -288,7 +288,8 @@ def recalibrate(net, det: Samples, seg: Samples, batches: int = 40, batch: int =
 _ENCODER: dict = {}
 
 
-# network sizes: "small" is what ships (<= 20 MB, runs here in ~30 ms); "large" is for a GPU machine (same code)
+# network sizes: "small" is what ships (weights <= 20 MB; its time per frame: `anypart bench vision`, docs/perception.md);
+# "large" is for a GPU machine (same code)
 SIZES = {"small": LiteConfig(channels=(12, 24, 48, 64), det_size=(96, 128), seg_size=(80, 80)),
          "large": LiteConfig(channels=(32, 64, 128, 192), det_size=(192, 256), seg_size=(128, 128))}
 

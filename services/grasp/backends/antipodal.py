@@ -134,7 +134,7 @@ class AntipodalBackend(GraspBackend):
 
         Thin parts lying on the table (a knife blade, a brush, pliers) are only graspable from above
         with the fingertips just over the table: a fixed depth past the top surface would put them
-        through it (in simulation trials this took the planner from 53.8 % to 87.6 % success).
+        through it (the trials that showed it: docs/benchmarks.md).
         """
         h = gripper.lowest_above_plane(R, centers, np.full(len(R), gripper.MAX_WIDTH_M), scene.up, scene.plane_d)
         down = -(R[:, :, 2] @ scene.up)  # how much of the approach points into the table

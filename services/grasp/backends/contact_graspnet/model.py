@@ -405,8 +405,8 @@ class FoldedContactGraspNet:
     def _conv(f: _FoldedMLP, neg: torch.Tensor, x, src, centers, idx) -> torch.Tensor:
         """The point convolution, a block of centres at a time: each block's edges (about EDGES_PER_BLOCK) run
         the whole MLP and the max while their activations are still in cache. The per-edge matrices are tall
-        and thin, so unblocked they are memory-bound (measured on this CPU: 45-90 GFLOP/s against 300 for a
-        square GEMM; one level-0 MLP 98 -> 40 ms blocked). Rows do not interact, so blocking changes no number."""
+        and thin, so unblocked they are memory-bound (the timings: `anypart bench grasp`, docs/benchmarks.md).
+        Rows do not interact, so blocking changes no number."""
         M, K = idx.shape
         wt0 = f.wt[0]
         hx = None
