@@ -15,6 +15,8 @@ FILES = [("vision_lite_regions_seed11.json", "lite detector + lite-regions part 
          ("vision_lite_regions_objhead_seed11.json", "lite-regions object head (not shipped) + lite-regions"),
          ("vision_lite_regions_both_seed11.json", "lite + lite-regions, prompt_words=both (the part word alone beside)"),
          ("vision_lite_regions_v2_seed11.json", "lite + a part head on 40 region features (not shipped)"),
+         ("vision_lite_regions_groupnet_candidate_seed11.json",
+          "lite + lite-regions + the grouping head (not shipped)"),
          ("vision_lite_dense_seed11_wrong_colour.json", "lite (dense, world-trained)"),
          ("vision_lite_previous_weights_seed11.json", "lite, previous weights (13 old types)")]
 
@@ -36,7 +38,8 @@ def main() -> None:
           "| absent held-out type accepted | wrong colour accepted | absent part accepted | not-a-part word accepted |")
     print("|---|---|---|---|---|---|---|---|---|---|---|")
     for label, row in rows():
-        sha = " / ".join(dict.fromkeys(v[:12] for v in row.get("weights_sha256", {}).values()))
+        short = ("+".join(x[:12] for x in v.split("+")) for v in row.get("weights_sha256", {}).values())
+        sha = " / ".join(dict.fromkeys(short))  # a segmenter with a grouping head: "<part head>+<grouping head>"
         for group, g in row["by_group"].items():
             fa = g.get("false_accept", {})
             print(f"| {label} `{sha}` | {group} | {g['n']} | {g['miou']:.3f} | {pct(g.get('object_found'))} | "

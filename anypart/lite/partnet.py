@@ -13,6 +13,9 @@ from dataclasses import asdict, dataclass
 import torch
 from torch import nn
 
+# which regions form the part without a grouping head (the rule is written beside the grouping head's)
+from anypart.lite.groupnet import ACCEPT_PROB, ACCEPT_REL
+
 MAX_REGIONS = 48  # regions scored per crop (the first in label order when a crop has more; the rest score 0)
 
 
@@ -58,10 +61,6 @@ class PartNet(nn.Module):
 WEIGHTS_FILE, CARD_FILE = "partnet.safetensors", "partnet.json"  # the part head (lite-regions segmenter)
 OBJECT_WEIGHTS_FILE, OBJECT_CARD_FILE = "objnet.safetensors", "objnet.json"  # the object head (its detector)
 MODEL_ID = "anypart/lite-regions"
-# Which regions form the part, once the prompt passed the calibrated gate (its best region's probability):
-# every region at or above ACCEPT_PROB, or within ACCEPT_REL of the best one when that is lower (a small
-# part the head is less sure of still gets its best regions). Set on development seed 5, trained types only.
-ACCEPT_PROB, ACCEPT_REL = 0.4, 0.7
 
 
 def weights_present(directory: str | None = None, files: tuple[str, str] = (WEIGHTS_FILE, CARD_FILE)) -> bool:
@@ -85,6 +84,17 @@ def weights_sha256(directory: str | None = None, name: str = WEIGHTS_FILE) -> st
         for chunk in iter(lambda: f.read(1 << 20), b""):
             h.update(chunk)
     return h.hexdigest()
+
+
+def part_weights_sha256(directory: str | None = None) -> str:
+    """What the part segmenter serves from a weights folder: the part head's SHA-256, and "+" the grouping
+    head's where ``groupnet.*`` lie beside it (as :attr:`PartModel.sha256`)."""
+    from anypart.lite.groupnet import GROUP_CARD_FILE, GROUP_WEIGHTS_FILE
+
+    sha = weights_sha256(directory)
+    if weights_present(directory, (GROUP_WEIGHTS_FILE, GROUP_CARD_FILE)):
+        sha += "+" + weights_sha256(directory, GROUP_WEIGHTS_FILE)
+    return sha
 
 
 def load_state(net: nn.Module, path: str, what: str) -> None:
@@ -175,11 +185,25 @@ class HeadModel:
 
 
 class PartModel(HeadModel):
-    """The part head; ``segment(crop, depth, prompt)`` -> (mask at the crop's size, score, passed the gate)."""
+    """The part head; ``segment(crop, depth, prompt)`` -> (mask at the crop's size, score, passed the gate).
+    With ``groupnet.*`` beside its weights (:mod:`anypart.lite.groupnet`), the part's regions are grown from the
+    best one by the grouping head's rule; ``sha256`` then names both files ("<part head>+<grouping head>")."""
 
-    def segment(self, crop, depth, prompt: str | list[str], seed: int = 0, snap: tuple[int, float] | None = None):
+    def __init__(self, directory: str | None = None, threads: int | None = None):
+        from anypart.lite.groupnet import GROUP_CARD_FILE, GROUP_WEIGHTS_FILE
+        from anypart.lite.model import weights_dir
+
+        super().__init__(directory, threads)
+        d = weights_dir(directory)
+        self.group = GroupModel(d) if weights_present(d, (GROUP_WEIGHTS_FILE, GROUP_CARD_FILE)) else None
+        if self.group is not None:
+            self.sha256 = f"{self.sha256}+{self.group.sha256}"
+
+    def segment(self, crop, depth, prompt: str | list[str], seed: int = 0, snap: tuple[int, float] | None = None,
+                grouping: bool = True):
         """``prompt``: one prompt, or several readings of one request ("kettle handle", "handle") whose region
-        probabilities are averaged before the gate; ``snap``: see :meth:`score`."""
+        probabilities are averaged before the gate; ``snap``: see :meth:`score`; ``grouping``: False serves the
+        part head's own accept rule even where a grouping head is present."""
         import numpy as np
 
         from anypart.lite.regions import paste, propose
@@ -191,9 +215,59 @@ class PartModel(HeadModel):
         best = float(p.max()) if len(p) else 0.0
         if best < self.min_score or best <= 0.0:
             return np.zeros(crop.shape[:2], bool), best, False
-        accept = p >= min(ACCEPT_PROB, ACCEPT_REL * best)
+        if grouping and self.group is not None:
+            k = min(len(p), MAX_REGIONS)  # the regions the part head scored (the rest score 0)
+            accept = np.zeros(len(p), bool)
+            accept[:k] = self.group.accept(p[:k], reg.features[:k])
+        else:
+            accept = p >= min(ACCEPT_PROB, ACCEPT_REL * best)
         mask = paste(reg, accept, crop.shape[:2])
         return mask, float(p[accept].mean()), True
+
+
+class GroupModel:
+    """The trained pair head with its card (strict load, sha256, the accept rule the folds chose)."""
+
+    def __init__(self, directory: str):
+        import json
+        import os
+
+        from anypart.lite.groupnet import GROUP_CARD_FILE, GROUP_WEIGHTS_FILE, RULES, GroupNet, GroupNetConfig
+
+        with open(os.path.join(directory, GROUP_CARD_FILE)) as f:
+            self.card = json.load(f)
+        self.net = GroupNet(GroupNetConfig.from_dict(self.card["config"]))
+        load_state(self.net, os.path.join(directory, GROUP_WEIGHTS_FILE), "lite-regions grouping")
+        self.net.eval()
+        chosen = self.card.get("rule", {})
+        self.rule = str(chosen.get("name", "rule"))
+        self.threshold = float(chosen.get("threshold", 0.5))
+        self.mix_weight = float(chosen.get("mix_weight", 0.5))
+        if self.rule not in RULES:
+            from anypart.errors import FailedPrecondition
+
+            raise FailedPrecondition(f"{GROUP_CARD_FILE} names rule {self.rule!r}, not one of {RULES}",
+                                     reason="WEIGHTS_MISMATCH")
+        self.sha256 = weights_sha256(directory, GROUP_WEIGHTS_FILE)
+
+    def affinity(self, features):
+        """(R, R) same-part probabilities of one object's regions (features (R, F), R <= MAX_REGIONS)."""
+        import numpy as np
+
+        features = np.asarray(features, np.float32)[:, :self.net.config.n_features]
+        r = len(features)
+        if r == 0:
+            return np.zeros((0, 0), np.float32)
+        with torch.inference_mode():
+            f = torch.from_numpy(np.ascontiguousarray(features))[None]
+            return torch.sigmoid(self.net(f, torch.ones(1, r, dtype=torch.bool)))[0].numpy()
+
+    def accept(self, p, features):
+        """The regions of the part by the card's rule (``p``: the part head's probabilities of those regions)."""
+        from anypart.lite.groupnet import accept_regions
+
+        return accept_regions(p, self.affinity(features) if self.rule != "rule" else None, self.rule,
+                              self.threshold, self.mix_weight)
 
 
 class ObjectModel(HeadModel):

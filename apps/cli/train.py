@@ -145,6 +145,51 @@ def train_parts_folds(scenes: int = typer.Option(1500, help="randomised scenes o
     print(json.dumps({**out, "code": _code_version()}))
 
 
+@app.command("groups")
+def train_groups(scenes: int = typer.Option(1500, help="randomised scenes of the trained types (the folds' crops)"),
+                 steps: int = typer.Option(1500, help="optimiser steps of each grouping head (batches of 32 crops)"),
+                 part_steps: int = typer.Option(1500, help="optimiser steps of each fold's part head"),
+                 folds: int = typer.Option(2, help="folds of the trained types that choose the accept rule"),
+                 hidden: int = typer.Option(64, help="the grouping head's width"),
+                 part_hidden: int = typer.Option(128, help="the folds' part heads' width (the shipped head's)"),
+                 seed: int = typer.Option(0, help="folds, renders (seed + 3000) and heads follow from it"),
+                 threads: int = typer.Option(2, help="torch CPU threads"),
+                 cache: Optional[str] = typer.Option(None, help="an .npz of the rendered samples (as parts-folds)"),
+                 crops_cache: Optional[str] = _crops_cache_option(),
+                 out_dir: str = typer.Option("out/lite", help="where groupnet.safetensors and groupnet.json go (the "
+                                                              "shipped ones, anypart/lite/weights, only when named)"),
+                 part_dir: Optional[str] = typer.Option(None, help="the part head the rule is chosen for (default: "
+                                                                   "the shipped one)"),
+                 rule_scenes: int = typer.Option(250, help="scenes of the trained types the rule is checked on"),
+                 quiet: bool = typer.Option(False, "--quiet")):
+    """Train the region grouping head (lite-regions): which regions lie on one part, from region features alone;
+    the folds of the trained types choose the rule that grows a part from the part head's best region."""
+    from anypart.train.groups import train
+
+    with progress(quiet, every=100) as prog:
+        card = train(out_dir, scenes, steps, part_steps, seed, folds, hidden, part_hidden, threads,
+                     say=console.print, progress_factory=_task_factory(prog), cache=cache, crops_cache=crops_cache,
+                     part_dir=part_dir, rule_scenes=rule_scenes)
+    from anypart.cli.sim import _code_version
+
+    print(json.dumps({**{k: card[k] for k in ("rule", "rule_choice", "seen_types_part_iou", "folds", "train_s",
+                                              "wall_s", "parameters", "command")}, "code": _code_version()}))
+
+
+@app.command("groups-rule")
+def train_groups_rule(weights: str = typer.Argument(..., help="a folder with groupnet.* (from `anypart train groups`)"),
+                      part_dir: Optional[str] = typer.Option(None, help="the part head the rule is chosen for "
+                                                                        "(default: the shipped one)"),
+                      scenes: int = typer.Option(250, help="scenes of the trained types the rules are read on"),
+                      quiet: bool = typer.Option(False, "--quiet")):
+    """Choose the grouping head's accept rule again for a part head (step 3 of `anypart train groups`), into its
+    card."""
+    from anypart.train.groups import choose_rule
+
+    card = choose_rule(weights, part_dir, scenes, say=(lambda *a: None) if quiet else console.print)
+    print(json.dumps({k: card[k] for k in ("rule", "rule_choice", "seen_types_part_iou")}))
+
+
 @app.command("objects")
 def train_objects(scenes: int = typer.Option(1600, help="randomised scenes whose frames train the head"),
                   steps: int = typer.Option(4000, help="optimiser steps (batches of 256 frame-prompt samples)"),

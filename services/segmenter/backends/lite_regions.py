@@ -66,6 +66,18 @@ class LiteRegionsSegmenter(SegmenterBackend):
             self._snap = parse_snap(self.options.get("prompt_snap"))
         return self._snap
 
+    @property
+    def grouping(self) -> bool:
+        """Option ``grouping=on|off``: grow the part from its best region with the grouping head where the weights
+        folder has one (``groupnet.*``, :mod:`anypart.lite.groupnet`; the default), or serve the part head's own
+        accept rule."""
+        value = str(self.options.get("grouping") or "on").lower()
+        if value not in ("on", "off"):
+            from anypart.errors import InvalidArgument
+
+            raise InvalidArgument(f"grouping must be on or off, not {value!r}", field="grouping")
+        return value == "on"
+
     def weights_present(self) -> bool:
         from anypart.lite.partnet import weights_present
 
@@ -81,6 +93,7 @@ class LiteRegionsSegmenter(SegmenterBackend):
                                   field="prompt_words")
 
         snap = self.prompt_snap
+        self.grouping  # an unknown value fails here, before serving
         self.model = shared_head(PartModel, self.options.get("local_dir"), self.threads)
         if snap is not None:
             self.model.vocabulary()  # a card without its training prompts fails here, before serving
@@ -91,17 +104,17 @@ class LiteRegionsSegmenter(SegmenterBackend):
 
     def segment(self, crop: np.ndarray, part: str, object_: str = "", depth: np.ndarray | None = None):
         mask, score, passed = self.model.segment(crop, depth, prompt_readings(part, object_, self.prompt_words),
-                                                 snap=self.prompt_snap)
+                                                 snap=self.prompt_snap, grouping=self.grouping)
         if not passed:
             return mask, lite.GUESS_SCALE * score
         return mask, score
 
     def describe(self) -> dict:
-        from anypart.lite.partnet import weights_sha256
+        from anypart.lite.partnet import part_weights_sha256
 
         d = super().describe()
         if self.loaded:
             d["weights_sha256"] = self.model.sha256
         elif self.weights_present():
-            d["weights_sha256"] = weights_sha256(self.options.get("local_dir"))
+            d["weights_sha256"] = part_weights_sha256(self.options.get("local_dir"))
         return d
