@@ -11,6 +11,14 @@ from anypart.cli._common import console, progress
 app = typer.Typer(no_args_is_help=True, help="Train the models that run here.")
 
 
+def _threads_option():
+    return typer.Option(2, help="torch CPU threads")
+
+
+def _samples_cache_option():
+    return typer.Option(None, help="an .npz of the folds' rendered samples: written the first time, read back after")
+
+
 def _task_factory(prog):
     """progress_factory for the trainers: one task per phase (rendering, training) on the rich progress bar."""
     def factory(what, total):
@@ -23,7 +31,7 @@ def _task_factory(prog):
 def train_lite(scenes: int = typer.Option(1500, help="randomised scenes to render (1-2 views each)"),
                steps: int = typer.Option(1800, help="optimiser steps (about 1.2 s each on 2 CPU cores)"),
                seed: int = typer.Option(0, help="renders, initialisation and batches are deterministic from it"),
-               threads: int = typer.Option(2, help="torch CPU threads"),
+               threads: int = _threads_option(),
                calibration_scenes: int = typer.Option(200, help="scenes of their own seed on which the NOT_FOUND "
                                                                 "score thresholds are chosen"),
                size: str = typer.Option("small", help="network size: small (ships, CPU) or large (a GPU machine)"),
@@ -87,7 +95,7 @@ def train_parts(scenes: int = typer.Option(3200, help="randomised scenes whose o
                 steps: int = typer.Option(6000, help="optimiser steps (batches of 256 crop-prompt samples)"),
                 hidden: int = typer.Option(128, help="the head's width"),
                 seed: int = typer.Option(0, help="renders, regions, initialisation and batches follow from it"),
-                threads: int = typer.Option(2, help="torch CPU threads"),
+                threads: int = _threads_option(),
                 calibration_scenes: int = typer.Option(250, help="scenes of their own seed (seed + 1000) on which "
                                                                  "the NOT_FOUND threshold is chosen"),
                 out_dir: str = typer.Option("out/lite", help="where partnet.safetensors and partnet.json go (the "
@@ -116,9 +124,8 @@ def train_parts_folds(scenes: int = typer.Option(1500, help="randomised scenes o
                       folds: int = typer.Option(2, help="folds of the trained types (a head per fold)"),
                       hidden: int = typer.Option(128, help="the heads' width"),
                       seed: int = typer.Option(0, help="the folds, renders (seed + 3000) and heads follow from it"),
-                      threads: int = typer.Option(2, help="torch CPU threads"),
-                      cache: Optional[str] = typer.Option(None, help="an .npz of the rendered samples: written the "
-                                                                     "first time, read back after"),
+                      threads: int = _threads_option(),
+                      cache: Optional[str] = _samples_cache_option(),
                       crops_cache: Optional[str] = _crops_cache_option(),
                       features: Optional[int] = _features_option(),
                       text_noise: float = _text_noise_option(),
@@ -153,8 +160,8 @@ def train_groups(scenes: int = typer.Option(1500, help="randomised scenes of the
                  hidden: int = typer.Option(64, help="the grouping head's width"),
                  part_hidden: int = typer.Option(128, help="the folds' part heads' width (the shipped head's)"),
                  seed: int = typer.Option(0, help="folds, renders (seed + 3000) and heads follow from it"),
-                 threads: int = typer.Option(2, help="torch CPU threads"),
-                 cache: Optional[str] = typer.Option(None, help="an .npz of the rendered samples (as parts-folds)"),
+                 threads: int = _threads_option(),
+                 cache: Optional[str] = _samples_cache_option(),
                  crops_cache: Optional[str] = _crops_cache_option(),
                  out_dir: str = typer.Option("out/lite", help="where groupnet.safetensors and groupnet.json go (the "
                                                               "shipped ones, anypart/lite/weights, only when named)"),
@@ -194,7 +201,7 @@ def train_groups_rule(weights: str = typer.Argument(..., help="a folder with gro
 def train_objects(scenes: int = typer.Option(1600, help="randomised scenes whose frames train the head"),
                   steps: int = typer.Option(4000, help="optimiser steps (batches of 256 frame-prompt samples)"),
                   seed: int = typer.Option(0, help="renders, initialisation and batches follow from it"),
-                  threads: int = typer.Option(2, help="torch CPU threads"),
+                  threads: int = _threads_option(),
                   calibration_scenes: int = typer.Option(200, help="scenes of their own seed (seed + 1000) on which "
                                                                    "the NOT_FOUND threshold is chosen"),
                   out_dir: str = typer.Option("out/lite", help="where objnet.safetensors and objnet.json go (the "

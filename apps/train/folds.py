@@ -112,6 +112,24 @@ def _samples(n_scenes: int, seed: int, types: list[str], cache: str | None, prog
     return samples, crop_types
 
 
+def fold_samples(n_scenes: int, seed: int, folds: int, cache: str | None, crops_cache: str | None,
+                 progress_factory=None, n_features: int | None = None):
+    """The folds' split and samples, as every fold trainer reads them: (trained types, fold of each type, samples
+    with their first ``n_features`` features, each crop's type, each crop's fold)."""
+    from anypart.train.lite import training_types
+    from anypart.train.parts import first_features
+
+    if folds < 2:
+        raise ValueError("at least 2 folds")
+    types = training_types()
+    perm = [str(t) for t in np.random.default_rng(seed).permutation(types)]
+    fold_of = {t: i % folds for i, t in enumerate(perm)}
+    prog = progress_factory("rendering crops", n_scenes) if progress_factory else None
+    samples, crop_types = _samples(n_scenes, seed, types, cache, prog, crops_cache)
+    samples = first_features(samples, n_features)
+    return types, fold_of, samples, crop_types, np.array([fold_of[t] for t in crop_types])
+
+
 def fold_gate(n_scenes: int = 1500, steps: int = 1500, seed: int = 0, folds: int = 2, hidden: int = 128,
               threads: int = 2, say=print, progress_factory=None, cache: str | None = None,
               drop_features: tuple[int, ...] = (), crops_cache: str | None = None, n_features: int | None = None,
@@ -119,20 +137,12 @@ def fold_gate(n_scenes: int = 1500, steps: int = 1500, seed: int = 0, folds: int
     """Train a head per fold on the other folds' trained types, score this fold's crops; the pooled curve and the
     threshold GATE_RULE picks on types each head never saw (``cache``: an .npz of the rendered samples;
     ``drop_features``: region feature columns set to 0 everywhere, an ablation)."""
-    from anypart.train.lite import training_types
     from anypart.robot.objects.families import FAMILIES
-    from anypart.train.parts import first_features, region_probabilities, train_head, with_descriptions
+    from anypart.train.parts import region_probabilities, train_head, with_descriptions
 
-    if folds < 2:
-        raise ValueError("at least 2 folds")
     t0 = time.perf_counter()
-    types = training_types()
-    perm = [str(t) for t in np.random.default_rng(seed).permutation(types)]
-    fold_of = {t: i % folds for i, t in enumerate(perm)}
-    prog = progress_factory("rendering crops", n_scenes) if progress_factory else None
-    samples, crop_types = _samples(n_scenes, seed, types, cache, prog, crops_cache)
-    samples = first_features(samples, n_features)
-    crop_fold = np.array([fold_of[t] for t in crop_types])
+    types, fold_of, samples, crop_types, crop_fold = fold_samples(n_scenes, seed, folds, cache, crops_cache,
+                                                                  progress_factory, n_features)
     if drop_features:
         width = samples["features"].shape[-1]
         if not all(0 <= i < width for i in drop_features):

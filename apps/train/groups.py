@@ -77,6 +77,7 @@ def train_group(features: np.ndarray, counts: np.ndarray, labels: np.ndarray, cr
     import torch.nn.functional as Fn
 
     from anypart.lite.groupnet import GroupNet, GroupNetConfig
+    from anypart.train.lite import optimiser_step
 
     if len(crops) == 0:
         raise ValueError("no crops to train the grouping head on")
@@ -100,12 +101,7 @@ def train_group(features: np.ndarray, counts: np.ndarray, labels: np.ndarray, cr
         same, w = same.float(), w.float()
         logit = net(f, valid)
         loss = (Fn.binary_cross_entropy_with_logits(logit, same, reduction="none") * w).sum() / w.sum().clamp(min=1)
-        opt.zero_grad()
-        loss.backward()
-        opt.step()
-        losses.append(float(loss.detach()))
-        if progress:
-            progress(step + 1)
+        optimiser_step(opt, loss, losses, progress, step)
     net.eval()
     return net, losses
 
@@ -149,22 +145,14 @@ def fold_rules(n_scenes: int = 1500, steps: int = 1500, part_steps: int = 1500, 
                cache: str | None = None, crops_cache: str | None = None, n_features: int = 30) -> tuple[dict, dict]:
     """Step 1 of the module docstring; returns (the result, the samples and their labels for step 3)."""
     from anypart.lite.groupnet import accept_regions
-    from anypart.train.folds import (_exclusive_absent_parts, _names_a_word, _samples, _subset, _take,
-                                     _trained_part_words)
-    from anypart.train.lite import training_types
-    from anypart.train.parts import first_features, region_probabilities, train_head
+    from anypart.train.folds import (_exclusive_absent_parts, _names_a_word, _subset, _take, _trained_part_words,
+                                     fold_samples)
+    from anypart.train.parts import region_probabilities, train_head
 
-    if folds < 2:
-        raise ValueError("at least 2 folds")
     t0 = time.perf_counter()
-    types = training_types()
-    perm = [str(t) for t in np.random.default_rng(seed).permutation(types)]
-    fold_of = {t: i % folds for i, t in enumerate(perm)}
-    prog = progress_factory("rendering crops", n_scenes) if progress_factory else None
-    samples, crop_types = _samples(n_scenes, seed, types, cache, prog, crops_cache)
-    samples = first_features(samples, n_features)
+    types, fold_of, samples, crop_types, crop_fold = fold_samples(n_scenes, seed, folds, cache, crops_cache,
+                                                                  progress_factory, n_features)
     labels = region_parts(samples, len(crop_types))
-    crop_fold = np.array([fold_of[t] for t in crop_types])
     render_s = time.perf_counter() - t0
     ious: dict[str, list] = {rule_name(*r): [] for r in RULE_GRID}
     word_seen, per_fold = [], []

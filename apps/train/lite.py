@@ -347,12 +347,7 @@ def train(out_dir: str, n_scenes: int = 1500, steps: int = 1800, seed: int = 0, 
         for s, n, wgt in ((det, batch // 2, DET_LOSS_WEIGHT), (seg, batch, 1.0)):
             x, y, t, r = batch_of(s, n)
             loss = loss + wgt * _loss(net(x, t, r), y)
-        opt.zero_grad()
-        loss.backward()
-        opt.step()
-        losses.append(float(loss.detach()))
-        if prog:
-            prog(step + 1)
+        optimiser_step(opt, loss, losses, prog, step)
     train_s = time.perf_counter() - t_train
     net = net.cpu()
     recalibrate(net, det, seg, seed=seed)
@@ -433,3 +428,13 @@ def calibrate(weights: str, seed: int, n_scenes: int = CALIBRATION_SCENES,
             f"{stats['false_accept']:.1%} of {len(neg)} absent ones"
             + ("" if stats["met"] else f" (the {max_false_accept:.0%} false-accept target is not met at this recall)"))
     return cal
+
+
+def optimiser_step(opt, loss, losses: list, progress, step: int) -> None:
+    """One step of a trainer here: back-propagate ``loss``, step, record it, report ``step + 1`` done."""
+    opt.zero_grad()
+    loss.backward()
+    opt.step()
+    losses.append(float(loss.detach()))
+    if progress:
+        progress(step + 1)

@@ -232,6 +232,7 @@ def train_head(samples: dict, steps: int = 3000, batch: int = 256, seed: int = 0
 
     from anypart.lite.partnet import PartNet, PartNetConfig
     from anypart.lite.text import shared_encoder
+    from anypart.train.lite import optimiser_step
 
     if not samples["prompts"]:
         raise ValueError("no training samples: render more scenes")
@@ -268,12 +269,7 @@ def train_head(samples: dict, steps: int = 3000, batch: int = 256, seed: int = 0
         present = (y > 0.5).any(1).float()
         gate = Fn.binary_cross_entropy_with_logits(top, present)
         loss = region + 0.3 * gate
-        opt.zero_grad()
-        loss.backward()
-        opt.step()
-        losses.append(float(loss.detach()))
-        if progress:
-            progress(step + 1)
+        optimiser_step(opt, loss, losses, progress, step)
     net.eval()
     return net, E, losses
 
