@@ -6,6 +6,8 @@ score; below it the mask is empty (PART_NOT_FOUND) and the score a guess's (< 0.
 """
 from __future__ import annotations
 
+from functools import cached_property
+
 import numpy as np
 
 from anypart.lite import model as lite
@@ -56,17 +58,15 @@ class LiteRegionsSegmenter(SegmenterBackend):
     def prompt_words(self) -> str:
         return self.options.get("prompt_words") or "object-part"
 
-    @property
+    @cached_property
     def prompt_snap(self) -> tuple[int, float] | None:
         """Option ``prompt_snap=K:TAU``: each reading snapped to its K nearest training prompts (softmax over cosine
         / TAU; ``anypart.lite.text.snap``), so that a word the head never read is read as the ones nearest it;
         unset: the prompt as written. Needs a card that lists its training prompts (`anypart train parts` writes
         them since this option exists; the shipped head's card predates it and does not)."""
-        if "_snap" not in self.__dict__:
-            self._snap = parse_snap(self.options.get("prompt_snap"))
-        return self._snap
+        return parse_snap(self.options.get("prompt_snap"))
 
-    @property
+    @cached_property
     def grouping(self) -> bool:
         """Option ``grouping=on|off``: grow the part from its best region with the grouping head where the weights
         folder has one (``groupnet.*``, :mod:`anypart.lite.groupnet`; the default), or serve the part head's own
@@ -92,8 +92,7 @@ class LiteRegionsSegmenter(SegmenterBackend):
             raise InvalidArgument(f"prompt_words must be one of {', '.join(PROMPT_WORDS)}, not {self.prompt_words!r}",
                                   field="prompt_words")
 
-        snap = self.prompt_snap
-        self.grouping  # an unknown value fails here, before serving
+        snap, _ = self.prompt_snap, self.grouping  # an unknown value of either fails here, before serving
         self.model = shared_head(PartModel, self.options.get("local_dir"), self.threads)
         if snap is not None:
             self.model.vocabulary()  # a card without its training prompts fails here, before serving
