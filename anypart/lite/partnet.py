@@ -13,8 +13,8 @@ from dataclasses import asdict, dataclass
 import torch
 from torch import nn
 
-# which regions form the part without a grouping head (the rule is written beside the grouping head's)
-from anypart.lite.groupnet import ACCEPT_PROB, ACCEPT_REL
+# which regions form the part, with or without a grouping head (the head's own rule is ACCEPT_PROB / ACCEPT_REL)
+from anypart.lite.groupnet import ACCEPT_PROB, ACCEPT_REL, accept_regions  # noqa: F401 (the constants re-exported)
 
 MAX_REGIONS = 48  # regions scored per crop (the first in label order when a crop has more; the rest score 0)
 
@@ -220,7 +220,7 @@ class PartModel(HeadModel):
             accept = np.zeros(len(p), bool)
             accept[:k] = self.group.accept(p[:k], reg.features[:k])
         else:
-            accept = p >= min(ACCEPT_PROB, ACCEPT_REL * best)
+            accept = accept_regions(p, None)  # the part head's own rule
         mask = paste(reg, accept, crop.shape[:2])
         return mask, float(p[accept].mean()), True
 

@@ -46,12 +46,11 @@ def gate_curve(prob: np.ndarray, counts: np.ndarray, targets: np.ndarray, kinds:
     """For each threshold of GRID: present prompts kept, absent ones accepted, and the mean part IoU over present
     prompts (0 where the gate refuses; regions accepted as the served head does, their pixels weighted by the
     share of each on the part)."""
-    from anypart.lite.partnet import ACCEPT_PROB, ACCEPT_REL
+    from anypart.lite.groupnet import accept_regions
 
     best = prob.max(1)
     present = np.array([k == "present" for k in kinds])
-    acc = prob >= np.minimum(ACCEPT_PROB, ACCEPT_REL * best)[:, None]
-    acc &= counts > 0
+    acc = accept_regions(prob, None, valid=counts > 0)
     inter = (counts * targets * acc).sum(1)
     union = (counts * np.maximum(targets, acc)).sum(1)
     iou = np.where(union > 0, inter / np.maximum(union, 1e-9), 0.0)
