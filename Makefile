@@ -56,10 +56,12 @@ realsense-deps:
 		|| (apt-get update -q >/dev/null 2>&1 && apt-get install -y -q libusb-1.0-0 >/dev/null 2>&1)) \
 		|| echo "libusb-1.0 could not be installed; the RealSense playback test will skip"
 
-# The whole test suite, slow checks included (well inside CI's budget on 2 cores); docker-deps lets
-# the real-engine deployment test run (it skips with the reason when the engine cannot start).
+# The whole test suite, slow checks included, on TEST_WORKERS pytest-xdist workers (each on CPUs of its own,
+# tests/conftest.py; the deployment test and the slow ones start first, idle workers steal the rest); docker-deps
+# lets the real-engine deployment test run (it skips with the reason when the engine cannot start).
+TEST_WORKERS ?= 2
 test: setup lint-proto docker-deps browser realsense-deps $(GRPCURL)
-	$(BIN)/python -m pytest -q -ra
+	$(BIN)/python -m pytest -q -ra -n $(TEST_WORKERS) --dist worksteal --durations=15
 
 # Without the slow marker, for quick iterations.
 test-fast: setup

@@ -2,7 +2,22 @@ from __future__ import annotations
 
 import os
 
-import numpy as np
+
+def _share_the_cpus_among_workers() -> None:
+    """Under pytest-xdist (`make test` runs two workers) each worker, and every server or engine it starts, runs on
+    CPUs of its own: two workers whose torch, BLAS and KD-tree pools each take every CPU would oversubscribe them.
+    Set before numpy and torch load (their pools size themselves from this process's CPUs)."""
+    worker, count = os.environ.get("PYTEST_XDIST_WORKER", ""), int(os.environ.get("PYTEST_XDIST_WORKER_COUNT", "1"))
+    if not worker.startswith("gw") or count < 2 or not hasattr(os, "sched_setaffinity"):
+        return
+    cpus = sorted(os.sched_getaffinity(0))
+    if len(cpus) >= count:
+        os.sched_setaffinity(0, cpus[int(worker[2:]) % count::count])
+
+
+_share_the_cpus_among_workers()
+
+import numpy as np  # noqa: E402
 import pytest
 
 os.environ.setdefault("HF_HUB_OFFLINE", "1")
@@ -83,3 +98,15 @@ def mug_frame():
         return f
     finally:
         w.close()
+
+
+def pytest_collection_modifyitems(config, items):
+    """The longest tests first: the real-engine deployment test (its image builds), then the `slow` ones.
+
+    With `-n 2 --dist worksteal` (make test) a worker starts on the deployment test while the other takes the
+    rest, and the long tests do not end up last on one worker while the other sits idle. Stable within each rank.
+    """
+    def rank(item):
+        return 0 if item.get_closest_marker("docker") else 1 if item.get_closest_marker("slow") else 2
+
+    items.sort(key=rank)

@@ -77,6 +77,15 @@ def _service_requirements() -> str:
     extras = project["optional-dependencies"]
     return "\n".join([*project["dependencies"], *(r for e in ("detector", "segmenter", "grasp") for r in extras[e])])
 
+def _every_cpu() -> None:
+    """The engine (and so its builds and containers) may run on every CPU of the machine, not only the CPUs the
+    test's pytest-xdist worker was given (tests/conftest.py): it waits on them much of the time."""
+    try:
+        os.sched_setaffinity(0, range(os.cpu_count() or 1))
+    except (AttributeError, OSError):  # not Linux, or a cpuset that refuses: the worker's CPUs it is
+        pass
+
+
 class Engine:
     def __init__(self):
         self.cache = cache_dir()
@@ -115,7 +124,7 @@ class Engine:
         self.proc = subprocess.Popen(
             ["dockerd", f"--storage-driver={driver}", "--bridge=none", "--iptables=false", f"--data-root={data}",
              f"--exec-root={self.exec_root}", f"--pidfile={self.exec_root / 'docker.pid'}", "-H", f"unix://{self.sock}"],
-            stdout=log, stderr=subprocess.STDOUT)
+            stdout=log, stderr=subprocess.STDOUT, preexec_fn=_every_cpu)
         t_end = time.monotonic() + timeout_s
         while time.monotonic() < t_end:
             if run(["docker", "info"], env=self.env, check=False, timeout=20).returncode == 0:
@@ -222,14 +231,44 @@ class Engine:
                     (ctx / name / sub).mkdir()
                     for f in src.glob("*.whl"):
                         os.link(f, ctx / name / sub / f.name)
-            builds = [("anypart/base:latest", "base.Dockerfile", {"PYTHON_IMAGE": BASE_TAG}, "full"),
-                      ("anypart/base-torch:latest", "base-torch.Dockerfile", {}, "full")]
-            builds += [(f"anypart/{s}:latest", f"{s}.Dockerfile", {}, "slim") for s in
-                       ("orchestrator", "detector", "segmenter", "grasp")]
-            for tag, dockerfile, args, context in builds:
+            # (tag, Dockerfile, build args, context, the image it starts FROM); each build starts as soon as its
+            # parent is built, so the orchestrator builds beside base-torch and the three model services together
+            builds = [("anypart/base:latest", "base.Dockerfile", {"PYTHON_IMAGE": BASE_TAG}, "full", None),
+                      ("anypart/base-torch:latest", "base-torch.Dockerfile", {}, "full", "anypart/base:latest"),
+                      ("anypart/orchestrator:latest", "orchestrator.Dockerfile", {}, "slim", "anypart/base:latest")]
+            builds += [(f"anypart/{s}:latest", f"{s}.Dockerfile", {}, "slim", "anypart/base-torch:latest")
+                       for s in ("detector", "segmenter", "grasp")]
+
+            def build(tag, dockerfile, args, context):
                 cmd = ["build", "--network", "none", "-q", "-t", tag, "-f", str(ctx / context / "deploy" / "docker" / dockerfile)]
                 for k, v in args.items():
                     cmd += ["--build-arg", f"{k}={v}"]
                 self.docker(*cmd, str(ctx / context), timeout=1800)
+
+            run_builds(builds, build)
         finally:
             shutil.rmtree(ctx, ignore_errors=True)
+
+
+def run_builds(builds, build) -> None:
+    """Run ``build(tag, dockerfile, args, context)`` for every ``(tag, dockerfile, args, context, parent)``, each
+    once its parent (None or an earlier tag) is built, independent ones concurrently; the first failure is raised
+    once the builds under way have ended, and nothing that depends on a failed build starts."""
+    from concurrent.futures import FIRST_COMPLETED, ThreadPoolExecutor, wait
+
+    waiting, running, done = list(builds), {}, set()
+    with ThreadPoolExecutor(max_workers=len(builds) or 1) as pool:
+        while waiting or running:
+            for b in [b for b in waiting if b[4] is None or b[4] in done]:
+                waiting.remove(b)
+                running[pool.submit(build, *b[:4])] = b[0]
+            if not running:
+                raise RuntimeError(f"builds whose parent is never built: {[b[0] for b in waiting]}")
+            finished, _ = wait(running, return_when=FIRST_COMPLETED)
+            for f in finished:
+                tag = running.pop(f)
+                if f.exception() is not None:
+                    wait(running)
+                    raise f.exception()
+                done.add(tag)
+

@@ -267,3 +267,32 @@ def test_engine_says_how_much_disk_it_needs(monkeypatch, tmp_path):
     monkeypatch.setattr(docker_engine.shutil, "disk_usage", lambda p: usage(100 << 30, 80 << 30, 20 << 30))
     assert eng.disk_shortfall() is None
     eng.stop()
+
+
+def test_image_builds_start_when_their_parent_is_built_and_stop_at_a_failure():
+    """The real-engine test's build order (docker_engine.run_builds): siblings at once, children after parents."""
+    import threading
+
+    from tests import docker_engine
+
+    log, lock, both = [], threading.Lock(), threading.Barrier(2, timeout=10)
+
+    def build(tag, dockerfile, args, context):
+        with lock:
+            log.append(("start", tag))
+        if tag in ("torch", "orch"):
+            both.wait()  # returns only when the two siblings run at the same time
+        if tag == "bad":
+            raise RuntimeError("bad failed")
+        with lock:
+            log.append(("end", tag))
+
+    tree = [("base", "", {}, "", None), ("torch", "", {}, "", "base"), ("orch", "", {}, "", "base"),
+            ("det", "", {}, "", "torch"), ("seg", "", {}, "", "torch")]
+    docker_engine.run_builds(tree, build)
+    for child, parent in (("torch", "base"), ("orch", "base"), ("det", "torch"), ("seg", "torch")):
+        assert log.index(("end", parent)) < log.index(("start", child))
+    log.clear()
+    with pytest.raises(RuntimeError, match="bad failed"):
+        docker_engine.run_builds([("bad", "", {}, "", None), ("after", "", {}, "", "bad")], build)
+    assert ("start", "after") not in log
