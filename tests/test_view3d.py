@@ -72,10 +72,9 @@ def test_the_view_opens_offline_in_a_headless_browser(view_inputs, tmp_path):
     page = write_view(str(tmp_path / "view.html"), s.rgb, s.depth, s.K, mask=s.mask("handle"), grasps=g,
                       T_base_cam=s.T_world_cam, extras=extras, title="mug, handle")
     assert "cdn.plot.ly" not in open(page).read()[:2000]  # the bundle is inside, not fetched
-    (tmp_path / "blank.html").write_text("<html><body></body></html>")
     shot = _screenshot(chromium, f"file://{page}", tmp_path / "shot.png")
-    blank = _screenshot(chromium, f"file://{tmp_path / 'blank.html'}", tmp_path / "blank.png")
-    assert (np.abs(shot.astype(int) - blank.astype(int)).sum(axis=2) > 30).mean() > 0.05
+    # a blank page is white in headless chromium: at least 5 % of the window drawn
+    assert (np.abs(shot.astype(int) - 255).sum(axis=2) > 30).mean() > 0.05
     # the WebGL canvas drew the cloud: many pixels of the part mask's magenta (255, 40, 200), more than a legend's
     b, gch, r = shot[..., 0].astype(int), shot[..., 1].astype(int), shot[..., 2].astype(int)
     magenta = (r > 200) & (gch < 110) & (b > 150)
