@@ -10,9 +10,9 @@ def _share_the_cpus_among_workers() -> None:
     worker, count = os.environ.get("PYTEST_XDIST_WORKER", ""), int(os.environ.get("PYTEST_XDIST_WORKER_COUNT", "1"))
     if not worker.startswith("gw") or count < 2 or not hasattr(os, "sched_setaffinity"):
         return
-    cpus = sorted(os.sched_getaffinity(0))
-    if len(cpus) >= count:
-        os.sched_setaffinity(0, cpus[int(worker[2:]) % count::count])
+    cpus, i = sorted(os.sched_getaffinity(0)), int(worker[2:]) % count
+    # more workers than CPUs: shared in turn (measured slower than two: docs/tests.md)
+    os.sched_setaffinity(0, cpus[i::count] if len(cpus) >= count else [cpus[i % len(cpus)]])
 
 
 _share_the_cpus_among_workers()
