@@ -57,11 +57,12 @@ realsense-deps:
 		|| echo "libusb-1.0 could not be installed; the RealSense playback test will skip"
 
 # The whole test suite, slow checks included, on TEST_WORKERS pytest-xdist workers (each on CPUs of its own,
-# tests/conftest.py; the deployment test and the slow ones start first, idle workers steal the rest); docker-deps
-# lets the real-engine deployment test run (it skips with the reason when the engine cannot start).
+# tests/conftest.py; the slow tests first, idle workers steal the rest), the deployment test's Docker images built
+# in the background from the start (--prebuild-images); docker-deps lets that real-engine test run (it skips with
+# the reason when the engine cannot start).
 TEST_WORKERS ?= 2
 test: setup lint-proto docker-deps browser realsense-deps $(GRPCURL)
-	$(BIN)/python -m pytest -q -ra -n $(TEST_WORKERS) --dist worksteal --durations=15
+	$(BIN)/python -m pytest -q -ra -n $(TEST_WORKERS) --dist worksteal --durations=15 --prebuild-images
 
 # Without the slow marker, for quick iterations.
 test-fast: setup

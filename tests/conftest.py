@@ -101,12 +101,39 @@ def mug_frame():
 
 
 def pytest_collection_modifyitems(config, items):
-    """The longest tests first: the real-engine deployment test (its image builds), then the `slow` ones.
+    """The `slow` tests first, then the real-engine deployment test, then the rest (stable within each rank).
 
-    With `-n 2 --dist worksteal` (make test) a worker starts on the deployment test while the other takes the
-    rest, and the long tests do not end up last on one worker while the other sits idle. Stable within each rank.
+    With `-n 2 --dist worksteal --prebuild-images` (make test) the long tests do not end up last on one worker
+    while the other sits idle, and the deployment test comes when the images the session started building are
+    (nearly) built: it waits for the build, so it should not be a worker's first test.
     """
     def rank(item):
-        return 0 if item.get_closest_marker("docker") else 1 if item.get_closest_marker("slow") else 2
+        docker = item.get_closest_marker("docker") is not None
+        return 1 if docker else 0 if item.get_closest_marker("slow") else 2
 
     items.sort(key=rank)
+
+
+def pytest_addoption(parser):
+    parser.addoption("--prebuild-images", action="store_true",
+                     help="start the Docker engine and build the deployment test's images when the session starts, "
+                          "beside the other tests (make test)")
+
+
+_SESSION_BUILD = None
+
+
+def pytest_sessionstart(session):
+    """The controller (or the only process) starts the image build; workers inherit $ANYPART_TEST_ENGINE."""
+    global _SESSION_BUILD
+    if session.config.getoption("--prebuild-images") and not os.environ.get("PYTEST_XDIST_WORKER"):
+        from tests import docker_engine
+
+        if docker_engine.why_not() is None:
+            _SESSION_BUILD = docker_engine.SessionBuild().start()
+
+
+def pytest_sessionfinish(session):
+    if _SESSION_BUILD is not None and not os.environ.get("PYTEST_XDIST_WORKER"):
+        _SESSION_BUILD.finish()
+

@@ -13,12 +13,14 @@ test skips, saying how much it needs, when the disk cannot hold it.
 from __future__ import annotations
 
 import hashlib
+import json
 import os
 import pathlib
 import shutil
 import subprocess
 import sys
 import tempfile
+import threading
 import time
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
@@ -26,6 +28,7 @@ BASE_TAG = "anypart/debian-python:bookworm"
 CACHE_ROOT = pathlib.Path(os.environ.get("ANYPART_DOCKER_CACHE_ROOT", "/tmp/anypart-docker-cache"))
 NEED_BYTES = {"overlay2": 10 << 30, "vfs": 40 << 30}  # free space one run needs (overlay2: 5.6 GiB measured)
 CACHE_LIMIT_BYTES = 12 << 30  # a cached data root larger than this is dropped after the run
+SESSION_ENGINE_ENV = "ANYPART_TEST_ENGINE"  # the exec root of the engine a test session started (SessionBuild)
 
 
 def why_not() -> str | None:
@@ -87,9 +90,9 @@ def _every_cpu() -> None:
 
 
 class Engine:
-    def __init__(self):
+    def __init__(self, exec_root: pathlib.Path | None = None):
         self.cache = cache_dir()
-        self.exec_root = pathlib.Path(tempfile.mkdtemp(prefix="anypart-dexec-"))
+        self.exec_root = exec_root or pathlib.Path(tempfile.mkdtemp(prefix="anypart-dexec-"))
         self.sock = self.exec_root / "docker.sock"
         self.env = {**os.environ, "DOCKER_HOST": f"unix://{self.sock}", "DOCKER_BUILDKIT": "0",
                     "COMPOSE_DOCKER_CLI_BUILD": "0"}
@@ -271,4 +274,72 @@ def run_builds(builds, build) -> None:
                     wait(running)
                     raise f.exception()
                 done.add(tag)
+
+
+class SessionBuild:
+    """The engine and the six images, started when a test session starts (`pytest --prebuild-images`, as make test
+    runs it; the controller's hook under pytest-xdist) in a background thread: the builds overlap the other tests,
+    and the deployment test attaches (:func:`attach`) and waits only for what is left of them. Its state is a JSON
+    file in the engine's exec root, which the workers find through $ANYPART_TEST_ENGINE."""
+
+    def __init__(self):
+        self.engine = Engine()
+        self.state_file = self.engine.exec_root / "build.json"
+        self.thread = threading.Thread(target=self._run, name="anypart-image-build", daemon=True)
+
+    def start(self) -> "SessionBuild":
+        os.environ[SESSION_ENGINE_ENV] = str(self.engine.exec_root)  # before the workers start: they inherit it
+        self._write("building")
+        self.thread.start()
+        return self
+
+    def _run(self) -> None:
+        eng, t0 = self.engine, time.monotonic()
+        try:
+            eng.start()
+        except Exception as e:  # no privileges, no kernel support: the engine cannot run here
+            return self._write("skip", f"dockerd could not start: {e}")
+        short = eng.disk_shortfall()
+        if short:
+            return self._write("skip", short)
+        try:
+            eng.build_all()
+        except Exception as e:
+            return self._write("failed", f"{type(e).__name__}: {e}")
+        self._write("built", build_s=round(time.monotonic() - t0, 1))
+
+    def _write(self, state: str, why: str = "", **extra) -> None:
+        tmp = self.state_file.with_suffix(".tmp")
+        tmp.write_text(json.dumps({"state": state, "why": why, "driver": self.engine.driver, **extra}))
+        tmp.replace(self.state_file)
+
+    def finish(self) -> None:
+        """At the session's end: a build nobody waited for is cut short (its engine stops), then the engine stops
+        and its cache is trimmed."""
+        if self.thread.is_alive():
+            self.engine._terminate()
+            self.thread.join(120)
+        os.environ.pop(SESSION_ENGINE_ENV, None)
+        self.engine.stop()
+        self.engine.trim_cache()
+
+
+def attach(timeout_s: float = 2400) -> tuple[Engine | None, dict]:
+    """The engine this session's SessionBuild started, once its build has ended, and the build's state
+    ({"state": built | skip | failed, "why", "driver", "build_s"}); (None, {}) when the session started none."""
+    root = os.environ.get(SESSION_ENGINE_ENV)
+    if not root:
+        return None, {}
+    state_file, t_end = pathlib.Path(root) / "build.json", time.monotonic() + timeout_s
+    state = {"state": "building"}
+    while time.monotonic() < t_end:
+        state = json.loads(state_file.read_text()) if state_file.exists() else {"state": "building"}
+        if state["state"] != "building":
+            break
+        time.sleep(1)
+    else:
+        raise TimeoutError(f"the session's image build did not end in {timeout_s:.0f} s")
+    eng = Engine(exec_root=pathlib.Path(root))
+    eng.driver = state.get("driver")
+    return eng, state
 

@@ -182,23 +182,32 @@ def test_compose_up_scale_and_failover_on_a_real_engine(tmp_path, mug_scene):
     from anypart.grasp.backends.contact_graspnet.backend import checkpoint_path
     from anypart.cluster.launcher import free_port
 
-    eng = docker_engine.Engine()
-    try:
-        eng.start()
-    except Exception as e:  # no privileges, no kernel support: the engine cannot run here
-        eng.stop()
-        pytest.skip(f"dockerd could not start: {e}")
-    short = eng.disk_shortfall()
-    if short:
-        eng.stop()
-        pytest.skip(short)
     t0 = time.monotonic()
+    eng, built = docker_engine.attach()  # the engine and images make test started building with the session
+    owned = eng is None
+    if owned:
+        eng = docker_engine.Engine()
+        try:
+            eng.start()
+        except Exception as e:  # no privileges, no kernel support: the engine cannot run here
+            eng.stop()
+            pytest.skip(f"dockerd could not start: {e}")
+        short = eng.disk_shortfall()
+        if short:
+            eng.stop()
+            pytest.skip(short)
+    elif built["state"] == "skip":
+        pytest.skip(built["why"])
+    elif built["state"] == "failed":
+        pytest.fail(f"the session's image build failed: {built['why']}")
     project = ["-p", "anypartit"]
     files = _compose("compose.hostnet.yaml")
     models = tmp_path / "models"
     try:
-        eng.build_all()
-        built_s = time.monotonic() - t0
+        if owned:
+            eng.build_all()
+        built_s = time.monotonic() - t0 if owned else built["build_s"]
+        waited_s = time.monotonic() - t0
         hf_tiny.owl(str(models / "owlv2-b16-ensemble"), "owlv2")  # tiny random weights, the real loading path
         hf_tiny.clipseg(str(models / "clipseg"))
         (models / "contact-graspnet").mkdir(parents=True)
@@ -238,16 +247,17 @@ def test_compose_up_scale_and_failover_on_a_real_engine(tmp_path, mug_scene):
             eng.docker("stop", "-t", "5", grasp_containers()[0])
             res = c.grasp_part(s.rgb, s.depth, s.K, "mug, handle", mask=mask)  # the other replica answers
             assert len(res.grasps) >= 1
-        print(json.dumps({"driver": eng.driver, "build_s": round(built_s, 1),
-                          "total_s": round(time.monotonic() - t0, 1),
+        print(json.dumps({"driver": eng.driver, "build_s": round(built_s, 1), "session_build": not owned,
+                          "waited_for_build_s": round(waited_s, 1), "total_s": round(time.monotonic() - t0, 1),
                           "data_root_gib": round(docker_engine.du_bytes(eng.data_root(eng.driver)) / (1 << 30), 2)}))
     finally:
         docker_engine.run(files + project + ["down", "-v", "--remove-orphans"],
                           env={**eng.env, **TOKENS, "ANYPART_MODELS": str(models)}, check=False, timeout=300,
                           cwd=str(ROOT))
         eng.docker("container", "prune", "-f", check=False, timeout=120)
-        eng.stop()
-        eng.trim_cache()
+        if owned:  # else the session stops its engine (tests/conftest.py)
+            eng.stop()
+            eng.trim_cache()
 
 
 def test_engine_says_how_much_disk_it_needs(monkeypatch, tmp_path):
@@ -296,3 +306,29 @@ def test_image_builds_start_when_their_parent_is_built_and_stop_at_a_failure():
     with pytest.raises(RuntimeError, match="bad failed"):
         docker_engine.run_builds([("bad", "", {}, "", None), ("after", "", {}, "", "bad")], build)
     assert ("start", "after") not in log
+
+
+def test_the_deployment_test_waits_for_the_sessions_image_build_and_takes_its_engine(monkeypatch, tmp_path):
+    """make test builds the images from the session's start (docker_engine.SessionBuild); the test attaches to that
+    engine once the build's state is no longer `building`, and without a session build it starts its own."""
+    import json
+    import threading
+
+    from tests import docker_engine
+
+    monkeypatch.delenv(docker_engine.SESSION_ENGINE_ENV, raising=False)
+    assert docker_engine.attach() == (None, {})
+    monkeypatch.setenv("ANYPART_DOCKER_CACHE", str(tmp_path / "cache"))
+    monkeypatch.setenv(docker_engine.SESSION_ENGINE_ENV, str(tmp_path))
+    state = tmp_path / "build.json"
+    state.write_text(json.dumps({"state": "building", "why": "", "driver": None}))
+    done = {"state": "built", "why": "", "driver": "overlay2", "build_s": 12.5}
+    later = threading.Timer(1.5, lambda: state.write_text(json.dumps(done)))
+    later.start()
+    t0 = time.monotonic()
+    eng, built = docker_engine.attach(timeout_s=30)
+    assert time.monotonic() - t0 >= 1.0 and built == done
+    assert eng.exec_root == tmp_path and eng.driver == "overlay2" and str(tmp_path / "docker.sock") in eng.env["DOCKER_HOST"]
+    state.write_text(json.dumps({"state": "building", "why": "", "driver": None}))
+    with pytest.raises(TimeoutError):
+        docker_engine.attach(timeout_s=1.5)
