@@ -115,3 +115,24 @@ def test_the_support_plane_is_refit_to_a_millimetre():
     clutter = -d_true * n_true + rng.uniform(-0.1, 0.1, (3000, 3)) + 0.05 * n_true
     n, d, _ = support_plane(np.concatenate([pts, clutter]), np.random.default_rng(0))
     assert abs(d - d_true) < 0.0005 and float(n @ n_true) > math.cos(math.radians(0.3))
+
+
+def test_a_steep_wall_is_approached_down_along_it_and_closed_across_it_and_a_level_surface_is_not():
+    """The planner's fourth approach (a thin wall's geometry class): on a surface steeper than 30 degrees the fingers
+    come down along the surface's steepest descending tangent, closing along its normal (one finger each side of a
+    slanted wall: a bowl's); a level surface gets no such approach. Camera frame: z forward, `up` toward the camera."""
+    up = np.array([0.0, 0.0, -1.0])
+    p = np.array([[0.05, 0.0, 0.5]])
+    b = AntipodalBackend()
+    wall = np.array([[1.0, 0.0, -1.0]]) / math.sqrt(2)  # a wall 45 degrees steep, facing the camera
+    R, _ = b.frames(p, wall, up)
+    down_along = np.array([1.0, 0.0, 1.0]) / math.sqrt(2)  # tangent to the wall, descending (away from the camera)
+    along = np.abs(R[:, :, 2] @ down_along) > 0.999
+    assert along.any(), "no approach down along the wall"
+    assert (np.abs(R[along][:, :, 1] @ wall[0]) > math.cos(math.radians(12))).any(), "none closes across the wall"
+    level = np.array([[0.0, 0.0, -1.0]])  # a surface facing up
+    R_level, _ = b.frames(p, level, up)
+    horizontal = np.abs(R_level[:, :, 2] @ up) < 0.5
+    assert not horizontal.any(), "a level surface got an approach along it"
+    shallow = np.array([[math.sin(0.3), 0.0, -math.cos(0.3)]])  # 17 degrees steep: below the 30-degree threshold
+    assert len(b.frames(p, shallow, up)[0]) < len(R)

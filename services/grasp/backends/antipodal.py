@@ -1,8 +1,8 @@
 """An analytic antipodal grasp planner: no weights, numpy + scipy, CPU.
 
 For seed points on the part (drawn at random, plus those nearest the object's estimated centre of mass) it builds
-Panda TCP frames that approach top-down onto the support plane, against the surface normal and along the camera
-ray; turns the closing axis through 0..180 degrees and
+Panda TCP frames that approach top-down onto the support plane, against the surface normal, along the camera
+ray and, on surfaces steeper than 30 degrees, down along the surface (a slanted thin wall straddled); turns the closing axis through 0..180 degrees and
 tries several depths (downward approaches retreat until the open hand clears the support plane, so parts
 lying flat stay graspable with the fingertips just above the table). For each candidate the part points
 between the fingers give the contact pair and the width (<= 0.08 m). A candidate is kept when
@@ -50,6 +50,7 @@ WEDGE_MARGIN_M = 0.003  # ... by more than this beyond the contacts, metres
 COM_SEEDS = 8  # seeds on the part points nearest the object's estimated centre of mass
 HOLD_WEIGHT = 0.6  # share of the score scaled by the gravity-wrench term (a heavy part is held near the mass)
 EDGE_BAND_M = 0.004  # the outline's two sample bands lie beyond +-this across the finger width, metres
+WALL_MIN_SIN = 0.5  # surfaces steeper than 30 degrees get the approach down along them
 EDGE_MIN_COS = 0.8  # outline normal within 37 degrees of the closing axis (the 0.6 friction cone + 6 deg for voxels)
 
 
@@ -73,13 +74,19 @@ class AntipodalBackend(GraspBackend):
         """Candidate rotations (A, 3, 3) (columns x, y, z) and the seed index of each."""
         ray = _unit(p)
         # top-down first: on a surface facing up it stands in for the (noisy) normal's approach, whose few
-        # degrees of tilt would lift the lower finger off a flat part; then against the normal, along the ray
-        cands = [np.broadcast_to(-up, n.shape), -n, ray]
+        # degrees of tilt would lift the lower finger off a flat part; then against the normal, along the ray;
+        # last down along a steep surface (its steepest descending tangent): the fingers straddle a slanted thin
+        # wall, one each side, where a vertical finger would run into the wall below the contact
+        t = (n @ up)[:, None] * n - up  # -up less its part along the normal
+        tn = np.linalg.norm(t, axis=1, keepdims=True)
+        along_wall = np.where(tn > WALL_MIN_SIN, t / np.maximum(tn, 1e-9), 0.0)
+        cands = [np.broadcast_to(-up, n.shape), -n, ray, along_wall]
         Rs, owners = [], []
         th = np.arange(self.num_angles) * np.pi / self.num_angles
         for k, a in enumerate(cands):
             a = np.ascontiguousarray(a)
             ok = np.einsum("ij,ij->i", a, ray) >= 0.0  # never approach from behind the observed surface
+            ok &= np.einsum("ij,ij->i", a, a) > 0.5  # (no tangent on a level surface)
             for prev in cands[:k]:  # skip approaches that duplicate an earlier one
                 ok &= np.einsum("ij,ij->i", a, prev) < 0.97
             idx = np.nonzero(ok)[0]
