@@ -16,9 +16,11 @@ GRASP_BACKENDS.register("anygrasp", "anypart.grasp.backends.anygrasp:AnyGraspBac
                         "AnyGrasp SDK (licensed) with the paper's mask post-filter")
 
 
-# The backend that measured best on held-out types in the world of objects and is the fastest: the first 90
-# seed-11 trials of `anypart sim trials ... --grasp NAME --limit 90` (docs/results/world/planners_seed11_first90_*.json,
-# docs/benchmarks.md, "Grasping in simulation"); open-loop: `anypart bench grasp --json` ("Grasp backends").
+# The backend that measured best on held-out types in the world of objects and is the fastest: all 274 seed-11
+# trials of `anypart sim trials --variants 1 --seed 11 --orientations 2 --grasp NAME --regrasp --view-motion reset`
+# against hybrid (docs/results/world/seed11_{antipodal,hybrid}_gt_robust_regrasp_wall.json; contact-graspnet on the
+# first 90: planners_seed11_first90_*.json; docs/benchmarks.md, "Down along steep walls"); open-loop and stage time:
+# `anypart bench grasp --json` ("Grasp backends").
 DEFAULT_GRASP = "antipodal"
 
 
