@@ -94,7 +94,8 @@ def build_figure(rgb: np.ndarray, depth: np.ndarray, K, mask: np.ndarray | None 
     C, M = colours[keep], part[keep]
     fig = go.Figure()
     fig.add_trace(go.Scatter3d(x=P[~M, 0], y=P[~M, 1], z=P[~M, 2], mode="markers", name="scene points",
-                               marker=dict(size=1.5, color=[f"rgb({r},{g},{b})" for r, g, b in C[~M]])))
+                               # hex colours: plotly validates each element, "#rrggbb" about twice as fast as "rgb()"
+                               marker=dict(size=1.5, color=[f"#{r:02x}{g:02x}{b:02x}" for r, g, b in C[~M].tolist()])))
     if M.any():
         fig.add_trace(go.Scatter3d(x=P[M, 0], y=P[M, 1], z=P[M, 2], mode="markers", name="part mask",
                                    marker=dict(size=2.5, color="rgb(255,40,200)")))
