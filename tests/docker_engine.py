@@ -120,6 +120,18 @@ class Engine:
             self._terminate()
         raise RuntimeError("; ".join(errors))
 
+    def start_or_why(self) -> str | None:
+        """Start the engine with room for one run: None, or why it cannot run here (it is then stopped)."""
+        try:
+            self.start()
+        except Exception as e:  # no privileges, no kernel support: the engine cannot run here
+            self.stop()
+            return f"dockerd could not start: {e}"
+        short = self.disk_shortfall()
+        if short:
+            self.stop()
+        return short
+
     def _start(self, driver: str, timeout_s: float) -> None:
         data = self.data_root(driver)
         data.mkdir(exist_ok=True)
@@ -295,13 +307,9 @@ class SessionBuild:
 
     def _run(self) -> None:
         eng, t0 = self.engine, time.monotonic()
-        try:
-            eng.start()
-        except Exception as e:  # no privileges, no kernel support: the engine cannot run here
-            return self._write("skip", f"dockerd could not start: {e}")
-        short = eng.disk_shortfall()
-        if short:
-            return self._write("skip", short)
+        why = eng.start_or_why()
+        if why:
+            return self._write("skip", why)
         try:
             eng.build_all()
         except Exception as e:

@@ -187,15 +187,9 @@ def test_compose_up_scale_and_failover_on_a_real_engine(tmp_path, mug_scene):
     owned = eng is None
     if owned:
         eng = docker_engine.Engine()
-        try:
-            eng.start()
-        except Exception as e:  # no privileges, no kernel support: the engine cannot run here
-            eng.stop()
-            pytest.skip(f"dockerd could not start: {e}")
-        short = eng.disk_shortfall()
-        if short:
-            eng.stop()
-            pytest.skip(short)
+        why = eng.start_or_why()
+        if why:
+            pytest.skip(why)
     elif built["state"] == "skip":
         pytest.skip(built["why"])
     elif built["state"] == "failed":

@@ -2,9 +2,9 @@
 
 For seed points on the part (drawn at random, plus those nearest the object's estimated centre of mass) it builds
 Panda TCP frames that approach top-down onto the support plane, against the surface normal, along the camera
-ray and, on surfaces steeper than 30 degrees, down along the surface (a slanted thin wall straddled); turns the closing axis through 0..180 degrees and
-tries several depths (downward approaches retreat until the open hand clears the support plane, so parts
-lying flat stay graspable with the fingertips just above the table). For each candidate the part points
+ray and, on surfaces steeper than 30 degrees, down along the surface (a slanted thin wall straddled); turns the
+closing axis through 0..180 degrees and tries several depths (downward approaches retreat until the open hand
+clears the support plane, so parts lying flat stay graspable with the fingertips just above the table). For each candidate the part points
 between the fingers give the contact pair and the width (<= 0.08 m). A candidate is kept when
 
 - each contact's observed face (band points whose normal points at that finger; the other face of a thin
