@@ -21,6 +21,9 @@ PALM_HALF_X = 0.0316
 PALM_HALF_Y = 0.104
 PALM_Z = (-0.131, -0.0466)
 GRIP_FORCE_N = 70.0  # continuous grip force, both fingers together (Franka Hand datasheet)
+# effective radius of the pads' torsional friction in the simulated hand, m: the torque about the closing axis the
+# two pads hold is friction x grip force x this (fitted by `anypart bench hand`: docs/results/hand/hand.json)
+PAD_TORSION_RADIUS_M = 0.0089
 
 
 def finger_thickness_y(z_m):

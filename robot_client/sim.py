@@ -225,6 +225,15 @@ class SimWorld:
         T_link_com[:3, 3] = local
         return T_w_com @ np.linalg.inv(T_link_com)
 
+    def set_object_pose(self, obj: PlacedObject, position_m, quat_xyzw) -> None:
+        """Put an object's URDF frame at a pose (world frame, as :meth:`settle_objects` reports it), at rest."""
+        p = self.p
+        local = np.asarray(p.getDynamicsInfo(obj.body, -1, physicsClientId=self.cid)[3])  # inertial in the link
+        R = np.array(p.getMatrixFromQuaternion(list(quat_xyzw))).reshape(3, 3)
+        com = np.asarray(position_m, dtype=np.float64) + R @ local
+        p.resetBasePositionAndOrientation(obj.body, com.tolist(), list(quat_xyzw), physicsClientId=self.cid)
+        p.resetBaseVelocity(obj.body, [0, 0, 0], [0, 0, 0], physicsClientId=self.cid)
+
     # ------------------------------------------------------------------ camera
     def capture(self) -> dict:
         """The wrist camera's frame: RGB (H x W x 3 uint8), metric depth (H x W float32, m), part labels, K, T_base_cam."""

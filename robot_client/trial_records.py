@@ -26,6 +26,26 @@ def _rates(records: list[dict]) -> dict:
     return out
 
 
+def _by_verdict(records: list[dict]) -> dict:
+    """Trials by the judge's feasibility verdict: how many, how many succeeded, how many the robot declined (no
+    grasp, cannot hold: the right answer to a request no grasp can meet), and the success rate on the graspable."""
+    from anypart.robot.feasibility import GRASPABLE, VERDICTS
+
+    def first(r):
+        return r.get("first_outcome") or r["outcome"]
+
+    by = {}
+    for v in VERDICTS:
+        rs = [r for r in records if r["feasibility"].get("verdict") == v]
+        by[v] = {"trials": len(rs), "successes": sum(r["outcome"] == outcomes.SUCCESS for r in rs),
+                 "first_try_successes": sum(first(r) == outcomes.SUCCESS for r in rs),
+                 "declined": sum(r["outcome"] in (outcomes.NO_GRASP, outcomes.CANNOT_HOLD) for r in rs)}
+    g = by[GRASPABLE]
+    return {"judged": len(records), "by_verdict": by,
+            "success_rate_graspable": g["successes"] / g["trials"] if g["trials"] else None,
+            "success_rate_graspable_first_try": g["first_try_successes"] / g["trials"] if g["trials"] else None}
+
+
 def _group(r: dict) -> str:
     from anypart.robot.objects.split import group_of
 
@@ -83,6 +103,10 @@ def summarise(records: list[dict]) -> dict:
                                "slipped_median": med([r for r in ratios if first(r) == outcomes.SLIPPED]),
                                "slipped_above_1": sum(first(r) == outcomes.SLIPPED and first_ratio(r) > 1 for r in ratios),
                                "held_above_1": sum(first(r) == outcomes.SUCCESS and first_ratio(r) > 1 for r in ratios)}
+    judged = [r for r in records if r.get("feasibility")]
+    if judged:  # the judge's verdict on each request (anypart.robot.feasibility) beside what the robot did with it
+        out["feasibility"] = {**_by_verdict(judged), "by_group": {g: _by_verdict([r for r in judged if _group(r) == g])
+                                                                   for g in GROUPS}}
     if any(r.get("mask_iou") is not None for r in records):
         out["perception_iou"] = {
             "mask_median": _stat([r["mask_iou"] for r in records if r.get("mask_iou") is not None], 50),

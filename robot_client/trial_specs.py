@@ -81,6 +81,9 @@ class TrialRecord:
     first_outcome: str = ""  # with a re-grasp: the first attempt's outcome (``outcome`` is the second's)
     first_try: dict = field(default_factory=dict)  # ... and its chosen_rank, torque_ratio and hold verdict
     regrasp: str = ""  # why the robot tried again ("the fingers closed to 1.2 mm after the lift"), or ""
+    # the judge's verdict on the request before the robot acted (anypart.robot.feasibility.Feasibility.as_record):
+    # graspable, cannot be held or no grasp exists; {} when not judged
+    feasibility: dict = field(default_factory=dict)
 
 
 def failure_stage(rec: TrialRecord) -> str:

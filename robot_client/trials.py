@@ -96,6 +96,9 @@ class TrialConfig:
     # decline grasps whose torque ratio (the cluster's estimate) is above this: "cannot hold" instead of a slip
     # (inf: never decline; the default and how it was chosen: anypart.robot.executor.MAX_TORQUE_RATIO)
     max_torque_ratio: float = MAX_TORQUE_RATIO
+    # the judge's feasibility check of each request before the robot acts (anypart.robot.feasibility: could any
+    # parallel-jaw grasp meet it at all, from the simulator's truth); recorded beside the outcome, never read by it
+    feasibility: bool = True
 
     def validate(self) -> "TrialConfig":
         if self.protocol not in PROTOCOLS:
@@ -166,7 +169,10 @@ class TrialRunner:
         world = SimWorld(seed=spec.seed, camera=CameraSpec(T_hand_cam=self._true_T_hand_cam))
         self._seen: dict = {}
         try:
-            rec = self._run(world, spec, rec)
+            placed, rec.placements = place_objects(world, spec, self.library)
+            if self.config.feasibility:  # the judge's, before the robot acts; nothing the robot does reads it
+                rec.feasibility = self._judge_request(world, placed[spec.target], spec.part)
+            rec = self._run(world, spec, rec, placed)
         finally:
             world.close()
         rec.stage = failure_stage(rec)
@@ -271,8 +277,14 @@ class TrialRunner:
         rec.error = last_error
         return None, None, None
 
-    def _run(self, world: SimWorld, spec: TrialSpec, rec: TrialRecord) -> TrialRecord:
-        placed, rec.placements = place_objects(world, spec, self.library)
+    @staticmethod
+    def _judge_request(world: SimWorld, target, part: str) -> dict:
+        """Judging only: whether any parallel-jaw grasp could meet the request (anypart.robot.feasibility)."""
+        from anypart.robot.feasibility import judge_request
+
+        return judge_request(world, target.body, [l for l, n in target.links.items() if n == part]).as_record()
+
+    def _run(self, world: SimWorld, spec: TrialSpec, rec: TrialRecord, placed: dict) -> TrialRecord:
         target = placed[spec.target]
         rng = np.random.default_rng([spec.seed, zlib.crc32(spec.trial_id.encode())])
         frames = self.capture_views(world, rng)

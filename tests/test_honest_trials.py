@@ -69,6 +69,11 @@ def test_the_trial_runner_decides_only_from_what_a_robot_has():
     perceive = next(f for f in runner.body if isinstance(f, ast.FunctionDef) and f.name == "_perceive")
     gt_branch = next(n for n in ast.walk(perceive) if isinstance(n, ast.If) and "gt" in ast.unparse(n.test))
     assert "part_mask" in ast.unparse(gt_branch.body[0]) and "part_mask" not in ast.unparse(gt_branch.orelse)
+    # the judge's feasibility verdict (anypart.robot.feasibility) is recorded; no deciding method makes or reads it
+    for fn in runner.body:
+        if isinstance(fn, ast.FunctionDef) and fn.name in DECIDING:
+            src = ast.unparse(fn)
+            assert "feasibility" not in src and "_judge_request" not in src, (fn.name, "reads the judge's verdict")
     # the simulator's own camera pose is kept beside each frame for the judge; no deciding method reads it
     for fn in runner.body:
         if isinstance(fn, ast.FunctionDef) and fn.name in DECIDING:

@@ -176,6 +176,16 @@ def test_short_trials_run_end_to_end(cluster, tmp_path):
     jsonl = tmp_path / "trials_antipodal_gt_robust_d435_shipped_seed0.jsonl"
     head, *lines = jsonl.read_text().splitlines()
     assert len(lines) == 3 and json.loads(head)["run"]["seed"] == 0  # the run's options come first
+    # the judge's feasibility verdict on each request, counted apart in the summary; the same verdicts again from
+    # the records alone (`sim feasibility` rebuilds each scene from its settled poses)
+    verdicts = [json.loads(x)["feasibility"]["verdict"] for x in lines]
+    assert summary["feasibility"]["judged"] == 3
+    assert sum(b["trials"] for b in summary["feasibility"]["by_verdict"].values()) == 3
+    rf = CliRunner().invoke(app, ["sim", "feasibility", str(jsonl), "--quiet", "--json"])
+    assert rf.exit_code == 0, rf.output
+    again = [json.loads(x)["feasibility"]["verdict"]
+             for x in (tmp_path / "trials_antipodal_gt_robust_d435_shipped_seed0.feasibility.jsonl").read_text().splitlines()[1:]]
+    assert again == verdicts and json.loads(rf.output.strip().splitlines()[-1])["feasibility"]["judged"] == 3
     # every trial that reached the cluster has its 3D view, beside one shared plotly.min.js
     views = [json.loads(x)["images"].get("view3d") for x in lines if json.loads(x)["view"] is not None]
     assert views and all(v and os.path.exists(v) for v in views)

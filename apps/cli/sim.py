@@ -97,6 +97,9 @@ def sim_trials(
     mount_error_mm: float = typer.Option(0.0, help="the simulated camera's true mount: the nominal one moved this far, mm"),
     mount_error_deg: float = typer.Option(0.0, help="... and turned this much, degrees (directions: "
                                                     "anypart.robot.calibration.mounted_with_error, seed 0)"),
+    feasibility: bool = typer.Option(True, "--feasibility/--no-feasibility",
+                                     help="the judge's check of each request before the robot acts: could any "
+                                          "parallel-jaw grasp meet it (anypart.robot.feasibility; judging only)"),
     out_dir: str = typer.Option("out/trials"),
     server: Optional[str] = typer.Option(None, help="use a running cluster instead of starting one"),
     as_json: bool = typer.Option(False, "--json", help="last line: one JSON summary"),
@@ -133,7 +136,7 @@ def sim_trials(
             T_hand_cam = load_hand_eye(hand_eye)
         cfg = TrialConfig(protocol=protocol, depth_noise=noise, views=view_list, view3d=view3d, instructions=instructions,
                           regrasp=regrasp, T_hand_cam=T_hand_cam, mount_error_mm=mount_error_mm, view_motion=view_motion,
-                          mount_error_deg=mount_error_deg,
+                          mount_error_deg=mount_error_deg, feasibility=feasibility,
                           **({} if max_torque_ratio is None else {"max_torque_ratio": max_torque_ratio}),
                           world=WorldModelConfig(unobserved=unobserved, table_height_m=table_height)).validate()
     except (ValueError, OSError, TypeError, RobotError) as e:  # TrialConfigError and CalibrationError among them
@@ -265,6 +268,95 @@ def sim_trials(
     report = write_report(records, out_dir, f"{backend}, perception {perception}, protocol {protocol}, {objects_tag}")
     console.print(f"records: {path}\nreport: {report}  (3D views of failed trials under {os.path.join(out_dir, 'views')})"
                   f"\nsankey: {sankey}")
+    if as_json:
+        print(json.dumps(summary))
+
+
+def _run_library(run: dict, scratch: str) -> dict:
+    """The objects a trial JSONL's run used, by name, from its header (the generated instances are written again
+    under ``scratch``: the same seed gives the same files)."""
+    from anypart.robot.objects import load_library
+    from anypart.robot.objects.families import generate_variants
+    from anypart.robot.trial_specs import distractor_library
+
+    objects = None
+    if run.get("variants"):
+        objects = os.path.join(scratch, f"objects_v{run['variants']}_seed{run['variant_seed']}")
+        generate_variants(run["variants"], run["variant_seed"], objects)
+    elif run.get("objects") not in (None, "shipped"):
+        raise typer.BadParameter(f"the run used the folder {run['objects']!r}: pass it with --objects")
+    lib = load_library(objects)
+    n = run.get("distractors", 0) * run.get("multi_scenes", 0)
+    if n > 0 and run.get("scenes") in ("multi", "both"):
+        lib += distractor_library(n, run["seed"])
+    return {o.name: o for o in lib}
+
+
+@app.command("feasibility")
+def sim_feasibility(
+    records: str = typer.Argument(..., help="a trial JSONL of `anypart sim trials`"),
+    objects: Optional[str] = typer.Option(None, help="the object folder the run used, when it was not the shipped "
+                                                     "library or generated instances"),
+    out: Optional[str] = typer.Option(None, help="the records with each verdict added, as a JSONL (default: "
+                                                 "RECORDS with .feasibility.jsonl; resumes from it)"),
+    as_json: bool = typer.Option(False, "--json", help="last line: one JSON summary"),
+    quiet: bool = typer.Option(False, "--quiet", help="no progress lines"),
+):
+    """The judge's feasibility verdict on every request of a finished run (its scenes rebuilt from the records'
+    settled poses), summarised beside what the robot did: for runs recorded before the check ran in the trials."""
+    import tempfile
+
+    from anypart.robot.feasibility import judge_request, rebuild_scene
+    from anypart.robot.objects import load_library
+    from anypart.robot.sim import SimWorld
+    from anypart.robot.trial_records import RUN_KEY, summarise
+
+    with open(records) as f:
+        lines = [json.loads(line) for line in f if line.strip()]
+    if not lines or RUN_KEY not in lines[0]:
+        raise typer.BadParameter(f"{records} is not a trial JSONL (no run header)", param_hint="RECORDS")
+    run, recs = lines[0][RUN_KEY], lines[1:]
+    out = out or (records[:-len(".jsonl")] if records.endswith(".jsonl") else records) + ".feasibility.jsonl"
+    done = {}
+    if os.path.exists(out):
+        with open(out) as f:
+            done = {r["trial_id"]: r for r in map(json.loads, f) if "trial_id" in r}
+    with tempfile.TemporaryDirectory() as scratch:
+        if objects:
+            lib = {o.name: o for o in load_library(objects)}
+        else:
+            lib = _run_library(run, scratch)
+        todo = [r for r in recs if r["trial_id"] not in done]
+        if not done:
+            with open(out, "w") as f:
+                f.write(json.dumps({RUN_KEY: {**run, "feasibility_code": _code_version()}}) + "\n")
+        with progress(quiet) as prog, open(out, "a") as f:
+            task = prog.add_task("feasibility", total=len(recs), completed=len(recs) - len(todo))
+            for r in todo:
+                world = SimWorld(seed=0)
+                try:
+                    placed = rebuild_scene(world, r["placements"], lib)
+                    target = placed[r["target"]]
+                    r["feasibility"] = judge_request(
+                        world, target.body, [l for l, n in target.links.items() if n == r["part"]]).as_record()
+                finally:
+                    world.close()
+                done[r["trial_id"]] = r
+                f.write(json.dumps(r) + "\n")
+                f.flush()
+                prog.advance(task)
+    judged = [done[r["trial_id"]] for r in recs]
+    summary = summarise(judged)
+    summary.update(records=records, run_code=run.get("code"), feasibility_code=_code_version(),
+                   command="anypart sim feasibility " + " ".join(sys.argv[3:]))
+    fz = summary["feasibility"]
+    t = Table(title=f"the judge's verdicts on {fz['judged']} requests ({records})")
+    for c in ("group", "verdict", "trials", "successes", "declined by the robot"):
+        t.add_column(c, justify="left" if c in ("group", "verdict") else "right")
+    for g, block in [("all", fz)] + list(fz["by_group"].items()):
+        for v, b in block["by_verdict"].items():
+            t.add_row(g, v, str(b["trials"]), str(b["successes"]), str(b["declined"]))
+    Console().print(t)
     if as_json:
         print(json.dumps(summary))
 

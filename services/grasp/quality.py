@@ -33,7 +33,7 @@ from anypart.geometry import perpendicular
 from anypart.grasp import gripper
 from anypart.grasp.scene import Scene
 from anypart.grasps import GraspSet
-from anypart.hand import GRIP_FORCE_N
+from anypart.hand import GRIP_FORCE_N, PAD_TORSION_RADIUS_M
 
 G_M_S2 = 9.81
 CONTACT_RADIUS_M = 0.006  # observed points this near a contact belong to its face
@@ -48,8 +48,8 @@ class GripModel:
     # the torque about the closing axis is judged at the lowest object friction the world has (0.4), not a guess
     hold_friction: float = 0.4
     # effective radius of the pads' torsional friction, m: capacity = hold_friction x grip force x this, the torque
-    # below which every lift of `anypart bench hand`'s rig held at the lowest friction (docs/results/hand/hand.json)
-    torsion_radius_m: float = 0.0089
+    # below which every lift of `anypart bench hand`'s rig held at the lowest friction (anypart.hand)
+    torsion_radius_m: float = PAD_TORSION_RADIUS_M
     # bulk density of the solid under the observed surface, kg/m^3: the median of true mass over that solid's volume
     # on the trained types' instances of development seed 0 (scripts/mass_estimate.py,
     # docs/results/hand/mass_estimate_seed0_trained.json); a hollow vessel or a steel head is off by a factor of two
