@@ -165,9 +165,11 @@ def test_short_trials_run_end_to_end(cluster, tmp_path):
 
     from anypart.cli import app
 
+    # views by a reset: reaching them by checked motion costs about 5 s a trial and has its own test
+    # (test_cell.py::test_trial_views_can_be_reached_by_checked_motion_instead_of_a_reset)
     r = CliRunner().invoke(app, ["sim", "trials", "--server", cluster["orchestrator"].address, "--scenes", "both",
                                  "--limit", "3", "--multi-scenes", "1", "--out-dir", str(tmp_path), "--view3d", "all",
-                                 "--json"])
+                                 "--view-motion", "reset", "--json"])
     assert r.exit_code == 0, r.output
     summary = json.loads(r.output.strip().splitlines()[-1])
     assert summary["trials"] == 3 and sum(summary["outcomes"].values()) == 3
@@ -200,11 +202,11 @@ def test_short_trials_run_end_to_end(cluster, tmp_path):
     assert "plotly.min.js" in links and all((tmp_path / l).exists() for l in links), links
     # an interrupted run resumes: a second invocation runs nothing new
     r2 = CliRunner().invoke(app, ["sim", "trials", "--server", cluster["orchestrator"].address, "--limit", "3",
-                                  "--multi-scenes", "1", "--out-dir", str(tmp_path), "--json"])
+                                  "--multi-scenes", "1", "--view-motion", "reset", "--out-dir", str(tmp_path), "--json"])
     assert r2.exit_code == 0 and len(jsonl.read_text().splitlines()) == 4
     # ... and one with another option is refused, naming it
     r3 = CliRunner().invoke(app, ["sim", "trials", "--server", cluster["orchestrator"].address, "--limit", "3",
-                                  "--multi-scenes", "2", "--out-dir", str(tmp_path), "--json"])
+                                  "--multi-scenes", "2", "--view-motion", "reset", "--out-dir", str(tmp_path), "--json"])
     assert r3.exit_code != 0 and "multi_scenes" in r3.output
 
 
