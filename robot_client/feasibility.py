@@ -15,8 +15,8 @@ How (independent of every planner in the cluster):
 2. Antipodal pairs on the part: every two part points at most the hand's opening apart whose connecting line lies
    within the friction cone of both normals (the object's true friction times the pads').
 3. Hand poses: for each pair, the approach turned about the closing axis (``approach_angles``; never from below
-   the table), at ``depths_m`` behind the fingertips; the Panda hand as boxes (``anypart.hand``: palm, two tapered
-   fingers opened ``clearance_m`` beyond the contacts) against the whole true cloud and the table plane.
+   the table), at ``depths_m`` behind the fingertips; the Panda hand as boxes (``anypart.gripper``: palm, two
+   tapered fingers opened ``clearance_m`` beyond the contacts) against the whole true cloud and the table plane.
 4. Holding: the true mass and centre of mass of the object (every link) make a torque about each closing axis;
    the pads hold friction x grip force x ``anypart.hand.PAD_TORSION_RADIUS_M``, and the weight must be below
    friction x grip force.
@@ -32,9 +32,9 @@ from dataclasses import asdict, dataclass
 
 import numpy as np
 
+from anypart import gripper
 from anypart.geometry import Intrinsics, look_at
-from anypart.hand import (FINGER_HALF_X, FINGER_Z, GRIP_FORCE_N, MAX_OPENING_M, PAD_TORSION_RADIUS_M, PALM_HALF_X,
-                          PALM_HALF_Y, PALM_Z, finger_thickness_y)
+from anypart.hand import GRIP_FORCE_N, MAX_OPENING_M, PAD_TORSION_RADIUS_M
 
 GRASPABLE, CANNOT_BE_HELD, NO_GRASP_EXISTS = "graspable", "cannot be held", "no grasp exists"
 VERDICTS = (GRASPABLE, CANNOT_BE_HELD, NO_GRASP_EXISTS)
@@ -93,7 +93,6 @@ class Feasibility:
 def true_cloud(world, body: int, config: FeasibilityConfig = FeasibilityConfig()) -> dict:
     """The scene's true surfaces around a body (the judge's renders): points, normals (toward the camera that saw
     them), body and link labels, world frame; the robot's and the table's pixels left out."""
-    p, cid = world.p, world.cid
     lo, hi = _aabb(world, body)
     centre = (lo + hi) / 2
     w, h = config.image_px
@@ -119,7 +118,6 @@ def true_cloud(world, body: int, config: FeasibilityConfig = FeasibilityConfig()
     if not out["points"]:
         return {"points": np.zeros((0, 3)), "normals": np.zeros((0, 3)), "body": np.zeros(0, int),
                 "link": np.zeros(0, int)}
-    del p, cid
     return {k: np.concatenate(v) for k, v in out.items()}
 
 
@@ -202,39 +200,6 @@ def antipodal_pairs(points: np.ndarray, normals: np.ndarray, others: np.ndarray,
     return np.stack([np.concatenate(out_i), np.concatenate(out_j)], 1), np.concatenate(out_L)
 
 
-def _hand_hits(local: np.ndarray, width: np.ndarray, margin: float = 0.001) -> np.ndarray:
-    """Scene points inside the palm or either (tapered) finger of hands opened to ``width`` (A,), the points in
-    each hand's TCP frame (A, K, 3): counts (A,)."""
-    x, y, z = local[..., 0], local[..., 1], local[..., 2]
-    hw = (width / 2.0)[:, None]
-    palm = (np.abs(x) <= PALM_HALF_X + margin) & (np.abs(y) <= PALM_HALF_Y + margin) & (z >= PALM_Z[0] - margin) & \
-        (z <= PALM_Z[1])
-    fz = (z >= FINGER_Z[0]) & (z <= FINGER_Z[1] + margin) & (np.abs(x) <= FINGER_HALF_X + margin)
-    ay = np.abs(y)
-    fingers = fz & (ay >= hw) & (ay <= hw + finger_thickness_y(z) + margin)
-    return (palm | fingers).sum(-1)
-
-
-def _lowest_z(R: np.ndarray, t: np.ndarray, width: np.ndarray) -> np.ndarray:
-    """The lowest world z of each open hand's boxes (full-thickness fingers: an outer bound), (A,)."""
-    from anypart.hand import FINGER_THICK_Y
-
-    u = R[:, 2, :]  # world z in each TCP frame: R^T e_z
-    hw = width / 2.0
-
-    def box_min(lo, hi):
-        return np.minimum(u * lo, u * hi).sum(1)
-
-    n = len(R)
-    palm = box_min(np.tile([-PALM_HALF_X, -PALM_HALF_Y, PALM_Z[0]], (n, 1)),
-                   np.tile([PALM_HALF_X, PALM_HALF_Y, PALM_Z[1]], (n, 1)))
-    fx = np.full(n, FINGER_HALF_X)
-    z0, z1 = np.full(n, FINGER_Z[0]), np.full(n, FINGER_Z[1])
-    pos = box_min(np.stack([-fx, hw, z0], 1), np.stack([fx, hw + FINGER_THICK_Y, z1], 1))
-    neg = box_min(np.stack([-fx, -hw - FINGER_THICK_Y, z0], 1), np.stack([fx, -hw, z1], 1))
-    return t[:, 2] + np.minimum(palm, np.minimum(pos, neg))
-
-
 def _poses(y: np.ndarray, centre: np.ndarray, L: np.ndarray, th: np.ndarray, depths: np.ndarray,
            cfg: FeasibilityConfig):
     """Hand poses for pairs (closing axes ``y`` (n, 3), midpoints, distances): approaches turned by ``th`` about
@@ -306,7 +271,8 @@ def judge_request(world, body: int, part_links, config: FeasibilityConfig = Feas
     order = np.argsort(ratio, kind="stable")
     S = pts[_voxel_first(pts, cfg.voxel_m)]
     tree = cKDTree(S)
-    reach = float(np.linalg.norm([PALM_HALF_X, PALM_HALF_Y, PALM_Z[0]])) + 0.01
+    reach = gripper.REACH_M + 0.01
+    up = np.array([0.0, 0.0, 1.0])  # the table top is the plane z = 0
     th = np.arange(cfg.approach_angles) * 2 * np.pi / cfg.approach_angles
     depths = np.asarray(cfg.depths_m, dtype=np.float64)
     n_poses = 0
@@ -317,7 +283,7 @@ def judge_request(world, body: int, part_links, config: FeasibilityConfig = Feas
         if len(R) == 0:
             continue
         n_poses += len(R)
-        free = _lowest_z(R, t, width) >= cfg.table_clearance_m
+        free = gripper.lowest_above_plane(R, t, width, up, 0.0) >= cfg.table_clearance_m
         if free.any():
             idx = tree.query_ball_point(centre[ks], r=reach)
             near = S[np.unique(np.concatenate([np.asarray(i, dtype=np.int64) for i in idx]))]
@@ -326,7 +292,8 @@ def judge_request(world, body: int, part_links, config: FeasibilityConfig = Feas
                 Rf = R[f].astype(np.float32)
                 local = np.matmul(near.astype(np.float32)[None], Rf) - np.einsum("aj,ajc->ac", t[f], R[f]).astype(
                     np.float32)[:, None, :]  # (A, K, 3) in each TCP frame
-                free[f] = _hand_hits(local, width[f]) == 0
+                free[f] = gripper.collision_counts_xyz(local[..., 0], local[..., 1], local[..., 2],
+                                                       width[f].astype(np.float32), margin=0.001) == 0
         if not free.any():
             continue
         first = ks[owner[np.flatnonzero(free)].min()]  # the free pose of the lowest ratio in the chunk

@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 
 from anypart.errors import InvalidArgument
-from anypart.grasp import gripper
+from anypart import gripper
 from anypart.grasp.backends.antipodal import AntipodalBackend
 from anypart.grasp.scene import prepare_scene
 from anypart.grasp.stage import Mode, predict_grasps
@@ -71,7 +71,7 @@ def test_hand_height_above_the_table_is_exact_for_the_box_model():
 
     from scipy.spatial.transform import Rotation
 
-    from anypart.grasp import gripper
+    from anypart import gripper
 
     rng = np.random.default_rng(3)
     up = np.array([0.1, -0.2, 1.0]) / np.linalg.norm([0.1, -0.2, 1.0])
@@ -119,7 +119,7 @@ def test_the_fingers_taper_as_their_collision_mesh_does():
     import pybullet_data
     import trimesh
 
-    from anypart.grasp import gripper
+    from anypart import gripper
     from anypart.hand import FINGER_Z, finger_thickness_y
 
     w = np.array([0.03])

@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 
 from anypart.geometry import look_at
-from anypart.grasp import gripper
+from anypart import gripper
 from anypart.grasp.backends.antipodal import AntipodalBackend
 from anypart.grasp.scene import prepare_scene, support_plane
 from anypart.grasp.stage import predict_grasps

@@ -5,7 +5,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from anypart.grasp import gripper
+from anypart import gripper
 from anypart.hand import finger_thickness_y
 from anypart.synthetic import Box
 

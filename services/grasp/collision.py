@@ -7,7 +7,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from anypart.grasp import gripper
+from anypart import gripper
 from anypart.geometry import project
 from anypart.grasp.scene import Scene
 from anypart.grasps import GraspSet

@@ -30,7 +30,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from anypart.geometry import perpendicular
-from anypart.grasp import gripper
+from anypart import gripper
 from anypart.grasp.scene import Scene
 from anypart.grasps import GraspSet
 from anypart.hand import GRIP_FORCE_N, PAD_TORSION_RADIUS_M

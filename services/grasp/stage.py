@@ -12,7 +12,7 @@ import cv2
 import numpy as np
 
 from anypart.errors import InvalidArgument
-from anypart.grasp import gripper
+from anypart import gripper
 from anypart.grasp.base import GraspBackend
 from anypart.grasp.collision import collision_free
 from anypart.geometry import project

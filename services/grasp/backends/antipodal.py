@@ -23,7 +23,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from anypart.grasp import gripper
+from anypart import gripper
 from anypart.grasp.base import GraspBackend
 from anypart.grasp.quality import GripModel, ObjectEstimate, estimate_object, gravity_hold
 from anypart.geometry import perpendicular

@@ -1,5 +1,6 @@
 """The Panda hand as boxes in the TCP frame (``panda_grasptarget``): the dimensions of :mod:`anypart.hand`
-turned into the boxes, lowest points and point samples that the planners and the stage check. The collision
+turned into the boxes, lowest points and point samples that the planners, the stage and the trials' judge
+(``anypart.robot.feasibility``) check. The collision
 counts and samples follow the fingers' taper; ``boxes`` and ``lowest_above_plane`` keep the full-thickness box
 (an outer bound)."""
 from __future__ import annotations
