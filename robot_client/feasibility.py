@@ -15,7 +15,7 @@ How (independent of every planner in the cluster):
 2. Antipodal pairs on the part: every two part points at most the hand's opening apart whose connecting line lies
    within the friction cone of both normals (the object's true friction times the pads').
 3. Hand poses: for each pair, the approach turned about the closing axis (``approach_angles``; never from below
-   the table), at ``depths_m`` behind the fingertips; the Panda hand as boxes (``anypart.gripper``: palm, two
+   the table), with the TCP ``depths_m`` past the contacts; the Panda hand as boxes (``anypart.gripper``: palm, two
    tapered fingers opened ``clearance_m`` beyond the contacts) against the whole true cloud and the table plane.
 4. Holding: the true mass and centre of mass of the object (every link) make a torque about each closing axis;
    the pads hold friction x grip force x ``anypart.hand.PAD_TORSION_RADIUS_M``, and the weight must be below
@@ -53,7 +53,9 @@ class FeasibilityConfig:
     part_samples: int = 400  # part points the antipodal pairs are drawn from
     max_pairs: int = 2000  # antipodal pairs tried at the most (a uniform draw when there are more)
     approach_angles: int = 12  # approaches turned about each pair's closing axis
-    depths_m: tuple = (0.0, 0.012, 0.024)  # the contacts this far behind the fingertips, m
+    # the TCP this far past the contacts along the approach, m (the fingertips reach 7.2 mm past the TCP: at -6 mm the
+    # contacts are 1.2 mm from the tips, so a thin part lying flat is reached with the tips just above the table)
+    depths_m: tuple = (-0.006, 0.0, 0.012, 0.024)
     clearance_m: float = 0.004  # the fingers open this far beyond each contact, m
     max_up: float = 0.2  # an approach may point upward by at most this (its z component): never from below
     table_clearance_m: float = 0.001  # the open hand's lowest corner stays this far above the table top, m
@@ -203,8 +205,8 @@ def antipodal_pairs(points: np.ndarray, normals: np.ndarray, others: np.ndarray,
 def _poses(y: np.ndarray, centre: np.ndarray, L: np.ndarray, th: np.ndarray, depths: np.ndarray,
            cfg: FeasibilityConfig):
     """Hand poses for pairs (closing axes ``y`` (n, 3), midpoints, distances): approaches turned by ``th`` about
-    each closing axis (none from below), the contacts ``depths`` behind the fingertips. Rotations (A, 3, 3), TCPs
-    (A, 3), openings (A,) and the pair (0 .. n-1) of each."""
+    each closing axis (none from below), the TCP ``depths`` past the contacts along the approach. Rotations
+    (A, 3, 3), TCPs (A, 3), openings (A,) and the pair (0 .. n-1) of each."""
     e1 = np.cross(y, [0.0, 0.0, 1.0])
     bad = np.linalg.norm(e1, axis=1) < 1e-6
     e1[bad] = np.cross(y[bad], [1.0, 0.0, 0.0])
@@ -221,7 +223,7 @@ def _poses(y: np.ndarray, centre: np.ndarray, L: np.ndarray, th: np.ndarray, dep
     z, dd, owner = z[ok], dd[ok], owner[ok]
     yy = y[owner]
     R = np.stack([np.cross(yy, z), yy, z], -1)  # columns x, y, z
-    t = centre[owner] + z * dd[:, None]  # the contacts dd behind the fingertips (the TCP lies between the tips)
+    t = centre[owner] + z * dd[:, None]  # the TCP dd past the contacts along the approach
     return R, t, L[owner] + 2 * cfg.clearance_m, owner
 
 
