@@ -84,3 +84,10 @@ def test_the_summary_counts_verdicts_apart_by_group():
     assert fz["by_group"]["held-out"]["by_verdict"][CANNOT_BE_HELD]["declined"] == 1
     assert fz["by_group"]["held-out"]["success_rate_graspable"] is None
     assert "feasibility" not in summarise([{**r, "feasibility": {}} for r in rs])
+
+
+def test_a_knife_lying_flat_is_graspable_by_its_blade(library):
+    """A thin blade flat on the table is reached with the fingertips just above the table (the contacts at the tips),
+    as the planners reach it: the judge must not call it ungraspable."""
+    f = _judge(library, "black knife", "blade")
+    assert f.verdict == GRASPABLE
