@@ -81,10 +81,16 @@ class Feasibility:
     friction: float  # the object's true friction times the pads'
     mass_kg: float  # the object's true mass
     ms: float  # the check's wall time
+    # the free hand found (graspable, cannot be held): TCP pose in the world frame, row-major 4 x 4, and its opening
+    T_world_tcp: list | None = None
+    width_m: float | None = None
 
     def as_record(self) -> dict:
         d = asdict(self)
         d["ms"] = round(d["ms"], 1)
+        if d["T_world_tcp"] is not None:
+            d["T_world_tcp"] = [round(float(v), 5) for v in d["T_world_tcp"]]
+            d["width_m"] = round(d["width_m"], 4)
         d["friction"] = round(d["friction"], 3)
         d["mass_kg"] = round(d["mass_kg"], 4)
         r = d["min_torque_ratio"]
@@ -240,8 +246,9 @@ def judge_request(world, body: int, part_links, config: FeasibilityConfig = Feas
     obj_friction = min(p.getDynamicsInfo(body, l, physicsClientId=cid)[1] for l in links) if links else 0.5
     mu = obj_friction * cfg.finger_friction
 
-    def done(verdict, n_part=0, n_pairs=0, n_poses=0, ratio=None):
-        return Feasibility(verdict, n_part, n_pairs, n_poses, ratio, mu, mass, (time.perf_counter() - t0) * 1000)
+    def done(verdict, n_part=0, n_pairs=0, n_poses=0, ratio=None, hand=None):
+        T, w = (None, None) if hand is None else hand
+        return Feasibility(verdict, n_part, n_pairs, n_poses, ratio, mu, mass, (time.perf_counter() - t0) * 1000, T, w)
 
     cloud = true_cloud(world, body, cfg)
     on_part = (cloud["body"] == body) & np.isin(cloud["link"], links)
@@ -298,13 +305,17 @@ def judge_request(world, body: int, part_links, config: FeasibilityConfig = Feas
                                                        width[f].astype(np.float32), margin=0.001) == 0
         if not free.any():
             continue
-        first = ks[owner[np.flatnonzero(free)].min()]  # the free pose of the lowest ratio in the chunk
+        i = np.flatnonzero(free)[np.argmin(owner[free])]  # a free pose of the lowest ratio in the chunk
+        first = ks[owner[i]]
+        T = np.eye(4)
+        T[:3, :3], T[:3, 3] = R[i], t[i]
+        hand = (T.ravel().tolist(), float(width[i]))
         if ratio[first] <= 1.0:
-            return done(GRASPABLE, len(part_all), len(pairs), n_poses, float(ratio[first]))
-        best_free = float(ratio[first])
+            return done(GRASPABLE, len(part_all), len(pairs), n_poses, float(ratio[first]), hand)
+        best_free = (float(ratio[first]), hand)
         break  # sorted by ratio: every later pair holds worse
     if best_free is not None:
-        return done(CANNOT_BE_HELD, len(part_all), len(pairs), n_poses, best_free)
+        return done(CANNOT_BE_HELD, len(part_all), len(pairs), n_poses, *best_free)
     return done(NO_GRASP_EXISTS, len(part_all), len(pairs), n_poses)
 
 
