@@ -136,3 +136,25 @@ def test_a_steep_wall_is_approached_down_along_it_and_closed_across_it_and_a_lev
     assert not horizontal.any(), "a level surface got an approach along it"
     shallow = np.array([[math.sin(0.3), 0.0, -math.cos(0.3)]])  # 17 degrees steep: below the 30-degree threshold
     assert len(b.frames(p, shallow, up)[0]) < len(R)
+
+
+def _ring(r: float, wall: float, z0: float, height: float, label: str, n: int = 24) -> list:
+    """A thin ring wall of n boxes standing on z0 (a foot ring, a lid's edge)."""
+    rc, chord = r - wall / 2, 2 * r * math.tan(math.pi / n) + 0.0005
+    return [Box((rc * math.cos(a), rc * math.sin(a), z0 + height / 2), (wall, chord, height), a, label)
+            for a in (2 * math.pi * k / n for k in range(n))]
+
+
+def test_a_short_ring_on_a_wide_body_is_pinched_with_the_fingertips():
+    """A foot ring 8 mm tall on a body too wide for the hand: at the usual depths a finger reaches past the ring
+    into the body; the fingertip pass (``FINGERTIP_DEPTHS_M``) pinches the ring at its top, and no finger or palm
+    enters a true body."""
+    from tests.true_geometry import check_grasps
+
+    prims = [Box((0.0, 0.0, 0.02), (0.13, 0.13, 0.04), 0.0, "body")] + _ring(0.03, 0.004, 0.04, 0.008, "base")
+    s, g = _grasps(prims, "base", noise=False)
+    assert len(g) >= 1
+    check_grasps(s, g, "base")
+    for T_cam in g.poses:
+        assert (s.T_world_cam @ T_cam)[2, 3] > 0.04, "the TCP lies below the ring's foot: the fingers would be in the body"
+

@@ -4,8 +4,9 @@ For seed points on the part (drawn at random, plus those nearest the object's es
 Panda TCP frames that approach top-down onto the support plane, against the surface normal, along the camera
 ray and, on surfaces steeper than 30 degrees, down along the surface (a slanted thin wall straddled); turns the
 closing axis through 0..180 degrees and tries several depths (downward approaches retreat until the open hand
-clears the support plane, so parts lying flat stay graspable with the fingertips just above the table). For each candidate the part points
-between the fingers give the contact pair and the width (<= 0.08 m). A candidate is kept when
+clears the support plane, so parts lying flat stay graspable with the fingertips just above the table); where none
+survives, it tries once more with only the fingertips past the surface (``FINGERTIP_DEPTHS_M``). For each candidate
+the part points between the fingers give the contact pair and the width (<= 0.08 m). A candidate is kept when
 
 - each contact's observed face (band points whose normal points at that finger; the other face of a thin
   wall and the top are not it) lies within the friction cone, and, where the face is unseen (a flat part
@@ -52,6 +53,10 @@ HOLD_WEIGHT = 0.6  # share of the score scaled by the gravity-wrench term (a hea
 EDGE_BAND_M = 0.004  # the outline's two sample bands lie beyond +-this across the finger width, metres
 WALL_MIN_SIN = 0.5  # surfaces steeper than 30 degrees get the approach down along them
 EDGE_MIN_COS = 0.8  # outline normal within 37 degrees of the closing axis (the 0.6 friction cone + 6 deg for voxels)
+# where no candidate survives at the usual depths: the TCP this far *before* the surface point (negative), so only the
+# fingertips' last 3 mm reach past it: a thin wall or lip whose far side has more of the part a finger length below it
+# (a foot ring, a lid's edge) is pinched at its top
+FINGERTIP_DEPTHS_M = np.array([-0.004])
 
 
 def _unit(v: np.ndarray) -> np.ndarray:
@@ -123,17 +128,20 @@ class AntipodalBackend(GraspBackend):
         rel = pts - obj.com_m
         across = np.linalg.norm(rel - np.outer(rel @ scene.up, scene.up), axis=1)
         seeds = np.unique(np.concatenate([seeds, np.argsort(across, kind="stable")[:COM_SEEDS]]))
-        R, owner = self.frames(pts[seeds], normals[seeds], scene.up)
-        if len(R) == 0:
+        R0, owner0 = self.frames(pts[seeds], normals[seeds], scene.up)
+        if len(R0) == 0:
             return GraspSet()
-        nd = len(self.depths)
-        R = np.repeat(R, nd, axis=0)
-        owner = np.repeat(owner, nd)
-        seed_pts = pts[seeds][owner]
-        depth = np.tile(self.depths, len(R) // nd)
-        centers = seed_pts + R[:, :, 2] * depth[:, None]  # the TCP lies `depth` beyond the surface point
-        centers = self._above_table(scene, R, centers)
-        return self._evaluate(scene, pts, normals, R, centers, max_grasps, obj)
+        for depths in (self.depths, FINGERTIP_DEPTHS_M):  # the fingertip pinch only where nothing else is found
+            nd = len(depths)
+            R = np.repeat(R0, nd, axis=0)
+            owner = np.repeat(owner0, nd)
+            depth = np.tile(depths, len(R0))
+            centers = pts[seeds][owner] + R[:, :, 2] * depth[:, None]  # the TCP lies `depth` beyond the surface point
+            centers = self._above_table(scene, R, centers)
+            found = self._evaluate(scene, pts, normals, R, centers, max_grasps, obj)
+            if len(found):
+                return found
+        return found
 
     @staticmethod
     def _above_table(scene: Scene, R: np.ndarray, centers: np.ndarray) -> np.ndarray:
