@@ -197,7 +197,7 @@ class PartModel(HeadModel):
         d = weights_dir(directory)
         self.group = GroupModel(d) if weights_present(d, (GROUP_WEIGHTS_FILE, GROUP_CARD_FILE)) else None
         if self.group is not None:
-            self.sha256 = f"{self.sha256}+{self.group.sha256}"
+            self.sha256 = part_weights_sha256(d)  # "<part head>+<grouping head>"
 
     def segment(self, crop, depth, prompt: str | list[str], seed: int = 0, snap: tuple[int, float] | None = None,
                 grouping: bool = True):
