@@ -29,6 +29,8 @@ class ViewExtras:
     tcp_path_m: np.ndarray | None = None  # (N, 3) the planned TCP positions, pre-grasp to lift
     plane: tuple[np.ndarray, float] | None = None  # (unit normal up, offset d): up . p + d = 0
     notes: list[str] = field(default_factory=list)  # lines for the title (outcome, stage, ...)
+    # the trial judge's free hand on the part (anypart.robot.feasibility: TCP pose 4 x 4, opening m), where it found one
+    judge_hand: tuple[np.ndarray, float] | None = None
 
 
 def gripper_lines(T: np.ndarray, width_m: float) -> np.ndarray:
@@ -127,6 +129,11 @@ def build_figure(rgb: np.ndarray, depth: np.ndarray, K, mask: np.ndarray | None 
         c = np.asarray(extras.contacts_m)
         fig.add_trace(go.Scatter3d(x=c[:, 0], y=c[:, 1], z=c[:, 2], mode="markers", name="finger contacts",
                                    marker=dict(size=5, color="red", symbol="diamond")))
+    if extras.judge_hand is not None:
+        L = gripper_lines(np.asarray(extras.judge_hand[0], dtype=np.float64), float(extras.judge_hand[1]))
+        fig.add_trace(go.Scatter3d(x=L[:, 0], y=L[:, 1], z=L[:, 2], mode="lines",
+                                   name="the judge's hand (a free grasp on the true geometry)",
+                                   line=dict(color="limegreen", width=6, dash="dot")))
     if extras.tcp_path_m is not None and len(extras.tcp_path_m):
         t = np.asarray(extras.tcp_path_m)
         fig.add_trace(go.Scatter3d(x=t[:, 0], y=t[:, 1], z=t[:, 2], mode="lines", name="planned TCP path",

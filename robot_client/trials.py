@@ -194,8 +194,12 @@ class TrialRunner:
         notes = [f"{spec.target}, {spec.part}", rec.outcome, f"stage {rec.stage}"]
         if rec.chosen_rank is not None:
             notes.append(f"executed #{rec.chosen_rank}")
+        judge = rec.feasibility or {}
+        if judge.get("verdict"):
+            notes.append(f"judge: {judge['verdict']}")
+        hand = (np.array(judge["T_world_tcp"]).reshape(4, 4), judge["width_m"]) if judge.get("T_world_tcp") else None
         extras = ViewExtras(executed=rec.chosen_rank, contacts_m=seen.get("contacts"), tcp_path_m=tcp,
-                            plane=seen.get("plane"), notes=notes)
+                            plane=seen.get("plane"), notes=notes, judge_hand=hand)
         path = os.path.join(self.out_dir, "views", spec.trial_id.replace("/", "_") + ".html")
         return write_view(path, frame["rgb"], frame["depth"], frame["K"], mask=res.mask if res.mask.size else None,
                           box=res.box, grasps=res.grasps, T_base_cam=frame["T_base_cam"], extras=extras,

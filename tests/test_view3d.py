@@ -22,7 +22,9 @@ def view_inputs(mug_scene):
     g = predict_grasps(AntipodalBackend(), prepare_scene(s.depth, s.K), s.mask("handle"), top_k=4, seed=0)
     extras = ViewExtras(executed=1, contacts_m=np.array([[0.05, 0.02, 0.08], [0.06, 0.02, 0.08]]),
                         tcp_path_m=np.array([[0.05, 0.02, 0.2], [0.05, 0.02, 0.09]]),
-                        plane=(np.array([0.0, 0.0, 1.0]), 0.0), notes=["success"])
+                        plane=(np.array([0.0, 0.0, 1.0]), 0.0), notes=["success"],
+                        judge_hand=(np.diag([1.0, -1.0, -1.0, 1.0]) + np.pad([[0.05], [0.02], [0.1]], ((0, 1), (3, 0))),
+                                    0.03))
     return s, g, extras
 
 
@@ -42,8 +44,12 @@ def test_the_view_has_every_layer(view_inputs):
     fig = build_figure(s.rgb, s.depth, s.K, mask=s.mask("handle"), box=(300, 150, 420, 300), grasps=g,
                        T_base_cam=s.T_world_cam, extras=extras, title="mug, handle")
     names = [t.name for t in fig.data]
-    for layer in ("scene points", "part mask", "object box", "finger contacts", "planned TCP path", "support plane"):
+    for layer in ("scene points", "part mask", "object box", "finger contacts", "planned TCP path", "support plane",
+                  "the judge's hand (a free grasp on the true geometry)"):
         assert layer in names, names
+    judge = next(t for t in fig.data if t.name.startswith("the judge's hand"))
+    assert np.allclose(np.array(judge.x, dtype=float)[[0, 3]], 0.05)  # its fingertips where its pose puts them
+    assert np.allclose(np.array(judge.z, dtype=float)[[0, 3]], 0.1 - FINGER_Z[1])
     grasp_traces = [n for n in names if n.startswith("grasp #")]
     assert len(grasp_traces) == len(g) and "(executed)" in grasp_traces[1]
     part = next(t for t in fig.data if t.name == "part mask")
