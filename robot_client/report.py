@@ -85,6 +85,15 @@ def write_report(records: list[dict], out_dir: str, title: str = "AnyPart trials
          for k, v in s["by_scene"].items()]))
     parts.append("<h2>Outcomes</h2>" + _table(["outcome", "trials", "share"], [
         [c, n, _pct(n / max(1, s["trials"]))] for c, n in s["outcomes"].items()]))
+    if "feasibility" in s:  # the judge's verdict on each request (anypart.robot.feasibility), per group
+        fz = s["feasibility"]
+        rows = [[g, v, b["trials"], b["successes"], b["declined"]]
+                for g, block in [("all", fz)] + list(fz["by_group"].items()) for v, b in block["by_verdict"].items()
+                if b["trials"]]
+        parts.append("<h2>What the requests allow</h2><p>The judge's verdict from the simulator's truth (docs/simulation.md): "
+                     f"on the graspable requests <b>{_pct(fz['success_rate_graspable'] or 0.0)}</b> success; a refusal of "
+                     "a request no grasp can meet is the right answer.</p>"
+                     + _table(["group", "verdict", "trials", "successes", "declined by the robot"], rows))
     parts.append("<h2>By object / part</h2>" + _table(["object / part", "trials", "success"], [
         [k, v["trials"], _pct(v["success_rate"])] for k, v in s["by_part"].items()]))
     # timings
@@ -103,7 +112,9 @@ def write_report(records: list[dict], out_dir: str, title: str = "AnyPart trials
         img, view = r.get("images", {}).get("overlay"), r.get("images", {}).get("view3d")
         rel = (lambda p: os.path.relpath(p, out_dir) if p and os.path.exists(p) else None)
         img_r, view_r = rel(img), rel(view)
-        label = html.escape(f"{r['trial_id']}: {r['outcome']} ({object_type(r['target'])}, {r['part']})")
+        verdict = (r.get("feasibility") or {}).get("verdict")
+        label = html.escape(f"{r['trial_id']}: {r['outcome']} ({object_type(r['target'])}, {r['part']})"
+                            + (f"; judge: {verdict}" if verdict else ""))
         thumb = f'<img src="{html.escape(img_r)}" width="240">' if img_r else "<div class='noimg'>no image</div>"
         linked = f'<a href="{html.escape(view_r)}">{thumb}</a>' if view_r else thumb
         cells.append(f'<div class="cell">{linked}<br>{label}</div>')

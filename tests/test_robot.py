@@ -196,7 +196,8 @@ def test_short_trials_run_end_to_end(cluster, tmp_path):
     import re
 
     page = (tmp_path / "report.html").read_text()
-    for heading in ("Outcome flow", "By scene type", "Outcomes", "By object / part", "Failed trials"):
+    for heading in ("Outcome flow", "By scene type", "Outcomes", "What the requests allow", "By object / part",
+                    "Failed trials"):
         assert f"<h2>{heading}" in page
     links = re.findall(r'(?:href|src)="([^"]+)"', page) + re.findall(r"src='([^']+)'", page)
     assert "plotly.min.js" in links and all((tmp_path / l).exists() for l in links), links
