@@ -46,4 +46,9 @@ if __name__ == "__main__":
     paths = args or [os.path.join(here, n.strip()) for n in open(os.path.join(here, "table_order.txt")) if n.strip()]
     for path in paths:
         with open(path) as f:
-            print(row(json.loads(f.read().strip().splitlines()[-1])))
+            text = f.read().strip()
+        try:  # a summary file (one JSON object, indented or not) ...
+            summary = json.loads(text)
+        except json.JSONDecodeError:  # ... or a captured `--json` output: its last line
+            summary = json.loads(text.splitlines()[-1])
+        print(row(summary))

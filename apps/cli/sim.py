@@ -347,7 +347,8 @@ def sim_feasibility(
                 prog.advance(task)
     judged = [done[r["trial_id"]] for r in recs]
     summary = summarise(judged)
-    summary.update(records=records, run_code=run.get("code"), feasibility_code=_code_version(),
+    summary.update({k: run.get(k) for k in ("objects", "seed", "orientations", "variant_seed", "grasp_ranking")})
+    summary.update(code=run.get("code"), records=records, run_code=run.get("code"), feasibility_code=_code_version(),
                    command="anypart sim feasibility " + " ".join(sys.argv[3:]))
     fz = summary["feasibility"]
     t = Table(title=f"the judge's verdicts on {fz['judged']} requests ({records})")

@@ -18,9 +18,9 @@ GRASP_BACKENDS.register("anygrasp", "anypart.grasp.backends.anygrasp:AnyGraspBac
 
 # The backend that measured best on held-out types in the world of objects and is the fastest: all 274 seed-11
 # trials of `anypart sim trials --variants 1 --seed 11 --orientations 2 --grasp NAME --regrasp --view-motion reset`
-# against hybrid (docs/results/world/seed11_{antipodal,hybrid}_gt_robust_regrasp_wall.json; contact-graspnet on the
-# first 90: planners_seed11_first90_*.json; docs/benchmarks.md, "Down along steep walls"); open-loop and stage time:
-# `anypart bench grasp --json` ("Grasp backends").
+# for the three planners (docs/results/world/seed11_{antipodal_gt_robust_regrasp_fingertip,
+# hybrid_gt_robust_regrasp_wall,contact-graspnet_gt_robust_regrasp}.json; docs/benchmarks.md, "The three planners");
+# open-loop and stage time: `anypart bench grasp --json` ("Grasp backends").
 DEFAULT_GRASP = "antipodal"
 
 
