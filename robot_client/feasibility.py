@@ -101,7 +101,7 @@ class Feasibility:
 def true_cloud(world, body: int, config: FeasibilityConfig = FeasibilityConfig()) -> dict:
     """The scene's true surfaces around a body (the judge's renders): points, normals (toward the camera that saw
     them), body and link labels, world frame; the robot's and the table's pixels left out."""
-    lo, hi = _aabb(world, body)
+    lo, hi = world.aabb(body)
     centre = (lo + hi) / 2
     w, h = config.image_px
     K = Intrinsics(config.focal_px, config.focal_px, (w - 1) / 2, (h - 1) / 2)
@@ -127,13 +127,6 @@ def true_cloud(world, body: int, config: FeasibilityConfig = FeasibilityConfig()
         return {"points": np.zeros((0, 3)), "normals": np.zeros((0, 3)), "body": np.zeros(0, int),
                 "link": np.zeros(0, int)}
     return {k: np.concatenate(v) for k, v in out.items()}
-
-
-def _aabb(world, body: int) -> tuple[np.ndarray, np.ndarray]:
-    p = world.p
-    boxes = [p.getAABB(body, link, physicsClientId=world.cid)
-             for link in range(-1, p.getNumJoints(body, physicsClientId=world.cid))]
-    return np.min([b[0] for b in boxes], 0), np.max([b[1] for b in boxes], 0)
 
 
 def _surface(depth: np.ndarray, K: Intrinsics) -> tuple[np.ndarray, np.ndarray, np.ndarray]:

@@ -13,7 +13,7 @@ import os
 import numpy as np
 
 from anypart.robot import outcomes
-from anypart.robot.trial_records import summarise
+from anypart.robot.trial_records import FEASIBILITY_COLUMNS, feasibility_rows, summarise
 from anypart.robot.trial_specs import object_type
 
 FLOW_NODES = ("trials", "perception ok", "perception failed", "grasp found", "no grasp", "executed",
@@ -87,13 +87,11 @@ def write_report(records: list[dict], out_dir: str, title: str = "AnyPart trials
         [c, n, _pct(n / max(1, s["trials"]))] for c, n in s["outcomes"].items()]))
     if "feasibility" in s:  # the judge's verdict on each request (anypart.robot.feasibility), per group
         fz = s["feasibility"]
-        rows = [[g, v, b["trials"], b["successes"], b["declined"]]
-                for g, block in [("all", fz)] + list(fz["by_group"].items()) for v, b in block["by_verdict"].items()
-                if b["trials"]]
+        rows = [row for row in feasibility_rows(fz) if row[2]]
         parts.append("<h2>What the requests allow</h2><p>The judge's verdict from the simulator's truth (docs/simulation.md): "
                      f"on the graspable requests <b>{_pct(fz['success_rate_graspable'] or 0.0)}</b> success; a refusal of "
                      "a request no grasp can meet is the right answer.</p>"
-                     + _table(["group", "verdict", "trials", "successes", "declined by the robot"], rows))
+                     + _table(list(FEASIBILITY_COLUMNS), rows))
     parts.append("<h2>By object / part</h2>" + _table(["object / part", "trials", "success"], [
         [k, v["trials"], _pct(v["success_rate"])] for k, v in s["by_part"].items()]))
     # timings

@@ -46,6 +46,10 @@ class PlacedObject:
     body: int
     links: dict[int, str] = field(default_factory=dict)  # link index (-1 base) -> part name
 
+    def part_links(self, part: str) -> frozenset[int]:
+        """The link indices of a named part."""
+        return frozenset(l for l, n in self.links.items() if n == part)
+
 
 class SimWorld:
     def __init__(self, camera: CameraSpec | None = None, seed: int = 0, gravity: float = -9.81, robot: bool = True):
@@ -160,12 +164,16 @@ class SimWorld:
                 p.changeVisualShape(body, index, textureUniqueId=self._textures[f], rgbaColor=[1, 1, 1, 1],
                                     physicsClientId=self.cid)
 
+    def aabb(self, body: int) -> tuple[np.ndarray, np.ndarray]:
+        """A posed body's axis-aligned bounds over all its links, (lo, hi), world frame, m."""
+        p = self.p
+        boxes = [p.getAABB(body, link, physicsClientId=self.cid)
+                 for link in range(-1, p.getNumJoints(body, physicsClientId=self.cid))]
+        return np.min([b[0] for b in boxes], 0), np.max([b[1] for b in boxes], 0)
+
     def lowest_point(self, body: int) -> float:
         """The lowest point of a posed body (its links' axis-aligned bounds), m above the table top."""
-        p = self.p
-        lows = [p.getAABB(body, link, physicsClientId=self.cid)[0][2]
-                for link in range(-1, p.getNumJoints(body, physicsClientId=self.cid))]
-        return float(min(lows))
+        return float(self.aabb(body)[0][2])
 
     def settle(self, steps: int = 120) -> None:
         for _ in range(steps):
@@ -265,8 +273,7 @@ class SimWorld:
         return {"rgb": rgb, "depth": depth, "body": body, "link": link, "K": K, "T_base_cam": T}
 
     def part_mask(self, frame: dict, obj: PlacedObject, part: str) -> np.ndarray:
-        links = [l for l, n in obj.links.items() if n == part]
-        return (frame["body"] == obj.body) & np.isin(frame["link"], links)
+        return (frame["body"] == obj.body) & np.isin(frame["link"], list(obj.part_links(part)))
 
     # ------------------------------------------------------------------ actuation
     def set_gripper(self, opening_m: float, force_n: float = FINGER_FORCE_N) -> None:

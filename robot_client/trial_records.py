@@ -46,6 +46,15 @@ def _by_verdict(records: list[dict]) -> dict:
             "success_rate_graspable_first_try": g["first_try_successes"] / g["trials"] if g["trials"] else None}
 
 
+FEASIBILITY_COLUMNS = ("group", "verdict", "trials", "successes", "declined by the robot")
+
+
+def feasibility_rows(fz: dict) -> list[list]:
+    """A summary's ``feasibility`` block as table rows (FEASIBILITY_COLUMNS): all trials, then each group."""
+    return [[g, v, b["trials"], b["successes"], b["declined"]]
+            for g, block in [("all", fz)] + list(fz["by_group"].items()) for v, b in block["by_verdict"].items()]
+
+
 def _group(r: dict) -> str:
     from anypart.robot.objects.split import group_of
 

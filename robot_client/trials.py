@@ -286,7 +286,7 @@ class TrialRunner:
         """Judging only: whether any parallel-jaw grasp could meet the request (anypart.robot.feasibility)."""
         from anypart.robot.feasibility import judge_request
 
-        return judge_request(world, target.body, [l for l, n in target.links.items() if n == part]).as_record()
+        return judge_request(world, target.body, target.part_links(part)).as_record()
 
     def _run(self, world: SimWorld, spec: TrialSpec, rec: TrialRecord, placed: dict) -> TrialRecord:
         target = placed[spec.target]
@@ -322,7 +322,7 @@ class TrialRunner:
         choice = executor.choose(res.grasps.transformed(frame["T_base_cam"]), world.q())  # the arm's own joint state
         rec.timings_ms["motion_planning"] = (time.perf_counter() - t1) * 1000.0
         rec.skipped += [f"#{s.index}{' flipped' if s.flipped else ''}: {s.reason}" for s in choice.skipped]
-        target_links = frozenset(l for l, n in target.links.items() if n == spec.part)
+        target_links = target.part_links(spec.part)
         obs = outcomes.Observation(produced=True, feasible=choice.plan is not None, target_body=target.body,
                                    target_links=target_links, cannot_hold=choice.cannot_hold)
         if choice.plan is None:
@@ -435,7 +435,7 @@ class TrialRunner:
         choice = executor.choose(grasps, world.q())
         rec.skipped += [f"re-grasp #{int(kept[s.index])}: {s.reason}" for s in choice.skipped]
         rec.regrasp += f"; re-observed: {len(grasps)} grasps away from the first"
-        target_links = frozenset(l for l, n in target.links.items() if n == spec.part)
+        target_links = target.part_links(spec.part)
         obs = outcomes.Observation(produced=True, feasible=choice.plan is not None, target_body=target.body,
                                    target_links=target_links, cannot_hold=choice.cannot_hold)
         if choice.plan is None:

@@ -41,7 +41,7 @@ def _judge(library, name: str, part: str, quat=(0.0, 0.0, 0.0, 1.0)):
     world = SimWorld(seed=0)
     try:
         obj = world.add_object(library[name], (0.5, 0.0), 0.3, quat)
-        return judge_request(world, obj.body, [l for l, n in obj.links.items() if n == part])
+        return judge_request(world, obj.body, obj.part_links(part))
     finally:
         world.close()
 

@@ -127,7 +127,7 @@ def run(backends: tuple[str, ...] = ("antipodal", "contact-graspnet", "hybrid"),
                             st["unreachable"] += 1
                             st["outcomes"][outcomes.KINEMATICS] += 1
                             continue
-                        links = frozenset(l for l, n in target.links.items() if n == part)
+                        links = target.part_links(part)
                         obs = outcomes.Observation(produced=True, feasible=True, target_body=target.body,
                                                    target_links=links)
                         res = execute_and_judge(world, choice.plan, {obj: target}, target, part, frame, obs, cfg.hold_s)

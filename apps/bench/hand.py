@@ -81,7 +81,7 @@ def hold_trial(head_kg: float, friction: float, lever_m: float, hold_s: float = 
             frame = world.capture()
             frame["T_base_cam_true"] = frame["T_base_cam"]
             obs = outcomes.Observation(produced=True, feasible=True, target_body=target.body,
-                                       target_links=frozenset(l for l, n in target.links.items() if n == "handle"))
+                                       target_links=target.part_links("handle"))
             return execute_and_judge(world, choice.plan, {"rig": target}, target, "handle", frame, obs, hold_s,
                                      on_phase)
         finally:

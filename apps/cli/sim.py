@@ -309,7 +309,7 @@ def sim_feasibility(
     from anypart.robot.feasibility import judge_request, rebuild_scene
     from anypart.robot.objects import load_library
     from anypart.robot.sim import SimWorld
-    from anypart.robot.trial_records import RUN_KEY, summarise
+    from anypart.robot.trial_records import FEASIBILITY_COLUMNS, RUN_KEY, feasibility_rows, summarise
 
     with open(records) as f:
         lines = [json.loads(line) for line in f if line.strip()]
@@ -337,8 +337,7 @@ def sim_feasibility(
                 try:
                     placed = rebuild_scene(world, r["placements"], lib)
                     target = placed[r["target"]]
-                    r["feasibility"] = judge_request(
-                        world, target.body, [l for l, n in target.links.items() if n == r["part"]]).as_record()
+                    r["feasibility"] = judge_request(world, target.body, target.part_links(r["part"])).as_record()
                 finally:
                     world.close()
                 done[r["trial_id"]] = r
@@ -352,11 +351,10 @@ def sim_feasibility(
                    command="anypart sim feasibility " + " ".join(sys.argv[3:]))
     fz = summary["feasibility"]
     t = Table(title=f"the judge's verdicts on {fz['judged']} requests ({records})")
-    for c in ("group", "verdict", "trials", "successes", "declined by the robot"):
+    for c in FEASIBILITY_COLUMNS:
         t.add_column(c, justify="left" if c in ("group", "verdict") else "right")
-    for g, block in [("all", fz)] + list(fz["by_group"].items()):
-        for v, b in block["by_verdict"].items():
-            t.add_row(g, v, str(b["trials"]), str(b["successes"]), str(b["declined"]))
+    for row in feasibility_rows(fz):
+        t.add_row(*map(str, row))
     Console().print(t)
     if as_json:
         print(json.dumps(summary))
