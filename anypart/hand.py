@@ -24,6 +24,8 @@ GRIP_FORCE_N = 70.0  # continuous grip force, both fingers together (Franka Hand
 # effective radius of the pads' torsional friction in the simulated hand, m: the torque about the closing axis the
 # two pads hold is friction x grip force x this (fitted by `anypart bench hand`: docs/results/hand/hand.json)
 PAD_TORSION_RADIUS_M = 0.0089
+# the lowest object friction the world's materials have (anypart.robot.objects.parts): torques are judged at it
+LOWEST_OBJECT_FRICTION = 0.4
 
 
 def finger_thickness_y(z_m):

@@ -1,7 +1,10 @@
 """From ranked grasps to a safe motion: IK, Ruckig segments, limit and collision checks, execution.
 
 Pre-grasp 10 cm back along the approach, approach, close, lift 15 cm (success is judged at 10 cm of
-clearance above the table, ``outcomes.LIFT_SUCCESS_M``), hold. Two protocols:
+clearance above the table, ``outcomes.LIFT_SUCCESS_M``), hold. With ``probe_m`` the lift is planned in two
+checked segments, a probe of ``probe_m`` and the rest, and :func:`execute_plan` asks a probe (the wrist sensor's
+reading, :mod:`anypart.robot.probe`) between them whether to go on; if not, the object is put down and the hand
+backs off along its checked approach. Two protocols:
 
 - ``paper``: the top-ranked grasp only (both finger symmetries, which are the same grasp); if it fails
   IK, the joint limits or the collision check, nothing moves and the trial is a kinematics issue.
@@ -78,7 +81,7 @@ class PlanResult:
 class GraspExecutor:
     def __init__(self, kinematics: PandaKinematics, collision_checker=None, dynamics_factor: float = 0.2,
                  pregrasp_m: float = PREGRASP_M, lift_m: float = LIFT_M, max_candidates: int = 10,
-                 protocol: str = "robust", max_torque_ratio: float = MAX_TORQUE_RATIO):
+                 protocol: str = "robust", max_torque_ratio: float = MAX_TORQUE_RATIO, probe_m: float = 0.0):
         if protocol not in PROTOCOLS:
             raise ValueError(f"protocol must be one of {PROTOCOLS}, got {protocol!r}")
         self.kin = kinematics
@@ -93,6 +96,9 @@ class GraspExecutor:
         if not max_torque_ratio > 0:
             raise ValueError(f"max_torque_ratio must be > 0, got {max_torque_ratio!r}")
         self.max_torque_ratio = float(max_torque_ratio)
+        if not 0.0 <= probe_m < lift_m:
+            raise ValueError(f"probe_m must be in [0, lift_m), got {probe_m!r}")
+        self.probe_m = float(probe_m)  # the lift's first segment, m (0: one segment, no probe)
 
     def plan_one(self, T_grasp: np.ndarray, q_now: np.ndarray, width_m: float = MAX_OPENING_M) -> dict[str, Trajectory]:
         T_pre = T_grasp.copy()
@@ -101,18 +107,28 @@ class GraspExecutor:
         T_lift[2, 3] += self.lift_m  # straight up in the base frame
         q_pre = self.kin.ik(T_pre, q_now)
         q_grasp = self.kin.ik(T_grasp, q_pre)
-        q_lift = self.kin.ik(T_lift, q_grasp)
         segs = {"pregrasp": plan(q_now, q_pre, self.dynamics_factor),
-                "approach": plan(q_pre, q_grasp, self.dynamics_factor * 0.5),
-                "lift": plan(q_grasp, q_lift, self.dynamics_factor * 0.5)}
+                "approach": plan(q_pre, q_grasp, self.dynamics_factor * 0.5)}
+        lines = [("approach", T_pre, T_grasp)]
+        T_from, q_from = T_grasp, q_grasp
+        if self.probe_m > 0:
+            T_probe = T_grasp.copy()
+            T_probe[2, 3] += self.probe_m
+            q_probe = self.kin.ik(T_probe, q_grasp)
+            segs["probe"] = plan(q_grasp, q_probe, self.dynamics_factor * 0.5)
+            lines.append(("probe", T_grasp, T_probe))
+            T_from, q_from = T_probe, q_probe
+        q_lift = self.kin.ik(T_lift, q_from)
+        segs["lift"] = plan(q_from, q_lift, self.dynamics_factor * 0.5)
+        lines.append(("lift", T_from, T_lift))
         # the straight-line segments must stay near the Cartesian line (IK may jump between branches)
-        for name, a, b in (("approach", T_pre, T_grasp), ("lift", T_grasp, T_lift)):
+        for name, a, b in lines:
             dev = self._line_deviation(segs[name], a[:3, 3], b[:3, 3])
             if dev > 0.02:
                 raise CollisionDetected(f"{name} leaves its straight line by {dev * 100:.1f} cm")
         if self.check is not None:
             for name, traj in segs.items():
-                self.check(name, traj, width_m if name == "lift" else MAX_OPENING_M)
+                self.check(name, traj, width_m if name in ("probe", "lift") else MAX_OPENING_M)
         return segs
 
     def _line_deviation(self, traj: Trajectory, a: np.ndarray, b: np.ndarray) -> float:
@@ -167,9 +183,12 @@ class GraspExecutor:
         return out
 
 
-def execute_plan(robot, plan, hold_s: float = 2.0, on_phase=None) -> None:
+def execute_plan(robot, plan, hold_s: float = 2.0, on_phase=None, probe=None) -> bool:
     """Execute a checked plan through a :class:`anypart.robot.robot.Robot`: open, pre-grasp, approach, close,
-    lift, hold. ``on_phase(name)`` is called after each phase."""
+    lift, hold; ``on_phase(name)`` is called after each phase. A plan with a "probe" segment stops after it to ask
+    ``probe(robot, plan)`` (None: go on) whether to lift on: when it says no, the object is put down (the probe
+    reversed), the hand opens and backs off to the pre-grasp along the approach (phase "put down"), and the
+    result is False. True when the lift and hold were executed."""
     phase = on_phase or (lambda name: None)
     robot.open_gripper()
     robot.execute(plan.segments["pregrasp"])
@@ -178,6 +197,22 @@ def execute_plan(robot, plan, hold_s: float = 2.0, on_phase=None) -> None:
     phase("approach")
     robot.close_gripper()
     phase("close")
+    if "probe" in plan.segments:
+        robot.execute(plan.segments["probe"])
+        if probe is not None and not probe(robot, plan):
+            put_down(robot, plan)
+            phase("put down")
+            return False
+        phase("probe")
     robot.execute(plan.segments["lift"])
     robot.hold(hold_s)
     phase("lift + hold")
+    return True
+
+
+def put_down(robot, plan_: GraspPlan, dynamics_factor: float = 0.1) -> None:
+    """After a probe: back down to the grasp configuration (the probe's start), open, and back off to the
+    pre-grasp (the approach's start): the checked segments' own end configurations, in reverse."""
+    robot.execute(plan(robot.q(), plan_.segments["probe"].q[0], dynamics_factor))
+    robot.open_gripper()
+    robot.execute(plan(robot.q(), plan_.segments["approach"].q[0], dynamics_factor))

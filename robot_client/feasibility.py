@@ -161,22 +161,6 @@ def _voxel_first(points: np.ndarray, voxel: float) -> np.ndarray:
     return np.sort(first)
 
 
-def _object_mass(world, body: int) -> tuple[float, np.ndarray]:
-    """The body's true mass (kg) and centre of mass (world frame) over all its links."""
-    p, cid = world.p, world.cid
-    masses, coms = [], []
-    for link in range(-1, p.getNumJoints(body, physicsClientId=cid)):
-        m = p.getDynamicsInfo(body, link, physicsClientId=cid)[0]
-        c = p.getBasePositionAndOrientation(body, physicsClientId=cid)[0] if link == -1 else \
-            p.getLinkState(body, link, computeForwardKinematics=True, physicsClientId=cid)[0]
-        masses.append(m)
-        coms.append(c)
-    masses = np.asarray(masses, dtype=np.float64)
-    total = float(masses.sum())
-    com = (masses[:, None] * np.asarray(coms)).sum(0) / max(total, 1e-12)
-    return total, com
-
-
 def antipodal_pairs(points: np.ndarray, normals: np.ndarray, others: np.ndarray, other_normals: np.ndarray,
                     friction: float, max_width_m: float, chunk: int = 64) -> tuple[np.ndarray, np.ndarray]:
     """Index pairs (i into ``points``, j into ``others``) whose connecting line lies within both friction cones
@@ -235,7 +219,7 @@ def judge_request(world, body: int, part_links, config: FeasibilityConfig = Feas
     rng = np.random.default_rng(cfg.seed)
     p, cid = world.p, world.cid
     links = sorted(set(int(l) for l in part_links))
-    mass, com = _object_mass(world, body)
+    mass, com = world.mass_properties(body)
     obj_friction = min(p.getDynamicsInfo(body, l, physicsClientId=cid)[1] for l in links) if links else 0.5
     mu = obj_friction * cfg.finger_friction
 

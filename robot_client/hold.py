@@ -43,10 +43,15 @@ class Motion:
 
 def object_motion(depth_closed: np.ndarray, depth_after: np.ndarray, K: Intrinsics, T_base_cam: np.ndarray,
                   plane_normal: np.ndarray, plane_offset_m: float,
-                  config: HoldCheckConfig = HoldCheckConfig()) -> Motion | None:
+                  config: HoldCheckConfig = HoldCheckConfig(), held_at_m: np.ndarray | None = None,
+                  near_m: float = 0.03, edge_m: float = 0.01) -> Motion | None:
     """How what the wrist camera saw of the object at the close moved by the end of the hold, or None when fewer than
     ``min_pixels`` showed it. ``T_base_cam``: the camera at the close as the robot believes it (its joints and
-    hand-eye); the plane: ``normal . p + offset = 0`` in the base frame (the world model's)."""
+    hand-eye); the plane: ``normal . p + offset = 0`` in the base frame (the world model's). With ``held_at_m`` (a
+    base-frame point between the fingers) only the surface joined to it counts: the above-plane pixels connected,
+    without a depth step over ``edge_m``, to those within ``near_m`` of it (the object in the hand, not its
+    neighbours in clutter); where none lies that near (closer to the camera than its minimum range), every
+    above-plane pixel counts."""
     d0 = np.asarray(depth_closed, np.float32)
     d1 = np.asarray(depth_after, np.float32)
     if d0.shape != d1.shape:
@@ -59,12 +64,32 @@ def object_motion(depth_closed: np.ndarray, depth_after: np.ndarray, K: Intrinsi
     above = pb @ np.asarray(plane_normal, float) + plane_offset_m > config.above_plane_m
     obj = np.zeros_like(valid)
     obj[valid] = above
+    if held_at_m is not None and obj.any():
+        obj &= _joined_to(d0, obj, valid, pb, np.asarray(held_at_m, float), near_m, edge_m)
     n = int(obj.sum())
     if n < config.min_pixels:
         return None
     moved = obj & ((d1 <= 0) | (np.abs(d1 - d0) > config.changed_m))
     fell = obj & (d1 > d0 + config.fell_m)
     return Motion(float(moved.sum()) / n, float(fell.sum()) / n, n)
+
+
+def _joined_to(depth: np.ndarray, obj: np.ndarray, valid: np.ndarray, points_base: np.ndarray, at_m: np.ndarray,
+               near_m: float, edge_m: float) -> np.ndarray:
+    """The pixels of ``obj`` connected (4-neighbours, no depth step over ``edge_m``) to those whose base-frame point
+    (``points_base``, one per valid pixel) lies within ``near_m`` of ``at_m``; every pixel where none does."""
+    import cv2
+
+    d = np.where(valid, depth, 0.0).astype(np.float32)
+    step = np.zeros(d.shape, dtype=bool)
+    step[:, 1:] |= np.abs(np.diff(d, axis=1)) > edge_m
+    step[1:, :] |= np.abs(np.diff(d, axis=0)) > edge_m
+    n, labels = cv2.connectedComponents((obj & ~step).astype(np.uint8), connectivity=4)
+    near = np.zeros(d.shape, dtype=bool)
+    near[valid] = np.linalg.norm(points_base - at_m, axis=1) <= near_m
+    keep = np.unique(labels[near & obj & ~step])
+    keep = keep[keep > 0]
+    return np.isin(labels, keep) if len(keep) else np.ones(d.shape, dtype=bool)
 
 
 @dataclass

@@ -37,6 +37,10 @@ class Robot(Protocol):
 
     def gripper_width(self) -> float: ...  # the fingers' opening now, m (the hand's own sensor)
 
+    # the wrist force-torque sensor, tared with the hand empty: the load the hand carries, [F (3) N, M (3) N m],
+    # base frame, the moment about the TCP (anypart.robot.probe); None: the robot has no such sensor
+    def wrench(self) -> np.ndarray | None: ...
+
 
 @dataclass
 class SimRobotConfig:
@@ -45,11 +49,24 @@ class SimRobotConfig:
     seed: int = 0  # the new world's seed (ignored with ``world``)
 
 
+@dataclass(frozen=True)
+class WristSensorNoise:
+    """The simulated wrist force-torque sensor's white noise, per reading (a 6-axis wrist sensor of the
+    ATI Mini45 / Bota class resolves 0.05 N and 0.002 N m; a Panda's own joint-torque estimate does not: below)."""
+
+    force_n: float = 0.05  # standard deviation of each force component, N
+    torque_nm: float = 0.002  # ... of each moment component, N m
+
+
 @dataclass
 class FrankyRobotConfig:
     type: str = "franky"
     host: str = ""  # the robot's FCI address
     capture: Callable[[], dict] | None = None  # the user's camera: returns Robot.capture()'s dict (hand-eye calibrated)
+    # the user's wrist force-torque sensor: returns Robot.wrench()'s 6 numbers (tared, base frame, moment about the
+    # TCP). None: no sensor, so no probe lift (libfranka's O_F_ext_hat_K, estimated from the joint torques, has a
+    # noise floor of several newtons: too coarse to weigh a 0.3 kg object's torque about the closing axis)
+    wrench: Callable[[], np.ndarray] | None = None
     dynamics_factor: float = 0.2  # franky's relative dynamics factor (velocity, acceleration, jerk), 0-1
     waypoint_dt_s: float = 0.05  # spacing of the streamed waypoints along a checked trajectory, s
     gripper_speed_m_s: float = 0.05  # finger speed for open and close, m/s
@@ -58,12 +75,15 @@ class FrankyRobotConfig:
 class SimRobot:
     """The simulated Panda of :class:`anypart.robot.sim.SimWorld` (position control streamed at 240 Hz)."""
 
-    def __init__(self, world=None, seed: int = 0):
+    def __init__(self, world=None, seed: int = 0, wrist_noise: WristSensorNoise | None = WristSensorNoise(),
+                 rng: np.random.Generator | None = None):
         if world is None:
             from anypart.robot.sim import SimWorld
 
             world = SimWorld(seed=seed)
         self.world = world
+        self.wrist_noise = wrist_noise  # None: the robot has no wrist force-torque sensor
+        self.rng = rng if rng is not None else np.random.default_rng(seed)
 
     def q(self) -> np.ndarray:
         return self.world.q()
@@ -86,6 +106,13 @@ class SimRobot:
 
     def gripper_width(self) -> float:
         return self.world.finger_opening()
+
+    def wrench(self) -> np.ndarray | None:
+        if self.wrist_noise is None:
+            return None
+        n = self.wrist_noise
+        sd = np.array([n.force_n] * 3 + [n.torque_nm] * 3)
+        return self.world.hand_load() + self.rng.normal(0.0, 1.0, 6) * sd
 
 
 class FrankyRobot:
@@ -142,6 +169,14 @@ class FrankyRobot:
 
     def gripper_width(self) -> float:
         return float(self.gripper.width)  # franky's Gripper.width: the current finger opening, m
+
+    def wrench(self) -> np.ndarray | None:
+        if self.config.wrench is None:
+            return None
+        w = np.asarray(self.config.wrench(), dtype=np.float64).reshape(-1)
+        if w.shape != (6,) or not np.isfinite(w).all():
+            raise RuntimeError(f"the wrist sensor returned {w!r}, not 6 finite numbers")
+        return w
 
 
 def make_robot(config: SimRobotConfig | FrankyRobotConfig) -> Robot:

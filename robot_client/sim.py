@@ -171,6 +171,49 @@ class SimWorld:
                  for link in range(-1, p.getNumJoints(body, physicsClientId=self.cid))]
         return np.min([b[0] for b in boxes], 0), np.max([b[1] for b in boxes], 0)
 
+    def mass_properties(self, body: int) -> tuple[float, np.ndarray]:
+        """A body's true mass (kg) and centre of mass (world frame, m) over all its links."""
+        p, cid = self.p, self.cid
+        masses, coms = [], []
+        for link in range(-1, p.getNumJoints(body, physicsClientId=cid)):
+            masses.append(p.getDynamicsInfo(body, link, physicsClientId=cid)[0])
+            coms.append(p.getBasePositionAndOrientation(body, physicsClientId=cid)[0] if link == -1 else
+                        p.getLinkState(body, link, computeForwardKinematics=True, physicsClientId=cid)[0])
+        masses = np.asarray(masses, dtype=np.float64)
+        total = float(masses.sum())
+        return total, (masses[:, None] * np.asarray(coms)).sum(0) / max(total, 1e-12)
+
+    def hand_load(self, steps: int = 24) -> np.ndarray:
+        """What an ideal wrist force-torque sensor, tared with the hand empty, reads now: the wrench the bodies
+        between the fingers load the hand with, ``[F (3) N, M (3) N m]`` in the world frame, the moment about the
+        TCP, averaged over ``steps`` simulation steps (0.1 s at 24). Each such body's weight at its centre of mass
+        less what its other contacts (the table, other objects) carry of it, at rest: a sensor reading made from
+        the physics state, as a render makes the depth image; the robot reads it through
+        :meth:`anypart.robot.robot.SimRobot.wrench`, never the states behind it."""
+        p, cid = self.p, self.cid
+        g = np.array(p.getPhysicsEngineParameters(physicsClientId=cid)["gravityAccelerationZ"] * np.array([0, 0, 1.0]))
+        acc = np.zeros(6)
+        for _ in range(max(1, steps)):
+            p.stepSimulation(physicsClientId=cid)
+            o = self.link_pose(TCP_LINK)[:3, 3]
+            held = {c[2] for j in FINGER_JOINTS for c in p.getContactPoints(bodyA=self.robot, linkIndexA=j,
+                                                                              physicsClientId=cid)
+                    if c[2] != self.robot}
+            w = np.zeros(6)
+            for body in held:
+                m, com = self.mass_properties(body)
+                f = m * g
+                w += np.r_[f, np.cross(com - o, f)]
+                for c in p.getContactPoints(bodyA=body, physicsClientId=cid):
+                    if c[2] == self.robot:
+                        continue
+                    # the force on ``body`` from the other body: normal (contactNormalOnB points from B to A)
+                    # and the two friction directions
+                    f = c[9] * np.asarray(c[7]) + c[10] * np.asarray(c[11]) + c[12] * np.asarray(c[13])
+                    w += np.r_[f, np.cross(np.asarray(c[5]) - o, f)]
+            acc += w
+        return acc / max(1, steps)
+
     def lowest_point(self, body: int) -> float:
         """The lowest point of a posed body (its links' axis-aligned bounds), m above the table top."""
         return float(self.aabb(body)[0][2])

@@ -11,11 +11,14 @@ from anypart.robot.robot import SimRobot
 from anypart.robot.sim import SimWorld
 
 def execute_and_judge(world: SimWorld, plan, placed: dict, target, part: str, frame: dict, obs: outcomes.Observation,
-                      hold_s: float = 2.0, on_phase=None) -> str:
-    """Execute a checked plan on the simulated robot and judge it from the simulator.
+                      hold_s: float = 2.0, on_phase=None, probe=None, robot: SimRobot | None = None) -> str:
+    """Execute a checked plan on the simulated robot (``robot``, default a SimRobot of ``world``) and judge it
+    from the simulator.
 
     ``placed``: every object in the scene by name; ``frame``: the capture the grasp came from (for the
-    judge's TCP offsets). Fills ``obs`` (contacts, lifts) and returns the outcome category.
+    judge's TCP offsets); ``probe``: the robot's own probe-lift decision (``execute_plan``). Fills ``obs``
+    (contacts, lifts) and returns the outcome category (after a probe that put the object down, what the
+    simulator saw then: the runner records the robot's decision).
     """
     z0 = {o.body: world.object_height(o) for o in placed.values()}
     closed: set = set()
@@ -27,7 +30,7 @@ def execute_and_judge(world: SimWorld, plan, placed: dict, target, part: str, fr
         if on_phase is not None:
             on_phase(name, world)
 
-    execute_plan(SimRobot(world), plan, hold_s, phase)
+    execute_plan(robot if robot is not None else SimRobot(world), plan, hold_s, phase, probe)
     # judged from the simulator: what happened, not what the robot decided
     obs.contacts_closed = closed
     obs.contacts_held = world.finger_contacts()

@@ -84,6 +84,9 @@ class TrialRecord:
     # the judge's verdict on the request before the robot acted (anypart.robot.feasibility.Feasibility.as_record):
     # graspable, cannot be held or no grasp exists; {} when not judged
     feasibility: dict = field(default_factory=dict)
+    # the wrist sensor's readings at each probe lift (anypart.robot.probe.Load.as_record, with "refused": the robot
+    # put the object down); [] without --probe
+    probe: list = field(default_factory=list)
 
 
 def failure_stage(rec: TrialRecord) -> str:

@@ -34,6 +34,7 @@ from anypart.robot.errors import RobotError
 from anypart.robot.executor import MAX_TORQUE_RATIO, PROTOCOLS, GraspExecutor
 from anypart.robot.objects import ObjectSpec
 from anypart.robot.panda import Q_READY, PandaKinematics
+from anypart.robot.probe import ProbeConfig, Prober, measured_ratios
 from anypart.robot.robot import SimRobot
 from anypart.robot.sim import SimWorld
 from anypart.robot.world_model import Capture, PandaBody, WorldModel, WorldModelChecker, WorldModelConfig
@@ -41,7 +42,7 @@ from anypart.robot.world_model import Capture, PandaBody, WorldModel, WorldModel
 # (trial_records), its report and plot (report); this module runs trials
 from anypart.robot.trial_judge import _perception_iou, execute_and_judge
 from anypart.robot.trial_specs import TrialConfigError, TrialRecord, TrialSpec, failure_stage, place_objects
-from anypart.options import DEFAULT_TOP_K
+from anypart.options import DEFAULT_TOP_K, MAX_TOP_K
 
 # Fixed observation views over the workspace: (camera position, look-at point), base frame, m.
 # They cover x 0.3-0.75 m, y -0.3-0.3 m of the table; none depends on where the target is.
@@ -99,6 +100,9 @@ class TrialConfig:
     # the judge's feasibility check of each request before the robot acts (anypart.robot.feasibility: could any
     # parallel-jaw grasp meet it at all, from the simulator's truth); recorded beside the outcome, never read by it
     feasibility: bool = True
+    # robust protocol: lift the probe's 2 cm first, weigh the load with the wrist sensor and put it down when the
+    # pads would not hold its torque, then choose again with the measured mass (anypart.robot.probe); None: no probe
+    probe: ProbeConfig | None = None
 
     def validate(self) -> "TrialConfig":
         if self.protocol not in PROTOCOLS:
@@ -122,6 +126,11 @@ class TrialConfig:
                 self.T_hand_cam = validate_pose(np.asarray(self.T_hand_cam, np.float64))
             except ValueError as e:
                 raise TrialConfigError(f"T_hand_cam: {e}") from None
+        if self.probe is not None:
+            try:
+                self.probe.validate()
+            except ValueError as e:
+                raise TrialConfigError(f"probe: {e}") from None
         self.world.validate()
         return self
 
@@ -246,9 +255,10 @@ class TrialRunner:
             SimRobot(world).execute(traj)
         return why
 
-    def _perceive(self, frames: list[dict], world: SimWorld, target, spec: TrialSpec, rec: TrialRecord):
+    def _perceive(self, frames: list[dict], world: SimWorld, target, spec: TrialSpec, rec: TrialRecord,
+                  top_k: int | None = None):
         """GraspPart on the view that shows the target best: with gt masks, the most part pixels; with models,
-        the first view the cluster finds the part in."""
+        the first view the cluster finds the part in. ``top_k``: grasps asked for (default the config's)."""
         if self.perception == "gt":
             masks = [world.part_mask(f, target, spec.part) & (f["depth"] > 0) for f in frames]
             order = [int(np.argmax([m.sum() for m in masks]))]
@@ -269,7 +279,7 @@ class TrialRunner:
             t0 = time.perf_counter()
             try:
                 res = self.client.grasp_part(f["rgb"], f["depth"], f["K"], prompt,
-                                             T_base_cam=f["T_base_cam"], top_k=self.config.top_k,
+                                             T_base_cam=f["T_base_cam"], top_k=top_k or self.config.top_k,
                                              timeout=self.config.timeout_s, seed=spec.seed, **kw)
             except AnyPartError as e:
                 last_error = f"{e.code.name}: {e.message}"
@@ -310,13 +320,12 @@ class TrialRunner:
         if rec.n_grasps == 0:
             return rec
         pts, _ = backproject(frame["depth"], frame["K"], mask)
-        n_target = wm.set_target(transform_points(frame["T_base_cam"], pts))
+        target_points = transform_points(frame["T_base_cam"], pts)
+        n_target = wm.set_target(target_points)
         rec.world_model = {"points": wm.n_points, "occupied_voxels": int(wm.occupied.sum()),
                            "target_voxels": n_target, "plane_height_m": round(-wm.plane.offset_m, 4),
                            "unobserved": wm.config.unobserved}
-        executor = GraspExecutor(self.kin, WorldModelChecker(wm, self.body), protocol=self.config.protocol,
-                                 max_candidates=self.config.max_candidates,
-                                 max_torque_ratio=self.config.max_torque_ratio)
+        executor = self._executor(wm)
         t1 = time.perf_counter()
         # in the base frame by the robot's own T_base_cam, never the server's pose_base
         choice = executor.choose(res.grasps.transformed(frame["T_base_cam"]), world.q())  # the arm's own joint state
@@ -333,8 +342,14 @@ class TrialRunner:
         self._seen["plan"] = choice.plan
 
         wrist: dict = {}
+        prober = self._prober(world, wm, rng)
         rec.outcome = execute_and_judge(world, choice.plan, placed, target, spec.part, frame, obs,
-                                        self.config.hold_s, self._phase_hook(rng, wrist))
+                                        self.config.hold_s, self._phase_hook(rng, wrist, prober), prober,
+                                        SimRobot(world, rng=rng))
+        if prober is not None and prober.refused:  # the robot put it down after weighing it
+            self._probe_refused(world, spec, rec, placed, target, prober, rng, target_points)
+            return rec
+        rec.probe = prober.records() if prober is not None else []
         rec.lift_m = float(obs.lift_m[target.body])
         rec.clearance_m = float(obs.clearance_m.get(target.body, 0.0))
         seen = self._hold_verdict(world, wrist, wm)
@@ -346,12 +361,111 @@ class TrialRunner:
             self._regrasp(world, spec, rec, placed, target, choice.plan, rng, seen, res.grasps.torque_ratio[choice.plan.index])
         return rec
 
-    def _phase_hook(self, rng: np.random.Generator, wrist: dict | None = None):
+    def _executor(self, wm: WorldModel, max_torque_ratio: float | None = None) -> GraspExecutor:
+        """The robot's executor on its world model: the config's protocol and limits, the probe's lift segment."""
+        return GraspExecutor(self.kin, WorldModelChecker(wm, self.body), protocol=self.config.protocol,
+                             max_candidates=self.config.max_candidates,
+                             max_torque_ratio=self.config.max_torque_ratio if max_torque_ratio is None else max_torque_ratio,
+                             probe_m=0.0 if self.config.probe is None else self.config.probe.lift_m)
+
+    def _prober(self, world: SimWorld, wm: WorldModel, rng: np.random.Generator) -> Prober | None:
+        """The probe-lift decision (anypart.robot.probe) on the robot's wrist camera and its world model's plane."""
+        if self.config.probe is None:
+            return None
+        return Prober(self.kin, self.config.probe, wrist_depth=lambda: self._wrist_depth(world, rng),
+                      plane=(wm.plane.normal, wm.plane.offset_m))
+
+    def _probe_refused(self, world: SimWorld, spec: TrialSpec, rec: TrialRecord, placed: dict, target,
+                       prober: Prober, rng: np.random.Generator, first_points: np.ndarray) -> None:
+        """At the probe lift the object turned in the grip (the wrist camera) or weighed more torque than the pads
+        hold (the wrist sensor); the robot has put it down and backed off (``execute_plan``). Without a re-grasp
+        that is the outcome: "cannot hold". With one (robust protocol): observe again, ask the cluster for three
+        times the grasps and keep, after a measured torque, those whose ratio under the **measured** mass and
+        centre of mass (moved with the part's observed centroid) is at most the probe's limit; after a turn, those
+        at least ``regrasp_shift_m`` nearer the mass than the probed grasp (``toward_mass``; without a wrist
+        sensor, those whose estimated ratio is below the probed one's). The best feasible one is executed, probed
+        again; refused again, or none left: "cannot hold"."""
+        from anypart.robot.probe import toward_mass
+
+        cfg = self.config.probe
+        records = prober.records()
+        load = prober.loads[-1] if prober.loads else None
+        rec.probe = records
+        rec.first_outcome = outcomes.CANNOT_HOLD
+        rec.first_try = {"chosen_rank": rec.chosen_rank, "torque_ratio": rec.torque_ratio, "probe": records[-1]}
+        m = records[-1].get("moved_share")
+        rec.regrasp = ("at the probe lift the wrist camera saw " + ("?" if m is None else f"{100 * m:.0f} %")
+                       + " of the object not rise with the hand" if prober.why == "turned" else
+                       f"at the probe lift the wrist sensor read a torque ratio of {load.ratio:.2f} (at most "
+                       f"{cfg.max_ratio:g})") + "; put down"
+        rec.outcome = outcomes.CANNOT_HOLD
+        if not (self.config.regrasp and self.config.protocol == "robust"):
+            return
+        world.settle(240)
+        frames = self.capture_views(world, rng)
+        rec.skipped += [f"re-grasp: {s}" for s in self.views_skipped]
+        if not frames:
+            rec.skipped.append("re-grasp: no observation view could be reached safely")
+            return
+        wm = WorldModel.from_captures([Capture(f["depth"], f["K"], f["T_base_cam"]) for f in frames],
+                                      self.config.world)
+        again = TrialRecord(spec.trial_id, spec.scene, spec.target, spec.part, outcomes.NO_GRASP, rec.perception,
+                            rec.grasp_backend)
+        frame, res, mask = self._perceive(frames, world, target, spec, again,
+                                          top_k=min(MAX_TOP_K, 3 * self.config.top_k))
+        if res is None or len(res.grasps) == 0:
+            rec.skipped.append(f"re-grasp: {again.error or 'no grasp'}")
+            return
+        pts, _ = backproject(frame["depth"], frame["K"], mask)
+        pts = transform_points(frame["T_base_cam"], pts)
+        wm.set_target(pts)
+        shift = pts.mean(0) - first_points.mean(0) if len(pts) and len(first_points) else np.zeros(3)
+        grasps = res.grasps.transformed(frame["T_base_cam"])
+        limit = self.config.max_torque_ratio
+        if prober.why == "heavy":
+            grasps.torque_ratio = measured_ratios(load, grasps.poses, shift, cfg)
+            limit = cfg.max_ratio
+            kept = np.arange(len(grasps))
+        elif load is not None:
+            T0 = prober.T_probe.copy()
+            T0[:3, 3] += shift
+            kept = np.flatnonzero(toward_mass(load, T0, grasps.poses, cfg.regrasp_shift_m))
+        else:
+            kept = np.flatnonzero(grasps.torque_ratio < (rec.torque_ratio or 0.0))
+        grasps = grasps.take(kept)
+        choice = self._executor(wm, max_torque_ratio=limit).choose(grasps, world.q())
+        rec.skipped += [f"re-grasp #{int(kept[s.index])}: {s.reason}" for s in choice.skipped]
+        rec.regrasp += f"; re-observed: {len(kept)} of {len(res.grasps)} grasps kept"
+        target_links = target.part_links(spec.part)
+        obs = outcomes.Observation(produced=True, feasible=choice.plan is not None, target_body=target.body,
+                                   target_links=target_links, cannot_hold=choice.cannot_hold or len(grasps) == 0)
+        if choice.plan is None:
+            rec.outcome = outcomes.classify(obs)
+            return
+        rec.chosen_rank = int(kept[choice.plan.index])
+        rec.torque_ratio = round(float(grasps.torque_ratio[choice.plan.index]), 4)
+        choice.plan.index = rec.chosen_rank
+        self._seen.update(frame=frame, res=res, plan=choice.plan)
+        second = self._prober(world, wm, rng)
+        rec.outcome = execute_and_judge(world, choice.plan, placed, target, spec.part, frame, obs,
+                                        self.config.hold_s, self._phase_hook(rng, None, second), second,
+                                        SimRobot(world, rng=rng))
+        rec.probe += second.records()
+        if second.refused:
+            rec.outcome = outcomes.CANNOT_HOLD
+            return
+        rec.lift_m = float(obs.lift_m[target.body])
+        rec.clearance_m = float(obs.clearance_m.get(target.body, 0.0))
+
+    def _phase_hook(self, rng: np.random.Generator, wrist: dict | None = None, prober: Prober | None = None):
         """What runs after each executed phase: the finger contacts for the 3D view, the wrist camera's depth at the
-        close and after the hold into ``wrist`` (when given: the hold verdict's frames), then :meth:`on_phase`."""
+        close and after the hold into ``wrist`` (when given: the hold verdict's frames), the probe's frame at the
+        close, then :meth:`on_phase`."""
         def phase(name: str, w: SimWorld) -> None:
             if name == "close":
                 self._seen["contacts"] = w.finger_contact_points()
+                if prober is not None:
+                    prober.note_close(w.q())
             if wrist is not None and name in ("close", "lift + hold"):
                 wrist[name] = self._wrist_depth(w, rng)
             self.on_phase(name, w)
@@ -391,7 +505,7 @@ class TrialRunner:
         turned = seen.width_m >= EMPTY_GRIP_M  # something is between the fingers: it moved in the grip
         if turned:
             try:  # back down the checked lift's own path, then let go
-                robot.execute(plan_motion(world.q(), tried.segments["lift"].q[0], 0.1))
+                robot.execute(plan_motion(world.q(), tried.segments.get("probe", tried.segments["lift"]).q[0], 0.1))
             except RobotError as e:
                 rec.skipped.append(f"re-grasp: could not put it down: {type(e).__name__}: {e}")
         robot.open_gripper()
@@ -429,10 +543,7 @@ class TrialRunner:
             rec.outcome = outcomes.NO_GRASP
             rec.skipped.append("re-grasp: no grasp away from the first" + (" with a lower torque ratio" if turned else ""))
             return
-        executor = GraspExecutor(self.kin, WorldModelChecker(wm, self.body), protocol=self.config.protocol,
-                                 max_candidates=self.config.max_candidates,
-                                 max_torque_ratio=self.config.max_torque_ratio)
-        choice = executor.choose(grasps, world.q())
+        choice = self._executor(wm).choose(grasps, world.q())
         rec.skipped += [f"re-grasp #{int(kept[s.index])}: {s.reason}" for s in choice.skipped]
         rec.regrasp += f"; re-observed: {len(grasps)} grasps away from the first"
         target_links = target.part_links(spec.part)
@@ -447,8 +558,14 @@ class TrialRunner:
         rec.torque_ratio = round(float(grasps.torque_ratio[choice.plan.index]), 4)
         choice.plan.index = rec.chosen_rank
         self._seen.update(frame=frame, res=res, plan=choice.plan)  # the 3D view shows the try that was judged last
+        second = self._prober(world, wm, rng)
         rec.outcome = execute_and_judge(world, choice.plan, placed, target, spec.part, frame, obs,
-                                        self.config.hold_s, self._phase_hook(rng))
+                                        self.config.hold_s, self._phase_hook(rng, None, second), second,
+                                        SimRobot(world, rng=rng))
+        rec.probe += second.records() if second is not None else []
+        if second is not None and second.refused:
+            rec.outcome = outcomes.CANNOT_HOLD
+            return
         rec.lift_m = float(obs.lift_m[target.body])
         rec.clearance_m = float(obs.clearance_m.get(target.body, 0.0))
 

@@ -351,8 +351,8 @@ class WorldModelChecker:
         n = len(traj.q)
         ks = np.array(sorted(set(range(0, n, cfg.stride)) | {n - 1}))
         T = np.stack([b.placements(traj.q[k], opening_m) for k in ks]).astype(np.float32)  # (C, G, 4, 4)
-        # the fingers may touch the target in the second half of the approach; in the lift it is attached
-        fingers_allowed = np.full(len(ks), name == "lift") | ((name == "approach") & (ks > n // 2))
+        # the fingers may touch the target in the second half of the approach; in the probe and the lift it is attached
+        fingers_allowed = np.full(len(ks), name in ("probe", "lift")) | ((name == "approach") & (ks > n // 2))
         first, reason = len(ks), ""
         for g, pts in enumerate(b.points32):
             P = np.matmul(pts[None], T[:, g, :3, :3].transpose(0, 2, 1)) + T[:, g, None, :3, 3]  # (C, N, 3)
@@ -367,7 +367,7 @@ class WorldModelChecker:
             if near.any():
                 ha, ho = w.lookup(P[near])
                 hit_all[near], hit_other[near] = ha.any(axis=1), ho.any(axis=1)
-            if name == "lift":
+            if name in ("probe", "lift"):  # the hand carries the target
                 hit = hit_other
             elif g in b.finger_idx:
                 hit = np.where(fingers_allowed, hit_other, hit_all)

@@ -86,6 +86,10 @@ def sim_trials(
                                                                     "instruction (anypart.robot.trials.INSTRUCTION_TEMPLATES)"),
     regrasp: bool = typer.Option(False, "--regrasp", help="robust protocol: when the hand reads empty after the lift, "
                                                           "observe again and try once more (first try recorded)"),
+    probe: bool = typer.Option(False, "--probe", help="robust protocol: lift 2 cm, weigh the load with the wrist "
+                                                      "force-torque sensor, put it down when the pads would not hold "
+                                                      "its torque and choose again with the measured mass "
+                                                      "(anypart.robot.probe)"),
     hand_eye: Optional[str] = typer.Option(None, help="the camera mount the robot believes: a JSON file of "
                                                       "`anypart calibrate hand-eye --out` (default: the nominal mount)"),
     view_motion: str = typer.Option("planned", help="reach the observation views by: planned (checked trajectories, "
@@ -114,6 +118,9 @@ def sim_trials(
     from anypart.robot.executor import LIFT_M
     from anypart.robot.outcomes import LIFT_SUCCESS_M
     from anypart.robot.sim import ObjectRestError
+    from dataclasses import asdict
+
+    from anypart.robot.probe import ProbeConfig
     from anypart.robot.trials import DEFAULT_VIEWS, TrialConfig, TrialRunner
     from anypart.robot.report import sankey_png
     from anypart.robot.trial_records import append_record, load_done, summarise
@@ -137,6 +144,7 @@ def sim_trials(
         cfg = TrialConfig(protocol=protocol, depth_noise=noise, views=view_list, view3d=view3d, instructions=instructions,
                           regrasp=regrasp, T_hand_cam=T_hand_cam, mount_error_mm=mount_error_mm, view_motion=view_motion,
                           mount_error_deg=mount_error_deg, feasibility=feasibility,
+                          probe=ProbeConfig() if probe else None,
                           **({} if max_torque_ratio is None else {"max_torque_ratio": max_torque_ratio}),
                           world=WorldModelConfig(unobserved=unobserved, table_height_m=table_height)).validate()
     except (ValueError, OSError, TypeError, RobotError) as e:  # TrialConfigError and CalibrationError among them
@@ -185,6 +193,7 @@ def sim_trials(
     run_options = {"objects": objects_tag, "variants": variants, "variant_seed": variant_seed if variants else None,
                    "seed": seed, "group": group, "scenes": scenes, "multi_scenes": multi_scenes, "distractors": distractors,
                    "orientations": orientations, "instructions": instructions, "regrasp": regrasp,
+                   "probe": None if cfg.probe is None else asdict(cfg.probe),
                    "perception": perception, "protocol": protocol, "depth_noise": noise.name,
                    "unobserved": unobserved, "table_height_m": table_height,
                    "views": [list(map(list, v)) for v in cfg.views], "grasp_ranking": grasp_ranking,
@@ -213,6 +222,7 @@ def sim_trials(
             tag = "" if grasp_ranking == "auto" else f"_rank-{grasp_ranking}"
             tag += "_instructions" if instructions else ""
             tag += "_regrasp" if regrasp else ""
+            tag += "_probe" if probe else ""
             tag += "".join(f"_{k}-{v}" for k, v in (("det", detector), ("seg", segmenter)) if v)
             path = os.path.join(out_dir, f"trials_{backend}{tag}_{perception}_{protocol}_{noise.name}_{objects_tag}"
                                          f"_seed{seed}.jsonl")

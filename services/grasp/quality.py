@@ -33,7 +33,7 @@ from anypart.geometry import perpendicular
 from anypart import gripper
 from anypart.grasp.scene import Scene
 from anypart.grasps import GraspSet
-from anypart.hand import GRIP_FORCE_N, PAD_TORSION_RADIUS_M
+from anypart.hand import GRIP_FORCE_N, LOWEST_OBJECT_FRICTION, PAD_TORSION_RADIUS_M
 
 G_M_S2 = 9.81
 CONTACT_RADIUS_M = 0.006  # observed points this near a contact belong to its face
@@ -46,7 +46,7 @@ class GripModel:
     grip_force_n: float = GRIP_FORCE_N  # Panda gripper, continuous grip force, N (both fingers together)
     friction: float = 0.6  # pad-object Coulomb friction used for the cone (the simulator: 1.0 x object 0.4-1.0)
     # the torque about the closing axis is judged at the lowest object friction the world has (0.4), not a guess
-    hold_friction: float = 0.4
+    hold_friction: float = LOWEST_OBJECT_FRICTION
     # effective radius of the pads' torsional friction, m: capacity = hold_friction x grip force x this, the torque
     # below which every lift of `anypart bench hand`'s rig held at the lowest friction (anypart.hand)
     torsion_radius_m: float = PAD_TORSION_RADIUS_M
