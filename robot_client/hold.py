@@ -39,6 +39,13 @@ class Motion:
     moved: float  # share of the object's pixels at the close whose depth changed (or was lost) by the end of the hold
     fell: float  # ... whose depth grew by more than fell_m
     pixels: int  # how many pixels showed the object at the close
+    # where the pixels that fell behind (depth grew by more than fell_m) and those that rose past the hand (depth
+    # shrank by more than changed_m) were at the close: their centroids, base frame, m (None when none did), and
+    # how many each (an object turning in the grip sinks on its heavy side and rises on the other)
+    behind_m: np.ndarray | None = None
+    behind_n: int = 0
+    rose_m: np.ndarray | None = None
+    rose_n: int = 0
 
 
 def object_motion(depth_closed: np.ndarray, depth_after: np.ndarray, K: Intrinsics, T_base_cam: np.ndarray,
@@ -71,7 +78,15 @@ def object_motion(depth_closed: np.ndarray, depth_after: np.ndarray, K: Intrinsi
         return None
     moved = obj & ((d1 <= 0) | (np.abs(d1 - d0) > config.changed_m))
     fell = obj & (d1 > d0 + config.fell_m)
-    return Motion(float(moved.sum()) / n, float(fell.sum()) / n, n)
+    rose = obj & (d1 > 0) & (d1 < d0 - config.changed_m)
+    index = np.full(d0.shape, -1, dtype=np.int64)
+    index[valid] = np.arange(len(pb))
+
+    def centroid(m):
+        return pb[index[m]].mean(axis=0) if m.any() else None
+
+    return Motion(float(moved.sum()) / n, float(fell.sum()) / n, n, centroid(fell), int(fell.sum()), centroid(rose),
+                  int(rose.sum()))
 
 
 def _joined_to(depth: np.ndarray, obj: np.ndarray, valid: np.ndarray, points_base: np.ndarray, at_m: np.ndarray,

@@ -15,9 +15,9 @@ torque about any closing axis). The torque about the closing axis over what the 
 
 Either way the robot lowers the object the 2 cm it lifted it, opens, backs off (``execute_plan``) and chooses
 again. After a measured ratio, with the measured mass and centre of mass (:func:`measured_ratios`). After a turn the
-reading is a lower bound (the table carries part of the object), but the sign of the moment about the closing axis
-still says on which side of the grasp the centre of mass lies (:func:`toward_mass`): the next grasp is taken that
-side, nearer the mass. No grasp left: "cannot hold", without a drop from lift height.
+reading says little (the table carries part of the object, and which part changes the moment's sign), but what the
+wrist camera saw sink (and rise on the other side) is the heavy side (:func:`heavy_side`, :func:`toward_mass`): the next grasp is taken that side, nearer the
+mass. No grasp left: "cannot hold", without a drop from lift height.
 
 The thresholds were set on development trials only (trained types, seed 0): objects held firmly moved at most 8 %
 of their pixels at the probe (one near its limit, 23 %), every one that turned or pivoted 42-89 %, and the measured
@@ -104,21 +104,42 @@ def measured_ratios(load: Load, poses_base: np.ndarray, shift_m: np.ndarray | No
     return np.abs(np.einsum("nj,nj->n", tau, poses[:, :3, 1])) / config.capacity_nm
 
 
-def toward_mass(load: Load, T_probe_tcp: np.ndarray, poses_base: np.ndarray, min_shift_m: float) -> np.ndarray:
+def heavy_side(motion, T_probe_tcp: np.ndarray) -> np.ndarray | None:
+    """From the wrist camera's motion at the probe (:class:`anypart.robot.hold.Motion`), the base-frame direction
+    from the probed TCP toward the object's heavy side: an object turning in the grip sinks there (its pixels fell
+    behind the hand) and rises on the other side (they came past it). Each group pulls by its pixel count; None
+    when the camera saw neither."""
+    p0 = np.asarray(T_probe_tcp, dtype=np.float64)[:3, 3]
+    d = np.zeros(3)
+    if motion is None:
+        return None
+    if motion.behind_m is not None:
+        d += motion.behind_n * (motion.behind_m - p0)
+    if motion.rose_m is not None:
+        d -= motion.rose_n * (motion.rose_m - p0)
+    return d if np.linalg.norm(d) > 0 else None
+
+
+def toward_mass(T_probe_tcp: np.ndarray, heavy_dir: np.ndarray, poses_base: np.ndarray,
+                min_shift_m: float) -> np.ndarray:
     """Grasps (poses (N, 4, 4), base frame) that lie at least ``min_shift_m`` from the probed grasp toward the
-    object's centre of mass, as the sign of the moment about the probed closing axis y0 says: with F the weight
-    (down), tau . y0 = (c - p0) . (F x y0), so the centre of mass lies along sign(tau . y0) (F x y0). (N,) bool;
-    all False where the moment is too small to have a sign (at most the sensor's noise)."""
+    object's heavy side (``heavy_dir``, a base-frame direction from :func:`heavy_side`). Only the offset across the
+    probed closing axis y0 turns the object about it, so the step is measured along the horizontal direction
+    perpendicular to y0 that points that way. (N,) bool; all False where that direction is undefined (the closing
+    axis vertical, or the heavy side along the closing axis)."""
     T0 = np.asarray(T_probe_tcp, dtype=np.float64)
     y0 = T0[:3, 1]
-    tau_y = float(load.torque_tcp_nm[1])
-    v = np.cross(np.array([0.0, 0.0, -1.0]), y0)
+    v = np.cross(np.array([0.0, 0.0, 1.0]), y0)  # horizontal, perpendicular to the closing axis
     n = float(np.linalg.norm(v))
     poses = np.asarray(poses_base, dtype=np.float64).reshape(-1, 4, 4)
-    if n < 1e-6 or abs(tau_y) < 0.01:
+    h = np.asarray(heavy_dir, dtype=np.float64)
+    if n < 1e-6 or np.linalg.norm(h) == 0:
         return np.zeros(len(poses), dtype=bool)
-    u = np.sign(tau_y) * v / n
-    return (poses[:, :3, 3] - T0[:3, 3]) @ u >= min_shift_m
+    v /= n
+    side = float(h @ v) / float(np.linalg.norm(h))
+    if abs(side) < 0.3:  # mostly along the closing axis (or vertical): no side to step to
+        return np.zeros(len(poses), dtype=bool)
+    return (poses[:, :3, 3] - T0[:3, 3]) @ (np.sign(side) * v) >= min_shift_m
 
 
 class Prober:
@@ -140,6 +161,7 @@ class Prober:
         self.refused = False
         self.why = ""
         self.T_probe: np.ndarray | None = None  # the TCP at the last probe, base frame (the robot's kinematics)
+        self.T_probes: list[np.ndarray] = []  # ... at each probe
         self._close = None
         self._tcp_close: np.ndarray | None = None
 
@@ -155,12 +177,14 @@ class Prober:
         cfg = self.config
         robot.hold(cfg.dwell_s)
         self.T_probe = self.kin.fk(robot.q())
+        self.T_probes.append(self.T_probe)
         motion = None
         if self._close is not None and self.plane is not None:
             (d0, K, T0), (d1, _, _) = self._close, self.wrist_depth()
             held_at = self._tcp_close[:3, 3] if self._tcp_close is not None else None
             motion = object_motion(d0, d1, K, T0, self.plane[0], self.plane[1],
-                                   HoldCheckConfig(changed_m=cfg.camera_changed_m, above_plane_m=cfg.camera_above_m),
+                                   HoldCheckConfig(changed_m=cfg.camera_changed_m, fell_m=cfg.camera_changed_m,
+                                                   above_plane_m=cfg.camera_above_m),
                                    held_at_m=held_at)
         self.motions.append(motion)
         w = robot.wrench()
@@ -179,8 +203,10 @@ class Prober:
         out = []
         for k, motion in enumerate(self.motions):
             last = k == len(self.motions) - 1
+            heavy = heavy_side(motion, self.T_probes[k])
             load = self.loads[k] if k < len(self.loads) else None
             out.append({**(load.as_record() if load is not None else {}),
                         "moved_share": None if motion is None else round(motion.moved, 4),
+                        "heavy_side": None if heavy is None else [round(float(v), 3) for v in heavy / np.linalg.norm(heavy)],
                         "refused": last and self.refused, "why": self.why if last else ""})
         return out

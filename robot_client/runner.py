@@ -47,6 +47,9 @@ class CellConfig:
     max_torque_ratio: float = MAX_TORQUE_RATIO
     timeout_s: float = 60.0  # GraspPart deadline, s
     hold_s: float = 1.0  # hold after the lift before verifying, s
+    # lift 2 cm first and put the object down when the wrist camera sees it turn in the grip or the wrist
+    # force-torque sensor (Robot.wrench) reads more torque than the pads hold (anypart.robot.probe)
+    probe: bool = False
 
     def validate(self) -> "CellConfig":
         lo, hi = np.asarray(self.workspace_min_m, float), np.asarray(self.workspace_max_m, float)
@@ -93,6 +96,7 @@ class RunResult:
     skipped: list = field(default_factory=list)  # grasps not taken and why
     gripper_width_m: float | None = None  # the hand's opening after the lift
     fell_share: float | None = None  # what the wrist camera saw of the object at the close that did not rise with it
+    probe: list = field(default_factory=list)  # with CellConfig.probe: what the probe lift read (Prober.records)
     error: str = ""
     view3d: str = ""  # the 3D view written (dry run, or always with view3d)
     timings_ms: dict = field(default_factory=dict)
@@ -274,9 +278,12 @@ class CellRunner:
         for i in np.flatnonzero(~inside):
             result.skipped.append(f"#{i}: outside the workspace box")
         keep = np.flatnonzero(inside)
+        from anypart.robot.probe import ProbeConfig
+
         executor = GraspExecutor(self.kin, WorldModelChecker(wm, self.body), dynamics_factor=self.config.dynamics_factor,
                                  max_candidates=self.config.max_candidates,
-                                 max_torque_ratio=self.config.max_torque_ratio)
+                                 max_torque_ratio=self.config.max_torque_ratio,
+                                 probe_m=ProbeConfig().lift_m if self.config.probe else 0.0)
         choice = executor.choose(grasps.take(keep), self.robot.q())
         self._cannot_hold = choice.cannot_hold
         result.skipped += [f"#{int(keep[s.index])}{' flipped' if s.flipped else ''}: {s.reason}" for s in choice.skipped]
@@ -290,9 +297,20 @@ class CellRunner:
         from anypart.robot.hold import object_motion, verdict
         from anypart.robot.executor import execute_plan
 
+        from anypart.robot.probe import ProbeConfig, Prober
+
         wrist: dict = {}
+        prober = None
+        if self.config.probe and wm is not None:
+            def wrist_depth():
+                f = self._capture()
+                return f["depth"], f["K"], f["T_base_cam"]
+
+            prober = Prober(self.kin, ProbeConfig(), wrist_depth=wrist_depth, plane=(wm.plane.normal, wm.plane.offset_m))
 
         def phase(name: str) -> None:
+            if name == "close" and prober is not None:
+                prober.note_close(self.robot.q())
             if name in ("close", "lift + hold"):
                 try:  # the camera's verdict is a second opinion: a failed capture must not stop the grasp
                     wrist[name] = self._capture()
@@ -302,7 +320,12 @@ class CellRunner:
                 if self.recorder:
                     self.recorder.frame(name, wrist[name], key="wrist_frames")
 
-        execute_plan(self.robot, plan, self.config.hold_s, phase)
+        lifted = execute_plan(self.robot, plan, self.config.hold_s, phase, prober)
+        result.probe = prober.records() if prober is not None else []
+        if not lifted:  # put down after the probe: the pads would not hold it
+            result.outcome = "cannot hold"
+            result.error = f"put down after the probe lift ({prober.why})"
+            return
         result.gripper_width_m = float(self.robot.gripper_width())
         motion = None
         if wm is not None and len(wrist) == 2:
@@ -381,7 +404,8 @@ class CellRunner:
 
         tcp = None
         if plan is not None:
-            qs = np.concatenate([plan.segments[k].q[::20] for k in ("pregrasp", "approach", "lift")])
+            qs = np.concatenate([plan.segments[k].q[::20] for k in ("pregrasp", "approach", "probe", "lift")
+                                 if k in plan.segments])
             tcp = np.array([self.kin.fk(q)[:3, 3] for q in qs])
         path = os.path.join(self.recorder.dir if self.recorder else self.out_dir, "view3d.html")
         return write_view(path, frame["rgb"], frame["depth"], frame["K"], mask=res.mask if res.mask.size else None,

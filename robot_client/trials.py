@@ -198,7 +198,8 @@ class TrialRunner:
         frame, res, plan = seen["frame"], seen["res"], seen.get("plan")
         tcp = None
         if plan is not None:
-            qs = np.concatenate([plan.segments[k].q[::20] for k in ("pregrasp", "approach", "lift")])
+            qs = np.concatenate([plan.segments[k].q[::20] for k in ("pregrasp", "approach", "probe", "lift")
+                                 if k in plan.segments])
             tcp = np.array([self.kin.fk(q)[:3, 3] for q in qs])
         notes = [f"{spec.target}, {spec.part}", rec.outcome, f"stage {rec.stage}"]
         if rec.chosen_rank is not None:
@@ -382,10 +383,10 @@ class TrialRunner:
         that is the outcome: "cannot hold". With one (robust protocol): observe again, ask the cluster for three
         times the grasps and keep, after a measured torque, those whose ratio under the **measured** mass and
         centre of mass (moved with the part's observed centroid) is at most the probe's limit; after a turn, those
-        at least ``regrasp_shift_m`` nearer the mass than the probed grasp (``toward_mass``; without a wrist
-        sensor, those whose estimated ratio is below the probed one's). The best feasible one is executed, probed
+        at least ``regrasp_shift_m`` nearer the heavy side the wrist camera saw sink than the probed grasp
+        (``heavy_side``, ``toward_mass``; where it saw no turn, those whose estimated ratio is below the probed one's). The best feasible one is executed, probed
         again; refused again, or none left: "cannot hold"."""
-        from anypart.robot.probe import toward_mass
+        from anypart.robot.probe import heavy_side, toward_mass
 
         cfg = self.config.probe
         records = prober.records()
@@ -426,10 +427,11 @@ class TrialRunner:
             grasps.torque_ratio = measured_ratios(load, grasps.poses, shift, cfg)
             limit = cfg.max_ratio
             kept = np.arange(len(grasps))
-        elif load is not None:
+        elif heavy_side(prober.motions[-1], prober.T_probe) is not None:
             T0 = prober.T_probe.copy()
             T0[:3, 3] += shift
-            kept = np.flatnonzero(toward_mass(load, T0, grasps.poses, cfg.regrasp_shift_m))
+            kept = np.flatnonzero(toward_mass(T0, heavy_side(prober.motions[-1], prober.T_probe), grasps.poses,
+                                              cfg.regrasp_shift_m))
         else:
             kept = np.flatnonzero(grasps.torque_ratio < (rec.torque_ratio or 0.0))
         grasps = grasps.take(kept)
