@@ -123,3 +123,77 @@ def verdict(width_m: float, motion: Motion | None, config: HoldCheckConfig = Hol
         return HoldVerdict(False, f"{100 * motion.fell:.0f} % of what the wrist camera saw of the object at the close "
                                   "did not rise with the hand", width_m, motion)
     return HoldVerdict(True, "holding" if motion is not None else "holding (the camera could not tell)", width_m, motion)
+
+
+@dataclass
+class GripTurn:
+    """How the object moved in the hand between two wrist frames, as a rigid motion fitted to its surface."""
+
+    turn_deg: float  # rotation about the closing axis (the slip the pads' torsional friction resists), degrees
+    tilt_deg: float  # rotation about the two axes across it (the pads' pressure resists: it settles), degrees
+    shift_m: float  # translation, m
+    points: int  # surface points fitted
+
+
+def _object_points(depth, K: Intrinsics, T_base_cam, plane_normal, plane_offset_m, held_at_m, config: HoldCheckConfig,
+                   near_m: float, edge_m: float) -> np.ndarray:
+    """The camera-frame points of the above-plane surface joined to ``held_at_m`` (base frame)."""
+    d = np.asarray(depth, np.float32)
+    valid = (d > 0) & (d <= config.within_m)
+    if not valid.any():
+        return np.zeros((0, 3))
+    pts, _ = backproject(d, K, valid)
+    pb = transform_points(T_base_cam, pts)
+    above = pb @ np.asarray(plane_normal, float) + plane_offset_m > config.above_plane_m
+    obj = np.zeros_like(valid)
+    obj[valid] = above
+    obj &= _joined_to(d, obj, valid, pb, np.asarray(held_at_m, float), near_m, edge_m)
+    index = np.full(d.shape, -1, dtype=np.int64)
+    index[valid] = np.arange(len(pts))
+    return pts[index[obj & valid]]
+
+
+def grip_turn(depth_closed, depth_after, K: Intrinsics, T_base_cam_closed, T_base_cam_after, plane_normal,
+              plane_offset_m: float, tcp_closed: np.ndarray, tcp_after: np.ndarray,
+              config: HoldCheckConfig = HoldCheckConfig(), near_m: float = 0.03, edge_m: float = 0.01,
+              max_points: int = 3000, iterations: int = 20) -> GripTurn | None:
+    """The object's motion in the hand between the frame at the close and one after a lift: the wrist camera moves
+    with the hand, so an object held firmly keeps its camera-frame surface. Its surface (the above-plane pixels
+    joined to the TCP, :func:`object_motion`'s) in both frames is aligned by ICP (point to point, trimmed at three
+    times the median residual), and the rotation split into the part about the closing axis (``tcp_closed``'s y,
+    base frame) and the rest. None when either frame shows fewer than ``config.min_pixels`` points."""
+    from scipy.spatial import cKDTree
+
+    a = _object_points(depth_closed, K, T_base_cam_closed, plane_normal, plane_offset_m, tcp_closed[:3, 3], config,
+                       near_m, edge_m)
+    b = _object_points(depth_after, K, T_base_cam_after, plane_normal, plane_offset_m, tcp_after[:3, 3], config,
+                       near_m, edge_m)
+    if min(len(a), len(b)) < config.min_pixels:
+        return None
+    rng = np.random.default_rng(0)
+    if len(a) > max_points:
+        a = a[rng.choice(len(a), max_points, replace=False)]
+    tree = cKDTree(b)
+    R, t = np.eye(3), np.zeros(3)
+    for _ in range(iterations):
+        moved = a @ R.T + t
+        d, j = tree.query(moved, k=1)
+        keep = d <= max(3.0 * float(np.median(d)), 0.002)
+        p, q = moved[keep], b[j[keep]]
+        if len(p) < 10:
+            return None
+        pc, qc = p.mean(0), q.mean(0)
+        U, _, Vt = np.linalg.svd((p - pc).T @ (q - qc))
+        D = np.diag([1.0, 1.0, np.sign(np.linalg.det(Vt.T @ U.T))])
+        dR = Vt.T @ D @ U.T
+        R, t = dR @ R, dR @ (t - pc) + qc
+    # the rotation vector, and its component about the closing axis in the camera frame
+    angle = float(np.arccos(np.clip((np.trace(R) - 1) / 2, -1.0, 1.0)))
+    if angle < 1e-9:
+        rvec = np.zeros(3)
+    else:
+        rvec = angle / (2 * np.sin(angle)) * np.array([R[2, 1] - R[1, 2], R[0, 2] - R[2, 0], R[1, 0] - R[0, 1]])
+    y_cam = np.asarray(T_base_cam_closed, float)[:3, :3].T @ np.asarray(tcp_closed, float)[:3, 1]
+    turn = float(rvec @ y_cam)
+    tilt = float(np.linalg.norm(rvec - turn * y_cam))
+    return GripTurn(float(np.degrees(abs(turn))), float(np.degrees(tilt)), float(np.linalg.norm(t)), len(a))

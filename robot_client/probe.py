@@ -8,9 +8,11 @@ of its centre of mass from the TCP (a vertical force's moment sees no vertical o
 torque about any closing axis). The torque about the closing axis over what the pads hold
 (:class:`anypart.grasp.quality.GripModel`, fitted by `anypart bench hand`) is the **measured** torque ratio:
 
-- The wrist camera, compared with its frame at the close (:func:`anypart.robot.hold.object_motion`, at a 5 mm
-  threshold): an object held firmly rose with the camera, so its pixels kept their depth; one that turns in the
-  grip, or pivots on its far end that is still on the table, did not (``turned_share`` of its pixels moved).
+- The wrist camera, compared with its frame at the close: an object held firmly rose with the camera, so its
+  surface kept its place in the camera frame. The surface joined to the grasp is aligned between the two frames
+  (:func:`anypart.robot.hold.grip_turn`); a rotation about the closing axis of more than ``turn_deg`` is an object
+  turning in the grip (or pivoting on its far end, still on the table). A tilt across that axis (a vessel held by
+  its rim leans a few degrees and stays) does not count.
 - The measured torque ratio above ``max_ratio``: a load the pads are not expected to hold through the lift.
 
 Either way the robot lowers the object the 2 cm it lifted it, opens, backs off (``execute_plan``) and chooses
@@ -19,9 +21,10 @@ reading says little (the table carries part of the object, and which part change
 wrist camera saw sink (and rise on the other side) is the heavy side (:func:`heavy_side`, :func:`toward_mass`): the next grasp is taken that side, nearer the
 mass. No grasp left: "cannot hold", without a drop from lift height.
 
-The thresholds were set on development trials only (trained types, seed 0): objects held firmly moved at most 8 %
-of their pixels at the probe (one near its limit, 23 %), every one that turned or pivoted 42-89 %, and the measured
-masses of those held firmly were within 3 % of the truth (docs/benchmarks.md, "Weighing at a probe lift").
+The thresholds were set on development trials only (trained types, seed 0): objects the lift held turned at most
+2.3 degrees about the closing axis at the probe (vessels tilted up to 15 degrees across it), those that slipped at
+the full lift 4.4-19 degrees; the masses measured of those held firmly were within 3 % of the truth
+(docs/benchmarks.md, "Weighing at a probe lift").
 """
 from __future__ import annotations
 
@@ -41,7 +44,9 @@ class ProbeConfig:
     # the measured torque ratio above which the object is put down again though it did not turn at the probe: the
     # torque the pads hold at 1.5 x the world's lowest friction (the executor's limit on the cluster's estimate)
     max_ratio: float = 1.5
-    turned_share: float = 0.3  # the wrist camera saw more than this share of the object not rise with the hand
+    # the object turned about the closing axis by more than this in the wrist camera (its surface's rigid motion in
+    # the hand, anypart.robot.hold.grip_turn), degrees; a tilt across that axis settles and does not count
+    turn_deg: float = 3.5
     camera_changed_m: float = 0.005  # ... a pixel whose depth changed more than this, m (the probe lifts 20 mm)
     camera_above_m: float = 0.005  # ... of the pixels this far above the support plane joined to the grasp, m
     regrasp_shift_m: float = 0.01  # after a turn, the next grasp lies at least this much nearer the mass, m
@@ -158,6 +163,7 @@ class Prober:
         self.plane = plane
         self.loads: list[Load] = []
         self.motions: list = []  # the wrist camera's object motion at each probe (anypart.robot.hold.Motion | None)
+        self.turns: list = []  # ... as a rigid motion in the hand (anypart.robot.hold.GripTurn | None)
         self.refused = False
         self.why = ""
         self.T_probe: np.ndarray | None = None  # the TCP at the last probe, base frame (the robot's kinematics)
@@ -180,6 +186,11 @@ class Prober:
         self.T_probes.append(self.T_probe)
         motion = None
         if self._close is not None and self.plane is not None:
+            from anypart.robot.hold import grip_turn
+
+            (d0, K, T0), (d1, _, T1) = self._close, self.wrist_depth()
+            self.turns.append(grip_turn(d0, d1, K, T0, T1, self.plane[0], self.plane[1], self._tcp_close, self.T_probe,
+                                        HoldCheckConfig(above_plane_m=cfg.camera_above_m)))
             (d0, K, T0), (d1, _, _) = self._close, self.wrist_depth()
             held_at = self._tcp_close[:3, 3] if self._tcp_close is not None else None
             motion = object_motion(d0, d1, K, T0, self.plane[0], self.plane[1],
@@ -191,7 +202,8 @@ class Prober:
         load = measure_load(w, self.T_probe, cfg) if w is not None else None
         if load is not None:
             self.loads.append(load)
-        turned = motion is not None and motion.moved > cfg.turned_share
+        turn = self.turns[-1] if self.turns else None
+        turned = turn is not None and turn.turn_deg > cfg.turn_deg
         heavy = load is not None and load.ratio > cfg.max_ratio
         self.refused = turned or heavy
         self.why = "turned" if turned else "heavy" if heavy else ""
@@ -207,6 +219,9 @@ class Prober:
             load = self.loads[k] if k < len(self.loads) else None
             out.append({**(load.as_record() if load is not None else {}),
                         "moved_share": None if motion is None else round(motion.moved, 4),
+                        **({} if k >= len(self.turns) or self.turns[k] is None else
+                           {"turn_deg": round(self.turns[k].turn_deg, 2), "tilt_deg": round(self.turns[k].tilt_deg, 2),
+                            "shift_mm": round(1000 * self.turns[k].shift_m, 1)}),
                         "heavy_side": None if heavy is None else [round(float(v), 3) for v in heavy / np.linalg.norm(heavy)],
                         "refused": last and self.refused, "why": self.why if last else ""})
         return out

@@ -17,7 +17,7 @@ ROOT = pathlib.Path(__file__).resolve().parent.parent
 
 # ------------------------------------------------------------------------------------ decisions
 DECISION_MODULES = ["world_model.py", "executor.py", "motion.py", "panda.py", "depth_sensor.py", "runner.py",
-                    "cameras.py", "hold.py"]
+                    "cameras.py", "hold.py", "probe.py"]
 
 
 @pytest.mark.parametrize("module", DECISION_MODULES)
@@ -45,7 +45,7 @@ WORLD_CALLS_ALLOWED = {
     "finger_contact_points": "the 3D view of a trial (written after the decision, never read by it)",
 }
 DECIDING = ("_run", "_regrasp", "_phase_hook", "_wrist_depth", "_hold_verdict", "capture_views", "_move_to_view",
-            "_perceive")
+            "_perceive", "_executor", "_prober", "_probe_refused")
 
 
 def test_the_trial_runner_decides_only_from_what_a_robot_has():

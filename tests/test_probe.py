@@ -168,11 +168,11 @@ def test_a_torque_the_pads_hold_only_at_high_friction_is_weighed_and_put_down():
 @pytest.mark.slow
 def test_a_grasp_that_turns_at_the_probe_is_seen_and_put_down_and_a_light_one_lifted():
     lifted, prober, low = _rig_probe(head_kg=0.6, friction=0.4, camera=True)
-    assert not lifted and prober.why == "turned" and prober.records()[-1]["moved_share"] > 0.3
+    assert not lifted and prober.why == "turned" and prober.records()[-1]["turn_deg"] > 3.5
     assert low < 0.005
     # the camera saw the head's side (-x) stay down: the next grasp goes that way
     assert heavy_side(prober.motions[-1], prober.T_probe)[0] < 0
     lifted, prober, low = _rig_probe(head_kg=0.1, friction=0.4, camera=True)
     assert lifted and not prober.refused and low > 0.10
     rec = prober.records()[-1]
-    assert rec["moved_share"] < 0.1 and rec["mass_kg"] == pytest.approx(0.169, rel=0.05) and rec["ratio"] < 1.0
+    assert rec["turn_deg"] < 1.0 and rec["mass_kg"] == pytest.approx(0.169, rel=0.05) and rec["ratio"] < 1.0
