@@ -27,7 +27,7 @@ import numpy as np
 
 from anypart.grasps import GraspSet
 from anypart.robot.errors import CollisionDetected, RobotError
-from anypart.robot.motion import Trajectory, plan
+from anypart.robot.motion import Trajectory, plan, reversed_trajectory
 from anypart.hand import MAX_OPENING_M
 from anypart.robot.panda import PandaKinematics
 
@@ -187,7 +187,7 @@ def execute_plan(robot, plan, hold_s: float = 2.0, on_phase=None, probe=None) ->
     """Execute a checked plan through a :class:`anypart.robot.robot.Robot`: open, pre-grasp, approach, close,
     lift, hold; ``on_phase(name)`` is called after each phase. A plan with a "probe" segment stops after it to ask
     ``probe(robot, plan)`` (None: go on) whether to lift on: when it says no, the object is put down (the probe
-    reversed), the hand opens and backs off to the pre-grasp along the approach (phase "put down"), and the
+    reversed), the hand opens and backs out along the approach reversed (phase "put down"), and the
     result is False. True when the lift and hold were executed."""
     phase = on_phase or (lambda name: None)
     robot.open_gripper()
@@ -210,9 +210,9 @@ def execute_plan(robot, plan, hold_s: float = 2.0, on_phase=None, probe=None) ->
     return True
 
 
-def put_down(robot, plan_: GraspPlan, dynamics_factor: float = 0.1) -> None:
-    """After a probe: back down to the grasp configuration (the probe's start), open, and back off to the
-    pre-grasp (the approach's start): the checked segments' own end configurations, in reverse."""
-    robot.execute(plan(robot.q(), plan_.segments["probe"].q[0], dynamics_factor))
+def put_down(robot, plan_: GraspPlan) -> None:
+    """After a probe: back down the probe's own checked path to the grasp, open, and back out along the approach's
+    (both traced backwards: :func:`anypart.robot.motion.reversed_trajectory`)."""
+    robot.execute(reversed_trajectory(plan_.segments["probe"]))
     robot.open_gripper()
-    robot.execute(plan(robot.q(), plan_.segments["approach"].q[0], dynamics_factor))
+    robot.execute(reversed_trajectory(plan_.segments["approach"]))

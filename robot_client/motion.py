@@ -37,6 +37,13 @@ class Trajectory:
             raise LimitViolation("trajectory exceeds the joint acceleration limits")
 
 
+def reversed_trajectory(traj: Trajectory) -> Trajectory:
+    """The same path traced backwards in the same time: positions reversed, velocities negated (accelerations keep
+    their sign), so every sample is one that was checked."""
+    return Trajectory(traj.t[-1] - traj.t[::-1], traj.q[::-1].copy(), -traj.qd[::-1], traj.qdd[::-1].copy(),
+                      traj.duration)
+
+
 def plan(q_start: np.ndarray, q_goal: np.ndarray, dynamics_factor: float = 0.2,
          dt: float = CONTROL_DT_S) -> Trajectory:
     """A time-optimal, jerk-limited, rest-to-rest trajectory from q_start to q_goal.

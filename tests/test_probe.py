@@ -176,3 +176,16 @@ def test_a_grasp_that_turns_at_the_probe_is_seen_and_put_down_and_a_light_one_li
     assert lifted and not prober.refused and low > 0.10
     rec = prober.records()[-1]
     assert rec["turn_deg"] < 1.0 and rec["mass_kg"] == pytest.approx(0.169, rel=0.05) and rec["ratio"] < 1.0
+
+
+def test_a_path_traced_backwards_is_the_checked_path():
+    from anypart.robot.motion import plan, reversed_trajectory
+    from anypart.robot.panda import Q_READY
+
+    fwd = plan(Q_READY, Q_READY + 0.1, 0.2)
+    back = reversed_trajectory(fwd)
+    back.validate(0.2)
+    np.testing.assert_allclose(back.q[0], fwd.q[-1]) and np.testing.assert_allclose(back.q[-1], fwd.q[0])
+    np.testing.assert_allclose(back.qd, -fwd.qd[::-1])
+    assert back.t[0] == 0.0 and back.duration == fwd.duration
+    np.testing.assert_allclose(reversed_trajectory(back).q, fwd.q)
