@@ -49,7 +49,8 @@ class ProbeConfig:
     turn_deg: float = 3.5
     camera_changed_m: float = 0.005  # ... a pixel whose depth changed more than this, m (the probe lifts 20 mm)
     camera_above_m: float = 0.005  # ... of the pixels this far above the support plane joined to the grasp, m
-    regrasp_shift_m: float = 0.01  # after a turn, the next grasp lies at least this much nearer the mass, m
+    # after a turn, the next grasp lies at least this much nearer the heavy side, m; those are tried farthest first
+    regrasp_shift_m: float = 0.01
     min_weight_n: float = 0.2  # a lighter load weighs too little to place its centre of mass (ratio: 0)
     # the torque about the closing axis the two pads hold, N m: the lowest object friction of the world x the
     # grip force x the pads' torsion radius (anypart.hand; the cluster's GripModel.torque_capacity_nm is the same)
@@ -125,26 +126,25 @@ def heavy_side(motion, T_probe_tcp: np.ndarray) -> np.ndarray | None:
     return d if np.linalg.norm(d) > 0 else None
 
 
-def toward_mass(T_probe_tcp: np.ndarray, heavy_dir: np.ndarray, poses_base: np.ndarray,
-                min_shift_m: float) -> np.ndarray:
-    """Grasps (poses (N, 4, 4), base frame) that lie at least ``min_shift_m`` from the probed grasp toward the
-    object's heavy side (``heavy_dir``, a base-frame direction from :func:`heavy_side`). Only the offset across the
-    probed closing axis y0 turns the object about it, so the step is measured along the horizontal direction
-    perpendicular to y0 that points that way. (N,) bool; all False where that direction is undefined (the closing
-    axis vertical, or the heavy side along the closing axis)."""
+def toward_mass(T_probe_tcp: np.ndarray, heavy_dir: np.ndarray, poses_base: np.ndarray) -> np.ndarray | None:
+    """How far each grasp (poses (N, 4, 4), base frame) lies from the probed grasp toward the object's heavy side
+    (``heavy_dir``, a base-frame direction from :func:`heavy_side`), m (negative: the other way). Only the offset
+    across the probed closing axis y0 turns the object about it, so the step is measured along the horizontal
+    direction perpendicular to y0 that points that way. None where that direction is undefined (the closing axis
+    vertical, or the heavy side mostly along the closing axis)."""
     T0 = np.asarray(T_probe_tcp, dtype=np.float64)
     y0 = T0[:3, 1]
     v = np.cross(np.array([0.0, 0.0, 1.0]), y0)  # horizontal, perpendicular to the closing axis
     n = float(np.linalg.norm(v))
-    poses = np.asarray(poses_base, dtype=np.float64).reshape(-1, 4, 4)
     h = np.asarray(heavy_dir, dtype=np.float64)
     if n < 1e-6 or np.linalg.norm(h) == 0:
-        return np.zeros(len(poses), dtype=bool)
+        return None
     v /= n
     side = float(h @ v) / float(np.linalg.norm(h))
-    if abs(side) < 0.3:  # mostly along the closing axis (or vertical): no side to step to
-        return np.zeros(len(poses), dtype=bool)
-    return (poses[:, :3, 3] - T0[:3, 3]) @ (np.sign(side) * v) >= min_shift_m
+    if abs(side) < 0.3:
+        return None
+    poses = np.asarray(poses_base, dtype=np.float64).reshape(-1, 4, 4)
+    return (poses[:, :3, 3] - T0[:3, 3]) @ (np.sign(side) * v)
 
 
 class Prober:

@@ -116,6 +116,17 @@ def summarise(records: list[dict]) -> dict:
     if judged:  # the judge's verdict on each request (anypart.robot.feasibility) beside what the robot did with it
         out["feasibility"] = {**_by_verdict(judged), "by_group": {g: _by_verdict([r for r in judged if _group(r) == g])
                                                                    for g in GROUPS}}
+    probed = [r for r in records if r.get("probe")]
+    if probed:  # what the probe lifts decided (anypart.robot.probe): how often the robot put the object down, why,
+        # and how those trials ended (a success after a refusal is the re-choice's)
+        refused = [r for r in probed if any(p.get("refused") for p in r["probe"])]
+        out["probe"] = {"trials": len(probed), "probes": sum(len(r["probe"]) for r in probed),
+                        "put_down": sum(p.get("refused", False) for r in probed for p in r["probe"]),
+                        "turned": sum(p.get("why") == "turned" for r in probed for p in r["probe"]),
+                        "heavy": sum(p.get("why") == "heavy" for r in probed for p in r["probe"]),
+                        "trials_put_down": len(refused),
+                        "then_held": sum(r["outcome"] == outcomes.SUCCESS for r in refused),
+                        "then_cannot_hold": sum(r["outcome"] == outcomes.CANNOT_HOLD for r in refused)}
     if any(r.get("mask_iou") is not None for r in records):
         out["perception_iou"] = {
             "mask_median": _stat([r["mask_iou"] for r in records if r.get("mask_iou") is not None], 50),

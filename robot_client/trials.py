@@ -383,8 +383,9 @@ class TrialRunner:
         that is the outcome: "cannot hold". With one (robust protocol): observe again, ask the cluster for three
         times the grasps and keep, after a measured torque, those whose ratio under the **measured** mass and
         centre of mass (moved with the part's observed centroid) is at most the probe's limit; after a turn, those
-        at least ``regrasp_shift_m`` nearer the heavy side the wrist camera saw sink than the probed grasp
-        (``heavy_side``, ``toward_mass``; where it saw no turn, those whose estimated ratio is below the probed one's). The best feasible one is executed, probed
+        at least ``regrasp_shift_m`` nearer the heavy side the wrist camera saw sink than the probed grasp, the
+        farthest first (``heavy_side``, ``toward_mass``; where it cannot tell the side, those whose estimated ratio
+        is below the probed one's). The best feasible one is executed, probed
         again; refused again, or none left: "cannot hold"."""
         from anypart.robot.probe import heavy_side, toward_mass
 
@@ -427,13 +428,16 @@ class TrialRunner:
             grasps.torque_ratio = measured_ratios(load, grasps.poses, shift, cfg)
             limit = cfg.max_ratio
             kept = np.arange(len(grasps))
-        elif heavy_side(prober.motions[-1], prober.T_probe) is not None:
+        else:
+            heavy = heavy_side(prober.motions[-1], prober.T_probe)
             T0 = prober.T_probe.copy()
             T0[:3, 3] += shift
-            kept = np.flatnonzero(toward_mass(T0, heavy_side(prober.motions[-1], prober.T_probe), grasps.poses,
-                                              cfg.regrasp_shift_m))
-        else:
-            kept = np.flatnonzero(grasps.torque_ratio < (rec.torque_ratio or 0.0))
+            step = None if heavy is None else toward_mass(T0, heavy, grasps.poses)
+            if step is not None:  # toward the heavy side, the farthest first
+                kept = np.flatnonzero(step >= cfg.regrasp_shift_m)
+                kept = kept[np.argsort(-step[kept], kind="stable")]
+            else:
+                kept = np.flatnonzero(grasps.torque_ratio < (rec.torque_ratio or 0.0))
         grasps = grasps.take(kept)
         choice = self._executor(wm, max_torque_ratio=limit).choose(grasps, world.q())
         rec.skipped += [f"re-grasp #{int(kept[s.index])}: {s.reason}" for s in choice.skipped]

@@ -66,12 +66,12 @@ def test_after_a_turn_the_next_grasp_lies_toward_what_stayed_down(side):
     heavy = heavy_side(seen, T0)
     assert np.sign(heavy[0]) == side
     poses = np.stack([_top_down([0.5 + dx, 0.0, 0.1]) for dx in (-0.04, -0.005, 0.005, 0.04)])
-    keep = toward_mass(T0, heavy, poses, min_shift_m=0.01)
-    assert keep.tolist() == ([False, False, False, True] if side > 0 else [True, False, False, False])
+    step = toward_mass(T0, heavy, poses)
+    np.testing.assert_allclose(step, side * np.array([-0.04, -0.005, 0.005, 0.04]), atol=1e-9)
     # only the rising end seen: the heavy side is the other one
     assert np.sign(heavy_side(Motion(0.5, 0.0, 1000, None, 0, seen.rose_m, 100), T0)[0]) == side
     # the heavy side along the closing axis, not across it: no side to step to
-    assert not toward_mass(T0, np.array([0.0, 1.0, 0.0]), poses, 0.01).any()
+    assert toward_mass(T0, np.array([0.0, 1.0, 0.0]), poses) is None
     assert heavy_side(Motion(0.0, 0.0, 1000), T0) is None
 
 
@@ -189,3 +189,22 @@ def test_a_path_traced_backwards_is_the_checked_path():
     np.testing.assert_allclose(back.qd, -fwd.qd[::-1])
     assert back.t[0] == 0.0 and back.duration == fwd.duration
     np.testing.assert_allclose(reversed_trajectory(back).q, fwd.q)
+
+
+def test_the_summary_counts_what_the_probes_decided():
+    from anypart.robot import outcomes
+    from anypart.robot.trial_records import summarise
+
+    def rec(i, outcome, probe):
+        return {"trial_id": f"t{i}", "scene": "single", "target": "red mug", "part": "handle", "outcome": outcome,
+                "stage": "none", "perception": "gt", "grasp_backend": "antipodal", "protocol": "robust",
+                "depth_noise": "d435", "timings_ms": {}, "probe": probe}
+
+    ok = {"refused": False, "why": ""}
+    s = summarise([rec(0, outcomes.SUCCESS, [ok]),
+                   rec(1, outcomes.SUCCESS, [{"refused": True, "why": "turned"}, ok]),
+                   rec(2, outcomes.CANNOT_HOLD, [{"refused": True, "why": "heavy"}, {"refused": True, "why": "turned"}]),
+                   rec(3, outcomes.SLIPPED, [])])
+    assert s["probe"] == {"trials": 3, "probes": 5, "put_down": 3, "turned": 2, "heavy": 1, "trials_put_down": 2,
+                          "then_held": 1, "then_cannot_hold": 1}
+    assert "probe" not in summarise([rec(0, outcomes.SUCCESS, [])])
