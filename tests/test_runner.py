@@ -112,3 +112,19 @@ def test_cell_config_refuses_what_it_does_not_know(tmp_path):
     p.write_text(json.dumps({"dynamics_factor": 1.5}))
     with pytest.raises(ValueError, match="dynamics_factor"):
         CellConfig.load(str(p))
+
+
+def test_the_cell_runner_weighs_at_a_probe_lift(lite_cluster, demo_cell):
+    """CellConfig.probe: the lift pauses 2 cm up, the wrist camera and sensor are read; the mug held by its handle
+    rises with the hand (no turn in the grip) and weighs what it truly weighs."""
+    from anypart.client import AnyPartClient
+
+    world, robot, camera = demo_cell
+    mug = next(o for o in world.objects if o.spec.name == "blue mug")
+    true_kg, _ = world.mass_properties(mug.body)
+    with AnyPartClient(lite_cluster["orchestrator"].address, timeout_s=120) as client:
+        result = CellRunner(robot, camera, client, CellConfig(probe=True)).run("blue mug, handle")
+    assert result.outcome == "holding", result
+    (probe,) = result.probe
+    assert not probe["refused"] and probe["turn_deg"] < 3.5
+    assert probe["mass_kg"] == pytest.approx(true_kg, rel=0.1)
