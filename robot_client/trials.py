@@ -395,32 +395,18 @@ class TrialRunner:
         rec.probe = records
         rec.first_outcome = outcomes.CANNOT_HOLD
         rec.first_try = {"chosen_rank": rec.chosen_rank, "torque_ratio": rec.torque_ratio, "probe": records[-1]}
-        m = records[-1].get("moved_share")
-        rec.regrasp = ("at the probe lift the wrist camera saw " + ("?" if m is None else f"{100 * m:.0f} %")
-                       + " of the object not rise with the hand" if prober.why == "turned" else
+        rec.regrasp = (f"at the probe lift the wrist camera saw the object turn {prober.turns[-1].turn_deg:.1f} degrees "
+                       f"in the grip (at most {cfg.turn_deg:g})" if prober.why == "turned" else
                        f"at the probe lift the wrist sensor read a torque ratio of {load.ratio:.2f} (at most "
                        f"{cfg.max_ratio:g})") + "; put down"
         rec.outcome = outcomes.CANNOT_HOLD
         if not (self.config.regrasp and self.config.protocol == "robust"):
             return
         world.settle(240)
-        frames = self.capture_views(world, rng)
-        rec.skipped += [f"re-grasp: {s}" for s in self.views_skipped]
-        if not frames:
-            rec.skipped.append("re-grasp: no observation view could be reached safely")
+        seen = self._observe_again(world, spec, rec, target, rng, top_k=min(MAX_TOP_K, 3 * self.config.top_k))
+        if seen is None:
             return
-        wm = WorldModel.from_captures([Capture(f["depth"], f["K"], f["T_base_cam"]) for f in frames],
-                                      self.config.world)
-        again = TrialRecord(spec.trial_id, spec.scene, spec.target, spec.part, outcomes.NO_GRASP, rec.perception,
-                            rec.grasp_backend)
-        frame, res, mask = self._perceive(frames, world, target, spec, again,
-                                          top_k=min(MAX_TOP_K, 3 * self.config.top_k))
-        if res is None or len(res.grasps) == 0:
-            rec.skipped.append(f"re-grasp: {again.error or 'no grasp'}")
-            return
-        pts, _ = backproject(frame["depth"], frame["K"], mask)
-        pts = transform_points(frame["T_base_cam"], pts)
-        wm.set_target(pts)
+        wm, frame, res, pts = seen
         shift = pts.mean(0) - first_points.mean(0) if len(pts) and len(first_points) else np.zeros(3)
         grasps = res.grasps.transformed(frame["T_base_cam"])
         limit = self.config.max_torque_ratio
@@ -462,6 +448,29 @@ class TrialRunner:
             return
         rec.lift_m = float(obs.lift_m[target.body])
         rec.clearance_m = float(obs.clearance_m.get(target.body, 0.0))
+
+    def _observe_again(self, world: SimWorld, spec: TrialSpec, rec: TrialRecord, target, rng: np.random.Generator,
+                       top_k: int | None = None):
+        """A re-grasp's second look: the views again, a new world model, GraspPart again (``top_k`` grasps), the
+        target's part points placed in the world model. (world model, frame, response, the part's base-frame
+        points), or None (recorded in ``rec.skipped``) when no view could be reached or no grasp came back."""
+        frames = self.capture_views(world, rng)
+        rec.skipped += [f"re-grasp: {s}" for s in self.views_skipped]
+        if not frames:
+            rec.skipped.append("re-grasp: no observation view could be reached safely")
+            return None
+        wm = WorldModel.from_captures([Capture(f["depth"], f["K"], f["T_base_cam"]) for f in frames],
+                                      self.config.world)
+        again = TrialRecord(spec.trial_id, spec.scene, spec.target, spec.part, outcomes.NO_GRASP, rec.perception,
+                            rec.grasp_backend)
+        frame, res, mask = self._perceive(frames, world, target, spec, again, top_k=top_k)
+        if res is None or len(res.grasps) == 0:
+            rec.skipped.append(f"re-grasp: {again.error or 'no grasp'}")
+            return None
+        pts, _ = backproject(frame["depth"], frame["K"], mask)
+        pts = transform_points(frame["T_base_cam"], pts)
+        wm.set_target(pts)
+        return wm, frame, res, pts
 
     def _phase_hook(self, rng: np.random.Generator, wrist: dict | None = None, prober: Prober | None = None):
         """What runs after each executed phase: the finger contacts for the 3D view, the wrist camera's depth at the
@@ -522,23 +531,11 @@ class TrialRunner:
             except RobotError as e:
                 rec.skipped.append(f"re-grasp: could not retreat: {type(e).__name__}: {e}")
             world.settle(120)
-        frames = self.capture_views(world, rng)
-        rec.skipped += [f"re-grasp: {s}" for s in self.views_skipped]
-        if not frames:
+        seen = self._observe_again(world, spec, rec, target, rng)
+        if seen is None:  # nothing to try: the hand is open, the object is not held
             rec.outcome = outcomes.NO_GRASP
-            rec.skipped.append("re-grasp: no observation view could be reached safely")
             return
-        wm = WorldModel.from_captures([Capture(f["depth"], f["K"], f["T_base_cam"]) for f in frames],
-                                      self.config.world)
-        again = TrialRecord(spec.trial_id, spec.scene, spec.target, spec.part, outcomes.NO_GRASP, rec.perception,
-                            rec.grasp_backend)
-        frame, res, mask = self._perceive(frames, world, target, spec, again)
-        if res is None or len(res.grasps) == 0:  # nothing to try: the hand is open, the object is not held
-            rec.outcome = outcomes.NO_GRASP
-            rec.skipped.append(f"re-grasp: {again.error or 'no grasp'}")
-            return
-        pts, _ = backproject(frame["depth"], frame["K"], mask)
-        wm.set_target(transform_points(frame["T_base_cam"], pts))
+        wm, frame, res, _ = seen
         grasps = res.grasps.transformed(frame["T_base_cam"])
         near = np.linalg.norm(grasps.poses[:, :3, 3] - tried.T_base_tcp[:3, 3], axis=1) < REGRASP_MIN_SHIFT_M
         if turned and tried_ratio > 0:

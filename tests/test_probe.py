@@ -6,7 +6,6 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from anypart.grasps import GraspSet, stack_poses
 from anypart.hand import GRIP_FORCE_N, LOWEST_OBJECT_FRICTION, PAD_TORSION_RADIUS_M
 from anypart.robot.probe import G_M_S2, ProbeConfig, heavy_side, measure_load, measured_ratios, toward_mass
 
@@ -107,52 +106,32 @@ def _rig_probe(head_kg: float, friction: float, camera: bool):
     """The rig grasped across its bar 8 cm from the head, planned with a 2 cm probe and executed with a Prober on
     the simulated robot (wrist sensor, and with ``camera`` the wrist camera at the world's true mount): whether
     it lifted on, the prober, and the rig's lowest point above the table at the end, m."""
-    import os
-    import tempfile
-
-    from apps.bench.hand import HEAD_M, HANDLE_M, rig_urdf
+    from apps.bench.hand import rig_scene
     from anypart.robot.executor import GraspExecutor, execute_plan
-    from anypart.robot.objects import ObjectSpec
-    from anypart.robot.panda import Q_READY, PandaKinematics
+    from anypart.robot.panda import PandaKinematics
     from anypart.robot.probe import Prober
     from anypart.robot.robot import SimRobot
-    from anypart.robot.sim import SimWorld
-    from anypart.robot.trial_specs import OBJECT_XY
 
-    with tempfile.TemporaryDirectory() as tmp:
-        path = os.path.join(tmp, "rig.urdf")
-        rig_urdf(path, head_kg, friction)
-        world = SimWorld(seed=0)
-        try:
-            rig = world.add_object(ObjectSpec("rig", ("handle", "head"), path), OBJECT_XY, 0.0)
-            world.settle(240)
-            lo, hi = world.p.getAABB(rig.body, -1, physicsClientId=world.cid)
-            c = np.array([lo[0] + 0.08 - HEAD_M[0] / 2, (lo[1] + hi[1]) / 2, lo[2] + HANDLE_M[2] / 2])
-            T = _top_down(c)
-            grasps = GraspSet(stack_poses(T[None, :3, :3], c[None]), np.array([HANDLE_M[1] + 0.01]), np.ones(1),
-                              np.array([[c, c]]))
-            world.reset_arm(Q_READY)
-            kin = PandaKinematics()
-            choice = GraspExecutor(kin, None, protocol="paper", probe_m=0.02).choose(grasps, world.q())
-            assert choice.plan is not None and "probe" in choice.plan.segments
-            robot = SimRobot(world, rng=np.random.default_rng(0))
+    with rig_scene(head_kg, friction, 0.08) as (world, rig, grasps):
+        kin = PandaKinematics()
+        choice = GraspExecutor(kin, None, protocol="paper", probe_m=0.02).choose(grasps, world.q())
+        assert choice.plan is not None and "probe" in choice.plan.segments
+        robot = SimRobot(world, rng=np.random.default_rng(0))
 
-            def wrist():
-                f = world.capture()
-                return f["depth"], f["K"], f["T_base_cam"]
+        def wrist():
+            f = world.capture()
+            return f["depth"], f["K"], f["T_base_cam"]
 
-            prober = Prober(kin, ProbeConfig(), wrist_depth=wrist if camera else None,
-                            plane=(np.array([0.0, 0.0, 1.0]), 0.0) if camera else None)
+        prober = Prober(kin, ProbeConfig(), wrist_depth=wrist if camera else None,
+                        plane=(np.array([0.0, 0.0, 1.0]), 0.0) if camera else None)
 
-            def phase(name):
-                if name == "close":
-                    prober.note_close(robot.q())
+        def phase(name):
+            if name == "close":
+                prober.note_close(robot.q())
 
-            lifted = execute_plan(robot, choice.plan, 0.5, phase, prober)
-            world.settle(120)
-            return lifted, prober, world.lowest_point(rig.body)
-        finally:
-            world.close()
+        lifted = execute_plan(robot, choice.plan, 0.5, phase, prober)
+        world.settle(120)
+        return lifted, prober, world.lowest_point(rig.body)
 
 
 @pytest.mark.slow
@@ -208,3 +187,50 @@ def test_the_summary_counts_what_the_probes_decided():
     assert s["probe"] == {"trials": 3, "probes": 5, "put_down": 3, "turned": 2, "heavy": 1, "trials_put_down": 2,
                           "then_held": 1, "then_cannot_hold": 1}
     assert "probe" not in summarise([rec(0, outcomes.SUCCESS, [])])
+
+
+@pytest.mark.slow
+def test_a_trial_put_down_at_the_probe_observes_again_and_tries_toward_the_heavy_side(cluster, monkeypatch):
+    """Through the real servers: the first probe is made to read a turn (the camera's reading replaced), so the
+    robot puts the mug down, observes again, asks for three times the grasps and executes one toward the side it
+    was told sank; both probes are recorded and the summary counts the put-down. Without --regrasp the same put-down
+    is the outcome "cannot hold"."""
+    from anypart.client import AnyPartClient
+    from anypart.robot import outcomes
+    from anypart.robot.hold import GripTurn, Motion
+    from anypart.robot.objects import load_library
+    from anypart.robot.probe import Prober
+    from anypart.robot.trial_records import summarise
+    from anypart.robot.trials import TrialConfig, TrialRunner
+    from anypart.robot.trial_specs import TrialSpec
+
+    real_call = Prober.__call__
+    told = {"n": 0}
+
+    def first_turns(self, robot, plan):
+        ok = real_call(self, robot, plan)
+        told["n"] += 1
+        if told["n"] == 1:  # the first probe of the trial: a turn, the mug's far side seen sinking along +x
+            p = self.T_probe[:3, 3]
+            self.turns[-1] = GripTurn(8.0, 0.5, 0.02, 500)
+            self.motions[-1] = Motion(0.6, 0.3, 1000, p + np.array([0.08, 0.0, -0.02]), 300, None, 0)
+            self.refused, self.why = True, "turned"
+            return False
+        return ok
+
+    monkeypatch.setattr(Prober, "__call__", first_turns)
+    lib = load_library()
+    spec = TrialSpec("t", "single", [("blue mug", 0.5, 0.0, float(np.radians(30)), 0)], "blue mug", "handle", 0)
+    with AnyPartClient(cluster["orchestrator"].address) as c:
+        rec = TrialRunner(c, lib, "gt", "antipodal", config=TrialConfig(regrasp=True, probe=ProbeConfig(),
+                                                                        feasibility=False, view3d="none")).run(spec)
+        assert rec.first_outcome == outcomes.CANNOT_HOLD and "put down" in rec.regrasp, (rec.regrasp, rec.skipped)
+        assert rec.probe[0]["refused"] and rec.probe[0]["why"] == "turned"
+        assert rec.outcome in outcomes.CATEGORIES and rec.first_try["probe"]["why"] == "turned"
+        # a grasp toward +x was found and executed, probed again, and lifted
+        assert len(rec.probe) == 2 and not rec.probe[1]["refused"] and "8.0 degrees" in rec.regrasp
+        assert summarise([vars(rec)])["probe"]["trials_put_down"] == 1
+        told["n"] = 0
+        once = TrialRunner(c, lib, "gt", "antipodal", config=TrialConfig(probe=ProbeConfig(), feasibility=False,
+                                                                         view3d="none")).run(spec)
+    assert once.outcome == outcomes.CANNOT_HOLD and once.lift_m < 0.03 and len(once.probe) == 1

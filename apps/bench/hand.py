@@ -12,6 +12,7 @@ pads, each pressing with half the grip force) at the held torque, the figure
 """
 from __future__ import annotations
 
+import contextlib
 import os
 import tempfile
 import time
@@ -46,16 +47,15 @@ def rig_urdf(path: str, head_kg: float, friction: float, handle_m=HANDLE_M, head
                 + '<joint name="head_joint" type="fixed"><parent link="handle"/><child link="head"/></joint></robot>')
 
 
-def hold_trial(head_kg: float, friction: float, lever_m: float, hold_s: float = 2.0, on_phase=None) -> str:
-    """One lift of the rig, grasped across the bar ``lever_m`` from the head's centre of mass: the outcome.
-    ``on_phase(name, world)`` is called after each executed phase (see ``execute_and_judge``)."""
+@contextlib.contextmanager
+def rig_scene(head_kg: float, friction: float, lever_m: float):
+    """The rig resting on the simulated table with the arm at Q_READY, and its grasp: a top-down grasp across the
+    bar ``lever_m`` from the head's centre of mass (a GraspSet of one). Yields (world, target, grasps); the world
+    is closed after."""
     from anypart.grasps import GraspSet, stack_poses
-    from anypart.robot import outcomes
-    from anypart.robot.executor import GraspExecutor
     from anypart.robot.objects import ObjectSpec
-    from anypart.robot.panda import Q_READY, PandaKinematics
+    from anypart.robot.panda import Q_READY
     from anypart.robot.sim import SimWorld
-    from anypart.robot.trial_judge import execute_and_judge
     from anypart.robot.trial_specs import OBJECT_XY
 
     with tempfile.TemporaryDirectory() as tmp:
@@ -75,17 +75,29 @@ def hold_trial(head_kg: float, friction: float, lever_m: float, hold_s: float = 
             grasps = GraspSet(stack_poses(R[None], c[None]), np.array([w + 0.01]), np.ones(1),
                               np.array([[c - y * w / 2, c + y * w / 2]]))
             world.reset_arm(Q_READY)
-            choice = GraspExecutor(PandaKinematics(), None, protocol="paper").choose(grasps, world.q())
-            if choice.plan is None:
-                return outcomes.KINEMATICS
-            frame = world.capture()
-            frame["T_base_cam_true"] = frame["T_base_cam"]
-            obs = outcomes.Observation(produced=True, feasible=True, target_body=target.body,
-                                       target_links=target.part_links("handle"))
-            return execute_and_judge(world, choice.plan, {"rig": target}, target, "handle", frame, obs, hold_s,
-                                     on_phase)
+            yield world, target, grasps
         finally:
             world.close()
+
+
+def hold_trial(head_kg: float, friction: float, lever_m: float, hold_s: float = 2.0, on_phase=None) -> str:
+    """One lift of the rig, grasped across the bar ``lever_m`` from the head's centre of mass: the outcome.
+    ``on_phase(name, world)`` is called after each executed phase (see ``execute_and_judge``)."""
+    from anypart.robot import outcomes
+    from anypart.robot.executor import GraspExecutor
+    from anypart.robot.panda import PandaKinematics
+    from anypart.robot.trial_judge import execute_and_judge
+
+    with rig_scene(head_kg, friction, lever_m) as (world, target, grasps):
+        choice = GraspExecutor(PandaKinematics(), None, protocol="paper").choose(grasps, world.q())
+        if choice.plan is None:
+            return outcomes.KINEMATICS
+        frame = world.capture()
+        frame["T_base_cam_true"] = frame["T_base_cam"]
+        obs = outcomes.Observation(produced=True, feasible=True, target_body=target.body,
+                                   target_links=target.part_links("handle"))
+        return execute_and_judge(world, choice.plan, {"rig": target}, target, "handle", frame, obs, hold_s,
+                                 on_phase)
 
 
 def capacity(friction: float, lever_m: float = 0.08, torques_nm=tuple(np.round(np.arange(0.1, 0.601, 0.025), 3))) -> dict:
