@@ -85,6 +85,17 @@ def test_franky_refuses_a_trajectory_from_elsewhere(fake_franky):
     assert not [c for c in fake_franky if c[0] == "move"]
 
 
+def test_franky_reads_the_cells_wrist_sensor_or_says_it_has_none(fake_franky):
+    """The wrench comes from the cell's own sensor callable, validated; without one the robot has no reading (the
+    probe then decides by its camera alone), never libfranka's joint-torque estimate."""
+    assert make_robot(FrankyRobotConfig(host="192.0.2.1")).wrench() is None
+    robot = make_robot(FrankyRobotConfig(host="192.0.2.1", wrench=lambda: [0.1, 0.0, -2.5, 0.01, 0.12, 0.0]))
+    np.testing.assert_allclose(robot.wrench(), [0.1, 0.0, -2.5, 0.01, 0.12, 0.0])
+    broken = make_robot(FrankyRobotConfig(host="192.0.2.1", wrench=lambda: [0.0, np.nan]))
+    with pytest.raises(RuntimeError, match="6 finite"):
+        broken.wrench()
+
+
 def test_make_robot_by_name(fake_franky):
     with pytest.raises(ValueError, match="unknown robot type"):
         make_robot(SimRobotConfig(type="ur5"))
