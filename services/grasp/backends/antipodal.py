@@ -50,11 +50,6 @@ WEDGE_LOOK_M = 0.012  # how far past the fingertips to look for the part widenin
 WEDGE_MARGIN_M = 0.003  # ... by more than this beyond the contacts, metres
 COM_SEEDS = 8  # seeds on the part points nearest the object's estimated centre of mass
 HOLD_WEIGHT = 0.6  # share of the score scaled by the gravity-wrench term (a heavy part is held near the mass)
-# the ranking's gravity-wrench term weighs the object at this many times its estimated mass: the p90 of true over
-# estimated mass on development seed 0's trained types (docs/results/hand/mass_estimate_seed0_trained.json), so a
-# thin steel part, whose estimate is several times light, is still held near its mass. The torque ratio on the wire
-# (the executor's decline) stays at the estimate itself
-RANK_MASS_FACTOR = 3.565
 EDGE_BAND_M = 0.004  # the outline's two sample bands lie beyond +-this across the finger width, metres
 WALL_MIN_SIN = 0.5  # surfaces steeper than 30 degrees get the approach down along them
 EDGE_MIN_COS = 0.8  # outline normal within 37 degrees of the closing axis (the 0.6 friction cone + 6 deg for voxels)
@@ -276,8 +271,7 @@ class AntipodalBackend(GraspBackend):
         with ieee_denormals():  # scipy KD-trees (see ieee_denormals)
             foreign = self._foreign_share(scene, P, R, centers, width)
             obj = obj if obj is not None else estimate_object(scene, P, self.grip)
-        heavy = ObjectEstimate(obj.com_m, obj.mass_kg * RANK_MASS_FACTOR, obj.n_points)
-        hold = gravity_hold(heavy, R, centers, scene.up, self.grip)
+        hold = gravity_hold(obj, R, centers, scene.up, self.grip)
         score = (0.35 * quality + 0.25 * support + 0.2 * view + 0.2 * pads) * (1.0 - foreign) * \
             (1.0 - HOLD_WEIGHT + HOLD_WEIGHT * hold)
         # the support plane analytically first (exact for the box model, and right where the table is
