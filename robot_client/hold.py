@@ -133,6 +133,8 @@ class GripTurn:
     tilt_deg: float  # rotation about the two axes across it (the pads' pressure resists: it settles), degrees
     shift_m: float  # translation, m
     points: int  # surface points fitted
+    inliers: float = 1.0  # share of them matched within the final trimming distance
+    residual_m: float = 0.0  # their median distance to the other frame's surface after the fit, m
 
 
 def _object_points(depth, K: Intrinsics, T_base_cam, plane_normal, plane_offset_m, held_at_m, config: HoldCheckConfig,
@@ -156,12 +158,14 @@ def _object_points(depth, K: Intrinsics, T_base_cam, plane_normal, plane_offset_
 def grip_turn(depth_closed, depth_after, K: Intrinsics, T_base_cam_closed, T_base_cam_after, plane_normal,
               plane_offset_m: float, tcp_closed: np.ndarray, tcp_after: np.ndarray,
               config: HoldCheckConfig = HoldCheckConfig(), near_m: float = 0.03, edge_m: float = 0.01,
-              max_points: int = 3000, iterations: int = 20) -> GripTurn | None:
+              max_points: int = 3000, iterations: int = 20, min_inliers: float = 0.5) -> GripTurn | None:
     """The object's motion in the hand between the frame at the close and one after a lift: the wrist camera moves
     with the hand, so an object held firmly keeps its camera-frame surface. Its surface (the above-plane pixels
     joined to the TCP, :func:`object_motion`'s) in both frames is aligned by ICP (point to point, trimmed at three
     times the median residual), and the rotation split into the part about the closing axis (``tcp_closed``'s y,
-    base frame) and the rest. None when either frame shows fewer than ``config.min_pixels`` points."""
+    base frame) and the rest. None (the camera cannot tell) when either frame shows fewer than ``config.min_pixels``
+    points or fewer than ``min_inliers`` of them lie within 3 mm of the other frame's surface after the fit (the two
+    frames did not see the same rigid surface: one rigid motion explains neither)."""
     from scipy.spatial import cKDTree
 
     a = _object_points(depth_closed, K, T_base_cam_closed, plane_normal, plane_offset_m, tcp_closed[:3, 3], config,
@@ -187,6 +191,10 @@ def grip_turn(depth_closed, depth_after, K: Intrinsics, T_base_cam_closed, T_bas
         D = np.diag([1.0, 1.0, np.sign(np.linalg.det(Vt.T @ U.T))])
         dR = Vt.T @ D @ U.T
         R, t = dR @ R, dR @ (t - pc) + qc
+    d, _ = tree.query(a @ R.T + t, k=1)
+    inliers, residual = float(np.mean(d <= 0.003)), float(np.median(d))
+    if inliers < min_inliers:  # the surfaces do not match under one rigid motion: the camera cannot tell
+        return None
     # the rotation vector, and its component about the closing axis in the camera frame
     angle = float(np.arccos(np.clip((np.trace(R) - 1) / 2, -1.0, 1.0)))
     if angle < 1e-9:
@@ -196,4 +204,5 @@ def grip_turn(depth_closed, depth_after, K: Intrinsics, T_base_cam_closed, T_bas
     y_cam = np.asarray(T_base_cam_closed, float)[:3, :3].T @ np.asarray(tcp_closed, float)[:3, 1]
     turn = float(rvec @ y_cam)
     tilt = float(np.linalg.norm(rvec - turn * y_cam))
-    return GripTurn(float(np.degrees(abs(turn))), float(np.degrees(tilt)), float(np.linalg.norm(t)), len(a))
+    return GripTurn(float(np.degrees(abs(turn))), float(np.degrees(tilt)), float(np.linalg.norm(t)), len(a), inliers,
+                    residual)

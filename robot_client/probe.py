@@ -1,30 +1,32 @@
-"""Weigh before lifting: a short probe lift read by the wrist force-torque sensor, decided by the robot alone.
+"""Weigh and watch before lifting: a short probe lift, decided by the robot from its own wrist sensors.
 
-The cluster's torque ratio comes from the object's mass and centre of mass estimated from what the camera saw;
-a thin steel part or a hollow vessel puts either off by several times (``anypart.grasp.quality``). So after the
-fingers close the robot lifts ``lift_m`` (2 cm), waits ``dwell_s`` and reads the load its wrist sensor carries
-(tared with the hand empty): the object's weight W gives its mass, the moment about the TCP the horizontal offset
-of its centre of mass from the TCP (a vertical force's moment sees no vertical offset, and neither does the
-torque about any closing axis). The torque about the closing axis over what the pads hold
-(:class:`anypart.grasp.quality.GripModel`, fitted by `anypart bench hand`) is the **measured** torque ratio:
+The cluster's torque ratio comes from the object's mass and centre of mass estimated from what the camera saw; a
+thin steel part or a hollow vessel puts either off by several times (``anypart.grasp.quality``), and the object
+then turns in the grip and hangs or drops. So after the fingers close the robot lifts ``lift_m`` (2 cm), waits
+``dwell_s`` and reads two sensors:
 
 - The wrist camera, compared with its frame at the close: an object held firmly rose with the camera, so its
   surface kept its place in the camera frame. The surface joined to the grasp is aligned between the two frames
   (:func:`anypart.robot.hold.grip_turn`); a rotation about the closing axis of more than ``turn_deg`` is an object
   turning in the grip (or pivoting on its far end, still on the table). A tilt across that axis (a vessel held by
   its rim leans a few degrees and stays) does not count.
-- The measured torque ratio above ``max_ratio``: a load the pads are not expected to hold through the lift.
+- The wrist force-torque sensor (tared with the hand empty; optional): the weight W gives the mass, the moment about
+  the TCP the horizontal offset of the centre of mass from it (a vertical force's moment sees no vertical offset,
+  and neither does the torque about any closing axis). The torque about the closing axis over what the pads hold
+  (``capacity_nm``, as the cluster's :class:`anypart.grasp.quality.GripModel`) is the **measured** torque ratio; above
+  ``max_ratio`` the load is not expected to hold through the lift.
 
 Either way the robot lowers the object the 2 cm it lifted it, opens, backs off (``execute_plan``) and chooses
 again. After a measured ratio, with the measured mass and centre of mass (:func:`measured_ratios`). After a turn the
 reading says little (the table carries part of the object, and which part changes the moment's sign), but what the
-wrist camera saw sink (and rise on the other side) is the heavy side (:func:`heavy_side`, :func:`toward_mass`): the next grasp is taken that side, nearer the
-mass. No grasp left: "cannot hold", without a drop from lift height.
+wrist camera saw sink (and rise on the other side) is the heavy side (:func:`heavy_side`, :func:`toward_mass`): the
+next grasp is taken that side, the farthest that way first (the part allowing). No grasp left: "cannot hold",
+without a drop from lift height.
 
-The thresholds were set on development trials only (trained types, seed 0): objects the lift held turned at most
-2.3 degrees about the closing axis at the probe (vessels tilted up to 15 degrees across it), those that slipped at
-the full lift 4.4-19 degrees; the masses measured of those held firmly were within 3 % of the truth
-(docs/benchmarks.md, "Weighing at a probe lift").
+The thresholds were set on development trials only (trained types, seed 0): the lifts that held turned 0.1-3.0
+degrees about the closing axis at the probe (vessels tilted up to 15 degrees across it), apart from objects that
+turned 4.4-17 degrees and still hung 10 cm clear; the slips turned 3.3-13.3 degrees; the masses measured of objects
+held firmly were within 3 % of the truth (docs/benchmarks.md, "Weighing at a probe lift").
 """
 from __future__ import annotations
 
@@ -33,6 +35,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from anypart.hand import GRIP_FORCE_N, LOWEST_OBJECT_FRICTION, PAD_TORSION_RADIUS_M
+from anypart.robot.hold import HoldCheckConfig, grip_turn, object_motion
 
 G_M_S2 = 9.81
 
@@ -47,8 +50,10 @@ class ProbeConfig:
     # the object turned about the closing axis by more than this in the wrist camera (its surface's rigid motion in
     # the hand, anypart.robot.hold.grip_turn), degrees; a tilt across that axis settles and does not count
     turn_deg: float = 3.5
-    camera_changed_m: float = 0.005  # ... a pixel whose depth changed more than this, m (the probe lifts 20 mm)
-    camera_above_m: float = 0.005  # ... of the pixels this far above the support plane joined to the grasp, m
+    # the heavy side: the object's pixels whose depth grew (it sank) or shrank (it rose) by more than this, m (the
+    # probe lifts 20 mm)
+    camera_changed_m: float = 0.005
+    camera_above_m: float = 0.005  # the object's pixels: this far above the support plane, joined to the grasp, m
     # after a turn, the next grasp lies at least this much nearer the heavy side, m; those are tried farthest first
     regrasp_shift_m: float = 0.01
     min_weight_n: float = 0.2  # a lighter load weighs too little to place its centre of mass (ratio: 0)
@@ -59,8 +64,10 @@ class ProbeConfig:
     def validate(self) -> "ProbeConfig":
         if not 0.0 < self.lift_m <= 0.05:
             raise ValueError(f"lift_m must be in (0, 0.05] m, got {self.lift_m!r}")
-        if not (self.dwell_s >= 0 and self.max_ratio > 0 and self.min_weight_n > 0 and self.capacity_nm > 0):
-            raise ValueError("dwell_s >= 0; max_ratio, min_weight_n and capacity_nm > 0")
+        if not (self.dwell_s >= 0 and self.regrasp_shift_m >= 0 and min(self.max_ratio, self.turn_deg, self.min_weight_n,
+                                                                       self.capacity_nm, self.camera_changed_m) > 0):
+            raise ValueError("dwell_s, regrasp_shift_m >= 0; max_ratio, turn_deg, min_weight_n, capacity_nm and "
+                             "camera_changed_m > 0")
         return self
 
 
@@ -178,31 +185,26 @@ class Prober:
         self._tcp_close = self.kin.fk(q)
 
     def __call__(self, robot, plan) -> bool:
-        from anypart.robot.hold import HoldCheckConfig, object_motion
-
         cfg = self.config
         robot.hold(cfg.dwell_s)
         self.T_probe = self.kin.fk(robot.q())
         self.T_probes.append(self.T_probe)
-        motion = None
+        motion = turn = None
         if self._close is not None and self.plane is not None:
-            from anypart.robot.hold import grip_turn
-
-            (d0, K, T0), (d1, _, T1) = self._close, self.wrist_depth()
-            self.turns.append(grip_turn(d0, d1, K, T0, T1, self.plane[0], self.plane[1], self._tcp_close, self.T_probe,
-                                        HoldCheckConfig(above_plane_m=cfg.camera_above_m)))
-            (d0, K, T0), (d1, _, _) = self._close, self.wrist_depth()
-            held_at = self._tcp_close[:3, 3] if self._tcp_close is not None else None
-            motion = object_motion(d0, d1, K, T0, self.plane[0], self.plane[1],
+            (d0, K, T0), (d1, _, T1) = self._close, self.wrist_depth()  # one capture at the probe serves both
+            normal, offset = self.plane
+            turn = grip_turn(d0, d1, K, T0, T1, normal, offset, self._tcp_close, self.T_probe,
+                             HoldCheckConfig(above_plane_m=cfg.camera_above_m))
+            motion = object_motion(d0, d1, K, T0, normal, offset,
                                    HoldCheckConfig(changed_m=cfg.camera_changed_m, fell_m=cfg.camera_changed_m,
                                                    above_plane_m=cfg.camera_above_m),
-                                   held_at_m=held_at)
+                                   held_at_m=self._tcp_close[:3, 3])
+            self.turns.append(turn)
         self.motions.append(motion)
         w = robot.wrench()
         load = measure_load(w, self.T_probe, cfg) if w is not None else None
         if load is not None:
             self.loads.append(load)
-        turn = self.turns[-1] if self.turns else None
         turned = turn is not None and turn.turn_deg > cfg.turn_deg
         heavy = load is not None and load.ratio > cfg.max_ratio
         self.refused = turned or heavy
@@ -221,7 +223,8 @@ class Prober:
                         "moved_share": None if motion is None else round(motion.moved, 4),
                         **({} if k >= len(self.turns) or self.turns[k] is None else
                            {"turn_deg": round(self.turns[k].turn_deg, 2), "tilt_deg": round(self.turns[k].tilt_deg, 2),
-                            "shift_mm": round(1000 * self.turns[k].shift_m, 1)}),
+                            "shift_mm": round(1000 * self.turns[k].shift_m, 1),
+                            "fit_inliers": round(self.turns[k].inliers, 3)}),
                         "heavy_side": None if heavy is None else [round(float(v), 3) for v in heavy / np.linalg.norm(heavy)],
                         "refused": last and self.refused, "why": self.why if last else ""})
         return out
