@@ -34,7 +34,7 @@ from anypart.robot.errors import RobotError
 from anypart.robot.executor import MAX_TORQUE_RATIO, PROTOCOLS, GraspExecutor
 from anypart.robot.objects import ObjectSpec
 from anypart.robot.panda import Q_READY, PandaKinematics
-from anypart.robot.probe import ProbeConfig, Prober, measured_ratios
+from anypart.robot.probe import ProbeConfig, Prober, heavy_side, measured_ratios, toward_mass
 from anypart.robot.robot import SimRobot
 from anypart.robot.sim import SimWorld
 from anypart.robot.world_model import Capture, PandaBody, WorldModel, WorldModelChecker, WorldModelConfig
@@ -100,8 +100,8 @@ class TrialConfig:
     # the judge's feasibility check of each request before the robot acts (anypart.robot.feasibility: could any
     # parallel-jaw grasp meet it at all, from the simulator's truth); recorded beside the outcome, never read by it
     feasibility: bool = True
-    # robust protocol: lift the probe's 2 cm first, weigh the load with the wrist sensor and put it down when the
-    # pads would not hold its torque, then choose again with the measured mass (anypart.robot.probe); None: no probe
+    # lift 2 cm first and put the object down when the wrist camera sees it turn in the grip or the wrist sensor
+    # weighs more torque than the pads hold; with regrasp, choose again (anypart.robot.probe); None: no probe
     probe: ProbeConfig | None = None
 
     def validate(self) -> "TrialConfig":
@@ -387,8 +387,6 @@ class TrialRunner:
         farthest first (``heavy_side``, ``toward_mass``; where it cannot tell the side, those whose estimated ratio
         is below the probed one's). The best feasible one is executed, probed
         again; refused again, or none left: "cannot hold"."""
-        from anypart.robot.probe import heavy_side, toward_mass
-
         cfg = self.config.probe
         records = prober.records()
         load = prober.loads[-1] if prober.loads else None
@@ -438,12 +436,16 @@ class TrialRunner:
         rec.torque_ratio = round(float(grasps.torque_ratio[choice.plan.index]), 4)
         choice.plan.index = rec.chosen_rank
         self._seen.update(frame=frame, res=res, plan=choice.plan)
+        self._second_try(world, spec, rec, placed, target, frame, obs, choice.plan, wm, rng)
+
+    def _second_try(self, world: SimWorld, spec: TrialSpec, rec: TrialRecord, placed: dict, target, frame: dict,
+                    obs: outcomes.Observation, plan, wm: WorldModel, rng: np.random.Generator) -> None:
+        """A re-grasp's execution, judged: probed again where the config probes (refused again: "cannot hold")."""
         second = self._prober(world, wm, rng)
-        rec.outcome = execute_and_judge(world, choice.plan, placed, target, spec.part, frame, obs,
-                                        self.config.hold_s, self._phase_hook(rng, None, second), second,
-                                        SimRobot(world, rng=rng))
-        rec.probe += second.records()
-        if second.refused:
+        rec.outcome = execute_and_judge(world, plan, placed, target, spec.part, frame, obs, self.config.hold_s,
+                                        self._phase_hook(rng, None, second), second, SimRobot(world, rng=rng))
+        rec.probe += second.records() if second is not None else []
+        if second is not None and second.refused:
             rec.outcome = outcomes.CANNOT_HOLD
             return
         rec.lift_m = float(obs.lift_m[target.body])
@@ -561,16 +563,7 @@ class TrialRunner:
         rec.torque_ratio = round(float(grasps.torque_ratio[choice.plan.index]), 4)
         choice.plan.index = rec.chosen_rank
         self._seen.update(frame=frame, res=res, plan=choice.plan)  # the 3D view shows the try that was judged last
-        second = self._prober(world, wm, rng)
-        rec.outcome = execute_and_judge(world, choice.plan, placed, target, spec.part, frame, obs,
-                                        self.config.hold_s, self._phase_hook(rng, None, second), second,
-                                        SimRobot(world, rng=rng))
-        rec.probe += second.records() if second is not None else []
-        if second is not None and second.refused:
-            rec.outcome = outcomes.CANNOT_HOLD
-            return
-        rec.lift_m = float(obs.lift_m[target.body])
-        rec.clearance_m = float(obs.clearance_m.get(target.body, 0.0))
+        self._second_try(world, spec, rec, placed, target, frame, obs, choice.plan, wm, rng)
 
     def _save_images(self, spec: TrialSpec, frame, res) -> dict:
         import cv2

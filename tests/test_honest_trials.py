@@ -45,7 +45,8 @@ WORLD_CALLS_ALLOWED = {
     "finger_contact_points": "the 3D view of a trial (written after the decision, never read by it)",
 }
 DECIDING = ("_run", "_regrasp", "_phase_hook", "_wrist_depth", "_hold_verdict", "capture_views", "_move_to_view",
-            "_perceive", "_executor", "_prober", "_probe_refused", "_observe_again")
+            "_perceive", "_executor", "_prober", "_probe_refused", "_observe_again",
+            "_second_try")
 
 
 def test_the_trial_runner_decides_only_from_what_a_robot_has():
