@@ -2,8 +2,8 @@
 
 Pre-grasp 10 cm back along the approach, approach, close, lift 15 cm (success is judged at 10 cm of
 clearance above the table, ``outcomes.LIFT_SUCCESS_M``), hold. With ``probe_m`` the lift is planned in two
-checked segments, a probe of ``probe_m`` and the rest, and :func:`execute_plan` asks a probe (the wrist sensor's
-reading, :mod:`anypart.robot.probe`) between them whether to go on; if not, the object is put down and the hand
+checked segments, a probe of ``probe_m`` and the rest, and :func:`execute_plan` asks a probe (the wrist camera
+and force-torque sensor, :mod:`anypart.robot.probe`) between them whether to go on; if not, the object is put down and the hand
 backs off along its checked approach. Two protocols:
 
 - ``paper``: the top-ranked grasp only (both finger symmetries, which are the same grasp); if it fails

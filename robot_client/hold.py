@@ -63,27 +63,19 @@ def object_motion(depth_closed: np.ndarray, depth_after: np.ndarray, K: Intrinsi
     d1 = np.asarray(depth_after, np.float32)
     if d0.shape != d1.shape:
         raise ValueError(f"frames differ in size: {d0.shape} and {d1.shape}")
-    valid = (d0 > 0) & (d0 <= config.within_m)
-    if int(valid.sum()) < config.min_pixels:
+    surface = _surface(d0, K, T_base_cam, plane_normal, plane_offset_m, config, held_at_m, near_m, edge_m)
+    if surface is None:
         return None
-    pts, _ = backproject(d0, K, valid)
-    pb = transform_points(T_base_cam, pts)
-    above = pb @ np.asarray(plane_normal, float) + plane_offset_m > config.above_plane_m
-    obj = np.zeros_like(valid)
-    obj[valid] = above
-    if held_at_m is not None and obj.any():
-        obj &= _joined_to(d0, obj, valid, pb, np.asarray(held_at_m, float), near_m, edge_m)
+    obj, valid, _, pb = surface
     n = int(obj.sum())
     if n < config.min_pixels:
         return None
     moved = obj & ((d1 <= 0) | (np.abs(d1 - d0) > config.changed_m))
     fell = obj & (d1 > d0 + config.fell_m)
     rose = obj & (d1 > 0) & (d1 < d0 - config.changed_m)
-    index = np.full(d0.shape, -1, dtype=np.int64)
-    index[valid] = np.arange(len(pb))
 
     def centroid(m):
-        return pb[index[m]].mean(axis=0) if m.any() else None
+        return pb[m[valid]].mean(axis=0) if m.any() else None
 
     return Motion(float(moved.sum()) / n, float(fell.sum()) / n, n, centroid(fell), int(fell.sum()), centroid(rose),
                   int(rose.sum()))
@@ -137,22 +129,32 @@ class GripTurn:
     residual_m: float = 0.0  # their median distance to the other frame's surface after the fit, m
 
 
+def _surface(depth: np.ndarray, K: Intrinsics, T_base_cam, plane_normal, plane_offset_m: float,
+             config: HoldCheckConfig, held_at_m=None, near_m: float = 0.03, edge_m: float = 0.01):
+    """What a wrist frame shows of the object: (mask of its pixels, mask of the valid pixels, their camera-frame and
+    base-frame points, one per valid pixel), the object being the pixels above the plane within ``within_m`` (with
+    ``held_at_m``, those joined to it: :func:`_joined_to`); None when fewer than ``config.min_pixels`` are valid."""
+    d = np.asarray(depth, np.float32)
+    valid = (d > 0) & (d <= config.within_m)
+    if int(valid.sum()) < config.min_pixels:
+        return None
+    pts, _ = backproject(d, K, valid)
+    pb = transform_points(T_base_cam, pts)
+    obj = np.zeros_like(valid)
+    obj[valid] = pb @ np.asarray(plane_normal, float) + plane_offset_m > config.above_plane_m
+    if held_at_m is not None and obj.any():
+        obj &= _joined_to(d, obj, valid, pb, np.asarray(held_at_m, float), near_m, edge_m)
+    return obj, valid, pts, pb
+
+
 def _object_points(depth, K: Intrinsics, T_base_cam, plane_normal, plane_offset_m, held_at_m, config: HoldCheckConfig,
                    near_m: float, edge_m: float) -> np.ndarray:
     """The camera-frame points of the above-plane surface joined to ``held_at_m`` (base frame)."""
-    d = np.asarray(depth, np.float32)
-    valid = (d > 0) & (d <= config.within_m)
-    if not valid.any():
+    surface = _surface(depth, K, T_base_cam, plane_normal, plane_offset_m, config, held_at_m, near_m, edge_m)
+    if surface is None:
         return np.zeros((0, 3))
-    pts, _ = backproject(d, K, valid)
-    pb = transform_points(T_base_cam, pts)
-    above = pb @ np.asarray(plane_normal, float) + plane_offset_m > config.above_plane_m
-    obj = np.zeros_like(valid)
-    obj[valid] = above
-    obj &= _joined_to(d, obj, valid, pb, np.asarray(held_at_m, float), near_m, edge_m)
-    index = np.full(d.shape, -1, dtype=np.int64)
-    index[valid] = np.arange(len(pts))
-    return pts[index[obj & valid]]
+    obj, valid, pts, _ = surface
+    return pts[obj[valid]]
 
 
 def grip_turn(depth_closed, depth_after, K: Intrinsics, T_base_cam_closed, T_base_cam_after, plane_normal,
