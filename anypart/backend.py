@@ -110,3 +110,16 @@ class Registry:
         opts = {**e.options, **{k: v for k, v in kwargs.items() if v is not None}}
         opts.setdefault("model_id", e.model_id or None)
         return cls(name=name, **opts)
+
+
+def register_own(registry: Registry, regions: str, synthetic: str) -> None:
+    """The three backends this project trains or mocks, the same in every model service (``registry.stage``:
+    "detector" or "segmenter"): ``lite`` (the dense RGB-D network), ``lite-regions`` (class-agnostic regions
+    scored by a text-conditioned head) and ``synthetic`` (the mock of :mod:`anypart.synthetic` scenes).
+    ``regions`` and ``synthetic`` are those backends' one-line summaries in this service; the classes are ``Lite<Stage>``,
+    ``LiteRegions<Stage>`` and ``Synthetic<Stage>`` in ``anypart.<stage>.backends``."""
+    pkg, cls = f"anypart.{registry.stage}.backends", registry.stage.capitalize()
+    registry.register("lite", f"{pkg}.lite:Lite{cls}", "anypart/lite",
+                      "our RGB-D model trained on this project's simulator (weights in the package)")
+    registry.register("lite-regions", f"{pkg}.lite_regions:LiteRegions{cls}", "anypart/lite-regions", regions)
+    registry.register("synthetic", f"{pkg}.synthetic:Synthetic{cls}", "anypart/synthetic", synthetic, mock=True)

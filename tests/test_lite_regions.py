@@ -307,6 +307,26 @@ def test_colour_words_match_the_proposal_of_that_colour():
     assert f[red, c + 3] > 0.5 and f[1 - red, c + 3] < 0.01 and f[red, c + 5] > 0.9
 
 
+def test_the_colour_check_reads_hue_not_lightness():
+    """Shading darkens a colour without turning it: a yellow at a third of its brightness is still yellow (its
+    nearest name is olive), a white in shade still white (one family with grey and silver); another hue is not."""
+    from anypart.lite import proposals as P
+
+    def lab(rgb, scale=1.0):
+        return P._lab(np.clip(np.array([rgb] * 10, np.float32) * scale, 0, 255).astype(np.uint8))
+
+    yellow, white, blue = P.COLOUR_RGB["yellow"], P.COLOUR_RGB["white"], P.COLOUR_RGB["blue"]
+    dark_yellow = lab(yellow, 0.45)
+    assert P.nearest_colour_share(dark_yellow, ["yellow"]) == 0.0  # the name table alone says "olive"
+    assert P.colour_match(dark_yellow, ["yellow"]) == 1.0 and P.colour_match(dark_yellow, ["green"]) == 0.0
+    assert P.colour_match(lab(white, 0.6), ["white"]) == 1.0 == P.colour_match(lab(white, 0.6), ["grey"])
+    assert P.colour_match(lab(white, 0.6), ["black"]) == 0.0 and P.colour_match(lab(white, 0.05), ["black"]) == 1.0
+    assert P.colour_match(lab(blue), ["red", "yellow"]) == 0.0 and P.colour_match(lab(blue), ["red", "blue"]) == 1.0
+    half = np.concatenate([lab(blue), lab(P.COLOUR_RGB["red"])])  # a two-tone object: the word names half of it
+    assert P.colour_match(half, ["red"]) == 0.5 and P.colour_match(half, []) == 1.0
+    assert P.colour_match(np.zeros((0, 3)), ["red"]) == 0.0
+
+
 def test_the_region_detector_gates_on_its_calibrated_score_and_needs_depth_for_proposals():
     from anypart.detector.registry import DETECTOR_BACKENDS
 
@@ -332,8 +352,10 @@ def test_the_region_detector_gates_on_its_calibrated_score_and_needs_depth_for_p
             return p
 
     det.dense = Dense()
-    (dense_box,) = det.detect(rgb, ["red mug"])  # without depth: the dense network's box alone
+    (dense_box,) = det.detect(rgb, ["blue mug"])  # without depth: the dense network's box alone
     assert dense_box.box[0] == pytest.approx(410, abs=15) and 0.5 < dense_box.score <= 0.9  # not a guess
+    (red_on_blue,) = det.detect(rgb, ["red mug"])  # the same blob for a red prompt: its pixels are blue
+    assert red_on_blue.box == dense_box.box and red_on_blue.score < 0.05
     det.model = Stub(0.6)
     (box,) = det.detect(rgb, ["red mug"], d)  # the blue block stays below the gate
     assert box.score == pytest.approx(0.9) and box.box[0] == pytest.approx(100, abs=5)
@@ -405,6 +427,30 @@ def test_the_detector_returns_the_object_the_prompt_names_and_not_found_for_an_a
     for absent in ("yellow screwdriver", "red mug"):  # an absent type; the right type in a wrong colour
         got = detect(d, f["rgb"], [absent], 0.0, 0, f["depth"])
         assert got and max(g.score for g in got) < 0.05, (absent, [g.score for g in got])
+
+
+@pytest.mark.slow
+def test_the_shipped_detector_refuses_a_prompt_in_a_colour_its_object_is_not(two_object_frame):
+    """The dense network's map names the mug for "red mug" as for "blue mug"; the pixels do not: with the colour
+    check the red prompt is NOT_FOUND (its best score said), without it (``colour_min_share=0``) an object in
+    view is returned for it."""
+    from anypart.bench.vision import box_iou
+    from anypart.detector.registry import DETECTOR_BACKENDS
+    from anypart.detector.stage import detect
+
+    f = two_object_frame
+    d = DETECTOR_BACKENDS.create("lite")
+    d.load()
+    for prompt, right in (("blue mug", "mug"), ("green spatula", "spatula")):
+        top = detect(d, f["rgb"], [prompt], 0.05, 0, f["depth"])
+        assert top and box_iou(top[0].box, f["boxes"][right]) > 0.5, prompt
+    for wrong in ("red mug", "yellow mug", "purple spatula"):
+        got = detect(d, f["rgb"], [wrong], 0.0, 0, f["depth"])
+        assert not got or max(g.score for g in got) < 0.05, (wrong, [g.score for g in got])
+    off = DETECTOR_BACKENDS.create("lite", colour_min_share=0)
+    off.load()
+    top = detect(off, f["rgb"], ["red mug"], 0.05, 0, f["depth"])
+    assert top and max(box_iou(top[0].box, b) for b in f["boxes"].values()) > 0.5  # the map alone accepts it
 
 
 def test_the_gate_curve_counts_kept_and_false_accepted_prompts_and_the_part_iou():

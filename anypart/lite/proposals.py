@@ -46,6 +46,48 @@ def colour_words(prompt: str) -> list[str]:
     return ["grey" if w == "gray" else w for w in prompt.lower().split() if w in COLOUR_RGB]
 
 
+def nearest_colour_share(lab_pixels: np.ndarray, words: list[str]) -> float:
+    """The share of pixels (Lab from :func:`_lab`, (N, 3)) whose nearest named colour is one of ``words`` (the
+    best word's); the object head's feature 32. 0.0 without pixels or words."""
+    col = np.asarray(lab_pixels, np.float32).reshape(-1, 3)
+    if not len(col) or not words:
+        return 0.0
+    nearest = np.argmin(np.linalg.norm(col[:, None, :] - _NAME_LAB[None], axis=2), 1)
+    return max(float((nearest == _NAMES.index(w)).mean()) for w in words)
+
+
+# The colour check's rule is free of lightness: shading and exposure darken a colour, they do not turn its hue (a
+# rendered yellow's nearest name is "gold" or "olive", a white's "grey" or "silver"). Lab as :func:`_lab` gives it.
+HUE_TOL_DEG = 20.0  # a chromatic word matches pixels within this hue angle of its focal colour ...
+MIN_CHROMA = 0.05  # ... that have at least this chroma (distance of (a, b) from the neutral 0.5, 0.5)
+ACHROMATIC_CHROMA = 0.06  # a word whose focal colour has less (black, white, grey, silver) matches pixels under it:
+BLACK_LIGHTNESS = 0.25  # black's below this lightness, the others' at or above it (white, grey, silver: one family)
+
+
+def colour_match(lab_pixels: np.ndarray, words: list[str]) -> float:
+    """The share of pixels (Lab from :func:`_lab`, (N, 3)) the best of ``words`` names, by hue and chroma (the
+    rule above); 1.0 without words (nothing to check), 0.0 without pixels."""
+    if not words:
+        return 1.0
+    col = np.asarray(lab_pixels, np.float32).reshape(-1, 3)
+    if not len(col):
+        return 0.0
+    a, b = col[:, 1] - 0.5, col[:, 2] - 0.5
+    chroma, hue = np.hypot(a, b), np.arctan2(b, a)
+    best = 0.0
+    for w in words:
+        ref = _NAME_LAB[_NAMES.index(w)]
+        ra, rb = float(ref[1]) - 0.5, float(ref[2]) - 0.5
+        if np.hypot(ra, rb) >= ACHROMATIC_CHROMA:
+            dh = np.abs((hue - np.arctan2(rb, ra) + np.pi) % (2 * np.pi) - np.pi)
+            on = (chroma >= MIN_CHROMA) & (dh <= np.radians(HUE_TOL_DEG))
+        else:
+            dark = col[:, 0] < BLACK_LIGHTNESS
+            on = (chroma < ACHROMATIC_CHROMA) & (dark if ref[0] < BLACK_LIGHTNESS else ~dark)
+        best = max(best, float(on.mean()))
+    return best
+
+
 def fit_inverse_depth_plane(d: np.ndarray, rows: np.ndarray, cols: np.ndarray, tol_m: float,
                             rng: np.random.Generator, iters: int):
     """RANSAC of a plane to the depth at (rows, cols): 1/depth is linear in the pixel coordinates for any plane,
@@ -190,13 +232,8 @@ def prompt_features(p: Proposals, prompt: str, dense: np.ndarray | None = None) 
         if words:
             col = lab_img[m]
             dist = np.linalg.norm(col[:, None, :] - _NAME_LAB[None], axis=2)
-            nearest = np.argmin(dist, 1)
-            share, close = 0.0, 1.0
-            for w in words:
-                j = _NAMES.index(w)
-                share = max(share, float((nearest == j).mean()))
-                close = min(close, float(np.percentile(dist[:, j], 25)))
-            extra[i, :3] = (1.0, share, close)
+            close = min(float(np.percentile(dist[:, _NAMES.index(w)], 25)) for w in words)
+            extra[i, :3] = (1.0, nearest_colour_share(col, words), close)
         if dense is not None:
             v = dm[m]
             extra[i, 3:] = (float(v.mean()), float(np.percentile(v, 90)), float(conf[m].sum()) / n_conf)

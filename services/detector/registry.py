@@ -6,7 +6,7 @@ from __future__ import annotations
 
 import os
 
-from anypart.backend import Entry, Registry
+from anypart.backend import Entry, Registry, register_own
 from anypart.detection import DEFAULT_HF_DETECTOR, HF_DETECTORS
 
 HF = "anypart.detector.backends.hf:HFDetector"
@@ -25,14 +25,10 @@ for _name, (_mid, _note) in HF_DETECTORS.items():
 # OmDet-Turbo has its own adapter: its timm Swin backbone and its processor need code of ours here
 DETECTOR_BACKENDS.register("omdet-turbo", "anypart.detector.backends.omdet:OmDetTurboDetector",
                            "omlab/omdet-turbo-swin-tiny-hf", "OmDet-Turbo Swin-T")
-DETECTOR_BACKENDS.register("lite", "anypart.detector.backends.lite:LiteDetector", "anypart/lite",
-                           "our RGB-D model trained on this project's simulator (weights in the package)")
-DETECTOR_BACKENDS.register("lite-regions", "anypart.detector.backends.lite_regions:LiteRegionsDetector",
-                           "anypart/lite-regions", "above-plane object proposals scored by a text-conditioned head "
-                           "trained here (weights in the package; needs depth)")
-DETECTOR_BACKENDS.register("synthetic", "anypart.detector.backends.synthetic:SyntheticDetector", "anypart/synthetic",
-                           "mock: boxes the objects of anypart.synthetic scenes by colour (tests, benchmarks)",
-                           mock=True)
+register_own(DETECTOR_BACKENDS,
+             regions="above-plane object proposals scored by a text-conditioned head trained here (weights in the "
+                     "package; needs depth)",
+             synthetic="mock: boxes the objects of anypart.synthetic scenes by colour (tests, benchmarks)")
 
 
 def default_detector() -> str:

@@ -1,7 +1,7 @@
 """Part-segmenter backends by name."""
 from __future__ import annotations
 
-from anypart.backend import Registry
+from anypart.backend import Registry, register_own
 
 DEFAULT_SEGMENTER = "clipseg"
 
@@ -22,14 +22,10 @@ SEGMENTER_BACKENDS.register("grounded-sam", "anypart.segmenter.backends.grounded
                             "facebook/sam-vit-base", "open-vocabulary detector box on the crop prompting SAM")
 SEGMENTER_BACKENDS.register("grounded-sam2", "anypart.segmenter.backends.grounded_sam:GroundedSamBackend",
                             "facebook/sam2.1-hiera-tiny", "open-vocabulary detector box on the crop prompting SAM 2.1")
-SEGMENTER_BACKENDS.register("lite", "anypart.segmenter.backends.lite:LiteSegmenter", "anypart/lite",
-                            "our RGB-D model trained on this project's simulator (weights in the package)")
-SEGMENTER_BACKENDS.register("lite-regions", "anypart.segmenter.backends.lite_regions:LiteRegionsSegmenter",
-                            "anypart/lite-regions", "class-agnostic regions of the crop (depth, colour) scored by a "
-                            "text-conditioned head trained here (weights in the package)")
-SEGMENTER_BACKENDS.register("synthetic", "anypart.segmenter.backends.synthetic:SyntheticSegmenter",
-                            "anypart/synthetic", "mock: masks the parts of anypart.synthetic scenes by colour",
-                            mock=True)
+register_own(SEGMENTER_BACKENDS,
+             regions="class-agnostic regions of the crop (depth, colour) scored by a text-conditioned head trained "
+                     "here (weights in the package)",
+             synthetic="mock: masks the parts of anypart.synthetic scenes by colour")
 
 
 def default_segmenter() -> str:

@@ -12,10 +12,14 @@ import numpy as np
 from anypart.detection import Detection
 from anypart.detector.base import DetectorBackend
 from anypart.lite import model as lite
-from anypart.lite.proposals import above_plane  # the support plane, shared with lite-regions
+from anypart.lite.proposals import _lab, above_plane, colour_match, colour_words  # shared with lite-regions
 
 MASK_THRESHOLD = lite.MASK_THRESHOLD  # probability above which a pixel belongs to the object
 MIN_AREA_PX = 30  # components smaller than this (at the resized probability map's resolution) are noise
+# A prompt's colour word must name at least this share of a detection's pixels (by hue and chroma,
+# anypart.lite.proposals.colour_match), or the detection is a guess; backend option ``colour_min_share`` (0: off).
+# Chosen on development seed 5's trained types (docs/perception.md, "Colour words").
+COLOUR_MIN_SHARE = 0.2
 
 
 class LiteDetector(lite.LiteBackendMixin, DetectorBackend):
@@ -23,7 +27,11 @@ class LiteDetector(lite.LiteBackendMixin, DetectorBackend):
     (its best component on the network's own map reaches ``detector_min_score``); otherwise every component, or
     a best guess without any, is scored at ``GUESS_SCALE`` of its score (< 0.05), so that the default acceptance
     threshold finds nothing (NOT_FOUND) for a prompt naming nothing in view, while the message can say how close
-    it came."""
+    it came.
+
+    A colour word in the prompt is checked against the detection's own pixels (the object it grew to): the
+    network's map barely tells a blue mug from a red one, the pixels do. A detection whose pixels the word names
+    under ``COLOUR_MIN_SHARE`` is a guess too. No type enters the check, only the prompt's colour words."""
 
     def warmup(self) -> None:
         self.detect(np.zeros((96, 128, 3), np.uint8), ["mug"])
@@ -49,22 +57,30 @@ class LiteDetector(lite.LiteBackendMixin, DetectorBackend):
         if fg is not None:
             fg = cv2.resize(fg.astype(np.uint8), (tw, th), interpolation=cv2.INTER_NEAREST)
             n_fg, fg_labels = cv2.connectedComponents(fg, connectivity=8)
+        min_share = float(self.options.get("colour_min_share", COLOUR_MIN_SHARE))
+        lab_small = None
         out = []
         for prompt, p, gate in zip(prompts, probs, passed):
+            words = colour_words(prompt) if min_share > 0 else []
+            if words and lab_small is None:
+                lab_small = _lab(cv2.resize(image, (tw, th), interpolation=cv2.INTER_AREA))
             n, labels, stats, _ = cv2.connectedComponentsWithStats((p > MASK_THRESHOLD).astype(np.uint8), 8)
             for k in range(1, n):
                 x0, y0, bw, bh, area = stats[k]
                 if area < MIN_AREA_PX:
                     continue
-                comp = labels == k
+                comp = region = labels == k
                 score = float(p[comp].mean())
                 if fg is not None:  # grow to the above-plane objects this detection lies on
                     ids, counts = np.unique(fg_labels[comp], return_counts=True)
                     objs = ids[(ids > 0) & (counts >= 0.2 * area)]
                     if len(objs):
-                        rows, cols = np.nonzero(comp | np.isin(fg_labels, objs))
+                        region = comp | np.isin(fg_labels, objs)
+                        rows, cols = np.nonzero(region)
                         x0, y0, bw, bh = cols.min(), rows.min(), cols.max() + 1 - cols.min(), rows.max() + 1 - rows.min()
                 if not gate:  # the prompt names nothing the network is sure of: its components are guesses
+                    score *= lite.GUESS_SCALE
+                elif words and colour_match(lab_small[region], words) < min_share:  # named in another colour
                     score *= lite.GUESS_SCALE
                 out.append(Detection((x0 * sx, y0 * sy, (x0 + bw) * sx, (y0 + bh) * sy), score, prompt))
             if all(d.label != prompt for d in out) and p.max() > 0.05:
