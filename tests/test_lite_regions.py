@@ -331,6 +331,9 @@ def test_the_region_detector_gates_on_its_calibrated_score_and_needs_depth_for_p
     from anypart.detector.registry import DETECTOR_BACKENDS
 
     class Stub:  # the head answers fixed probabilities: the red block 0.9, the blue one 0.3
+        card = {"training_types": ["mug", "frying pan"]}  # it read "mug", "coffee mug", "pan", "skillet", ...
+        reads = partnet.ObjectModel.reads
+
         def __init__(self, min_score):
             self.min_score = min_score
 
@@ -362,6 +365,12 @@ def test_the_region_detector_gates_on_its_calibrated_score_and_needs_depth_for_p
     det.model = Stub(0.95)
     (guess,) = det.detect(rgb, ["red mug"], d)  # nothing passes: the best as a guess, NOT_FOUND at 0.05
     assert guess.score < 0.05 and guess.box[0] == pytest.approx(100, abs=5)
+    assert det.model.reads("Blue Coffee Mug") and det.model.reads("grey skillet") and not det.model.reads("kettle")
+    (unread,) = det.detect(rgb, ["blue kettle"], d)  # a name the head never read: the dense network's box
+    assert unread.box[0] == pytest.approx(410, abs=15) and 0.5 < unread.score <= 0.9
+    det.options["unread"] = "head"  # every prompt to the head: its guess
+    (headed,) = det.detect(rgb, ["blue kettle"], d)
+    assert headed.score < 0.05 and headed.box[0] == pytest.approx(100, abs=5)
 
 
 @pytest.mark.slow

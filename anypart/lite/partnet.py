@@ -289,6 +289,20 @@ class ObjectModel(HeadModel):
                                      f"these are {sha256[:12]}: retrain with `anypart train objects`",
                                      reason="WEIGHTS_MISMATCH")
 
+    def reads(self, prompt: str) -> bool:
+        """Whether the prompt names an object the way the head was trained to read: one of its card's training
+        types' names (``anypart.lite.vocabulary.type_names``) with or without colour words. A name it never read
+        scores low on the object it names as on an absent one (docs/results/perception/objnet_candidate), so the
+        detector leaves such prompts to the dense network."""
+        if getattr(self, "_names", None) is None:
+            from anypart.lite.vocabulary import type_names
+
+            self._names = {n.lower() for t in self.card.get("training_types") or [] for n in type_names(t)}
+        from anypart.lite.proposals import colour_words
+
+        colours = set(colour_words(prompt)) | {"gray"}
+        return " ".join(w for w in prompt.lower().split() if w not in colours) in self._names
+
     def detect(self, proposals, prompt: str, dense=None):
         """``dense``: the dense lite network's detector map for the prompt (a feature; None: zeros)."""
         from anypart.lite.proposals import MAX_PROPOSALS, prompt_features

@@ -8,6 +8,10 @@ Where the prompt's best proposal passes the weights' calibrated score, every pro
 is returned as a guess scored at ``GUESS_SCALE`` of its probability (< 0.05: NOT_FOUND at the default
 threshold, with how close it came). Proposals are what stands above the support plane: without depth the
 dense lite network answers alone (``lite``'s boxes).
+
+A prompt naming an object by a name the head never read (not one of its card's training types' names) is the
+dense network's too (``lite``'s boxes, its colour check included): the head scores a name it never read as low on
+the object it names as on an absent one. Backend option ``unread=head`` sends every prompt to the head.
 """
 from __future__ import annotations
 
@@ -48,12 +52,15 @@ class LiteRegionsDetector(DetectorBackend):
             return self._dense_only(image, prompts)
         from anypart.lite.net import DETECTOR, prepare_input
 
-        props = propose(image, depth)
+        route = str(self.options.get("unread", "dense")) == "dense"
+        unread = [q for q in prompts if route and not self.model.reads(q)]
+        out = self._dense_only(image, unread, depth) if unread else []
+        prompts = [q for q in prompts if q not in unread]
+        props = propose(image, depth) if prompts else None
         cfg = self.dense.config
         x = prepare_input(image, depth, cfg.det_size, cfg.depth_clip_m)
-        maps = (self.dense.predict(DETECTOR, np.repeat(x[None], len(prompts), 0), prompts) if props.n
+        maps = (self.dense.predict(DETECTOR, np.repeat(x[None], len(prompts), 0), prompts) if props and props.n
                 else [None] * len(prompts))
-        out = []
         for prompt, dense in zip(prompts, maps):
             scored, passed = self.model.detect(props, prompt, dense)
             if passed:
@@ -63,12 +70,12 @@ class LiteRegionsDetector(DetectorBackend):
                 out.append(Detection(box, lite.GUESS_SCALE * p, prompt))
         return out
 
-    def _dense_only(self, image: np.ndarray, prompts: list[str]) -> list[Detection]:
+    def _dense_only(self, image: np.ndarray, prompts: list[str], depth: np.ndarray | None = None) -> list[Detection]:
         from anypart.detector.backends.lite import LiteDetector
 
         d = LiteDetector(self.name, self.model_id, **self.options)
         d.model, d.loaded = self.dense, True
-        return d.detect(image, prompts)
+        return d.detect(image, prompts, depth)
 
     def describe(self) -> dict:
         from anypart.lite.partnet import OBJECT_WEIGHTS_FILE, weights_sha256
