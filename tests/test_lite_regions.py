@@ -371,6 +371,13 @@ def test_the_region_detector_gates_on_its_calibrated_score_and_needs_depth_for_p
     det.options["unread"] = "head"  # every prompt to the head: its guess
     (headed,) = det.detect(rgb, ["blue kettle"], d)
     assert headed.score < 0.05 and headed.box[0] == pytest.approx(100, abs=5)
+    det.options.update(unread="dense", read="veto")  # the dense network chooses, the head may refuse
+    det.model = Stub(0.6)
+    (refused,) = det.detect(rgb, ["blue mug"], d)  # the head scores the blue block 0.3 for it: refused
+    assert refused.box[0] == pytest.approx(410, abs=15) and refused.score < 0.05
+    det.model = Stub(0.2)
+    (kept,) = det.detect(rgb, ["blue mug"], d)
+    assert kept.box == refused.box and 0.5 < kept.score <= 0.9
 
 
 @pytest.mark.slow

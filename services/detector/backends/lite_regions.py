@@ -11,7 +11,9 @@ dense lite network answers alone (``lite``'s boxes).
 
 A prompt naming an object by a name the head never read (not one of its card's training types' names) is the
 dense network's too (``lite``'s boxes, its colour check included): the head scores a name it never read as low on
-the object it names as on an absent one. Backend option ``unread=head`` sends every prompt to the head.
+the object it names as on an absent one. Backend option ``unread=head`` sends every prompt to the head;
+``read=veto`` lets the dense network choose the object for a prompt the head reads too, the head only refusing
+(a guess) a detection whose proposal it does not take for the prompt.
 """
 from __future__ import annotations
 
@@ -61,14 +63,27 @@ class LiteRegionsDetector(DetectorBackend):
         x = prepare_input(image, depth, cfg.det_size, cfg.depth_clip_m)
         maps = (self.dense.predict(DETECTOR, np.repeat(x[None], len(prompts), 0), prompts) if props and props.n
                 else [None] * len(prompts))
+        veto = str(self.options.get("read", "choose")) == "veto"
         for prompt, dense in zip(prompts, maps):
             scored, passed = self.model.detect(props, prompt, dense)
-            if passed:
+            if veto:  # the dense network chooses, the head only refuses what it does not take for the prompt
+                out += [self._vetoed(d, scored) for d in self._dense_only(image, [prompt], depth)]
+            elif passed:
                 out += [Detection(box, p, prompt) for box, p in scored if p >= self.model.min_score]
             elif scored:
                 box, p = max(scored, key=lambda bp: bp[1])
                 out.append(Detection(box, lite.GUESS_SCALE * p, prompt))
         return out
+
+    def _vetoed(self, d: Detection, scored: list) -> Detection:
+        """The dense detection ``d`` as a guess unless the head's probability of the proposal it covers most
+        (box IoU) passes the head's gate."""
+        from anypart.geometry import box_iou
+
+        if d.score <= lite.GUESS_SCALE or not scored:  # already a guess
+            return d
+        box, p = max(scored, key=lambda bp: box_iou(bp[0], d.box))
+        return d if box_iou(box, d.box) > 0 and p >= self.model.min_score else Detection(d.box, lite.GUESS_SCALE * d.score, d.label)
 
     def _dense_only(self, image: np.ndarray, prompts: list[str], depth: np.ndarray | None = None) -> list[Detection]:
         from anypart.detector.backends.lite import LiteDetector
