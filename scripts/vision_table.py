@@ -1,9 +1,10 @@
-"""Print docs/perception.md's lite perception table from the committed bench vision JSON (docs/results/perception/).
+"""Print docs/perception.md's lite perception tables from the committed bench vision JSON (docs/results/perception/).
 
-    python scripts/vision_table.py
+    python scripts/vision_table.py            # the seed-11 dataset's runs
+    python scripts/vision_table.py --seed 23  # the seed-23 dataset's (the colour check and the object head's veto)
 
 Each file is the ``--json`` output of ``anypart bench vision --dataset DIR --detector NAME --segmenter NAME``
-on the same seed-11 dataset; its row carries the weights' sha256 and the run the code it measured.
+on one dataset of that seed; its row carries the weights' sha256 and the run the code it measured.
 """
 from __future__ import annotations
 
@@ -19,25 +20,33 @@ FILES = [("vision_lite_regions_seed11.json", "lite detector + lite-regions part 
           "lite + lite-regions + the grouping head (not shipped)"),
          ("vision_lite_dense_seed11_wrong_colour.json", "lite (dense, world-trained)"),
          ("vision_lite_previous_weights_seed11.json", "lite, previous weights (13 old types)")]
+FILES_BY_SEED = {11: FILES, 23: [
+    ("seed23/vision_lite_colour.json", "lite detector with its colour check + lite-regions"),
+    ("seed23/vision_lite_no_colour.json", "lite detector, colour check off (colour_min_share=0) + lite-regions"),
+    ("seed23/vision_objhead_veto.json", "lite + the object head's veto (read=veto) + lite-regions"),
+    ("seed23/vision_objhead_choose.json", "the object head choosing for names it read + lite-regions")]}
 
 
 def pct(v):
     return "" if v is None else f"{100 * v:.1f} %"
 
 
-def rows():
-    """(label, the bench's row) of every committed file, in FILES' order."""
-    for name, label in FILES:
+def rows(seed: int = 11):
+    """(label, the bench's row) of every committed file of a seed, in FILES_BY_SEED's order."""
+    for name, label in FILES_BY_SEED[seed]:
         path = RESULTS / name
         if path.exists():
             yield label, json.loads(path.read_text())["rows"][0]
 
 
 def main() -> None:
+    import sys
+
+    seed = int(sys.argv[sys.argv.index("--seed") + 1]) if "--seed" in sys.argv else 11
     print("| perception | types | images | part mIoU | object found | part found | absent trained type accepted "
           "| absent held-out type accepted | wrong colour accepted | absent part accepted | not-a-part word accepted |")
     print("|---|---|---|---|---|---|---|---|---|---|---|")
-    for label, row in rows():
+    for label, row in rows(seed):
         short = ("+".join(x[:12] for x in v.split("+")) for v in row.get("weights_sha256", {}).values())
         sha = " / ".join(dict.fromkeys(short))  # a segmenter with a grouping head: "<part head>+<grouping head>"
         for group, g in row["by_group"].items():
@@ -51,7 +60,7 @@ def main() -> None:
     print("| perception | part mIoU single | part mIoU clutter | boxes IoU < 0.8 | detector ms | segmenter ms | peak MB "
           "| trained part words | held-out part words |")
     print("|---|---|---|---|---|---|---|---|---|")
-    for label, r in rows():
+    for label, r in rows(seed):
         w = r.get("by_part_word", {})
         print(f"| {label} | {r['miou_single']:.3f} | {r['miou_multi']:.3f} | {pct(r['box_iou_lt_0.8'])} | "
               f"{r['detector_ms']:.0f} | {r['segmenter_ms']:.0f} | {r['peak_rss_mb']:.0f} | "

@@ -247,6 +247,7 @@ def bench_vision(arch_only: bool = typer.Option(False, "--arch-only", help="full
         from anypart.cli.cluster import parse_options
 
         d_opts, s_opts = parse_options(detector_option), parse_options(segmenter_option)
+        code = _code_version()  # the code this run imported, read before it runs (an edit meanwhile is not it)
         rows = []
         for dn in detector or [default_detector()]:
             for sn in segmenter or [default_segmenter()]:
@@ -260,7 +261,7 @@ def bench_vision(arch_only: bool = typer.Option(False, "--arch-only", help="full
                 rows.append({"detector": dn, "segmenter": sn, "peak_mb": r["peak_rss_mb"], "note": "", **r,
                              **({"options": {"detector": d_opts, "segmenter": s_opts}} if d_opts or s_opts else {}),
                              "weights_sha256": {k: v for k, v in sha.items() if v}})
-        results = {"code": _code_version(), "dataset": os.path.abspath(dataset)}
+        results = {"code": code, "dataset": os.path.abspath(dataset)}
     else:
         raise typer.BadParameter("give --arch-only, --dataset DIR or --generate DIR")
     plots = vision.plot(rows, os.path.join(out_dir, "vision"))
