@@ -71,6 +71,9 @@ def sim_trials(
     detector: Optional[str] = typer.Option(None, help="with --perception models: the detector backend (default: "
                                                       "the detector server's default)"),
     segmenter: Optional[str] = typer.Option(None, help="with --perception models: the part segmenter backend"),
+    detector_option: list[str] = typer.Option([], help="KEY=VALUE for the detector backend, as `anypart serve "
+                                                       "--option` (e.g. colour_min_share=0)"),
+    segmenter_option: list[str] = typer.Option([], help="KEY=VALUE for the part segmenter backend"),
     grasp_ranking: str = typer.Option("auto", help="auto (quality for hybrid, else the backend's own score), quality or backend"),
     seed: int = typer.Option(0, help="the trial seed: placements, yaws, resting poses, clutter layouts "
                                       "(and the instances, unless --variant-seed); see anypart.robot.objects.split"),
@@ -202,13 +205,23 @@ def sim_trials(
                    "mount_error_mm": mount_error_mm, "mount_error_deg": mount_error_deg, "view_motion": view_motion,
                    "max_torque_ratio": None if cfg.max_torque_ratio == float("inf") else cfg.max_torque_ratio,
                    "T_hand_cam": None if T_hand_cam is None else [[round(float(v), 8) for v in row] for row in T_hand_cam],
-                   "detector": detector, "segmenter": segmenter, "code": _code_version()}
+                   "detector": detector, "segmenter": segmenter, "code": _code_version(),
+                   **({"backend_options": {"detector": sorted(detector_option), "segmenter": sorted(segmenter_option)}}
+                      if detector_option or segmenter_option else {})}
     os.makedirs(out_dir, exist_ok=True)
     cluster = None
+    if server is not None and (detector_option or segmenter_option):
+        raise typer.BadParameter("a --server cluster runs its own backends' options", param_hint="--detector-option")
     if server is None:
         console.print("starting the local cluster ...")
+        from anypart.cli.cluster import parse_options
+
+        parse_options(detector_option + segmenter_option)  # a malformed pair fails here, naming it
+        extra = {stage: [a for kv in opts for a in ("--option", kv)]
+                 for stage, opts in (("detector", detector_option), ("segmenter", segmenter_option)) if opts}
         cluster = LocalCluster(grasp=grasp, detector=detector, segmenter=segmenter, port=0, ephemeral=True,
-                               env={"HF_HUB_OFFLINE": "1", "ANYPART_GRASP_RANKING": grasp_ranking}).start()
+                               env={"HF_HUB_OFFLINE": "1", "ANYPART_GRASP_RANKING": grasp_ranking},
+                               extra_args=extra).start()
         server = cluster.address
     try:
         with AnyPartClient(server, timeout_s=120) as client:
@@ -224,6 +237,7 @@ def sim_trials(
             tag += "_regrasp" if regrasp else ""
             tag += "_probe" if probe else ""
             tag += "".join(f"_{k}-{v}" for k, v in (("det", detector), ("seg", segmenter)) if v)
+            tag += "".join(f"_{kv.replace('=', '-')}" for kv in sorted(detector_option + segmenter_option))
             path = os.path.join(out_dir, f"trials_{backend}{tag}_{perception}_{protocol}_{noise.name}_{objects_tag}"
                                          f"_seed{seed}.jsonl")
             done = load_done(path, {**run_options, "grasp_backend": backend})
