@@ -209,6 +209,10 @@ def test_short_trials_run_end_to_end(cluster, tmp_path):
     r3 = CliRunner().invoke(app, ["sim", "trials", "--server", cluster["orchestrator"].address, "--limit", "3",
                                   "--multi-scenes", "2", "--view-motion", "reset", "--out-dir", str(tmp_path), "--json"])
     assert r3.exit_code != 0 and "multi_scenes" in r3.output
+    # backend options start this run's own cluster: with --server they are refused, naming the flag
+    r4 = CliRunner().invoke(app, ["sim", "trials", "--server", cluster["orchestrator"].address, "--limit", "3",
+                                  "--detector-option", "colour_min_share=0", "--out-dir", str(tmp_path), "--json"])
+    assert r4.exit_code != 0 and "--detector-option" in r4.output
 
 
 @pytest.mark.slow
