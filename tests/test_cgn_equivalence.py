@@ -6,8 +6,8 @@ with torch-cluster's semantics (greedy FPS from index 0; the first ``max_num_nei
 index within r; exact k nearest). Both implementations get the same 20k points and the same
 first-level sample.
 
-Tolerance. In float64 both are run and must agree to 1e-9 relative on the logits (measured 3e-12): the
-same function. In float32, as served, the unnormalised logits reach 1e5 in magnitude and large terms
+Tolerance. In float64 (on the first scene) both are run and must agree to 1e-9 relative on the logits
+(measured 3e-12): the same function. In float32, as served, the unnormalised logits reach 1e5 in magnitude and large terms
 cancel in the heads, so summation order (we compute the first layer per source point, not per edge)
 moves a few logits by up to 1e-3 relative: the float32 check is on what a grasp depends on:
 confidence within 1e-3, contact points exactly equal, positions within 0.5 mm, rotation entries
@@ -70,19 +70,11 @@ def test_same_contacts_scores_and_grasps_as_the_reference(reference, ours, scene
     pts = torch.from_numpy(np.load(scene, allow_pickle=True)["arr_0"][0]).float()
     idx0 = ref_fps(pts, ratio=2048 / pts.shape[0])
     zeros = torch.zeros(len(pts), dtype=torch.long)
-    # float64: the two networks are the same function (measured: 3e-12 relative on the logits)
-    with torch.inference_mode():
-        r_pts, r_grasps, r_s, r_w, _, _ = reference.double()(pts[:, 3:].double(), pcd_poses=pts.double(), batch=zeros,
-                                                             idxs=idx0, gripper_depth=0.1034, gripper_width=0.08)
-        out = ours.double()(pts.double(), idx0, gripper_depth=0.1034, gripper_width=0.08)
-    folded = FoldedContactGraspNet(ours, torch.float64)(pts.double(), idx0, gripper_depth=0.1034, gripper_width=0.08)
-    for o in (out, folded):  # the served network (batch norms folded, heads fused) is the same function too
-        torch.testing.assert_close(o["points"], r_pts[0], atol=0, rtol=0)
-        torch.testing.assert_close(o["logits"], r_s[0], atol=1e-7, rtol=1e-9)
-        torch.testing.assert_close(o["widths"], r_w[0], atol=1e-9, rtol=0)
-        # the reference builds its poses in float32 (torch.eye(4)): compare at float32 precision
-        torch.testing.assert_close(o["grasps"].float(), r_grasps[0].float(), atol=2e-6, rtol=0)
-    # float32, as served: decisions and poses agree within rounding
+    # float64: the two networks are the same function (measured: 3e-12 relative on the logits); on the first scene
+    # (the reference's float64 pass is the test's slowest step: 12 s a scene)
+    if scene == SCENES[0]:
+        _same_function_in_float64(reference, ours, pts, idx0, zeros)
+    # float32, as served: decisions and poses agree within rounding, on every scene
     with torch.inference_mode():
         r_pts, r_grasps, r_s, r_w, _, _ = reference.float()(pts[:, 3:], pcd_poses=pts, batch=zeros, idxs=idx0,
                                                             gripper_depth=0.1034, gripper_width=0.08)
@@ -94,3 +86,19 @@ def test_same_contacts_scores_and_grasps_as_the_reference(reference, ours, scene
         torch.testing.assert_close(o["grasps"][:, :3, 3], r_grasps[0][:, :3, 3], atol=5e-4, rtol=0)
         torch.testing.assert_close(o["grasps"][:, :3, :3], r_grasps[0][:, :3, :3], atol=1e-2, rtol=0)
         torch.testing.assert_close(o["widths"], r_w[0], atol=1e-4, rtol=0)
+
+
+def _same_function_in_float64(reference, ours, pts, idx0, zeros):
+    from anypart.grasp.backends.contact_graspnet.model import FoldedContactGraspNet
+
+    with torch.inference_mode():
+        r_pts, r_grasps, r_s, r_w, _, _ = reference.double()(pts[:, 3:].double(), pcd_poses=pts.double(), batch=zeros,
+                                                             idxs=idx0, gripper_depth=0.1034, gripper_width=0.08)
+        out = ours.double()(pts.double(), idx0, gripper_depth=0.1034, gripper_width=0.08)
+    folded = FoldedContactGraspNet(ours, torch.float64)(pts.double(), idx0, gripper_depth=0.1034, gripper_width=0.08)
+    for o in (out, folded):  # the served network (batch norms folded, heads fused) is the same function too
+        torch.testing.assert_close(o["points"], r_pts[0], atol=0, rtol=0)
+        torch.testing.assert_close(o["logits"], r_s[0], atol=1e-7, rtol=1e-9)
+        torch.testing.assert_close(o["widths"], r_w[0], atol=1e-9, rtol=0)
+        # the reference builds its poses in float32 (torch.eye(4)): compare at float32 precision
+        torch.testing.assert_close(o["grasps"].float(), r_grasps[0].float(), atol=2e-6, rtol=0)
