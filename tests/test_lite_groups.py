@@ -139,7 +139,8 @@ def test_a_trained_grouping_head_tells_parts_apart_where_a_random_one_cannot(tmp
     labels = region_parts(samples, len(crops))
     F, A = samples["features"], samples["counts"]
     half = np.arange(len(crops)) % 2 == 0
-    net, losses = train_group(F, A, labels, np.nonzero(half)[0], steps=150, hidden=32, threads=1)
+    net, losses = train_group(F, A, labels, np.nonzero(half)[0], steps=60, hidden=32,
+                              threads=1)  # measured: pair accuracy 0.62, random heads 0.38
     test = np.nonzero(~half)[0]
     trained = pair_accuracy(affinities(net, F, A, test), labels[test], A[test])
     randoms = []
