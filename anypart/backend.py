@@ -112,13 +112,24 @@ class Registry:
         return cls(name=name, **opts)
 
 
-def register_own(registry: Registry, regions: str, synthetic: str) -> None:
+# What this project's own backends are in each model service (:func:`register_own`): the regions one and the mock.
+OWN_SUMMARIES = {
+    "detector": ("above-plane object proposals scored by a text-conditioned head trained here (weights in the "
+                 "package; needs depth)", "mock: boxes the objects of anypart.synthetic scenes by colour (tests, "
+                 "benchmarks)"),
+    "segmenter": ("class-agnostic regions of the crop (depth, colour) scored by a text-conditioned head trained here "
+                  "(weights in the package)", "mock: masks the parts of anypart.synthetic scenes by colour"),
+}
+
+
+def register_own(registry: Registry) -> None:
     """The three backends this project trains or mocks, the same in every model service (``registry.stage``:
     "detector" or "segmenter"): ``lite`` (the dense RGB-D network), ``lite-regions`` (class-agnostic regions
-    scored by a text-conditioned head) and ``synthetic`` (the mock of :mod:`anypart.synthetic` scenes).
-    ``regions`` and ``synthetic`` are those backends' one-line summaries in this service; the classes are ``Lite<Stage>``,
-    ``LiteRegions<Stage>`` and ``Synthetic<Stage>`` in ``anypart.<stage>.backends``."""
+    scored by a text-conditioned head) and ``synthetic`` (the mock of :mod:`anypart.synthetic` scenes), described
+    by :data:`OWN_SUMMARIES`; the classes are ``Lite<Stage>``, ``LiteRegions<Stage>`` and ``Synthetic<Stage>`` in
+    ``anypart.<stage>.backends``."""
     pkg, cls = f"anypart.{registry.stage}.backends", registry.stage.capitalize()
+    regions, synthetic = OWN_SUMMARIES[registry.stage]
     registry.register("lite", f"{pkg}.lite:Lite{cls}", "anypart/lite",
                       "our RGB-D model trained on this project's simulator (weights in the package)")
     registry.register("lite-regions", f"{pkg}.lite_regions:LiteRegions{cls}", "anypart/lite-regions", regions)

@@ -25,10 +25,7 @@ for _name, (_mid, _note) in HF_DETECTORS.items():
 # OmDet-Turbo has its own adapter: its timm Swin backbone and its processor need code of ours here
 DETECTOR_BACKENDS.register("omdet-turbo", "anypart.detector.backends.omdet:OmDetTurboDetector",
                            "omlab/omdet-turbo-swin-tiny-hf", "OmDet-Turbo Swin-T")
-register_own(DETECTOR_BACKENDS,
-             regions="above-plane object proposals scored by a text-conditioned head trained here (weights in the "
-                     "package; needs depth)",
-             synthetic="mock: boxes the objects of anypart.synthetic scenes by colour (tests, benchmarks)")
+register_own(DETECTOR_BACKENDS)
 
 
 def default_detector() -> str:

@@ -22,10 +22,7 @@ SEGMENTER_BACKENDS.register("grounded-sam", "anypart.segmenter.backends.grounded
                             "facebook/sam-vit-base", "open-vocabulary detector box on the crop prompting SAM")
 SEGMENTER_BACKENDS.register("grounded-sam2", "anypart.segmenter.backends.grounded_sam:GroundedSamBackend",
                             "facebook/sam2.1-hiera-tiny", "open-vocabulary detector box on the crop prompting SAM 2.1")
-register_own(SEGMENTER_BACKENDS,
-             regions="class-agnostic regions of the crop (depth, colour) scored by a text-conditioned head trained "
-                     "here (weights in the package)",
-             synthetic="mock: masks the parts of anypart.synthetic scenes by colour")
+register_own(SEGMENTER_BACKENDS)
 
 
 def default_segmenter() -> str:
