@@ -58,12 +58,12 @@ class LiteDetector(lite.LiteBackendMixin, DetectorBackend):
             fg = cv2.resize(fg.astype(np.uint8), (tw, th), interpolation=cv2.INTER_NEAREST)
             n_fg, fg_labels = cv2.connectedComponents(fg, connectivity=8)
         min_share = float(self.options.get("colour_min_share", COLOUR_MIN_SHARE))
-        lab_small = None
+        rgb_small = None
         out = []
         for prompt, p, gate in zip(prompts, probs, passed):
             words = colour_words(prompt) if min_share > 0 else []
-            if words and lab_small is None:
-                lab_small = _lab(cv2.resize(image, (tw, th), interpolation=cv2.INTER_AREA))
+            if words and rgb_small is None:
+                rgb_small = cv2.resize(image, (tw, th), interpolation=cv2.INTER_AREA)
             n, labels, stats, _ = cv2.connectedComponentsWithStats((p > MASK_THRESHOLD).astype(np.uint8), 8)
             for k in range(1, n):
                 x0, y0, bw, bh, area = stats[k]
@@ -80,7 +80,7 @@ class LiteDetector(lite.LiteBackendMixin, DetectorBackend):
                         x0, y0, bw, bh = cols.min(), rows.min(), cols.max() + 1 - cols.min(), rows.max() + 1 - rows.min()
                 if not gate:  # the prompt names nothing the network is sure of: its components are guesses
                     score *= lite.GUESS_SCALE
-                elif words and colour_match(lab_small[region], words) < min_share:  # named in another colour
+                elif words and colour_match(_lab(rgb_small[region]), words) < min_share:  # named in another colour
                     score *= lite.GUESS_SCALE
                 out.append(Detection((x0 * sx, y0 * sy, (x0 + bw) * sx, (y0 + bh) * sy), score, prompt))
             if all(d.label != prompt for d in out) and p.max() > 0.05:
