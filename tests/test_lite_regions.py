@@ -327,6 +327,34 @@ def test_the_colour_check_reads_hue_not_lightness():
     assert P.colour_match(np.zeros((0, 3)), ["red"]) == 0.0
 
 
+def test_detector_options_are_checked_before_serving():
+    from anypart.detector.registry import DETECTOR_BACKENDS
+    from anypart.errors import FailedPrecondition, InvalidArgument
+
+    for bad in ("off", 1.5, -0.1, None):
+        d = DETECTOR_BACKENDS.create("lite", colour_min_share=bad)
+        if bad is None:  # not given: the default
+            assert d.colour_min_share == 0.2
+            continue
+        with pytest.raises(InvalidArgument) as e:
+            d.load()
+        assert e.value.violations[0][0] == "colour_min_share"
+    assert DETECTOR_BACKENDS.create("lite", colour_min_share="0.3").colour_min_share == 0.3  # a CLI string
+    for key, bad in (("read", "maybe"), ("unread", "dense-ish")):
+        with pytest.raises(InvalidArgument) as e:
+            _ = DETECTOR_BACKENDS.create("lite-regions", **{key: bad}).routes
+        assert e.value.violations[0][0] == key
+    assert DETECTOR_BACKENDS.create("lite-regions").routes == ("choose", "dense")
+
+    class NoTypes:  # a card that does not say which names the head read
+        card = {}
+        retrain = "anypart train objects"
+        reads = partnet.ObjectModel.reads
+
+    with pytest.raises(FailedPrecondition, match="training types"):
+        NoTypes().reads("mug")
+
+
 def test_the_region_detector_gates_on_its_calibrated_score_and_needs_depth_for_proposals():
     from anypart.detector.registry import DETECTOR_BACKENDS
 

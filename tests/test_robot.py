@@ -157,6 +157,20 @@ def test_a_hand_that_feels_empty_after_the_lift_observes_again_and_tries_once_mo
         TrialConfig(regrasp=True, protocol="paper").validate()
 
 
+def test_trial_backend_options_are_refused_with_a_server_and_malformed_ones_name_their_flag(tmp_path):
+    from typer.testing import CliRunner
+
+    from anypart.cli import app
+
+    # backend options go to the run's own cluster: a --server cluster runs its own (no traffic is sent to it)
+    r = CliRunner().invoke(app, ["sim", "trials", "--server", "127.0.0.1:1", "--limit", "1", "--detector-option",
+                                 "colour_min_share=0", "--out-dir", str(tmp_path), "--json"])
+    assert r.exit_code == 2 and "--detector-option" in r.output and "runs its own" in r.output
+    r = CliRunner().invoke(app, ["sim", "trials", "--limit", "1", "--segmenter-option", "grouping", "--out-dir",
+                                 str(tmp_path), "--json"])
+    assert r.exit_code == 2 and "--segmenter-option" in r.output and "'grouping' is not KEY=VALUE" in r.output
+
+
 @pytest.mark.slow
 def test_short_trials_run_end_to_end(cluster, tmp_path):
     import json
@@ -209,10 +223,6 @@ def test_short_trials_run_end_to_end(cluster, tmp_path):
     r3 = CliRunner().invoke(app, ["sim", "trials", "--server", cluster["orchestrator"].address, "--limit", "3",
                                   "--multi-scenes", "2", "--view-motion", "reset", "--out-dir", str(tmp_path), "--json"])
     assert r3.exit_code != 0 and "multi_scenes" in r3.output
-    # backend options start this run's own cluster: with --server they are refused, naming the flag
-    r4 = CliRunner().invoke(app, ["sim", "trials", "--server", cluster["orchestrator"].address, "--limit", "3",
-                                  "--detector-option", "colour_min_share=0", "--out-dir", str(tmp_path), "--json"])
-    assert r4.exit_code != 0 and "--detector-option" in r4.output
 
 
 @pytest.mark.slow

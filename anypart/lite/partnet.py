@@ -290,14 +290,21 @@ class ObjectModel(HeadModel):
                                      reason="WEIGHTS_MISMATCH")
 
     def reads(self, prompt: str) -> bool:
-        """Whether the prompt names an object the way the head was trained to read: one of its card's training
-        types' names (``anypart.lite.vocabulary.type_names``) with or without colour words. A name it never read
+        """Whether the prompt names an object the way the head was trained to read: exactly one of its card's
+        training types' names (``anypart.lite.vocabulary.type_names``), with or without colour words ("the mug" or
+        "mugs" are not read: they go to the dense network). A name it never read
         scores low on the object it names as on an absent one (docs/results/perception/objnet_candidate), so the
         detector leaves such prompts to the dense network."""
         if getattr(self, "_names", None) is None:
             from anypart.lite.vocabulary import type_names
 
-            self._names = {n.lower() for t in self.card.get("training_types") or [] for n in type_names(t)}
+            types = self.card.get("training_types")
+            if not types:
+                from anypart.errors import FailedPrecondition
+
+                raise FailedPrecondition(f"this {MODEL_ID} object head's card lists no training types, so which names "
+                                         f"it read is unknown: retrain with `{self.retrain}`", reason="NO_VOCABULARY")
+            self._names = {n.lower() for t in types for n in type_names(t)}
         from anypart.lite.proposals import colour_words
 
         colours = set(colour_words(prompt)) | {"gray"}

@@ -53,13 +53,14 @@ def nearest_colour_share(lab_pixels: np.ndarray, words: list[str]) -> float:
     if not len(col) or not words:
         return 0.0
     nearest = np.argmin(np.linalg.norm(col[:, None, :] - _NAME_LAB[None], axis=2), 1)
-    return max(float((nearest == _NAMES.index(w)).mean()) for w in words)
+    return max(float((nearest == _NAMES.index("grey" if w == "gray" else w)).mean()) for w in words)
 
 
 # The colour check's rule is free of lightness: shading and exposure darken a colour, they do not turn its hue (a
 # rendered yellow's nearest name is "gold" or "olive", a white's "grey" or "silver"). Lab as :func:`_lab` gives it.
+NEUTRAL_AB = 128.0 / 255.0  # OpenCV's 8-bit Lab puts a and b's neutral at 128
 HUE_TOL_DEG = 20.0  # a chromatic word matches pixels within this hue angle of its focal colour ...
-MIN_CHROMA = 0.05  # ... that have at least this chroma (distance of (a, b) from the neutral 0.5, 0.5)
+MIN_CHROMA = 0.05  # ... that have at least this chroma (distance of (a, b) from the neutral)
 ACHROMATIC_CHROMA = 0.06  # a word whose focal colour has less (black, white, grey, silver) matches pixels under it:
 BLACK_LIGHTNESS = 0.25  # black's below this lightness, the others' at or above it (white, grey, silver: one family)
 
@@ -72,12 +73,12 @@ def colour_match(lab_pixels: np.ndarray, words: list[str]) -> float:
     col = np.asarray(lab_pixels, np.float32).reshape(-1, 3)
     if not len(col):
         return 0.0
-    a, b = col[:, 1] - 0.5, col[:, 2] - 0.5
+    a, b = col[:, 1] - NEUTRAL_AB, col[:, 2] - NEUTRAL_AB
     chroma, hue = np.hypot(a, b), np.arctan2(b, a)
     best = 0.0
     for w in words:
-        ref = _NAME_LAB[_NAMES.index(w)]
-        ra, rb = float(ref[1]) - 0.5, float(ref[2]) - 0.5
+        ref = _NAME_LAB[_NAMES.index("grey" if w == "gray" else w)]
+        ra, rb = float(ref[1]) - NEUTRAL_AB, float(ref[2]) - NEUTRAL_AB
         if np.hypot(ra, rb) >= ACHROMATIC_CHROMA:
             dh = np.abs((hue - np.arctan2(rb, ra) + np.pi) % (2 * np.pi) - np.pi)
             on = (chroma >= MIN_CHROMA) & (dh <= np.radians(HUE_TOL_DEG))

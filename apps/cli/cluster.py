@@ -54,15 +54,16 @@ def serve(
          endpoints=endpoints, port_file=port_file)
 
 
-def parse_options(pairs: list[str]) -> dict:
-    """``["delay_s=0.15", "name=x"]`` -> ``{"delay_s": 0.15, "name": "x"}`` (a value is JSON when it parses)."""
+def parse_options(pairs: list[str], hint: str = "--option") -> dict:
+    """``["delay_s=0.15", "name=x"]`` -> ``{"delay_s": 0.15, "name": "x"}`` (a value is JSON when it parses);
+    ``hint``: the flag a malformed pair is reported under."""
     import json
 
     out = {}
     for pair in pairs:
         key, sep, value = pair.partition("=")
         if not sep or not key.strip():
-            raise typer.BadParameter(f"{pair!r} is not KEY=VALUE", param_hint="--option")
+            raise typer.BadParameter(f"{pair!r} is not KEY=VALUE", param_hint=hint)
         try:
             out[key.strip()] = json.loads(value)
         except ValueError:

@@ -4,6 +4,7 @@ from __future__ import annotations
 import fnmatch
 import json
 import os
+import re
 import sys
 from typing import Optional
 
@@ -210,13 +211,14 @@ def sim_trials(
                       if detector_option or segmenter_option else {})}
     os.makedirs(out_dir, exist_ok=True)
     cluster = None
+    from anypart.cli.cluster import parse_options
+
+    parse_options(detector_option, "--detector-option")  # a malformed pair fails here, naming its flag
+    parse_options(segmenter_option, "--segmenter-option")
     if server is not None and (detector_option or segmenter_option):
         raise typer.BadParameter("a --server cluster runs its own backends' options", param_hint="--detector-option")
     if server is None:
         console.print("starting the local cluster ...")
-        from anypart.cli.cluster import parse_options
-
-        parse_options(detector_option + segmenter_option)  # a malformed pair fails here, naming it
         extra = {stage: [a for kv in opts for a in ("--option", kv)]
                  for stage, opts in (("detector", detector_option), ("segmenter", segmenter_option)) if opts}
         cluster = LocalCluster(grasp=grasp, detector=detector, segmenter=segmenter, port=0, ephemeral=True,
@@ -237,7 +239,8 @@ def sim_trials(
             tag += "_regrasp" if regrasp else ""
             tag += "_probe" if probe else ""
             tag += "".join(f"_{k}-{v}" for k, v in (("det", detector), ("seg", segmenter)) if v)
-            tag += "".join(f"_{kv.replace('=', '-')}" for kv in sorted(detector_option + segmenter_option))
+            tag += "".join(f"_{stage}-{re.sub(r'[^A-Za-z0-9.]+', '-', kv)}"  # a file name, whatever the value
+                           for stage, opts in (("det", detector_option), ("seg", segmenter_option)) for kv in sorted(opts))
             path = os.path.join(out_dir, f"trials_{backend}{tag}_{perception}_{protocol}_{noise.name}_{objects_tag}"
                                          f"_seed{seed}.jsonl")
             done = load_done(path, {**run_options, "grasp_backend": backend})

@@ -29,9 +29,30 @@ class LiteDetector(lite.LiteBackendMixin, DetectorBackend):
     threshold finds nothing (NOT_FOUND) for a prompt naming nothing in view, while the message can say how close
     it came.
 
-    A colour word in the prompt is checked against the detection's own pixels (the object it grew to): the
-    network's map barely tells a blue mug from a red one, the pixels do. A detection whose pixels the word names
+    A colour word in the prompt is checked against the detection's own pixels (the above-plane objects it grew to,
+    without the table; the component itself where depth finds none): the network's map barely tells a blue mug from
+    a red one, the pixels do. A detection whose pixels the word names
     under ``COLOUR_MIN_SHARE`` is a guess too. No type enters the check, only the prompt's colour words."""
+
+    @property
+    def colour_min_share(self) -> float:
+        """Option ``colour_min_share`` (0-1; 0 turns the colour check off), else COLOUR_MIN_SHARE; INVALID_ARGUMENT
+        naming it otherwise (at load, before serving)."""
+        v = self.options.get("colour_min_share", COLOUR_MIN_SHARE)
+        try:
+            v = float(v)
+        except (TypeError, ValueError):
+            v = float("nan")
+        if not 0.0 <= v <= 1.0:
+            from anypart.errors import InvalidArgument
+
+            raise InvalidArgument(f"colour_min_share must be a number in [0, 1], not {self.options.get('colour_min_share')!r}",
+                                  field="colour_min_share")
+        return v
+
+    def load(self) -> None:
+        _ = self.colour_min_share  # a bad option fails here, before serving
+        super().load()
 
     def warmup(self) -> None:
         self.detect(np.zeros((96, 128, 3), np.uint8), ["mug"])
@@ -57,7 +78,7 @@ class LiteDetector(lite.LiteBackendMixin, DetectorBackend):
         if fg is not None:
             fg = cv2.resize(fg.astype(np.uint8), (tw, th), interpolation=cv2.INTER_NEAREST)
             n_fg, fg_labels = cv2.connectedComponents(fg, connectivity=8)
-        min_share = float(self.options.get("colour_min_share", COLOUR_MIN_SHARE))
+        min_share = self.colour_min_share
         rgb_small = None
         out = []
         for prompt, p, gate in zip(prompts, probs, passed):
@@ -69,18 +90,18 @@ class LiteDetector(lite.LiteBackendMixin, DetectorBackend):
                 x0, y0, bw, bh, area = stats[k]
                 if area < MIN_AREA_PX:
                     continue
-                comp = region = labels == k
+                comp = coloured = labels == k  # coloured: the pixels the colour check reads
                 score = float(p[comp].mean())
                 if fg is not None:  # grow to the above-plane objects this detection lies on
                     ids, counts = np.unique(fg_labels[comp], return_counts=True)
                     objs = ids[(ids > 0) & (counts >= 0.2 * area)]
                     if len(objs):
-                        region = comp | np.isin(fg_labels, objs)
-                        rows, cols = np.nonzero(region)
+                        coloured = np.isin(fg_labels, objs)  # the objects' own pixels, not the table's
+                        rows, cols = np.nonzero(comp | coloured)
                         x0, y0, bw, bh = cols.min(), rows.min(), cols.max() + 1 - cols.min(), rows.max() + 1 - rows.min()
                 if not gate:  # the prompt names nothing the network is sure of: its components are guesses
                     score *= lite.GUESS_SCALE
-                elif words and colour_match(_lab(rgb_small[region]), words) < min_share:  # named in another colour
+                elif words and colour_match(_lab(rgb_small[coloured]), words) < min_share:  # another colour
                     score *= lite.GUESS_SCALE
                 out.append(Detection((x0 * sx, y0 * sy, (x0 + bw) * sx, (y0 + bh) * sy), score, prompt))
             if all(d.label != prompt for d in out) and p.max() > 0.05:

@@ -40,7 +40,21 @@ class LiteRegionsDetector(DetectorBackend):
         self.model = shared_head(ObjectModel, self.options.get("local_dir"), self.threads)
         self.dense = lite.shared_model(self.options.get("local_dir"), self.threads)  # one of the head's inputs
         self.model.check_dense(self.dense.sha256)
+        _ = self.routes  # an unknown option value fails here, before serving
         self.loaded = True
+
+    @property
+    def routes(self) -> tuple[str, str]:
+        """(``read``, ``unread``): who answers a prompt the head reads ("choose": the head; "veto": the dense
+        network, the head refusing) and one it never read ("dense" or "head"); INVALID_ARGUMENT naming the option
+        for any other value."""
+        from anypart.errors import InvalidArgument
+
+        read, unread = str(self.options.get("read", "choose")), str(self.options.get("unread", "dense"))
+        for name, value, allowed in (("read", read, ("choose", "veto")), ("unread", unread, ("dense", "head"))):
+            if value not in allowed:
+                raise InvalidArgument(f"{name} must be {' or '.join(allowed)}, not {value!r}", field=name)
+        return read, unread
 
     def warmup(self) -> None:
         d = np.full((96, 128), 0.6, np.float32)
@@ -54,20 +68,24 @@ class LiteRegionsDetector(DetectorBackend):
             return self._dense_only(image, prompts)
         from anypart.lite.net import DETECTOR, prepare_input
 
-        route = str(self.options.get("unread", "dense")) == "dense"
-        unread = [q for q in prompts if route and not self.model.reads(q)]
-        out = self._dense_only(image, unread, depth) if unread else []
+        read, unread_route = self.routes
+        unread = [q for q in prompts if unread_route == "dense" and not self.model.reads(q)]
         prompts = [q for q in prompts if q not in unread]
-        props = propose(image, depth) if prompts else None
+        veto = read == "veto"
+        # the dense network's boxes: for the prompts it answers alone, and, in veto mode, for those the head judges
+        dense_boxes = self._dense_only(image, unread + (prompts if veto else []), depth) if unread or veto else []
+        out = [d for d in dense_boxes if d.label in unread]
+        if not prompts:
+            return out
+        props = propose(image, depth)
         cfg = self.dense.config
         x = prepare_input(image, depth, cfg.det_size, cfg.depth_clip_m)
-        maps = (self.dense.predict(DETECTOR, np.repeat(x[None], len(prompts), 0), prompts) if props and props.n
+        maps = (self.dense.predict(DETECTOR, np.repeat(x[None], len(prompts), 0), prompts) if props.n
                 else [None] * len(prompts))
-        veto = str(self.options.get("read", "choose")) == "veto"
         for prompt, dense in zip(prompts, maps):
             scored, passed = self.model.detect(props, prompt, dense)
             if veto:  # the dense network chooses, the head only refuses what it does not take for the prompt
-                out += [self._vetoed(d, scored) for d in self._dense_only(image, [prompt], depth)]
+                out += [self._vetoed(d, scored) for d in dense_boxes if d.label == prompt]
             elif passed:
                 out += [Detection(box, p, prompt) for box, p in scored if p >= self.model.min_score]
             elif scored:
@@ -80,7 +98,7 @@ class LiteRegionsDetector(DetectorBackend):
         (box IoU) passes the head's gate."""
         from anypart.geometry import box_iou
 
-        if d.score <= lite.GUESS_SCALE or not scored:  # already a guess
+        if d.score <= lite.GUESS_SCALE or not scored:  # already a guess, or no proposal for the head to judge
             return d
         box, p = max(scored, key=lambda bp: box_iou(bp[0], d.box))
         return d if box_iou(box, d.box) > 0 and p >= self.model.min_score else Detection(d.box, lite.GUESS_SCALE * d.score, d.label)
