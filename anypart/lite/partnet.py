@@ -158,6 +158,27 @@ class HeadModel:
             self._vocabulary = self.text.encode_many(list(prompts))
         return self._vocabulary
 
+    def reads(self, prompt: str) -> bool:
+        """Whether the prompt names an object the way the head was trained to read: exactly one of its card's
+        training types' names (``anypart.lite.vocabulary.type_names``), with or without colour words ("the mug" or
+        "mugs" are not read). A name it never read moves its answer as an absent object's would
+        (docs/results/perception/objnet_candidate): the detector leaves such prompts to the dense network, the part
+        segmenter (``prompt_words=read``) reads the part word alone."""
+        if getattr(self, "_names", None) is None:
+            from anypart.lite.vocabulary import type_names
+
+            types = self.card.get("training_types")
+            if not types:
+                from anypart.errors import FailedPrecondition
+
+                raise FailedPrecondition(f"this {MODEL_ID} head's card lists no training types, so which names it "
+                                         f"read is unknown: retrain with `{self.retrain}`", reason="NO_VOCABULARY")
+            self._names = {n.lower() for t in types for n in type_names(t)}
+        from anypart.lite.proposals import colour_words
+
+        colours = set(colour_words(prompt)) | {"gray"}
+        return " ".join(w for w in prompt.lower().split() if w not in colours) in self._names
+
     def score(self, features, prompt: str, limit: int = MAX_REGIONS, snap: tuple[int, float] | None = None):
         """Probabilities (R,) of one input's regions or proposals (features (R, F)) for a prompt; at most
         ``limit`` scored, the rest 0. ``snap`` (k, tau): the prompt read through its k nearest training prompts
@@ -288,27 +309,6 @@ class ObjectModel(HeadModel):
             raise FailedPrecondition(f"the lite-regions object head was trained on dense lite weights {want[:12]}, "
                                      f"these are {sha256[:12]}: retrain with `anypart train objects`",
                                      reason="WEIGHTS_MISMATCH")
-
-    def reads(self, prompt: str) -> bool:
-        """Whether the prompt names an object the way the head was trained to read: exactly one of its card's
-        training types' names (``anypart.lite.vocabulary.type_names``), with or without colour words ("the mug" or
-        "mugs" are not read: they go to the dense network). A name it never read
-        scores low on the object it names as on an absent one (docs/results/perception/objnet_candidate), so the
-        detector leaves such prompts to the dense network."""
-        if getattr(self, "_names", None) is None:
-            from anypart.lite.vocabulary import type_names
-
-            types = self.card.get("training_types")
-            if not types:
-                from anypart.errors import FailedPrecondition
-
-                raise FailedPrecondition(f"this {MODEL_ID} object head's card lists no training types, so which names "
-                                         f"it read is unknown: retrain with `{self.retrain}`", reason="NO_VOCABULARY")
-            self._names = {n.lower() for t in types for n in type_names(t)}
-        from anypart.lite.proposals import colour_words
-
-        colours = set(colour_words(prompt)) | {"gray"}
-        return " ".join(w for w in prompt.lower().split() if w not in colours) in self._names
 
     def detect(self, proposals, prompt: str, dense=None):
         """``dense``: the dense lite network's detector map for the prompt (a feature; None: zeros)."""

@@ -16,13 +16,17 @@ from anypart.segmenter.base import SegmenterBackend
 
 # How a request is read by the head (trained on "object part" prompts and on the part word alone, without colour
 # words): "object-part" reads "kettle handle", "part" reads "handle" alone (an object word the head never saw
-# cannot move the answer), "both" averages the two readings' region probabilities.
-PROMPT_WORDS = ("object-part", "part", "both")
+# cannot move the answer), "both" averages the two readings' region probabilities, "read" is "object-part" where
+# the head read the object's name (its card's training types) and "part" where it did not.
+PROMPT_WORDS = ("object-part", "part", "both", "read")
 
 
-def prompt_readings(part: str, object_: str, mode: str) -> list[str]:
-    """The prompts one request is scored with (``mode``: one of PROMPT_WORDS)."""
+def prompt_readings(part: str, object_: str, mode: str, reads=None) -> list[str]:
+    """The prompts one request is scored with (``mode``: one of PROMPT_WORDS; ``reads(object_)``: whether the head
+    read that name, for "read")."""
     full = f"{without_colours(object_)} {part}".strip()
+    if mode == "read":
+        mode = "object-part" if not object_ or reads(object_) else "part"
     if mode == "object-part":
         return [full]
     if mode == "part":
@@ -102,7 +106,8 @@ class LiteRegionsSegmenter(SegmenterBackend):
         self.segment(np.zeros((64, 64, 3), np.uint8), "handle", "mug", np.full((64, 64), 0.5, np.float32))
 
     def segment(self, crop: np.ndarray, part: str, object_: str = "", depth: np.ndarray | None = None):
-        mask, score, passed = self.model.segment(crop, depth, prompt_readings(part, object_, self.prompt_words),
+        mask, score, passed = self.model.segment(crop, depth, prompt_readings(part, object_, self.prompt_words,
+                                                                              self.model.reads),
                                                  snap=self.prompt_snap, grouping=self.grouping)
         if not passed:
             return mask, lite.GUESS_SCALE * score
