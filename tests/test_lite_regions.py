@@ -239,6 +239,9 @@ def test_prompt_readings_follow_the_mode_and_reject_an_unknown_one():
     assert prompt_readings("handle", "blue kettle", "part") == ["handle"]
     assert prompt_readings("handle", "blue kettle", "both") == ["kettle handle", "handle"]
     assert prompt_readings("handle", "", "both") == ["handle"]
+    read = partnet.shared_head(partnet.PartModel).reads  # the shipped head's card: the 35 trained types' names
+    assert prompt_readings("handle", "blue kettle", "read", read) == ["handle"]  # a name it never read
+    assert prompt_readings("handle", "blue coffee mug", "read", read) == ["coffee mug handle"]
     with pytest.raises(ValueError, match="prompt_words"):
         prompt_readings("handle", "mug", "parts")
 
