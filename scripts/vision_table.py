@@ -24,7 +24,10 @@ FILES_BY_SEED = {11: FILES, 23: [
     ("seed23/vision_lite_colour.json", "lite detector with its colour check + lite-regions"),
     ("seed23/vision_lite_no_colour.json", "lite detector, colour check off (colour_min_share=0) + lite-regions"),
     ("seed23/vision_objhead_veto.json", "lite + the object head's veto (read=veto) + lite-regions"),
-    ("seed23/vision_objhead_choose.json", "the object head choosing for names it read + lite-regions")]}
+    ("seed23/vision_objhead_choose.json", "the object head choosing for names it read + lite-regions"),
+    ("seed23/vision_lite_prompt_words_read.json", "lite + lite-regions, prompt_words=read (the part word alone for "
+                                                  "an object name the head never read)"),
+    ("seed23/vision_lite_prompt_words_part.json", "lite + lite-regions, prompt_words=part (the part word alone)")]}
 
 
 def pct(v):
