@@ -301,24 +301,43 @@ def _best_scores(net, E: dict, samples: dict) -> np.ndarray:
     return region_probabilities(net, samples, E).max(1)
 
 
+def part_word_readings(prompts: list[str]) -> list[str]:
+    """Each prompt without the object's name it starts with ("mug handle" -> "handle", "mug banana" -> "banana"),
+    as the part segmenter reads a request whose object name its head never read (``prompt_words=read``)."""
+    from anypart.train.lite import training_types
+
+    names = sorted({n for t in training_types() for n in type_names(t)}, key=len, reverse=True)
+    out = []
+    for p in prompts:
+        out.append(next((p[len(n) + 1:] for n in names if p.startswith(n + " ")), p))
+    return out
+
+
 def calibrate(net, samples: dict, say=print, role: str = "segmenter") -> dict:
     """The NOT_FOUND threshold on the gate score, chosen on the calibration crops as lite's
     (:func:`anypart.train.lite._threshold`: the best true- minus false-accept share keeping 80 % of present
-    prompts), the false accepts by kind beside it."""
+    prompts), the false accepts by kind beside it. For the part head also a second threshold, on the same samples
+    read without their object's name (:func:`part_word_readings`): ``segmenter_min_score_part_word``, the gate of a
+    request read by its part word alone."""
     from anypart.lite.text import shared_encoder
     from anypart.train.lite import CALIBRATION_MAX_FALSE_ACCEPT, _threshold
 
     enc = shared_encoder()
-    keys = sorted(set(samples["prompts"]))
-    E = dict(zip(keys, enc.encode(keys)))
-    sc = _best_scores(net, E, samples)
-    kinds = np.array(samples["kinds"])
-    t, stats = _threshold(sc[kinds == "present"], sc[kinds != "present"], CALIBRATION_MAX_FALSE_ACCEPT)
-    stats["false_accept_by_kind"] = {str(k): round(float(np.mean(sc[kinds == k] >= t)), 4)
-                                     for k in sorted(set(kinds)) if k != "present"}
-    say(f"{role}: NOT_FOUND below {t:.2f}: accepts {stats['true_accept']:.1%} of present prompts, "
-        f"{stats['false_accept']:.1%} of absent ones ({stats['false_accept_by_kind']})")
-    return {f"{role}_min_score": t, role: stats}
+    out = {}
+    readings = [("", samples["prompts"])] + ([("_part_word", part_word_readings(samples["prompts"]))]
+                                             if role == "segmenter" else [])
+    for suffix, prompts in readings:
+        keys = sorted(set(prompts))
+        E = dict(zip(keys, enc.encode(keys)))
+        sc = _best_scores(net, E, {**samples, "prompts": prompts})
+        kinds = np.array(samples["kinds"])
+        t, stats = _threshold(sc[kinds == "present"], sc[kinds != "present"], CALIBRATION_MAX_FALSE_ACCEPT)
+        stats["false_accept_by_kind"] = {str(k): round(float(np.mean(sc[kinds == k] >= t)), 4)
+                                         for k in sorted(set(kinds)) if k != "present"}
+        say(f"{role}{suffix.replace('_', ' ')}: NOT_FOUND below {t:.2f}: accepts {stats['true_accept']:.1%} of present "
+            f"prompts, {stats['false_accept']:.1%} of absent ones ({stats['false_accept_by_kind']})")
+        out.update({f"{role}_min_score{suffix}": t, f"{role}{suffix}": stats})
+    return out
 
 
 def train(out_dir: str, n_scenes: int = 3200, steps: int = 6000, seed: int = 0, threads: int = 2,
