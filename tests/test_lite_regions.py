@@ -330,6 +330,31 @@ def test_the_colour_check_reads_hue_not_lightness():
     assert P.colour_match(np.zeros((0, 3)), ["red"]) == 0.0
 
 
+def test_a_request_read_by_its_part_word_alone_meets_that_readings_own_gate(tmp_path):
+    """prompt_words=read: "kettle handle" (a name the head never read) is read as "handle" and gated by the card's
+    part-word gate; "mug handle" keeps the object-part reading and its gate."""
+    from anypart.lite import model as lite
+    from anypart.segmenter.backends.lite_regions import LiteRegionsSegmenter
+
+    for f in (partnet.WEIGHTS_FILE, partnet.CARD_FILE):
+        shutil.copy(os.path.join(lite.WEIGHTS_DIR, f), tmp_path / f)
+    rgb, depth = _crop()
+    seg = LiteRegionsSegmenter("lite-regions", local_dir=str(tmp_path), prompt_words="read", grouping="off")
+    seg.load()
+    found, s_found = seg.segment(rgb, "handle", "kettle", depth)
+    read, s_read = seg.segment(rgb, "handle", "mug", depth)
+    assert found.any() and read.any() and s_found > 0.05 and s_read > 0.05
+    card = json.load(open(tmp_path / partnet.CARD_FILE))
+    card["calibration"]["segmenter_min_score_part_word"] = 1.01  # no part-word reading passes (probabilities <= 1)
+    json.dump(card, open(tmp_path / partnet.CARD_FILE, "w"))
+    strict = LiteRegionsSegmenter("lite-regions", local_dir=str(tmp_path), prompt_words="read", grouping="off")
+    strict.model = partnet.PartModel(str(tmp_path))  # not the shared head loaded above
+    strict.loaded = True
+    gone, s_gone = strict.segment(rgb, "handle", "kettle", depth)
+    kept, s_kept = strict.segment(rgb, "handle", "mug", depth)
+    assert not gone.any() and s_gone < 0.05 and (kept == read).all() and s_kept == pytest.approx(s_read)
+
+
 def test_detector_options_are_checked_before_serving():
     from anypart.detector.registry import DETECTOR_BACKENDS
     from anypart.errors import FailedPrecondition, InvalidArgument

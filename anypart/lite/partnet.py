@@ -215,16 +215,20 @@ class PartModel(HeadModel):
         from anypart.lite.model import weights_dir
 
         super().__init__(directory, threads)
+        # the gate of a request read by its part word alone (calibrated on such readings; older cards: the one gate)
+        self.min_score_part_word = float(self.card.get("calibration", {}).get("segmenter_min_score_part_word",
+                                                                             self.min_score))
         d = weights_dir(directory)
         self.group = GroupModel(d) if weights_present(d, (GROUP_WEIGHTS_FILE, GROUP_CARD_FILE)) else None
         if self.group is not None:
             self.sha256 = part_weights_sha256(d)  # "<part head>+<grouping head>"
 
     def segment(self, crop, depth, prompt: str | list[str], seed: int = 0, snap: tuple[int, float] | None = None,
-                grouping: bool = True):
+                grouping: bool = True, min_score: float | None = None):
         """``prompt``: one prompt, or several readings of one request ("kettle handle", "handle") whose region
         probabilities are averaged before the gate; ``snap``: see :meth:`score`; ``grouping``: False serves the
-        part head's own accept rule even where a grouping head is present."""
+        part head's own accept rule even where a grouping head is present; ``min_score``: the gate (default the
+        card's calibrated one)."""
         import numpy as np
 
         from anypart.lite.regions import paste, propose
@@ -234,7 +238,7 @@ class PartModel(HeadModel):
         p = np.mean([self.score(reg.features, t, snap=snap) for t in texts], axis=0) if len(reg.features) \
             else np.zeros(0, np.float32)
         best = float(p.max()) if len(p) else 0.0
-        if best < self.min_score or best <= 0.0:
+        if best < (self.min_score if min_score is None else min_score) or best <= 0.0:
             return np.zeros(crop.shape[:2], bool), best, False
         if grouping and self.group is not None:
             k = min(len(p), MAX_REGIONS)  # the regions the part head scored (the rest score 0)

@@ -106,8 +106,11 @@ class LiteRegionsSegmenter(SegmenterBackend):
         self.segment(np.zeros((64, 64, 3), np.uint8), "handle", "mug", np.full((64, 64), 0.5, np.float32))
 
     def segment(self, crop: np.ndarray, part: str, object_: str = "", depth: np.ndarray | None = None):
-        mask, score, passed = self.model.segment(crop, depth, prompt_readings(part, object_, self.prompt_words,
-                                                                              self.model.reads),
+        readings = prompt_readings(part, object_, self.prompt_words, self.model.reads)
+        # read by the part word alone though the request named its object: that reading's own calibrated gate
+        alone = readings == [part] and bool(without_colours(object_).strip())
+        mask, score, passed = self.model.segment(crop, depth, readings,
+                                                 min_score=self.model.min_score_part_word if alone else None,
                                                  snap=self.prompt_snap, grouping=self.grouping)
         if not passed:
             return mask, lite.GUESS_SCALE * score
