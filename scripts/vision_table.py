@@ -27,7 +27,9 @@ FILES_BY_SEED = {11: FILES, 23: [
     ("seed23/vision_objhead_choose.json", "the object head choosing for names it read + lite-regions"),
     ("seed23/vision_lite_prompt_words_read.json", "lite + lite-regions, prompt_words=read (the part word alone for "
                                                   "an object name the head never read)"),
-    ("seed23/vision_lite_prompt_words_part.json", "lite + lite-regions, prompt_words=part (the part word alone)")]}
+    ("seed23/vision_lite_prompt_words_part.json", "lite + lite-regions, prompt_words=part (the part word alone)"),
+    ("seed23/vision_lite_prompt_words_read_gate.json", "lite + lite-regions, prompt_words=read with the part-word "
+                                                       "reading's own gate")]}
 
 
 def pct(v):
