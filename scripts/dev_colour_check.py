@@ -2,7 +2,8 @@
 never looks at them). Usage: python scripts/dev_colour_check.py DATASET [SHARE ...] (default 0 and 0.2;
 DATASET: `anypart bench vision --generate DIR --variants 1 --variant-seed 5 --n-single 40 --n-multi 12`).
 
-For every second image of the dataset whose object is of a trained type: the present prompt's top detection (found; the right box: IoU >= 0.5 with the object's)
+For every second image of the dataset whose object is of a trained type: the present prompt's top detection
+(found; the right box: IoU >= 0.5 with the object's)
 and whether the image's wrong-colour prompt (``anypart.bench.vision.absent_prompts``) is answered with a box."""
 import sys
 

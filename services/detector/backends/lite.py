@@ -46,8 +46,8 @@ class LiteDetector(lite.LiteBackendMixin, DetectorBackend):
         if not 0.0 <= v <= 1.0:
             from anypart.errors import InvalidArgument
 
-            raise InvalidArgument(f"colour_min_share must be a number in [0, 1], not {self.options.get('colour_min_share')!r}",
-                                  field="colour_min_share")
+            given = self.options.get("colour_min_share")
+            raise InvalidArgument(f"colour_min_share must be a number in [0, 1], not {given!r}", field="colour_min_share")
         return v
 
     def load(self) -> None:

@@ -101,7 +101,9 @@ class LiteRegionsDetector(DetectorBackend):
         if d.score <= lite.GUESS_SCALE or not scored:  # already a guess, or no proposal for the head to judge
             return d
         box, p = max(scored, key=lambda bp: box_iou(bp[0], d.box))
-        return d if box_iou(box, d.box) > 0 and p >= self.model.min_score else Detection(d.box, lite.GUESS_SCALE * d.score, d.label)
+        if box_iou(box, d.box) > 0 and p >= self.model.min_score:
+            return d
+        return Detection(d.box, lite.GUESS_SCALE * d.score, d.label)
 
     def _dense_only(self, image: np.ndarray, prompts: list[str], depth: np.ndarray | None = None) -> list[Detection]:
         from anypart.detector.backends.lite import LiteDetector
