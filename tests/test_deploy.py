@@ -207,7 +207,7 @@ def test_compose_up_scale_and_failover_on_a_real_engine(tmp_path, mug_scene):
         (models / "contact-graspnet").mkdir(parents=True)
         shutil.copy(checkpoint_path(), models / "contact-graspnet" / "current.pth")
         subprocess.run(["chmod", "-R", "a+rX", str(tmp_path)], check=True)
-        port = free_port()
+        port = free_port(outside_ephemeral=True)  # no other test server can take it before compose binds it
         env = {**eng.env, **TOKENS, "ANYPART_MODELS": str(models), "ANYPART_PORT": str(port)}
         compose = files + project
 

@@ -227,3 +227,17 @@ def test_servers_end_when_their_launcher_is_killed():
     finally:
         if launcher.poll() is None:
             launcher.kill()
+
+
+def test_a_port_for_a_later_bind_lies_below_the_ephemeral_range_and_is_free():
+    import socket
+
+    from anypart.cluster.launcher import free_port
+
+    with open("/proc/sys/net/ipv4/ip_local_port_range") as f:
+        first = int(f.read().split()[0])
+    ports = {free_port(outside_ephemeral=True) for _ in range(5)}
+    assert all(1024 <= p < first for p in ports)  # a port-0 bind elsewhere cannot take it meanwhile
+    for p in ports:
+        with socket.socket() as s:
+            s.bind(("127.0.0.1", p))  # free: binds

@@ -71,7 +71,28 @@ def _peak_rss_mb(pid: int) -> float | None:
     return None
 
 
-def free_port(host: str = "127.0.0.1") -> int:
+def free_port(host: str = "127.0.0.1", outside_ephemeral: bool = False) -> int:
+    """A port free now on ``host``. ``outside_ephemeral``: one below the kernel's ephemeral range
+    (``/proc/sys/net/ipv4/ip_local_port_range``), which no other process's port-0 bind can take in the meantime,
+    for a server that binds it later (a container, a restarted process): a port from the range was seen taken by a
+    test server of another pytest worker before a compose deployment bound it."""
+    if outside_ephemeral:
+        import random
+
+        try:
+            with open("/proc/sys/net/ipv4/ip_local_port_range") as f:
+                first = int(f.read().split()[0])
+        except (OSError, ValueError, IndexError):
+            first = 32768
+        rng = random.Random()
+        for _ in range(200):
+            port = rng.randrange(max(1024, first - 16384), first)
+            with socket.socket() as s:
+                try:
+                    s.bind((host, port))
+                except OSError:
+                    continue
+                return port
     with socket.socket() as s:
         s.bind((host, 0))
         return s.getsockname()[1]
