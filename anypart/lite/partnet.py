@@ -174,10 +174,9 @@ class HeadModel:
                 raise FailedPrecondition(f"this {MODEL_ID} head's card lists no training types, so which names it "
                                          f"read is unknown: retrain with `{self.retrain}`", reason="NO_VOCABULARY")
             self._names = {n.lower() for t in types for n in type_names(t)}
-        from anypart.lite.proposals import colour_words
+        from anypart.lite.text import without_colours
 
-        colours = set(colour_words(prompt)) | {"gray"}
-        return " ".join(w for w in prompt.lower().split() if w not in colours) in self._names
+        return without_colours(prompt).lower() in self._names
 
     def score(self, features, prompt: str, limit: int = MAX_REGIONS, snap: tuple[int, float] | None = None):
         """Probabilities (R,) of one input's regions or proposals (features (R, F)) for a prompt; at most

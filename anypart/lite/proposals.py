@@ -42,8 +42,12 @@ _NAMES = sorted(set(COLOUR_RGB) - {"gray"})
 _NAME_LAB = _lab(np.array([COLOUR_RGB[n] for n in _NAMES], np.uint8))
 
 
+def _canonical(word: str) -> str:
+    return "grey" if word == "gray" else word
+
+
 def colour_words(prompt: str) -> list[str]:
-    return ["grey" if w == "gray" else w for w in prompt.lower().split() if w in COLOUR_RGB]
+    return [_canonical(w) for w in prompt.lower().split() if w in COLOUR_RGB]
 
 
 def nearest_colour_share(lab_pixels: np.ndarray, words: list[str]) -> float:
@@ -53,7 +57,7 @@ def nearest_colour_share(lab_pixels: np.ndarray, words: list[str]) -> float:
     if not len(col) or not words:
         return 0.0
     nearest = np.argmin(np.linalg.norm(col[:, None, :] - _NAME_LAB[None], axis=2), 1)
-    return max(float((nearest == _NAMES.index("grey" if w == "gray" else w)).mean()) for w in words)
+    return max(float((nearest == _NAMES.index(_canonical(w))).mean()) for w in words)
 
 
 # The colour check's rule is free of lightness: shading and exposure darken a colour, they do not turn its hue (a
@@ -77,7 +81,7 @@ def colour_match(lab_pixels: np.ndarray, words: list[str]) -> float:
     chroma, hue = np.hypot(a, b), np.arctan2(b, a)
     best = 0.0
     for w in words:
-        ref = _NAME_LAB[_NAMES.index("grey" if w == "gray" else w)]
+        ref = _NAME_LAB[_NAMES.index(_canonical(w))]
         ra, rb = float(ref[1]) - NEUTRAL_AB, float(ref[2]) - NEUTRAL_AB
         if np.hypot(ra, rb) >= ACHROMATIC_CHROMA:
             dh = np.abs((hue - np.arctan2(rb, ra) + np.pi) % (2 * np.pi) - np.pi)
