@@ -3,6 +3,7 @@ the encoder and language-model backends, and the whole request through the clust
 from __future__ import annotations
 
 import json
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -11,38 +12,20 @@ from anypart.errors import FailedPrecondition, InvalidArgument, MissingWeights
 from anypart.instructions import AmbiguousInstruction, resolve
 
 
-@pytest.mark.parametrize("text,obj,part,rule", [
-    ("red mug, handle", "red mug", "handle", "object, part"),
-    ("grasp the handle of the red mug", "red mug", "handle", "X of Y"),
-    ("pick up the red mug by its handle", "red mug", "handle", "Y by its X"),
-    ("the red mug's handle", "red mug", "handle", "Y's X"),
-    ("the tongs' tips", "tongs", "tips", "Y's X"),
-    ("the handle on the mug", "mug", "handle", "X on the Y"),
-    ("mug handle", "mug", "handle", "Y X compound"),
-    ("could you please lift the green bottle by the cap for me", "green bottle", "cap", "Y by its X"),
-    ("pick the comb up by the spine", "comb", "spine", "Y by its X"),
-    ("grab the hammer by head", "hammer", "head", "Y by X"),
-    ("grab the mug by the grip", "mug", "handle", "Y by its X"),  # a synonym to the world's part name
-])
-def test_explicit_phrasings(text, obj, part, rule):
-    r = resolve(text)
-    assert (r.object, r.part, r.rule, r.explicit_part, r.confidence) == (obj, part, rule, True, 1.0)
+PHRASINGS = json.loads((Path(__file__).parent / "data" / "phrasings.json").read_text())
 
 
-@pytest.mark.parametrize("text,obj,task,first", [
-    ("serve the juice from the red jug", "red jug", "pour", "handle"),
-    ("hand me the scissors", "scissors", "handover", "blade"),
-    ("cut the bread with the knife", "knife", "use", "handle"),
-    ("use the wrench to tighten the bolt", "wrench", "use", "handle"),
-    ("open the wine bottle", "wine bottle", "open", "cap"),
-    ("hang up the mug", "mug", "hang", "handle"),
-    ("take the lid off the pot", "pot", "lid off", "knob"),
-    ("put the mug in the sink", "mug", "", "handle"),  # the destination is not the object
-    ("staple the papers with the stapler", "stapler", "use", "handle"),  # an unknown verb, by the shape
-])
-def test_tasks_choose_parts_from_the_affordance_table(text, obj, task, first):
-    r = resolve(text)
-    assert (r.object, r.task, r.part) == (obj, task, first) and not r.explicit_part
+@pytest.mark.parametrize("case", PHRASINGS["explicit"], ids=lambda c: c["text"])
+def test_explicit_phrasings(case):
+    r = resolve(case["text"])
+    assert (r.object, r.part, r.rule, r.explicit_part, r.confidence) == \
+        (case["object"], case["part"], case["rule"], True, 1.0)
+
+
+@pytest.mark.parametrize("case", PHRASINGS["tasks"], ids=lambda c: c["text"])
+def test_tasks_choose_parts_from_the_affordance_table(case):
+    r = resolve(case["text"])
+    assert (r.object, r.task, r.part) == (case["object"], case["task"], case["first_part"]) and not r.explicit_part
     assert r.part_candidates[0] == r.part and len(r.part_candidates) >= 2 and 0 < r.confidence < 1
 
 
