@@ -158,3 +158,43 @@ def test_a_short_ring_on_a_wide_body_is_pinched_with_the_fingertips():
     for T_cam in g.poses:
         assert (s.T_world_cam @ T_cam)[2, 3] > 0.04, "the TCP lies below the ring's foot: the fingers would be in the body"
 
+
+
+def test_a_bar_under_a_low_roof_is_reached_from_its_open_end_by_a_hand_tilted_about_its_closing_axis(monkeypatch):
+    """A bar lying under a plate that covers it but for its ends (a stapler's base under its arm): every top-down,
+    normal, ray and along-the-wall hand puts a finger or the palm into the plate, and so does the fingertip pass.
+    The last pass turns each hand about its own closing axis (``TILTS_RAD``): the pads keep their contacts across
+    the bar and the fingers come in under the plate from the open end. Judged against the true primitives."""
+    from anypart.grasp.backends import antipodal
+    from tests.true_geometry import check_grasps
+
+    bar = Box((0.0, 0.0, 0.0125), (0.10, 0.02, 0.025), 0.0, "base")  # 10 cm x 2 cm x 2.5 cm on the table
+    roof = Box((-0.005, 0.0, 0.05), (0.11, 0.07, 0.01), 0.0, "arm")  # 7 cm wide, 4.5-5.5 cm up, open at x > 5 cm
+    s = render([bar, roof], look_at((0.25, -0.3, 0.4), (0.03, 0.0, 0.02)))
+    scene = prepare_scene(s.depth, s.K)
+    mask = s.mask("base") & (s.depth > 0)
+    monkeypatch.setattr(antipodal, "TILTS_RAD", np.zeros(0))
+    assert len(predict_grasps(AntipodalBackend(), scene, mask, top_k=5, seed=0, ranking="backend")) == 0, \
+        "an untilted hand fits: the scene no longer tests the tilted pass"
+    monkeypatch.undo()
+    g = predict_grasps(AntipodalBackend(), scene, mask, top_k=5, seed=0, ranking="backend")
+    assert len(g) >= 1
+    check_grasps(s, g, "base")
+    for T_cam in g.poses:
+        T = s.T_world_cam @ T_cam
+        assert abs(T[1, 1]) > 0.95, f"closing {np.round(T[:3, 1], 2)} is not across the bar"
+        assert T[0, 2] < -0.3, f"approach {np.round(T[:3, 2], 2)} does not come in from the open end"
+
+
+def test_a_tilted_hand_keeps_its_closing_axis_and_never_comes_from_behind_or_from_below():
+    up = np.array([0.0, 0.0, -1.0])  # camera frame: the table's normal points at the camera
+    p = np.array([[0.0, 0.0, 0.5]])
+    R0, owner0 = AntipodalBackend().frames(p, np.array([[0.0, 0.0, -1.0]]), up)  # a level surface: top-down hands
+    for tilt in np.deg2rad([30.0, -60.0]):
+        R, owner = AntipodalBackend.tilted(R0, owner0, tilt, p, up)
+        assert len(R) == len(R0)  # turned 30 or 60 degrees off vertical, every one still looks down and away
+        assert np.allclose(R[:, :, 1], R0[:, :, 1])
+        assert np.allclose(np.einsum("ij,ij->i", R[:, :, 2], R0[:, :, 2]), np.cos(tilt))
+        assert np.allclose(np.linalg.det(R), 1.0)
+    R, _ = AntipodalBackend.tilted(R0, owner0, np.deg2rad(120.0), p, up)  # 30 degrees above level: from below
+    assert len(R) == 0

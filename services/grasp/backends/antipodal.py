@@ -5,7 +5,9 @@ Panda TCP frames that approach top-down onto the support plane, against the surf
 ray and, on surfaces steeper than 30 degrees, down along the surface (a slanted thin wall straddled); turns the
 closing axis through 0..180 degrees and tries several depths (downward approaches retreat until the open hand
 clears the support plane, so parts lying flat stay graspable with the fingertips just above the table); where none
-survives, it tries once more with only the fingertips past the surface (``FINGERTIP_DEPTHS_M``). For each candidate
+survives, it tries once more with only the fingertips past the surface (``FINGERTIP_DEPTHS_M``), and where that finds
+nothing either, with every hand turned about its own closing axis (``TILTS_RAD``: the same contacts, the fingers
+coming in from a side under a body that covers the part from above). For each candidate
 the part points between the fingers give the contact pair and the width (<= 0.08 m). A candidate is kept when
 
 - each contact's observed face (band points whose normal points at that finger; the other face of a thin
@@ -57,6 +59,10 @@ EDGE_MIN_COS = 0.8  # outline normal within 37 degrees of the closing axis (the 
 # fingertips' last 3 mm reach past it: a thin wall or lip whose far side has more of the part a finger length below it
 # (a foot ring, a lid's edge) is pinched at its top
 FINGERTIP_DEPTHS_M = np.array([-0.004])
+# and where nothing survives either: every candidate turned about its own closing axis by these angles (the pads on
+# the same contacts, the palm swung off a body beside or above the part), all depths, the best of all tilts kept
+TILTS_RAD = np.deg2rad([30.0, -30.0, 60.0, -60.0])
+MAX_TILTED_RISE = 0.26  # a tilted approach rises at most this much against gravity (15 degrees above level)
 
 
 def _unit(v: np.ndarray) -> np.ndarray:
@@ -131,17 +137,40 @@ class AntipodalBackend(GraspBackend):
         R0, owner0 = self.frames(pts[seeds], normals[seeds], scene.up)
         if len(R0) == 0:
             return GraspSet()
-        for depths in (self.depths, FINGERTIP_DEPTHS_M):  # the fingertip pinch only where nothing else is found
+        def run(R0: np.ndarray, owner0: np.ndarray, depths: np.ndarray) -> GraspSet:
             nd = len(depths)
             R = np.repeat(R0, nd, axis=0)
             owner = np.repeat(owner0, nd)
             depth = np.tile(depths, len(R0))
             centers = pts[seeds][owner] + R[:, :, 2] * depth[:, None]  # the TCP lies `depth` beyond the surface point
             centers = self._above_table(scene, R, centers)
-            found = self._evaluate(scene, pts, normals, R, centers, max_grasps, obj)
+            return self._evaluate(scene, pts, normals, R, centers, max_grasps, obj)
+
+        for depths in (self.depths, FINGERTIP_DEPTHS_M):  # the fingertip pinch only where nothing else is found
+            found = run(R0, owner0, depths)
             if len(found):
                 return found
-        return found
+        # nothing survived: every candidate's palm or fingers met the scene (a body beside or above the part);
+        # swing each hand about its own closing axis, so the pads meet the same contacts from a side
+        tilted = []
+        for tilt in TILTS_RAD:
+            Rt, owner_t = self.tilted(R0, owner0, tilt, pts[seeds], scene.up)
+            if len(Rt):
+                tilted.append(run(Rt, owner_t, self.depths))
+        found = GraspSet.concat(tilted)
+        return found.sorted().take(np.arange(min(len(found), max_grasps))) if len(found) else found
+
+    @staticmethod
+    def tilted(R0: np.ndarray, owner0: np.ndarray, tilt_rad: float, seed_pts: np.ndarray,
+               up: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """The candidates ``R0`` (columns x, y, z) turned by ``tilt_rad`` about their own closing axis (y), kept
+        where the approach still looks away from the camera and does not come up from under the support plane."""
+        c, s = np.cos(tilt_rad), np.sin(tilt_rad)
+        Ry = np.array([[c, 0.0, s], [0.0, 1.0, 0.0], [-s, 0.0, c]])
+        R = R0 @ Ry
+        z = R[:, :, 2]
+        ok = (np.einsum("ij,ij->i", z, _unit(seed_pts[owner0])) >= 0.0) & (z @ up <= MAX_TILTED_RISE)
+        return R[ok], owner0[ok]
 
     @staticmethod
     def _above_table(scene: Scene, R: np.ndarray, centers: np.ndarray) -> np.ndarray:
