@@ -103,11 +103,6 @@ class TrialConfig:
     # lift 2 cm first and put the object down when the wrist camera sees it turn in the grip or the wrist sensor
     # weighs more torque than the pads hold; with regrasp, choose again (anypart.robot.probe); None: no probe
     probe: ProbeConfig | None = None
-    # without a probe on every lift: where the estimate declines every reachable grasp for its torque, lift the best
-    # of them as a probe instead and let the wrist sensor and camera decide (ProbeConfig's defaults): weighed too
-    # heavy or turning, it is put down and the outcome stays "cannot hold"; with regrasp, chosen again by the
-    # measured load
-    weigh_declined: bool = False
 
     def validate(self) -> "TrialConfig":
         if self.protocol not in PROTOCOLS:
@@ -334,18 +329,9 @@ class TrialRunner:
         executor = self._executor(wm)
         t1 = time.perf_counter()
         # in the base frame by the robot's own T_base_cam, never the server's pose_base
-        grasps_base = res.grasps.transformed(frame["T_base_cam"])
-        choice = executor.choose(grasps_base, world.q())  # the arm's own joint state
-        rec.skipped += [f"#{s.index}{' flipped' if s.flipped else ''}: {s.reason}" for s in choice.skipped]
-        probe_cfg = self.config.probe
-        if choice.plan is None and choice.cannot_hold and self.config.weigh_declined and probe_cfg is None:
-            # every reachable grasp declined on the estimate's torque: weigh the best one at a probe lift instead
-            weigh = ProbeConfig()
-            retry = self._executor(wm, max_torque_ratio=float("inf"), probe_m=weigh.lift_m).choose(grasps_base, world.q())
-            if retry.plan is not None:
-                choice, probe_cfg = retry, weigh
-                rec.skipped.append(f"#{retry.plan.index}: declined on the estimate, lifted as a probe to be weighed")
+        choice = executor.choose(res.grasps.transformed(frame["T_base_cam"]), world.q())  # the arm's own joint state
         rec.timings_ms["motion_planning"] = (time.perf_counter() - t1) * 1000.0
+        rec.skipped += [f"#{s.index}{' flipped' if s.flipped else ''}: {s.reason}" for s in choice.skipped]
         target_links = target.part_links(spec.part)
         obs = outcomes.Observation(produced=True, feasible=choice.plan is not None, target_body=target.body,
                                    target_links=target_links, cannot_hold=choice.cannot_hold)
@@ -357,12 +343,12 @@ class TrialRunner:
         self._seen["plan"] = choice.plan
 
         wrist: dict = {}
-        prober = self._prober(world, wm, rng, probe_cfg)
+        prober = self._prober(world, wm, rng)
         rec.outcome = execute_and_judge(world, choice.plan, placed, target, spec.part, frame, obs,
                                         self.config.hold_s, self._phase_hook(rng, wrist, prober), prober,
                                         SimRobot(world, rng=rng))
         if prober is not None and prober.refused:  # the robot put it down after weighing it
-            self._probe_refused(world, spec, rec, placed, target, prober, rng, target_points, probe_cfg)
+            self._probe_refused(world, spec, rec, placed, target, prober, rng, target_points)
             return rec
         rec.probe = prober.records() if prober is not None else []
         rec.lift_m = float(obs.lift_m[target.body])
@@ -376,30 +362,22 @@ class TrialRunner:
             self._regrasp(world, spec, rec, placed, target, choice.plan, rng, seen, res.grasps.torque_ratio[choice.plan.index])
         return rec
 
-    def _executor(self, wm: WorldModel, max_torque_ratio: float | None = None,
-                  probe_m: float | None = None) -> GraspExecutor:
-        """The robot's executor on its world model: the config's protocol and limits, the probe's lift segment
-        (``probe_m``: that segment's height, default the config's probe's, 0 without one)."""
-        if probe_m is None:
-            probe_m = 0.0 if self.config.probe is None else self.config.probe.lift_m
+    def _executor(self, wm: WorldModel, max_torque_ratio: float | None = None) -> GraspExecutor:
+        """The robot's executor on its world model: the config's protocol and limits, the probe's lift segment."""
         return GraspExecutor(self.kin, WorldModelChecker(wm, self.body), protocol=self.config.protocol,
                              max_candidates=self.config.max_candidates,
                              max_torque_ratio=self.config.max_torque_ratio if max_torque_ratio is None else max_torque_ratio,
-                             probe_m=probe_m)
+                             probe_m=0.0 if self.config.probe is None else self.config.probe.lift_m)
 
-    def _prober(self, world: SimWorld, wm: WorldModel, rng: np.random.Generator,
-                cfg: ProbeConfig | None = None) -> Prober | None:
-        """The probe-lift decision (anypart.robot.probe) on the robot's wrist camera and its world model's plane
-        (``cfg``: default the config's probe; None without one)."""
-        cfg = cfg or self.config.probe
-        if cfg is None:
+    def _prober(self, world: SimWorld, wm: WorldModel, rng: np.random.Generator) -> Prober | None:
+        """The probe-lift decision (anypart.robot.probe) on the robot's wrist camera and its world model's plane."""
+        if self.config.probe is None:
             return None
-        return Prober(self.kin, cfg, wrist_depth=lambda: self._wrist_depth(world, rng),
+        return Prober(self.kin, self.config.probe, wrist_depth=lambda: self._wrist_depth(world, rng),
                       plane=(wm.plane.normal, wm.plane.offset_m))
 
     def _probe_refused(self, world: SimWorld, spec: TrialSpec, rec: TrialRecord, placed: dict, target,
-                       prober: Prober, rng: np.random.Generator, first_points: np.ndarray,
-                       cfg: ProbeConfig | None = None) -> None:
+                       prober: Prober, rng: np.random.Generator, first_points: np.ndarray) -> None:
         """At the probe lift the object turned in the grip (the wrist camera) or weighed more torque than the pads
         hold (the wrist sensor); the robot has put it down and backed off (``execute_plan``). Without a re-grasp
         that is the outcome: "cannot hold". With one (robust protocol): observe again, ask the cluster for three
@@ -408,8 +386,8 @@ class TrialRunner:
         at least ``regrasp_shift_m`` nearer the heavy side the wrist camera saw sink than the probed grasp, the
         farthest first (``heavy_side``, ``toward_mass``; where it cannot tell the side, those whose estimated ratio
         is below the probed one's). The best feasible one is executed, probed
-        again; refused again, or none left: "cannot hold". ``cfg``: the probe that refused (default the config's)."""
-        cfg = cfg or self.config.probe
+        again; refused again, or none left: "cannot hold"."""
+        cfg = self.config.probe
         records = prober.records()
         load = prober.loads[-1] if prober.loads else None
         rec.probe = records

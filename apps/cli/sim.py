@@ -94,10 +94,6 @@ def sim_trials(
                                                       "force-torque sensor, put it down when the pads would not hold "
                                                       "its torque and choose again with the measured mass "
                                                       "(anypart.robot.probe)"),
-    weigh_declined: bool = typer.Option(False, "--weigh-declined", help="without --probe: where the estimate declines "
-                                                                        "every reachable grasp for its torque, lift "
-                                                                        "the best as a 2 cm probe and let the wrist "
-                                                                        "sensor decide"),
     hand_eye: Optional[str] = typer.Option(None, help="the camera mount the robot believes: a JSON file of "
                                                       "`anypart calibrate hand-eye --out` (default: the nominal mount)"),
     view_motion: str = typer.Option("planned", help="reach the observation views by: planned (checked trajectories, "
@@ -152,7 +148,7 @@ def sim_trials(
         cfg = TrialConfig(protocol=protocol, depth_noise=noise, views=view_list, view3d=view3d, instructions=instructions,
                           regrasp=regrasp, T_hand_cam=T_hand_cam, mount_error_mm=mount_error_mm, view_motion=view_motion,
                           mount_error_deg=mount_error_deg, feasibility=feasibility,
-                          probe=ProbeConfig() if probe else None, weigh_declined=weigh_declined,
+                          probe=ProbeConfig() if probe else None,
                           **({} if max_torque_ratio is None else {"max_torque_ratio": max_torque_ratio}),
                           world=WorldModelConfig(unobserved=unobserved, table_height_m=table_height)).validate()
     except (ValueError, OSError, TypeError, RobotError) as e:  # TrialConfigError and CalibrationError among them
@@ -202,7 +198,6 @@ def sim_trials(
                    "seed": seed, "group": group, "scenes": scenes, "multi_scenes": multi_scenes, "distractors": distractors,
                    "orientations": orientations, "instructions": instructions, "regrasp": regrasp,
                    "probe": None if cfg.probe is None else asdict(cfg.probe),
-                   **({"weigh_declined": True} if weigh_declined else {}),
                    "perception": perception, "protocol": protocol, "depth_noise": noise.name,
                    "unobserved": unobserved, "table_height_m": table_height,
                    "views": [list(map(list, v)) for v in cfg.views], "grasp_ranking": grasp_ranking,
@@ -243,7 +238,6 @@ def sim_trials(
             tag += "_instructions" if instructions else ""
             tag += "_regrasp" if regrasp else ""
             tag += "_probe" if probe else ""
-            tag += "_weigh" if weigh_declined else ""
             tag += "".join(f"_{k}-{v}" for k, v in (("det", detector), ("seg", segmenter)) if v)
             tag += "".join(f"_{stage}-{re.sub(r'[^A-Za-z0-9.]+', '-', kv)}"  # a file name, whatever the value
                            for stage, opts in (("det", detector_option), ("seg", segmenter_option)) for kv in sorted(opts))
