@@ -155,9 +155,9 @@ def pose_matrix(p: pb.Pose) -> np.ndarray:
 
 
 def from_proto(grasps: list[pb.Grasp], frame: str = "cam") -> GraspSet:
+    """Grasps from messages, in the camera frame or (``frame="base"``) the base frame, contacts included."""
     if not grasps:
         return GraspSet()
-    """Grasps from messages, in the camera frame or (``frame="base"``) the base frame, contacts included."""
     poses_cam = np.stack([pose_matrix(g.pose_cam) for g in grasps])
     contacts = np.array([[[g.contact_a_cam.x, g.contact_a_cam.y, g.contact_a_cam.z],
                           [g.contact_b_cam.x, g.contact_b_cam.y, g.contact_b_cam.z]] for g in grasps])
