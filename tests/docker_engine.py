@@ -261,6 +261,9 @@ class Engine:
                 self.docker(*cmd, str(ctx / context), timeout=1800)
 
             run_builds(builds, build)
+            # each rebuild leaves the images it replaced behind, untagged (322 image configs in one warm cache after
+            # a few dozen runs): drop them, so the cache holds what the tags use and stays that size
+            self.docker("image", "prune", "-f", timeout=600)
         finally:
             shutil.rmtree(ctx, ignore_errors=True)
 
