@@ -32,6 +32,9 @@ class HoldCheckConfig:
     fell_m: float = 0.07  # a depth grown by more than this: left behind (the lift is 15 cm), m
     min_pixels: int = 200  # fewer such pixels: the camera cannot tell
     slipped_share: float = 0.45  # the share left behind above which the hand lost the object
+    # after the lift, the lowest of the object the camera sees must lie at least this far above the support plane,
+    # m: one lower turned in the grip and hangs toward the table (None: not checked)
+    clear_m: float | None = None
 
 
 @dataclass
@@ -105,16 +108,27 @@ class HoldVerdict:
     why: str  # the signal that decided
     width_m: float
     motion: Motion | None
+    lowest_m: float | None = None  # the lowest of the object the wrist camera saw after the lift, above the table, m
+    hanging: bool = False  # held, but it turned in the grip and hangs toward the table (``lowest_m`` under clear_m)
 
 
-def verdict(width_m: float, motion: Motion | None, config: HoldCheckConfig = HoldCheckConfig()) -> HoldVerdict:
-    """Empty hand first (the fingers closed on nothing), then what the camera saw left behind."""
+def verdict(width_m: float, motion: Motion | None, config: HoldCheckConfig = HoldCheckConfig(),
+            lowest_m: float | None = None) -> HoldVerdict:
+    """Empty hand first (the fingers closed on nothing), then what the camera saw left behind, then how low what it
+    sees of the object in the hand hangs (``lowest_m``, :func:`lowest_seen`; checked where ``config.clear_m`` is
+    set)."""
     if width_m < EMPTY_GRIP_M:
-        return HoldVerdict(False, f"the fingers closed to {width_m * 1000:.1f} mm after the lift", width_m, motion)
+        return HoldVerdict(False, f"the fingers closed to {width_m * 1000:.1f} mm after the lift", width_m, motion,
+                           lowest_m)
     if motion is not None and motion.fell > config.slipped_share:
         return HoldVerdict(False, f"{100 * motion.fell:.0f} % of what the wrist camera saw of the object at the close "
-                                  "did not rise with the hand", width_m, motion)
-    return HoldVerdict(True, "holding" if motion is not None else "holding (the camera could not tell)", width_m, motion)
+                                  "did not rise with the hand", width_m, motion, lowest_m)
+    if config.clear_m is not None and lowest_m is not None and lowest_m < config.clear_m:
+        return HoldVerdict(False, f"the object hangs {100 * lowest_m:.1f} cm above the table after the lift (at least "
+                                  f"{100 * config.clear_m:g}): it turned in the grip", width_m, motion, lowest_m,
+                           hanging=True)
+    return HoldVerdict(True, "holding" if motion is not None else "holding (the camera could not tell)", width_m, motion,
+                       lowest_m)
 
 
 @dataclass
@@ -145,6 +159,24 @@ def _surface(depth: np.ndarray, K: Intrinsics, T_base_cam, plane_normal, plane_o
     if held_at_m is not None and obj.any():
         obj &= _joined_to(d, obj, valid, pb, np.asarray(held_at_m, float), near_m, edge_m)
     return obj, valid, pts, pb
+
+
+def lowest_seen(depth, K: Intrinsics, T_base_cam, plane_normal, plane_offset_m: float, held_at_m: np.ndarray,
+                config: HoldCheckConfig = HoldCheckConfig(), near_m: float = 0.03, edge_m: float = 0.01,
+                quantile: float = 0.02) -> float | None:
+    """How high above the support plane the lowest of what the wrist camera sees of the object in the hand lies, m
+    (the ``quantile`` of the heights of the above-plane surface joined to ``held_at_m``, a base-frame point between
+    the fingers); None when the camera sees too little of it (fewer than ``config.min_pixels`` pixels) to tell.
+    After a lift, an object held firmly lies about the lift's height higher than it rested; one that turned in the
+    grip hangs lower, its far end toward the table."""
+    surface = _surface(depth, K, T_base_cam, plane_normal, plane_offset_m, config, held_at_m, near_m, edge_m)
+    if surface is None:
+        return None
+    obj, valid, _, pb = surface
+    if int(obj.sum()) < config.min_pixels:
+        return None
+    heights = pb[obj[valid]] @ np.asarray(plane_normal, float) + plane_offset_m
+    return float(np.quantile(heights, quantile))
 
 
 def _object_points(depth, K: Intrinsics, T_base_cam, plane_normal, plane_offset_m, held_at_m, config: HoldCheckConfig,

@@ -357,7 +357,8 @@ class TrialRunner:
         m = seen.motion
         rec.hold = {"holding": seen.holding, "why": seen.why, "width_m": round(seen.width_m, 5),
                     "fell_share": None if m is None else round(m.fell, 4),
-                    "moved_share": None if m is None else round(m.moved, 4)}
+                    "moved_share": None if m is None else round(m.moved, 4),
+                    "lowest_m": None if seen.lowest_m is None else round(seen.lowest_m, 4)}
         if self.config.regrasp and self.config.protocol == "robust" and not seen.holding:
             self._regrasp(world, spec, rec, placed, target, choice.plan, rng, seen, res.grasps.torque_ratio[choice.plan.index])
         return rec
@@ -497,21 +498,23 @@ class TrialRunner:
 
     def _hold_verdict(self, world: SimWorld, wrist: dict, wm: WorldModel):
         """The robot's own verdict after the lift: its finger opening and what its wrist camera saw left behind."""
-        from anypart.robot.hold import object_motion, verdict
+        from anypart.robot.hold import lowest_seen, object_motion, verdict
 
-        motion = None
+        motion, lowest = None, None
         if "close" in wrist and "lift + hold" in wrist:
-            (d0, K, T0), (d1, _, _) = wrist["close"], wrist["lift + hold"]
+            (d0, K, T0), (d1, _, T1) = wrist["close"], wrist["lift + hold"]
             motion = object_motion(d0, d1, K, T0, wm.plane.normal, wm.plane.offset_m)
-        return verdict(SimRobot(world).gripper_width(), motion)
+            lowest = lowest_seen(d1, K, T1, wm.plane.normal, wm.plane.offset_m, self.kin.fk(world.q())[:3, 3])
+        return verdict(SimRobot(world).gripper_width(), motion, lowest_m=lowest)
 
     def _regrasp(self, world: SimWorld, spec: TrialSpec, rec: TrialRecord, placed: dict, target, tried,
                  rng: np.random.Generator, seen, tried_ratio: float) -> None:
         """Once, when the robot's own signals say it does not hold the object (:mod:`anypart.robot.hold`: the fingers
         closed on nothing, or what the wrist camera saw of the object moved in the grip): put it back down (the lift
         reversed) and open, let the scene settle, observe again from the views, ask the cluster again and execute the
-        best feasible grasp away from the one that failed (and, after motion in the grip, one whose torque ratio is
-        lower: that torque was too much). The judge's outcome of the first try goes to ``first_outcome``, its rank,
+        best feasible grasp away from the one that failed (after motion in the grip, one whose torque ratio is
+        lower: that torque was too much; after the object turned and hung, one toward the side the wrist camera saw
+        sink, the farthest first, as after a probe). The judge's outcome of the first try goes to ``first_outcome``, its rank,
         torque ratio and verdict to ``first_try``. Putting it down retraces the checked lift's own configurations
         (the swept volume checked before the lift) with the hand closed, then with it open: the object hanging
         from the pads is not in the robot's world model, as it was not during the lift."""
@@ -520,6 +523,7 @@ class TrialRunner:
         robot = SimRobot(world)
         rec.first_outcome, rec.regrasp = rec.outcome, seen.why
         turned = seen.width_m >= EMPTY_GRIP_M  # something is between the fingers: it moved in the grip
+        hung = seen.motion if seen.hanging else None  # how it turned, where the camera saw it hang
         if turned:
             try:  # back down the checked lift's own path, then let go
                 robot.execute(plan_motion(world.q(), tried.segments.get("probe", tried.segments["lift"]).q[0], 0.1))
@@ -540,13 +544,22 @@ class TrialRunner:
         wm, frame, res, _ = seen
         grasps = res.grasps.transformed(frame["T_base_cam"])
         near = np.linalg.norm(grasps.poses[:, :3, 3] - tried.T_base_tcp[:3, 3], axis=1) < REGRASP_MIN_SHIFT_M
-        if turned and tried_ratio > 0:
+        step = None
+        if hung:  # it turned and hung: toward the side the wrist camera saw sink, the farthest first
+            heavy = heavy_side(hung, tried.T_base_tcp)
+            step = None if heavy is None else toward_mass(tried.T_base_tcp, heavy, grasps.poses)
+        if step is not None:
+            near |= step < REGRASP_MIN_SHIFT_M
+        elif turned and tried_ratio > 0:
             near |= grasps.torque_ratio >= tried_ratio
         kept = np.nonzero(~near)[0]  # the re-grasp's candidates by their rank in the cluster's new answer
+        if step is not None:
+            kept = kept[np.argsort(-step[kept], kind="stable")]
         grasps = grasps.take(kept)
         if len(grasps) == 0:
             rec.outcome = outcomes.NO_GRASP
-            rec.skipped.append("re-grasp: no grasp away from the first" + (" with a lower torque ratio" if turned else ""))
+            rec.skipped.append("re-grasp: no grasp away from the first" + (
+                " toward the side that sank" if step is not None else " with a lower torque ratio" if turned else ""))
             return
         choice = self._executor(wm).choose(grasps, world.q())
         rec.skipped += [f"re-grasp #{int(kept[s.index])}: {s.reason}" for s in choice.skipped]

@@ -308,3 +308,32 @@ def test_a_torque_no_grasp_on_the_part_can_hold_is_the_distinct_outcome_and_noth
     grasp_skips = [s for s in rec.skipped if s.startswith("#")]  # (a skipped view would be listed too)
     assert grasp_skips and all("CannotHold" in s for s in grasp_skips), rec.skipped
     assert rec.lift_m == 0.0 and rec.chosen_rank is None  # nothing moved
+
+
+def test_after_the_lift_the_wrist_camera_tells_an_object_that_hangs_toward_the_table_from_one_lifted_clear():
+    """``lowest_seen``: the lowest of the surface joined to the hand, above the plane; with ``clear_m`` set, an
+    object held but hanging lower than that is not held (it turned in the grip), and one lifted clear is."""
+    from anypart.geometry import Intrinsics
+    from anypart.robot.hold import HoldCheckConfig, Motion, lowest_seen, verdict
+
+    K = Intrinsics(300.0, 300.0, 49.5, 49.5)
+    T = np.diag([1.0, -1.0, -1.0, 1.0])  # looking straight down from z = 0.3 m at the plane z = 0
+    T[2, 3] = 0.3
+    up, off, at = np.array([0.0, 0.0, 1.0]), 0.0, np.array([0.0, 0.0, 0.15])
+    frame = np.full((100, 100), 0.3, np.float32)
+    frame[40:60, 45:55] = 0.15  # a bar's top under the hand, 15 cm up
+    clear = frame.copy()
+    clear[40:60, 55:60] = 0.17  # the rest of the bar beside it, 13 cm up: lifted clear
+    hanging = frame.copy()
+    hanging[40:60, 55:70] = np.linspace(0.16, 0.27, 15, dtype=np.float32)[None]  # sloping down to 3 cm above it
+    assert lowest_seen(clear, K, T, up, off, at) == pytest.approx(0.13, abs=1e-3)
+    low = lowest_seen(hanging, K, T, up, off, at)
+    assert low == pytest.approx(0.03, abs=0.005)
+    assert lowest_seen(np.full((100, 100), 0.3, np.float32), K, T, up, off, at) is None  # nothing held: cannot tell
+    cfg = HoldCheckConfig(clear_m=0.08)
+    held = Motion(0.3, 0.1, 400)
+    v = verdict(0.02, held, cfg, lowest_m=low)
+    assert not v.holding and v.hanging and "hangs 3." in v.why
+    assert verdict(0.02, held, cfg, lowest_m=0.13).holding
+    assert verdict(0.02, held, cfg, lowest_m=None).holding  # the camera does not see it: no guess
+    assert verdict(0.02, held, HoldCheckConfig(), lowest_m=low).holding  # not checked without clear_m
