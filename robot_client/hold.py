@@ -16,7 +16,7 @@ guess.
 """
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 
@@ -163,12 +163,14 @@ def _surface(depth: np.ndarray, K: Intrinsics, T_base_cam, plane_normal, plane_o
 
 def lowest_seen(depth, K: Intrinsics, T_base_cam, plane_normal, plane_offset_m: float, held_at_m: np.ndarray,
                 config: HoldCheckConfig = HoldCheckConfig(), near_m: float = 0.03, edge_m: float = 0.01,
-                quantile: float = 0.02) -> float | None:
+                quantile: float = 0.02, within_m: float = 0.6) -> float | None:
     """How high above the support plane the lowest of what the wrist camera sees of the object in the hand lies, m
     (the ``quantile`` of the heights of the above-plane surface joined to ``held_at_m``, a base-frame point between
     the fingers); None when the camera sees too little of it (fewer than ``config.min_pixels`` pixels) to tell.
     After a lift, an object held firmly lies about the lift's height higher than it rested; one that turned in the
-    grip hangs lower, its far end toward the table."""
+    grip hangs lower, its far end toward the table. ``within_m``: how far from the camera the object may reach
+    (farther than the hand's surroundings, ``config.within_m``: a hanging end lies well below the hand)."""
+    config = replace(config, within_m=within_m)
     surface = _surface(depth, K, T_base_cam, plane_normal, plane_offset_m, config, held_at_m, near_m, edge_m)
     if surface is None:
         return None
