@@ -9,8 +9,11 @@
   moves few pixels; one that turned in the grip but came up moves many but leaves few behind; one that stayed on the
   table, dropped or hangs from the pads leaves most behind. The verdict reads ``fell``.
 
-``slipped_share`` was set on development trials only (trained types, seed 0; the lifts the judge counted held left
-at most 35 % behind, most of those it counted slipped 47-99 %; docs/benchmarks.md). Where the camera sees nothing of
+After the lift the lowest of the object the camera sees is checked too (``lowest_seen``, ``clear_m``): an object
+that turned in the grip and hangs toward the table is not held, whatever stayed in the pads.
+
+``slipped_share`` and ``clear_m`` were set on development trials only (trained types, seed 0; the lifts the judge
+counted held left at most 35 % behind, most of those it counted slipped 47-99 %; docs/benchmarks.md). Where the camera sees nothing of
 the object near the hand (closer than its minimum range, hidden by the fingers) it cannot tell (``None``), never a
 guess.
 """
@@ -33,8 +36,11 @@ class HoldCheckConfig:
     min_pixels: int = 200  # fewer such pixels: the camera cannot tell
     slipped_share: float = 0.45  # the share left behind above which the hand lost the object
     # after the lift, the lowest of the object the camera sees must lie at least this far above the support plane,
-    # m: one lower turned in the grip and hangs toward the table (None: not checked)
-    clear_m: float | None = None
+    # m: one lower turned in the grip and hangs toward the table (None: not checked). The lift is 15 cm, so a firm
+    # hold puts an object resting on the table about 15 cm up; on development trials (trained types, seed 0) the
+    # lifts the judge counted held were seen at 13.8 cm and up, and six it counted slipped that the robot believed
+    # held at 2.6-12.8 cm (docs/results/dev/README.md)
+    clear_m: float | None = 0.13
 
 
 @dataclass

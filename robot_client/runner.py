@@ -84,7 +84,7 @@ class CellConfig:
 @dataclass
 class RunResult:
     prompt: str
-    # dry run | holding | empty hand | left behind | no view | no grasp | not found | no safe plan | cannot hold |
+    # dry run | holding | empty hand | left behind | hanging | no view | no grasp | not found | no safe plan | cannot hold |
     # failed
     outcome: str
     views_used: list = field(default_factory=list)  # indices of the views captured ("current": where it stood)
@@ -96,6 +96,7 @@ class RunResult:
     skipped: list = field(default_factory=list)  # grasps not taken and why
     gripper_width_m: float | None = None  # the hand's opening after the lift
     fell_share: float | None = None  # what the wrist camera saw of the object at the close that did not rise with it
+    lowest_m: float | None = None  # the lowest of the object the wrist camera saw after the lift, above the table, m
     probe: list = field(default_factory=list)  # with CellConfig.probe: what the probe lift read (Prober.records)
     error: str = ""
     view3d: str = ""  # the 3D view written (dry run, or always with view3d)
@@ -294,7 +295,7 @@ class CellRunner:
     def execute(self, plan, result: RunResult, wm=None) -> None:
         """Run the checked plan; the wrist camera captures at the close and after the hold, and the robot's own
         verdict (:mod:`anypart.robot.hold`: finger opening, what the camera saw move in the grip) is the outcome."""
-        from anypart.robot.hold import object_motion, verdict
+        from anypart.robot.hold import lowest_seen, object_motion, verdict
         from anypart.robot.executor import execute_plan
 
         from anypart.robot.probe import ProbeConfig, Prober
@@ -327,18 +328,21 @@ class CellRunner:
             result.error = f"put down after the probe lift ({prober.why})"
             return
         result.gripper_width_m = float(self.robot.gripper_width())
-        motion = None
+        motion, lowest = None, None
         if wm is not None and len(wrist) == 2:
             a, b = wrist["close"], wrist["lift + hold"]
             try:
                 motion = object_motion(a["depth"], b["depth"], a["K"], a["T_base_cam"], wm.plane.normal,
                                        wm.plane.offset_m)
+                lowest = lowest_seen(b["depth"], b["K"], b["T_base_cam"], wm.plane.normal, wm.plane.offset_m,
+                                     self.kin.fk(b["q"])[:3, 3])
             except ValueError as e:  # frames of different sizes: the camera cannot tell
                 result.skipped.append(f"hold check: {e}")
-        seen = verdict(result.gripper_width_m, motion)
+        seen = verdict(result.gripper_width_m, motion, lowest_m=lowest)
         result.fell_share = None if motion is None else motion.fell
+        result.lowest_m = lowest
         result.outcome = "holding" if seen.holding else \
-            "empty hand" if result.gripper_width_m < EMPTY_GRIP_M else "left behind"
+            "empty hand" if result.gripper_width_m < EMPTY_GRIP_M else "hanging" if seen.hanging else "left behind"
 
     # ------------------------------------------------------------------ the run
     def run(self, prompt, dry_run: bool = False, view3d: bool | None = None) -> RunResult:

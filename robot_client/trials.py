@@ -557,7 +557,9 @@ class TrialRunner:
             kept = kept[np.argsort(-step[kept], kind="stable")]
         grasps = grasps.take(kept)
         if len(grasps) == 0:
-            rec.outcome = outcomes.NO_GRASP
+            # after a turn in the grip with no grasp on the part nearer the side that sank, the part cannot be held
+            # where it was named: the robot says so (the object lies where it put it down)
+            rec.outcome = outcomes.CANNOT_HOLD if step is not None else outcomes.NO_GRASP
             rec.skipped.append("re-grasp: no grasp away from the first" + (
                 " toward the side that sank" if step is not None else " with a lower torque ratio" if turned else ""))
             return

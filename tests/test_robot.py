@@ -336,4 +336,5 @@ def test_after_the_lift_the_wrist_camera_tells_an_object_that_hangs_toward_the_t
     assert not v.holding and v.hanging and "hangs 3." in v.why
     assert verdict(0.02, held, cfg, lowest_m=0.13).holding
     assert verdict(0.02, held, cfg, lowest_m=None).holding  # the camera does not see it: no guess
-    assert verdict(0.02, held, HoldCheckConfig(), lowest_m=low).holding  # not checked without clear_m
+    assert verdict(0.02, held, HoldCheckConfig(clear_m=None), lowest_m=low).holding  # not checked without clear_m
+    assert not verdict(0.02, held, lowest_m=low).holding  # checked by default
