@@ -36,10 +36,8 @@ class HoldCheckConfig:
     min_pixels: int = 200  # fewer such pixels: the camera cannot tell
     slipped_share: float = 0.45  # the share left behind above which the hand lost the object
     # after the lift, the lowest of the object the camera sees must lie at least this far above the support plane,
-    # m: one lower turned in the grip and hangs toward the table (None: not checked). The lift is 15 cm, so a firm
-    # hold puts an object resting on the table about 15 cm up; on development trials (trained types, seed 0) the
-    # lifts the judge counted held were seen at 13.8 cm and up, and six it counted slipped that the robot believed
-    # held at 2.6-12.8 cm (docs/results/dev/README.md)
+    # m: one lower turned in the grip and hangs toward the table (None: not checked). Set between the development
+    # lifts held and those lost (docs/results/dev/seed0_trained_lowest_seen_ee6bf71.json); the lift is 15 cm
     clear_m: float | None = 0.13
 
 
