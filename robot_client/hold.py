@@ -167,13 +167,15 @@ def _surface(depth: np.ndarray, K: Intrinsics, T_base_cam, plane_normal, plane_o
 
 def lowest_seen(depth, K: Intrinsics, T_base_cam, plane_normal, plane_offset_m: float, held_at_m: np.ndarray,
                 config: HoldCheckConfig = HoldCheckConfig(), near_m: float = 0.03, edge_m: float = 0.01,
-                quantile: float = 0.02, within_m: float = 0.6) -> float | None:
+                quantile: float = 0.02, within_m: float = 0.6, reach_m: float | None = None) -> float | None:
     """How high above the support plane the lowest of what the wrist camera sees of the object in the hand lies, m
     (the ``quantile`` of the heights of the above-plane surface joined to ``held_at_m``, a base-frame point between
     the fingers); None when the camera sees too little of it (fewer than ``config.min_pixels`` pixels) to tell.
     After a lift, an object held firmly lies about the lift's height higher than it rested; one that turned in the
     grip hangs lower, its far end toward the table. ``within_m``: how far from the camera the object may reach
-    (farther than the hand's surroundings, ``config.within_m``: a hanging end lies well below the hand)."""
+    (farther than the hand's surroundings, ``config.within_m``: a hanging end lies well below the hand). ``reach_m``:
+    only points that near ``held_at_m`` count (how far the object reached from the hand at the close: turning in the
+    grip keeps that distance, while a neighbour it touched on the table is left farther below)."""
     config = replace(config, within_m=within_m)
     surface = _surface(depth, K, T_base_cam, plane_normal, plane_offset_m, config, held_at_m, near_m, edge_m)
     if surface is None:
@@ -181,8 +183,26 @@ def lowest_seen(depth, K: Intrinsics, T_base_cam, plane_normal, plane_offset_m: 
     obj, valid, _, pb = surface
     if int(obj.sum()) < config.min_pixels:
         return None
-    heights = pb[obj[valid]] @ np.asarray(plane_normal, float) + plane_offset_m
+    pts = pb[obj[valid]]
+    if reach_m is not None:
+        pts = pts[np.linalg.norm(pts - np.asarray(held_at_m, float), axis=1) <= reach_m]
+        if len(pts) < config.min_pixels:
+            return None
+    heights = pts @ np.asarray(plane_normal, float) + plane_offset_m
     return float(np.quantile(heights, quantile))
+
+
+def reach_at_close(depth, K: Intrinsics, T_base_cam, plane_normal, plane_offset_m: float, held_at_m: np.ndarray,
+                   config: HoldCheckConfig = HoldCheckConfig(), margin_m: float = 0.01, within_m: float = 0.6,
+                   near_m: float = 0.03, edge_m: float = 0.01) -> float | None:
+    """How far from ``held_at_m`` (base frame) what the wrist camera sees of the object at the close reaches (its
+    98th percentile), plus ``margin_m``; None when it sees too little of it."""
+    config = replace(config, within_m=within_m)
+    surface = _surface(depth, K, T_base_cam, plane_normal, plane_offset_m, config, held_at_m, near_m, edge_m)
+    if surface is None or int(surface[0].sum()) < config.min_pixels:
+        return None
+    obj, valid, _, pb = surface
+    return float(np.quantile(np.linalg.norm(pb[obj[valid]] - np.asarray(held_at_m, float), axis=1), 0.98)) + margin_m
 
 
 def _object_points(depth, K: Intrinsics, T_base_cam, plane_normal, plane_offset_m, held_at_m, config: HoldCheckConfig,

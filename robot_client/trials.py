@@ -486,6 +486,7 @@ class TrialRunner:
                     prober.note_close(w.q())
             if wrist is not None and name in ("close", "lift + hold"):
                 wrist[name] = self._wrist_depth(w, rng)
+                wrist[f"{name}: tcp"] = self.kin.fk(w.q())[:3, 3]  # where the robot's joints put the TCP then
             self.on_phase(name, w)
 
         return phase
@@ -498,13 +499,15 @@ class TrialRunner:
 
     def _hold_verdict(self, world: SimWorld, wrist: dict, wm: WorldModel):
         """The robot's own verdict after the lift: its finger opening and what its wrist camera saw left behind."""
-        from anypart.robot.hold import lowest_seen, object_motion, verdict
+        from anypart.robot.hold import lowest_seen, object_motion, reach_at_close, verdict
 
         motion, lowest = None, None
         if "close" in wrist and "lift + hold" in wrist:
             (d0, K, T0), (d1, _, T1) = wrist["close"], wrist["lift + hold"]
-            motion = object_motion(d0, d1, K, T0, wm.plane.normal, wm.plane.offset_m)
-            lowest = lowest_seen(d1, K, T1, wm.plane.normal, wm.plane.offset_m, self.kin.fk(world.q())[:3, 3])
+            n, off = wm.plane.normal, wm.plane.offset_m
+            motion = object_motion(d0, d1, K, T0, n, off)
+            reach = reach_at_close(d0, K, T0, n, off, wrist["close: tcp"])
+            lowest = lowest_seen(d1, K, T1, n, off, wrist["lift + hold: tcp"], reach_m=reach)
         return verdict(SimRobot(world).gripper_width(), motion, lowest_m=lowest)
 
     def _regrasp(self, world: SimWorld, spec: TrialSpec, rec: TrialRecord, placed: dict, target, tried,
