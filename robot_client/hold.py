@@ -192,18 +192,6 @@ def lowest_seen(depth, K: Intrinsics, T_base_cam, plane_normal, plane_offset_m: 
     return float(np.quantile(heights, quantile))
 
 
-def reach_at_close(depth, K: Intrinsics, T_base_cam, plane_normal, plane_offset_m: float, held_at_m: np.ndarray,
-                   config: HoldCheckConfig = HoldCheckConfig(), margin_m: float = 0.01, within_m: float = 0.6,
-                   near_m: float = 0.03, edge_m: float = 0.01) -> float | None:
-    """How far from ``held_at_m`` (base frame) what the wrist camera sees of the object at the close reaches (its
-    98th percentile), plus ``margin_m``; None when it sees too little of it."""
-    config = replace(config, within_m=within_m)
-    surface = _surface(depth, K, T_base_cam, plane_normal, plane_offset_m, config, held_at_m, near_m, edge_m)
-    if surface is None or int(surface[0].sum()) < config.min_pixels:
-        return None
-    obj, valid, _, pb = surface
-    return float(np.quantile(np.linalg.norm(pb[obj[valid]] - np.asarray(held_at_m, float), axis=1), 0.98)) + margin_m
-
 
 def _object_points(depth, K: Intrinsics, T_base_cam, plane_normal, plane_offset_m, held_at_m, config: HoldCheckConfig,
                    near_m: float, edge_m: float) -> np.ndarray:

@@ -295,7 +295,7 @@ class CellRunner:
     def execute(self, plan, result: RunResult, wm=None) -> None:
         """Run the checked plan; the wrist camera captures at the close and after the hold, and the robot's own
         verdict (:mod:`anypart.robot.hold`: finger opening, what the camera saw move in the grip) is the outcome."""
-        from anypart.robot.hold import lowest_seen, object_motion, reach_at_close, verdict
+        from anypart.robot.hold import lowest_seen, object_motion, verdict
         from anypart.robot.executor import execute_plan
 
         from anypart.robot.probe import ProbeConfig, Prober
@@ -335,9 +335,9 @@ class CellRunner:
                 motion = object_motion(a["depth"], b["depth"], a["K"], a["T_base_cam"], wm.plane.normal,
                                        wm.plane.offset_m)
                 n, off = wm.plane.normal, wm.plane.offset_m
-                reach = reach_at_close(a["depth"], a["K"], a["T_base_cam"], n, off, self.kin.fk(a["q"])[:3, 3])
+                reach = wm.target_reach(self.kin.fk(a["q"])[:3, 3])  # the object as the observation views saw it
                 lowest = lowest_seen(b["depth"], b["K"], b["T_base_cam"], n, off, self.kin.fk(b["q"])[:3, 3],
-                                     reach_m=reach)
+                                     reach_m=None if reach is None else reach + 0.01)
             except ValueError as e:  # frames of different sizes: the camera cannot tell
                 result.skipped.append(f"hold check: {e}")
         seen = verdict(result.gripper_width_m, motion, lowest_m=lowest)

@@ -61,6 +61,9 @@ VIEW3D = ("failures", "all", "none")
 
 
 REGRASP_MIN_SHIFT_M = 0.015  # a re-grasp's point lies at least this far from the one that failed, m
+# after the lift, the hanging check counts what lies within the target's reach from the hand plus this, m (the
+# world model's voxels and the sensor's noise)
+REACH_MARGIN_M = 0.01
 
 
 def view_q(kin: PandaKinematics, T_hand_cam: np.ndarray, eye, target, q_seed=Q_READY) -> np.ndarray:
@@ -499,15 +502,16 @@ class TrialRunner:
 
     def _hold_verdict(self, world: SimWorld, wrist: dict, wm: WorldModel):
         """The robot's own verdict after the lift: its finger opening and what its wrist camera saw left behind."""
-        from anypart.robot.hold import lowest_seen, object_motion, reach_at_close, verdict
+        from anypart.robot.hold import lowest_seen, object_motion, verdict
 
         motion, lowest = None, None
         if "close" in wrist and "lift + hold" in wrist:
             (d0, K, T0), (d1, _, T1) = wrist["close"], wrist["lift + hold"]
             n, off = wm.plane.normal, wm.plane.offset_m
             motion = object_motion(d0, d1, K, T0, n, off)
-            reach = reach_at_close(d0, K, T0, n, off, wrist["close: tcp"])
-            lowest = lowest_seen(d1, K, T1, n, off, wrist["lift + hold: tcp"], reach_m=reach)
+            reach = wm.target_reach(wrist["close: tcp"])  # the object as the observation views saw it
+            lowest = lowest_seen(d1, K, T1, n, off, wrist["lift + hold: tcp"],
+                                 reach_m=None if reach is None else reach + REACH_MARGIN_M)
         return verdict(SimRobot(world).gripper_width(), motion, lowest_m=lowest)
 
     def _regrasp(self, world: SimWorld, spec: TrialSpec, rec: TrialRecord, placed: dict, target, tried,

@@ -315,6 +315,15 @@ class WorldModel:
         self.others = self.occupied & ~self.target
         return int(self.target.sum())
 
+    def target_reach(self, point_m: np.ndarray) -> float | None:
+        """How far from ``point_m`` (base frame) the target's voxels reach (to their far corners), m; None without a
+        target."""
+        if self.target is None or not self.target.any():
+            return None
+        vox = self.config.voxel_m
+        centres = np.asarray(self.config.bounds_min_m) + (np.argwhere(self.target) + 0.5) * vox
+        return float(np.linalg.norm(centres - np.asarray(point_m, float), axis=1).max()) + vox * np.sqrt(3) / 2
+
     # ------------------------------------------------------------------ queries
     def _index(self, points: np.ndarray) -> np.ndarray:
         return np.floor((points - np.asarray(self.config.bounds_min_m)) / self.config.voxel_m).astype(np.int64)

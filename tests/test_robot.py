@@ -342,21 +342,26 @@ def test_after_the_lift_the_wrist_camera_tells_an_object_that_hangs_toward_the_t
 
 def test_a_neighbour_left_on_the_table_is_not_taken_for_the_object_hanging():
     """In clutter the wrist camera may see a neighbour that touched the lifted object, joined to it without a depth
-    step: only what lies within the object's reach from the hand at the close counts (a turn keeps that distance)."""
+    step: only what lies within the target's reach from the hand (its world-model voxels) counts, which a turn in
+    the grip keeps and a neighbour left on the table does not."""
     from anypart.geometry import Intrinsics
-    from anypart.robot.hold import lowest_seen, reach_at_close
+    from anypart.robot.hold import lowest_seen
+    from anypart.robot.world_model import Capture, WorldModel, WorldModelConfig
 
     K = Intrinsics(300.0, 300.0, 49.5, 49.5)
     T = np.diag([1.0, -1.0, -1.0, 1.0])  # looking straight down from z = 0.3 m at the plane z = 0
-    T[2, 3] = 0.3
+    T[:3, 3] = (0.5, 0.0, 0.3)  # inside the world model's bounds
     up, off = np.array([0.0, 0.0, 1.0]), 0.0
-    closed = np.full((100, 100), 0.3, np.float32)
-    closed[35:65, 40:60] = 0.25  # the object's top under the hand, 5 cm up (the TCP there)
-    reach = reach_at_close(closed, K, T, up, off, np.array([0.0, 0.0, 0.05]))
-    assert 0.02 < reach < 0.05
+    seen = np.full((100, 100), 0.3, np.float32)
+    seen[35:65, 40:60] = 0.25  # the object's top, 5 cm up (the TCP there at the close)
+    wm = WorldModel.from_captures([Capture(seen, K, T)], WorldModelConfig(table_height_m=0.0))
+    pts_target = np.array([[0.5, 0.0, 0.05]])
+    assert wm.set_target(pts_target) > 0
+    reach = wm.target_reach(pts_target[0])
+    assert 0.01 < reach < 0.06, reach
     after = np.full((100, 100), 0.3, np.float32)
     after[35:65, 40:60] = 0.15  # lifted 10 cm with the hand (the TCP at 15 cm) ...
     after[35:65, 60:80] = np.linspace(0.16, 0.29, 20, dtype=np.float32)[None]  # ... a neighbour sloping to the table
-    at = np.array([0.0, 0.0, 0.15])
+    at = np.array([0.5, 0.0, 0.15])
     assert lowest_seen(after, K, T, up, off, at) < 0.02  # joined without a step, it reaches the table ...
-    assert lowest_seen(after, K, T, up, off, at, reach_m=reach) > 0.12  # ... but lies out of the object's reach
+    assert lowest_seen(after, K, T, up, off, at, reach_m=reach + 0.01) > 0.12  # ... out of the object's reach
