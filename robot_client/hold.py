@@ -12,10 +12,9 @@
 After the lift the lowest of the object the camera sees is checked too (``lowest_seen``, ``clear_m``): an object
 that turned in the grip and hangs toward the table is not held, whatever stayed in the pads.
 
-``slipped_share`` and ``clear_m`` were set on development trials only (trained types, seed 0; the lifts the judge
-counted held left at most 35 % behind, most of those it counted slipped 47-99 %; docs/benchmarks.md). Where the camera sees nothing of
-the object near the hand (closer than its minimum range, hidden by the fingers) it cannot tell (``None``), never a
-guess.
+``slipped_share`` and ``clear_m`` were set on development trials only (trained types, seed 0; docs/benchmarks.md,
+docs/results/dev). Where the camera sees nothing of the object near the hand (closer than its minimum range, hidden
+by the fingers) it cannot tell (``None``), never a guess.
 """
 from __future__ import annotations
 
@@ -39,6 +38,7 @@ class HoldCheckConfig:
     # m: one lower turned in the grip and hangs toward the table (None: not checked). Set between the development
     # lifts held and those lost (docs/results/dev/seed0_trained_lowest_seen_ee6bf71.json); the lift is 15 cm
     clear_m: float | None = 0.13
+    reach_margin_m: float = 0.01  # ... counting what lies within the object's reach from the hand plus this, m
 
 
 @dataclass
@@ -131,8 +131,8 @@ def verdict(width_m: float, motion: Motion | None, config: HoldCheckConfig = Hol
         return HoldVerdict(False, f"the object hangs {100 * lowest_m:.1f} cm above the table after the lift (at least "
                                   f"{100 * config.clear_m:g}): it turned in the grip", width_m, motion, lowest_m,
                            hanging=True)
-    return HoldVerdict(True, "holding" if motion is not None else "holding (the camera could not tell)", width_m, motion,
-                       lowest_m)
+    why = "holding" if motion is not None else "holding (the camera could not tell)"
+    return HoldVerdict(True, why, width_m, motion, lowest_m)
 
 
 @dataclass
@@ -174,8 +174,10 @@ def lowest_seen(depth, K: Intrinsics, T_base_cam, plane_normal, plane_offset_m: 
     After a lift, an object held firmly lies about the lift's height higher than it rested; one that turned in the
     grip hangs lower, its far end toward the table. ``within_m``: how far from the camera the object may reach
     (farther than the hand's surroundings, ``config.within_m``: a hanging end lies well below the hand). ``reach_m``:
-    only points that near ``held_at_m`` count (how far the object reached from the hand at the close: turning in the
-    grip keeps that distance, while a neighbour it touched on the table is left farther below)."""
+    how far the object reached from the hand before the lift (the world model's target,
+    :meth:`anypart.robot.world_model.WorldModel.target_reach`); only points within it and ``config.reach_margin_m``
+    of ``held_at_m`` count: turning in the grip keeps that distance, a neighbour it touched on the table is left
+    farther below."""
     config = replace(config, within_m=within_m)
     surface = _surface(depth, K, T_base_cam, plane_normal, plane_offset_m, config, held_at_m, near_m, edge_m)
     if surface is None:
@@ -185,12 +187,11 @@ def lowest_seen(depth, K: Intrinsics, T_base_cam, plane_normal, plane_offset_m: 
         return None
     pts = pb[obj[valid]]
     if reach_m is not None:
-        pts = pts[np.linalg.norm(pts - np.asarray(held_at_m, float), axis=1) <= reach_m]
+        pts = pts[np.linalg.norm(pts - np.asarray(held_at_m, float), axis=1) <= reach_m + config.reach_margin_m]
         if len(pts) < config.min_pixels:
             return None
     heights = pts @ np.asarray(plane_normal, float) + plane_offset_m
     return float(np.quantile(heights, quantile))
-
 
 
 def _object_points(depth, K: Intrinsics, T_base_cam, plane_normal, plane_offset_m, held_at_m, config: HoldCheckConfig,

@@ -84,8 +84,8 @@ class CellConfig:
 @dataclass
 class RunResult:
     prompt: str
-    # dry run | holding | empty hand | left behind | hanging | no view | no grasp | not found | no safe plan | cannot hold |
-    # failed
+    # dry run | holding | empty hand | left behind | hanging | no view | no grasp | not found | no safe plan |
+    # cannot hold | failed
     outcome: str
     views_used: list = field(default_factory=list)  # indices of the views captured ("current": where it stood)
     views_skipped: list = field(default_factory=list)  # [{"view": i, "why": ...}]
@@ -337,7 +337,7 @@ class CellRunner:
                 n, off = wm.plane.normal, wm.plane.offset_m
                 reach = wm.target_reach(self.kin.fk(a["q"])[:3, 3])  # the object as the observation views saw it
                 lowest = lowest_seen(b["depth"], b["K"], b["T_base_cam"], n, off, self.kin.fk(b["q"])[:3, 3],
-                                     reach_m=None if reach is None else reach + 0.01)
+                                     reach_m=reach)
             except ValueError as e:  # frames of different sizes: the camera cannot tell
                 result.skipped.append(f"hold check: {e}")
         seen = verdict(result.gripper_width_m, motion, lowest_m=lowest)

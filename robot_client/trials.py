@@ -61,9 +61,6 @@ VIEW3D = ("failures", "all", "none")
 
 
 REGRASP_MIN_SHIFT_M = 0.015  # a re-grasp's point lies at least this far from the one that failed, m
-# after the lift, the hanging check counts what lies within the target's reach from the hand plus this, m (the
-# world model's voxels and the sensor's noise)
-REACH_MARGIN_M = 0.01
 
 
 def view_q(kin: PandaKinematics, T_hand_cam: np.ndarray, eye, target, q_seed=Q_READY) -> np.ndarray:
@@ -510,8 +507,7 @@ class TrialRunner:
             n, off = wm.plane.normal, wm.plane.offset_m
             motion = object_motion(d0, d1, K, T0, n, off)
             reach = wm.target_reach(wrist["close: tcp"])  # the object as the observation views saw it
-            lowest = lowest_seen(d1, K, T1, n, off, wrist["lift + hold: tcp"],
-                                 reach_m=None if reach is None else reach + REACH_MARGIN_M)
+            lowest = lowest_seen(d1, K, T1, n, off, wrist["lift + hold: tcp"], reach_m=reach)
         return verdict(SimRobot(world).gripper_width(), motion, lowest_m=lowest)
 
     def _regrasp(self, world: SimWorld, spec: TrialSpec, rec: TrialRecord, placed: dict, target, tried,
@@ -521,16 +517,16 @@ class TrialRunner:
         reversed) and open, let the scene settle, observe again from the views, ask the cluster again and execute the
         best feasible grasp away from the one that failed (after motion in the grip, one whose torque ratio is
         lower: that torque was too much; after the object turned and hung, one toward the side the wrist camera saw
-        sink, the farthest first, as after a probe). The judge's outcome of the first try goes to ``first_outcome``, its rank,
-        torque ratio and verdict to ``first_try``. Putting it down retraces the checked lift's own configurations
-        (the swept volume checked before the lift) with the hand closed, then with it open: the object hanging
-        from the pads is not in the robot's world model, as it was not during the lift."""
+        sink, the farthest first, as after a probe). The judge's outcome of the first try goes to ``first_outcome``,
+        its rank, torque ratio and verdict to ``first_try``. Putting it down retraces the checked lift's own
+        configurations (the swept volume checked before the lift) with the hand closed, then with it open: the object
+        hanging from the pads is not in the robot's world model, as it was not during the lift."""
         from anypart.robot.motion import plan as plan_motion
 
         robot = SimRobot(world)
         rec.first_outcome, rec.regrasp = rec.outcome, seen.why
         turned = seen.width_m >= EMPTY_GRIP_M  # something is between the fingers: it moved in the grip
-        hung = seen.motion if seen.hanging else None  # how it turned, where the camera saw it hang
+        hung = seen.motion if seen.hanging else None  # how it turned: where the camera saw it sink and rise
         if turned:
             try:  # back down the checked lift's own path, then let go
                 robot.execute(plan_motion(world.q(), tried.segments.get("probe", tried.segments["lift"]).q[0], 0.1))
@@ -552,7 +548,7 @@ class TrialRunner:
         grasps = res.grasps.transformed(frame["T_base_cam"])
         near = np.linalg.norm(grasps.poses[:, :3, 3] - tried.T_base_tcp[:3, 3], axis=1) < REGRASP_MIN_SHIFT_M
         step = None
-        if hung:  # it turned and hung: toward the side the wrist camera saw sink, the farthest first
+        if hung is not None:  # it turned and hung: toward the side the wrist camera saw sink, the farthest first
             heavy = heavy_side(hung, tried.T_base_tcp)
             step = None if heavy is None else toward_mass(tried.T_base_tcp, heavy, grasps.poses)
         if step is not None:

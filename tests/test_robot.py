@@ -364,4 +364,4 @@ def test_a_neighbour_left_on_the_table_is_not_taken_for_the_object_hanging():
     after[35:65, 60:80] = np.linspace(0.16, 0.29, 20, dtype=np.float32)[None]  # ... a neighbour sloping to the table
     at = np.array([0.5, 0.0, 0.15])
     assert lowest_seen(after, K, T, up, off, at) < 0.02  # joined without a step, it reaches the table ...
-    assert lowest_seen(after, K, T, up, off, at, reach_m=reach + 0.01) > 0.12  # ... out of the object's reach
+    assert lowest_seen(after, K, T, up, off, at, reach_m=reach) > 0.12  # ... out of the object's reach
