@@ -332,9 +332,8 @@ class CellRunner:
         if wm is not None and len(wrist) == 2:
             a, b = wrist["close"], wrist["lift + hold"]
             try:
-                motion = object_motion(a["depth"], b["depth"], a["K"], a["T_base_cam"], wm.plane.normal,
-                                       wm.plane.offset_m)
                 n, off = wm.plane.normal, wm.plane.offset_m
+                motion = object_motion(a["depth"], b["depth"], a["K"], a["T_base_cam"], n, off)
                 reach = wm.target_reach(self.kin.fk(a["q"])[:3, 3])  # the object as the observation views saw it
                 lowest = lowest_seen(b["depth"], b["K"], b["T_base_cam"], n, off, self.kin.fk(b["q"])[:3, 3],
                                      reach_m=reach)

@@ -19,9 +19,7 @@ def replay(path: Path):
     from anypart.grasp.stage import predict_grasps
 
     d = np.load(path)
-    K = d["K"]
-    K = Intrinsics(float(K[0, 0]), float(K[1, 1]), float(K[0, 2]), float(K[1, 2])) if K.shape == (3, 3) else \
-        Intrinsics(*map(float, K[:4]))
+    K = Intrinsics(*map(float, d["K"]))  # fx, fy, cx, cy, as dev_dump_requests.py saves them
     scene = prepare_scene(d["depth"].astype(np.float32), K)
     t0 = time.perf_counter()
     g = predict_grasps(AntipodalBackend(), scene, d["mask"].astype(bool), seed=int(d["seed"]), ranking="backend")
