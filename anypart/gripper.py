@@ -8,19 +8,22 @@ from __future__ import annotations
 import numpy as np
 
 from anypart.hand import (FINGER_HALF_X, FINGER_THICK_Y, FINGER_Z, PALM_HALF_X, PALM_HALF_Y,  # noqa: F401
-                          PALM_Z, MAX_OPENING_M as MAX_WIDTH_M, finger_thickness_y)
+                          PALM_PLATE_HALF_X, PALM_PLATE_Z, PALM_Z, MAX_OPENING_M as MAX_WIDTH_M, finger_thickness_y)
 
 # distance from the TCP to the farthest point of the hand, for neighbourhood queries
 REACH_M = float(np.linalg.norm([PALM_HALF_X, PALM_HALF_Y, PALM_Z[0]]))
 
 
 def boxes(width: float, margin: float = 0.0) -> dict[str, tuple[np.ndarray, np.ndarray]]:
-    """Axis-aligned boxes (lo, hi) in the TCP frame: palm, the two fingers, the closing region."""
+    """Axis-aligned boxes (lo, hi) in the TCP frame: palm, the plate on its face, the two fingers, the closing
+    region."""
     h = width / 2.0
     m = margin
     return {
         "palm": (np.array([-PALM_HALF_X - m, -PALM_HALF_Y - m, PALM_Z[0] - m]),
                  np.array([PALM_HALF_X + m, PALM_HALF_Y + m, PALM_Z[1]])),
+        "plate": (np.array([-PALM_PLATE_HALF_X - m, -PALM_HALF_Y - m, PALM_PLATE_Z[0]]),
+                  np.array([PALM_PLATE_HALF_X + m, PALM_HALF_Y + m, PALM_PLATE_Z[1] + m])),
         "finger_pos": (np.array([-FINGER_HALF_X - m, h, FINGER_Z[0]]),
                        np.array([FINGER_HALF_X + m, h + FINGER_THICK_Y + m, FINGER_Z[1] + m])),
         "finger_neg": (np.array([-FINGER_HALF_X - m, -h - FINGER_THICK_Y - m, FINGER_Z[0]]),
@@ -46,6 +49,8 @@ def lowest_above_plane(R: np.ndarray, centers: np.ndarray, widths: np.ndarray, u
     fx = np.full(len(R), FINGER_HALF_X)
     z0, z1 = np.full(len(R), FINGER_Z[0]), np.full(len(R), FINGER_Z[1])
     palm = box_min(np.array([-PALM_HALF_X, -PALM_HALF_Y, PALM_Z[0]]), np.array([PALM_HALF_X, PALM_HALF_Y, PALM_Z[1]]))
+    palm = np.minimum(palm, box_min(np.array([-PALM_PLATE_HALF_X, -PALM_HALF_Y, PALM_PLATE_Z[0]]),
+                                    np.array([PALM_PLATE_HALF_X, PALM_HALF_Y, PALM_PLATE_Z[1]])))
     pos = box_min(np.stack([-fx, h, z0], 1), np.stack([fx, h + FINGER_THICK_Y, z1], 1))
     neg = box_min(np.stack([-fx, -h - FINGER_THICK_Y, z0], 1), np.stack([fx, -h, z1], 1))
     return base + np.minimum(palm, np.minimum(pos, neg))
@@ -70,6 +75,8 @@ def collision_counts_xyz(x: np.ndarray, y: np.ndarray, z: np.ndarray, widths: np
     h = (np.asarray(widths) / 2.0)[:, None]
     palm = (np.abs(x) <= PALM_HALF_X + margin) & (np.abs(y) <= PALM_HALF_Y + margin) & \
            (z >= PALM_Z[0] - margin) & (z <= PALM_Z[1])
+    palm |= (np.abs(x) <= PALM_PLATE_HALF_X + margin) & (np.abs(y) <= PALM_HALF_Y + margin) & \
+            (z >= PALM_PLATE_Z[0]) & (z <= PALM_PLATE_Z[1] + margin)  # the plate on its face
     fz = (z >= FINGER_Z[0]) & (z <= FINGER_Z[1] + margin) & (np.abs(x) <= FINGER_HALF_X + margin)
     ay = np.abs(y)
     fingers = fz & (ay >= h) & (ay <= h + finger_thickness_y(z) + margin)  # the tapered outer face
@@ -89,3 +96,11 @@ def finger_samples(widths: np.ndarray, n_x: int = 2, n_y: int = 2, n_z: int = 4)
     neg = pos.copy()
     neg[..., 1] *= -1
     return np.concatenate([pos, neg], axis=1)
+
+
+def palm_samples(n_y: int = 9) -> np.ndarray:
+    """Points on the palm's faces toward the fingers (its plate's at ``PALM_PLATE_Z[1]``, x = 0; the body's beside
+    it at ``PALM_Z[1]``, its two long edges), (3 * n_y, 3), TCP frame, for free-space checks."""
+    ys = np.linspace(-PALM_HALF_Y, PALM_HALF_Y, n_y)
+    rows = [(0.0, PALM_PLATE_Z[1]), (-PALM_HALF_X, PALM_Z[1]), (PALM_HALF_X, PALM_Z[1])]
+    return np.array([(x, y, z) for x, z in rows for y in ys])

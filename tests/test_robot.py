@@ -365,3 +365,37 @@ def test_a_neighbour_left_on_the_table_is_not_taken_for_the_object_hanging():
     at = np.array([0.5, 0.0, 0.15])
     assert lowest_seen(after, K, T, up, off, at) < 0.02  # joined without a step, it reaches the table ...
     assert lowest_seen(after, K, T, up, off, at, reach_m=reach) > 0.12  # ... out of the object's reach
+
+
+def test_the_hand_model_every_planner_and_the_judge_check_covers_the_hand_collision_meshes():
+    """The boxes of :mod:`anypart.gripper` are what the planners keep clear of the scene and the judge of the true
+    geometry; the robot checks (and pybullet simulates) the URDF's collision meshes. Every mesh sample of the hand
+    and the fingers, in the TCP frame, lies in a box (the rails' plate on the palm's face included: 7.6 mm of hand a
+    box without it misses), and no box reaches more than 4 mm past the meshes' extent (the palm is symmetric in y,
+    the mesh 3.6 mm shorter on one side)."""
+    from anypart import gripper
+    from anypart.robot.panda import PandaKinematics
+    from anypart.robot.world_model import PandaBody
+
+    body, kin = PandaBody(), PandaKinematics()
+    q = np.array([0.0, -0.5, 0.0, -2.2, 0.0, 1.7, 0.785])
+    width = gripper.MAX_WIDTH_M
+    T_geoms, T_tcp = body.placements(q, width), kin.fk(q)
+    boxes = {k: v for k, v in gripper.boxes(width).items() if k != "closing"}
+    pts = []
+    for g in [body.hand_idx] + body.finger_idx:
+        P = body.points[g] @ T_geoms[g, :3, :3].T + T_geoms[g, :3, 3]
+        pts.append((P - T_tcp[:3, 3]) @ T_tcp[:3, :3])
+    local = np.concatenate(pts)
+    covered = np.zeros(len(local), bool)
+    for lo, hi in boxes.values():
+        covered |= np.all((local >= lo - 5e-4) & (local <= hi + 5e-4), axis=1)
+    assert covered.all(), f"{(~covered).sum()} mesh samples outside the hand's boxes, e.g. {local[~covered][:3]}"
+    lo_all = np.min([lo for lo, _ in boxes.values()], axis=0)
+    hi_all = np.max([hi for _, hi in boxes.values()], axis=0)
+    assert np.all(lo_all >= local.min(0) - 0.004) and np.all(hi_all <= local.max(0) + 0.004)
+    without_plate = np.zeros(len(local), bool)
+    for k, (lo, hi) in boxes.items():
+        if k != "plate":
+            without_plate |= np.all((local >= lo - 5e-4) & (local <= hi + 5e-4), axis=1)
+    assert not without_plate.all()  # the plate is what covers the rails

@@ -198,3 +198,29 @@ def test_a_tilted_hand_keeps_its_closing_axis_and_never_comes_from_behind_or_fro
         assert np.allclose(np.linalg.det(R), 1.0)
     R, _ = AntipodalBackend.tilted(R0, owner0, np.deg2rad(120.0), p, up)  # 30 degrees above level: from below
     assert len(R) == 0
+
+
+def test_a_palm_behind_an_observed_surface_lies_in_unseen_space_and_one_in_front_does_not():
+    """The free-space check covers the palm's face toward the fingers, not only the fingers' inner faces: a hand
+    whose fingers close over open space while the palm's flank reaches behind a thick surface the camera sees (the
+    body beside a handle approached across the view) is not in free space."""
+    from anypart.geometry import Intrinsics
+    from anypart.grasp.collision import in_free_space
+
+    K = Intrinsics(500.0, 500.0, 159.5, 119.5)
+    depth = np.full((240, 320), 0.8, np.float32)  # the far scene, 0.8 m away
+    depth[:120] = 0.45  # a thick surface over the image's top half (y < 0 in the camera frame)
+    scene = prepare_scene(depth, K)
+
+    def hand(y_m, z_m):  # approach along the camera's +z (from the camera side), closing along its y
+        T = np.eye(4)
+        T[:3, 3] = (0.0, y_m, z_m)
+        return T[None]
+
+    width = np.array([0.03])
+    assert in_free_space(scene, hand(0.06, 0.60), width).tolist() == [False]  # the palm's flank behind it
+    assert in_free_space(scene, hand(0.12, 0.60), width).tolist() == [True]  # the whole palm over open space
+    assert in_free_space(scene, hand(0.06, 0.40), width).tolist() == [True]  # in front of the surface
+    fingers_only = gripper.finger_samples(width, n_y=1)[0] + np.array([0.0, 0.06, 0.60])
+    v = np.round(K.fy * fingers_only[:, 1] / fingers_only[:, 2] + K.cy)
+    assert (v >= 120).all(), "a finger reaches the surface: the scene no longer tests the palm"

@@ -36,7 +36,7 @@ def check_grasps(scene, grasps, part: str, part_prims=None) -> None:
         boxes = gripper.boxes(w)
         fingers = np.concatenate([_grid(*boxes[k]) for k in ("finger_pos", "finger_neg")])
         fingers = fingers[np.abs(fingers[:, 1]) - w / 2 <= finger_thickness_y(fingers[:, 2]) + 1e-9]  # the taper
-        hand = np.concatenate([_grid(*boxes["palm"]), fingers]) @ T[:3, :3].T + T[:3, 3]
+        hand = np.concatenate([_grid(*boxes["palm"]), _grid(*boxes["plate"]), fingers]) @ T[:3, :3].T + T[:3, 3]
         assert hand[:, 2].min() > -0.002, f"the hand goes {-hand[:, 2].min() * 1000:.1f} mm below the table"
         for prim in scene.primitives:
             assert not inside(hand, prim).any(), f"the hand enters the {prim.label} (grasp at {np.round(T[:3, 3], 3)})"

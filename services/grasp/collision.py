@@ -12,20 +12,23 @@ from anypart.geometry import project
 from anypart.grasp.scene import Scene
 from anypart.grasps import GraspSet
 
-OCCLUSION_TOL_M = 0.03  # a finger's inner face this far behind the observed surface lies in unseen volume
+OCCLUSION_TOL_M = 0.03  # a finger's inner face (or the palm's) this far behind the observed surface lies in unseen volume
 
 
 def in_free_space(scene: Scene, poses: np.ndarray, widths: np.ndarray) -> np.ndarray:
-    """Which grasps' fingers stay out of the space hidden behind observed surfaces.
+    """Which grasps' fingers and palm stay out of the space hidden behind observed surfaces.
 
-    A single view does not see an object's back. A finger's inner face that projects onto a pixel
-    whose observed depth is nearer by more than OCCLUSION_TOL_M would lie inside a thick hidden
-    volume (the back of a bottle seen from the side), so it counts as occupied; thin parts (handles,
-    up to ~2 cm) may hide the far finger (pixels without depth count as free).
+    A single view does not see an object's back. A finger's inner face, or the palm's face toward the
+    fingers, that projects onto a pixel whose observed depth is nearer by more than OCCLUSION_TOL_M would
+    lie inside a thick hidden volume (the back of a bottle seen from the side; the body behind a handle
+    approached across the view), so it counts as occupied; thin parts (handles, up to ~2 cm) may hide the
+    far finger (pixels without depth count as free).
     """
     if len(poses) == 0:
         return np.zeros(0, dtype=bool)
-    local = gripper.finger_samples(widths, n_y=1)  # (A, m, 3): the fingers' inner faces
+    fingers = gripper.finger_samples(widths, n_y=1)  # (A, m, 3): the fingers' inner faces
+    palm = np.broadcast_to(gripper.palm_samples(), (len(fingers),) + gripper.palm_samples().shape)
+    local = np.concatenate([fingers, palm], axis=1)
     pts = np.einsum("aij,amj->ami", poses[:, :3, :3], local) + poses[:, None, :3, 3]
     flat = pts.reshape(-1, 3)
     uv = np.round(project(flat, scene.K)).astype(np.int64)
