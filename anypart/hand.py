@@ -4,10 +4,10 @@ TCP frame (the one grasp convention, ``panda_grasptarget``): origin between the 
 y closing, x = y cross z. Measured from pybullet_data's ``franka_panda/meshes/collision``: the hand body
 spans x +-0.0316, y +-0.104 and z -0.131 .. -0.0466 m, and a plate narrower across the fingers (the rails the
 fingers slide on) stands 7.6 mm out of it toward them, x +-0.0184, y -0.104 .. 0.1004, z -0.0466 .. -0.039 m
-(``hand.obj``'s vertices reach 0.0660 m along the hand's z; the TCP lies at 0.105); each finger x +-0.0105, 0.0264 thick along y from
-its inner face at +-width/2, and z -0.0466 .. +0.0072 m; the finger's outer face tapers from 0.018 m above its
-root (TCP z -0.0286) to 0.0143 m thick at the tip (sections of ``finger.obj`` every 4 mm: 26.3, 25.3, 24.3, 23.1,
-21.8, 20.6, 19.3, 18.0, 16.8, 15.5 mm from local z 0.018 to 0.050). Metres throughout.
+(``hand.obj``'s vertices reach 0.0660 m along the hand's z; the TCP lies at 0.105); each finger x +-0.0105,
+0.0264 thick along y from its inner face at +-width/2, and z -0.0466 .. +0.0072 m; the finger's outer face tapers
+from 0.018 m above its root (TCP z -0.0286) to 0.0143 m thick at the tip (sections of ``finger.obj`` every 4 mm:
+26.3, 25.3, 24.3, 23.1, 21.8, 20.6, 19.3, 18.0, 16.8, 15.5 mm from local z 0.018 to 0.050). Metres throughout.
 """
 import numpy as np
 

@@ -12,7 +12,7 @@ from anypart.geometry import project
 from anypart.grasp.scene import Scene
 from anypart.grasps import GraspSet
 
-OCCLUSION_TOL_M = 0.03  # a finger's inner face (or the palm's) this far behind the observed surface lies in unseen volume
+OCCLUSION_TOL_M = 0.03  # a finger's inner face (or the palm's) this far behind the observed surface: unseen volume
 
 
 def in_free_space(scene: Scene, poses: np.ndarray, widths: np.ndarray) -> np.ndarray:
@@ -27,7 +27,8 @@ def in_free_space(scene: Scene, poses: np.ndarray, widths: np.ndarray) -> np.nda
     if len(poses) == 0:
         return np.zeros(0, dtype=bool)
     fingers = gripper.finger_samples(widths, n_y=1)  # (A, m, 3): the fingers' inner faces
-    palm = np.broadcast_to(gripper.palm_samples(), (len(fingers),) + gripper.palm_samples().shape)
+    palm = gripper.palm_samples()
+    palm = np.broadcast_to(palm, (len(fingers),) + palm.shape)
     local = np.concatenate([fingers, palm], axis=1)
     pts = np.einsum("aij,amj->ami", poses[:, :3, :3], local) + poses[:, None, :3, 3]
     flat = pts.reshape(-1, 3)
