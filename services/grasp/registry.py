@@ -20,7 +20,8 @@ GRASP_BACKENDS.register("anygrasp", "anypart.grasp.backends.anygrasp:AnyGraspBac
 # trials of `anypart sim trials --variants 1 --seed 11 --orientations 2 --grasp NAME --regrasp --view-motion reset`
 # for the three planners (docs/results/world/seed11_{antipodal_gt_robust_regrasp_fingertip,
 # hybrid_gt_robust_regrasp_wall,contact-graspnet_gt_robust_regrasp}.json; docs/benchmarks.md, "The three planners";
-# antipodal since with its tilted pass: seed11_antipodal_gt_robust_regrasp_tilted.json);
+# antipodal since with its tilted pass: seed11_antipodal_gt_robust_regrasp_tilted.json; antipodal and hybrid again
+# with the palm's plate: seed11_{antipodal_gt_robust_regrasp,hybrid_gt_robust_regrasp}_plate.json);
 # open-loop and stage time: `anypart bench grasp --json` ("Grasp backends").
 DEFAULT_GRASP = "antipodal"
 
