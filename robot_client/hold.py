@@ -135,6 +135,19 @@ def verdict(width_m: float, motion: Motion | None, config: HoldCheckConfig = Hol
     return HoldVerdict(True, why, width_m, motion, lowest_m)
 
 
+def wrist_verdict(width_m: float, close: tuple, after: tuple, plane_normal, plane_offset_m: float,
+                  tcp_after_m: np.ndarray, reach_m: float | None,
+                  config: HoldCheckConfig = HoldCheckConfig()) -> HoldVerdict:
+    """:func:`verdict` on the wrist camera's two frames, ``close`` and ``after`` (the lift and hold), each
+    ``(depth_m, K, T_base_cam)`` as the robot believes the camera was: what moved of the object between them
+    (:func:`object_motion`) and how low what it sees hangs after (:func:`lowest_seen` at the TCP then,
+    ``tcp_after_m``, within ``reach_m`` of it). ValueError when the frames differ in size."""
+    (d0, K0, T0), (d1, K1, T1) = close, after
+    motion = object_motion(d0, d1, K0, T0, plane_normal, plane_offset_m, config)
+    lowest = lowest_seen(d1, K1, T1, plane_normal, plane_offset_m, tcp_after_m, config, reach_m=reach_m)
+    return verdict(width_m, motion, config, lowest)
+
+
 @dataclass
 class GripTurn:
     """How the object moved in the hand between two wrist frames, as a rigid motion fitted to its surface."""

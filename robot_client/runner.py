@@ -295,7 +295,7 @@ class CellRunner:
     def execute(self, plan, result: RunResult, wm=None) -> None:
         """Run the checked plan; the wrist camera captures at the close and after the hold, and the robot's own
         verdict (:mod:`anypart.robot.hold`: finger opening, what the camera saw move in the grip) is the outcome."""
-        from anypart.robot.hold import lowest_seen, object_motion, verdict
+        from anypart.robot.hold import verdict, wrist_verdict
         from anypart.robot.executor import execute_plan
 
         from anypart.robot.probe import ProbeConfig, Prober
@@ -328,20 +328,18 @@ class CellRunner:
             result.error = f"put down after the probe lift ({prober.why})"
             return
         result.gripper_width_m = float(self.robot.gripper_width())
-        motion, lowest = None, None
+        seen = verdict(result.gripper_width_m, None)
         if wm is not None and len(wrist) == 2:
             a, b = wrist["close"], wrist["lift + hold"]
             try:
-                n, off = wm.plane.normal, wm.plane.offset_m
-                motion = object_motion(a["depth"], b["depth"], a["K"], a["T_base_cam"], n, off)
                 reach = wm.target_reach(self.kin.fk(a["q"])[:3, 3])  # the object as the observation views saw it
-                lowest = lowest_seen(b["depth"], b["K"], b["T_base_cam"], n, off, self.kin.fk(b["q"])[:3, 3],
-                                     reach_m=reach)
+                seen = wrist_verdict(result.gripper_width_m, (a["depth"], a["K"], a["T_base_cam"]),
+                                     (b["depth"], b["K"], b["T_base_cam"]), wm.plane.normal, wm.plane.offset_m,
+                                     self.kin.fk(b["q"])[:3, 3], reach)
             except ValueError as e:  # frames of different sizes: the camera cannot tell
                 result.skipped.append(f"hold check: {e}")
-        seen = verdict(result.gripper_width_m, motion, lowest_m=lowest)
-        result.fell_share = None if motion is None else motion.fell
-        result.lowest_m = lowest
+        result.fell_share = None if seen.motion is None else seen.motion.fell
+        result.lowest_m = seen.lowest_m
         result.outcome = "holding" if seen.holding else \
             "empty hand" if result.gripper_width_m < EMPTY_GRIP_M else "hanging" if seen.hanging else "left behind"
 

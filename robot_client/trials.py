@@ -499,16 +499,14 @@ class TrialRunner:
 
     def _hold_verdict(self, world: SimWorld, wrist: dict, wm: WorldModel):
         """The robot's own verdict after the lift: its finger opening and what its wrist camera saw left behind."""
-        from anypart.robot.hold import lowest_seen, object_motion, verdict
+        from anypart.robot.hold import verdict, wrist_verdict
 
-        motion, lowest = None, None
-        if "close" in wrist and "lift + hold" in wrist:
-            (d0, K, T0), (d1, _, T1) = wrist["close"], wrist["lift + hold"]
-            n, off = wm.plane.normal, wm.plane.offset_m
-            motion = object_motion(d0, d1, K, T0, n, off)
-            reach = wm.target_reach(wrist["close: tcp"])  # the object as the observation views saw it
-            lowest = lowest_seen(d1, K, T1, n, off, wrist["lift + hold: tcp"], reach_m=reach)
-        return verdict(SimRobot(world).gripper_width(), motion, lowest_m=lowest)
+        width = SimRobot(world).gripper_width()
+        if "close" not in wrist or "lift + hold" not in wrist:
+            return verdict(width, None)
+        reach = wm.target_reach(wrist["close: tcp"])  # the object as the observation views saw it
+        return wrist_verdict(width, wrist["close"], wrist["lift + hold"], wm.plane.normal, wm.plane.offset_m,
+                             wrist["lift + hold: tcp"], reach)
 
     def _regrasp(self, world: SimWorld, spec: TrialSpec, rec: TrialRecord, placed: dict, target, tried,
                  rng: np.random.Generator, seen, tried_ratio: float) -> None:

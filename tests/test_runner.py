@@ -44,7 +44,8 @@ def test_the_runner_grasps_in_simulation_and_a_replay_makes_the_same_choice(lite
         result = CellRunner(robot, camera, client, CellConfig(), recorder=Recorder(rec_dir)).run("blue mug, handle")
         assert result.views_used == [0, 1, 2] and not result.views_skipped
         assert result.n_grasps > 0 and result.chosen is not None, result
-        assert result.outcome in ("holding", "empty hand", "left behind", "hanging") and result.gripper_width_m is not None
+        assert result.outcome in ("holding", "empty hand", "left behind", "hanging")
+        assert result.gripper_width_m is not None
         assert result.fell_share is not None  # the wrist camera saw the mug at the close: its verdict counts
         doc = json.loads(open(os.path.join(rec_dir, "run.json")).read())
         assert len(doc["frames"]) == 3 and doc["request"]["prompt"] == "blue mug, handle"
