@@ -1,11 +1,12 @@
 """How well the grasp-quality model's object estimate (anypart.grasp.quality.estimate_object) finds a centre of mass
 and a mass from one observed view, against the simulator's truth (judging the estimator only; nothing decides on it).
 
-    python scripts/mass_estimate.py --seed 0 --group trained --json   # development: the density was set from this
+    python scripts/mass_estimate.py --seed 0 --group trained --fit --json   # development: the mass law was fitted here
 
 For each object of the group (one generated instance per type, the trials' placement and resting pose of its first
 part, the view with most of that part), the estimate from the part's points and the prepared scene against the
-links' masses and centres of mass. Prints one JSON summary (per-object rows with --rows).
+links' masses and centres of mass. Prints one JSON summary (per-object rows with --rows; with --fit also the mass law
+``GripModel.mass_1l_kg`` x (V / 1 litre) ^ ``mass_exponent`` fitted to these objects by least squares on log mass).
 """
 from __future__ import annotations
 
@@ -22,6 +23,7 @@ def main() -> None:
     ap.add_argument("--seed", type=int, default=0, help="trial and variant seed (0 and 1 are the development seeds)")
     ap.add_argument("--group", default="trained", choices=("trained", "held-out"))
     ap.add_argument("--rows", action="store_true", help="include one row per object")
+    ap.add_argument("--fit", action="store_true", help="fit the mass law to these objects (development seeds only)")
     ap.add_argument("--json", action="store_true", help="(the output is always JSON)")
     args = ap.parse_args()
 
@@ -66,6 +68,7 @@ def main() -> None:
                 T = f["T_base_cam"]
                 c = T[:3, :3] @ est.com_m + T[:3, 3]
                 rows.append({"object": spec.target, "mass_kg": round(mass, 4), "estimated_kg": round(est.mass_kg, 4),
+                             "volume_m3": round(est.volume_m3, 7),
                              "com_error_across_mm": round(float(np.linalg.norm((c - com)[:2])) * 1000, 1),
                              "com_error_up_mm": round(float(c[2] - com[2]) * 1000, 1)})
             finally:
@@ -75,13 +78,26 @@ def main() -> None:
     from anypart.cli.sim import _code_version
 
     code = _code_version()
+
+    def spread(r):
+        return {"median": round(float(np.median(r)), 3), "p10": round(float(np.percentile(r, 10)), 3),
+                "p90": round(float(np.percentile(r, 90)), 3), "log_sd": round(float(np.log(r).std()), 3)}
+
+    model = GripModel()
     out = {"seed": args.seed, "group": args.group, "objects": len(rows), "code": code,
-           "density_kg_m3": GripModel().density_kg_m3,
-           "true_over_estimated_mass": {"median": round(float(np.median(ratio)), 3),
-                                        "p10": round(float(np.percentile(ratio, 10)), 3),
-                                        "p90": round(float(np.percentile(ratio, 90)), 3)},
+           "mass_1l_kg": model.mass_1l_kg, "mass_exponent": model.mass_exponent,
+           "true_over_estimated_mass": spread(ratio),
            "com_error_across_mm": {"median": round(float(np.median(across)), 1),
                                    "p90": round(float(np.percentile(across, 90)), 1)}}
+    if args.fit:
+        m = np.array([r["mass_kg"] for r in rows])
+        v = np.array([max(r["volume_m3"], 1e-9) for r in rows]) / 1e-3
+        b, a = np.polyfit(np.log(v), np.log(m), 1)
+        one_density = np.median(m / (v * 1e-3))  # the one bulk density it replaced, for comparison
+        out["fit"] = {"mass_1l_kg": round(float(np.exp(a)), 3), "mass_exponent": round(float(b), 3),
+                      "true_over_fitted": spread(m / (np.exp(a) * v ** b)),
+                      "one_density_kg_m3": round(float(one_density), 1),
+                      "true_over_one_density": spread(m / (one_density * v * 1e-3))}
     if args.rows:
         out["rows"] = rows
     print(json.dumps(out))

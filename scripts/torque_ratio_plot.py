@@ -2,7 +2,8 @@
 
     python scripts/torque_ratio_plot.py [RECORDS.jsonl] [OUT.png]
 
-Defaults: docs/results/dev/seed0_trained_single_antipodal_46c2b4f.jsonl (trained types, seed 0, the gate off) and
+Defaults: docs/results/dev/seed0_trained_single_antipodal_gate_off_mass_law.jsonl (trained types, seed 0, the gate off,
+the mass law of 8b00de9; the gate was first set on seed0_trained_single_antipodal_46c2b4f.jsonl, one density) and
 docs/torque_ratio_dev.png.
 """
 from __future__ import annotations
@@ -15,7 +16,7 @@ import sys
 def main() -> None:
     here = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
     src = sys.argv[1] if len(sys.argv) > 1 else os.path.join(here, "docs", "results", "dev",
-                                                              "seed0_trained_single_antipodal_46c2b4f.jsonl")
+                                                              "seed0_trained_single_antipodal_gate_off_mass_law.jsonl")
     out = sys.argv[2] if len(sys.argv) > 2 else os.path.join(here, "docs", "torque_ratio_dev.png")
     import matplotlib
 

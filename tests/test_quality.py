@@ -126,8 +126,19 @@ def test_the_centre_of_mass_estimate_weighs_volume_not_seen_area():
     assert abs(est.com_m[0] - true_x) < 0.006, est.com_m
     assert pts[:, 0].mean() > true_x + 0.02  # what a point centroid says (2.2 cm out along the bar)
     assert abs(est.com_m[1]) < 0.004 and 0.01 < est.com_m[2] < 0.04
-    # the mass: the solid's volume at the model's bulk density, within its raster's resolution
-    assert est.mass_kg == pytest.approx(GripModel().density_kg_m3 * (v_head + v_bar), rel=0.25)
+    # the mass: the solid's volume (within its raster's resolution) through the model's power law
+    assert est.volume_m3 == pytest.approx(v_head + v_bar, rel=0.25)
+    assert est.mass_kg == pytest.approx(GripModel().mass_of_volume(est.volume_m3))
+
+
+def test_the_mass_grows_slower_than_the_volume():
+    """The power law: a litre weighs mass_1l_kg, eight litres less than eight times that (large objects are mostly
+    hollow), a tenth of a litre more than a tenth of it; nothing for no volume."""
+    m = GripModel()
+    assert m.mass_of_volume(1e-3) == pytest.approx(m.mass_1l_kg)
+    assert m.mass_of_volume(8e-3) == pytest.approx(m.mass_1l_kg * 8 ** m.mass_exponent)
+    assert m.mass_1l_kg < m.mass_of_volume(8e-3) < 8 * m.mass_1l_kg
+    assert m.mass_of_volume(1e-4) > 0.1 * m.mass_1l_kg and m.mass_of_volume(0.0) == 0.0
 
 
 def test_each_grasp_carries_its_torque_ratio_and_a_stronger_grip_lowers_it():

@@ -50,14 +50,21 @@ class GripModel:
     # effective radius of the pads' torsional friction, m: capacity = hold_friction x grip force x this, the torque
     # below which every lift of `anypart bench hand`'s rig held at the lowest friction (anypart.hand)
     torsion_radius_m: float = PAD_TORSION_RADIUS_M
-    # bulk density of the solid under the observed surface, kg/m^3: the median of true mass over that solid's volume
-    # on the trained types' instances of development seed 0 (scripts/mass_estimate.py,
-    # docs/results/hand/mass_estimate_seed0_trained.json); a hollow vessel or a steel head is off by a factor of two
-    # or three either way, so decisions on it keep a margin (anypart.robot.executor.MAX_TORQUE_RATIO)
-    density_kg_m3: float = 960.0
+    # the object's mass from the volume V of the solid under the observed surface: mass_1l_kg x (V / 1 litre) ^
+    # mass_exponent. A power law below 1, not a density: large objects are mostly hollow (a vessel's shell grows with
+    # its area, V^(2/3)), small ones mostly solid. Fitted (least squares on log mass) to the trained types' instances
+    # of development seed 0 (scripts/mass_estimate.py --fit, docs/results/hand/mass_law_seed0_trained.json): true
+    # over estimated mass p10-p90 0.41-2.0 against 0.39-3.6 for the one density (960 kg/m^3) before it; a steel head
+    # still weighs what no view shows, so decisions on it keep a margin (anypart.robot.executor.MAX_TORQUE_RATIO)
+    mass_1l_kg: float = 0.527
+    mass_exponent: float = 0.538
     column_cell_m: float = 0.006  # the support-plane raster of that solid, m
     full_contact_points: int = 25  # part points between the pads that count as full pad contact
     object_radius_m: float = 0.006  # neighbour distance that joins observed points into one object, m
+
+    def mass_of_volume(self, volume_m3: float) -> float:
+        """The estimated mass (kg) of an object whose observed solid has ``volume_m3``."""
+        return self.mass_1l_kg * (max(float(volume_m3), 0.0) / 1e-3) ** self.mass_exponent
 
     @property
     def torque_capacity_nm(self) -> float:
@@ -71,6 +78,7 @@ class ObjectEstimate:
     com_m: np.ndarray  # (3,) centre of mass estimate, camera frame
     mass_kg: float
     n_points: int
+    volume_m3: float = 0.0  # the observed solid's volume the mass was estimated from, m^3
 
 
 def estimate_object(scene: Scene, part_points: np.ndarray, model: GripModel = GripModel(),
@@ -79,8 +87,8 @@ def estimate_object(scene: Scene, part_points: np.ndarray, model: GripModel = Gr
     support plane whose footprint joins the part's (through ``object_radius_m``), rasterised onto the plane in
     ``column_cell_m`` cells, each a column from the plane up to the highest point seen there. Its centre of mass
     is the columns' volume-weighted centroid (a tall head outweighs a low handle, as it does in the world: a point
-    centroid counts seen area, not volume) and its mass is the columns' volume x ``density_kg_m3`` (a bulk figure:
-    a hollow vessel fills its columns partly, a steel head weighs more than its volume's share)."""
+    centroid counts seen area, not volume) and its mass follows from the columns' volume by the model's power law
+    (``GripModel.mass_of_volume``: a bulk figure; a steel head weighs more than any volume's share)."""
     from scipy.sparse import coo_matrix
     from scipy.sparse.csgraph import connected_components
     from scipy.spatial import cKDTree
@@ -123,7 +131,7 @@ def estimate_object(scene: Scene, part_points: np.ndarray, model: GripModel = Gr
     h_c = float((vol * top / 2).sum() / total)  # a column's centroid is half its height up
     origin = -scene.plane_d * up  # the plane's point nearest the camera-frame origin (it lies along up)
     com = origin + centre_ab[0] * a + centre_ab[1] * b + h_c * up
-    return ObjectEstimate(com, model.density_kg_m3 * total, len(obj))
+    return ObjectEstimate(com, model.mass_of_volume(total), len(obj), total)
 
 
 def torque_ratio(obj: ObjectEstimate, R: np.ndarray, centers: np.ndarray, up: np.ndarray,

@@ -21,7 +21,8 @@ GRASP_BACKENDS.register("anygrasp", "anypart.grasp.backends.anygrasp:AnyGraspBac
 # for the three planners (docs/results/world/seed11_{antipodal_gt_robust_regrasp_fingertip,
 # hybrid_gt_robust_regrasp_wall,contact-graspnet_gt_robust_regrasp}.json; docs/benchmarks.md, "The three planners";
 # antipodal since with its tilted pass: seed11_antipodal_gt_robust_regrasp_tilted.json; antipodal and hybrid again
-# with the palm's plate: seed11_{antipodal_gt_robust_regrasp,hybrid_gt_robust_regrasp}_plate.json);
+# with the palm's plate: seed11_{antipodal_gt_robust_regrasp,hybrid_gt_robust_regrasp}_plate.json; and with the mass
+# law: seed11_{antipodal_gt_robust_regrasp,hybrid_gt_robust_regrasp}_mass_law.json, held-out types 61.7 against 58.0 %);
 # open-loop and stage time: `anypart bench grasp --json` ("Grasp backends").
 DEFAULT_GRASP = "antipodal"
 
