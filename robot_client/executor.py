@@ -38,7 +38,7 @@ PROTOCOLS = ("paper", "robust")
 # (trained types, seed 0, ground-truth masks, 172 trials): of the executed grasps above 1.5, 10 of 12 slipped; below
 # it 14 of 131 did (docs/benchmarks.md, "Holding against the weight"; measured with 46c2b4f's estimate, whose object
 # was the 3D cloud's component: the footprint's since db58ef7, the same in aggregate on those trials); with the mass law
-# of 8b00de9 the same trials, gate off: above 1.5 all 7 slipped
+# of 9700f5f the same trials, gate off: above 1.5 all 7 slipped
 # (docs/results/dev/seed0_trained_single_antipodal_gate_off_mass_law.jsonl)
 MAX_TORQUE_RATIO = 1.5
 R_FLIP = np.diag([-1.0, -1.0, 1.0, 1.0])  # 180 degrees about the approach axis: the fingers swap

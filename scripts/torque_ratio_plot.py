@@ -3,7 +3,7 @@
     python scripts/torque_ratio_plot.py [RECORDS.jsonl] [OUT.png]
 
 Defaults: docs/results/dev/seed0_trained_single_antipodal_gate_off_mass_law.jsonl (trained types, seed 0, the gate off,
-the mass law of 8b00de9; the gate was first set on seed0_trained_single_antipodal_46c2b4f.jsonl, one density) and
+the mass law of 9700f5f; the gate was first set on seed0_trained_single_antipodal_46c2b4f.jsonl, one density) and
 docs/torque_ratio_dev.png.
 """
 from __future__ import annotations
