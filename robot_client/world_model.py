@@ -123,6 +123,11 @@ class PandaBody:
         self.hand_idx = self.names.index(HAND_GEOM)
         self.base_idx = [self.names.index(n) for n in BASE_GEOMS]
         self.self_pairs = self._self_collision_pairs()
+        # the same pairs as arrays: every pair's bounding spheres tested at once (self_collision)
+        self._pair_i = np.array([i for i, _ in self.self_pairs], int)
+        self._pair_j = np.array([j for _, j in self.self_pairs], int)
+        self._centres = np.array([c for c, _ in self.spheres])  # (G, 3), in each geometry's frame
+        self._radii = np.array([r for _, r in self.spheres])
 
     def placements(self, q_arm: np.ndarray, opening_m: float = MAX_OPENING_M) -> np.ndarray:
         """T_base_geom (G, 4, 4) of every collision geometry."""
@@ -161,7 +166,11 @@ class PandaBody:
     def self_collision(self, q_arm: np.ndarray, opening_m: float = MAX_OPENING_M, tol: float = 0.002) -> str | None:
         """The names of the first pair of links that interpenetrate at q (deeper than tol), or None."""
         T = self.placements(q_arm, opening_m)
-        for i, j in self.self_pairs:
+        c = np.einsum("gij,gj->gi", T[:, :3, :3], self._centres) + T[:, :3, 3]
+        d = np.linalg.norm(c[self._pair_i] - c[self._pair_j], axis=1)
+        near = d <= self._radii[self._pair_i] + self._radii[self._pair_j] - 2 * tol  # the rest: spheres apart
+        for k in np.flatnonzero(near):  # in the pairs' order: the first pair that interpenetrates, as before
+            i, j = self.self_pairs[k]
             if self._penetrates(T, i, j, tol):
                 return f"{self.names[i]} / {self.names[j]}"
         return None

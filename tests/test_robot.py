@@ -157,10 +157,16 @@ def test_a_hand_that_feels_empty_after_the_lift_observes_again_and_tries_once_mo
         TrialConfig(regrasp=True, protocol="paper").validate()
 
 
-def test_trial_backend_options_are_refused_with_a_server_and_malformed_ones_name_their_flag(tmp_path):
+def test_trial_backend_options_are_refused_with_a_server_and_malformed_ones_name_their_flag(tmp_path, monkeypatch):
     from typer.testing import CliRunner
 
+    import anypart.robot.objects as objects
     from anypart.cli import app
+
+    def no_world(*a, **k):  # refused before any work is paid: the world's objects are never loaded nor rested
+        raise AssertionError("the world was loaded before the options were checked")
+
+    monkeypatch.setattr(objects, "load_library", no_world)
 
     # backend options go to the run's own cluster: a --server cluster runs its own (no traffic is sent to it)
     r = CliRunner().invoke(app, ["sim", "trials", "--server", "127.0.0.1:1", "--limit", "1", "--detector-option",

@@ -309,7 +309,9 @@ def test_anypart_up_restarts_a_dead_server_and_stops_everything_on_sigterm(tmp_p
 
     port = free_port(outside_ephemeral=True)  # no other test server can take it between the restarts
     env = {**os.environ, "HF_HUB_OFFLINE": "1"}
-    up = subprocess.Popen([sys.executable, "-m", "anypart.cli", "up", "--grasp", "antipodal", "--port", str(port)],
+    # the mock perception (registered like the models): what is restarted and stopped is the point, not what loads
+    up = subprocess.Popen([sys.executable, "-m", "anypart.cli", "up", "--detector", "synthetic", "--segmenter",
+                           "synthetic", "--grasp", "antipodal", "--port", str(port)],
                           stdout=subprocess.PIPE, stderr=subprocess.DEVNULL, text=True, env=env)
     try:
         line = ""

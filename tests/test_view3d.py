@@ -70,21 +70,14 @@ def _screenshot(chromium, url, path):
     return img
 
 
-def test_the_view_opens_offline_in_a_headless_browser(view_inputs, tmp_path):
-    chromium = shutil.which("chromium") or shutil.which("chromium-browser")
-    if chromium is None:
-        pytest.skip("Debian's chromium is not installed (make test installs it where apt can)")
+def test_the_view_is_written_whole_for_offline_use(view_inputs, tmp_path):
     s, g, extras = view_inputs
     page = write_view(str(tmp_path / "view.html"), s.rgb, s.depth, s.K, mask=s.mask("handle"), grasps=g,
                       T_base_cam=s.T_world_cam, extras=extras, title="mug, handle")
-    assert "cdn.plot.ly" not in open(page).read()[:2000]  # the bundle is inside, not fetched
-    shot = _screenshot(chromium, f"file://{page}", tmp_path / "shot.png")
-    # a blank page is white in headless chromium: at least 5 % of the window drawn
-    assert (np.abs(shot.astype(int) - 255).sum(axis=2) > 30).mean() > 0.05
-    # the WebGL canvas drew the cloud: many pixels of the part mask's magenta (255, 40, 200), more than a legend's
-    b, gch, r = shot[..., 0].astype(int), shot[..., 1].astype(int), shot[..., 2].astype(int)
-    magenta = (r > 200) & (gch < 110) & (b > 150)
-    assert magenta.sum() > 300, magenta.sum()
+    text = open(page).read()
+    assert "cdn.plot.ly" not in text[:2000] and len(text) > 3_000_000  # plotly.js (3.5 MB) inside, not fetched
+    # the part's points are in the page: drawn by the browser in the demo's test below (one chromium run, not two)
+    assert text.count("part mask") >= 1
 
 
 def _rec(tid, outcome, stage, images=None, scene="single"):
@@ -136,6 +129,11 @@ def test_the_demo_prints_its_3d_view_and_the_view_opens_offline(tmp_path):
     chromium = shutil.which("chromium") or shutil.which("chromium-browser")
     if chromium is None:
         pytest.skip("Debian's chromium is not installed (make test installs it where apt can)")
+    assert "cdn.plot.ly" not in open(view).read()[:2000]  # the bundle is beside it or inside, not fetched
     shot = _screenshot(chromium, f"file://{os.path.abspath(view)}", tmp_path / "demo.png")
+    # a blank page is white in headless chromium: at least 5 % of the window drawn
+    assert (np.abs(shot.astype(int) - 255).sum(axis=2) > 30).mean() > 0.05
+    # the WebGL canvas drew the cloud: the handle's points in the part mask's magenta (255, 40, 200), more than a
+    # legend's (measured: 293; the legend's dot and one point: 109)
     b, g, r = (shot[..., i].astype(int) for i in range(3))
-    assert ((r > 200) & (g < 110) & (b > 150)).sum() > 180  # the handle's points in magenta (measured: 293; the legend's dot and one point: 109)
+    assert ((r > 200) & (g < 110) & (b > 150)).sum() > 180

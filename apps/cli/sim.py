@@ -134,6 +134,13 @@ def sim_trials(
 
     if scenes not in ("single", "multi", "both"):
         raise typer.BadParameter("scenes must be single, multi or both", param_hint="--scenes")
+    from anypart.cli.cluster import parse_options
+
+    # before anything costs: a malformed pair fails here, naming its flag (the world's objects rest only after)
+    parse_options(detector_option, "--detector-option")
+    parse_options(segmenter_option, "--segmenter-option")
+    if server is not None and (detector_option or segmenter_option):
+        raise typer.BadParameter("a --server cluster runs its own backends' options", param_hint="--detector-option")
     try:
         noise = DepthNoise.named(depth_noise)
         view_list = DEFAULT_VIEWS
@@ -211,12 +218,6 @@ def sim_trials(
                       if detector_option or segmenter_option else {})}
     os.makedirs(out_dir, exist_ok=True)
     cluster = None
-    from anypart.cli.cluster import parse_options
-
-    parse_options(detector_option, "--detector-option")  # a malformed pair fails here, naming its flag
-    parse_options(segmenter_option, "--segmenter-option")
-    if server is not None and (detector_option or segmenter_option):
-        raise typer.BadParameter("a --server cluster runs its own backends' options", param_hint="--detector-option")
     if server is None:
         console.print("starting the local cluster ...")
         extra = {stage: [a for kv in opts for a in ("--option", kv)]
