@@ -141,6 +141,15 @@ def test_orchestrator_never_imports_torch():
     assert r.returncode == 0 and "ok" in r.stdout, r.stderr
 
 
+def test_listing_the_models_loads_no_torch():
+    """`anypart models list` reads which weights are here from the files (anypart.lite.head_files), loading none."""
+    code = ("import sys; from anypart.cli.catalogue import catalogue; rows = catalogue(); "
+            "assert any(r['name'] == 'lite-regions' and r['weights_present'] for r in rows), rows; "
+            "assert 'torch' not in sys.modules, 'torch imported'; print('ok')")
+    r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=60)
+    assert r.returncode == 0 and "ok" in r.stdout, r.stderr
+
+
 def test_peak_memory_per_server_is_read(local_cluster):
     rss = local_cluster.peak_rss_mb()
     assert set(rss) == {"detector", "segmenter", "grasp", "orchestrator"}

@@ -58,32 +58,11 @@ class PartNet(nn.Module):
 
 
 # ------------------------------------------------------------------------------------------ serving
-WEIGHTS_FILE, CARD_FILE = "partnet.safetensors", "partnet.json"  # the part head (lite-regions segmenter)
-OBJECT_WEIGHTS_FILE, OBJECT_CARD_FILE = "objnet.safetensors", "objnet.json"  # the object head (its detector)
+# the heads' files, where they are and their hashes: torch-free, so the model catalogue reads them without torch
+from anypart.lite.head_files import (CARD_FILE, OBJECT_CARD_FILE, OBJECT_WEIGHTS_FILE, WEIGHTS_FILE,  # noqa: E402,F401
+                                     weights_present, weights_sha256)
+
 MODEL_ID = "anypart/lite-regions"
-
-
-def weights_present(directory: str | None = None, files: tuple[str, str] = (WEIGHTS_FILE, CARD_FILE)) -> bool:
-    import os
-
-    from anypart.lite.model import weights_dir
-
-    d = weights_dir(directory)
-    return all(os.path.isfile(os.path.join(d, f)) for f in files)
-
-
-def weights_sha256(directory: str | None = None, name: str = WEIGHTS_FILE) -> str:
-    """The SHA-256 (hex) of a head's safetensors file in a weights folder."""
-    import hashlib
-    import os
-
-    from anypart.lite.model import weights_dir
-
-    h = hashlib.sha256()
-    with open(os.path.join(weights_dir(directory), name), "rb") as f:
-        for chunk in iter(lambda: f.read(1 << 20), b""):
-            h.update(chunk)
-    return h.hexdigest()
 
 
 def part_weights_sha256(directory: str | None = None) -> str:

@@ -28,7 +28,7 @@ register_own(SEGMENTER_BACKENDS)
 def default_segmenter() -> str:
     """clipseg when its weights are found offline, else lite-regions (whose weights ship in the package; chosen
     over lite by the seed-11 vision benchmark, held-out types included: docs/perception.md), else lite."""
-    from anypart.lite.partnet import weights_present
+    from anypart.lite.head_files import weights_present  # torch-free: listing models loads none
     from anypart.weights import resolve
 
     if resolve(DEFAULT_SEGMENTER, "CIDAS/clipseg-rd64-refined") is not None:

@@ -29,7 +29,7 @@ class LiteRegionsDetector(DetectorBackend):
     preferred_threads = 1
 
     def weights_present(self) -> bool:
-        from anypart.lite.partnet import OBJECT_CARD_FILE, OBJECT_WEIGHTS_FILE, weights_present
+        from anypart.lite.head_files import OBJECT_CARD_FILE, OBJECT_WEIGHTS_FILE, weights_present
 
         return (weights_present(self.options.get("local_dir"), (OBJECT_WEIGHTS_FILE, OBJECT_CARD_FILE))
                 and lite.weights_present(self.options.get("local_dir")))
@@ -113,7 +113,7 @@ class LiteRegionsDetector(DetectorBackend):
         return d.detect(image, prompts, depth)
 
     def describe(self) -> dict:
-        from anypart.lite.partnet import OBJECT_WEIGHTS_FILE, weights_sha256
+        from anypart.lite.head_files import OBJECT_WEIGHTS_FILE, weights_sha256
 
         d = super().describe()
         if self.loaded:

@@ -83,7 +83,7 @@ class LiteRegionsSegmenter(SegmenterBackend):
         return value == "on"
 
     def weights_present(self) -> bool:
-        from anypart.lite.partnet import weights_present
+        from anypart.lite.head_files import weights_present  # torch-free (the model catalogue)
 
         return weights_present(self.options.get("local_dir"))
 
