@@ -25,7 +25,9 @@ Units: metres, radians. Frames: ``base`` = panda_link0 (the world frame of the s
 """
 from __future__ import annotations
 
+import hashlib
 import os
+from collections import OrderedDict
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -432,6 +434,22 @@ def path_is_clear(kin_body, traj, plane_z_m: float, margin_m: float) -> str:
     two) keeps the arm's links (not its base) ``margin_m`` above the support plane at height ``plane_z_m``
     and free of self-collision; else why not."""
     body = kin_body
+    # a pure function of the joint path and the plane: the same path (each trial's first view from the ready pose,
+    # the calibration's poses) is checked once per body (the answer is kept by the path's exact bytes)
+    q = np.ascontiguousarray(traj.q, np.float64)
+    key = (hashlib.blake2b(q.tobytes(), digest_size=16).digest(), q.shape, float(plane_z_m), float(margin_m))
+    memo = body.__dict__.setdefault("_clear_paths", OrderedDict())
+    if key in memo:
+        memo.move_to_end(key)
+        return memo[key]
+    why = _path_problem(body, traj, plane_z_m, margin_m)
+    memo[key] = why
+    while len(memo) > 256:
+        memo.popitem(last=False)
+    return why
+
+
+def _path_problem(body, traj, plane_z_m: float, margin_m: float) -> str:
     for k in check_samples(traj.q):
         T = body.placements(traj.q[k])
         for g, pts in enumerate(body.points):

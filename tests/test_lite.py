@@ -137,6 +137,42 @@ def test_end_to_end_latency_with_lite_perception_reports_stages_and_memory():
     assert set(row["peak_rss_mb"]) == {"detector", "segmenter", "grasp", "orchestrator"}
 
 
+def test_the_text_encoder_is_transformers_bert_without_transformers(tmp_path):
+    """anypart.lite.minilm runs all-MiniLM-L6-v2 with torch alone: the same token ids as transformers' tokenizer and
+    the same last hidden states as its BertModel (measured: 3e-6 at most), on the lite vocabulary and odd prompts;
+    the served embeddings (mean-pooled, unit) within 1e-5."""
+    import torch
+    from transformers import AutoModel, AutoTokenizer
+
+    from anypart.lite import vocabulary as voc
+    from anypart.lite.minilm import MiniLM
+    from anypart.lite.text import TextEncoder, model_dir
+
+    path = model_dir()
+    texts = sorted({w for ws in voc.PART_SYNONYMS.values() for w in ws} | set(voc.TYPE_SYNONYMS))
+    texts += ["pick up the red mug by its handle", "", "a " * 100, "\u00dcn\u00efc\u00f6d\u00e9  spaces\tand\nnewlines", "x"]
+    tok = AutoTokenizer.from_pretrained(path, local_files_only=True)
+    ref = AutoModel.from_pretrained(path, local_files_only=True).eval()
+    ours = MiniLM(path)
+    with torch.inference_mode():
+        t = tok(texts, padding=True, truncation=True, max_length=64, return_tensors="pt")
+        r = ref(**t).last_hidden_state
+        o, mask = ours.encode(texts, 64)
+    assert torch.equal(t["input_ids"], ours.tokenize(texts, 64)[0]) and torch.equal(t["attention_mask"], mask)
+    assert (r - o)[mask.bool()].abs().max().item() < 1e-4
+    m = t["attention_mask"].unsqueeze(-1).float()
+    want = torch.nn.functional.normalize((r * m).sum(1) / m.sum(1).clamp(min=1e-9), dim=-1).numpy()
+    assert np.abs(TextEncoder(path).encode(texts) - want).max() < 1e-5
+    from safetensors.torch import load_file, save_file
+
+    bad = tmp_path / "minilm"
+    shutil.copytree(path, bad)
+    w = load_file(os.path.join(path, "model.safetensors"))
+    save_file({k: v for k, v in w.items() if "layer.5." not in k}, str(bad / "model.safetensors"))
+    with pytest.raises(ValueError, match="lacks"):  # a weights file without a layer is refused, not run
+        MiniLM(str(bad))
+
+
 def test_training_prompts_never_read_a_held_out_word():
     """lite's training words come from the trained types only: no held-out type name or part word, and the words
     that stand for "no part" name no part of the world (anypart.lite.vocabulary)."""

@@ -39,11 +39,12 @@ class TextEncoder:
 
     def __init__(self, path: str | None = None, threads: int | None = None):
         import torch
-        from transformers import AutoModel, AutoTokenizer
+
+        from anypart.lite.minilm import MiniLM
 
         path = path or model_dir()
-        self.tokenizer = AutoTokenizer.from_pretrained(path, local_files_only=True)
-        self.model = AutoModel.from_pretrained(path, local_files_only=True).eval()
+        # BERT's forward with torch alone (anypart.lite.minilm): transformers' import cost 5-6 s a process
+        self.model = MiniLM(path)
         self.torch = torch
         self._cache: OrderedDict[str, np.ndarray] = OrderedDict()
         self._lock = threading.Lock()
@@ -52,9 +53,8 @@ class TextEncoder:
     def _embed(self, texts: list[str]) -> np.ndarray:
         torch = self.torch
         with torch.inference_mode():
-            tok = self.tokenizer(texts, padding=True, truncation=True, max_length=64, return_tensors="pt")
-            out = self.model(**tok).last_hidden_state
-            m = tok["attention_mask"].unsqueeze(-1).to(out.dtype)
+            out, mask = self.model.encode(texts, max_length=64)
+            m = mask.unsqueeze(-1).to(out.dtype)
             emb = (out * m).sum(1) / m.sum(1).clamp(min=1e-9)  # mean pooling (its 1_Pooling config)
             emb = torch.nn.functional.normalize(emb, dim=-1)
         return emb.numpy().astype(np.float32)
