@@ -7,6 +7,7 @@ mask) so that the orchestration, not a model, is what is measured; their delays 
 from __future__ import annotations
 
 import asyncio
+import contextlib
 import os
 import time
 
@@ -168,27 +169,32 @@ def run(n: int = 10, shared_memory: bool = True) -> dict:
     return out
 
 
-def run_repeated(n: int = 10, runs: int = 1, busy_core: bool = False, shared_memory: bool = True) -> dict:
-    """``runs`` consecutive :func:`run` s (the last one's figures, plus every run's overhead); with ``busy_core``
-    a second process spins on CPU 0 throughout (a robot's other work), and the result says so."""
+@contextlib.contextmanager
+def busy_core_spinner():
+    """A second process spinning on CPU 0 while the block runs (a robot's other work); killed and reaped on the way
+    out, whatever the block raised. Yields its Popen."""
     import subprocess
     import sys
 
+    spinner = subprocess.Popen([sys.executable, "-c", "import os\nos.sched_setaffinity(0, {0})\nwhile True: pass"])
+    try:
+        yield spinner
+    finally:
+        spinner.kill()
+        spinner.wait()
+
+
+def run_repeated(n: int = 10, runs: int = 1, busy_core: bool = False, shared_memory: bool = True) -> dict:
+    """``runs`` consecutive :func:`run` s (the last one's figures, plus every run's overhead); with ``busy_core``
+    a second process spins on CPU 0 throughout (a robot's other work), and the result says so."""
     from anypart.serving.memory import tune_allocator
     from anypart.serving.threads import ThreadBudget, apply
 
     # the in-process side runs under the grasp server's thread budget and allocator settings
     apply(ThreadBudget.for_service("grasp"))
     tune_allocator()
-    spinner = None
-    if busy_core:
-        spinner = subprocess.Popen([sys.executable, "-c", "import os\nos.sched_setaffinity(0, {0})\nwhile True: pass"])
-    try:
+    with busy_core_spinner() if busy_core else contextlib.nullcontext():
         results = [run(n, shared_memory) for _ in range(runs)]
-    finally:
-        if spinner is not None:
-            spinner.kill()
-            spinner.wait()
     out = results[-1]
     # every run's pairs, so each run's figures can be recomputed from the JSON (overhead_samples_ms: the last run's)
     out["overhead_samples_runs_ms"] = [r["overhead_samples_ms"] for r in results]
