@@ -1,8 +1,8 @@
 """Our Contact-GraspNet against cgn-pytorch's own network code on its bundled scenes.
 
 The reference (cgn_pytorch 0.4.3, a test-only dependency with torch-geometric 2.4) needs torch-cluster's
-fps / radius / knn, which do not install here: this test supplies them as plain brute-force functions
-with torch-cluster's semantics (greedy FPS from index 0; the first ``max_num_neighbors`` points by
+fps / radius / knn, which do not install here: this test supplies them as plain functions (brute force; the radius
+query on a KD-tree) with torch-cluster's semantics (greedy FPS from index 0; the first ``max_num_neighbors`` points by
 index within r; exact k nearest). Both implementations get the same 20k points and the same
 first-level sample.
 
@@ -40,7 +40,7 @@ def ours():
     return load_checkpoint(PKG / "checkpoints" / "current.pth")  # strict: same keys and shapes
 
 
-def test_graph_ops_match_brute_force():
+def test_graph_ops_match_the_reference_ops():
     from anypart.grasp.backends.contact_graspnet.model import (ball_query_multi, farthest_point_sample,
                                                                knn_interpolate)
 

@@ -3,7 +3,10 @@
 cgn_pytorch 0.4.3 takes fps / radius / knn from torch-cluster (through torch-geometric), which needs
 pyg-lib and does not install on these machines. These functions have torch-cluster's semantics
 (greedy FPS from index 0 instead of a random start; the first ``max_num_neighbors`` points by index
-within r; exact kNN), vectorised so that timing the reference is fair. Used by the equivalence test
+within r; exact kNN), vectorised so that timing the reference is fair (the radius query on a KD-tree since
+release 3: the reference's forward runs about 2.7x faster than with the brute-force distance matrix before, 6.9 s
+-> 2.6 s a bundled scene on one core, so reference timings and ratios in docs/benchmarks.md, all measured before,
+are not comparable with later ones). Used by the equivalence test
 and ``anypart bench grasp``; needs ``pip install torch-geometric==2.4.0`` (the dev extra).
 """
 from __future__ import annotations
@@ -35,17 +38,16 @@ def ref_fps(pos, batch=None, ratio=0.5, random_start=False):
 
 
 def ref_radius(x, y, r, batch_x=None, batch_y=None, max_num_neighbors=32, num_workers=1):
-    """(row: index into y, col: index into x) for the first max_num_neighbors x within r of each y."""
-    rows, cols = [], []
-    for start in range(0, y.shape[0], 256):
-        d2 = torch.cdist(y[start:start + 256].double(), x.double()) ** 2
-        within = d2 <= r * r
-        rank = torch.cumsum(within, dim=1)
-        keep = within & (rank <= max_num_neighbors)
-        rr, cc = torch.nonzero(keep, as_tuple=True)
-        rows.append(rr + start)
-        cols.append(cc)
-    return torch.cat(rows), torch.cat(cols)
+    """(row: index into y, col: index into x) for the first max_num_neighbors x within r of each y (a KD-tree in
+    float64: the same pairs as a brute-force distance matrix, without its 20k-column passes)."""
+    from scipy.spatial import cKDTree
+
+    found = cKDTree(x.detach().double().numpy()).query_ball_point(y.detach().double().numpy(), float(r),
+                                                                  return_sorted=True)
+    kept = [f[:max_num_neighbors] for f in found]  # by index, as torch-cluster keeps them
+    rows = np.repeat(np.arange(len(kept)), [len(f) for f in kept])
+    cols = np.fromiter((c for f in kept for c in f), dtype=np.int64, count=len(rows))
+    return torch.from_numpy(rows.astype(np.int64)), torch.from_numpy(cols)
 
 
 def ref_knn(x, y, k, batch_x=None, batch_y=None, num_workers=1, **kw):
