@@ -27,11 +27,12 @@ import numpy as np
 
 from anypart.grasps import GraspSet
 from anypart.robot.errors import CollisionDetected, RobotError
-from anypart.robot.motion import Trajectory, plan, reversed_trajectory
+from anypart.robot.motion import Trajectory, plan, plan_through, reversed_trajectory
 from anypart.hand import MAX_OPENING_M
 from anypart.robot.panda import PandaKinematics
 
 PREGRASP_M = 0.10
+MAX_LINE_DEVIATION_M = 0.02  # a straight segment's TCP stays this close to its Cartesian line, m
 LIFT_M = 0.15  # commanded lift, m: above the 10 cm the paper's success rule asks
 PROTOCOLS = ("paper", "robust")
 # grasps whose torque ratio is above this are declined (see the module docstring). Set on development trials only
@@ -123,10 +124,25 @@ class GraspExecutor:
         q_lift = self.kin.ik(T_lift, q_from)
         segs["lift"] = plan(q_from, q_lift, self.dynamics_factor * 0.5)
         lines.append(("lift", T_from, T_lift))
-        # the straight-line segments must stay near the Cartesian line (IK may jump between branches)
-        for name, a, b in lines:
+        # the straight-line segments must stay near the Cartesian line (IK may jump between branches, or the joint
+        # chord between two solutions bow away from the line): a segment that leaves it is followed along the line
+        # instead, through IK solutions LINE_IK_STEP_M apart (the arm stops at each), and must then keep to it
+        for k, (name, a, b) in enumerate(lines):
             dev = self._line_deviation(segs[name], a[:3, 3], b[:3, 3])
-            if dev > 0.02:
+            if dev > MAX_LINE_DEVIATION_M:
+                q_a = segs[name].q[0]
+                qs = self.kin.ik_along_line(a, b, q_a)
+                if qs is not None:
+                    traj = plan_through([q_a] + qs, self.dynamics_factor * 0.5)
+                    dev2 = self._line_deviation(traj, a[:3, 3], b[:3, 3])
+                    if dev2 <= MAX_LINE_DEVIATION_M:
+                        segs[name] = traj
+                        dev = dev2
+                        if k + 1 < len(lines):  # the next segment starts where this one now ends
+                            nxt = lines[k + 1][0]
+                            q_next = self.kin.ik(lines[k + 1][2], qs[-1])
+                            segs[nxt] = plan(qs[-1], q_next, self.dynamics_factor * 0.5)
+            if dev > MAX_LINE_DEVIATION_M:
                 raise CollisionDetected(f"{name} leaves its straight line by {dev * 100:.1f} cm")
         if self.check is not None:
             for name, traj in segs.items():

@@ -81,3 +81,20 @@ def plan(q_start: np.ndarray, q_goal: np.ndarray, dynamics_factor: float = 0.2,
     out = Trajectory(ts, q, qd, qdd, float(T))
     out.validate(dynamics_factor)
     return out
+
+
+def plan_through(qs: list[np.ndarray], dynamics_factor: float = 0.2, dt: float = CONTROL_DT_S) -> Trajectory:
+    """Rest-to-rest :func:`plan` segments through the configurations ``qs`` in order, as one trajectory (the arm
+    stops at each: the community Ruckig plans no intermediate waypoints). For a Cartesian line whose joint-space
+    chord leaves the line: its IK solutions a few cm apart."""
+    if len(qs) < 2:
+        raise ValueError("plan_through needs at least two configurations")
+    parts = [plan(a, b, dynamics_factor, dt) for a, b in zip(qs[:-1], qs[1:])]
+    t, q, qd, qdd, t0 = [parts[0].t[:1]], [parts[0].q[:1]], [parts[0].qd[:1]], [parts[0].qdd[:1]], 0.0
+    for p in parts:  # each part's first sample is the previous part's last (both at rest): kept once
+        t.append(p.t[1:] + t0)
+        q.append(p.q[1:])
+        qd.append(p.qd[1:])
+        qdd.append(p.qdd[1:])
+        t0 += p.duration
+    return Trajectory(np.concatenate(t), np.concatenate(q), np.concatenate(qd), np.concatenate(qdd), float(t0))

@@ -18,6 +18,7 @@ A_MAX = np.array([15.0, 7.5, 10.0, 12.5, 15.0, 20.0, 20.0])  # rad/s^2
 J_MAX = np.array([7500.0, 3750.0, 5000.0, 6250.0, 7500.0, 10000.0, 10000.0])  # rad/s^3
 Q_READY = np.array([0.0, -0.785, 0.0, -2.356, 0.0, 1.571, 0.785])  # rad, the libfranka "ready" pose
 TCP_FRAME = "panda_grasptarget"
+LINE_IK_STEP_M = 0.02  # straight segments (approach, probe, lift): IK followed along the line at this spacing, m
 
 
 def urdf_path() -> str:
@@ -116,6 +117,26 @@ class PandaKinematics:
         if best is None:
             raise NoSolution(f"no IK solution within the joint limits for the target at {np.round(T[:3, 3], 3)} m")
         return best[1]
+
+    def ik_along_line(self, T_from: np.ndarray, T_to: np.ndarray, q_from: np.ndarray,
+                      step_m: float = LINE_IK_STEP_M) -> list[np.ndarray] | None:
+        """Configurations along the straight line from ``T_from`` (where the arm is at ``q_from``) to ``T_to``,
+        ``T_to``'s orientation throughout: IK solved at points at most ``step_m`` apart, each from the one before, so
+        the arm stays on its branch; the last one is at ``T_to``. None where a step does not converge or a joint
+        would move more than 0.5 rad between two (the line passes a singularity or a limit)."""
+        T_to = validate_pose(T_to)
+        a, b = np.asarray(T_from, np.float64)[:3, 3], T_to[:3, 3]
+        n = max(1, int(np.ceil(float(np.linalg.norm(b - a)) / step_m)))
+        q, out = np.asarray(q_from, dtype=np.float64), []
+        for k in range(1, n + 1):
+            T = T_to.copy()
+            T[:3, 3] = a + (b - a) * (k / n)
+            q_next = self._solve(T, q)
+            if q_next is None or np.abs(q_next - q).max() > 0.5:
+                return None
+            out.append(q_next)
+            q = q_next
+        return out
 
     def ik_camera(self, T_base_cam: np.ndarray, T_hand_cam: np.ndarray, q_current: np.ndarray) -> np.ndarray:
         """:meth:`ik` for a wrist camera: the configuration that puts a camera mounted at ``T_hand_cam`` (on
