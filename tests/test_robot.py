@@ -405,3 +405,54 @@ def test_the_hand_model_every_planner_and_the_judge_check_covers_the_hand_collis
         if k != "plate":
             without_plate |= np.all((local >= lo - 5e-4) & (local <= hi + 5e-4), axis=1)
     assert not without_plate.all()  # the plate is what covers the rails
+
+
+def test_a_segment_whose_joint_chord_leaves_its_line_is_followed_along_the_line():
+    """IK for the lift's end may land on another branch (here forced: a solution reached from another seed); the
+    joint chord to it leaves the straight lift, so the executor follows the line through IK solutions 2 cm apart,
+    each from the one before, and the lift keeps to the line and ends at its target. Without that path (the line
+    passes a limit), the grasp is refused as before."""
+    from anypart.robot.errors import CollisionDetected
+    from anypart.robot.executor import MAX_LINE_DEVIATION_M, GraspExecutor
+
+    kin = PandaKinematics()
+    T = np.eye(4)
+    T[:3, :3] = np.diag([1.0, -1.0, -1.0])  # approach straight down
+    T[:3, 3] = [0.5, 0.1, 0.15]
+    T_lift = T.copy()
+    T_lift[2, 3] += 0.15
+    ex = GraspExecutor(kin)
+    q_grasp = ex.plan_one(T, Q_READY)["lift"].q[0]
+    # another branch at the lift's end: elbow and wrist far from the grasp's configuration
+    far = None
+    rng = np.random.default_rng(0)
+    while far is None:
+        q = kin._solve(T_lift, rng.uniform(Q_MIN, Q_MAX))
+        if q is not None and np.abs(q - q_grasp).max() > 1.5:
+            far = q
+    real_ik = kin.ik
+    kin.ik = lambda target, q_now, **k: far if np.allclose(target, T_lift) else real_ik(target, q_now, **k)
+    segs = ex.plan_one(T, Q_READY)
+    lift = segs["lift"]
+    assert ex._line_deviation(lift, T[:3, 3], T_lift[:3, 3]) <= MAX_LINE_DEVIATION_M
+    assert np.allclose(kin.fk(lift.q[-1])[:3, 3], T_lift[:3, 3], atol=1e-3)
+    assert np.abs(lift.q[-1] - q_grasp).max() < 1.0  # it stayed on the grasp's branch, not the forced one
+    assert np.allclose(lift.q[0], segs["approach"].q[-1])  # one continuous motion
+    lift.validate(ex.dynamics_factor * 0.5)
+    kin.ik_along_line = lambda *a, **k: None
+    with pytest.raises(CollisionDetected, match="lift leaves its straight line"):
+        ex.plan_one(T, Q_READY)
+
+
+def test_plan_through_is_one_trajectory_resting_at_each_configuration():
+    from anypart.robot.motion import plan_through
+
+    qs = [Q_READY, Q_READY + 0.05, Q_READY + np.array([0.1, 0.0, -0.05, 0.05, 0.0, 0.02, 0.1])]
+    tr = plan_through(qs, 0.2)
+    assert np.allclose(tr.q[0], qs[0]) and np.allclose(tr.q[-1], qs[-1]) and np.all(np.diff(tr.t) > 0)
+    assert abs(tr.t[-1] - tr.duration) < 1e-9
+    k = int(np.argmin(np.abs(tr.q - qs[1]).max(axis=1)))  # passes the middle one, at rest there
+    assert np.abs(tr.q[k] - qs[1]).max() < 1e-6 and np.abs(tr.qd[k]).max() < 1e-6
+    tr.validate(0.2)
+    with pytest.raises(ValueError):
+        plan_through([Q_READY])
