@@ -33,6 +33,7 @@ from anypart.robot.panda import PandaKinematics
 
 PREGRASP_M = 0.10
 MAX_LINE_DEVIATION_M = 0.02  # a straight segment's TCP stays this close to its Cartesian line, m
+VIA_RISE_M = 0.15  # a pre-grasp motion that meets an obstacle goes through the pose this far above the pre-grasp, m
 LIFT_M = 0.15  # commanded lift, m: above the 10 cm the paper's success rule asks
 PROTOCOLS = ("paper", "robust")
 # grasps whose torque ratio is above this are declined (see the module docstring). Set on development trials only
@@ -104,14 +105,36 @@ class GraspExecutor:
         self.probe_m = float(probe_m)  # the lift's first segment, m (0: one segment, no probe)
 
     def plan_one(self, T_grasp: np.ndarray, q_now: np.ndarray, width_m: float = MAX_OPENING_M) -> dict[str, Trajectory]:
+        """Pre-grasp, approach, (probe,) lift to ``T_grasp`` from ``q_now``, every segment checked. Where the direct
+        motion to the pre-grasp pose meets something the robot observed, it goes there through the pose
+        VIA_RISE_M above it instead (and down along the vertical), as a person lifts a hand over an object."""
+        try:
+            return self._plan(T_grasp, q_now, width_m, via=False)
+        except CollisionDetected as e:
+            if not str(e).startswith("pregrasp:"):
+                raise
+            try:
+                return self._plan(T_grasp, q_now, width_m, via=True)
+            except RobotError as e2:
+                raise CollisionDetected(f"{e}; through the pose {VIA_RISE_M * 100:.0f} cm above it: "
+                                        f"{type(e2).__name__}: {e2}") from e2
+
+    def _plan(self, T_grasp: np.ndarray, q_now: np.ndarray, width_m: float, via: bool) -> dict[str, Trajectory]:
         T_pre = T_grasp.copy()
         T_pre[:3, 3] -= T_grasp[:3, 2] * self.pregrasp_m  # back along the approach
         T_lift = T_grasp.copy()
         T_lift[2, 3] += self.lift_m  # straight up in the base frame
-        q_pre = self.kin.ik(T_pre, q_now)
+        if via:
+            T_via = T_pre.copy()
+            T_via[2, 3] += VIA_RISE_M
+            q_via = self.kin.ik(T_via, q_now)
+            q_pre = self.kin.ik(T_pre, q_via)
+            pregrasp = plan_through([q_now, q_via, q_pre], self.dynamics_factor)
+        else:
+            q_pre = self.kin.ik(T_pre, q_now)
+            pregrasp = plan(q_now, q_pre, self.dynamics_factor)
         q_grasp = self.kin.ik(T_grasp, q_pre)
-        segs = {"pregrasp": plan(q_now, q_pre, self.dynamics_factor),
-                "approach": plan(q_pre, q_grasp, self.dynamics_factor * 0.5)}
+        segs = {"pregrasp": pregrasp, "approach": plan(q_pre, q_grasp, self.dynamics_factor * 0.5)}
         lines = [("approach", T_pre, T_grasp)]
         T_from, q_from = T_grasp, q_grasp
         if self.probe_m > 0:

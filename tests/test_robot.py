@@ -456,3 +456,40 @@ def test_plan_through_is_one_trajectory_resting_at_each_configuration():
     tr.validate(0.2)
     with pytest.raises(ValueError):
         plan_through([Q_READY])
+
+
+def test_a_pregrasp_motion_that_meets_an_obstacle_goes_over_it():
+    """The direct motion to the pre-grasp pose is refused by the checker (an obstacle below the arc it takes); the
+    executor goes through the pose VIA_RISE_M above the pre-grasp instead. If that is refused too, the grasp is
+    refused naming both."""
+    from anypart.robot.errors import CollisionDetected
+    from anypart.robot.executor import VIA_RISE_M, GraspExecutor
+
+    kin = PandaKinematics()
+    T = np.eye(4)
+    T[:3, :3] = np.diag([1.0, -1.0, -1.0])
+    T[:3, 3] = [0.55, -0.15, 0.12]
+    z_pre = T[2, 3] + 0.10  # the pre-grasp pose: 10 cm back along a downward approach
+    T_start = T.copy()
+    T_start[:3, 3] = [0.45, 0.15, 0.2]  # the hand starts low, beside the target
+    q_now = kin.ik(T_start, Q_READY)
+
+    def highest(traj):
+        return max(kin.fk(q)[2, 3] for q in traj.q[:: max(1, len(traj.q) // 40)])
+
+    def low_obstacle(name, traj, opening_m):
+        if name == "pregrasp" and highest(traj) < z_pre + 0.1:
+            raise CollisionDetected("pregrasp: panda_hand_0 enters an observed obstacle at t=1.00 s")
+
+    segs = GraspExecutor(kin, collision_checker=low_obstacle).plan_one(T, q_now)
+    assert highest(segs["pregrasp"]) >= z_pre + VIA_RISE_M - 0.01
+    assert np.allclose(segs["pregrasp"].q[-1], segs["approach"].q[0])
+    direct = GraspExecutor(kin).plan_one(T, q_now)["pregrasp"]
+    assert highest(direct) < z_pre + 0.1  # without the obstacle: the direct motion, as before
+
+    def everywhere(name, traj, opening_m):
+        if name == "pregrasp":
+            raise CollisionDetected("pregrasp: panda_link7_0 enters the target at t=1.00 s")
+
+    with pytest.raises(CollisionDetected, match="above it"):
+        GraspExecutor(kin, collision_checker=everywhere).plan_one(T, q_now)
