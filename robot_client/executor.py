@@ -1,7 +1,10 @@
 """From ranked grasps to a safe motion: IK, Ruckig segments, limit and collision checks, execution.
 
 Pre-grasp 10 cm back along the approach, approach, close, lift 15 cm (success is judged at 10 cm of
-clearance above the table, ``outcomes.LIFT_SUCCESS_M``), hold. With ``probe_m`` the lift is planned in two
+clearance above the table, ``outcomes.LIFT_SUCCESS_M``), hold. The approach, probe and lift keep within 2 cm of
+their straight lines (where the joint chord between two IK solutions leaves the line, the arm follows the line through
+IK solutions 2 cm apart instead); a pre-grasp motion that meets an obstacle goes through the pose 15 cm above the
+pre-grasp. With ``probe_m`` the lift is planned in two
 checked segments, a probe of ``probe_m`` and the rest, and :func:`execute_plan` asks a probe (the wrist camera
 and force-torque sensor, :mod:`anypart.robot.probe`) between them whether to go on; if not, the object is put down and the hand
 backs off along its checked approach. Two protocols:
