@@ -160,12 +160,13 @@ def test_peak_memory_per_server_is_read(local_cluster):
 def test_throughput_with_two_grasp_replicas_serves_every_request():
     from anypart.bench.throughput import run
 
-    res = run(replicas=(1, 2), concurrency=2, seconds=1.0)
+    res = run(replicas=(1, 2), concurrency=2, seconds=2.0)
     one, two = res["configs"]["1 grasp replica"], res["configs"]["2 grasp replicas"]
     for row in (one, two):
         assert row["requests"] > 0 and row["errors"] == 0 and row["rps"] > 0 and row["p99_ms"] >= row["p50_ms"]
     assert {"grasp", "grasp#2"} <= set(two["peak_rss_mb"]) and "grasp#2" not in one["peak_rss_mb"]
-    perc = run(replicas=(2,), concurrency=2, seconds=1.0, perception=True)  # PrepareScene + PredictGrasps
+    # PrepareScene + PredictGrasps; 2 s each: 1 s ended with no request done while a cold run built the images
+    perc = run(replicas=(2,), concurrency=2, seconds=2.0, perception=True)
     row = perc["configs"]["2 grasp replicas"]
     assert perc["requests"] == "synthetic perception" and row["requests"] > 0 and row["errors"] == 0
 
