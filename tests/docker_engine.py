@@ -200,6 +200,15 @@ class Engine:
     def has_image(self, tag: str) -> bool:
         return self.docker("image", "inspect", tag, check=False, timeout=60).returncode == 0
 
+    def _image_id(self, tag: str) -> str:
+        r = self.docker("image", "inspect", "-f", "{{.Id}}", tag, check=False, timeout=60)
+        return r.stdout.strip() if r.returncode == 0 else ""
+
+    def _label(self, tag: str, key: str) -> str:
+        r = self.docker("image", "inspect", "-f", f'{{{{ index .Config.Labels "{key}" }}}}', tag, check=False,
+                        timeout=60)
+        return r.stdout.strip() if r.returncode == 0 else ""
+
     # ---------------------------------------------------------------- images
     def base_image(self) -> None:
         if self.has_image(BASE_TAG):
@@ -255,10 +264,18 @@ class Engine:
                        for s in ("detector", "segmenter", "grasp")]
 
             def build(tag, dockerfile, args, context):
-                cmd = ["build", "--network", "none", "-q", "-t", tag, "-f", str(ctx / context / "deploy" / "docker" / dockerfile)]
+                # an image whose inputs are unchanged is not built again: a cached build still sends its whole
+                # context (the wheelhouse, 503 MB, twice) to the engine, which cost it about 2 CPU-minutes a session
+                digest = build_inputs_digest(ctx / context, dockerfile, args, self._image_id(parent_of[tag]))
+                if self._label(tag, INPUTS_LABEL) == digest:
+                    return
+                cmd = ["build", "--network", "none", "-q", "-t", tag, "--label", f"{INPUTS_LABEL}={digest}",
+                       "-f", str(ctx / context / "deploy" / "docker" / dockerfile)]
                 for k, v in args.items():
                     cmd += ["--build-arg", f"{k}={v}"]
                 self.docker(*cmd, str(ctx / context), timeout=1800)
+
+            parent_of = {b[0]: b[4] or BASE_TAG for b in builds}
 
             run_builds(builds, build)
             # each rebuild leaves the images it replaced behind, untagged (322 image configs in one warm cache after
@@ -266,6 +283,26 @@ class Engine:
             self.docker("image", "prune", "-f", timeout=600)
         finally:
             shutil.rmtree(ctx, ignore_errors=True)
+
+
+INPUTS_LABEL = "org.anypart.build-inputs"  # an image's label: the digest of what it was built from
+
+
+def build_inputs_digest(context: pathlib.Path, dockerfile: str, args: dict, parent_id: str) -> str:
+    """What an image is built from: every file of its context (by path and content; a wheelhouse wheel, whose name
+    carries its version and is never rewritten, by path, size and modification time), the Dockerfile, the build
+    arguments and the parent image's id. Equal digests: the build would produce what the tag already holds."""
+    h = hashlib.sha256()
+    h.update(json.dumps({"dockerfile": dockerfile, "args": args, "parent": parent_id}, sort_keys=True).encode())
+    for f in sorted(p for p in context.rglob("*") if p.is_file()):
+        rel = f.relative_to(context).as_posix()
+        h.update(rel.encode() + b"\0")
+        if rel.startswith("wheelhouse/"):
+            st = f.stat()
+            h.update(f"{st.st_size}:{st.st_mtime_ns}".encode())
+        else:
+            h.update(hashlib.sha256(f.read_bytes()).digest())
+    return h.hexdigest()
 
 
 def run_builds(builds, build) -> None:

@@ -326,3 +326,32 @@ def test_the_deployment_test_waits_for_the_sessions_image_build_and_takes_its_en
     state.write_text(json.dumps({"state": "building", "why": "", "driver": None}))
     with pytest.raises(TimeoutError):
         docker_engine.attach(timeout_s=1.5)
+
+
+def test_an_image_is_built_again_exactly_when_what_it_is_built_from_changed(tmp_path):
+    """The session's build skips an image whose label holds the digest of its inputs: the digest moves with a
+    context file's content, a wheelhouse wheel's size or time, the Dockerfile, an argument and the parent's id, and
+    with nothing else."""
+    import os
+
+    from tests.docker_engine import build_inputs_digest
+
+    (tmp_path / "deploy").mkdir()
+    (tmp_path / "wheelhouse").mkdir()
+    (tmp_path / "deploy" / "x.Dockerfile").write_text("FROM a\n")
+    (tmp_path / "wheelhouse" / "torch-2.whl").write_bytes(b"w" * 10)
+
+    def d(**k):
+        return build_inputs_digest(tmp_path, k.get("df", "x.Dockerfile"), k.get("args", {}), k.get("parent", "sha:1"))
+
+    first = d()
+    assert d() == first  # nothing changed
+    assert len({first, d(df="y.Dockerfile"), d(args={"A": "1"}), d(parent="sha:2")}) == 4
+    (tmp_path / "deploy" / "x.Dockerfile").write_text("FROM b\n")
+    changed = d()
+    assert changed != first
+    whl = tmp_path / "wheelhouse" / "torch-2.whl"
+    os.utime(whl, ns=(1, 1))
+    assert d() != changed
+    whl.write_bytes(b"w" * 11)
+    assert len({first, changed, d()}) == 3
