@@ -62,6 +62,10 @@ def invalid_grasp(T: np.ndarray, width_m: float) -> str:
     return ""
 
 
+class _PregraspBlocked(CollisionDetected):
+    """The direct motion to the pre-grasp pose met something observed (GraspExecutor.plan_one goes over it)."""
+
+
 @dataclass
 class GraspPlan:
     index: int  # rank of the grasp in the response
@@ -113,9 +117,7 @@ class GraspExecutor:
         VIA_RISE_M above it instead (and down along the vertical), as a person lifts a hand over an object."""
         try:
             return self._plan(T_grasp, q_now, width_m, via=False)
-        except CollisionDetected as e:
-            if not str(e).startswith("pregrasp:"):
-                raise
+        except _PregraspBlocked as e:
             try:
                 return self._plan(T_grasp, q_now, width_m, via=True)
             except RobotError as e2:
@@ -136,43 +138,46 @@ class GraspExecutor:
         else:
             q_pre = self.kin.ik(T_pre, q_now)
             pregrasp = plan(q_now, q_pre, self.dynamics_factor)
-        q_grasp = self.kin.ik(T_grasp, q_pre)
-        segs = {"pregrasp": pregrasp, "approach": plan(q_pre, q_grasp, self.dynamics_factor * 0.5)}
-        lines = [("approach", T_pre, T_grasp)]
-        T_from, q_from = T_grasp, q_grasp
+        segs = {"pregrasp": pregrasp}
+        lines = [("approach", T_pre, T_grasp, self.dynamics_factor * 0.5)]
+        T_from = T_grasp
         if self.probe_m > 0:
             T_probe = T_grasp.copy()
             T_probe[2, 3] += self.probe_m
-            q_probe = self.kin.ik(T_probe, q_grasp)
-            segs["probe"] = plan(q_grasp, q_probe, self.dynamics_factor * 0.5)
-            lines.append(("probe", T_grasp, T_probe))
-            T_from, q_from = T_probe, q_probe
-        q_lift = self.kin.ik(T_lift, q_from)
-        segs["lift"] = plan(q_from, q_lift, self.dynamics_factor * 0.5)
-        lines.append(("lift", T_from, T_lift))
-        # the straight-line segments must stay near the Cartesian line (IK may jump between branches, or the joint
-        # chord between two solutions bow away from the line): a segment that leaves it is followed along the line
-        # instead, through IK solutions LINE_IK_STEP_M apart (the arm stops at each), and must then keep to it
-        for k, (name, a, b) in enumerate(lines):
-            dev = self._line_deviation(segs[name], a[:3, 3], b[:3, 3])
+            lines.append(("probe", T_grasp, T_probe, self.dynamics_factor * 0.5))
+            T_from = T_probe
+        lines.append(("lift", T_from, T_lift, self.dynamics_factor * 0.5))
+        # the straight-line segments, each from where the one before ends, must stay near their Cartesian line (IK
+        # may jump between branches, or the joint chord between two solutions bow away from the line): a segment that
+        # leaves it is followed along the line instead, through IK solutions LINE_IK_STEP_M apart (the arm stops at
+        # each), and must then keep to it. A segment that still leaves its line refuses the grasp once every IK has
+        # been solved (an IK failure is reported first, as before).
+        q_from, off_line = q_pre, None
+        for name, a, b, factor in lines:
+            q_to = self.kin.ik(b, q_from)
+            traj = plan(q_from, q_to, factor)
+            dev = self._line_deviation(traj, a[:3, 3], b[:3, 3])
             if dev > MAX_LINE_DEVIATION_M:
-                q_a = segs[name].q[0]
-                qs = self.kin.ik_along_line(a, b, q_a)
+                qs = self.kin.ik_along_line(a, b, q_from)
                 if qs is not None:
-                    traj = plan_through([q_a] + qs, self.dynamics_factor * 0.5)
-                    dev2 = self._line_deviation(traj, a[:3, 3], b[:3, 3])
-                    if dev2 <= MAX_LINE_DEVIATION_M:
-                        segs[name] = traj
-                        dev = dev2
-                        if k + 1 < len(lines):  # the next segment starts where this one now ends
-                            nxt = lines[k + 1][0]
-                            q_next = self.kin.ik(lines[k + 1][2], qs[-1])
-                            segs[nxt] = plan(qs[-1], q_next, self.dynamics_factor * 0.5)
-            if dev > MAX_LINE_DEVIATION_M:
-                raise CollisionDetected(f"{name} leaves its straight line by {dev * 100:.1f} cm")
+                    followed = plan_through([q_from] + qs, factor)
+                    dev_followed = self._line_deviation(followed, a[:3, 3], b[:3, 3])
+                    if dev_followed <= MAX_LINE_DEVIATION_M:
+                        traj, dev, q_to = followed, dev_followed, qs[-1]
+            if dev > MAX_LINE_DEVIATION_M and off_line is None:
+                off_line = f"{name} leaves its straight line by {dev * 100:.1f} cm"
+            segs[name] = traj
+            q_from = q_to
+        if off_line is not None:
+            raise CollisionDetected(off_line)
         if self.check is not None:
             for name, traj in segs.items():
-                self.check(name, traj, width_m if name in ("probe", "lift") else MAX_OPENING_M)
+                try:
+                    self.check(name, traj, width_m if name in ("probe", "lift") else MAX_OPENING_M)
+                except CollisionDetected as e:
+                    if name == "pregrasp" and not via:  # plan_one tries the way over it
+                        raise _PregraspBlocked(str(e)) from e
+                    raise
         return segs
 
     def _line_deviation(self, traj: Trajectory, a: np.ndarray, b: np.ndarray) -> float:

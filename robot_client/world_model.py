@@ -130,6 +130,7 @@ class PandaBody:
         self._pair_j = np.array([j for _, j in self.self_pairs], int)
         self._centres = np.array([c for c, _ in self.spheres])  # (G, 3), in each geometry's frame
         self._radii = np.array([r for _, r in self.spheres])
+        self.clear_paths: OrderedDict = OrderedDict()  # path_is_clear's answers, by the path's bytes (at most 256)
 
     def placements(self, q_arm: np.ndarray, opening_m: float = MAX_OPENING_M) -> np.ndarray:
         """T_base_geom (G, 4, 4) of every collision geometry."""
@@ -438,7 +439,7 @@ def path_is_clear(kin_body, traj, plane_z_m: float, margin_m: float) -> str:
     # the calibration's poses) is checked once per body (the answer is kept by the path's exact bytes)
     q = np.ascontiguousarray(traj.q, np.float64)
     key = (hashlib.blake2b(q.tobytes(), digest_size=16).digest(), q.shape, float(plane_z_m), float(margin_m))
-    memo = body.__dict__.setdefault("_clear_paths", OrderedDict())
+    memo = body.clear_paths
     if key in memo:
         memo.move_to_end(key)
         return memo[key]

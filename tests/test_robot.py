@@ -493,3 +493,31 @@ def test_a_pregrasp_motion_that_meets_an_obstacle_goes_over_it():
 
     with pytest.raises(CollisionDetected, match="above it"):
         GraspExecutor(kin, collision_checker=everywhere).plan_one(T, q_now)
+
+
+def test_after_a_followed_segment_every_later_one_starts_where_it_ends():
+    """With a probe: the approach's IK forced onto another branch, the approach is followed along its line, and the
+    probe and the lift each start where the segment before them now ends (one continuous motion)."""
+    from anypart.robot.executor import MAX_LINE_DEVIATION_M, GraspExecutor
+
+    kin = PandaKinematics()
+    T = np.eye(4)
+    T[:3, :3] = np.diag([1.0, -1.0, -1.0])
+    T[:3, 3] = [0.5, 0.1, 0.15]
+    ex = GraspExecutor(kin, probe_m=0.02)
+    q_grasp = ex.plan_one(T, Q_READY)["approach"].q[-1]
+    far, rng = None, np.random.default_rng(1)
+    while far is None:
+        q = kin._solve(T, rng.uniform(Q_MIN, Q_MAX))
+        if q is not None and np.abs(q - q_grasp).max() > 1.5:
+            far = q
+    real_ik = kin.ik
+    kin.ik = lambda target, q_now, **k: far if np.allclose(target, T) else real_ik(target, q_now, **k)
+    segs = ex.plan_one(T, Q_READY)
+    T_pre = T.copy()
+    T_pre[2, 3] += 0.10
+    assert ex._line_deviation(segs["approach"], T_pre[:3, 3], T[:3, 3]) <= MAX_LINE_DEVIATION_M
+    names = list(segs)
+    assert names == ["pregrasp", "approach", "probe", "lift"]
+    for a, b in zip(names[:-1], names[1:]):
+        assert np.allclose(segs[a].q[-1], segs[b].q[0], atol=1e-9), (a, b)
