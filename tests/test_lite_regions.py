@@ -453,34 +453,6 @@ def test_both_trainers_write_weights_and_cards_the_backends_load(tmp_path):
     assert mask.shape == (96, 96) and 0.0 <= score <= 1.0
 
 
-@pytest.fixture(scope="module")
-def two_object_frame():
-    """A blue mug and a green spatula on the table, seen by the wrist camera through the sensor model."""
-    from anypart.robot.depth_sensor import DepthNoise
-    from anypart.robot.objects import load_library
-    from anypart.robot.panda import PandaKinematics
-    from anypart.robot.sim import SimWorld
-    from anypart.robot.trials import DEFAULT_VIEWS, view_q
-
-    lib = {o.name: o for o in load_library()}
-    w = SimWorld()
-    try:
-        mug = w.add_object(lib["blue mug"], (0.52, 0.10), 0.6)
-        spatula = w.add_object(lib["green spatula"], (0.50, -0.12), 1.2)
-        w.settle(240)
-        w.reset_arm(view_q(PandaKinematics(), w.camera.T_hand_cam, *DEFAULT_VIEWS[0]))
-        f = w.capture()
-        f["depth"] = DepthNoise().apply(f["depth"], f["K"].fx, f["K"].fy, np.random.default_rng(0))
-        boxes = {}
-        for name, obj in (("mug", mug), ("spatula", spatula)):
-            rows, cols = np.nonzero(f["body"] == obj.body)
-            boxes[name] = (cols.min(), rows.min(), cols.max() + 1, rows.max() + 1)
-        f["boxes"] = boxes
-        return f
-    finally:
-        w.close()
-
-
 @object_weights
 @pytest.mark.slow
 def test_the_detector_returns_the_object_the_prompt_names_and_not_found_for_an_absent_one(two_object_frame):

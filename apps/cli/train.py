@@ -219,6 +219,31 @@ def train_objects(scenes: int = typer.Option(1600, help="randomised scenes whose
                                             "parameters", "calibration", "command")}))
 
 
+@app.command("recognizer")
+def train_recognizer(scenes: int = typer.Option(2000, help="randomised scenes whose objects' crops train it"),
+                     cal_scenes: int = typer.Option(300, help="scenes of their own seed (seed + 1000) on which the "
+                                                              "gate is chosen"),
+                     epochs: int = typer.Option(28, help="passes over the training crops"),
+                     channels: str = typer.Option("24,48,96,192", help="the network's channels per stage"),
+                     seed: int = typer.Option(0, help="renders, initialisation and batches follow from it"),
+                     threads: int = _threads_option(),
+                     workers: int = typer.Option(2, help="rendering processes (chunk k on the seed + 100 k)"),
+                     cache_dir: Optional[str] = typer.Option(None, help="keep the rendered crops here (.npz) and "
+                                                                        "reuse them"),
+                     out_dir: str = typer.Option("out/lite", help="where recognizer.safetensors and recognizer.json "
+                                                                  "go (the shipped ones, anypart/lite/weights, only "
+                                                                  "when named)"),
+                     quiet: bool = typer.Option(False, "--quiet")):
+    """Train the type recogniser the lite detector checks prompts it reads against (a small CNN over one object's
+    RGB-D crop, one class per trained type), and choose its gate on calibration scenes."""
+    from anypart.train.recognizer import train
+
+    say = (lambda *a: None) if quiet else console.print
+    card = train(out_dir, scenes, cal_scenes, epochs, seed, threads=threads, workers=workers, cache_dir=cache_dir,
+                 channels=tuple(int(c) for c in channels.split(",")), progress=say)
+    print(json.dumps({"calibration": card["calibration"], "training": card["training"]}))
+
+
 @app.command("regions-calibrate")
 def calibrate_regions(weights: str = typer.Argument(..., help="a weights folder with partnet.* and/or objnet.*"),
                       part_scenes: int = typer.Option(250, help="calibration scenes of the part head"),

@@ -13,6 +13,7 @@ from anypart.detection import Detection
 from anypart.detector.base import DetectorBackend
 from anypart.lite import model as lite
 from anypart.lite.proposals import _lab, above_plane, colour_match, colour_words  # shared with lite-regions
+from anypart.lite.text import without_colours
 
 MASK_THRESHOLD = lite.MASK_THRESHOLD  # probability above which a pixel belongs to the object
 MIN_AREA_PX = 30  # components smaller than this (at the resized probability map's resolution) are noise
@@ -20,6 +21,7 @@ MIN_AREA_PX = 30  # components smaller than this (at the resized probability map
 # anypart.lite.proposals.colour_match), or the detection is a guess; backend option ``colour_min_share`` (0: off).
 # Chosen on development seed 5's trained types (docs/perception.md, "Colour words").
 COLOUR_MIN_SHARE = 0.2
+RECOGNIZER_MODES = ("auto", "on", "off")  # option ``recognizer``: auto = on where its weights are in the folder
 
 
 class LiteDetector(lite.LiteBackendMixin, DetectorBackend):
@@ -32,7 +34,24 @@ class LiteDetector(lite.LiteBackendMixin, DetectorBackend):
     A colour word in the prompt is checked against the detection's own pixels (the above-plane objects it grew to,
     without the table; the component itself where depth finds none): the network's map barely tells a blue mug from
     a red one, the pixels do. A detection whose pixels the word names
-    under ``COLOUR_MIN_SHARE`` is a guess too. No type enters the check, only the prompt's colour words."""
+    under ``COLOUR_MIN_SHARE`` is a guess too. No type enters the check, only the prompt's colour words.
+
+    A prompt the type recogniser reads (:mod:`anypart.lite.recognizer`: without its colour words, exactly one of
+    its trained types' names) is checked against the detection's own crop too: under the recogniser card's
+    ``min_prob`` for the types the prompt may name, the detection is a guess. A word it never read is left to the
+    network's map. Option ``recognizer``: auto (on where its weights are in the weights folder), on, off."""
+
+    recognizer = None  # the loaded type recogniser, or None (off, or no weights with ``auto``)
+
+    @property
+    def recognizer_mode(self) -> str:
+        v = str(self.options.get("recognizer", "auto"))
+        if v not in RECOGNIZER_MODES:
+            from anypart.errors import InvalidArgument
+
+            raise InvalidArgument(f"recognizer must be one of {', '.join(RECOGNIZER_MODES)}, not {v!r}",
+                                  field="recognizer")
+        return v
 
     @property
     def colour_min_share(self) -> float:
@@ -52,7 +71,23 @@ class LiteDetector(lite.LiteBackendMixin, DetectorBackend):
 
     def load(self) -> None:
         _ = self.colour_min_share  # a bad option fails here, before serving
+        mode = self.recognizer_mode
         super().load()
+        from anypart.lite import recognizer as R
+
+        if mode == "on" and not R.present(self.options.get("local_dir")):
+            from anypart.errors import MissingWeights
+
+            raise MissingWeights("lite", lite.MODEL_ID, f"recognizer=on needs {R.WEIGHTS_FILE} and {R.CARD_FILE} in "
+                                 "the weights folder (`anypart train recognizer`)")
+        if mode == "on" or (mode == "auto" and R.present(self.options.get("local_dir"))):
+            self.recognizer = R.shared_recognizer(self.options.get("local_dir"))
+
+    def describe(self) -> dict:
+        d = super().describe()
+        if self.recognizer is not None and d.get("weights_sha256"):
+            d["weights_sha256"] += "+" + self.recognizer.sha256  # "<dense network>+<type recogniser>"
+        return d
 
     def warmup(self) -> None:
         self.detect(np.zeros((96, 128, 3), np.uint8), ["mug"])
@@ -81,9 +116,11 @@ class LiteDetector(lite.LiteBackendMixin, DetectorBackend):
         min_share = self.colour_min_share
         rgb_small = None
         out = []
+        checks = []  # (index in out, the prompt's recogniser types, the detection's pixels) to ask the recogniser
         for prompt, p, gate in zip(prompts, probs, passed):
             words = colour_words(prompt) if min_share > 0 else []
-            if words and rgb_small is None:
+            read = self.recognizer.reads(without_colours(prompt)) if self.recognizer is not None and gate else None
+            if (words or read) and rgb_small is None:
                 rgb_small = cv2.resize(image, (tw, th), interpolation=cv2.INTER_AREA)
             n, labels, stats, _ = cv2.connectedComponentsWithStats((p > MASK_THRESHOLD).astype(np.uint8), 8)
             for k in range(1, n):
@@ -103,10 +140,29 @@ class LiteDetector(lite.LiteBackendMixin, DetectorBackend):
                     score *= lite.GUESS_SCALE
                 elif words and colour_match(_lab(rgb_small[coloured]), words) < min_share:  # another colour
                     score *= lite.GUESS_SCALE
+                elif read:
+                    checks.append((len(out), read, coloured))
                 out.append(Detection((x0 * sx, y0 * sy, (x0 + bw) * sx, (y0 + bh) * sy), score, prompt))
             if all(d.label != prompt for d in out) and p.max() > 0.05:
                 # no component: the best guess (the pixels above half the peak), scored as a guess
                 rows, cols = np.nonzero(p >= p.max() / 2)
                 out.append(Detection((cols.min() * sx, rows.min() * sy, (cols.max() + 1) * sx, (rows.max() + 1) * sy),
                                      lite.GUESS_SCALE * float(p.max()), prompt))
+        if checks:
+            self._recognise(out, checks, rgb_small, depth, (tw, th))
         return out
+
+    def _recognise(self, out: list[Detection], checks: list, rgb_small: np.ndarray, depth: np.ndarray | None,
+                   size: tuple[int, int]) -> None:
+        """Detections whose crop the recogniser does not take for a type their prompt may name become guesses."""
+        import cv2
+
+        from anypart.lite.recognizer import object_crop
+
+        d_small = None if depth is None else cv2.resize(np.asarray(depth, np.float32), size,
+                                                        interpolation=cv2.INTER_NEAREST)
+        probs = self.recognizer.probabilities(np.stack([object_crop(rgb_small, d_small, m) for _, _, m in checks]))
+        for (i, types, _), pr in zip(checks, probs):
+            if float(pr[types].sum()) < self.recognizer.min_prob:
+                d = out[i]
+                out[i] = Detection(d.box, d.score * lite.GUESS_SCALE, d.label)

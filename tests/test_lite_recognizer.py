@@ -1,0 +1,130 @@
+"""The type recogniser the lite detector checks read prompts against: crops, prompt reading, committed weights, the
+detector's refusals."""
+from __future__ import annotations
+
+import json
+import os
+
+import numpy as np
+import pytest
+
+from anypart.lite import model as lite
+from anypart.lite import recognizer as R
+
+shipped = pytest.mark.skipif(not (lite.weights_present() and R.present()), reason="recogniser weights not shipped")
+
+
+def test_a_crop_is_the_square_around_the_mask_with_relative_depth():
+    rgb = np.zeros((120, 160, 3), np.uint8)
+    rgb[40:60, 50:110] = (200, 30, 30)
+    depth = np.full((120, 160), 0.6, np.float32)
+    depth[40:60, 50:110] = 0.55
+    mask = np.zeros((120, 160), bool)
+    mask[40:60, 50:110] = True
+    c = R.object_crop(rgb, depth, mask)
+    assert c.shape == (5, R.CROP_PX, R.CROP_PX) and c.dtype == np.float32
+    mid = R.CROP_PX // 2
+    assert c[3, mid, mid] == 1 and c[3, 2, mid] == 0  # the mask: the object in the middle, none above it
+    assert np.isclose(c[0, mid, mid], 200 / 255, atol=0.02) and c[1, mid, mid] < 0.2
+    side = 60 * (1 + 2 * R.MARGIN)  # the longer side with its margin fills the crop
+    assert abs(c[3].sum(1).max() - R.CROP_PX * 60 / side) <= 2
+    assert c[4, mid, mid] == 0.0 and np.isclose(c[4, 2, mid], 0.05 / R.DEPTH_RANGE_M, atol=1e-3)
+    assert not R.object_crop(rgb, None, mask)[4].any()  # without depth: zeros
+
+
+def test_a_prompt_is_read_only_as_its_trained_types_names():
+    types = ["mug", "bottle", "wine bottle", "spray bottle", "frying pan", "pot"]
+    assert R.prompt_types("mug", types) == [0]
+    assert R.prompt_types("coffee mug", types) == [0]  # a synonym the vocabulary gives
+    assert R.prompt_types("bottle", types) == [1, 2, 3]  # may be any bottle
+    assert R.prompt_types("Pan", types) == [4]
+    assert R.prompt_types("kettle", types) is None  # a word it never read: left to the dense map
+    assert R.prompt_types("red mug", types) is None  # the detector strips colour words before asking
+
+
+@shipped
+def test_committed_recogniser_loads_strictly_and_its_card_says_how_it_was_made(tmp_path):
+    import shutil
+
+    from safetensors.torch import load_file, save_file
+
+    from anypart.errors import FailedPrecondition
+    from anypart.lite.head_files import weights_sha256
+
+    path = os.path.join(lite.WEIGHTS_DIR, R.WEIGHTS_FILE)
+    assert os.path.getsize(path) <= 2 * 1024 * 1024
+    r = R.Recognizer()
+    card = r.card
+    assert card["training"]["command"].startswith("anypart train recognizer")
+    assert 0.0 < r.min_prob < 1.0 and card["calibration"]["keep_present"] >= 0.95
+    assert r.sha256 == weights_sha256(None, R.WEIGHTS_FILE)
+    from anypart.robot.objects.split import group_of
+
+    assert all(group_of(t) == "trained" for t in r.types)  # never a held-out type
+    state = load_file(path)
+    del state[sorted(state)[0]]
+    save_file(state, str(tmp_path / R.WEIGHTS_FILE))
+    shutil.copy(os.path.join(lite.WEIGHTS_DIR, R.CARD_FILE), tmp_path / R.CARD_FILE)
+    with pytest.raises(FailedPrecondition, match="do not match"):
+        R.Recognizer(str(tmp_path))
+
+
+@shipped
+@pytest.mark.slow
+def test_committed_recogniser_names_fresh_objects_that_random_weights_cannot(tmp_path):
+    """Objects of six trained types, variants and a seed nobody trained on, rendered now: the committed weights
+    name the type of most of them; the same network with random weights names about one in 35."""
+    import torch
+    from safetensors.torch import save_file
+
+    from anypart.train.objects import render_frames
+    from anypart.train.recognizer import crops_of_frames
+
+    r = R.Recognizer()
+    data = crops_of_frames(render_frames(12, 777, ["mug", "pot", "spatula", "bucket", "hammer", "bottle"]),
+                           r.types, 777, jitter=False)
+    assert len(data["labels"]) >= 12
+    top1 = float(np.mean(r.probabilities(data["crops"]).argmax(1) == data["labels"]))
+    torch.manual_seed(0)
+    save_file(R.build_net(len(r.types), tuple(r.card["channels"])).state_dict(), str(tmp_path / R.WEIGHTS_FILE))
+    with open(tmp_path / R.CARD_FILE, "w") as f:
+        json.dump(r.card, f)
+    random_top1 = float(np.mean(R.Recognizer(str(tmp_path)).probabilities(data["crops"]).argmax(1) == data["labels"]))
+    assert top1 >= 0.6 and top1 >= random_top1 + 0.4, (top1, random_top1)
+
+
+def test_a_bad_recogniser_option_is_invalid_argument_naming_it():
+    from anypart.detector.registry import DETECTOR_BACKENDS
+    from anypart.errors import InvalidArgument
+
+    d = DETECTOR_BACKENDS.create("lite", recognizer="maybe")
+    with pytest.raises(InvalidArgument) as e:
+        d.load()
+    assert e.value.violations[0][0] == "recognizer"
+
+
+@shipped
+@pytest.mark.slow
+def test_the_detector_refuses_a_trained_type_not_in_view_and_keeps_the_ones_in_view(two_object_frame):
+    """A blue mug and a green spatula in view: their names find them; trained types that are not there are
+    NOT_FOUND with the recogniser (their best score said), and the dense map alone takes an object in view for
+    at least one of them."""
+    from anypart.bench.vision import box_iou
+    from anypart.detector.registry import DETECTOR_BACKENDS
+    from anypart.detector.stage import detect
+
+    f = two_object_frame
+    d = DETECTOR_BACKENDS.create("lite")
+    d.load()
+    assert d.recognizer is not None and "+" in d.describe()["weights_sha256"]
+    for prompt, right, wrong in (("mug", "mug", "spatula"), ("spatula", "spatula", "mug"), ("blue mug", "mug", "spatula")):
+        top = detect(d, f["rgb"], [prompt], 0.05, 0, f["depth"])
+        assert top and box_iou(top[0].box, f["boxes"][right]) > 0.5 and box_iou(top[0].box, f["boxes"][wrong]) < 0.1, prompt
+    absent = ("hammer", "bottle", "frying pan", "screwdriver", "bucket")
+    for prompt in absent:
+        got = detect(d, f["rgb"], [prompt], 0.0, 0, f["depth"])
+        assert not got or max(g.score for g in got) < 0.05, (prompt, [g.score for g in got])
+    off = DETECTOR_BACKENDS.create("lite", recognizer="off")
+    off.load()
+    assert off.recognizer is None
+    assert any(detect(off, f["rgb"], [p], 0.05, 0, f["depth"]) for p in absent)  # the map alone accepts one
