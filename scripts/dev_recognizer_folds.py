@@ -56,7 +56,9 @@ def main() -> None:
         probs = probabilities(net, cal["crops"])
         unseen = [t for t in types if t not in known]
         unseen_emb = {t: emb[t] for t in unseen}
-        for p, y in zip(probs, cal["labels"]):
+        for p, y, whole in zip(probs, cal["labels"], cal["whole"]):
+            if not whole:  # objects wholly in view only
+                continue
             obj = types[y]
             top = known[int(p.argmax())]
             pmax = float(p.max())

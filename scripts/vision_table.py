@@ -29,7 +29,9 @@ FILES_BY_SEED = {11: FILES, 23: [
                                                   "an object name the head never read)"),
     ("seed23/vision_lite_prompt_words_part.json", "lite + lite-regions, prompt_words=part (the part word alone)"),
     ("seed23/vision_lite_prompt_words_read_gate.json", "lite + lite-regions, prompt_words=read with the part-word "
-                                                       "reading's own gate")]}
+                                                       "reading's own gate"),
+    ("seed23/vision_lite_recognizer_off.json", "lite detector (recognizer=off) + lite-regions"),
+    ("seed23/vision_lite_recognizer_on.json", "lite detector with the type recogniser (recognizer=on) + lite-regions")]}
 
 
 def pct(v):

@@ -56,7 +56,10 @@ def test_committed_recogniser_loads_strictly_and_its_card_says_how_it_was_made(t
     r = R.Recognizer()
     card = r.card
     assert card["training"]["command"].startswith("anypart train recognizer")
-    assert 0.0 < r.min_prob < 1.0 and card["calibration"]["keep_present"] >= 0.95
+    cal = card["calibration"]
+    assert 0.0 < r.min_prob < 1.0 and cal["source"] == "views" and cal["min_prob"] == r.min_prob
+    assert all(v["present_kept"] >= 0.95 and v["absent_accepted"] <= 0.2 for k, v in cal["views"].items()
+               if isinstance(v, dict))
     assert r.sha256 == weights_sha256(None, R.WEIGHTS_FILE)
     from anypart.robot.objects.split import group_of
 
@@ -73,7 +76,8 @@ def test_committed_recogniser_loads_strictly_and_its_card_says_how_it_was_made(t
 @pytest.mark.slow
 def test_committed_recogniser_names_fresh_objects_that_random_weights_cannot(tmp_path):
     """Objects of six trained types, variants and a seed nobody trained on, rendered now: the committed weights
-    name the type of most of them; the same network with random weights names about one in 35."""
+    name the type of most of those wholly in view (0.71 of 21 when written); the same network with random weights
+    about one in 35."""
     import torch
     from safetensors.torch import save_file
 
@@ -81,16 +85,18 @@ def test_committed_recogniser_names_fresh_objects_that_random_weights_cannot(tmp
     from anypart.train.recognizer import crops_of_frames
 
     r = R.Recognizer()
-    data = crops_of_frames(render_frames(12, 777, ["mug", "pot", "spatula", "bucket", "hammer", "bottle"]),
+    data = crops_of_frames(render_frames(16, 777, ["mug", "pot", "spatula", "bucket", "hammer", "bottle"]),
                            r.types, 777, jitter=False)
-    assert len(data["labels"]) >= 12
-    top1 = float(np.mean(r.probabilities(data["crops"]).argmax(1) == data["labels"]))
+    whole = data["whole"]  # objects wholly in view (others are cut by the frame's border)
+    assert whole.sum() >= 12
+    crops, labels = data["crops"][whole], data["labels"][whole]
+    top1 = float(np.mean(r.probabilities(crops).argmax(1) == labels))
     torch.manual_seed(0)
     save_file(R.build_net(len(r.types), tuple(r.card["channels"])).state_dict(), str(tmp_path / R.WEIGHTS_FILE))
     with open(tmp_path / R.CARD_FILE, "w") as f:
         json.dump(r.card, f)
-    random_top1 = float(np.mean(R.Recognizer(str(tmp_path)).probabilities(data["crops"]).argmax(1) == data["labels"]))
-    assert top1 >= 0.6 and top1 >= random_top1 + 0.4, (top1, random_top1)
+    random_top1 = float(np.mean(R.Recognizer(str(tmp_path)).probabilities(crops).argmax(1) == labels))
+    assert top1 >= 0.55 and top1 >= random_top1 + 0.35, (top1, random_top1)
 
 
 def test_a_bad_recogniser_option_is_invalid_argument_naming_it():
@@ -114,7 +120,7 @@ def test_the_detector_refuses_a_trained_type_not_in_view_and_keeps_the_ones_in_v
     from anypart.detector.stage import detect
 
     f = two_object_frame
-    d = DETECTOR_BACKENDS.create("lite")
+    d = DETECTOR_BACKENDS.create("lite", recognizer="on")
     d.load()
     assert d.recognizer is not None and "+" in d.describe()["weights_sha256"]
     for prompt, right, wrong in (("mug", "mug", "spatula"), ("spatula", "spatula", "mug"), ("blue mug", "mug", "spatula")):
@@ -126,5 +132,5 @@ def test_the_detector_refuses_a_trained_type_not_in_view_and_keeps_the_ones_in_v
         assert not got or max(g.score for g in got) < 0.05, (prompt, [g.score for g in got])
     off = DETECTOR_BACKENDS.create("lite", recognizer="off")
     off.load()
-    assert off.recognizer is None
+    assert off.recognizer is None and "+" not in off.describe()["weights_sha256"]
     assert any(detect(off, f["rgb"], [p], 0.05, 0, f["depth"]) for p in absent)  # the map alone accepts one

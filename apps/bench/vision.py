@@ -453,13 +453,15 @@ def _augment(rgb, mask, box, flip: bool, deg: float, depth=None):
 
 def generate(root: str, n_single: int = 6, n_multi: int = 3, seed: int = 0,
              rotations=(-90, -60, -30, 0, 30, 60, 90), flips=(False, True), objects: str | None = None,
-             depth_noise: bool = True, own_pose: bool = False) -> int:
+             depth_noise: bool = True, own_pose: bool = False, robot_views: bool = False) -> int:
     """Write an AnyPart-Vision dataset from simulated part-annotated scenes, with the paper's augmentations.
 
     Beside the layout's rgb.png, part_mask.png and meta.json, each sample has depth_mm.png (16-bit,
     millimetres, through the D435-like sensor model unless ``depth_noise`` is off) for RGB-D backends.
     ``objects``: a folder of object URDFs (e.g. generated variants) instead of the shipped library.
-    ``own_pose``: every object in its file's own orientation (the previous world's), not a drawn resting pose."""
+    ``own_pose``: every object in its file's own orientation (the previous world's), not a drawn resting pose.
+    ``robot_views``: each scene from the trials' fixed views (``anypart.robot.trials.DEFAULT_VIEWS``, where the
+    target is in view) instead of the wrist camera framed on the target."""
     import cv2
 
     from anypart.robot.depth_sensor import DepthNoise
@@ -467,7 +469,7 @@ def generate(root: str, n_single: int = 6, n_multi: int = 3, seed: int = 0,
     from anypart.robot.panda import PandaKinematics
     from anypart.robot.sim import SimWorld
     from anypart.robot.errors import RobotError
-    from anypart.robot.trials import view_q
+    from anypart.robot.trials import DEFAULT_VIEWS, view_q
     from anypart.robot.trial_specs import multi_object_trials, place_objects, single_object_trials
 
     lib = load_library(objects)
@@ -488,31 +490,36 @@ def generate(root: str, n_single: int = 6, n_multi: int = 3, seed: int = 0,
             tx, ty = next((x, y) for n, x, y, *_ in spec.objects if n == spec.target)
             # a dataset render framed on the object (data generation, not a robot decision); a target the wrist
             # camera cannot frame from there (too near the base) is left out of the dataset
-            try:
-                w.reset_arm(view_q(kin, w.camera.T_hand_cam, (tx - 0.2, ty * 0.6, 0.42), (tx, ty, 0.02)))
-            except RobotError:
-                continue
-            f = w.capture()
-            depth = noise.apply(f["depth"], f["K"].fx, f["K"].fy, rng)
-            obj = placed[spec.target]
-            mask = w.part_mask(f, obj, spec.part)
-            whole = f["body"] == obj.body
-            if not mask.any():
-                continue
-            r, c = np.nonzero(whole)
-            box = [float(c.min()), float(r.min()), float(c.max() + 1), float(r.max() + 1)]
-            for flip in flips:
-                for deg in rotations:
-                    rgb, m, b, dep = _augment(f["rgb"], mask, box, flip, deg, depth)
-                    d = os.path.join(root, spec.scene, f"{k:03d}_{'f' if flip else 'n'}{deg:+d}")
-                    os.makedirs(d, exist_ok=True)
-                    cv2.imwrite(os.path.join(d, "rgb.png"), cv2.cvtColor(rgb, cv2.COLOR_RGB2BGR))
-                    cv2.imwrite(os.path.join(d, "part_mask.png"), m.astype(np.uint8) * 255)
-                    cv2.imwrite(os.path.join(d, "depth_mm.png"), np.clip(np.round(dep * 1000), 0, 65535).astype(np.uint16))
-                    with open(os.path.join(d, "meta.json"), "w") as fh:
-                        json.dump({"object": spec.target, "part": spec.part, "object_box": b,
-                                   "parts": list(obj.spec.parts), "scene_objects": sorted(placed)}, fh)
-                    count += 1
+            views = (list(enumerate(DEFAULT_VIEWS)) if robot_views
+                     else [(None, ((tx - 0.2, ty * 0.6, 0.42), (tx, ty, 0.02)))])
+            for v, (eye, at) in views:
+                try:
+                    w.reset_arm(view_q(kin, w.camera.T_hand_cam, eye, at))
+                except RobotError:
+                    continue
+                f = w.capture()
+                depth = noise.apply(f["depth"], f["K"].fx, f["K"].fy, rng)
+                obj = placed[spec.target]
+                mask = w.part_mask(f, obj, spec.part)
+                whole = f["body"] == obj.body
+                if not mask.any():
+                    continue
+                r, c = np.nonzero(whole)
+                box = [float(c.min()), float(r.min()), float(c.max() + 1), float(r.max() + 1)]
+                for flip in flips:
+                    for deg in rotations:
+                        rgb, m, b, dep = _augment(f["rgb"], mask, box, flip, deg, depth)
+                        view = "" if v is None else f"v{v}"
+                        d = os.path.join(root, spec.scene, f"{k:03d}{view}_{'f' if flip else 'n'}{deg:+d}")
+                        os.makedirs(d, exist_ok=True)
+                        cv2.imwrite(os.path.join(d, "rgb.png"), cv2.cvtColor(rgb, cv2.COLOR_RGB2BGR))
+                        cv2.imwrite(os.path.join(d, "part_mask.png"), m.astype(np.uint8) * 255)
+                        cv2.imwrite(os.path.join(d, "depth_mm.png"),
+                                    np.clip(np.round(dep * 1000), 0, 65535).astype(np.uint16))
+                        with open(os.path.join(d, "meta.json"), "w") as fh:
+                            json.dump({"object": spec.target, "part": spec.part, "object_box": b,
+                                       "parts": list(obj.spec.parts), "scene_objects": sorted(placed)}, fh)
+                        count += 1
         finally:
             w.close()
     return count

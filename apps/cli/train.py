@@ -223,8 +223,8 @@ def train_objects(scenes: int = typer.Option(1600, help="randomised scenes whose
 def train_recognizer(scenes: int = typer.Option(2000, help="randomised scenes whose objects' crops train it"),
                      cal_scenes: int = typer.Option(300, help="scenes of their own seed (seed + 1000) on which the "
                                                               "gate is chosen"),
-                     epochs: int = typer.Option(28, help="passes over the training crops"),
-                     channels: str = typer.Option("24,48,96,192", help="the network's channels per stage"),
+                     epochs: int = typer.Option(16, help="passes over the training crops"),
+                     channels: str = typer.Option("24,48,72,96", help="the network's channels per stage"),
                      seed: int = typer.Option(0, help="renders, initialisation and batches follow from it"),
                      threads: int = _threads_option(),
                      workers: int = typer.Option(2, help="rendering processes (chunk k on the seed + 100 k)"),
@@ -242,6 +242,20 @@ def train_recognizer(scenes: int = typer.Option(2000, help="randomised scenes wh
     card = train(out_dir, scenes, cal_scenes, epochs, seed, threads=threads, workers=workers, cache_dir=cache_dir,
                  channels=tuple(int(c) for c in channels.split(",")), progress=say)
     print(json.dumps({"calibration": card["calibration"], "training": card["training"]}))
+
+
+@app.command("recognizer-calibrate")
+def calibrate_recognizer(weights: str = typer.Argument(..., help="a weights folder with lite.* and recognizer.*"),
+                         dataset: Optional[list[str]] = typer.Option(None, help="calibration sets already generated "
+                                                                              "(by default: generated, both framings)"),
+                         n_single: int = typer.Option(40, help="single-object calibration scenes"),
+                         n_multi: int = typer.Option(10, help="cluttered calibration scenes"),
+                         seed: int = typer.Option(0, help="the views' seed is this + 1000"),
+                         keep: float = typer.Option(0.98, help="share of present prompts the gate keeps")):
+    """Choose the type recogniser's gate on views framed as the benchmark frames them, of trained types only."""
+    from anypart.train.recognizer import calibrate_views
+
+    print(json.dumps(calibrate_views(weights, dataset, n_single, n_multi, seed, keep)))
 
 
 @app.command("regions-calibrate")

@@ -24,7 +24,7 @@ CROPS_PER_OBJECT = 2  # training crops per object and view (each with its own ma
 GT_MASK_SHARE = 0.25  # training crops whose mask is the object's own pixels instead of the above-plane objects
 MIN_OBJECT_PX = 40  # objects with fewer pixels in a view (at the 320 x 240 render) give no crop
 CHUNK_SEED_STEP = 100  # a rendering worker's seed step (chunk k: the frames' seed + 100 k)
-CHANNELS = (24, 48, 96, 192)  # the network's channels per stage (anypart.lite.recognizer.build_net)
+CHANNELS = (24, 48, 72, 96)  # the network's channels per stage (anypart.lite.recognizer.build_net)
 KEEP_PRESENT = 0.98  # the gate keeps this share of the calibration objects' own prompts
 
 
@@ -51,7 +51,7 @@ def crops_of_frames(frames: list[tuple], types: list[str], seed: int, jitter: bo
     (:func:`anypart.train.objects.render_frames`' tuples); ``jitter``: several crops each with random margins,
     shifts and masks (training), else one as at inference."""
     rng = np.random.default_rng(seed)
-    crops, labels, frame_ids = [], [], []
+    crops, labels, frame_ids, whole = [], [], [], []
     for i, (rgb, depth, objects, _absent) in enumerate(frames):
         inf = None
         for m, t, _colours in objects:
@@ -68,8 +68,10 @@ def crops_of_frames(frames: list[tuple], types: list[str], seed: int, jitter: bo
                 crops.append(c.astype(np.float16))
                 labels.append(types.index(t))
                 frame_ids.append(i)
+                whole.append(bool(not (m[0].any() or m[-1].any() or m[:, 0].any() or m[:, -1].any())))
     return {"crops": np.stack(crops) if crops else np.zeros((0, 5, R.CROP_PX, R.CROP_PX), np.float16),
-            "labels": np.array(labels, np.int64), "frames": np.array(frame_ids, np.int64)}
+            "labels": np.array(labels, np.int64), "frames": np.array(frame_ids, np.int64),
+            "whole": np.array(whole, bool)}  # whole: the object touches no border of the frame
 
 
 def _render_chunk(args) -> dict:
@@ -97,7 +99,8 @@ def render_crops(n_scenes: int, seed: int, types: list[str], jitter: bool, cache
         with mp.get_context("fork").Pool(workers) as pool:
             parts = pool.map(_render_chunk, jobs)
     out = {"crops": np.concatenate([p["crops"] for p in parts]), "labels": np.concatenate([p["labels"] for p in parts]),
-           "frames": np.concatenate([p["frames"] + 1_000_000 * k for k, p in enumerate(parts)])}
+           "frames": np.concatenate([p["frames"] + 1_000_000 * k for k, p in enumerate(parts)]),
+           "whole": np.concatenate([p["whole"] for p in parts])}
     if cache:
         np.savez(cache, **out)
     return out
@@ -117,7 +120,7 @@ def _augment(torch, x, gen):
     return torch.cat([rgb, x[:, 3:]], 1)
 
 
-def train_net(data: dict, n_types: int, epochs: int = 28, batch: int = 128, lr: float = 3e-3, seed: int = 0,
+def train_net(data: dict, n_types: int, epochs: int = 16, batch: int = 128, lr: float = 3e-3, seed: int = 0,
               channels: tuple[int, ...] = CHANNELS, progress=None):
     import torch
     from torch.nn import functional as F
@@ -190,7 +193,7 @@ def calibrate(probs: np.ndarray, labels: np.ndarray, types: list[str], keep: flo
             "n_objects": int(len(labels)), "n_other_prompts": int(len(other))}
 
 
-def train(out_dir: str, n_scenes: int = 2000, cal_scenes: int = 300, epochs: int = 28, seed: int = 0,
+def train(out_dir: str, n_scenes: int = 2000, cal_scenes: int = 300, epochs: int = 16, seed: int = 0,
           threads: int = 2, workers: int = 2, cache_dir: str | None = None, channels: tuple[int, ...] = CHANNELS,
           progress=print) -> dict:
     """Render, train, calibrate; writes recognizer.safetensors and recognizer.json in ``out_dir``."""
@@ -231,3 +234,94 @@ def train(out_dir: str, n_scenes: int = 2000, cal_scenes: int = 300, epochs: int
         json.dump(card, f, indent=1)
     progress(json.dumps(calibration))
     return card
+
+
+VIEW_ROTATIONS = (-60, 0, 60)  # the calibration views' in-plane turns (the benchmark's augmentation, fewer of them)
+
+
+def generate_views(root: str, n_single: int = 40, n_multi: int = 10, seed: int = 0) -> list[str]:
+    """Calibration sets of fresh variants of the trained types only, on the seed + CALIBRATION_SEED_OFFSET, seen as
+    the benchmark frames its objects (``anypart bench vision --generate``: the wrist camera framed on the target,
+    turned in the image plane, flipped) and as the trials see them (their fixed views, unturned): the folders."""
+    from anypart.bench import vision
+    from anypart.robot.objects.families import generate_variants
+    from anypart.train.lite import training_types
+
+    s = seed + CALIBRATION_SEED_OFFSET
+    generate_variants(1, s, os.path.join(root, "objects"), types=training_types())
+    out = []
+    for name, kw in (("framed", {"rotations": VIEW_ROTATIONS}),
+                     ("robot", {"rotations": (0,), "flips": (False,), "robot_views": True})):
+        out.append(os.path.join(root, name))
+        vision.generate(out[-1], n_single=n_single, n_multi=n_multi, seed=s, objects=os.path.join(root, "objects"),
+                        **kw)
+    return out
+
+
+def view_scores(directory: str, data: str) -> dict:
+    """On every image of a calibration set: the recogniser's probability for the types its prompt may name, on the
+    best detection the dense network and the colour check pass, for the target's own name ("present") and for an
+    absent trained type's (the benchmark's ``absent_prompts``); None where no detection reached the recogniser."""
+    from anypart.bench.vision import absent_prompts, read_dataset
+    from anypart.detector.registry import DETECTOR_BACKENDS
+    from anypart.detector.stage import detect
+    from anypart.lite.text import without_colours
+    from anypart.robot.objects.families import FAMILIES
+
+    det = DETECTOR_BACKENDS.create("lite", local_dir=directory, recognizer="on")
+    det.load()
+    rec = det.recognizer
+    seen: list[np.ndarray] = []
+    ask = rec.probabilities
+    rec.probabilities = lambda crops: seen.append(ask(crops)) or seen[-1]  # this calibration's own instance only
+    out: dict[str, list] = {"present": [], "absent": []}
+    try:
+        for split, sid, rgb, _mask, meta in read_dataset(data):
+            absent = absent_prompts(meta, f"{split}/{sid}", list(FAMILIES)).get("absent trained type")
+            for kind, prompt in (("present", meta["object"]), ("absent", absent)):
+                if prompt is None:
+                    continue
+                seen.clear()
+                detect(det, rgb, [prompt], 0.0, 0, meta.get("depth_m"))
+                types = rec.reads(without_colours(prompt))
+                out[kind].append(float(seen[0][:, types].sum(1).max()) if seen and types else None)
+    finally:
+        rec.probabilities = ask
+    return out
+
+
+def calibrate_views(directory: str, data: list[str] | None = None, n_single: int = 40, n_multi: int = 10,
+                    seed: int = 0, keep: float = KEEP_PRESENT) -> dict:
+    """Choose the card's ``min_prob`` on calibration views (:func:`generate_views`, or the ``data`` folders): the
+    gate keeping ``keep`` of the present prompts that reach the recogniser over every set, each set weighing the
+    same; written into the card's calibration."""
+    import tempfile
+
+    with tempfile.TemporaryDirectory(prefix="anypart-recognizer-cal-") as tmp:
+        data = data or generate_views(tmp, n_single, n_multi, seed)
+        scores = {os.path.basename(os.path.normpath(d)): view_scores(directory, d) for d in data}
+    present = {k: np.array([p for p in s["present"] if p is not None]) for k, s in scores.items()}
+    absent = {k: np.array([p for p in s["absent"] if p is not None]) for k, s in scores.items()}
+    # each set weighs the same: the gate is the lowest whose mean kept share over the sets reaches ``keep``
+    cands = np.unique(np.concatenate([v for v in present.values() if len(v)] + [np.zeros(1)]))
+    kept = lambda g: float(np.mean([np.mean(v >= g) for v in present.values() if len(v)]))  # noqa: E731
+    gate = float(max([g for g in cands if kept(g) >= keep], default=0.0))
+    path = os.path.join(directory, R.CARD_FILE)
+    with open(path) as f:
+        card = json.load(f)
+    cal = card["calibration"]
+    if "crops" not in cal:  # the training command's gate on its calibration crops, kept apart
+        cal = card["calibration"] = {"crops": {("gate" if k == "min_prob" else k): v for k, v in cal.items()}}
+    cal.update({"min_prob": gate, "source": "views", "keep": keep,
+                "views": {"command": f"anypart train recognizer-calibrate WEIGHTS --n-single {n_single} "
+                                     f"--n-multi {n_multi} --seed {seed} --keep {keep}",
+                          "seed": seed + CALIBRATION_SEED_OFFSET,
+                          **{k: {"images": len(scores[k]["present"]), "present_checked": int(len(present[k])),
+                                 "present_kept": float(np.mean(present[k] >= gate)) if len(present[k]) else None,
+                                 "absent_checked": int(len(absent[k])),
+                                 # of the absent trained types' prompts the dense network and the colour check pass
+                                 "absent_accepted": float(np.mean(absent[k] >= gate)) if len(absent[k]) else None}
+                             for k in scores}}})
+    with open(path, "w") as f:
+        json.dump(card, f, indent=1)
+    return cal

@@ -22,6 +22,10 @@ MIN_AREA_PX = 30  # components smaller than this (at the resized probability map
 # Chosen on development seed 5's trained types (docs/perception.md, "Colour words").
 COLOUR_MIN_SHARE = 0.2
 RECOGNIZER_MODES = ("auto", "on", "off")  # option ``recognizer``: auto = on where its weights are in the folder
+# The option's default. Off: on seed 23 the shipped recogniser refused 5.2 points of the trained objects the map
+# found (98.9 -> 93.7 %), more than the project's rule for a detector's veto allows (5; docs/perception.md,
+# "The type recogniser"); ``recognizer=on`` (or auto) turns it on.
+RECOGNIZER_DEFAULT = "off"
 
 
 class LiteDetector(lite.LiteBackendMixin, DetectorBackend):
@@ -39,13 +43,14 @@ class LiteDetector(lite.LiteBackendMixin, DetectorBackend):
     A prompt the type recogniser reads (:mod:`anypart.lite.recognizer`: without its colour words, exactly one of
     its trained types' names) is checked against the detection's own crop too: under the recogniser card's
     ``min_prob`` for the types the prompt may name, the detection is a guess. A word it never read is left to the
-    network's map. Option ``recognizer``: auto (on where its weights are in the weights folder), on, off."""
+    network's map. Option ``recognizer``: auto (on where its weights are in the weights folder), on, off
+    (``RECOGNIZER_DEFAULT``)."""
 
     recognizer = None  # the loaded type recogniser, or None (off, or no weights with ``auto``)
 
     @property
     def recognizer_mode(self) -> str:
-        v = str(self.options.get("recognizer", "auto"))
+        v = str(self.options.get("recognizer", RECOGNIZER_DEFAULT))
         if v not in RECOGNIZER_MODES:
             from anypart.errors import InvalidArgument
 
