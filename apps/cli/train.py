@@ -248,14 +248,15 @@ def train_recognizer(scenes: int = typer.Option(2000, help="randomised scenes wh
 def calibrate_recognizer(weights: str = typer.Argument(..., help="a weights folder with lite.* and recognizer.*"),
                          dataset: Optional[list[str]] = typer.Option(None, help="calibration sets already generated "
                                                                               "(by default: generated, both framings)"),
-                         n_single: int = typer.Option(40, help="single-object calibration scenes"),
-                         n_multi: int = typer.Option(10, help="cluttered calibration scenes"),
+                         n_single: int = typer.Option(90, help="single-object calibration scenes"),
+                         n_multi: int = typer.Option(15, help="cluttered calibration scenes"),
+                         variants: int = typer.Option(3, help="fresh instances of each trained type"),
                          seed: int = typer.Option(0, help="the views' seed is this + 1000"),
                          keep: float = typer.Option(0.98, help="share of present prompts the gate keeps")):
     """Choose the type recogniser's gate on views framed as the benchmark frames them, of trained types only."""
     from anypart.train.recognizer import calibrate_views
 
-    print(json.dumps(calibrate_views(weights, dataset, n_single, n_multi, seed, keep)))
+    print(json.dumps(calibrate_views(weights, dataset, n_single, n_multi, seed, keep, variants)))
 
 
 @app.command("regions-calibrate")

@@ -239,16 +239,16 @@ def train(out_dir: str, n_scenes: int = 2000, cal_scenes: int = 300, epochs: int
 VIEW_ROTATIONS = (-60, 0, 60)  # the calibration views' in-plane turns (the benchmark's augmentation, fewer of them)
 
 
-def generate_views(root: str, n_single: int = 40, n_multi: int = 10, seed: int = 0) -> list[str]:
-    """Calibration sets of fresh variants of the trained types only, on the seed + CALIBRATION_SEED_OFFSET, seen as
-    the benchmark frames its objects (``anypart bench vision --generate``: the wrist camera framed on the target,
+def generate_views(root: str, n_single: int = 90, n_multi: int = 15, seed: int = 0, variants: int = 3) -> list[str]:
+    """Calibration sets of fresh variants of the trained types only (``variants`` instances of each: a type's tail is
+    its hardest instances), on the seed + CALIBRATION_SEED_OFFSET, seen as the benchmark frames its objects (``anypart bench vision --generate``: the wrist camera framed on the target,
     turned in the image plane, flipped) and as the trials see them (their fixed views, unturned): the folders."""
     from anypart.bench import vision
     from anypart.robot.objects.families import generate_variants
     from anypart.train.lite import training_types
 
     s = seed + CALIBRATION_SEED_OFFSET
-    generate_variants(1, s, os.path.join(root, "objects"), types=training_types())
+    generate_variants(variants, s, os.path.join(root, "objects"), types=training_types())
     out = []
     for name, kw in (("framed", {"rotations": VIEW_ROTATIONS}),
                      ("robot", {"rotations": (0,), "flips": (False,), "robot_views": True})):
@@ -290,15 +290,15 @@ def view_scores(directory: str, data: str) -> dict:
     return out
 
 
-def calibrate_views(directory: str, data: list[str] | None = None, n_single: int = 40, n_multi: int = 10,
-                    seed: int = 0, keep: float = KEEP_PRESENT) -> dict:
+def calibrate_views(directory: str, data: list[str] | None = None, n_single: int = 90, n_multi: int = 15,
+                    seed: int = 0, keep: float = KEEP_PRESENT, variants: int = 3) -> dict:
     """Choose the card's ``min_prob`` on calibration views (:func:`generate_views`, or the ``data`` folders): the
     gate keeping ``keep`` of the present prompts that reach the recogniser over every set, each set weighing the
     same; written into the card's calibration."""
     import tempfile
 
     with tempfile.TemporaryDirectory(prefix="anypart-recognizer-cal-") as tmp:
-        data = data or generate_views(tmp, n_single, n_multi, seed)
+        data = data or generate_views(tmp, n_single, n_multi, seed, variants)
         scores = {os.path.basename(os.path.normpath(d)): view_scores(directory, d) for d in data}
     present = {k: np.array([p for p in s["present"] if p is not None]) for k, s in scores.items()}
     absent = {k: np.array([p for p in s["absent"] if p is not None]) for k, s in scores.items()}
@@ -314,7 +314,7 @@ def calibrate_views(directory: str, data: list[str] | None = None, n_single: int
         cal = card["calibration"] = {"crops": {("gate" if k == "min_prob" else k): v for k, v in cal.items()}}
     cal.update({"min_prob": gate, "source": "views", "keep": keep,
                 "views": {"command": f"anypart train recognizer-calibrate WEIGHTS --n-single {n_single} "
-                                     f"--n-multi {n_multi} --seed {seed} --keep {keep}",
+                                     f"--n-multi {n_multi} --variants {variants} --seed {seed} --keep {keep}",
                           "seed": seed + CALIBRATION_SEED_OFFSET,
                           **{k: {"images": len(scores[k]["present"]), "present_checked": int(len(present[k])),
                                  "present_kept": float(np.mean(present[k] >= gate)) if len(present[k]) else None,
