@@ -241,8 +241,9 @@ VIEW_ROTATIONS = (-60, 0, 60)  # the calibration views' in-plane turns (the benc
 
 def generate_views(root: str, n_single: int = 90, n_multi: int = 15, seed: int = 0, variants: int = 3) -> list[str]:
     """Calibration sets of fresh variants of the trained types only (``variants`` instances of each: a type's tail is
-    its hardest instances), on the seed + CALIBRATION_SEED_OFFSET, seen as the benchmark frames its objects (``anypart bench vision --generate``: the wrist camera framed on the target,
-    turned in the image plane, flipped) and as the trials see them (their fixed views, unturned): the folders."""
+    its hardest instances), on the seed + CALIBRATION_SEED_OFFSET, seen as the benchmark frames its objects
+    (``anypart bench vision --generate``: the wrist camera framed on the target, turned in the image plane, flipped)
+    and as the trials see them (their fixed views, unturned): the folders."""
     from anypart.bench import vision
     from anypart.robot.objects.families import generate_variants
     from anypart.train.lite import training_types
