@@ -76,9 +76,10 @@ def rng():
     return np.random.default_rng(0)
 
 
-@pytest.fixture(scope="module")
-def mug_frame():
-    """The blue mug seen by the wrist camera from the first default view, depth through the sensor model."""
+def _wrist_frame(placements: list, then=None) -> dict:
+    """Library objects ((name, (x, y) in metres, yaw in radians), ...) placed and settled, seen by the wrist camera
+    from the first default view, depth through the sensor model; ``then(world, frame, objects)`` runs before the
+    world closes (ground truth from the simulator)."""
     from anypart.robot.depth_sensor import DepthNoise
     from anypart.robot.objects import load_library
     from anypart.robot.panda import PandaKinematics
@@ -88,16 +89,27 @@ def mug_frame():
     lib = {o.name: o for o in load_library()}
     w = SimWorld()
     try:
-        obj = w.add_object(lib["blue mug"], (0.5, 0.0), 0.6)
+        objs = [w.add_object(lib[name], xy, yaw) for name, xy, yaw in placements]
         w.settle(240)
         w.reset_arm(view_q(PandaKinematics(), w.camera.T_hand_cam, *DEFAULT_VIEWS[0]))
         f = w.capture()
         f["depth"] = DepthNoise().apply(f["depth"], f["K"].fx, f["K"].fy, np.random.default_rng(0))  # the sensor
-        f["gt_handle"] = w.part_mask(f, obj, "handle")
-        f["gt_mug"] = f["body"] == obj.body
+        if then is not None:
+            then(w, f, objs)
         return f
     finally:
         w.close()
+
+
+@pytest.fixture(scope="module")
+def mug_frame():
+    """The blue mug seen by the wrist camera from the first default view, depth through the sensor model."""
+
+    def truth(w, f, objs):
+        f["gt_handle"] = w.part_mask(f, objs[0], "handle")
+        f["gt_mug"] = f["body"] == objs[0].body
+
+    return _wrist_frame([("blue mug", (0.5, 0.0), 0.6)], truth)
 
 
 def pytest_collection_modifyitems(config, items):
@@ -141,26 +153,11 @@ def pytest_sessionfinish(session):
 @pytest.fixture(scope="module")
 def two_object_frame():
     """A blue mug and a green spatula on the table, seen by the wrist camera through the sensor model."""
-    from anypart.robot.depth_sensor import DepthNoise
-    from anypart.robot.objects import load_library
-    from anypart.robot.panda import PandaKinematics
-    from anypart.robot.sim import SimWorld
-    from anypart.robot.trials import DEFAULT_VIEWS, view_q
 
-    lib = {o.name: o for o in load_library()}
-    w = SimWorld()
-    try:
-        mug = w.add_object(lib["blue mug"], (0.52, 0.10), 0.6)
-        spatula = w.add_object(lib["green spatula"], (0.50, -0.12), 1.2)
-        w.settle(240)
-        w.reset_arm(view_q(PandaKinematics(), w.camera.T_hand_cam, *DEFAULT_VIEWS[0]))
-        f = w.capture()
-        f["depth"] = DepthNoise().apply(f["depth"], f["K"].fx, f["K"].fy, np.random.default_rng(0))
-        boxes = {}
-        for name, obj in (("mug", mug), ("spatula", spatula)):
+    def boxes(w, f, objs):
+        f["boxes"] = {}
+        for name, obj in zip(("mug", "spatula"), objs):
             rows, cols = np.nonzero(f["body"] == obj.body)
-            boxes[name] = (cols.min(), rows.min(), cols.max() + 1, rows.max() + 1)
-        f["boxes"] = boxes
-        return f
-    finally:
-        w.close()
+            f["boxes"][name] = (cols.min(), rows.min(), cols.max() + 1, rows.max() + 1)
+
+    return _wrist_frame([("blue mug", (0.52, 0.10), 0.6), ("green spatula", (0.50, -0.12), 1.2)], boxes)
