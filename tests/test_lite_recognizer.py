@@ -134,3 +134,35 @@ def test_the_detector_refuses_a_trained_type_not_in_view_and_keeps_the_ones_in_v
     off.load()
     assert off.recognizer is None and "+" not in off.describe()["weights_sha256"]
     assert any(detect(off, f["rgb"], [p], 0.05, 0, f["depth"]) for p in absent)  # the map alone accepts one
+
+
+@shipped
+def test_the_recogniser_reads_at_most_a_few_detections_per_prompt_and_the_rest_are_guesses():
+    """A map of many components (a noisy frame) costs at most RECOGNIZER_MAX_CHECKS crops a prompt."""
+    from anypart.detection import Detection
+    from anypart.detector.backends import lite as L
+    from anypart.detector.registry import DETECTOR_BACKENDS
+
+    d = DETECTOR_BACKENDS.create("lite", recognizer="on")
+    d.load()
+    read = []
+
+    class Counting:
+        min_prob = 0.5
+
+        def probabilities(self, crops):
+            read.append(len(crops))
+            return np.ones((len(crops), 1), np.float32)  # every one taken for the prompt's type
+
+    d.recognizer = Counting()
+    rgb = np.zeros((60, 80, 3), np.uint8)
+    out = [Detection((k, 0, k + 2, 2), 0.5 + k / 100, "mug") for k in range(10)]
+    masks = []
+    for k in range(10):
+        m = np.zeros((60, 80), bool)
+        m[0:2, k:k + 2] = True
+        masks.append(m)
+    d._recognise(out, [(k, [0], masks[k]) for k in range(10)], rgb, None, (80, 60))
+    assert read == [L.RECOGNIZER_MAX_CHECKS]
+    kept = [o.score for o in out if o.score > 0.05]
+    assert len(kept) == L.RECOGNIZER_MAX_CHECKS and min(kept) >= 0.5 + 6 / 100  # the best-scored four

@@ -26,6 +26,9 @@ RECOGNIZER_MODES = ("auto", "on", "off")  # option ``recognizer``: auto = on whe
 # found (98.9 -> 93.7 %), more than the project's rule for a detector's veto allows (5; docs/perception.md,
 # "The type recogniser"); ``recognizer=on`` (or auto) turns it on.
 RECOGNIZER_DEFAULT = "off"
+# Per prompt, the recogniser reads at most this many detections (the best-scored ones; the pipeline takes the top
+# box): a noisy map's many components cost no more than this. The others are guesses.
+RECOGNIZER_MAX_CHECKS = 4
 
 
 class LiteDetector(lite.LiteBackendMixin, DetectorBackend):
@@ -166,6 +169,15 @@ class LiteDetector(lite.LiteBackendMixin, DetectorBackend):
 
         d_small = None if depth is None else cv2.resize(np.asarray(depth, np.float32), size,
                                                         interpolation=cv2.INTER_NEAREST)
+        by_prompt: dict[str, list] = {}
+        for c in checks:
+            by_prompt.setdefault(out[c[0]].label, []).append(c)
+        checks = []
+        for cs in by_prompt.values():  # the best-scored ones of each prompt; the rest are guesses
+            cs.sort(key=lambda c: -out[c[0]].score)
+            checks += cs[:RECOGNIZER_MAX_CHECKS]
+            for i, _, _ in cs[RECOGNIZER_MAX_CHECKS:]:
+                out[i] = Detection(out[i].box, out[i].score * lite.GUESS_SCALE, out[i].label)
         probs = self.recognizer.probabilities(np.stack([object_crop(rgb_small, d_small, m) for _, _, m in checks]))
         for (i, types, _), pr in zip(checks, probs):
             if float(pr[types].sum()) < self.recognizer.min_prob:
