@@ -407,6 +407,18 @@ def test_the_hand_model_every_planner_and_the_judge_check_covers_the_hand_collis
     assert not without_plate.all()  # the plate is what covers the rails
 
 
+def _answer_ik_from_another_branch(kin, T_target, q_near, seed: int) -> None:
+    """``kin.ik`` answers ``T_target`` with a solution on another branch (joints more than 1.5 rad from ``q_near``),
+    as a solver seeded elsewhere would; every other target as before."""
+    far, rng = None, np.random.default_rng(seed)
+    while far is None:
+        q = kin._solve(T_target, rng.uniform(Q_MIN, Q_MAX))
+        if q is not None and np.abs(q - q_near).max() > 1.5:
+            far = q
+    real_ik = kin.ik
+    kin.ik = lambda target, q_now, **k: far if np.allclose(target, T_target) else real_ik(target, q_now, **k)
+
+
 def test_a_segment_whose_joint_chord_leaves_its_line_is_followed_along_the_line():
     """IK for the lift's end may land on another branch (here forced: a solution reached from another seed); the
     joint chord to it leaves the straight lift, so the executor follows the line through IK solutions 2 cm apart,
@@ -424,14 +436,7 @@ def test_a_segment_whose_joint_chord_leaves_its_line_is_followed_along_the_line(
     ex = GraspExecutor(kin)
     q_grasp = ex.plan_one(T, Q_READY)["lift"].q[0]
     # another branch at the lift's end: elbow and wrist far from the grasp's configuration
-    far = None
-    rng = np.random.default_rng(0)
-    while far is None:
-        q = kin._solve(T_lift, rng.uniform(Q_MIN, Q_MAX))
-        if q is not None and np.abs(q - q_grasp).max() > 1.5:
-            far = q
-    real_ik = kin.ik
-    kin.ik = lambda target, q_now, **k: far if np.allclose(target, T_lift) else real_ik(target, q_now, **k)
+    _answer_ik_from_another_branch(kin, T_lift, q_grasp, seed=0)
     segs = ex.plan_one(T, Q_READY)
     lift = segs["lift"]
     assert ex._line_deviation(lift, T[:3, 3], T_lift[:3, 3]) <= MAX_LINE_DEVIATION_M
@@ -506,13 +511,7 @@ def test_after_a_followed_segment_every_later_one_starts_where_it_ends():
     T[:3, 3] = [0.5, 0.1, 0.15]
     ex = GraspExecutor(kin, probe_m=0.02)
     q_grasp = ex.plan_one(T, Q_READY)["approach"].q[-1]
-    far, rng = None, np.random.default_rng(1)
-    while far is None:
-        q = kin._solve(T, rng.uniform(Q_MIN, Q_MAX))
-        if q is not None and np.abs(q - q_grasp).max() > 1.5:
-            far = q
-    real_ik = kin.ik
-    kin.ik = lambda target, q_now, **k: far if np.allclose(target, T) else real_ik(target, q_now, **k)
+    _answer_ik_from_another_branch(kin, T, q_grasp, seed=1)
     segs = ex.plan_one(T, Q_READY)
     T_pre = T.copy()
     T_pre[2, 3] += 0.10
