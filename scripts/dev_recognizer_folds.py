@@ -35,7 +35,8 @@ def main() -> None:
     from anypart.lite.text import shared_encoder
     from anypart.lite.vocabulary import type_names, type_words
     from anypart.train.lite import training_types
-    from anypart.train.recognizer import probabilities, train_net
+    from anypart.lite.recognizer import softmax_probabilities
+    from anypart.train.recognizer import train_net
 
     torch.set_num_threads(2)
     types = training_types()
@@ -53,7 +54,7 @@ def main() -> None:
         idx = np.isin(np.array(types)[tr["labels"]], known)
         lab = np.array([known.index(types[y]) for y in tr["labels"][idx]])
         net = train_net({"crops": tr["crops"][idx], "labels": lab}, len(known), epochs=a.epochs, seed=k)
-        probs = probabilities(net, cal["crops"])
+        probs = softmax_probabilities(net, cal["crops"])
         unseen = [t for t in types if t not in known]
         unseen_emb = {t: emb[t] for t in unseen}
         for p, y, whole in zip(probs, cal["labels"], cal["whole"]):

@@ -30,20 +30,15 @@ def main() -> None:
     from anypart.robot.objects.families import FAMILIES, generate_variants
     from anypart.robot.panda import PandaKinematics
     from anypart.robot.sim import SimWorld
-    from anypart.robot.trial_specs import object_type, place_objects, single_object_trials
+    from anypart.robot.trial_specs import place_objects, single_object_trials
     from anypart.robot.trials import DEFAULT_VIEWS, view_q
     from anypart.train.lite import training_types
 
     from anypart.detector.registry import DETECTOR_BACKENDS
-    from anypart.detector.stage import detect
-    from anypart.lite.text import without_colours
+    from anypart.train.recognizer import recognised_probability
 
     det = DETECTOR_BACKENDS.create("lite", local_dir=a.weights, recognizer="on")
     det.load()
-    rec = det.recognizer
-    seen: list[np.ndarray] = []
-    ask = rec.probabilities
-    rec.probabilities = lambda crops: seen.append(ask(crops)) or seen[-1]
     kin = PandaKinematics()
     out = {"present": [], "absent": []}
     with tempfile.TemporaryDirectory() as tmp:
@@ -69,10 +64,7 @@ def main() -> None:
             meta = {"object": spec.target, "scene_objects": [spec.target], "part": spec.part}
             absent = absent_prompts(meta, spec.trial_id, list(FAMILIES)).get("absent trained type")
             for kind, prompt in (("present", spec.target), ("absent", absent)):
-                seen.clear()
-                detect(det, f["rgb"], [prompt], 0.0, 0, depth)
-                types = rec.reads(without_colours(prompt))
-                out[kind].append(float(seen[0][:, types].sum(1).max()) if seen and types else None)
+                out[kind].append(recognised_probability(det, f["rgb"], depth, prompt))
     summary = {"weights": a.weights, "seed": a.seed, "n": len(out["present"])}
     for kind, v in out.items():
         p = np.array([x for x in v if x is not None])

@@ -68,6 +68,18 @@ def build_net(n_types: int, channels: tuple[int, ...] = (24, 48, 72, 96)):
     return nn.Sequential(*layers)
 
 
+def softmax_probabilities(net, crops: np.ndarray, batch: int = 512) -> np.ndarray:
+    """(N, types) softmax of an eval-mode recogniser network over (N, 5, CROP_PX, CROP_PX) crops, ``batch`` at a
+    time."""
+    import torch
+
+    if not len(crops):
+        return np.zeros((0, net[-1].out_features), np.float32)
+    with torch.inference_mode():
+        return np.concatenate([torch.softmax(net(torch.from_numpy(np.asarray(crops[i:i + batch], np.float32))), 1)
+                               .numpy() for i in range(0, len(crops), batch)])
+
+
 def prompt_types(prompt_name: str, card_types: list[str]) -> list[int] | None:
     """Which of the card's types a prompt (without colour words) may name, or None where the recogniser does not
     read it (the prompt is none of its types' names exactly). A read prompt may name every type that shares a word
@@ -93,11 +105,10 @@ class Recognizer:
 
     def __init__(self, directory: str | None = None):
         import torch
-        from safetensors.torch import load_file
 
-        from anypart.errors import FailedPrecondition
         from anypart.lite.head_files import weights_sha256
         from anypart.lite.model import weights_dir
+        from anypart.lite.partnet import load_state
 
         d = weights_dir(directory)
         with open(os.path.join(d, CARD_FILE)) as f:
@@ -105,22 +116,15 @@ class Recognizer:
         self.types: list[str] = list(self.card["types"])
         self.min_prob = float(self.card["calibration"]["min_prob"])
         self.net = build_net(len(self.types), tuple(self.card["channels"]))
-        state = load_file(os.path.join(d, WEIGHTS_FILE))
-        own = self.net.state_dict()
-        if set(own) != set(state) or any(own[k].shape != state[k].shape for k in own):
-            raise FailedPrecondition(f"recogniser weights in {d} do not match its card's network",
-                                     reason="WEIGHTS_MISMATCH")
-        self.net.load_state_dict({k: v.float() if v.dtype.is_floating_point else v for k, v in state.items()},
-                                 strict=True)
+        load_state(self.net, os.path.join(d, WEIGHTS_FILE), "recogniser")  # strict: FAILED_PRECONDITION naming a key
         self.net.eval()
         self.sha256 = weights_sha256(d, WEIGHTS_FILE)
         self.torch = torch
         self.lock = threading.Lock()
 
     def probabilities(self, crops: np.ndarray) -> np.ndarray:
-        torch = self.torch
-        with self.lock, torch.inference_mode():
-            return torch.softmax(self.net(torch.from_numpy(np.ascontiguousarray(crops, np.float32))), 1).numpy()
+        with self.lock:
+            return softmax_probabilities(self.net, crops)
 
     def reads(self, prompt_name: str) -> list[int] | None:
         return prompt_types(prompt_name, self.types)

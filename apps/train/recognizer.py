@@ -53,7 +53,6 @@ def crops_of_frames(frames: list[tuple], types: list[str], seed: int, jitter: bo
     rng = np.random.default_rng(seed)
     crops, labels, frame_ids, whole = [], [], [], []
     for i, (rgb, depth, objects, _absent) in enumerate(frames):
-        inf = None
         for m, t, _colours in objects:
             if m.sum() < MIN_OBJECT_PX or t not in types:
                 continue
@@ -135,7 +134,6 @@ def train_net(data: dict, n_types: int, epochs: int = 16, batch: int = 128, lr: 
     opt = torch.optim.AdamW(net.parameters(), lr=lr, weight_decay=1e-4)
     sched = torch.optim.lr_scheduler.OneCycleLR(opt, max_lr=lr, total_steps=steps)
     net.train()
-    step = 0
     for ep in range(epochs):
         order = torch.randperm(n, generator=gen)
         losses = []
@@ -147,20 +145,11 @@ def train_net(data: dict, n_types: int, epochs: int = 16, batch: int = 128, lr: 
             loss.backward()
             opt.step()
             sched.step()
-            step += 1
             losses.append(float(loss.detach()))
         if progress:
             progress(ep + 1, float(np.mean(losses)))
     net.eval()
     return net
-
-
-def probabilities(net, crops: np.ndarray, batch: int = 512) -> np.ndarray:
-    import torch
-
-    with torch.inference_mode():
-        return np.concatenate([torch.softmax(net(torch.from_numpy(crops[i:i + batch].astype(np.float32))), 1).numpy()
-                               for i in range(0, len(crops), batch)]) if len(crops) else np.zeros((0, 0))
 
 
 def half_state(net) -> dict:
@@ -173,17 +162,18 @@ def calibrate(probs: np.ndarray, labels: np.ndarray, types: list[str], keep: flo
     prompts naming another trained type (sharing no word with the object's type: the benchmark's absent types)."""
     from anypart.lite.vocabulary import type_names
 
+    names = [type_names(t)[0] for t in types]
+    reads = [R.prompt_types(n, types) for n in names]  # the types each type's world name may name
+    words = [{w for n in type_names(t) for w in n.split()} for t in types]
     own, other = [], []
     for p, y in zip(probs, labels):
-        for t in types:
-            name = type_names(t)[0]
-            s = R.prompt_types(name, types)
+        for j, (name, s) in enumerate(zip(names, reads)):
             if s is None:
                 continue
             ps = float(p[s].sum())
-            if t == types[y]:
+            if j == y:
                 own.append(ps)
-            elif not set(name.split()) & {w for n in type_names(types[y]) for w in n.split()}:
+            elif not set(name.split()) & words[y]:
                 other.append(ps)
     own, other = np.array(own), np.array(other)
     gate = float(np.quantile(own, 1.0 - keep)) if len(own) else 0.0
@@ -205,20 +195,18 @@ def train(out_dir: str, n_scenes: int = 2000, cal_scenes: int = 300, epochs: int
     torch.set_num_threads(threads)
     types = training_types()
     t0 = time.time()
-    cache = (lambda name: os.path.join(cache_dir, name)) if cache_dir else (lambda name: None)
-    cached = bool(cache_dir) and all(os.path.exists(cache(n)) for n in (f"recog_train_{seed}_{n_scenes}_{workers}.npz",
-                                                                          f"recog_cal_{seed}_{cal_scenes}_{workers}.npz"))
-    tr = render_crops(n_scenes, seed + FRAME_SEED_OFFSET, types, True,
-                      cache(f"recog_train_{seed}_{n_scenes}_{workers}.npz"), workers)
-    cal = render_crops(cal_scenes, seed + CALIBRATION_SEED_OFFSET, types, False,
-                       cache(f"recog_cal_{seed}_{cal_scenes}_{workers}.npz"), workers)
+    caches = [os.path.join(cache_dir, n) if cache_dir else None
+              for n in (f"recog_train_{seed}_{n_scenes}_{workers}.npz", f"recog_cal_{seed}_{cal_scenes}_{workers}.npz")]
+    cached = bool(cache_dir) and all(os.path.exists(c) for c in caches)
+    tr = render_crops(n_scenes, seed + FRAME_SEED_OFFSET, types, True, caches[0], workers)
+    cal = render_crops(cal_scenes, seed + CALIBRATION_SEED_OFFSET, types, False, caches[1], workers)
     t_render = time.time() - t0
     progress(f"crops: {len(tr['labels'])} training, {len(cal['labels'])} calibration ({t_render:.0f} s)")
     net = train_net(tr, len(types), epochs=epochs, seed=seed, channels=tuple(channels),
                     progress=lambda e, l: progress(f"epoch {e}/{epochs} loss {l:.3f}"))
     t_train = time.time() - t0 - t_render
     net.load_state_dict({k: v.float() if v.is_floating_point() else v for k, v in half_state(net).items()})
-    calibration = calibrate(probabilities(net, cal["crops"]), cal["labels"], types)  # as shipped: fp16 weights
+    calibration = calibrate(R.softmax_probabilities(net, cal["crops"]), cal["labels"], types)  # as shipped: fp16 weights
     os.makedirs(out_dir, exist_ok=True)
     save_file(half_state(net), os.path.join(out_dir, R.WEIGHTS_FILE))
     card = {"types": types, "channels": [int(c) for c in channels], "crop_px": R.CROP_PX, "margin": R.MARGIN,
@@ -265,30 +253,36 @@ def view_scores(directory: str, data: str) -> dict:
     absent trained type's (the benchmark's ``absent_prompts``); None where no detection reached the recogniser."""
     from anypart.bench.vision import absent_prompts, read_dataset
     from anypart.detector.registry import DETECTOR_BACKENDS
-    from anypart.detector.stage import detect
-    from anypart.lite.text import without_colours
     from anypart.robot.objects.families import FAMILIES
 
     det = DETECTOR_BACKENDS.create("lite", local_dir=directory, recognizer="on")
     det.load()
+    out: dict[str, list] = {"present": [], "absent": []}
+    for split, sid, rgb, _mask, meta in read_dataset(data):
+        absent = absent_prompts(meta, f"{split}/{sid}", list(FAMILIES)).get("absent trained type")
+        for kind, prompt in (("present", meta["object"]), ("absent", absent)):
+            if prompt is not None:
+                out[kind].append(recognised_probability(det, rgb, meta.get("depth_m"), prompt))
+    return out
+
+
+def recognised_probability(det, rgb: np.ndarray, depth: np.ndarray | None, prompt: str) -> float | None:
+    """What a lite detector's recogniser (``recognizer=on``) says of a prompt on a frame: the probability of the
+    types the prompt may name on the best detection the dense network and the colour check passed; None where
+    no detection reached it or it does not read the prompt."""
+    from anypart.detector.stage import detect
+    from anypart.lite.text import without_colours
+
     rec = det.recognizer
     seen: list[np.ndarray] = []
     ask = rec.probabilities
-    rec.probabilities = lambda crops: seen.append(ask(crops)) or seen[-1]  # this calibration's own instance only
-    out: dict[str, list] = {"present": [], "absent": []}
+    rec.probabilities = lambda crops: seen.append(ask(crops)) or seen[-1]  # this instance's own, for one call
     try:
-        for split, sid, rgb, _mask, meta in read_dataset(data):
-            absent = absent_prompts(meta, f"{split}/{sid}", list(FAMILIES)).get("absent trained type")
-            for kind, prompt in (("present", meta["object"]), ("absent", absent)):
-                if prompt is None:
-                    continue
-                seen.clear()
-                detect(det, rgb, [prompt], 0.0, 0, meta.get("depth_m"))
-                types = rec.reads(without_colours(prompt))
-                out[kind].append(float(seen[0][:, types].sum(1).max()) if seen and types else None)
+        detect(det, rgb, [prompt], 0.0, 0, depth)
     finally:
         rec.probabilities = ask
-    return out
+    types = rec.reads(without_colours(prompt))
+    return float(seen[0][:, types].sum(1).max()) if seen and types else None
 
 
 def calibrate_views(directory: str, data: list[str] | None = None, n_single: int = 90, n_multi: int = 15,
