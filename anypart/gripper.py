@@ -61,22 +61,27 @@ def in_box(local: np.ndarray, lo: np.ndarray, hi: np.ndarray) -> np.ndarray:
     return np.all((local >= lo) & (local <= hi), axis=-1)
 
 
-def collision_counts(local: np.ndarray, widths: np.ndarray, margin: float = 0.0) -> np.ndarray:
+def collision_counts(local: np.ndarray, widths: np.ndarray, margin: float = 0.0,
+                     palm_margin: float = 0.0) -> np.ndarray:
     """Scene points inside the palm or either finger, for grasp candidates.
 
-    ``local``: (A, K, 3) scene points in each candidate's TCP frame; ``widths``: (A,) m.
+    ``local``: (A, K, 3) scene points in each candidate's TCP frame; ``widths``: (A,) m; ``margin`` (m) pads the
+    hand's outer faces (not the fingers' inner faces, nor the palm's faces toward the fingers); ``palm_margin`` (m)
+    pads the palm and its plate on every side, the faces toward the fingers included: a clearance the palm keeps
+    from what was observed.
     """
-    return collision_counts_xyz(local[..., 0], local[..., 1], local[..., 2], widths, margin)
+    return collision_counts_xyz(local[..., 0], local[..., 1], local[..., 2], widths, margin, palm_margin)
 
 
 def collision_counts_xyz(x: np.ndarray, y: np.ndarray, z: np.ndarray, widths: np.ndarray,
-                         margin: float = 0.0) -> np.ndarray:
+                         margin: float = 0.0, palm_margin: float = 0.0) -> np.ndarray:
     """``collision_counts`` with the TCP-frame coordinates given as three (A, K) arrays."""
     h = (np.asarray(widths) / 2.0)[:, None]
-    palm = (np.abs(x) <= PALM_HALF_X + margin) & (np.abs(y) <= PALM_HALF_Y + margin) & \
-           (z >= PALM_Z[0] - margin) & (z <= PALM_Z[1])
-    palm |= (np.abs(x) <= PALM_PLATE_HALF_X + margin) & (np.abs(y) <= PALM_HALF_Y + margin) & \
-            (z >= PALM_PLATE_Z[0]) & (z <= PALM_PLATE_Z[1] + margin)  # the plate on its face
+    m = max(margin, palm_margin)
+    palm = (np.abs(x) <= PALM_HALF_X + m) & (np.abs(y) <= PALM_HALF_Y + m) & \
+           (z >= PALM_Z[0] - m) & (z <= PALM_Z[1] + palm_margin)
+    palm |= (np.abs(x) <= PALM_PLATE_HALF_X + m) & (np.abs(y) <= PALM_HALF_Y + m) & \
+            (z >= PALM_PLATE_Z[0]) & (z <= PALM_PLATE_Z[1] + m)  # the plate on its face
     fz = (z >= FINGER_Z[0]) & (z <= FINGER_Z[1] + margin) & (np.abs(x) <= FINGER_HALF_X + margin)
     ay = np.abs(y)
     fingers = fz & (ay >= h) & (ay <= h + finger_thickness_y(z) + margin)  # the tapered outer face

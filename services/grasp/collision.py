@@ -12,6 +12,10 @@ from anypart.geometry import project
 from anypart.grasp.scene import Scene
 from anypart.grasps import GraspSet
 
+# the palm keeps this far from every observed point at the grasp (the stage's final check; a grasp that does not
+# backs off along its approach): the robot's own check sees the scene through depth noise and 4 mm voxels, and a palm
+# planned against the points themselves can meet a voxel of its target (the robot then refuses the grasp)
+PALM_CLEARANCE_M = 0.005
 OCCLUSION_TOL_M = 0.03  # a finger's inner face (or the palm's) this far behind the observed surface: unseen volume
 
 
@@ -41,16 +45,16 @@ def in_free_space(scene: Scene, poses: np.ndarray, widths: np.ndarray) -> np.nda
     return ~hidden.reshape(len(poses), -1).any(axis=1)
 
 
-def collision_free(scene: Scene, grasps: GraspSet, margin: float = 0.0) -> np.ndarray:
-    """Which grasps' hand (palm and fingers at their width) contains no scene point, with the fingers
-    out of unseen space."""
+def collision_free(scene: Scene, grasps: GraspSet, margin: float = 0.0, palm_margin: float = 0.0) -> np.ndarray:
+    """Which grasps' hand (palm and fingers at their width; ``margin`` and ``palm_margin`` as in
+    :func:`anypart.gripper.collision_counts`) contains no scene point, with the fingers out of unseen space."""
     ok = np.zeros(len(grasps), dtype=bool)
     for i in range(len(grasps)):
         T = grasps.poses[i]
-        idx = scene.tree.query_ball_point(T[:3, 3], r=gripper.REACH_M + 0.01)
+        idx = scene.tree.query_ball_point(T[:3, 3], r=gripper.REACH_M + 0.01 + palm_margin)
         if not idx:
             ok[i] = True
             continue
         local = (scene.points[idx] - T[:3, 3]) @ T[:3, :3]
-        ok[i] = gripper.collision_counts(local[None], grasps.widths[i:i + 1], margin)[0] == 0
+        ok[i] = gripper.collision_counts(local[None], grasps.widths[i:i + 1], margin, palm_margin)[0] == 0
     return ok & in_free_space(scene, grasps.poses, grasps.widths)

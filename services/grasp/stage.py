@@ -14,7 +14,7 @@ import numpy as np
 from anypart.errors import InvalidArgument
 from anypart import gripper
 from anypart.grasp.base import GraspBackend
-from anypart.grasp.collision import collision_free
+from anypart.grasp.collision import PALM_CLEARANCE_M, collision_free
 from anypart.geometry import project
 from anypart.grasp.scene import Scene
 from anypart.grasps import MIN_MASK_PIXELS, GraspSet
@@ -76,11 +76,13 @@ def part_between_fingers(part_points: np.ndarray, T: np.ndarray, width: float, m
     return int(gripper.in_box(local, lo, hi).sum()) >= min_points
 
 
-def back_off(scene: Scene, grasps: GraspSet, part_points: np.ndarray) -> GraspSet:
-    """Colliding grasps retreat along their approach (4, 8, 12 mm) while the part stays between the fingers;
-    those that are still in collision are dropped. Fingertips on the table are the usual cause on flat parts."""
+def back_off(scene: Scene, grasps: GraspSet, part_points: np.ndarray,
+             palm_clearance_m: float = PALM_CLEARANCE_M) -> GraspSet:
+    """Colliding grasps (the palm nearer an observed point than ``palm_clearance_m`` counts) retreat along their
+    approach (4, 8, 12 mm) while the part stays between the fingers; those that are still in collision are dropped.
+    Fingertips on the table are the usual cause on flat parts; a part's top against the palm on deep grasps."""
     keep, poses, contacts = [], grasps.poses.copy(), grasps.contacts.copy()
-    ok = collision_free(scene, grasps)
+    ok = collision_free(scene, grasps, palm_margin=palm_clearance_m)
     for i in range(len(grasps)):
         if ok[i]:
             keep.append(i)
@@ -89,7 +91,8 @@ def back_off(scene: Scene, grasps: GraspSet, part_points: np.ndarray) -> GraspSe
             T = grasps.poses[i].copy()
             T[:3, 3] -= T[:3, 2] * d
             trial = GraspSet(T[None], grasps.widths[i:i + 1], grasps.scores[i:i + 1], grasps.contacts[i:i + 1])
-            if part_between_fingers(part_points, T, grasps.widths[i]) and collision_free(scene, trial)[0]:
+            if part_between_fingers(part_points, T, grasps.widths[i]) and \
+                    collision_free(scene, trial, palm_margin=palm_clearance_m)[0]:
                 poses[i] = T
                 contacts[i] -= T[:3, 2] * d  # the fingers meet the part that much nearer the hand
                 keep.append(i)
