@@ -136,3 +136,32 @@ def test_the_fingers_taper_as_their_collision_mesh_does():
         assert abs(finger_thickness_y(FINGER_Z[0] + z_local) - outer) < 1.5e-3, (z_local, outer)
     s = gripper.finger_samples(w, n_y=3)
     assert np.all(np.abs(s[..., 1]) <= w[0] / 2 + finger_thickness_y(s[..., 2]) + 1e-12)
+
+
+def test_the_palm_keeps_its_clearance_from_what_was_observed():
+    """A top-down grasp on a box whose top lies 3 mm from the palm's plate is free of the points themselves, not of
+    the palm's clearance (PALM_CLEARANCE_M, 5 mm): the final check backs it off 4 mm along its approach, the box still
+    between the fingers; with no clearance asked it stays where it was."""
+    from anypart.grasp.collision import PALM_CLEARANCE_M, collision_free
+    from anypart.grasp.stage import back_off
+    from anypart.grasps import GraspSet
+    from anypart.hand import PALM_PLATE_Z
+
+    top = 0.08
+    s = render([Box((0.0, 0.0, top / 2), (0.03, 0.03, top), 0.0, "box")], look_at((0.0, -0.25, 0.45), (0, 0, 0.02)))
+    scene = prepare_scene(s.depth, s.K)
+    T_world_tcp = np.eye(4)
+    T_world_tcp[:3, :3] = np.array([[0.0, 1.0, 0.0], [1.0, 0.0, 0.0], [0.0, 0.0, -1.0]])  # down, closing along x
+    gap = 0.003
+    T_world_tcp[:3, 3] = (0.0, 0.0, top + gap + PALM_PLATE_Z[1])  # the plate's face 3 mm above the box's top
+    T = np.linalg.inv(s.T_world_cam) @ T_world_tcp
+    g = GraspSet(T[None], np.array([0.05]), np.ones(1), np.zeros((1, 2, 3)))
+    assert PALM_CLEARANCE_M > gap
+    assert collision_free(scene, g).tolist() == [True]
+    assert collision_free(scene, g, palm_margin=PALM_CLEARANCE_M).tolist() == [False]
+    part = scene.region_points(s.labels == 1)
+    kept = back_off(scene, g, part)
+    assert len(kept) == 1
+    moved = (np.linalg.inv(T) @ kept.poses[0])[:3, 3]
+    np.testing.assert_allclose(moved, [0.0, 0.0, -0.004], atol=1e-9)  # 4 mm back along its own approach
+    assert np.allclose(back_off(scene, g, part, palm_clearance_m=0.0).poses, g.poses)
