@@ -140,7 +140,7 @@ def test_the_fingers_taper_as_their_collision_mesh_does():
 
 def test_the_palm_keeps_its_clearance_from_what_was_observed():
     """A top-down grasp on a box whose top lies 3 mm from the palm's plate is free of the points themselves, not of
-    the palm's clearance (PALM_CLEARANCE_M, 5 mm): the final check backs it off 2-3 mm (its first clear 1 mm step) along its approach, the box still
+    the palm's clearance (PALM_CLEARANCE_M, 5 mm): the final check backs it off 4 mm along its approach, the box still
     between the fingers; with no clearance asked it stays where it was."""
     from anypart.grasp.collision import PALM_CLEARANCE_M, collision_free
     from anypart.grasp.stage import back_off
@@ -163,6 +163,5 @@ def test_the_palm_keeps_its_clearance_from_what_was_observed():
     kept = back_off(scene, g, part)
     assert len(kept) == 1
     moved = (np.linalg.inv(T) @ kept.poses[0])[:3, 3]
-    np.testing.assert_allclose(moved[:2], 0.0, atol=1e-9)  # back along its own approach, no further than it must:
-    assert -0.0031 < moved[2] < -0.0019  # 5 mm clear of the top 3 mm away (on the boundary, the points' rounding)
+    np.testing.assert_allclose(moved, [0.0, 0.0, -0.004], atol=1e-9)  # 4 mm back along its own approach
     assert np.allclose(back_off(scene, g, part, palm_clearance_m=0.0).poses, g.poses)

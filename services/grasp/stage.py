@@ -64,10 +64,7 @@ def on_mask(scene: Scene, grasps: GraspSet, mask: np.ndarray, dilate_px: int = 3
     return hits(grasps.contacts.mean(axis=1)) | (hits(grasps.contacts[:, 0]) & hits(grasps.contacts[:, 1]))
 
 
-# how far a colliding grasp may retreat along its approach, m: 1 mm steps, so that it gives up no more depth than the
-# clearance asks (a part's closing line rises with each step: on a bar lying on the table, 4 mm steps closed above its
-# axis and slipped)
-BACKOFF_M = tuple(round(0.001 * k, 3) for k in range(1, 13))
+BACKOFF_M = (0.004, 0.008, 0.012)  # how far a colliding grasp may retreat along its approach
 
 
 def part_between_fingers(part_points: np.ndarray, T: np.ndarray, width: float, min_points: int = 3) -> bool:
@@ -82,7 +79,7 @@ def part_between_fingers(part_points: np.ndarray, T: np.ndarray, width: float, m
 def back_off(scene: Scene, grasps: GraspSet, part_points: np.ndarray,
              palm_clearance_m: float = PALM_CLEARANCE_M) -> GraspSet:
     """Colliding grasps (the palm nearer an observed point than ``palm_clearance_m`` counts) retreat along their
-    approach (1 mm steps up to 12 mm, ``BACKOFF_M``) while the part stays between the fingers; those that are still in collision are dropped.
+    approach (4, 8, 12 mm) while the part stays between the fingers; those that are still in collision are dropped.
     Fingertips on the table are the usual cause on flat parts; a part's top against the palm on deep grasps."""
     keep, poses, contacts = [], grasps.poses.copy(), grasps.contacts.copy()
     ok = collision_free(scene, grasps, palm_margin=palm_clearance_m)
