@@ -3,6 +3,7 @@
     python scripts/vision_table.py            # the seed-11 dataset's runs
     python scripts/vision_table.py --seed 23  # the seed-23 dataset's (the colour check and the object head's veto)
     python scripts/vision_table.py --seed 31  # the seed-31 dataset's (the wide recogniser candidate)
+    python scripts/vision_table.py --seed 37  # the seed-37 dataset's (the recogniser's recalibrated gate)
 
 Each file is the ``--json`` output of ``anypart bench vision --dataset DIR --detector NAME --segmenter NAME``
 on one dataset of that seed; its row carries the weights' sha256 and the run the code it measured.
@@ -35,7 +36,10 @@ FILES_BY_SEED = {11: FILES, 23: [
     ("seed23/vision_lite_recognizer_on.json", "lite detector with the type recogniser (recognizer=on) + lite-regions")],
     31: [("seed31/vision_lite_recognizer_off.json", "lite detector (recognizer=off) + lite-regions"),
          ("seed31/vision_lite_recognizer_wide_candidate.json", "lite detector with the wide recogniser candidate (not "
-                                                                "shipped) + lite-regions")]}
+                                                                "shipped) + lite-regions")],
+    37: [("seed37/vision_lite_recognizer_off.json", "lite detector (recognizer=off) + lite-regions"),
+         ("seed37/vision_lite_recognizer_recalibrated.json", "lite detector with the recogniser, its gate recalibrated "
+                                                              "(keep 0.99; the default since) + lite-regions")]}
 
 
 def pct(v):

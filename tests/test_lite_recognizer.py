@@ -58,7 +58,8 @@ def test_committed_recogniser_loads_strictly_and_its_card_says_how_it_was_made(t
     assert card["training"]["command"].startswith("anypart train recognizer")
     cal = card["calibration"]
     assert 0.0 < r.min_prob < 1.0 and cal["source"] == "views" and cal["min_prob"] == r.min_prob
-    assert all(v["present_kept"] >= 0.95 and v["absent_accepted"] <= 0.2 for k, v in cal["views"].items()
+    assert cal["keep"] >= 0.98 and "--keep" in cal["views"]["command"]
+    assert all(v["present_kept"] >= 0.98 and v["absent_accepted"] <= 0.3 for k, v in cal["views"].items()
                if isinstance(v, dict))
     assert r.sha256 == weights_sha256(None, R.WEIGHTS_FILE)
     from anypart.robot.objects.split import group_of

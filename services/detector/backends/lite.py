@@ -22,10 +22,11 @@ MIN_AREA_PX = 30  # components smaller than this (at the resized probability map
 # Chosen on development seed 5's trained types (docs/perception.md, "Colour words").
 COLOUR_MIN_SHARE = 0.2
 RECOGNIZER_MODES = ("auto", "on", "off")  # option ``recognizer``: auto = on where its weights are in the folder
-# The option's default. Off: on seed 23 the shipped recogniser refused 5.2 points of the trained objects the map
-# found (98.9 -> 93.7 %), more than the project's rule for a detector's veto allows (5; docs/perception.md,
-# "The type recogniser"); ``recognizer=on`` (or auto) turns it on.
-RECOGNIZER_DEFAULT = "off"
+# The option's default: on where its weights are in the weights folder (the shipped folder has them). Off until its
+# gate was recalibrated (keep 0.99 on three instances per type, min_prob 0.050): on seed 37, against a rule written
+# before the run, trained objects found 100 -> 98.8 %, part mIoU -0.010, absent trained types accepted 65.4 -> 14.3 %
+# and 61.7 -> 22.4 % (docs/perception.md, "The type recogniser"); ``recognizer=off`` turns it off.
+RECOGNIZER_DEFAULT = "auto"
 # Per prompt, the recogniser reads at most this many detections (the best-scored ones; the pipeline takes the top
 # box): a noisy map's many components cost no more than this. The others are guesses.
 RECOGNIZER_MAX_CHECKS = 4
