@@ -100,6 +100,28 @@ def test_committed_recogniser_names_fresh_objects_that_random_weights_cannot(tmp
     assert top1 >= 0.55 and top1 >= random_top1 + 0.35, (top1, random_top1)
 
 
+@shipped
+def test_the_recogniser_is_on_by_default_where_its_files_are_and_off_where_they_are_not(tmp_path):
+    """With no option the lite detector asks the shipped recogniser (its hash in Describe); a weights folder without
+    its files serves the dense map alone (auto), and ``recognizer=on`` there says which files are missing."""
+    import shutil
+
+    from anypart.detector.registry import DETECTOR_BACKENDS
+    from anypart.errors import MissingWeights
+
+    d = DETECTOR_BACKENDS.create("lite")
+    d.load()
+    assert d.recognizer is not None and d.describe()["weights_sha256"].endswith("+" + d.recognizer.sha256)
+    for name in os.listdir(lite.WEIGHTS_DIR):
+        if not name.startswith("recognizer."):
+            shutil.copy(os.path.join(lite.WEIGHTS_DIR, name), tmp_path / name)
+    bare = DETECTOR_BACKENDS.create("lite", local_dir=str(tmp_path))
+    bare.load()
+    assert bare.recognizer is None and "+" not in bare.describe()["weights_sha256"]
+    with pytest.raises(MissingWeights, match=R.WEIGHTS_FILE):
+        DETECTOR_BACKENDS.create("lite", local_dir=str(tmp_path), recognizer="on").load()
+
+
 def test_a_bad_recogniser_option_is_invalid_argument_naming_it():
     from anypart.detector.registry import DETECTOR_BACKENDS
     from anypart.errors import InvalidArgument
