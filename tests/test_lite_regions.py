@@ -476,8 +476,8 @@ def test_the_detector_returns_the_object_the_prompt_names_and_not_found_for_an_a
 @pytest.mark.slow
 def test_the_shipped_detector_refuses_a_prompt_in_a_colour_its_object_is_not(two_object_frame):
     """The dense network's map names the mug for "red mug" as for "blue mug"; the pixels do not: with the colour
-    check the red prompt is NOT_FOUND (its best score said), without it (``colour_min_share=0``) an object in
-    view is returned for it."""
+    check the red prompt is NOT_FOUND (its best score said), without it (``colour_min_share=0``, and the type
+    recogniser off) an object in view is returned for it."""
     from anypart.bench.vision import box_iou
     from anypart.detector.registry import DETECTOR_BACKENDS
     from anypart.detector.stage import detect
@@ -491,7 +491,7 @@ def test_the_shipped_detector_refuses_a_prompt_in_a_colour_its_object_is_not(two
     for wrong in ("red mug", "yellow mug", "purple spatula"):
         got = detect(d, f["rgb"], [wrong], 0.0, 0, f["depth"])
         assert not got or max(g.score for g in got) < 0.05, (wrong, [g.score for g in got])
-    off = DETECTOR_BACKENDS.create("lite", colour_min_share=0)
+    off = DETECTOR_BACKENDS.create("lite", colour_min_share=0, recognizer="off")  # the map alone, no colour check
     off.load()
     top = detect(off, f["rgb"], ["red mug"], 0.05, 0, f["depth"])
     assert top and max(box_iou(top[0].box, b) for b in f["boxes"].values()) > 0.5  # the map alone accepts it

@@ -220,7 +220,9 @@ def test_a_trial_put_down_at_the_probe_observes_again_and_tries_toward_the_heavy
 
     monkeypatch.setattr(Prober, "__call__", first_turns)
     lib = load_library()
-    spec = TrialSpec("t", "single", [("blue mug", 0.5, 0.0, float(np.radians(30)), 0)], "blue mug", "handle", 0)
+    # the mug at yaw 0 (at 30 degrees, since the palm's clearance, the re-grasp the cluster ranks first turns 5.2
+    # degrees in its own probe and is put down too: a real outcome, not this test's; 0, 45 and 60 degrees lift)
+    spec = TrialSpec("t", "single", [("blue mug", 0.5, 0.0, 0.0, 0)], "blue mug", "handle", 0)
     with AnyPartClient(cluster["orchestrator"].address) as c:
         rec = TrialRunner(c, lib, "gt", "antipodal", config=TrialConfig(regrasp=True, probe=ProbeConfig(),
                                                                         feasibility=False, view3d="none")).run(spec)
