@@ -66,7 +66,8 @@ def collision_counts(local: np.ndarray, widths: np.ndarray, margin: float = 0.0,
     """Scene points inside the palm or either finger, for grasp candidates.
 
     ``local``: (A, K, 3) scene points in each candidate's TCP frame; ``widths``: (A,) m; ``margin`` (m) pads the
-    hand's outer faces (not the fingers' inner faces, nor the palm's faces toward the fingers); ``palm_margin`` (m)
+    hand's outer faces and the plate's face (not the fingers' inner faces, nor the palm body's face beside the
+    plate); ``palm_margin`` (m)
     pads the palm and its plate on every side, the faces toward the fingers included: a clearance the palm keeps
     from what was observed.
     """
