@@ -18,9 +18,6 @@ A_MAX = np.array([15.0, 7.5, 10.0, 12.5, 15.0, 20.0, 20.0])  # rad/s^2
 J_MAX = np.array([7500.0, 3750.0, 5000.0, 6250.0, 7500.0, 10000.0, 10000.0])  # rad/s^3
 Q_READY = np.array([0.0, -0.785, 0.0, -2.356, 0.0, 1.571, 0.785])  # rad, the libfranka "ready" pose
 TCP_FRAME = "panda_grasptarget"
-# IK: random starts tried after the first 12 fail (on development seed 0, 2 of the 3 targets of a jug's handle that 12
-# starts called unreachable were solved from more)
-IK_MORE_SEEDS = 36
 LINE_IK_STEP_M = 0.02  # straight segments (approach, probe, lift): IK followed along the line at this spacing, m
 
 
@@ -101,26 +98,12 @@ class PandaKinematics:
             q = np.clip(q + step * dq, Q_MIN, Q_MAX)
         return None
 
-    def ik(self, T_base_tcp: np.ndarray, q_current: np.ndarray, n_seeds: int = 12, seed: int = 0,
-           more_seeds: int = IK_MORE_SEEDS) -> np.ndarray:
-        """The reachable configuration nearest ``q_current``, within the joint limits; NoSolution otherwise.
-
-        Damped least squares from ``q_current``, the ready pose and random configurations (``n_seeds`` in all); where
-        none converges, ``more_seeds`` further random ones (the solver clips at the limits, and from a few starts it
-        can stall against one where a solution exists). Deterministic for a given ``seed``."""
+    def ik(self, T_base_tcp: np.ndarray, q_current: np.ndarray, n_seeds: int = 12, seed: int = 0) -> np.ndarray:
+        """The reachable configuration nearest ``q_current``, within the joint limits; NoSolution otherwise."""
         T = validate_pose(T_base_tcp)
         q_current = np.asarray(q_current, dtype=np.float64)
         rng = np.random.default_rng(seed)
         seeds = [q_current, Q_READY] + [rng.uniform(Q_MIN, Q_MAX) for _ in range(max(0, n_seeds - 2))]
-        best = self._nearest(T, q_current, seeds)
-        if best is None and more_seeds > 0:
-            best = self._nearest(T, q_current, [rng.uniform(Q_MIN, Q_MAX) for _ in range(more_seeds)])
-        if best is None:
-            raise NoSolution(f"no IK solution within the joint limits for the target at {np.round(T[:3, 3], 3)} m")
-        return best[1]
-
-    def _nearest(self, T: np.ndarray, q_current: np.ndarray, seeds: list) -> tuple[float, np.ndarray] | None:
-        """(distance, configuration) of the converged solution nearest ``q_current`` from these starts, or None."""
         best = None
         for s in seeds:
             q = self._solve(T, s)
@@ -131,7 +114,9 @@ class PandaKinematics:
                 best = (d, q)
                 if d < 0.5:  # near the current configuration: good enough, stop searching
                     break
-        return best
+        if best is None:
+            raise NoSolution(f"no IK solution within the joint limits for the target at {np.round(T[:3, 3], 3)} m")
+        return best[1]
 
     def ik_along_line(self, T_from: np.ndarray, T_to: np.ndarray, q_from: np.ndarray,
                       step_m: float = LINE_IK_STEP_M) -> list[np.ndarray] | None:
