@@ -20,29 +20,13 @@ SURE = (0.0, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8)
 
 
 def record(weights: str, datasets: list[str]) -> dict:
-    import cv2
-
-    import anypart.detector.backends.lite as L
     from anypart.bench.vision import absent_prompts, read_dataset
     from anypart.detector.registry import DETECTOR_BACKENDS
-    from anypart.detector.stage import detect
-    from anypart.lite.recognizer import object_crop
     from anypart.robot.objects.families import FAMILIES
     from anypart.robot.objects.split import group_of
     from anypart.robot.trial_specs import object_type
+    from anypart.train.recognizer import recognised_probabilities
 
-    seen: list[tuple[float, float]] = []
-    original = L.LiteDetector._recognise
-
-    def recognise(self, out, checks, rgb_small, depth, size):
-        d_small = None if depth is None else cv2.resize(np.asarray(depth, np.float32), size,
-                                                         interpolation=cv2.INTER_NEAREST)
-        probs = self.recognizer.probabilities(np.stack([object_crop(rgb_small, d_small, m) for _, _, m in checks]))
-        for (_, types, _), p in zip(checks, probs):
-            seen.append((float(p[types].sum()), float(np.delete(p, types).max())))
-        return original(self, out, checks, rgb_small, depth, size)
-
-    L.LiteDetector._recognise = recognise
     det = DETECTOR_BACKENDS.create("lite", local_dir=weights, recognizer="on")
     det.load()
     out: dict[str, list] = {"present": [], "absent": []}
@@ -52,13 +36,11 @@ def record(weights: str, datasets: list[str]) -> dict:
                 continue
             absent = absent_prompts(meta, f"{split}/{sid}", list(FAMILIES)).get("absent trained type")
             for kind, prompt in (("present", meta["object"]), ("absent", absent)):
-                if prompt is None:
-                    continue
-                seen.clear()
-                detect(det, rgb, [prompt], 0.05, 0, meta.get("depth_m"))
-                if seen:  # the best-scored detection it checked
+                got = None if prompt is None else recognised_probabilities(det, rgb, meta.get("depth_m"), prompt, 0.05)
+                if got is not None:  # the best-scored detection it checked
+                    p, types = got[0][0], got[1]
                     out[kind].append({"dataset": root, "sample": f"{split}/{sid}", "prompt": prompt,
-                                      "p_named": seen[0][0], "p_best_other": seen[0][1]})
+                                      "p_named": float(p[types].sum()), "p_best_other": float(np.delete(p, types).max())})
     return out
 
 

@@ -266,10 +266,11 @@ def view_scores(directory: str, data: str) -> dict:
     return out
 
 
-def recognised_probability(det, rgb: np.ndarray, depth: np.ndarray | None, prompt: str) -> float | None:
-    """What a lite detector's recogniser (``recognizer=on``) says of a prompt on a frame: the probability of the
-    types the prompt may name on the best detection the dense network and the colour check passed; None where
-    no detection reached it or it does not read the prompt."""
+def recognised_probabilities(det, rgb: np.ndarray, depth: np.ndarray | None, prompt: str,
+                             threshold: float = 0.0) -> tuple[np.ndarray, list[int]] | None:
+    """Everything a lite detector's recogniser (``recognizer=on``) said of a prompt on a frame: its class
+    probabilities, one row per detection it checked (the best-scored first), and the types the prompt may name;
+    None where no detection reached it or it does not read the prompt."""
     from anypart.detector.stage import detect
     from anypart.lite.text import without_colours
 
@@ -278,11 +279,19 @@ def recognised_probability(det, rgb: np.ndarray, depth: np.ndarray | None, promp
     ask = rec.probabilities
     rec.probabilities = lambda crops: seen.append(ask(crops)) or seen[-1]  # this instance's own, for one call
     try:
-        detect(det, rgb, [prompt], 0.0, 0, depth)
+        detect(det, rgb, [prompt], threshold, 0, depth)
     finally:
         rec.probabilities = ask
     types = rec.reads(without_colours(prompt))
-    return float(seen[0][:, types].sum(1).max()) if seen and types else None
+    return (seen[0], types) if seen and types else None
+
+
+def recognised_probability(det, rgb: np.ndarray, depth: np.ndarray | None, prompt: str) -> float | None:
+    """What a lite detector's recogniser (``recognizer=on``) says of a prompt on a frame: the probability of the
+    types the prompt may name on the best detection the dense network and the colour check passed; None where
+    no detection reached it or it does not read the prompt."""
+    got = recognised_probabilities(det, rgb, depth, prompt)
+    return None if got is None else float(got[0][:, got[1]].sum(1).max())
 
 
 def calibrate_views(directory: str, data: list[str] | None = None, n_single: int = 90, n_multi: int = 15,
