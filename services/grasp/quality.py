@@ -58,11 +58,6 @@ class GripModel:
     # still weighs what no view shows, so decisions on it keep a margin (anypart.robot.executor.MAX_TORQUE_RATIO)
     mass_1l_kg: float = 0.527
     mass_exponent: float = 0.538
-    # the gravity-wrench term of the ranking (``hold``) judges the torque at this multiple of the estimated mass: the
-    # mass law's p90 of true over estimated mass on development (2.0, docs/results/hand/mass_law_seed0_trained.json),
-    # so that a grasp near the mass wins over a fuller one far from it when the object may be steel; the torque ratio
-    # on the wire (and the robot's decline above MAX_TORQUE_RATIO) stays the estimate's
-    hold_mass_margin: float = 2.0
     column_cell_m: float = 0.006  # the support-plane raster of that solid, m
     full_contact_points: int = 25  # part points between the pads that count as full pad contact
     object_radius_m: float = 0.006  # neighbour distance that joins observed points into one object, m
@@ -152,10 +147,10 @@ def torque_ratio(obj: ObjectEstimate, R: np.ndarray, centers: np.ndarray, up: np
 
 def gravity_hold(obj: ObjectEstimate, R: np.ndarray, centers: np.ndarray, up: np.ndarray,
                  model: GripModel = GripModel(), with_lever: bool = False):
-    """The gravity-wrench term (A,) of grasps: 1 / (1 + (hold_mass_margin x torque_ratio)^2); with ``with_lever`` also the lever arms
+    """The gravity-wrench term (A,) of grasps: 1 / (1 + torque_ratio^2); with ``with_lever`` also the lever arms
     (A,), m."""
     ratio, d_axis = torque_ratio(obj, R, centers, up, model)
-    hold = 1.0 / (1.0 + (model.hold_mass_margin * ratio) ** 2)
+    hold = 1.0 / (1.0 + ratio ** 2)
     return (hold, d_axis) if with_lever else hold
 
 
