@@ -28,7 +28,7 @@ import numpy as np
 
 from anypart import gripper
 from anypart.grasp.base import GraspBackend
-from anypart.grasp.quality import GripModel, ObjectEstimate, estimate_object, gravity_hold, torque_ratio
+from anypart.grasp.quality import GripModel, ObjectEstimate, estimate_object, gravity_hold
 from anypart.geometry import perpendicular
 from anypart.grasp.scene import Scene, estimate_normals, voxel_downsample
 from anypart.grasp.collision import in_free_space
@@ -63,13 +63,6 @@ FINGERTIP_DEPTHS_M = np.array([-0.004])
 # the same contacts, the palm swung off a body beside or above the part), all depths, the best of all tilts kept
 TILTS_RAD = np.deg2rad([30.0, -30.0, 60.0, -60.0])
 MAX_TILTED_RISE = 0.26  # a tilted approach rises at most this much against gravity (15 degrees above level)
-# where the best grasp found would carry the object's weight mostly on the pads' torsional friction (its estimated torque
-# ratio, ``anypart.grasp.quality.torque_ratio``, above ROLL_TRIGGER): every candidate also rolled about its own x axis
-# (the axis across the fingers) by these angles, so the closing axis climbs out of the level plane and the weight's
-# torque (about a level axis) falls on it by cos(roll); the pads stay on the part, the palm swings to a side. Added to
-# the candidates found, the one score choosing among all
-ROLLS_RAD = np.deg2rad([35.0, -35.0, 65.0, -65.0])
-ROLL_TRIGGER = 0.3
 
 
 def _unit(v: np.ndarray) -> np.ndarray:
@@ -156,7 +149,7 @@ class AntipodalBackend(GraspBackend):
         for depths in (self.depths, FINGERTIP_DEPTHS_M):  # the fingertip pinch only where nothing else is found
             found = run(R0, owner0, depths)
             if len(found):
-                return self._with_rolls(found, run, R0, owner0, depths, pts[seeds], scene.up, obj, max_grasps)
+                return found
         # nothing survived: every candidate's palm or fingers met the scene (a body beside or above the part);
         # swing each hand about its own closing axis, so the pads meet the same contacts from a side
         tilted = []
@@ -166,34 +159,6 @@ class AntipodalBackend(GraspBackend):
                 tilted.append(run(Rt, owner_t, self.depths))
         found = GraspSet.concat(tilted)
         return found.sorted().take(np.arange(min(len(found), max_grasps))) if len(found) else found
-
-    def _with_rolls(self, found: GraspSet, run, R0: np.ndarray, owner0: np.ndarray, depths: np.ndarray,
-                    seed_pts: np.ndarray, up: np.ndarray, obj: ObjectEstimate, max_grasps: int) -> GraspSet:
-        """``found`` (best first), joined by the rolled candidates (``ROLLS_RAD``) where its best grasp's estimated
-        torque ratio is above ROLL_TRIGGER; the best ``max_grasps`` of both by the one score."""
-        ratio = torque_ratio(obj, found.poses[:1, :3, :3], found.poses[:1, :3, 3], up, self.grip)[0][0]
-        if not ratio > ROLL_TRIGGER:
-            return found
-        rolled = [found]
-        for roll in ROLLS_RAD:
-            Rr, owner_r = self.rolled(R0, owner0, roll, seed_pts, up)
-            if len(Rr):
-                rolled.append(run(Rr, owner_r, depths))
-        out = GraspSet.concat(rolled).sorted()
-        return out.take(np.arange(min(len(out), max_grasps)))
-
-    @staticmethod
-    def rolled(R0: np.ndarray, owner0: np.ndarray, roll_rad: float, seed_pts: np.ndarray,
-               up: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        """The candidates ``R0`` (columns x, y, z) turned by ``roll_rad`` about their own x axis (the closing axis
-        tips toward the approach), kept where the approach still looks away from the camera and does not come up from
-        under the support plane (as :meth:`tilted`)."""
-        c, s = np.cos(roll_rad), np.sin(roll_rad)
-        Rx = np.array([[1.0, 0.0, 0.0], [0.0, c, -s], [0.0, s, c]])
-        R = R0 @ Rx
-        z = R[:, :, 2]
-        ok = (np.einsum("ij,ij->i", z, _unit(seed_pts[owner0])) >= 0.0) & (z @ up <= MAX_TILTED_RISE)
-        return R[ok], owner0[ok]
 
     @staticmethod
     def tilted(R0: np.ndarray, owner0: np.ndarray, tilt_rad: float, seed_pts: np.ndarray,
