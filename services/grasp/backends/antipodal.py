@@ -50,6 +50,11 @@ FOREIGN_GAP_M = 0.005  # a scene point this far from every part point is not the
 CONTACT_BAND_M = 0.004  # the pads touch the closing region's points this far inward of the part's extremes, m
 WEDGE_LOOK_M = 0.012  # how far past the fingertips to look for the part widening, metres
 WEDGE_MARGIN_M = 0.003  # ... by more than this beyond the contacts, metres
+# a pad meets what lies nearest it in its footprint first: observed points that are not the part and stand more than
+# this beyond the part's extreme toward a pad (a cap above a bottle's neck, a brush's head beside its bristles) are
+# touched before the part, which the pads then never reach; such candidates are dropped, metres
+FIRST_TOUCH_M = 0.002
+FIRST_GAP_M = 0.003  # ... where "not the part" is an observed point this far from every voxel of the part, metres
 COM_SEEDS = 8  # seeds on the part points nearest the object's estimated centre of mass
 HOLD_WEIGHT = 0.6  # share of the score scaled by the gravity-wrench term (a heavy part is held near the mass)
 EDGE_BAND_M = 0.004  # the outline's two sample bands lie beyond +-this across the finger width, metres
@@ -121,6 +126,7 @@ class AntipodalBackend(GraspBackend):
             pts = pts[off_plane]
         if len(pts) < 5:
             return GraspSet()
+        full = pts  # every voxel of the part: what is not near one of them is not the part (the first-touch check)
         if len(pts) > MAX_PART_POINTS:
             pts = pts[rng.choice(len(pts), MAX_PART_POINTS, replace=False)]
         normals = estimate_normals(scene.points, scene.tree, query=pts)
@@ -144,7 +150,7 @@ class AntipodalBackend(GraspBackend):
             depth = np.tile(depths, len(R0))
             centers = pts[seeds][owner] + R[:, :, 2] * depth[:, None]  # the TCP lies `depth` beyond the surface point
             centers = self._above_table(scene, R, centers)
-            return self._evaluate(scene, pts, normals, R, centers, max_grasps, obj)
+            return self._evaluate(scene, pts, normals, R, centers, max_grasps, obj, full)
 
         for depths in (self.depths, FINGERTIP_DEPTHS_M):  # the fingertip pinch only where nothing else is found
             found = run(R0, owner0, depths)
@@ -186,7 +192,8 @@ class AntipodalBackend(GraspBackend):
         return centers - R[:, :, 2] * lift[:, None]
 
     def _evaluate(self, scene: Scene, P: np.ndarray, Np: np.ndarray, R: np.ndarray, centers: np.ndarray,
-                  max_grasps: int = 200, obj: ObjectEstimate | None = None) -> GraspSet:
+                  max_grasps: int = 200, obj: ObjectEstimate | None = None,
+                  part_full: np.ndarray | None = None) -> GraspSet:
         """Geometry of every candidate, then the friction cone on the survivors, then the collision check
         on the best-scored first until ``max_grasps`` are collision-free.
 
@@ -298,7 +305,7 @@ class AntipodalBackend(GraspBackend):
         support = np.minimum(count / 30.0, 1.0)
         pads = np.clip(overlap / PAD_FULL_OVERLAP_M, 0.0, 1.0)
         with ieee_denormals():  # scipy KD-trees (see ieee_denormals)
-            foreign = self._foreign_share(scene, P, R, centers, width)
+            foreign, first = self._foreign_share(scene, P, R, centers, width, part_full)
             obj = obj if obj is not None else estimate_object(scene, P, self.grip)
         hold = gravity_hold(obj, R, centers, scene.up, self.grip)
         score = (0.35 * quality + 0.25 * support + 0.2 * view + 0.2 * pads) * (1.0 - foreign) * \
@@ -306,6 +313,7 @@ class AntipodalBackend(GraspBackend):
         # the support plane analytically first (exact for the box model, and right where the table is
         # occluded), then the point check on the best-scored first (stable: ties keep candidate order)
         above = gripper.lowest_above_plane(R, centers, width, scene.up, scene.plane_d) > 0.001
+        above &= ~first  # the pads would meet something else before the part
         order = np.argsort(-np.where(above, score, -np.inf), kind="stable")[:int(above.sum())]
         free_idx: list[np.ndarray] = []
         n_free = 0
@@ -325,8 +333,12 @@ class AntipodalBackend(GraspBackend):
         return GraspSet(poses, width, score, contacts[g])
 
     @staticmethod
-    def _foreign_share(scene: Scene, P: np.ndarray, R: np.ndarray, centers: np.ndarray, width: np.ndarray) -> np.ndarray:
-        """The share of what each candidate's pads would touch that is not the part, (A,) in [0, 1].
+    def _foreign_share(scene: Scene, P: np.ndarray, R: np.ndarray, centers: np.ndarray, width: np.ndarray,
+                       part_full: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:
+        """The share of what each candidate's pads would touch that is not the part, (A,) in [0, 1]; and whether a
+        pad would touch something else first (A,) bool: a foreign point in its footprint more than FIRST_TOUCH_M
+        beyond the part's extreme toward it, where not the part is farther than FIRST_GAP_M from every voxel of the
+        part (``part_full``; default ``P``).
 
         The pads touch what lies in the closing region next to them: from each pad inward to CONTACT_BAND_M
         past the part's extreme there. Observed scene points (4 mm cloud) farther than FOREIGN_GAP_M from
@@ -340,9 +352,13 @@ class AntipodalBackend(GraspBackend):
         S = S[(S @ scene.up + scene.plane_d) > FOREIGN_GAP_M]
         if len(S):
             d, _ = cKDTree(P).query(S, k=1, distance_upper_bound=FOREIGN_GAP_M)
-            S = S[~np.isfinite(d)]
+            full = P if part_full is None else part_full
+            d_full, _ = cKDTree(full).query(S, k=1, distance_upper_bound=FIRST_GAP_M)
+            other = ~np.isfinite(d_full)  # not the part, for the first-touch check
+            keep = ~np.isfinite(d) | other
+            S, is_foreign, other = S[keep], ~np.isfinite(d[keep]), other[keep]
         if len(S) == 0:
-            return np.zeros(len(R))
+            return np.zeros(len(R)), np.zeros(len(R), dtype=bool)
         R32, half = R.astype(np.float32), (width / 2)[:, None]
         off = np.einsum("ai,aij->aj", centers.astype(np.float32), R32)
 
@@ -361,8 +377,11 @@ class AntipodalBackend(GraspBackend):
 
         n_part = touched(yp, inp)
         ys, ins = local(S)
-        n_foreign = touched(ys, ins)
-        return n_foreign / np.maximum(n_foreign + n_part, 1)
+        n_foreign = touched(ys, ins & is_foreign[None])
+        ins &= other[None]
+        first = (np.where(ins, ys, np.inf).min(1) < y_lo[:, 0] - FIRST_TOUCH_M) | \
+            (np.where(ins, ys, -np.inf).max(1) > y_hi[:, 0] + FIRST_TOUCH_M)
+        return n_foreign / np.maximum(n_foreign + n_part, 1), first
 
     @staticmethod
     def _edge_alignment(x: np.ndarray, y: np.ndarray, inrun: np.ndarray) -> np.ndarray:
