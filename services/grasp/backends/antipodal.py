@@ -14,6 +14,8 @@ the part points between the fingers give the contact pair and the width (<= 0.08
   wall and the top are not it) lies within the friction cone, and, where the face is unseen (a flat part
   seen from above), the part's outline across the pad is square to the closing axis within 37 degrees (a
   bar is not closed on along its diagonal); the fingers open by the outline's lean so no corner cuts in;
+- no observed point that is not the part lies in a pad's footprint beyond the part's extreme toward that pad
+  (``FIRST_TOUCH_M``: closing would meet it first, a cap above a neck, and never touch the part);
 - neither finger nor the palm contains a point of the whole scene cloud (the support plane analytically,
   then point by point, best-scored first).
 
