@@ -175,6 +175,12 @@ def test_trial_backend_options_are_refused_with_a_server_and_malformed_ones_name
     r = CliRunner().invoke(app, ["sim", "trials", "--limit", "1", "--segmenter-option", "grouping", "--out-dir",
                                  str(tmp_path), "--json"])
     assert r.exit_code == 2 and "--segmenter-option" in r.output and "'grouping' is not KEY=VALUE" in r.output
+    r = CliRunner().invoke(app, ["sim", "trials", "--limit", "1", "--grasp-option", "first_touch_m", "--out-dir",
+                                 str(tmp_path), "--json"])
+    assert r.exit_code == 2 and "--grasp-option" in r.output and "'first_touch_m' is not KEY=VALUE" in r.output
+    r = CliRunner().invoke(app, ["sim", "trials", "--server", "127.0.0.1:1", "--limit", "1", "--grasp-option",
+                                 "first_touch_m=inf", "--out-dir", str(tmp_path), "--json"])
+    assert r.exit_code == 2 and "--grasp-option" in r.output and "runs its own" in r.output
 
 
 @pytest.mark.slow

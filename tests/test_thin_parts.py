@@ -43,14 +43,14 @@ def _fingertip_height(T_world_tcp, width):
     return float((pts @ T_world_tcp[:3, :3].T + T_world_tcp[:3, 3])[:, 2].min())
 
 
-def _grasps(prims, label, noise: bool, seed=0, top_k=5):
+def _grasps(prims, label, noise: bool, seed=0, top_k=5, **backend_options):
     s = render(prims, look_at(EYE, (0.0, 0.0, 0.02)))
     depth = s.depth
     if noise:
         depth = DepthNoise.named("d435").apply(depth, s.K.fx, s.K.fy, np.random.default_rng(seed))
     scene = prepare_scene(depth, s.K)
     mask = s.mask(label) & (depth > 0)
-    g = predict_grasps(AntipodalBackend(), scene, mask, top_k=top_k, seed=seed, ranking="backend")
+    g = predict_grasps(AntipodalBackend(**backend_options), scene, mask, top_k=top_k, seed=seed, ranking="backend")
     return s, g
 
 
@@ -257,20 +257,17 @@ def _bottle(cap_m):
             Box((0.0, 0.0, 0.1175), (cap_m, cap_m, 0.015), 0.3, "cap")]
 
 
-def test_the_pads_meet_the_part_first_not_a_wider_neighbour_within_the_opening(monkeypatch):
+def test_the_pads_meet_the_part_first_not_a_wider_neighbour_within_the_opening():
     """A neck 20 mm wide under a cap 25 mm wide: a cap 2.5 mm proud of the neck on each side lies inside the open
     fingers (they open 4 mm beyond the part), so nothing collides, yet closing meets the cap first and the neck is
     never touched. With the first-touch check (``FIRST_TOUCH_M``) every grasp's pads meet the neck first (judged on the
-    true boxes); without it some meet the cap."""
-    from anypart.grasp.backends import antipodal
-
+    true boxes); without it (the backend option ``first_touch_m=inf``) some meet the cap."""
     prims = _bottle(0.025)
     s, g = _grasps(prims, "neck", noise=False, top_k=10)
     assert len(g) >= 1
     for T_cam, w in zip(g.poses, g.widths):
         first = _first_surface_labels(s.T_world_cam @ T_cam, w, prims)
         assert first == ("neck", "neck"), f"the pads meet {first} first"
-    monkeypatch.setattr(antipodal, "FIRST_TOUCH_M", np.inf)
-    s, g = _grasps(prims, "neck", noise=False, top_k=10)
+    s, g = _grasps(prims, "neck", noise=False, top_k=10, first_touch_m="inf")
     firsts = [_first_surface_labels(s.T_world_cam @ T, w, prims) for T, w in zip(g.poses, g.widths)]
     assert any(f != ("neck", "neck") for f in firsts), "without the check no grasp met the cap first: the case tests nothing"

@@ -81,8 +81,12 @@ class AntipodalBackend(GraspBackend):
 
     def __init__(self, name: str = "antipodal", model_id: str | None = None, device: str | None = None,
                  num_seeds: int = 32, num_angles: int = 8, depths: tuple[float, ...] = (0.002, 0.012, 0.022, 0.032),
-                 **options):
+                 first_touch_m: float = FIRST_TOUCH_M, **options):
         super().__init__(name, model_id, device or "cpu", **options)
+        # the first-touch check's margin, m (FIRST_TOUCH_M; option first_touch_m, inf turns the check off)
+        self.first_touch_m = float(first_touch_m)
+        if not self.first_touch_m >= 0:
+            raise ValueError(f"first_touch_m must be >= 0 metres (inf: off), got {first_touch_m!r}")
         self.num_seeds = int(num_seeds)
         self.num_angles = int(num_angles)
         self.depths = np.array(depths, dtype=np.float64)
@@ -307,7 +311,7 @@ class AntipodalBackend(GraspBackend):
         support = np.minimum(count / 30.0, 1.0)
         pads = np.clip(overlap / PAD_FULL_OVERLAP_M, 0.0, 1.0)
         with ieee_denormals():  # scipy KD-trees (see ieee_denormals)
-            foreign, first = self._foreign_share(scene, P, R, centers, width, part_full)
+            foreign, first = self._foreign_share(scene, P, R, centers, width, part_full, self.first_touch_m)
             obj = obj if obj is not None else estimate_object(scene, P, self.grip)
         hold = gravity_hold(obj, R, centers, scene.up, self.grip)
         score = (0.35 * quality + 0.25 * support + 0.2 * view + 0.2 * pads) * (1.0 - foreign) * \
@@ -336,9 +340,10 @@ class AntipodalBackend(GraspBackend):
 
     @staticmethod
     def _foreign_share(scene: Scene, P: np.ndarray, R: np.ndarray, centers: np.ndarray, width: np.ndarray,
-                       part_full: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:
+                       part_full: np.ndarray | None = None,
+                       first_touch_m: float = FIRST_TOUCH_M) -> tuple[np.ndarray, np.ndarray]:
         """The share of what each candidate's pads would touch that is not the part, (A,) in [0, 1]; and whether a
-        pad would touch something else first (A,) bool: a foreign point in its footprint more than FIRST_TOUCH_M
+        pad would touch something else first (A,) bool: a foreign point in its footprint more than ``first_touch_m``
         beyond the part's extreme toward it, where not the part is farther than FIRST_GAP_M from every voxel of the
         part (``part_full``; default ``P``).
 
@@ -381,8 +386,8 @@ class AntipodalBackend(GraspBackend):
         ys, ins = local(S)
         n_foreign = touched(ys, ins & is_foreign[None])
         ins &= other[None]
-        first = (np.where(ins, ys, np.inf).min(1) < y_lo[:, 0] - FIRST_TOUCH_M) | \
-            (np.where(ins, ys, -np.inf).max(1) > y_hi[:, 0] + FIRST_TOUCH_M)
+        first = (np.where(ins, ys, np.inf).min(1) < y_lo[:, 0] - first_touch_m) | \
+            (np.where(ins, ys, -np.inf).max(1) > y_hi[:, 0] + first_touch_m)
         return n_foreign / np.maximum(n_foreign + n_part, 1), first
 
     @staticmethod
