@@ -54,10 +54,8 @@ WEDGE_LOOK_M = 0.012  # how far past the fingertips to look for the part widenin
 WEDGE_MARGIN_M = 0.003  # ... by more than this beyond the contacts, metres
 # a pad meets what lies nearest it in its footprint first: observed points that are not the part and stand more than
 # this beyond the part's extreme toward a pad (a cap above a bottle's neck, a brush's head beside its bristles) are
-# touched before the part, which the pads then never reach; such candidates keep FIRST_TOUCH_SCORE of their score (not
-# dropped: a mask that stops short of its part's edge makes the part's own rim look like something else), metres
+# touched before the part, which the pads then never reach; such candidates are dropped, metres
 FIRST_TOUCH_M = 0.002
-FIRST_TOUCH_SCORE = 0.3
 FIRST_GAP_M = 0.003  # ... where "not the part" is an observed point this far from every voxel of the part, metres
 COM_SEEDS = 8  # seeds on the part points nearest the object's estimated centre of mass
 HOLD_WEIGHT = 0.6  # share of the score scaled by the gravity-wrench term (a heavy part is held near the mass)
@@ -321,7 +319,7 @@ class AntipodalBackend(GraspBackend):
         # the support plane analytically first (exact for the box model, and right where the table is
         # occluded), then the point check on the best-scored first (stable: ties keep candidate order)
         above = gripper.lowest_above_plane(R, centers, width, scene.up, scene.plane_d) > 0.001
-        score = np.where(first, score * FIRST_TOUCH_SCORE, score)  # the pads may meet something else before the part
+        above &= ~first  # the pads would meet something else before the part
         order = np.argsort(-np.where(above, score, -np.inf), kind="stable")[:int(above.sum())]
         free_idx: list[np.ndarray] = []
         n_free = 0
