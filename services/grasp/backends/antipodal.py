@@ -56,7 +56,10 @@ WEDGE_MARGIN_M = 0.003  # ... by more than this beyond the contacts, metres
 # this beyond the part's extreme toward a pad (a cap above a bottle's neck, a brush's head beside its bristles) are
 # touched before the part, which the pads then never reach; such candidates are dropped, metres
 FIRST_TOUCH_M = 0.002
-FIRST_GAP_M = 0.003  # ... where "not the part" is an observed point this far from every voxel of the part, metres
+# ... where "not the part" is an observed point this far from every voxel of the part's mask: farther than the open
+# fingers' 4 mm beyond the part, so that a mask stopping short of its part's edge (a rim the segmenter missed, within
+# the clearance the fingers open by) is not taken for something else, metres
+FIRST_GAP_M = 0.006
 COM_SEEDS = 8  # seeds on the part points nearest the object's estimated centre of mass
 HOLD_WEIGHT = 0.6  # share of the score scaled by the gravity-wrench term (a heavy part is held near the mass)
 EDGE_BAND_M = 0.004  # the outline's two sample bands lie beyond +-this across the finger width, metres
