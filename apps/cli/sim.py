@@ -138,11 +138,13 @@ def sim_trials(
     from anypart.cli.cluster import parse_options
 
     # before anything costs: a malformed pair fails here, naming its flag (the world's objects rest only after)
-    parse_options(detector_option, "--detector-option")
-    parse_options(segmenter_option, "--segmenter-option")
-    parse_options(grasp_option, "--grasp-option")
-    given = [flag for flag, opts in (("--detector-option", detector_option), ("--segmenter-option", segmenter_option),
-                                     ("--grasp-option", grasp_option)) if opts]
+    # each service's backend options: (service, its short name in file names, the flag, the KEY=VALUE pairs)
+    stage_options = (("detector", "det", "--detector-option", detector_option),
+                     ("segmenter", "seg", "--segmenter-option", segmenter_option),
+                     ("grasp", "grasp", "--grasp-option", grasp_option))
+    for _, _, flag, opts in stage_options:
+        parse_options(opts, flag)
+    given = [flag for _, _, flag, opts in stage_options if opts]
     if server is not None and given:
         raise typer.BadParameter("a --server cluster runs its own backends' options", param_hint=given[0])
     try:
@@ -218,16 +220,14 @@ def sim_trials(
                    "max_torque_ratio": None if cfg.max_torque_ratio == float("inf") else cfg.max_torque_ratio,
                    "T_hand_cam": None if T_hand_cam is None else [[round(float(v), 8) for v in row] for row in T_hand_cam],
                    "detector": detector, "segmenter": segmenter, "code": _code_version(),
-                   **({"backend_options": {"detector": sorted(detector_option), "segmenter": sorted(segmenter_option),
-                                           **({"grasp": sorted(grasp_option)} if grasp_option else {})}}
-                      if detector_option or segmenter_option or grasp_option else {})}
+                   # (the grasp's key only where given: runs recorded before it resume unchanged)
+                   **({"backend_options": {stage: sorted(opts) for stage, _, _, opts in stage_options
+                                           if opts or stage != "grasp"}} if given else {})}
     os.makedirs(out_dir, exist_ok=True)
     cluster = None
     if server is None:
         console.print("starting the local cluster ...")
-        extra = {stage: [a for kv in opts for a in ("--option", kv)]
-                 for stage, opts in (("detector", detector_option), ("segmenter", segmenter_option),
-                                     ("grasp", grasp_option)) if opts}
+        extra = {stage: [a for kv in opts for a in ("--option", kv)] for stage, _, _, opts in stage_options if opts}
         cluster = LocalCluster(grasp=grasp, detector=detector, segmenter=segmenter, port=0, ephemeral=True,
                                env={"HF_HUB_OFFLINE": "1", "ANYPART_GRASP_RANKING": grasp_ranking},
                                extra_args=extra).start()
@@ -247,8 +247,7 @@ def sim_trials(
             tag += "_probe" if probe else ""
             tag += "".join(f"_{k}-{v}" for k, v in (("det", detector), ("seg", segmenter)) if v)
             tag += "".join(f"_{stage}-{re.sub(r'[^A-Za-z0-9.]+', '-', kv)}"  # a file name, whatever the value
-                           for stage, opts in (("det", detector_option), ("seg", segmenter_option), ("grasp", grasp_option))
-                           for kv in sorted(opts))
+                           for _, stage, _, opts in stage_options for kv in sorted(opts))
             path = os.path.join(out_dir, f"trials_{backend}{tag}_{perception}_{protocol}_{noise.name}_{objects_tag}"
                                          f"_seed{seed}.jsonl")
             done = load_done(path, {**run_options, "grasp_backend": backend})
