@@ -362,9 +362,10 @@ class AntipodalBackend(GraspBackend):
         S = S[(S @ scene.up + scene.plane_d) > FOREIGN_GAP_M]
         if len(S):
             d, _ = cKDTree(P).query(S, k=1, distance_upper_bound=FOREIGN_GAP_M)
-            full = P if part_full is None else part_full
-            d_full, _ = cKDTree(full).query(S, k=1, distance_upper_bound=FIRST_GAP_M)
-            other = ~np.isfinite(d_full)  # not the part, for the first-touch check
+            other = np.zeros(len(S), dtype=bool)  # not the part, for the first-touch check (none where it is off)
+            if np.isfinite(first_touch_m):
+                full = P if part_full is None else part_full
+                other = ~np.isfinite(cKDTree(full).query(S, k=1, distance_upper_bound=FIRST_GAP_M)[0])
             keep = ~np.isfinite(d) | other
             S, is_foreign, other = S[keep], ~np.isfinite(d[keep]), other[keep]
         if len(S) == 0:
