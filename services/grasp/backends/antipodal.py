@@ -84,12 +84,16 @@ class AntipodalBackend(GraspBackend):
 
     def __init__(self, name: str = "antipodal", model_id: str | None = None, device: str | None = None,
                  num_seeds: int = 32, num_angles: int = 8, depths: tuple[float, ...] = (0.002, 0.012, 0.022, 0.032),
-                 first_touch_m: float = FIRST_TOUCH_M, **options):
+                 first_touch_m: float = FIRST_TOUCH_M, table_clearance_m: float = TABLE_CLEARANCE_M, **options):
         super().__init__(name, model_id, device or "cpu", **options)
         # the first-touch check's margin, m (FIRST_TOUCH_M; option first_touch_m, inf turns the check off)
         self.first_touch_m = float(first_touch_m)
         if not self.first_touch_m >= 0:
             raise ValueError(f"first_touch_m must be >= 0 metres (inf: off), got {first_touch_m!r}")
+        # how far above the support plane downward approaches keep the open hand, m (TABLE_CLEARANCE_M; option)
+        self.table_clearance_m = float(table_clearance_m)
+        if not 0.0 <= self.table_clearance_m <= 0.02:
+            raise ValueError(f"table_clearance_m must be in [0, 0.02] metres, got {table_clearance_m!r}")
         self.num_seeds = int(num_seeds)
         self.num_angles = int(num_angles)
         self.depths = np.array(depths, dtype=np.float64)
@@ -158,7 +162,7 @@ class AntipodalBackend(GraspBackend):
             owner = np.repeat(owner0, nd)
             depth = np.tile(depths, len(R0))
             centers = pts[seeds][owner] + R[:, :, 2] * depth[:, None]  # the TCP lies `depth` beyond the surface point
-            centers = self._above_table(scene, R, centers)
+            centers = self._above_table(scene, R, centers, self.table_clearance_m)
             return self._evaluate(scene, pts, normals, R, centers, max_grasps, obj, full)
 
         for depths in (self.depths, FINGERTIP_DEPTHS_M):  # the fingertip pinch only where nothing else is found
@@ -188,7 +192,8 @@ class AntipodalBackend(GraspBackend):
         return R[ok], owner0[ok]
 
     @staticmethod
-    def _above_table(scene: Scene, R: np.ndarray, centers: np.ndarray) -> np.ndarray:
+    def _above_table(scene: Scene, R: np.ndarray, centers: np.ndarray,
+                     clearance_m: float = TABLE_CLEARANCE_M) -> np.ndarray:
         """Retreat downward approaches along their axis until the open hand clears the support plane.
 
         Thin parts lying on the table (a knife blade, a brush, pliers) are only graspable from above
@@ -197,7 +202,7 @@ class AntipodalBackend(GraspBackend):
         """
         h = gripper.lowest_above_plane(R, centers, np.full(len(R), gripper.MAX_WIDTH_M), scene.up, scene.plane_d)
         down = -(R[:, :, 2] @ scene.up)  # how much of the approach points into the table
-        lift = np.where((h < TABLE_CLEARANCE_M) & (down > 0.2), (TABLE_CLEARANCE_M - h) / np.maximum(down, 0.2), 0.0)
+        lift = np.where((h < clearance_m) & (down > 0.2), (clearance_m - h) / np.maximum(down, 0.2), 0.0)
         return centers - R[:, :, 2] * lift[:, None]
 
     def _evaluate(self, scene: Scene, P: np.ndarray, Np: np.ndarray, R: np.ndarray, centers: np.ndarray,
