@@ -271,3 +271,18 @@ def test_the_pads_meet_the_part_first_not_a_wider_neighbour_within_the_opening()
     s, g = _grasps(prims, "neck", noise=False, top_k=10, first_touch_m="inf")
     firsts = [_first_surface_labels(s.T_world_cam @ T, w, prims) for T, w in zip(g.poses, g.widths)]
     assert any(f != ("neck", "neck") for f in firsts), "without the check no grasp met the cap first: the case tests nothing"
+
+
+@pytest.mark.parametrize("clearance_m", [0.004, 0.002])
+def test_the_open_hand_keeps_the_table_clearance_it_is_given(clearance_m):
+    """A blade 5 mm thick lying flat: downward approaches retreat until the open hand's lowest point is the backend's
+    ``table_clearance_m`` above the refit support plane (within the plane's 1 mm refit), never lower, and the fingertips
+    come down to it; an out-of-range clearance is refused before anything runs."""
+    blade = Box((0.0, 0.0, 0.0025), (0.10, 0.024, 0.005), 0.4, "blade")
+    s, g = _grasps([blade], "blade", noise=False, table_clearance_m=clearance_m)
+    assert len(g) >= 1
+    tips = [_fingertip_height(s.T_world_cam @ T, w) for T, w in zip(g.poses, g.widths)]
+    assert min(tips) >= clearance_m - 0.001, f"fingertips {min(tips) * 1000:.1f} mm above the table"
+    assert min(tips) <= clearance_m + 0.001, f"the lowest fingertips {min(tips) * 1000:.1f} mm: not down to the clearance"
+    with pytest.raises(ValueError, match="table_clearance_m"):
+        AntipodalBackend(table_clearance_m=0.5)
