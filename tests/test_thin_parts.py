@@ -226,31 +226,6 @@ def test_a_palm_behind_an_observed_surface_lies_in_unseen_space_and_one_in_front
     assert (v >= 120).all(), "a finger reaches the surface: the scene no longer tests the palm"
 
 
-def _first_surface_labels(T_world_tcp, width, prims, step=0.001):
-    """The label of the first true surface each pad meets as it closes from ``width`` / 2 inward, (-y pad, +y pad):
-    the primitives' points in the pad's footprint (the finger's width and length, less 1 mm at its edges) sampled every
-    ``step``, the one nearest the pad (None where the pad meets nothing)."""
-    pts, labels = [], []
-    for b in prims:
-        c, s_ = math.cos(b.yaw), math.sin(b.yaw)
-        R = np.array([[c, -s_, 0], [s_, c, 0], [0, 0, 1]])
-        axes = [np.arange(-h / 2, h / 2 + 1e-9, step) for h in b.size]
-        g = np.array(np.meshgrid(*axes, indexing="ij")).reshape(3, -1).T
-        pts.append(g @ R.T + np.asarray(b.center))
-        labels += [b.label] * len(g)
-    P, L = np.concatenate(pts), np.array(labels)
-    local = (P - T_world_tcp[:3, 3]) @ T_world_tcp[:3, :3]
-    m = 0.001  # a surface grazing the pad's edge within this is not met by it
-    foot = (np.abs(local[:, 0]) <= gripper.FINGER_HALF_X - m) & (local[:, 2] >= gripper.FINGER_Z[0] + m) & \
-        (local[:, 2] <= gripper.FINGER_Z[1] - m) & (np.abs(local[:, 1]) <= width / 2)
-    out = []
-    for sign in (-1.0, 1.0):
-        y = sign * local[:, 1]
-        idx = np.flatnonzero(foot)
-        out.append(None if len(idx) == 0 else L[idx[np.argmax(y[idx])]])
-    return tuple(out)
-
-
 def _bottle(cap_m):
     return [Box((0.0, 0.0, 0.04), (0.05, 0.05, 0.08), 0.3, "body"),
             Box((0.0, 0.0, 0.095), (0.02, 0.02, 0.03), 0.3, "neck"),
@@ -262,14 +237,16 @@ def test_the_pads_meet_the_part_first_not_a_wider_neighbour_within_the_opening()
     fingers (they open 4 mm beyond the part), so nothing collides, yet closing meets the cap first and the neck is
     never touched. With the first-touch check (``FIRST_TOUCH_M``) every grasp's pads meet the neck first (judged on the
     true boxes); without it (the backend option ``first_touch_m=inf``) some meet the cap."""
+    from tests.true_geometry import first_surfaces
+
     prims = _bottle(0.025)
     s, g = _grasps(prims, "neck", noise=False, top_k=10)
     assert len(g) >= 1
     for T_cam, w in zip(g.poses, g.widths):
-        first = _first_surface_labels(s.T_world_cam @ T_cam, w, prims)
+        first = first_surfaces(s, T_cam, w)
         assert first == ("neck", "neck"), f"the pads meet {first} first"
     s, g = _grasps(prims, "neck", noise=False, top_k=10, first_touch_m="inf")
-    firsts = [_first_surface_labels(s.T_world_cam @ T, w, prims) for T, w in zip(g.poses, g.widths)]
+    firsts = [first_surfaces(s, T, w) for T, w in zip(g.poses, g.widths)]
     assert any(f != ("neck", "neck") for f in firsts), "without the check no grasp met the cap first: the case tests nothing"
 
 

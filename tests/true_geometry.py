@@ -43,3 +43,24 @@ def check_grasps(scene, grasps, part: str, part_prims=None) -> None:
         closing = _grid(*boxes["closing"]) @ T[:3, :3].T + T[:3, 3]
         assert any(inside(closing, p, tol=0.0).any() for p in parts), \
             f"no part of the {part} between the fingers (grasp at {np.round(T[:3, 3], 3)})"
+
+
+def first_surfaces(scene, T_cam, width_m: float, edge_m: float = 0.001, step_m: float = 0.001) -> tuple:
+    """The label of the first true primitive each pad meets as it closes from ``width_m`` / 2 inward, (-y pad, +y pad)
+    (None where it meets nothing): samples of the closing region (the pads' footprint, less ``edge_m`` at the pads'
+    edges: a surface grazing an edge is not met by it) ``step_m`` apart, the one nearest each pad inside a primitive."""
+    T = scene.T_world_cam @ T_cam
+    lo, hi = gripper.boxes(width_m)["closing"]
+    shrink = np.array([edge_m, 0.0, edge_m])
+    local = _grid(lo + shrink, hi - shrink, step_m)
+    world = local @ T[:3, :3].T + T[:3, 3]
+    label, hit = np.empty(len(local), dtype=object), np.zeros(len(local), dtype=bool)
+    for prim in scene.primitives:
+        new = inside(world, prim, tol=0.0) & ~hit
+        label[new], hit = prim.label, hit | new
+    met = np.flatnonzero(hit)
+    if len(met) == 0:
+        return None, None
+    y = local[met, 1]
+    return label[met[np.argmin(y)]], label[met[np.argmax(y)]]
+
