@@ -65,7 +65,14 @@ NOT_PART_WORDS = ("banana", "window", "cloud", "music", "purple", "sky", "keyboa
                   "shadow", "wheel", "ear", "wing")
 
 
+# the object words of a composite (``anypart.robot.objects.composites``: random assemblies of the part grammar that
+# the part head may train on; their type is "composite:<part>+<part>..."): general words, no type's name
+COMPOSITE_NAMES = ["object", "item"]
+
+
 def type_names(type_: str) -> list[str]:
+    if type_ == "composite" or type_.startswith("composite:"):
+        return list(COMPOSITE_NAMES)
     return TYPE_SYNONYMS.get(type_, [type_])
 
 

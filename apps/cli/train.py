@@ -90,6 +90,16 @@ def _descriptions_option():
                                   "(anypart.lite.vocabulary.PART_DESCRIPTIONS; 0: names only)")
 
 
+def _composite_scenes_option():
+    return typer.Option(0, help="scenes of composites (random assemblies of the part grammar named by trained part "
+                                "words, anypart.robot.objects.composites) whose crops train the head beside the "
+                                "types' (0: none)")
+
+
+def _composites_cache_option():
+    return typer.Option(None, help="an .npz of the composites' crops (as --crops-cache)")
+
+
 @app.command("parts")
 def train_parts(scenes: int = typer.Option(3200, help="randomised scenes whose object crops train the head"),
                 steps: int = typer.Option(6000, help="optimiser steps (batches of 256 crop-prompt samples)"),
@@ -104,6 +114,8 @@ def train_parts(scenes: int = typer.Option(3200, help="randomised scenes whose o
                 features: Optional[int] = _features_option(),
                 text_noise: float = _text_noise_option(),
                 descriptions: float = _descriptions_option(),
+                composite_scenes: int = _composite_scenes_option(),
+                composites_cache: Optional[str] = _composites_cache_option(),
                 quiet: bool = typer.Option(False, "--quiet")):
     """Train the region segmenter (lite-regions): class-agnostic regions of object crops scored by a
     text-conditioned head."""
@@ -113,7 +125,8 @@ def train_parts(scenes: int = typer.Option(3200, help="randomised scenes whose o
         factory = _task_factory(prog)
         card = train(out_dir, scenes, steps, seed, threads=threads, calibration_scenes=calibration_scenes,
                      say=console.print, progress_factory=factory, hidden=hidden, crops_cache=crops_cache,
-                     n_features=features, text_noise=text_noise, descriptions=descriptions)
+                     n_features=features, text_noise=text_noise, descriptions=descriptions,
+                     composite_scenes=composite_scenes, composites_cache=composites_cache)
     print(json.dumps({k: card[k] for k in ("steps", "samples", "render_s", "train_s", "wall_s", "final_loss",
                                             "parameters", "calibration", "command")}))
 
@@ -130,6 +143,8 @@ def train_parts_folds(scenes: int = typer.Option(1500, help="randomised scenes o
                       features: Optional[int] = _features_option(),
                       text_noise: float = _text_noise_option(),
                       descriptions: float = _descriptions_option(),
+                      composite_scenes: int = _composite_scenes_option(),
+                      composites_cache: Optional[str] = _composites_cache_option(),
                       snap: list[str] = typer.Option([], help="K:TAU: also score each fold's test prompts read "
                                                               "through its training prompts (anypart.lite.text.snap); "
                                                               "repeatable"),
@@ -145,6 +160,7 @@ def train_parts_folds(scenes: int = typer.Option(1500, help="randomised scenes o
         out = fold_gate(scenes, steps, seed, folds, hidden=hidden, threads=threads, say=console.print,
                         progress_factory=_task_factory(prog), cache=cache, crops_cache=crops_cache,
                         n_features=features, text_noise=text_noise, descriptions=descriptions,
+                        composite_scenes=composite_scenes, composites_cache=composites_cache,
                         snaps=tuple(parse_snap(v, "--snap") for v in snap),
                         drop_features=tuple(int(v) for v in drop_features.split(",") if v.strip()))
     from anypart.cli.sim import _code_version

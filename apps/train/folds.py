@@ -132,16 +132,27 @@ def fold_samples(n_scenes: int, seed: int, folds: int, cache: str | None, crops_
 def fold_gate(n_scenes: int = 1500, steps: int = 1500, seed: int = 0, folds: int = 2, hidden: int = 128,
               threads: int = 2, say=print, progress_factory=None, cache: str | None = None,
               drop_features: tuple[int, ...] = (), crops_cache: str | None = None, n_features: int | None = None,
-              text_noise: float = 0.0, snaps: tuple[tuple[int, float], ...] = (), descriptions: float = 0.0) -> dict:
+              text_noise: float = 0.0, snaps: tuple[tuple[int, float], ...] = (), descriptions: float = 0.0,
+              composite_scenes: int = 0, composites_cache: str | None = None) -> dict:
     """Train a head per fold on the other folds' trained types, score this fold's crops; the pooled curve and the
     threshold GATE_RULE picks on types each head never saw (``cache``: an .npz of the rendered samples;
     ``drop_features``: region feature columns set to 0 everywhere, an ablation)."""
     from anypart.robot.objects.families import FAMILIES
-    from anypart.train.parts import region_probabilities, train_head, with_descriptions
+    from anypart.train.parts import (COMPOSITE_SEED_OFFSET, build_samples, composite_crops, first_features,
+                                     merge_samples, region_probabilities, train_head, with_descriptions)
 
     t0 = time.perf_counter()
     types, fold_of, samples, crop_types, crop_fold = fold_samples(n_scenes, seed, folds, cache, crops_cache,
                                                                   progress_factory, n_features)
+    if composite_scenes:  # composites train every fold's head and test none (fold -1)
+        prog = progress_factory("rendering composites", composite_scenes) if progress_factory else None
+        more = composite_crops(composite_scenes, seed + FOLD_SEED_OFFSET, progress=prog, cache=composites_cache)
+        samples = merge_samples(samples, first_features(build_samples(more, seed + FOLD_SEED_OFFSET
+                                                                      + COMPOSITE_SEED_OFFSET), n_features))
+        crop_types = list(crop_types) + [c[3] for c in more]
+        crop_fold = np.concatenate([crop_fold, np.full(len(more), -1)])
+        del more
+    is_composite = np.array([t.startswith("composite") for t in crop_types], bool)
     if drop_features:
         width = samples["features"].shape[-1]
         if not all(0 <= i < width for i in drop_features):
@@ -157,6 +168,9 @@ def fold_gate(n_scenes: int = 1500, steps: int = 1500, seed: int = 0, folds: int
         train = _subset(samples, crop_fold != f)
         mine = [t for t in types if fold_of[t] == f]
         drop = _exclusive_absent_parts(train, mine, [t for t in types if fold_of[t] != f])
+        # a composite's prompt naming a word only this fold's types have: dropped (the head must not read it)
+        only = _trained_part_words(mine) - _trained_part_words([t for t in types if fold_of[t] != f])
+        drop |= is_composite[train["crop"]] & _names_a_word(train["prompts"], only)
         train = _take(train, np.nonzero(~drop)[0])
         # descriptions of the parts this fold trains on only (the test prompts stay the cached names)
         train = with_descriptions(train, crop_types, descriptions, seed + f,
@@ -180,7 +194,7 @@ def fold_gate(n_scenes: int = 1500, steps: int = 1500, seed: int = 0, folds: int
         kinds += test["kinds"]
         word_seen.append(_names_a_word(test["prompts"], _trained_part_words([t for t in types if fold_of[t] != f])))
         # the same head on a sample of crops of the types it trained on (seen; their crops were trained on too)
-        back = _subset(train, np.isin(np.arange(len(crop_fold)), np.nonzero(crop_fold != f)[0][::4]))
+        back = _subset(train, np.isin(np.arange(len(crop_fold)), np.nonzero((crop_fold != f) & (crop_fold >= 0))[0][::4]))
         seen.append((region_probabilities(net, back), back["counts"][back["crop"]], back["targets"], back["kinds"]))
         per_fold.append({"unseen_types": sorted(mine), "train_samples": len(train["prompts"]),
                          "dropped_absent_part_samples": int(drop.sum()),
@@ -215,9 +229,11 @@ def fold_gate(n_scenes: int = 1500, steps: int = 1500, seed: int = 0, folds: int
                       + (f" --features {n_features}" if n_features else "")
                       + (f" --text-noise {text_noise}" if text_noise else "")
                       + (f" --descriptions {descriptions}" if descriptions else "")
+                      + (f" --composite-scenes {composite_scenes}" if composite_scenes else "")
                       + "".join(f" --snap {k}:{tau}" for k, tau in snaps),
            "hidden": hidden, "drop_features": list(drop_features), "n_features": int(samples["features"].shape[-1]),
-           "text_noise": text_noise, "descriptions": descriptions,
+           "text_noise": text_noise, "descriptions": descriptions, "composite_scenes": composite_scenes,
+           "composite_crops": int(is_composite.sum()),
            "seed": seed, "scenes": n_scenes, "steps": steps, "folds": per_fold, "render_s": round(render_s, 1),
            "wall_s": round(time.perf_counter() - t0, 1), "unseen_types": unseen, "seen_types": seen_curve,
            "unseen_types_by_part_word": by_word, "absent_test_samples": int((~present).sum()),

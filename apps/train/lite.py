@@ -149,7 +149,9 @@ def render_scene(rng: np.random.Generator, types: list[str], cfg: LiteConfig, tm
         present = {v.type for _, v in placed}
         present_words = set().union(*(type_words(t) for t in present))
         # absent types that share no word with a present one ("jug" is no negative beside a milk jug)
-        absent = [t for t in types if t not in present and not present_words & type_words(t)]
+        # (a composite, a training-only assembly of parts, is never a named absent type)
+        absent = [t for t in dict.fromkeys(types) if t not in present and not present_words & type_words(t)
+                  and not t.startswith("composite")]
         for _ in range(int(rng.integers(1, 3))):
             eye = (rng.uniform(0.22, 0.48), rng.uniform(-0.3, 0.3), rng.uniform(0.36, 0.56))
             tgt = (rng.uniform(0.45, 0.6), rng.uniform(-0.1, 0.1), 0.0)
