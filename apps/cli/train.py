@@ -145,6 +145,10 @@ def train_parts_folds(scenes: int = typer.Option(1500, help="randomised scenes o
                       descriptions: float = _descriptions_option(),
                       composite_scenes: int = _composite_scenes_option(),
                       composites_cache: Optional[str] = _composites_cache_option(),
+                      reading: list[str] = typer.Option([], help="also score each fold's test prompts without "
+                                                                 "their type's name: 'part' (the part phrase "
+                                                                 "alone) or 'object' (after the composites' "
+                                                                 "object word); repeatable"),
                       snap: list[str] = typer.Option([], help="K:TAU: also score each fold's test prompts read "
                                                               "through its training prompts (anypart.lite.text.snap); "
                                                               "repeatable"),
@@ -161,7 +165,7 @@ def train_parts_folds(scenes: int = typer.Option(1500, help="randomised scenes o
                         progress_factory=_task_factory(prog), cache=cache, crops_cache=crops_cache,
                         n_features=features, text_noise=text_noise, descriptions=descriptions,
                         composite_scenes=composite_scenes, composites_cache=composites_cache,
-                        snaps=tuple(parse_snap(v, "--snap") for v in snap),
+                        readings=tuple(reading), snaps=tuple(parse_snap(v, "--snap") for v in snap),
                         drop_features=tuple(int(v) for v in drop_features.split(",") if v.strip()))
     from anypart.cli.sim import _code_version
 

@@ -79,6 +79,24 @@ def _trained_part_words(types: list[str]) -> set[str]:
     return {w for t in types for q in FAMILIES[t].parts for w in part_names(q)}
 
 
+READINGS = ("part", "object")  # the unseen types' prompts read otherwise: the part phrase alone, or after "object"
+
+
+def read_prompt(prompt: str, type_: str, reading: str) -> str:
+    """A test prompt as ``reading`` reads it: "kettle handle" -> "handle" ("part") or "object handle" ("object",
+    the composites' object word); a prompt without the type's name is read as its part phrase."""
+    from anypart.lite.vocabulary import COMPOSITE_NAMES, type_names
+
+    if reading not in READINGS:
+        raise ValueError(f"a reading is one of {READINGS}, not {reading!r}")
+    rest = prompt
+    for name in sorted(type_names(type_), key=len, reverse=True):
+        if prompt.startswith(name + " "):
+            rest = prompt[len(name) + 1:]
+            break
+    return rest if reading == "part" else f"{COMPOSITE_NAMES[0]} {rest}"
+
+
 def _names_a_word(prompts: list[str], words: set[str]) -> np.ndarray:
     """Which prompts end in one of ``words`` (a part word, alone or after the object's name)."""
     return np.array([any(p == w or p.endswith(" " + w) for w in words) for p in prompts], bool)
@@ -133,7 +151,7 @@ def fold_gate(n_scenes: int = 1500, steps: int = 1500, seed: int = 0, folds: int
               threads: int = 2, say=print, progress_factory=None, cache: str | None = None,
               drop_features: tuple[int, ...] = (), crops_cache: str | None = None, n_features: int | None = None,
               text_noise: float = 0.0, snaps: tuple[tuple[int, float], ...] = (), descriptions: float = 0.0,
-              composite_scenes: int = 0, composites_cache: str | None = None) -> dict:
+              composite_scenes: int = 0, composites_cache: str | None = None, readings: tuple[str, ...] = ()) -> dict:
     """Train a head per fold on the other folds' trained types, score this fold's crops; the pooled curve and the
     threshold GATE_RULE picks on types each head never saw (``cache``: an .npz of the rendered samples;
     ``drop_features``: region feature columns set to 0 everywhere, an ablation)."""
@@ -163,6 +181,7 @@ def fold_gate(n_scenes: int = 1500, steps: int = 1500, seed: int = 0, folds: int
     say(f"{n_scenes} scenes -> {len(crop_fold)} crops, {len(samples['prompts'])} samples in {render_s:.0f} s")
     probs, counts, targets, kinds, seen, word_seen = [], [], [], [], [], []
     snapped: list[list] = [[] for _ in snaps]
+    read: list[list] = [[] for _ in readings]
     per_fold = []
     for f in range(folds):
         train = _subset(samples, crop_fold != f)
@@ -190,6 +209,9 @@ def fold_gate(n_scenes: int = 1500, steps: int = 1500, seed: int = 0, folds: int
             for j, (k, tau) in enumerate(snaps):
                 E = dict(zip(keys, snap(raw, vocab, k, tau)))
                 snapped[j].append(region_probabilities(net, test, E))
+        for j, reading in enumerate(readings):  # the same head, the test prompts without their type's name
+            read[j].append(region_probabilities(net, {**test, "prompts": [
+                read_prompt(q, crop_types[int(c)], reading) for q, c in zip(test["prompts"], test["crop"])]}))
         probs.append(p), counts.append(test["counts"][test["crop"]]), targets.append(test["targets"])
         kinds += test["kinds"]
         word_seen.append(_names_a_word(test["prompts"], _trained_part_words([t for t in types if fold_of[t] != f])))
@@ -220,6 +242,11 @@ def fold_gate(n_scenes: int = 1500, steps: int = 1500, seed: int = 0, folds: int
         P = np.concatenate(ps)
         c = gate_curve(P, C, Y, kinds)
         snap_out.append({"k": k, "tau": tau, "unseen_types": c, "unseen_types_by_part_word": by_part_word(P)})
+    read_out = []
+    for reading, ps in zip(readings, read):
+        P = np.concatenate(ps)
+        read_out.append({"reading": reading, "unseen_types": gate_curve(P, C, Y, kinds),
+                         "unseen_types_by_part_word": by_part_word(P)})
     seen_curve = gate_curve(np.concatenate([s[0] for s in seen]), np.concatenate([s[1] for s in seen]),
                             np.concatenate([s[2] for s in seen]), [k for s in seen for k in s[3]])
     best = f"{choose_gate(unseen):.2f}"
@@ -230,14 +257,15 @@ def fold_gate(n_scenes: int = 1500, steps: int = 1500, seed: int = 0, folds: int
                       + (f" --text-noise {text_noise}" if text_noise else "")
                       + (f" --descriptions {descriptions}" if descriptions else "")
                       + (f" --composite-scenes {composite_scenes}" if composite_scenes else "")
-                      + "".join(f" --snap {k}:{tau}" for k, tau in snaps),
+                      + "".join(f" --snap {k}:{tau}" for k, tau in snaps)
+                      + "".join(f" --reading {r}" for r in readings),
            "hidden": hidden, "drop_features": list(drop_features), "n_features": int(samples["features"].shape[-1]),
            "text_noise": text_noise, "descriptions": descriptions, "composite_scenes": composite_scenes,
            "composite_crops": int(is_composite.sum()),
            "seed": seed, "scenes": n_scenes, "steps": steps, "folds": per_fold, "render_s": round(render_s, 1),
            "wall_s": round(time.perf_counter() - t0, 1), "unseen_types": unseen, "seen_types": seen_curve,
            "unseen_types_by_part_word": by_word, "absent_test_samples": int((~present).sum()),
-           "snapped_readings": snap_out,
+           "snapped_readings": snap_out, "readings": read_out,
            "gate": float(best), "gate_rule": GATE_RULE}
     say(f"gate on unseen types: {best} (kept {unseen[best]['kept']:.1%}, absent accepted "
         f"{unseen[best]['false_accept']:.1%}, part IoU {unseen[best]['part_iou']:.3f}); wall {out['wall_s']:.0f} s")
