@@ -24,6 +24,10 @@ def main() -> None:
     ap.add_argument("--group", default="trained", choices=("trained", "held-out"))
     ap.add_argument("--rows", action="store_true", help="include one row per object")
     ap.add_argument("--fit", action="store_true", help="fit the mass law to these objects (development seeds only)")
+    ap.add_argument("--orientations", type=int, default=1, help="the trials' orientations (1: the first)")
+    ap.add_argument("--all-parts", action="store_true", help="every trial (each part's view), not one per object")
+    ap.add_argument("--option", action="append", default=[], metavar="FIELD=VALUE",
+                    help="a GripModel field for the estimate (e.g. carve_margin_m=0.01); repeatable")
     ap.add_argument("--json", action="store_true", help="(the output is always JSON)")
     args = ap.parse_args()
 
@@ -38,14 +42,24 @@ def main() -> None:
     from anypart.robot.trials import TrialConfig, TrialRunner
     from anypart.robot.trial_specs import place_objects, single_object_trials
 
+    import dataclasses
+
+    fields = {f.name: f for f in dataclasses.fields(GripModel)}
+    overrides = {}
+    for o in args.option:
+        k, _, v = o.partition("=")
+        if k not in fields:
+            ap.error(f"--option {o!r}: GripModel has no field {k!r}")
+        overrides[k] = float(v)
+    model = GripModel(**overrides)
     rows = []
     with tempfile.TemporaryDirectory() as tmp:
         generate_variants(1, args.seed, tmp)
         lib = [o for o in load_library(tmp) if o.group == args.group]
         runner = TrialRunner(None, lib, "gt", "", None, save_images=False, config=TrialConfig(view_motion="reset"))
         done = set()
-        for spec in single_object_trials(lib, args.seed, orientations=1):
-            if spec.target in done:
+        for spec in single_object_trials(lib, args.seed, orientations=args.orientations):
+            if spec.target in done and not args.all_parts:
                 continue
             done.add(spec.target)
             world = SimWorld(seed=spec.seed, camera=CameraSpec())
@@ -64,10 +78,10 @@ def main() -> None:
                     mass, com = mass + kg, com + kg * np.asarray(pos)
                 com /= mass
                 scene = prepare_scene(f["depth"], f["K"])
-                est = estimate_object(scene, backproject(f["depth"], f["K"], m)[0], GripModel())
+                est = estimate_object(scene, backproject(f["depth"], f["K"], m)[0], model)
                 T = f["T_base_cam"]
                 c = T[:3, :3] @ est.com_m + T[:3, 3]
-                rows.append({"object": spec.target, "mass_kg": round(mass, 4), "estimated_kg": round(est.mass_kg, 4),
+                rows.append({"object": spec.target, "trial": spec.trial_id, "mass_kg": round(mass, 4), "estimated_kg": round(est.mass_kg, 4),
                              "volume_m3": round(est.volume_m3, 7),
                              "com_error_across_mm": round(float(np.linalg.norm((c - com)[:2])) * 1000, 1),
                              "com_error_up_mm": round(float(c[2] - com[2]) * 1000, 1)})
@@ -83,12 +97,14 @@ def main() -> None:
         return {"median": round(float(np.median(r)), 3), "p10": round(float(np.percentile(r, 10)), 3),
                 "p90": round(float(np.percentile(r, 90)), 3), "log_sd": round(float(np.log(r).std()), 3)}
 
-    model = GripModel()
-    out = {"seed": args.seed, "group": args.group, "objects": len(rows), "code": code,
+    out = {"seed": args.seed, "group": args.group, "objects": len(rows), "code": code, "options": overrides,
+           "orientations": args.orientations, "all_parts": args.all_parts,
            "mass_1l_kg": model.mass_1l_kg, "mass_exponent": model.mass_exponent,
            "true_over_estimated_mass": spread(ratio),
            "com_error_across_mm": {"median": round(float(np.median(across)), 1),
-                                   "p90": round(float(np.percentile(across, 90)), 1)}}
+                                   "p75": round(float(np.percentile(across, 75)), 1),
+                                   "p90": round(float(np.percentile(across, 90)), 1),
+                                   "mean": round(float(np.mean(across)), 1)}}
     if args.fit:
         m = np.array([r["mass_kg"] for r in rows])
         v = np.array([max(r["volume_m3"], 1e-9) for r in rows]) / 1e-3
