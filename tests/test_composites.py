@@ -73,3 +73,14 @@ def test_composite_prompts_and_merged_samples():
          "prompts": ["a", "b", "c"], "kinds": ["present"] * 3, "targets": np.zeros((3, 3))}
     m = merge_samples(a, {**a, "crop": np.array([1, 0, 0])})
     assert list(m["crop"]) == [0, 1, 1, 3, 2, 2] and len(m["features"]) == 4 and len(m["prompts"]) == 6
+
+
+def test_fold_readings_drop_the_type_name_only():
+    from anypart.train.folds import read_prompt
+
+    assert read_prompt("frying pan handle", "frying pan", "part") == "handle"
+    assert read_prompt("skillet grip", "frying pan", "object") == "object grip"
+    assert read_prompt("handle", "mug", "object") == "object handle"  # a prompt without the name: its part phrase
+    assert read_prompt("coffee mug banana", "mug", "part") == "banana"
+    with pytest.raises(ValueError):
+        read_prompt("mug handle", "mug", "type")
