@@ -4,6 +4,7 @@
     python scripts/vision_table.py --seed 23  # the seed-23 dataset's (the colour check and the object head's veto)
     python scripts/vision_table.py --seed 31  # the seed-31 dataset's (the wide recogniser candidate)
     python scripts/vision_table.py --seed 37  # the seed-37 dataset's (the recogniser's recalibrated gate)
+    python scripts/vision_table.py --seed 41  # the seed-41 dataset's (the composite-trained part head candidate)
 
 Each file is the ``--json`` output of ``anypart bench vision --dataset DIR --detector NAME --segmenter NAME``
 on one dataset of that seed; its row carries the weights' sha256 and the run the code it measured.
@@ -39,7 +40,11 @@ FILES_BY_SEED = {11: FILES, 23: [
                                                                 "shipped) + lite-regions")],
     37: [("seed37/vision_lite_recognizer_off.json", "lite detector (recognizer=off) + lite-regions"),
          ("seed37/vision_lite_recognizer_recalibrated.json", "lite detector with the recogniser, its gate recalibrated "
-                                                              "(keep 0.99; the default since) + lite-regions")]}
+                                                              "(keep 0.99; the default since) + lite-regions")],
+    41: [("seed41/vision_lite_regions_shipped.json", "lite detector + lite-regions, the part head shipped before"),
+         ("seed41/vision_lite_regions_shipped_read.json", "the same, prompt_words=read"),
+         ("seed41/vision_lite_regions_composites.json", "lite detector + lite-regions, the composite-trained head"),
+         ("seed41/vision_lite_regions_composites_read.json", "the same, prompt_words=read")]}
 
 
 def pct(v):
