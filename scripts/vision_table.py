@@ -15,7 +15,8 @@ import json
 import pathlib
 
 RESULTS = pathlib.Path(__file__).resolve().parent.parent / "docs" / "results" / "perception"
-FILES = [("vision_lite_regions_seed11.json", "lite detector + lite-regions part head (this release's default)"),
+FILES = [("vision_lite_regions_seed11.json", "lite detector + lite-regions, the composite-trained part head (the default)"),
+         ("vision_lite_regions_7926f20_seed11.json", "lite detector + lite-regions, the part head before composites"),
          ("vision_lite_regions_objhead_seed11.json", "lite-regions object head (not shipped) + lite-regions"),
          ("vision_lite_regions_both_seed11.json", "lite + lite-regions, prompt_words=both (the part word alone beside)"),
          ("vision_lite_regions_v2_seed11.json", "lite + a part head on 40 region features (not shipped)"),
