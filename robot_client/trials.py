@@ -68,6 +68,21 @@ def view_q(kin: PandaKinematics, T_hand_cam: np.ndarray, eye, target, q_seed=Q_R
     return kin.ik_camera(look_at(eye, target), T_hand_cam, q_seed)
 
 
+def regrasp_dead_end(toward_sank: bool, turned: bool) -> tuple[str, str]:
+    """The outcome and the reason where a re-grasp finds no candidate left. After the object moved in the grip
+    (``turned``: the fingers held something, and the candidates were kept to those of a lower torque ratio than
+    the grasp that failed), the weight turned it about the pads, so a grasp that is not nearer
+    the side that sank (``toward_sank``) or of a lower torque ratio would turn it too: the part cannot be held
+    where it was named, and the robot says so (the object lies where it put it down), as for a request whose every
+    grasp the torque estimate declines. Where the fingers closed on nothing, the re-observation found no other
+    grasp: no grasp."""
+    if toward_sank:
+        return outcomes.CANNOT_HOLD, "no grasp away from the first toward the side that sank"
+    if turned:
+        return outcomes.CANNOT_HOLD, "no grasp away from the first with a lower torque ratio"
+    return outcomes.NO_GRASP, "no grasp away from the first"
+
+
 @dataclass
 class TrialConfig:
     """How a trial is run; nothing here depends on where the target is."""
@@ -558,11 +573,8 @@ class TrialRunner:
             kept = kept[np.argsort(-step[kept], kind="stable")]
         grasps = grasps.take(kept)
         if len(grasps) == 0:
-            # after a turn in the grip with no grasp on the part nearer the side that sank, the part cannot be held
-            # where it was named: the robot says so (the object lies where it put it down)
-            rec.outcome = outcomes.CANNOT_HOLD if step is not None else outcomes.NO_GRASP
-            rec.skipped.append("re-grasp: no grasp away from the first" + (
-                " toward the side that sank" if step is not None else " with a lower torque ratio" if turned else ""))
+            rec.outcome, why = regrasp_dead_end(toward_sank=step is not None, turned=turned and tried_ratio > 0)
+            rec.skipped.append("re-grasp: " + why)
             return
         choice = self._executor(wm).choose(grasps, world.q())
         rec.skipped += [f"re-grasp #{int(kept[s.index])}: {s.reason}" for s in choice.skipped]

@@ -365,3 +365,16 @@ def test_summary_schema():
     assert set(s["by_part"]) == {"mug/handle", "knife/handle"}
     assert s["roundtrip_ms"]["median"] == pytest.approx(101.5) and s["planning_ms"]["median"] == 10.0
     assert set(s["by_stage"]) == set(STAGES) and s["by_stage"]["execution"] == 2
+
+
+def test_a_regrasp_with_nothing_left_after_a_turn_in_the_grip_says_cannot_hold():
+    from anypart.robot import outcomes
+    from anypart.robot.trials import regrasp_dead_end
+
+    # the weight turned the object in the grip and no grasp nearer the side that sank, or of a lower torque
+    # ratio, is left: the robot says it cannot hold the part, not that it found no grasp
+    assert regrasp_dead_end(toward_sank=True, turned=True)[0] == outcomes.CANNOT_HOLD
+    assert regrasp_dead_end(toward_sank=False, turned=True) == (
+        outcomes.CANNOT_HOLD, "no grasp away from the first with a lower torque ratio")
+    # the fingers closed on nothing: the re-observation found no other grasp
+    assert regrasp_dead_end(toward_sank=False, turned=False) == (outcomes.NO_GRASP, "no grasp away from the first")
