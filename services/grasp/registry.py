@@ -22,7 +22,9 @@ GRASP_BACKENDS.register("anygrasp", "anypart.grasp.backends.anygrasp:AnyGraspBac
 # hybrid_gt_robust_regrasp_wall,contact-graspnet_gt_robust_regrasp}.json; docs/benchmarks.md, "The three planners";
 # antipodal since with its tilted pass: seed11_antipodal_gt_robust_regrasp_tilted.json; antipodal and hybrid again
 # with the palm's plate: seed11_{antipodal_gt_robust_regrasp,hybrid_gt_robust_regrasp}_plate.json; and with the mass
-# law: seed11_{antipodal_gt_robust_regrasp,hybrid_gt_robust_regrasp}_mass_law.json, held-out types 61.7 against 58.0 %);
+# law: seed11_{antipodal_gt_robust_regrasp,hybrid_gt_robust_regrasp}_mass_law.json, held-out types 61.7 against 58.0 %;
+# the three at the current planner: seed11_antipodal_gt_robust_regrasp_first_touch_gap6.json and
+# seed11_{hybrid,contact-graspnet}_gt_robust_regrasp_first_touch.json, held-out types 63.0, 54.3 and 45.7 %);
 # open-loop and stage time: `anypart bench grasp --json` ("Grasp backends").
 DEFAULT_GRASP = "antipodal"
 
