@@ -6,7 +6,8 @@ import pytest
 
 from anypart.robot.objects import read_object
 from anypart.robot.objects.composites import (COMPOSITE, composite_parts, is_composite, sample_composite)
-from anypart.robot.objects.families import FAMILIES, sample_variant, type_parts
+from anypart.robot.objects.families import FAMILIES
+from anypart.robot.objects.kinds import sample_variant, type_parts
 from anypart.robot.objects.split import HELD_OUT_PART_WORDS, trained_types
 
 
@@ -84,3 +85,10 @@ def test_fold_readings_drop_the_type_name_only():
     assert read_prompt("coffee mug banana", "mug", "part") == "banana"
     with pytest.raises(ValueError):
         read_prompt("mug handle", "mug", "type")
+
+
+def test_composite_scenes_render_to_crops_of_composites_only():
+    from anypart.train.parts import composite_crops
+
+    crops = composite_crops(1, 7)  # one scene of composites, as `train parts --composite-scenes` renders them
+    assert crops and all(c[-1].startswith("composite:") for c in crops)

@@ -113,7 +113,8 @@ def render_scene(rng: np.random.Generator, types: list[str], cfg: LiteConfig, tm
     from anypart.robot.camera import D435
     from anypart.robot.depth_sensor import DepthNoise
     from anypart.robot.objects import read_object
-    from anypart.robot.objects.families import PALETTE, sample_variant
+    from anypart.robot.objects.families import PALETTE
+    from anypart.robot.objects.kinds import sample_variant
     from anypart.robot.sim import SimWorld
 
     world = SimWorld(seed=int(rng.integers(1 << 30)), robot=False)

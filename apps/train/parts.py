@@ -136,7 +136,7 @@ def merge_samples(a: dict, b: dict) -> dict:
 def sample_prompts(crops: list[tuple], seed: int) -> list[tuple[int, str, str | None, str]]:
     """The prompt samples of ``crops``: (crop index, prompt, the part it names or None, kind), drawn from their own
     seeded generator (so the prompts a head trained on follow from the crops' types and parts and the seed alone)."""
-    from anypart.robot.objects.families import type_parts
+    from anypart.robot.objects.kinds import type_parts
     from anypart.train.lite import part_prompt, trained_part_words
 
     rng = np.random.default_rng(seed)
@@ -191,7 +191,7 @@ def prompt_part(prompt: str, type_: str, kind: str, words=None) -> str | None:
     whose names end the prompt, among the type's own parts for a present prompt and among the others of
     ``words`` (default: the trained part words) for an absent one (a synonym two parts share, "lid", is resolved
     by the type)."""
-    from anypart.robot.objects.families import type_parts
+    from anypart.robot.objects.kinds import type_parts
     from anypart.train.lite import trained_part_words
 
     own = set(type_parts(type_))

@@ -656,19 +656,8 @@ def default_variant(type_: str) -> Variant:
     return Variant(f"{f.colours[0]} {f.type}", f.type, dict(f.default), f.colours, mats)
 
 
-def type_parts(type_: str) -> tuple[str, ...]:
-    """The parts of an object type: a family's, or a composite's from its type (``composites``)."""
-    from anypart.robot.objects.composites import composite_parts, is_composite
-
-    return composite_parts(type_) if is_composite(type_) else FAMILIES[type_].parts
-
-
 def sample_variant(type_: str, rng: np.random.Generator) -> Variant:
-    """A fresh instance of ``type_`` drawn by ``rng``; ``"composite"`` draws a composite (training only)."""
-    from anypart.robot.objects.composites import COMPOSITE, sample_composite
-
-    if type_ == COMPOSITE:
-        return sample_composite(rng)
+    """A fresh instance of the family ``type_`` drawn by ``rng`` (a composite too: ``kinds.sample_variant``)."""
     f = FAMILIES[type_]
     params = {k: float(rng.uniform(lo, hi)) for k, (lo, hi) in f.ranges.items()}
     names = list(PALETTE)
