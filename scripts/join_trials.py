@@ -15,7 +15,7 @@ import sys
 
 from anypart.robot.trial_records import RUN_KEY, summarise
 
-IGNORED = {"only", "out_dir", "code"}  # options that differ between the parts of one split run
+IGNORED = {"code"}  # what may differ between the parts of one split run (a part may start after a commit)
 
 
 def load(path: str) -> tuple[dict, list[dict]]:
@@ -49,7 +49,7 @@ def join(parts: list[str]) -> dict:
     if len(ids) != len(set(ids)):
         raise SystemExit("a trial is in more than one file")
     out = summarise(records)
-    out["run"] = {k: v for k, v in first.items() if k not in ("only", "out_dir")}
+    out["run"] = dict(first)
     out["code"] = first.get("code")
     out["codes"] = [run.get("code") for run in runs]
     out["records"] = paths
