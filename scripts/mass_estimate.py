@@ -27,7 +27,7 @@ def main() -> None:
     ap.add_argument("--orientations", type=int, default=1, help="the trials' orientations (1: the first)")
     ap.add_argument("--all-parts", action="store_true", help="every trial (each part's view), not one per object")
     ap.add_argument("--option", action="append", default=[], metavar="FIELD=VALUE",
-                    help="a GripModel field for the estimate (e.g. carve_margin_m=0.01); repeatable")
+                    help="a GripModel field for the estimate (e.g. column_cell_m=0.004); repeatable")
     ap.add_argument("--json", action="store_true", help="(the output is always JSON)")
     args = ap.parse_args()
 

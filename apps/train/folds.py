@@ -155,6 +155,7 @@ def fold_gate(n_scenes: int = 1500, steps: int = 1500, seed: int = 0, folds: int
     """Train a head per fold on the other folds' trained types, score this fold's crops; the pooled curve and the
     threshold GATE_RULE picks on types each head never saw (``cache``: an .npz of the rendered samples;
     ``drop_features``: region feature columns set to 0 everywhere, an ablation)."""
+    from anypart.robot.objects.composites import is_composite
     from anypart.robot.objects.families import FAMILIES
     from anypart.train.parts import (COMPOSITE_SEED_OFFSET, build_samples, composite_crops, first_features,
                                      merge_samples, region_probabilities, train_head, with_descriptions)
@@ -170,7 +171,7 @@ def fold_gate(n_scenes: int = 1500, steps: int = 1500, seed: int = 0, folds: int
         crop_types = list(crop_types) + [c[3] for c in more]
         crop_fold = np.concatenate([crop_fold, np.full(len(more), -1)])
         del more
-    is_composite = np.array([t.startswith("composite") for t in crop_types], bool)
+    composite = np.array([is_composite(t) for t in crop_types], bool)
     if drop_features:
         width = samples["features"].shape[-1]
         if not all(0 <= i < width for i in drop_features):
@@ -189,7 +190,7 @@ def fold_gate(n_scenes: int = 1500, steps: int = 1500, seed: int = 0, folds: int
         drop = _exclusive_absent_parts(train, mine, [t for t in types if fold_of[t] != f])
         # a composite's prompt naming a word only this fold's types have: dropped (the head must not read it)
         only = _trained_part_words(mine) - _trained_part_words([t for t in types if fold_of[t] != f])
-        drop |= is_composite[train["crop"]] & _names_a_word(train["prompts"], only)
+        drop |= composite[train["crop"]] & _names_a_word(train["prompts"], only)
         train = _take(train, np.nonzero(~drop)[0])
         # descriptions of the parts this fold trains on only (the test prompts stay the cached names)
         train = with_descriptions(train, crop_types, descriptions, seed + f,
@@ -261,7 +262,7 @@ def fold_gate(n_scenes: int = 1500, steps: int = 1500, seed: int = 0, folds: int
                       + "".join(f" --reading {r}" for r in readings),
            "hidden": hidden, "drop_features": list(drop_features), "n_features": int(samples["features"].shape[-1]),
            "text_noise": text_noise, "descriptions": descriptions, "composite_scenes": composite_scenes,
-           "composite_crops": int(is_composite.sum()),
+           "composite_crops": int(composite.sum()),
            "seed": seed, "scenes": n_scenes, "steps": steps, "folds": per_fold, "render_s": round(render_s, 1),
            "wall_s": round(time.perf_counter() - t0, 1), "unseen_types": unseen, "seen_types": seen_curve,
            "unseen_types_by_part_word": by_word, "absent_test_samples": int((~present).sum()),

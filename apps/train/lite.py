@@ -113,6 +113,7 @@ def render_scene(rng: np.random.Generator, types: list[str], cfg: LiteConfig, tm
     from anypart.robot.camera import D435
     from anypart.robot.depth_sensor import DepthNoise
     from anypart.robot.objects import read_object
+    from anypart.robot.objects.composites import is_composite
     from anypart.robot.objects.families import PALETTE
     from anypart.robot.objects.kinds import sample_variant
     from anypart.robot.sim import SimWorld
@@ -152,7 +153,7 @@ def render_scene(rng: np.random.Generator, types: list[str], cfg: LiteConfig, tm
         # absent types that share no word with a present one ("jug" is no negative beside a milk jug)
         # (a composite, a training-only assembly of parts, is never a named absent type)
         absent = [t for t in dict.fromkeys(types) if t not in present and not present_words & type_words(t)
-                  and not t.startswith("composite")]
+                  and not is_composite(t)]
         for _ in range(int(rng.integers(1, 3))):
             eye = (rng.uniform(0.22, 0.48), rng.uniform(-0.3, 0.3), rng.uniform(0.36, 0.56))
             tgt = (rng.uniform(0.45, 0.6), rng.uniform(-0.1, 0.1), 0.0)
