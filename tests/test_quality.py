@@ -178,3 +178,51 @@ def test_the_hold_model_s_capacity_is_what_the_simulated_hand_holds_at_the_lowes
     cap = model.torque_capacity_nm
     assert hold_trial(head_kg(0.9 * cap), model.hold_friction, lever) == SUCCESS
     assert hold_trial(head_kg(1.4 * cap), model.hold_friction, lever) == SLIPPED
+
+
+class _Scripted:
+    """A grasp backend double: returns a fixed candidate set and counts its calls."""
+
+    def __init__(self, name, grasps):
+        self.name, self.grasps, self.calls = name, grasps, 0
+
+    def predict(self, scene, region, rng, max_grasps):
+        self.calls += 1
+        return self.grasps
+
+
+def test_cascade_asks_the_next_planner_only_where_the_first_has_no_grasp(mug_scene):
+    """The stage answers a cascade with the first part whose final grasps are not empty: the second part is never
+    asked where the first has grasps, and answers where the first has none (its grasps, post-processed as alone)."""
+    from anypart.grasp.backends.antipodal import AntipodalBackend
+    from anypart.grasp.scene import prepare_scene
+    from anypart.grasp.stage import on_mask, predict_grasps
+
+    scene = prepare_scene(mug_scene.depth, mug_scene.K)
+    mask = mug_scene.mask("handle")
+    planned = predict_grasps(AntipodalBackend(), scene, mask, top_k=5, seed=0, ranking="backend")
+    assert len(planned) >= 1
+    raw = AntipodalBackend().predict(scene, mask, np.random.default_rng(0), 200)
+
+    class Cascade:
+        def __init__(self, parts):
+            self.cascade = parts
+
+    empty, full = _Scripted("empty", GraspSet()), _Scripted("full", raw)
+    got = predict_grasps(Cascade([full, empty]), scene, mask, top_k=5, seed=0, ranking="backend")
+    assert full.calls == 1 and empty.calls == 0 and np.allclose(got.poses, planned.poses)
+    full.calls = 0
+    got = predict_grasps(Cascade([empty, full]), scene, mask, top_k=5, seed=0, ranking="backend")
+    assert empty.calls == 1 and full.calls == 1 and np.allclose(got.poses, planned.poses)
+    assert on_mask(scene, got, mask).all()
+    nothing = predict_grasps(Cascade([empty, _Scripted("also empty", GraspSet())]), scene, mask, top_k=5)
+    assert len(nothing) == 0
+
+
+@pytest.mark.slow
+def test_cascade_backend_is_antipodal_then_contact_graspnet():
+    from anypart.grasp.registry import GRASP_BACKENDS
+
+    b = GRASP_BACKENDS.create("cascade")
+    b.load()
+    assert [p.name for p in b.cascade] == ["antipodal", "contact-graspnet"]

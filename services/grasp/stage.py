@@ -162,10 +162,21 @@ def resolve_ranking(backend: GraspBackend, ranking: str = "auto") -> str:
 def predict_grasps(backend: GraspBackend, scene: Scene, part_mask: np.ndarray, mode: Mode = Mode.MASK,
                    top_k: int = DEFAULT_TOP_K, seed: int = 0, quality_model: "GripModel | None" = None,
                    ranking: str = "quality") -> GraspSet:
-    """Ranked grasps on the part, best first, in the camera frame (TCP convention)."""
+    """Ranked grasps on the part, best first, in the camera frame (TCP convention).
+
+    A backend with a ``cascade`` (a list of backends, ``anypart.grasp.backends.cascade``) is answered by the first
+    of them whose grasps after this post-processing are not empty."""
     if ranking not in RANKINGS:
         raise ValueError(f"ranking must be one of {RANKINGS}, got {ranking!r}")
     check_part_mask(scene, part_mask)
+    cascade = getattr(backend, "cascade", None)
+    if cascade:
+        final = GraspSet()
+        for part in cascade:
+            final = predict_grasps(part, scene, part_mask, mode, top_k, seed, quality_model, ranking)
+            if len(final):
+                break
+        return final
     rng = np.random.default_rng(seed)
     region = part_mask if mode == Mode.MASK else _around(part_mask) & (scene.depth > 0)
     cands = backend.predict(scene, region, rng, max_grasps=max(top_k * 20, 200))

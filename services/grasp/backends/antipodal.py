@@ -98,6 +98,9 @@ class AntipodalBackend(GraspBackend):
         self.num_angles = int(num_angles)
         self.depths = np.array(depths, dtype=np.float64)
         self.grip = GripModel()  # the gripper and the object's assumed density, for the gravity-wrench term
+        # a list to which each candidate batch appends how many candidates survive each check (None: not kept);
+        # for development (scripts/dev_replay_planner.py --tallies): why a request found no grasp
+        self.tallies: list[dict] | None = None
 
     def frames(self, p: np.ndarray, n: np.ndarray, up: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Candidate rotations (A, 3, 3) (columns x, y, z) and the seed index of each."""
@@ -238,6 +241,9 @@ class AntipodalBackend(GraspBackend):
         r_stop = np.where(right_empty.any(1), right_empty.argmax(1), nb - c)
         l_stop = np.where(left_empty.any(1), left_empty.argmax(1), c)
         g = np.nonzero(has_center & (r_stop < nb - c) & (l_stop < c))[0]  # the run ends on both sides
+        tally = {"candidates": len(R), "part between the pads": len(g)}
+        if self.tallies is not None:
+            self.tallies.append(tally)
         if len(g) == 0:
             return GraspSet()
         y, slab = y[g], slab[g]
@@ -250,6 +256,7 @@ class AntipodalBackend(GraspBackend):
         width = (y_max - y_min).astype(np.float64) + 2 * CLEARANCE_M
         ok = (count >= 4) & (width <= gripper.MAX_WIDTH_M)
         h = np.nonzero(ok)[0]
+        tally["fits the opening"] = len(h)
         if len(h) == 0:
             return GraspSet()
         g, y, inrun, count, y_min, y_max, width = g[h], y[h], inrun[h], count[h], y_min[h], y_max[h], width[h]
@@ -285,7 +292,9 @@ class AntipodalBackend(GraspBackend):
         # open that much more on each side (tan of the angle times the pad's half width)
         lean = np.where(outline > 0, np.sqrt(np.maximum(1.0 / np.maximum(outline, 1e-6) ** 2 - 1.0, 0.0)), 0.0)
         lean = np.minimum(lean, 1.0) * gripper.FINGER_HALF_X
+        tally["friction cone"] = int(cone_ok.sum())
         cone_ok &= edge >= EDGE_MIN_COS
+        tally["outline square"] = int(cone_ok.sum())
         # a part that widens just past the fingertips (a cylinder's front taken at a shallow depth) meets the pads
         # on a surface that tapers toward the palm: closing squeezes it out of the hand
         beyond = (zc > gripper.FINGER_Z[1]) & (zc <= gripper.FINGER_Z[1] + WEDGE_LOOK_M) & \
@@ -294,6 +303,7 @@ class AntipodalBackend(GraspBackend):
             (np.abs(y) <= HALF_SPAN_M)
         cone_ok &= wider.sum(1) < 2
         keep = np.nonzero(cone_ok)[0]
+        tally["no wedge"] = len(keep)
         if len(keep) == 0:
             return GraspSet()
         quality = quality * edge
@@ -306,6 +316,7 @@ class AntipodalBackend(GraspBackend):
         y_min, y_max = y_min[keep].astype(np.float64) - lean[:, 0], y_max[keep].astype(np.float64) + lean[:, 1]
         width = y_max - y_min + 2 * CLEARANCE_M
         fits = width <= gripper.MAX_WIDTH_M
+        tally["fits with the lean"] = int(fits.sum())
         if not fits.all():
             f = np.nonzero(fits)[0]
             if len(f) == 0:
@@ -327,7 +338,9 @@ class AntipodalBackend(GraspBackend):
         # the support plane analytically first (exact for the box model, and right where the table is
         # occluded), then the point check on the best-scored first (stable: ties keep candidate order)
         above = gripper.lowest_above_plane(R, centers, width, scene.up, scene.plane_d) > 0.001
+        tally["above the table"] = int(above.sum())
         above &= ~first  # the pads would meet something else before the part
+        tally["touches the part first"] = int(above.sum())
         order = np.argsort(-np.where(above, score, -np.inf), kind="stable")[:int(above.sum())]
         free_idx: list[np.ndarray] = []
         n_free = 0
@@ -340,6 +353,7 @@ class AntipodalBackend(GraspBackend):
             if n_free >= max_grasps:
                 break
         g = np.concatenate(free_idx)[:max_grasps] if free_idx else np.zeros(0, dtype=np.int64)
+        tally["collision-free"] = len(g)
         if len(g) == 0:
             return GraspSet()
         R, centers, width, score = R[g], centers[g], width[g], score[g]
