@@ -683,3 +683,38 @@ def test_prompt_snap_reads_a_prompt_through_the_cards_training_prompts(tmp_path)
     near = m.score(feats, "mug handle")
     assert np.abs(m.score(feats, "cup grip", snap=(1, 0.05)) - near).max() < 1e-6
     assert np.abs(m.score(feats, "cup grip") - near).max() > 1e-5  # as written it reads otherwise
+
+
+@pytest.mark.slow
+def test_unread_objectness_answers_a_word_the_network_never_read_from_the_objects_in_view(two_object_frame,
+                                                                                           monkeypatch):
+    """``unread=objectness``: where the map fails the gate (forced here) and the object word is one the network never
+    read, the answer is an above-plane object, the one the colour word names, scored in (0.05, 0.5]; a word it read
+    stays a guess, and the default (``unread=map``) answers nothing."""
+    from anypart.bench.vision import box_iou
+    from anypart.detector.registry import DETECTOR_BACKENDS
+    from anypart.detector.stage import detect
+    from anypart.errors import InvalidArgument
+
+    f = two_object_frame
+    with pytest.raises(InvalidArgument) as e:
+        DETECTOR_BACKENDS.create("lite", unread="guess").load()
+    assert e.value.violations[0][0] == "unread"
+    d = DETECTOR_BACKENDS.create("lite", unread="objectness")
+    d.load()
+    assert d.reads_object("green spatula") and d.reads_object("mug") and not d.reads_object("green blicket")
+    monkeypatch.setitem(d.model.calibration, "detector_min_score", 1.01)  # no map passes the gate
+    for prompt, right, wrong in (("green blicket", "spatula", "mug"), ("blue blicket", "mug", "spatula")):
+        top = detect(d, f["rgb"], [prompt], 0.05, 0, f["depth"])
+        assert top and 0.05 < top[0].score <= 0.5, (prompt, top)
+        assert box_iou(top[0].box, f["boxes"][right]) > 0.5 and box_iou(top[0].box, f["boxes"][wrong]) < 0.1, prompt
+    top = detect(d, f["rgb"], ["blicket"], 0.05, 0, f["depth"])
+    assert top and max(box_iou(top[0].box, b) for b in f["boxes"].values()) > 0.5
+    for read in ("green spatula", "mug", "purple blicket"):  # read words, and a colour no object in view has
+        got = detect(d, f["rgb"], [read], 0.0, 0, f["depth"])
+        assert not got or max(g.score for g in got) < 0.05, (read, got)
+    default = DETECTOR_BACKENDS.create("lite")
+    default.load()
+    monkeypatch.setitem(default.model.calibration, "detector_min_score", 1.01)
+    got = detect(default, f["rgb"], ["green blicket"], 0.0, 0, f["depth"])
+    assert not got or max(g.score for g in got) < 0.05

@@ -30,6 +30,16 @@ RECOGNIZER_DEFAULT = "auto"
 # Per prompt, the recogniser reads at most this many detections (the best-scored ones; the pipeline takes the top
 # box): a noisy map's many components cost no more than this. The others are guesses.
 RECOGNIZER_MAX_CHECKS = 4
+# Option ``unread``: what answers a prompt whose object word the network never read (none of its card's training
+# types' names or synonyms, colour words aside) when its map does not pass the gate. ``map``: the map alone (its
+# components are guesses, NOT_FOUND at the default threshold). ``objectness``: the above-plane object the map
+# responds to most (among those the prompt's colour words name, where it has any), scored in (0.05, 0.5] by its
+# share of the map's response over those objects (UNREAD_SCORE_MIN + UNREAD_SCORE_SPAN x share): a word the
+# network cannot read is answered from where the objects are, not refused. A read word is never answered so.
+UNREAD_MODES = ("map", "objectness")
+UNREAD_DEFAULT = "map"
+UNREAD_SCORE_MIN, UNREAD_SCORE_SPAN = 0.05, 0.45
+UNREAD_MIN_AREA_PX = 30  # above-plane objects smaller than this (on the resized map) are not candidates
 
 
 class LiteDetector(lite.LiteBackendMixin, DetectorBackend):
@@ -63,6 +73,28 @@ class LiteDetector(lite.LiteBackendMixin, DetectorBackend):
         return v
 
     @property
+    def unread_mode(self) -> str:
+        v = str(self.options.get("unread", UNREAD_DEFAULT))
+        if v not in UNREAD_MODES:
+            from anypart.errors import InvalidArgument
+
+            raise InvalidArgument(f"unread must be one of {', '.join(UNREAD_MODES)}, not {v!r}", field="unread")
+        return v
+
+    def training_types(self) -> list[str]:
+        """The dense network's training types, from its card (a list, or its repr in older cards)."""
+        import ast
+
+        t = self.model.card.get("training_types", [])
+        return list(ast.literal_eval(t) if isinstance(t, str) else t)
+
+    def reads_object(self, prompt: str) -> bool:
+        """Whether the network read the prompt's object name (colour words aside) in training."""
+        from anypart.lite.recognizer import prompt_types
+
+        return prompt_types(without_colours(prompt), self._training_types) is not None
+
+    @property
     def colour_min_share(self) -> float:
         """Option ``colour_min_share`` (0-1; 0 turns the colour check off), else COLOUR_MIN_SHARE; INVALID_ARGUMENT
         naming it otherwise (at load, before serving)."""
@@ -79,9 +111,10 @@ class LiteDetector(lite.LiteBackendMixin, DetectorBackend):
         return v
 
     def load(self) -> None:
-        _ = self.colour_min_share  # a bad option fails here, before serving
+        _ = self.colour_min_share, self.unread_mode  # a bad option fails here, before serving
         mode = self.recognizer_mode
         super().load()
+        self._training_types = self.training_types()
         from anypart.lite import recognizer as R
 
         if mode == "on" and not R.present(self.options.get("local_dir")):
@@ -152,6 +185,15 @@ class LiteDetector(lite.LiteBackendMixin, DetectorBackend):
                 elif read:
                     checks.append((len(out), read, coloured))
                 out.append(Detection((x0 * sx, y0 * sy, (x0 + bw) * sx, (y0 + bh) * sy), score, prompt))
+            if not gate and fg is not None and self.unread_mode == "objectness" and not self.reads_object(prompt):
+                if rgb_small is None:
+                    rgb_small = cv2.resize(image, (tw, th), interpolation=cv2.INTER_AREA)
+                picked = _objectness_pick(p, fg_labels, n_fg, rgb_small, words, min_share)
+                if picked is not None:
+                    out = [d for d in out if d.label != prompt]  # the map's guesses give way to the pick
+                    (x0, y0, x1, y1), score = picked
+                    out.append(Detection((x0 * sx, y0 * sy, x1 * sx, y1 * sy), score, prompt))
+                    continue
             if all(d.label != prompt for d in out) and p.max() > 0.05:
                 # no component: the best guess (the pixels above half the peak), scored as a guess
                 rows, cols = np.nonzero(p >= p.max() / 2)
@@ -184,3 +226,26 @@ class LiteDetector(lite.LiteBackendMixin, DetectorBackend):
             if float(pr[types].sum()) < self.recognizer.min_prob:
                 d = out[i]
                 out[i] = Detection(d.box, d.score * lite.GUESS_SCALE, d.label)
+
+
+def _objectness_pick(p: np.ndarray, fg_labels: np.ndarray, n_fg: int, rgb_small: np.ndarray, words: list[str],
+                     min_share: float):
+    """The ``unread=objectness`` answer: the above-plane object (``fg_labels`` 1..n_fg-1, at the map's resolution)
+    with the highest mean map response ``p``, among those the colour ``words`` name (share >= ``min_share``) where
+    there are any; ((x0, y0, x1, y1) on the map, score) or None where no object is large enough."""
+    objs = []
+    for k in range(1, n_fg):
+        m = fg_labels == k
+        if int(m.sum()) < UNREAD_MIN_AREA_PX:
+            continue
+        if words and colour_match(_lab(rgb_small[m]), words) < min_share:
+            continue
+        objs.append((float(p[m].mean()), k, m))
+    if not objs:
+        return None
+    total = sum(r for r, _, _ in objs)
+    r, _, m = max(objs, key=lambda o: (o[0], int(o[2].sum())))
+    share = r / total if total > 0 else 1.0 / len(objs)
+    rows, cols = np.nonzero(m)
+    box = (cols.min(), rows.min(), cols.max() + 1, rows.max() + 1)
+    return box, UNREAD_SCORE_MIN + UNREAD_SCORE_SPAN * share
