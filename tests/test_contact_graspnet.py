@@ -56,7 +56,7 @@ def test_grasps_on_the_part_collision_free(backend, kind, part):
 def test_default_grasp_backend_is_the_measured_best_and_contact_graspnet_has_weights():
     from anypart.grasp.registry import GRASP_BACKENDS, default_backend
 
-    assert default_backend() == "antipodal"  # measured on held-out variants (docs/simulation.md)
+    assert default_backend() == "cascade"  # measured on held-out types (docs/benchmarks.md, "A cascade")
     assert GRASP_BACKENDS.create("contact-graspnet").weights_present()
 
 

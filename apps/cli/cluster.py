@@ -83,7 +83,7 @@ def _cluster_table(cluster) -> Table:
 def up(
     detector: Optional[str] = typer.Option(None, help="detector backend (default owlv2-b16-ensemble when its weights are here, else lite)"),
     segmenter: Optional[str] = typer.Option(None, help="part segmenter backend (default clipseg when its weights are here, else lite)"),
-    grasp: Optional[str] = typer.Option(None, help="grasp backend (default antipodal, the measured best)"),
+    grasp: Optional[str] = typer.Option(None, help="grasp backend (default cascade: antipodal, Contact-GraspNet where it has none; the measured best)"),
     port: int = typer.Option(DEFAULT_PORTS["orchestrator"], help="public orchestrator port"),
 ):
     """Start the four servers on loopback, wait until healthy, stay in the foreground; Ctrl-C stops them."""

@@ -28,9 +28,14 @@ GRASP_BACKENDS.register("anygrasp", "anypart.grasp.backends.anygrasp:AnyGraspBac
 # the three at the current planner: seed11_antipodal_gt_robust_regrasp_first_touch_gap6.json and
 # seed11_{hybrid,contact-graspnet}_gt_robust_regrasp_first_touch.json, held-out types 63.0, 54.3 and 45.7 %);
 # open-loop and stage time: `anypart bench grasp --json` ("Grasp backends").
-DEFAULT_GRASP = "antipodal"
+# Since the cascade (antipodal, Contact-GraspNet only where antipodal has no grasp) met the rule written before its
+# run on the same 274 trials (seed11_cascade_gt_robust_regrasp.json): held-out types 52 of 81 against antipodal's 51,
+# trained 137 of 193 against 136 (docs/benchmarks.md, "A cascade"). Without the Contact-GraspNet checkpoint it is the
+# antipodal planner alone (its message says so).
+DEFAULT_GRASP = "cascade"
 
 
 def default_backend() -> str:
-    """The measured default (``DEFAULT_GRASP``); needs no weights and no torch."""
+    """The measured default (``DEFAULT_GRASP``); without Contact-GraspNet's checkpoint it runs the antipodal planner
+    alone, which needs no weights and no torch."""
     return DEFAULT_GRASP
