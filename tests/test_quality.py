@@ -224,5 +224,7 @@ def test_cascade_backend_is_antipodal_then_contact_graspnet():
     from anypart.grasp.registry import GRASP_BACKENDS
 
     b = GRASP_BACKENDS.create("cascade")
+    b.threads = 1  # as the server sets its thread budget: every part loads with it
     b.load()
     assert [p.name for p in b.cascade] == ["antipodal", "contact-graspnet"]
+    assert [p.threads for p in b.cascade] == [1, 1] and b.loaded and not b.message

@@ -38,6 +38,8 @@ class CascadeBackend(GraspBackend):
 
     def load(self) -> None:
         for p in self.cascade:
+            if self.threads is not None:  # the server's thread budget, set on this backend, is each part's
+                p.threads = self.threads
             p.load()
         if len(self.cascade) == 1:
             self.message = "Contact-GraspNet checkpoint not found: the antipodal planner alone"

@@ -28,6 +28,8 @@ class HybridBackend(GraspBackend):
 
     def load(self) -> None:
         for p in self.parts:
+            if self.threads is not None:  # the server's thread budget, set on this backend, is each part's
+                p.threads = self.threads
             p.load()
         if len(self.parts) == 1:
             self.message = "Contact-GraspNet checkpoint not found: antipodal candidates only"
