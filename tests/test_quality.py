@@ -228,3 +228,49 @@ def test_cascade_backend_is_antipodal_then_contact_graspnet():
     b.load()
     assert [p.name for p in b.cascade] == ["antipodal", "contact-graspnet"]
     assert [p.threads for p in b.cascade] == [1, 1] and b.loaded and not b.message
+
+
+def _side_handle_scene(eye):
+    """A heavy body (a 14 cm cylinder of 7 cm radius, about 0.8 kg by the mass law) with a bar handle (10 x 2 x 2 cm)
+    standing out from its top along +x, 5-15 cm from its axis; rendered noise-free from ``eye``."""
+    from anypart.geometry import look_at
+    from anypart.synthetic import Box, Cylinder, render
+
+    prims = [Cylinder((0.0, 0.0, 0.07), 0.07, 0.14, "body"), Box((0.12, 0.0, 0.125), (0.10, 0.02, 0.02), 0.0, "handle")]
+    return render(prims, look_at(eye, (0.05, 0.0, 0.06)))
+
+
+@pytest.mark.parametrize("eye", [(0.0, 0.0, 0.6), (-0.1, 0.0, 0.5)])
+def test_the_roll_pass_leans_the_closing_axis_where_every_level_grasp_would_turn(eye):
+    """Seen from above, the bar's sides are not seen and every grasp found closes level across it: the weight's
+    torque lies about that axis, above the robot's gate (1.5). The roll pass turns those hands about the bar: the
+    best found leans its closing axis out of the level and its torque ratio falls at least 40 % (under the gate)."""
+    from anypart.grasp.backends.antipodal import AntipodalBackend
+    from anypart.grasp.scene import prepare_scene
+    from anypart.grasp.stage import on_mask, predict_grasps
+
+    s = _side_handle_scene(eye)
+    scene, mask = prepare_scene(s.depth, s.K), s.mask("handle")
+    level = predict_grasps(AntipodalBackend(roll="off"), scene, mask, top_k=10, seed=0, ranking="backend")
+    rolled = predict_grasps(AntipodalBackend(), scene, mask, top_k=10, seed=0, ranking="backend")
+    assert len(level) and len(rolled) and on_mask(scene, rolled, mask).all()
+    assert level.torque_ratio.min() > 1.5 > rolled.torque_ratio.min()
+    assert rolled.torque_ratio.min() <= 0.6 * level.torque_ratio.min()
+    best = rolled.poses[int(np.argmin(rolled.torque_ratio))]
+    lean_deg = np.degrees(np.arcsin(abs(best[:3, 1] @ scene.up)))
+    assert lean_deg >= 30.0, lean_deg
+
+
+def test_the_roll_pass_leaves_grasps_that_hold_alone():
+    """Where the sides are seen and a grasp found closes across the bar upright (its torque ratio under
+    ROLL_IF_RATIO), the roll pass does not run: the same grasps with it on and off."""
+    from anypart.grasp.backends.antipodal import ROLL_IF_RATIO, AntipodalBackend
+    from anypart.grasp.scene import prepare_scene
+    from anypart.grasp.stage import predict_grasps
+
+    s = _side_handle_scene((-0.05, 0.1, 0.5))
+    scene, mask = prepare_scene(s.depth, s.K), s.mask("handle")
+    on = predict_grasps(AntipodalBackend(), scene, mask, top_k=10, seed=0, ranking="backend")
+    off = predict_grasps(AntipodalBackend(roll="off"), scene, mask, top_k=10, seed=0, ranking="backend")
+    assert len(on) and on.torque_ratio.min() <= ROLL_IF_RATIO
+    np.testing.assert_array_equal(on.poses, off.poses)

@@ -7,7 +7,10 @@ closing axis through 0..180 degrees and tries several depths (downward approache
 clears the support plane, so parts lying flat stay graspable with the fingertips just above the table); where none
 survives, it tries once more with only the fingertips past the surface (``FINGERTIP_DEPTHS_M``), and where that finds
 nothing either, with every hand turned about its own closing axis (``TILTS_RAD``: the same contacts, the fingers
-coming in from a side under a body that covers the part from above). For each candidate
+coming in from a side under a body that covers the part from above). Where every grasp the first passes find is
+estimated to turn in the pads under the object's weight (its torque ratio above ``ROLL_IF_RATIO``: a bar held far
+from the mass, closed across level), the same candidates rolled about their own x axis (``ROLLS_RAD``) join them: the
+closing axis leans toward the vertical in the plane across the part, and the weight's torque moves off it. For each candidate
 the part points between the fingers give the contact pair and the width (<= 0.08 m). A candidate is kept when
 
 - each contact's observed face (band points whose normal points at that finger; the other face of a thin
@@ -30,7 +33,7 @@ import numpy as np
 
 from anypart import gripper
 from anypart.grasp.base import GraspBackend
-from anypart.grasp.quality import GripModel, ObjectEstimate, estimate_object, gravity_hold
+from anypart.grasp.quality import GripModel, ObjectEstimate, estimate_object, gravity_hold, torque_ratio
 from anypart.geometry import perpendicular
 from anypart.grasp.scene import Scene, estimate_normals, voxel_downsample
 from anypart.grasp.collision import in_free_space
@@ -73,6 +76,13 @@ FINGERTIP_DEPTHS_M = np.array([-0.004])
 # the same contacts, the palm swung off a body beside or above the part), all depths, the best of all tilts kept
 TILTS_RAD = np.deg2rad([30.0, -30.0, 60.0, -60.0])
 MAX_TILTED_RISE = 0.26  # a tilted approach rises at most this much against gravity (15 degrees above level)
+# where every grasp found is estimated to turn in the pads (its torque ratio, anypart.grasp.quality.torque_ratio, above
+# ROLL_IF_RATIO): every candidate also rolled about its own x axis (the fingers' width, along a bar closed across) by
+# these angles, so the closing axis leans out of the horizontal toward the vertical in the plane across the part: the
+# weight's torque about a bar held far from the mass then loads the pads' tangential friction across their width more
+# and their torsion less (the pads on the same cross-section of the part, the hand coming in from a side)
+ROLL_IF_RATIO = 1.0
+ROLLS_RAD = np.deg2rad([35.0, -35.0, 60.0, -60.0])
 
 
 def _unit(v: np.ndarray) -> np.ndarray:
@@ -94,6 +104,11 @@ class AntipodalBackend(GraspBackend):
         self.table_clearance_m = float(table_clearance_m)
         if not 0.0 <= self.table_clearance_m <= 0.02:
             raise ValueError(f"table_clearance_m must be in [0, 0.02] metres, got {table_clearance_m!r}")
+        # the roll pass (ROLLS_RAD) where every grasp found would turn in the pads (option roll: on, the default; off)
+        roll = str(options.get("roll", "on")).lower()
+        if roll not in ("on", "off"):
+            raise ValueError(f"roll must be on or off, got {options.get('roll')!r}")
+        self.roll = roll == "on"
         self.num_seeds = int(num_seeds)
         self.num_angles = int(num_angles)
         self.depths = np.array(depths, dtype=np.float64)
@@ -171,7 +186,7 @@ class AntipodalBackend(GraspBackend):
         for depths in (self.depths, FINGERTIP_DEPTHS_M):  # the fingertip pinch only where nothing else is found
             found = run(R0, owner0, depths)
             if len(found):
-                return found
+                return self._rolled(found, scene, obj, R0, owner0, pts[seeds], run, max_grasps)
         # nothing survived: every candidate's palm or fingers met the scene (a body beside or above the part);
         # swing each hand about its own closing axis, so the pads meet the same contacts from a side
         tilted = []
@@ -182,13 +197,32 @@ class AntipodalBackend(GraspBackend):
         found = GraspSet.concat(tilted)
         return found.sorted().take(np.arange(min(len(found), max_grasps))) if len(found) else found
 
+    def _rolled(self, found: GraspSet, scene: Scene, obj: ObjectEstimate, R0: np.ndarray, owner0: np.ndarray,
+                seed_pts: np.ndarray, run, max_grasps: int) -> GraspSet:
+        """``found``, or where every grasp in it is estimated to turn in the pads (ROLL_IF_RATIO), ``found`` with the
+        rolled candidates (ROLLS_RAD) beside it, the best-scored kept (the score weighs the hold)."""
+        if not self.roll or float(torque_ratio(obj, found.poses[:, :3, :3], found.poses[:, :3, 3], scene.up,
+                                               self.grip)[0].min()) <= ROLL_IF_RATIO:
+            return found
+        rolled = [found]
+        for roll in ROLLS_RAD:
+            Rr, owner_r = self.tilted(R0, owner0, roll, seed_pts, scene.up, axis=0)
+            if len(Rr):
+                rolled.append(run(Rr, owner_r, self.depths))
+        out = GraspSet.concat(rolled).sorted()
+        return out.take(np.arange(min(len(out), max_grasps)))
+
     @staticmethod
     def tilted(R0: np.ndarray, owner0: np.ndarray, tilt_rad: float, seed_pts: np.ndarray,
-               up: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        """The candidates ``R0`` (columns x, y, z) turned by ``tilt_rad`` about their own closing axis (y), kept
-        where the approach still looks away from the camera and does not come up from under the support plane."""
+               up: np.ndarray, axis: int = 1) -> tuple[np.ndarray, np.ndarray]:
+        """The candidates ``R0`` (columns x, y, z) turned by ``tilt_rad`` about their own closing axis (``axis`` 1,
+        y; 0: about x, a roll), kept where the approach still looks away from the camera and does not come up from
+        under the support plane."""
         c, s = np.cos(tilt_rad), np.sin(tilt_rad)
-        Ry = np.array([[c, 0.0, s], [0.0, 1.0, 0.0], [-s, 0.0, c]])
+        if axis == 1:
+            Ry = np.array([[c, 0.0, s], [0.0, 1.0, 0.0], [-s, 0.0, c]])
+        else:
+            Ry = np.array([[1.0, 0.0, 0.0], [0.0, c, -s], [0.0, s, c]])
         R = R0 @ Ry
         z = R[:, :, 2]
         ok = (np.einsum("ij,ij->i", z, _unit(seed_pts[owner0])) >= 0.0) & (z @ up <= MAX_TILTED_RISE)

@@ -25,7 +25,7 @@ class CascadeBackend(GraspBackend):
         from anypart.grasp.backends.antipodal import AntipodalBackend
         from anypart.grasp.backends.contact_graspnet.backend import ContactGraspNetBackend, checkpoint_path
 
-        antipodal_options = {k: v for k, v in options.items() if k in ("first_touch_m", "table_clearance_m")}
+        antipodal_options = {k: v for k, v in options.items() if k in ("first_touch_m", "table_clearance_m", "roll")}
         # the planners in the order they are asked: the stage (predict_grasps) asks the next only when the one
         # before it has no grasp left after its own post-processing
         self.cascade: list[GraspBackend] = [AntipodalBackend("antipodal", **antipodal_options)]
