@@ -5,6 +5,7 @@
     python scripts/vision_table.py --seed 31  # the seed-31 dataset's (the wide recogniser candidate)
     python scripts/vision_table.py --seed 37  # the seed-37 dataset's (the recogniser's recalibrated gate)
     python scripts/vision_table.py --seed 41  # the seed-41 dataset's (the composite-trained part head candidate)
+    python scripts/vision_table.py --seed 43  # the seed-43 dataset's (more composites; unread=objectness)
 
 Each file is the ``--json`` output of ``anypart bench vision --dataset DIR --detector NAME --segmenter NAME``
 on one dataset of that seed; its row carries the weights' sha256 and the run the code it measured.
@@ -45,7 +46,13 @@ FILES_BY_SEED = {11: FILES, 23: [
     41: [("seed41/vision_lite_regions_shipped.json", "lite detector + lite-regions, the part head shipped before"),
          ("seed41/vision_lite_regions_shipped_read.json", "the same, prompt_words=read"),
          ("seed41/vision_lite_regions_composites.json", "lite detector + lite-regions, the composite-trained head"),
-         ("seed41/vision_lite_regions_composites_read.json", "the same, prompt_words=read")]}
+         ("seed41/vision_lite_regions_composites_read.json", "the same, prompt_words=read")],
+    43: [("seed43/vision_lite_regions_shipped.json", "lite detector + lite-regions, the part head shipped before "
+                                                     "(a610d4642b90)"),
+         ("seed43/vision_lite_regions_candidate.json", "lite detector + lite-regions, the candidate: 3,000 composite "
+                                                       "scenes and --text-noise 0.03"),
+         ("seed43/vision_lite_regions_shipped_unread_objectness.json", "lite detector with unread=objectness + "
+                                                                       "lite-regions (a610d4642b90)")]}
 
 
 def pct(v):
