@@ -12,13 +12,14 @@ from __future__ import annotations
 
 import numpy as np
 
-from anypart.grasp.base import GraspBackend
+from anypart.grasp.base import CompoundBackend, GraspBackend
 from anypart.grasp.scene import Scene
 from anypart.grasps import GraspSet
 
 
-class CascadeBackend(GraspBackend):
+class CascadeBackend(CompoundBackend):
     default_model_id = "antipodal, then contact-graspnet"
+    missing_message = "Contact-GraspNet checkpoint not found: the antipodal planner alone"
 
     def __init__(self, name="cascade", model_id=None, device=None, **options):
         super().__init__(name, model_id, device, **options)
@@ -26,33 +27,16 @@ class CascadeBackend(GraspBackend):
         from anypart.grasp.backends.contact_graspnet.backend import ContactGraspNetBackend, checkpoint_path
 
         antipodal_options = {k: v for k, v in options.items() if k in ("first_touch_m", "table_clearance_m", "roll")}
-        # the planners in the order they are asked: the stage (predict_grasps) asks the next only when the one
-        # before it has no grasp left after its own post-processing
-        self.cascade: list[GraspBackend] = [AntipodalBackend("antipodal", **antipodal_options)]
+        self.members = [AntipodalBackend("antipodal", **antipodal_options)]
         if checkpoint_path() is not None:
             cgn_options = {k: v for k, v in options.items() if k not in antipodal_options}
-            self.cascade.append(ContactGraspNetBackend("contact-graspnet", device=device, **cgn_options))
+            self.members.append(ContactGraspNetBackend("contact-graspnet", device=device, **cgn_options))
 
-    def weights_present(self) -> bool:
-        return all(p.weights_present() for p in self.cascade)
-
-    def load(self) -> None:
-        for p in self.cascade:
-            if self.threads is not None:  # the server's thread budget, set on this backend, is each part's
-                p.threads = self.threads
-            p.load()
-        if len(self.cascade) == 1:
-            self.message = "Contact-GraspNet checkpoint not found: the antipodal planner alone"
-        self.loaded = True
-
-    def warmup(self) -> None:
-        for p in self.cascade:
-            p.warmup()
-
-    def unload(self) -> None:
-        for p in self.cascade:
-            p.unload()
-        self.loaded = False
+    @property
+    def cascade(self) -> list[GraspBackend]:
+        """The planners in the order they are asked: the stage (``predict_grasps``) asks the next only when the one
+        before it has no grasp left after its own post-processing."""
+        return self.members
 
     def predict(self, scene: Scene, region: np.ndarray, rng: np.random.Generator, max_grasps: int) -> GraspSet:
         """The first part's candidates that are not empty (the stage's ``predict_grasps`` runs the cascade on its

@@ -5,13 +5,14 @@ from __future__ import annotations
 
 import numpy as np
 
-from anypart.grasp.base import GraspBackend
+from anypart.grasp.base import CompoundBackend, GraspBackend
 from anypart.grasp.scene import Scene
 from anypart.grasps import GraspSet
 
 
-class HybridBackend(GraspBackend):
+class HybridBackend(CompoundBackend):
     default_model_id = "contact-graspnet + antipodal"
+    missing_message = "Contact-GraspNet checkpoint not found: antipodal candidates only"
     needs_quality_ranking = True  # two planners' scores are not comparable: the quality model ranks them
 
     def __init__(self, name="hybrid", model_id=None, device=None, **options):
@@ -19,30 +20,13 @@ class HybridBackend(GraspBackend):
         from anypart.grasp.backends.antipodal import AntipodalBackend
         from anypart.grasp.backends.contact_graspnet.backend import ContactGraspNetBackend, checkpoint_path
 
-        self.parts: list[GraspBackend] = [AntipodalBackend("antipodal")]
+        self.members = [AntipodalBackend("antipodal")]
         if checkpoint_path() is not None:
-            self.parts.append(ContactGraspNetBackend("contact-graspnet", device=device, **options))
+            self.members.append(ContactGraspNetBackend("contact-graspnet", device=device, **options))
 
-    def weights_present(self) -> bool:
-        return all(p.weights_present() for p in self.parts)
-
-    def load(self) -> None:
-        for p in self.parts:
-            if self.threads is not None:  # the server's thread budget, set on this backend, is each part's
-                p.threads = self.threads
-            p.load()
-        if len(self.parts) == 1:
-            self.message = "Contact-GraspNet checkpoint not found: antipodal candidates only"
-        self.loaded = True
-
-    def warmup(self) -> None:
-        for p in self.parts:
-            p.warmup()
-
-    def unload(self) -> None:
-        for p in self.parts:
-            p.unload()
-        self.loaded = False
+    @property
+    def parts(self) -> list[GraspBackend]:
+        return self.members
 
     def predict(self, scene: Scene, region: np.ndarray, rng: np.random.Generator, max_grasps: int) -> GraspSet:
         return GraspSet.concat([p.predict(scene, region, rng, max_grasps) for p in self.parts])
