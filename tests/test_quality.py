@@ -251,8 +251,8 @@ def test_the_roll_pass_leans_the_closing_axis_where_every_level_grasp_would_turn
 
     s = _side_handle_scene(eye)
     scene, mask = prepare_scene(s.depth, s.K), s.mask("handle")
-    level = predict_grasps(AntipodalBackend(roll="off"), scene, mask, top_k=10, seed=0, ranking="backend")
-    rolled = predict_grasps(AntipodalBackend(), scene, mask, top_k=10, seed=0, ranking="backend")
+    level = predict_grasps(AntipodalBackend(), scene, mask, top_k=10, seed=0, ranking="backend")  # off by default
+    rolled = predict_grasps(AntipodalBackend(roll="on"), scene, mask, top_k=10, seed=0, ranking="backend")
     assert len(level) and len(rolled) and on_mask(scene, rolled, mask).all()
     assert level.torque_ratio.min() > 1.5 > rolled.torque_ratio.min()
     assert rolled.torque_ratio.min() <= 0.6 * level.torque_ratio.min()
@@ -270,7 +270,8 @@ def test_the_roll_pass_leaves_grasps_that_hold_alone():
 
     s = _side_handle_scene((-0.05, 0.1, 0.5))
     scene, mask = prepare_scene(s.depth, s.K), s.mask("handle")
-    on = predict_grasps(AntipodalBackend(), scene, mask, top_k=10, seed=0, ranking="backend")
+    on = predict_grasps(AntipodalBackend(roll="on"), scene, mask, top_k=10, seed=0, ranking="backend")
     off = predict_grasps(AntipodalBackend(roll="off"), scene, mask, top_k=10, seed=0, ranking="backend")
     assert len(on) and on.torque_ratio.min() <= ROLL_IF_RATIO
+    assert not AntipodalBackend().roll  # off by default: its rule on seed 43 was not met (docs/benchmarks.md)
     np.testing.assert_array_equal(on.poses, off.poses)

@@ -82,6 +82,7 @@ MAX_TILTED_RISE = 0.26  # a tilted approach rises at most this much against grav
 # weight's torque about a bar held far from the mass then loads the pads' tangential friction across their width more
 # and their torsion less (the pads on the same cross-section of the part, the hand coming in from a side)
 ROLL_IF_RATIO = 1.0
+ROLL_DEFAULT = "off"  # option roll's default (the pass's rule, docs/benchmarks.md "A roll pass": not met on seed 43)
 ROLLS_RAD = np.deg2rad([35.0, -35.0, 60.0, -60.0])
 
 
@@ -104,8 +105,9 @@ class AntipodalBackend(GraspBackend):
         self.table_clearance_m = float(table_clearance_m)
         if not 0.0 <= self.table_clearance_m <= 0.02:
             raise ValueError(f"table_clearance_m must be in [0, 0.02] metres, got {table_clearance_m!r}")
-        # the roll pass (ROLLS_RAD) where every grasp found would turn in the pads (option roll: on, the default; off)
-        roll = str(options.get("roll", "on")).lower()
+        # the roll pass (ROLLS_RAD) where every grasp found would turn in the pads (option roll: on; off, the default:
+        # on seed 43 it held no more trials than without, against the rule written before the run, docs/benchmarks.md)
+        roll = str(options.get("roll", ROLL_DEFAULT)).lower()
         if roll not in ("on", "off"):
             raise ValueError(f"roll must be on or off, got {options.get('roll')!r}")
         self.roll = roll == "on"
