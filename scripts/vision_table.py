@@ -16,7 +16,10 @@ import json
 import pathlib
 
 RESULTS = pathlib.Path(__file__).resolve().parent.parent / "docs" / "results" / "perception"
-FILES = [("vision_lite_regions_seed11.json", "lite detector + lite-regions, the composite-trained part head (the default)"),
+FILES = [("vision_lite_regions_seed11.json", "lite detector + lite-regions, the head of 3,000 composite scenes and prompt "
+                                            "noise (the default)"),
+         ("vision_lite_regions_a610d46_seed11.json", "lite detector + lite-regions, the composite-trained part head "
+                                                     "(a610d4642b90)"),
          ("vision_lite_regions_7926f20_seed11.json", "lite detector + lite-regions, the part head before composites"),
          ("vision_lite_regions_objhead_seed11.json", "lite-regions object head (not shipped) + lite-regions"),
          ("vision_lite_regions_both_seed11.json", "lite + lite-regions, prompt_words=both (the part word alone beside)"),
