@@ -40,6 +40,7 @@ UNREAD_MODES = ("map", "objectness")
 UNREAD_DEFAULT = "map"
 UNREAD_SCORE_MIN, UNREAD_SCORE_SPAN = 0.05, 0.45
 UNREAD_MIN_AREA_PX = 30  # above-plane objects smaller than this (on the resized map) are not candidates
+UNREAD_MAX_CHECKS = 8  # the colour check reads at most this many of them, the best-responding first
 
 
 class LiteDetector(lite.LiteBackendMixin, DetectorBackend):
@@ -232,19 +233,23 @@ def _objectness_pick(p: np.ndarray, fg_labels: np.ndarray, n_fg: int, rgb_small:
                      min_share: float):
     """The ``unread=objectness`` answer: the above-plane object (``fg_labels`` 1..n_fg-1, at the map's resolution)
     with the highest mean map response ``p``, among those the colour ``words`` name (share >= ``min_share``) where
-    there are any; ((x0, y0, x1, y1) on the map, score) or None where no object is large enough."""
+    there are any; ((x0, y0, x1, y1) on the map, score) or None where no object is large enough. The objects' means
+    come from one pass over the map; the colour is read on the UNREAD_MAX_CHECKS best only (bounded work however
+    many components a noisy depth makes)."""
+    flat = fg_labels.ravel()
+    counts = np.bincount(flat, minlength=n_fg)[:n_fg]
+    means = np.bincount(flat, weights=p.ravel(), minlength=n_fg)[:n_fg] / np.maximum(counts, 1)
+    cands = [k for k in np.argsort(-means, kind="stable") if k > 0 and counts[k] >= UNREAD_MIN_AREA_PX]
     objs = []
-    for k in range(1, n_fg):
+    for k in cands[:UNREAD_MAX_CHECKS]:
         m = fg_labels == k
-        if int(m.sum()) < UNREAD_MIN_AREA_PX:
-            continue
         if words and colour_match(_lab(rgb_small[m]), words) < min_share:
             continue
-        objs.append((float(p[m].mean()), k, m))
+        objs.append((float(means[k]), m))
     if not objs:
         return None
-    total = sum(r for r, _, _ in objs)
-    r, _, m = max(objs, key=lambda o: (o[0], int(o[2].sum())))
+    total = sum(r for r, _ in objs)
+    r, m = objs[0]  # the best mean of those kept (cands are in descending order of it)
     share = r / total if total > 0 else 1.0 / len(objs)
     rows, cols = np.nonzero(m)
     box = (cols.min(), rows.min(), cols.max() + 1, rows.max() + 1)
