@@ -55,7 +55,9 @@ FILES_BY_SEED = {11: FILES, 23: [
          ("seed43/vision_lite_regions_candidate.json", "lite detector + lite-regions, the candidate: 3,000 composite "
                                                        "scenes and --text-noise 0.03"),
          ("seed43/vision_lite_regions_shipped_unread_objectness.json", "lite detector with unread=objectness + "
-                                                                       "lite-regions (a610d4642b90)")]}
+                                                                       "lite-regions (a610d4642b90)"),
+         ("seed43/vision_lite_regions_candidate_unread_objectness.json", "lite detector with unread=objectness "
+                                                                         "(bounded, 4947906) + the shipped candidate")]}
 
 
 def pct(v):
